@@ -1,0 +1,21 @@
+//! Flight dynamics for propulsion-free formation control by differential drag.
+//!
+//! This crate is the physics and optimization core of dragfleet and does no I/O: it holds the
+//! physical constants, the atmosphere, the spacecraft's drag description, the linear mean relative
+//! dynamics of Falcone, Willis & Manchester (k1..k4), the fundamental limit
+//! ΔΩ_f = k4 (Δθ_f + 2πℓ), and the n-satellite linear-programming planner solved with clarabel.
+//!
+//! Units are SI throughout (m, s, rad, kg); degrees and kilometres appear only in the
+//! `*_deg` / `*_km` convenience accessors meant for the edges of the program.
+
+pub mod atmosphere;
+pub mod constants;
+pub mod feasibility;
+pub mod mean_dynamics;
+pub mod planner;
+pub mod spacecraft;
+
+pub use atmosphere::{Atmosphere, AtmosphereError, ExponentialAtmosphere};
+pub use feasibility::{MinimumManeuver, delta_raan_limit_rad, minimum_maneuver, nearest_l};
+pub use mean_dynamics::{LinearCoefficients, ReferenceOrbit};
+pub use spacecraft::{Spacecraft, SpacecraftError};

@@ -1,0 +1,438 @@
+//! The n-satellite differential-drag planner: the paper's linear program (§IV-C, eqs. 10–11),
+//! built as a sparse LP and solved with clarabel.
+//!
+//! Canonical formulation (the one exported to MPS and checked against other solvers):
+//! - relative state of member p = 2..n: (Δθ_p [rad], Δa_p [m]) = x_p − x_1;
+//! - exact zero-order hold over one orbital period T per step:
+//!   Δθ_{k+1} = Δθ_k + k1 T Δa_k + ½ k1 k3 T² (u_{p,k} − u_{1,k}),
+//!   Δa_{k+1} = Δa_k + k3 T (u_{p,k} − u_{1,k});
+//! - nodes k = 1..N (N = `horizon_orbits`), node 1 given (zero after a common deployment),
+//!   controls u_{p,k}, k = 1..N−1, for every satellite, u_min ≤ u ≤ u_max;
+//! - Δa_{p,N} = 0 and Δa_min ≤ Δa_{p,k} ≤ Δa_max;
+//! - cost w_θ Σ_{k=1..N} Σ_p |Δθ_{p,k} − Δθ*_p| + Σ_{k=1..N−1} Σ_p u_{p,k}, Δθ*_p = Δθ_f + 2πℓ.
+//!
+//! The absolute values are epigraph variables t ≥ ±(Δθ − Δθ*); the node-1 term is a constant.
+
+mod lp;
+mod solve;
+
+pub use lp::{LinearProgram, ScaledProgram, SparseRow};
+pub use solve::{PairResult, Plan, Residuals, central_angle_rad, residuals};
+
+use serde::Serialize;
+use std::f64::consts::TAU;
+use thiserror::Error;
+
+use crate::feasibility::minimum_maneuver;
+use crate::mean_dynamics::{LinearCoefficients, ReferenceOrbit};
+
+/// A member's target: Δθ_f (wrapped, the formation geometry) and ℓ whole relative revolutions.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Target {
+    /// Final relative argument of latitude Δθ_f [rad].
+    pub dtheta_f_rad: f64,
+    /// Whole relative revolutions ℓ.
+    pub l: i64,
+}
+
+impl Target {
+    /// The unwrapped target Δθ* = Δθ_f + 2πℓ [rad].
+    #[must_use]
+    pub fn unwrapped_rad(&self) -> f64 {
+        self.dtheta_f_rad + TAU * self.l as f64
+    }
+}
+
+/// Relative mean state of a member with respect to the chief.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct RelativeState {
+    /// Unwrapped Δθ [rad].
+    pub dtheta_rad: f64,
+    /// Δa [m].
+    pub da_m: f64,
+    /// ΔΩ [rad]; it does not enter the LP, it offsets the reported final ΔΩ.
+    pub draan_rad: f64,
+}
+
+/// What to plan. Satellite 1 is the chief; `targets[j]` and `initial[j]` belong to satellite j + 2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanRequest {
+    /// Reference orbit (the chief's mean orbit).
+    pub orbit: ReferenceOrbit,
+    /// Linear coefficients about the reference orbit.
+    pub coefficients: LinearCoefficients,
+    /// Number of satellites n, chief included.
+    pub n_satellites: usize,
+    /// Lowest drag ratio.
+    pub u_min: f64,
+    /// Highest drag ratio.
+    pub u_max: f64,
+    /// Lower Δa bound [m] (≤ 0).
+    pub da_min_m: f64,
+    /// Upper Δa bound [m] (≥ 0).
+    pub da_max_m: f64,
+    /// Number of nodes N; N − 1 one-orbit steps.
+    pub horizon_orbits: usize,
+    /// Weight of the Δθ tracking cost.
+    pub w_theta: f64,
+    /// Targets of satellites 2..n.
+    pub targets: Vec<Target>,
+    /// Relative state at node 1 of satellites 2..n (zero for a common deployment).
+    pub initial: Vec<RelativeState>,
+}
+
+/// Solver and acceptance settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlannerSettings {
+    /// Largest accepted Δθ dynamics residual [rad] in SI.
+    pub max_dynamics_residual_rad: f64,
+    /// Largest accepted Δa dynamics residual [m].
+    pub max_dynamics_residual_m: f64,
+    /// Largest accepted bound violation, relative to the bound's range (u_max − u_min or
+    /// Δa_max − Δa_min), Δa_N = 0 included.
+    pub max_bound_violation: f64,
+    /// Settling tolerance on |Δθ − Δθ*| [rad].
+    pub settle_tolerance_rad: f64,
+    /// clarabel's feasibility and gap tolerances (relative, in scaled units). Tighter than its
+    /// default 1e-8 so that the SI residual checks pass with margin on 5000-orbit horizons.
+    pub solver_tolerance: f64,
+    /// Interior-point iteration limit.
+    pub max_iter: u32,
+    /// Print the solver's log.
+    pub verbose: bool,
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        Self {
+            max_dynamics_residual_rad: 1e-7,
+            max_dynamics_residual_m: 1e-4,
+            max_bound_violation: 1e-7,
+            settle_tolerance_rad: 1e-6,
+            solver_tolerance: 1e-10,
+            max_iter: 400,
+            verbose: false,
+        }
+    }
+}
+
+/// Why a plan could not be made. Input errors name the field.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlanError {
+    /// Fewer than two satellites.
+    #[error("satellites: a formation needs at least 2 satellites (a chief and a member), got {0}")]
+    TooFewSatellites(usize),
+    /// u_min ≥ u_max or not positive.
+    #[error("spacecraft.u_min must satisfy 0 < u_min < u_max, got u_min = {u_min}, u_max = {u_max}")]
+    ControlLimits {
+        /// Given u_min.
+        u_min: f64,
+        /// Given u_max.
+        u_max: f64,
+    },
+    /// Δa bounds that exclude zero or are not ordered.
+    #[error(
+        "planner.da_min_km / planner.da_max_km must satisfy da_min ≤ 0 ≤ da_max and da_min < da_max, got [{da_min_km}, {da_max_km}] km"
+    )]
+    DaBounds {
+        /// Given lower bound [km].
+        da_min_km: f64,
+        /// Given upper bound [km].
+        da_max_km: f64,
+    },
+    /// w_θ not a positive finite number.
+    #[error("planner.w_theta must be a positive finite number, got {0}")]
+    WTheta(f64),
+    /// Fewer than two nodes.
+    #[error("planner.horizon_orbits must be at least 2, got {0}")]
+    HorizonTooSmall(usize),
+    /// A target or an initial state that is not finite, or lists of the wrong length.
+    #[error("satellites[{index}].{field} is invalid: {reason}")]
+    Satellite {
+        /// 1-based satellite number.
+        index: usize,
+        /// Offending field.
+        field: &'static str,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The linear coefficients are unusable (no drag, say).
+    #[error("orbit: the linearized dynamics are degenerate ({0})")]
+    Degenerate(&'static str),
+    /// The horizon is shorter than the analytic minimum maneuver time of some pair.
+    #[error(
+        "planner.horizon_orbits = {horizon_orbits} is shorter than the minimum maneuver time of satellite {satellite}: {minimum_orbits:.1} orbits, so horizon_orbits must be at least {minimum_horizon_orbits}"
+    )]
+    HorizonShorterThanMinimum {
+        /// Requested horizon (nodes).
+        horizon_orbits: usize,
+        /// 1-based satellite that needs the longest time.
+        satellite: usize,
+        /// Its analytic minimum maneuver time [orbits].
+        minimum_orbits: f64,
+        /// The smallest horizon (nodes) that fits it.
+        minimum_horizon_orbits: usize,
+    },
+    /// The solver could not be set up.
+    #[error("solver setup failed: {0}")]
+    SolverSetup(String),
+    /// The solver ended without an optimum.
+    #[error("solver ended with status {status} after {iterations} iterations")]
+    SolverFailed {
+        /// clarabel's status.
+        status: String,
+        /// Iterations run.
+        iterations: u32,
+    },
+    /// The solution breaks the dynamics or bounds beyond tolerance, whatever the solver said.
+    #[error(
+        "solution rejected: {what} = {value:e} exceeds the tolerance {tolerance:e} (solver status {status})"
+    )]
+    ResidualTooLarge {
+        /// Which residual.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// The tolerance.
+        tolerance: f64,
+        /// The solver's own status.
+        status: String,
+    },
+}
+
+impl PlanError {
+    /// A short stable kind, for machine-readable output.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::TooFewSatellites(_)
+            | Self::ControlLimits { .. }
+            | Self::DaBounds { .. }
+            | Self::WTheta(_)
+            | Self::HorizonTooSmall(_)
+            | Self::Satellite { .. }
+            | Self::Degenerate(_) => "invalid_input",
+            Self::HorizonShorterThanMinimum { .. } => "horizon_too_short",
+            Self::SolverSetup(_) | Self::SolverFailed { .. } => "solver_failed",
+            Self::ResidualTooLarge { .. } => "residual_too_large",
+        }
+    }
+}
+
+/// A validated planning problem, ready to build and solve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FormationProblem {
+    req: PlanRequest,
+}
+
+impl FormationProblem {
+    /// Validate a request, including that the horizon covers every pair's analytic minimum time.
+    pub fn new(req: PlanRequest) -> Result<Self, PlanError> {
+        let n = req.n_satellites;
+        if n < 2 {
+            return Err(PlanError::TooFewSatellites(n));
+        }
+        if !(req.u_min.is_finite() && req.u_max.is_finite() && req.u_min > 0.0 && req.u_min < req.u_max) {
+            return Err(PlanError::ControlLimits {
+                u_min: req.u_min,
+                u_max: req.u_max,
+            });
+        }
+        if !(req.da_min_m.is_finite()
+            && req.da_max_m.is_finite()
+            && req.da_min_m <= 0.0
+            && req.da_max_m >= 0.0
+            && req.da_min_m < req.da_max_m)
+        {
+            return Err(PlanError::DaBounds {
+                da_min_km: req.da_min_m / 1e3,
+                da_max_km: req.da_max_m / 1e3,
+            });
+        }
+        if !(req.w_theta.is_finite() && req.w_theta > 0.0) {
+            return Err(PlanError::WTheta(req.w_theta));
+        }
+        if req.horizon_orbits < 2 {
+            return Err(PlanError::HorizonTooSmall(req.horizon_orbits));
+        }
+        let c = &req.coefficients;
+        if !(c.k1_rad_per_m_s < 0.0 && c.k3_m_per_s < 0.0 && c.k1_rad_per_m_s.is_finite() && c.k3_m_per_s.is_finite())
+        {
+            return Err(PlanError::Degenerate("k1 and k3 must be negative and finite"));
+        }
+        for (what, len) in [("targets", req.targets.len()), ("initial", req.initial.len())] {
+            if len != n - 1 {
+                return Err(PlanError::Satellite {
+                    index: n,
+                    field: if what == "targets" { "dtheta_f" } else { "initial" },
+                    reason: format!("{what} lists {len} members for {} members", n - 1),
+                });
+            }
+        }
+        for (j, (t, x0)) in req.targets.iter().zip(&req.initial).enumerate() {
+            if !t.dtheta_f_rad.is_finite() {
+                return Err(PlanError::Satellite {
+                    index: j + 2,
+                    field: "dtheta_f",
+                    reason: "not a finite number".into(),
+                });
+            }
+            if !(x0.dtheta_rad.is_finite() && x0.da_m.is_finite()) {
+                return Err(PlanError::Satellite {
+                    index: j + 2,
+                    field: "initial",
+                    reason: "not a finite relative state".into(),
+                });
+            }
+            if x0.da_m < req.da_min_m || x0.da_m > req.da_max_m {
+                return Err(PlanError::Satellite {
+                    index: j + 2,
+                    field: "initial",
+                    reason: format!("Δa = {:.3} km is outside the Δa bounds", x0.da_m / 1e3),
+                });
+            }
+        }
+        // Lower bound on the horizon: each pair, from rest, needs at least its bang-bang time.
+        let mut worst: Option<(usize, f64)> = None;
+        for (j, (t, x0)) in req.targets.iter().zip(&req.initial).enumerate() {
+            if x0.da_m != 0.0 {
+                continue; // the rest-to-rest minimum does not apply to a moving start
+            }
+            let m = minimum_maneuver(c, req.u_min, req.u_max, req.da_min_m, req.da_max_m, t.unwrapped_rad() - x0.dtheta_rad);
+            if worst.is_none_or(|(_, o)| m.orbits > o) {
+                worst = Some((j + 2, m.orbits));
+            }
+        }
+        if let Some((satellite, minimum_orbits)) = worst {
+            // N nodes span N − 1 orbits.
+            let minimum_horizon_orbits = minimum_orbits.ceil() as usize + 1;
+            if req.horizon_orbits < minimum_horizon_orbits {
+                return Err(PlanError::HorizonShorterThanMinimum {
+                    horizon_orbits: req.horizon_orbits,
+                    satellite,
+                    minimum_orbits,
+                    minimum_horizon_orbits,
+                });
+            }
+        }
+        Ok(Self { req })
+    }
+
+    /// The validated request.
+    #[must_use]
+    pub fn request(&self) -> &PlanRequest {
+        &self.req
+    }
+
+    /// Index layout of the canonical LP.
+    #[must_use]
+    pub fn layout(&self) -> Layout {
+        Layout {
+            n_satellites: self.req.n_satellites,
+            n_nodes: self.req.horizon_orbits,
+        }
+    }
+
+    /// The canonical LP in SI units.
+    #[must_use]
+    pub fn linear_program(&self) -> LinearProgram {
+        let r = &self.req;
+        let lay = self.layout();
+        let (n, nn) = (lay.n_satellites, lay.n_nodes);
+        let steps = nn - 1;
+        let c = &r.coefficients;
+        let t = c.period_s;
+        let k1t = c.k1_rad_per_m_s * t;
+        let k3t = c.k3_m_per_s * t;
+        let ct = 0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * t * t;
+        let mut lp = LinearProgram::default();
+        for p in 0..n {
+            for k in 0..steps {
+                let idx = lp.add_var(format!("u_{}_{}", p + 1, k + 1), 1.0, r.u_min, r.u_max);
+                debug_assert_eq!(idx, lay.u(p, k));
+            }
+        }
+        for j in 0..n - 1 {
+            for k in 1..nn {
+                let last = k == nn - 1;
+                let (alo, ahi) = if last { (0.0, 0.0) } else { (r.da_min_m, r.da_max_m) };
+                let i_th = lp.add_var(format!("th_{}_{}", j + 2, k + 1), 0.0, f64::NEG_INFINITY, f64::INFINITY);
+                let i_da = lp.add_var(format!("da_{}_{}", j + 2, k + 1), 0.0, alo, ahi);
+                let i_t = lp.add_var(format!("t_{}_{}", j + 2, k + 1), r.w_theta, f64::NEG_INFINITY, f64::INFINITY);
+                debug_assert_eq!((i_th, i_da, i_t), (lay.theta(j, k), lay.da(j, k), lay.slack(j, k)));
+            }
+        }
+        for (j, (target, x0)) in r.targets.iter().zip(&r.initial).enumerate() {
+            let star = target.unwrapped_rad();
+            lp.cost_constant += r.w_theta * (x0.dtheta_rad - star).abs();
+            for s in 0..steps {
+                let (up, u1) = (lay.u(j + 1, s), lay.u(0, s));
+                // Δθ_{s+1} − Δθ_s − k1T Δa_s − cθ (u_p − u_1) = 0, node 1 moved to the RHS.
+                let mut row_th = vec![(lay.theta(j, s + 1), 1.0), (up, -ct), (u1, ct)];
+                let mut row_da = vec![(lay.da(j, s + 1), 1.0), (up, -k3t), (u1, k3t)];
+                let (rhs_th, rhs_da) = if s == 0 {
+                    (x0.dtheta_rad + k1t * x0.da_m, x0.da_m)
+                } else {
+                    row_th.extend([(lay.theta(j, s), -1.0), (lay.da(j, s), -k1t)]);
+                    row_da.push((lay.da(j, s), -1.0));
+                    (0.0, 0.0)
+                };
+                lp.add_eq(format!("dth_{}_{}", j + 2, s + 1), row_th, rhs_th);
+                lp.add_eq(format!("dda_{}_{}", j + 2, s + 1), row_da, rhs_da);
+            }
+            for k in 1..nn {
+                let (th, sl) = (lay.theta(j, k), lay.slack(j, k));
+                lp.add_le(format!("absp_{}_{}", j + 2, k + 1), vec![(th, 1.0), (sl, -1.0)], star);
+                lp.add_le(format!("absm_{}_{}", j + 2, k + 1), vec![(th, -1.0), (sl, -1.0)], -star);
+            }
+        }
+        lp
+    }
+
+    /// The canonical LP as free-MPS text.
+    #[must_use]
+    pub fn to_free_mps(&self, name: &str) -> String {
+        self.linear_program().to_free_mps(name)
+    }
+
+    /// Solve with clarabel and check the solution in SI.
+    pub fn solve(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
+        solve::solve(self, settings)
+    }
+}
+
+/// Where each variable of the canonical LP lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// Satellites n.
+    pub n_satellites: usize,
+    /// Nodes N.
+    pub n_nodes: usize,
+}
+
+impl Layout {
+    /// u of satellite p (0-based, 0 = chief) at step k (0-based).
+    #[must_use]
+    pub fn u(&self, p: usize, k: usize) -> usize {
+        p * (self.n_nodes - 1) + k
+    }
+    fn pair_base(&self, j: usize, k: usize) -> usize {
+        debug_assert!(k >= 1);
+        self.n_satellites * (self.n_nodes - 1) + 3 * (j * (self.n_nodes - 1) + (k - 1))
+    }
+    /// Δθ of pair j (0-based, satellite j + 2) at node k (0-based, k ≥ 1).
+    #[must_use]
+    pub fn theta(&self, j: usize, k: usize) -> usize {
+        self.pair_base(j, k)
+    }
+    /// Δa of pair j at node k ≥ 1.
+    #[must_use]
+    pub fn da(&self, j: usize, k: usize) -> usize {
+        self.pair_base(j, k) + 1
+    }
+    /// Epigraph variable of |Δθ − Δθ*| of pair j at node k ≥ 1.
+    #[must_use]
+    pub fn slack(&self, j: usize, k: usize) -> usize {
+        self.pair_base(j, k) + 2
+    }
+}

@@ -1,0 +1,277 @@
+//! Solving the canonical LP with clarabel, in scaled units, and checking the answer in SI.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use serde::Serialize;
+use std::time::Instant;
+
+use super::{FormationProblem, PlanError, PlannerSettings};
+
+/// Orbits M of the scaling unit (see `solve`).
+const SCALE_ORBITS: f64 = 30.0;
+
+/// Largest residuals of a solution, evaluated in SI against the canonical dynamics and bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Residuals {
+    /// max |Δθ_{k+1} − (Δθ_k + k1 T Δa_k + ½ k1 k3 T² Δu_k)| [rad].
+    pub max_dynamics_residual_rad: f64,
+    /// max |Δa_{k+1} − (Δa_k + k3 T Δu_k)| [m].
+    pub max_dynamics_residual_m: f64,
+    /// Largest bound violation (u, Δa and Δa_N = 0), relative to the bound's range.
+    pub max_bound_violation: f64,
+}
+
+/// The outcome for one member (satellite 2..n) relative to the chief.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PairResult {
+    /// 1-based satellite number.
+    pub satellite: usize,
+    /// Unwrapped target Δθ* = Δθ_f + 2πℓ [rad].
+    pub target_dtheta_rad: f64,
+    /// Δθ at node N, unwrapped [rad].
+    pub final_dtheta_rad: f64,
+    /// ΔΩ at node N, ΔΩ_1 + k4 (Δθ_N − Δθ_1) [rad].
+    pub final_draan_rad: f64,
+    /// Δa at node N [m].
+    pub final_da_m: f64,
+    /// max_k |Δa_k| [m].
+    pub max_abs_da_m: f64,
+    /// Central angle between chief and member when the chief crosses its ascending node, times the
+    /// reference semi-major axis [m].
+    pub spherical_distance_m: f64,
+    /// First node (counted in orbits from node 1) from which |Δθ − Δθ*| stays below the settling
+    /// tolerance to the end; `None` if it never settles.
+    pub settled_orbit: Option<usize>,
+}
+
+/// A solved plan.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Plan {
+    /// clarabel's final status, in snake case ("solved", "almost_solved").
+    pub status: String,
+    /// Objective of the canonical LP, the constant node-1 term included.
+    pub objective: f64,
+    /// Interior-point iterations.
+    pub iterations: u32,
+    /// Solver time [s] (clarabel's own measure, setup and factorizations included).
+    pub solve_time_s: f64,
+    /// Wall time to build, scale, solve and check [s].
+    pub wall_time_s: f64,
+    /// Nodes N.
+    pub horizon_orbits: usize,
+    /// Step length, the reference period [s].
+    pub period_s: f64,
+    /// u[p][k], p = 0 the chief, k = 0..N−2.
+    pub u: Vec<Vec<f64>>,
+    /// Δθ[j][k] of satellite j + 2 at nodes k = 0..N−1 [rad].
+    pub dtheta_rad: Vec<Vec<f64>>,
+    /// Δa[j][k] [m].
+    pub da_m: Vec<Vec<f64>>,
+    /// Per member.
+    pub pairs: Vec<PairResult>,
+    /// Residual checks in SI.
+    pub residuals: Residuals,
+    /// Latest settled orbit over all pairs (`None` if some pair never settles).
+    pub maneuver_orbits: Option<usize>,
+}
+
+fn status_name(s: SolverStatus) -> String {
+    let dbg = format!("{s:?}");
+    let mut out = String::new();
+    for (i, ch) in dbg.chars().enumerate() {
+        if ch.is_uppercase() && i > 0 {
+            out.push('_');
+        }
+        out.push(ch.to_ascii_lowercase());
+    }
+    out
+}
+
+/// Unit vector of a circular orbit's position at argument of latitude θ, node Ω, inclination i.
+fn position_unit(raan: f64, theta: f64, inc: f64) -> [f64; 3] {
+    let (so, co) = raan.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (si, ci) = inc.sin_cos();
+    [co * ct - so * st * ci, so * ct + co * st * ci, st * si]
+}
+
+/// Central angle [rad] between the chief at its ascending node (Ω = 0, θ = 0) and a member at
+/// (ΔΩ, Δθ) on a circular orbit of the same inclination.
+#[must_use]
+pub fn central_angle_rad(draan_rad: f64, dtheta_rad: f64, inclination_rad: f64) -> f64 {
+    let a = position_unit(0.0, 0.0, inclination_rad);
+    let b = position_unit(draan_rad, dtheta_rad, inclination_rad);
+    let cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    (cross[0].hypot(cross[1]).hypot(cross[2])).atan2(dot)
+}
+
+pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {
+    let wall = Instant::now();
+    let r = problem.request();
+    let lay = problem.layout();
+    let (n, nn) = (lay.n_satellites, lay.n_nodes);
+    let lp = problem.linear_program();
+
+    // Scaling. In SI the coefficients span ~1e-6..1e5 and clarabel stalls ("almost solved") or
+    // stops with dynamics broken by ~1e-6 rad. Measure Δa in units of the Δa a full differential
+    // drag builds up over M orbits, s_a = |k3| T M, and Δθ in units of the Δθ that Δa drifts in
+    // M orbits, s_θ = |k1| T s_a M. The dynamics rows then read
+    //   Δa'_{k+1} = Δa'_k ± Δu / M,   Δθ'_{k+1} = Δθ'_k ± Δa'_k / M ± Δu / (2M²),
+    // with every coefficient within [1/(2M²), 1]. M = 30 balances coefficient spread against
+    // the size of the scaled variables (tuned on the paper's scenarios and 20–100 satellites).
+    let m = SCALE_ORBITS;
+    let c0 = &r.coefficients;
+    let s_a = (c0.k3_m_per_s * c0.period_s).abs() * m;
+    let s_th = (c0.k1_rad_per_m_s * c0.period_s).abs() * s_a * m;
+    let mut col_scale = vec![1.0; lp.n_vars()];
+    for j in 0..n - 1 {
+        for k in 1..nn {
+            col_scale[lay.theta(j, k)] = s_th;
+            col_scale[lay.da(j, k)] = s_a;
+            col_scale[lay.slack(j, k)] = s_th;
+        }
+    }
+    // Equality rows alternate Δθ, Δa per pair and step (see `linear_program`).
+    let row_eq: Vec<f64> = (0..lp.eq_rows.len())
+        .map(|i| if i % 2 == 0 { 1.0 / s_th } else { 1.0 / s_a })
+        .collect();
+    let row_le = vec![1.0 / s_th; lp.le_rows.len()];
+    let scaled = super::ScaledProgram::new(&lp, col_scale, &row_eq, &row_le, 1.0);
+
+    let p_zero = CscMatrix::<f64>::zeros((lp.n_vars(), lp.n_vars()));
+    let cones = [SupportedConeT::ZeroConeT(scaled.n_eq), SupportedConeT::NonnegativeConeT(scaled.n_le)];
+    let clarabel_settings = DefaultSettingsBuilder::default()
+        .verbose(settings.verbose)
+        .max_iter(settings.max_iter)
+        .tol_feas(settings.solver_tolerance)
+        .tol_gap_abs(settings.solver_tolerance)
+        .tol_gap_rel(settings.solver_tolerance)
+        .build()
+        .map_err(|e| PlanError::SolverSetup(format!("{e:?}")))?;
+    let mut solver = DefaultSolver::new(&p_zero, &scaled.q, &scaled.a, &scaled.b, &cones, clarabel_settings)
+        .map_err(|e| PlanError::SolverSetup(format!("{e:?}")))?;
+    solver.solve();
+    let sol = &solver.solution;
+    let status = status_name(sol.status);
+    if !matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        return Err(PlanError::SolverFailed {
+            status,
+            iterations: sol.iterations,
+        });
+    }
+    let x = scaled.unscale(&sol.x);
+
+    // Trajectories in SI, node 1 included.
+    let c = &r.coefficients;
+    let steps = nn - 1;
+    let u: Vec<Vec<f64>> = (0..n).map(|p| (0..steps).map(|k| x[lay.u(p, k)]).collect()).collect();
+    let mut dtheta = Vec::with_capacity(n - 1);
+    let mut da = Vec::with_capacity(n - 1);
+    for (j, x0) in r.initial.iter().enumerate() {
+        let mut th = vec![x0.dtheta_rad];
+        let mut a = vec![x0.da_m];
+        for k in 1..nn {
+            th.push(x[lay.theta(j, k)]);
+            a.push(x[lay.da(j, k)]);
+        }
+        dtheta.push(th);
+        da.push(a);
+    }
+
+    let residuals = residuals(problem, &u, &dtheta, &da);
+    for (what, value, tolerance) in [
+        ("max_dynamics_residual_rad", residuals.max_dynamics_residual_rad, settings.max_dynamics_residual_rad),
+        ("max_dynamics_residual_m", residuals.max_dynamics_residual_m, settings.max_dynamics_residual_m),
+        ("max_bound_violation", residuals.max_bound_violation, settings.max_bound_violation),
+    ] {
+        if !(value <= tolerance) {
+            return Err(PlanError::ResidualTooLarge {
+                what,
+                value,
+                tolerance,
+                status,
+            });
+        }
+    }
+
+    let inc = r.orbit.inclination_rad();
+    let pairs: Vec<PairResult> = (0..n - 1)
+        .map(|j| {
+            let star = r.targets[j].unwrapped_rad();
+            let th = &dtheta[j];
+            let final_dtheta_rad = th[nn - 1];
+            let final_draan_rad = r.initial[j].draan_rad + c.k4 * (final_dtheta_rad - th[0]);
+            let settled_orbit = th
+                .iter()
+                .rposition(|v| (v - star).abs() >= settings.settle_tolerance_rad)
+                .map_or(Some(0), |last_bad| (last_bad + 1 < nn).then_some(last_bad + 1));
+            PairResult {
+                satellite: j + 2,
+                target_dtheta_rad: star,
+                final_dtheta_rad,
+                final_draan_rad,
+                final_da_m: da[j][nn - 1],
+                max_abs_da_m: da[j].iter().fold(0.0, |m, v| m.max(v.abs())),
+                spherical_distance_m: central_angle_rad(final_draan_rad, final_dtheta_rad, inc)
+                    * r.orbit.semi_major_axis_m(),
+                settled_orbit,
+            }
+        })
+        .collect();
+    let maneuver_orbits = pairs
+        .iter()
+        .try_fold(0usize, |m, p| p.settled_orbit.map(|s| m.max(s)));
+
+    Ok(Plan {
+        status,
+        objective: lp.objective(&x),
+        iterations: sol.iterations,
+        solve_time_s: sol.solve_time,
+        wall_time_s: wall.elapsed().as_secs_f64(),
+        horizon_orbits: nn,
+        period_s: c.period_s,
+        u,
+        dtheta_rad: dtheta,
+        da_m: da,
+        pairs,
+        residuals,
+        maneuver_orbits,
+    })
+}
+
+/// Residuals of a trajectory against the canonical dynamics and bounds, in SI.
+#[must_use]
+pub fn residuals(problem: &FormationProblem, u: &[Vec<f64>], dtheta: &[Vec<f64>], da: &[Vec<f64>]) -> Residuals {
+    let r = problem.request();
+    let c = &r.coefficients;
+    let t = c.period_s;
+    let (k1t, k3t) = (c.k1_rad_per_m_s * t, c.k3_m_per_s * t);
+    let ct = 0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * t * t;
+    let mut out = Residuals::default();
+    let u_range = r.u_max - r.u_min;
+    let a_range = r.da_max_m - r.da_min_m;
+    for up in u {
+        for &v in up {
+            let viol = (r.u_min - v).max(v - r.u_max).max(0.0) / u_range;
+            out.max_bound_violation = out.max_bound_violation.max(viol);
+        }
+    }
+    for (j, (th, a)) in dtheta.iter().zip(da).enumerate() {
+        for k in 0..th.len() - 1 {
+            let du = u[j + 1][k] - u[0][k];
+            let rth = th[k + 1] - (th[k] + k1t * a[k] + ct * du);
+            let ra = a[k + 1] - (a[k] + k3t * du);
+            out.max_dynamics_residual_rad = out.max_dynamics_residual_rad.max(rth.abs());
+            out.max_dynamics_residual_m = out.max_dynamics_residual_m.max(ra.abs());
+        }
+        for &v in &a[1..] {
+            let viol = (r.da_min_m - v).max(v - r.da_max_m).max(0.0) / a_range;
+            out.max_bound_violation = out.max_bound_violation.max(viol);
+        }
+        if let Some(last) = a.last() {
+            out.max_bound_violation = out.max_bound_violation.max(last.abs() / a_range);
+        }
+    }
+    out
+}

@@ -1,0 +1,10 @@
+//! `dragfleet`: ground software for propulsion-free formation control by differential drag.
+
+mod cli;
+mod scenario;
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    cli::run()
+}

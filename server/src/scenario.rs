@@ -1,0 +1,267 @@
+//! Scenario files: the TOML an analyst writes, parsed and validated into a planning request.
+
+use serde::Deserialize;
+use std::f64::consts::TAU;
+use thiserror::Error;
+
+use flight_dynamics::planner::{PlanRequest, RelativeState, Target};
+use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
+
+/// A scenario as written in TOML (km and degrees, as analysts write them).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Scenario name.
+    pub name: String,
+    /// Free text.
+    #[serde(default)]
+    #[expect(dead_code, reason = "documentation for the reader of the file")]
+    pub description: Option<String>,
+    /// Reference orbit.
+    pub orbit: OrbitSection,
+    /// Spacecraft (all satellites alike).
+    pub spacecraft: SpacecraftSection,
+    /// Planner settings.
+    pub planner: PlannerSection,
+    /// Satellites; the first is the chief.
+    pub satellites: Vec<SatelliteSection>,
+    /// Closed-loop simulation settings, read by the simulator (issue 3); `plan` ignores them so that
+    /// one file serves both.
+    #[serde(default)]
+    #[expect(dead_code, reason = "read by the closed-loop simulator, which `plan` does not run")]
+    pub simulation: Option<toml::Table>,
+}
+
+/// `[orbit]`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrbitSection {
+    /// Altitude above the equatorial radius [km].
+    pub altitude_km: f64,
+    /// Inclination [deg].
+    pub inclination_deg: f64,
+}
+
+/// `[spacecraft]`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpacecraftSection {
+    /// Mass [kg].
+    pub mass_kg: f64,
+    /// Drag coefficient.
+    pub drag_coefficient: f64,
+    /// High-drag area [m²].
+    pub area_high_m2: f64,
+    /// Lowest drag ratio.
+    pub u_min: f64,
+    /// Highest drag ratio.
+    pub u_max: f64,
+}
+
+/// `[planner]`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlannerSection {
+    /// Nodes N of the horizon (N − 1 one-orbit steps).
+    pub horizon_orbits: i64,
+    /// Lower Δa bound [km].
+    pub da_min_km: f64,
+    /// Upper Δa bound [km].
+    pub da_max_km: f64,
+    /// Weight of the Δθ tracking cost.
+    #[serde(default = "one")]
+    pub w_theta: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// `[[satellites]]`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SatelliteSection {
+    /// Name.
+    pub name: String,
+    /// Final relative argument of latitude [deg].
+    #[serde(default)]
+    pub dtheta_f_deg: Option<f64>,
+    /// Final relative argument of latitude [revolutions].
+    #[serde(default)]
+    pub dtheta_f_rev: Option<f64>,
+    /// Whole relative revolutions ℓ (an integer; read as a number so that 2.5 gets a clear error).
+    #[serde(default)]
+    pub l: Option<f64>,
+}
+
+/// A scenario that cannot be used; the message names the field.
+#[derive(Debug, Error)]
+pub enum ScenarioError {
+    /// TOML syntax or a missing / mistyped key.
+    #[error("{0}")]
+    Toml(#[from] toml::de::Error),
+    /// A field with an invalid value.
+    #[error("{field}: {reason}")]
+    Field {
+        /// Dotted path of the field.
+        field: String,
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+fn field(field: impl Into<String>, reason: impl Into<String>) -> ScenarioError {
+    ScenarioError::Field {
+        field: field.into(),
+        reason: reason.into(),
+    }
+}
+
+/// A scenario turned into the library's types.
+#[derive(Debug, Clone)]
+pub struct ValidScenario {
+    /// Satellite names, chief first.
+    pub names: Vec<String>,
+    /// Scenario name.
+    pub name: String,
+    /// The planning request.
+    pub request: PlanRequest,
+}
+
+impl Scenario {
+    /// Parse TOML text.
+    pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
+        Ok(toml::from_str(text)?)
+    }
+
+    /// Validate into a planning request (linearized about the reference orbit with the Vallado
+    /// exponential atmosphere).
+    pub fn validate(&self) -> Result<ValidScenario, ScenarioError> {
+        let o = &self.orbit;
+        let orbit = ReferenceOrbit::from_altitude(o.altitude_km * 1e3, o.inclination_deg.to_radians())
+            .map_err(|e| field("orbit", e.to_string()))?;
+        let s = &self.spacecraft;
+        let spacecraft = Spacecraft::new(s.mass_kg, s.drag_coefficient, s.area_high_m2, s.u_min, s.u_max)
+            .map_err(|e| field("spacecraft", e.to_string()))?;
+        let coefficients = LinearCoefficients::new(&orbit, &spacecraft, &ExponentialAtmosphere::vallado())
+            .map_err(|e| field("orbit.altitude_km", e.to_string()))?;
+        let p = &self.planner;
+        if p.horizon_orbits < 2 {
+            return Err(field("planner.horizon_orbits", format!("must be an integer ≥ 2, got {}", p.horizon_orbits)));
+        }
+        if self.satellites.len() < 2 {
+            return Err(field(
+                "satellites",
+                format!("a formation needs at least 2 satellites (a chief and a member), got {}", self.satellites.len()),
+            ));
+        }
+        let mut names = Vec::with_capacity(self.satellites.len());
+        let mut targets = Vec::new();
+        for (i, sat) in self.satellites.iter().enumerate() {
+            let at = format!("satellites[{}]", i + 1);
+            if sat.name.trim().is_empty() {
+                return Err(field(format!("{at}.name"), "must not be empty"));
+            }
+            if names.contains(&sat.name) {
+                return Err(field(format!("{at}.name"), format!("duplicate satellite name {:?}", sat.name)));
+            }
+            names.push(sat.name.clone());
+            if i == 0 {
+                if sat.dtheta_f_deg.is_some() || sat.dtheta_f_rev.is_some() || sat.l.is_some() {
+                    return Err(field(at, "the first satellite is the chief and takes no target (dtheta_f_*, l)"));
+                }
+                continue;
+            }
+            let dtheta_f_rad = match (sat.dtheta_f_deg, sat.dtheta_f_rev) {
+                (Some(_), Some(_)) => {
+                    return Err(field(format!("{at}.dtheta_f_deg"), "give dtheta_f_deg or dtheta_f_rev, not both"));
+                }
+                (Some(d), None) => d.to_radians(),
+                (None, Some(r)) => r * TAU,
+                (None, None) => 0.0,
+            };
+            if !dtheta_f_rad.is_finite() {
+                return Err(field(format!("{at}.dtheta_f_deg"), "must be a finite number"));
+            }
+            let l = sat.l.unwrap_or(0.0);
+            if !(l.is_finite() && l.fract() == 0.0 && l.abs() <= 1e6) {
+                return Err(field(format!("{at}.l"), format!("must be an integer (whole relative revolutions), got {l}")));
+            }
+            targets.push(Target { dtheta_f_rad, l: l as i64 });
+        }
+        let n = names.len();
+        let request = PlanRequest {
+            orbit,
+            coefficients,
+            n_satellites: n,
+            u_min: s.u_min,
+            u_max: s.u_max,
+            da_min_m: p.da_min_km * 1e3,
+            da_max_m: p.da_max_km * 1e3,
+            horizon_orbits: p.horizon_orbits as usize,
+            w_theta: p.w_theta,
+            targets,
+            initial: vec![RelativeState::default(); n - 1],
+        };
+        Ok(ValidScenario {
+            name: self.name.clone(),
+            names,
+            request,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BASE: &str = r#"
+name = "t"
+[orbit]
+altitude_km = 440.0
+inclination_deg = 51.5
+[spacecraft]
+mass_kg = 1.5
+drag_coefficient = 2.2
+area_high_m2 = 0.075
+u_min = 0.2
+u_max = 1.0
+[planner]
+horizon_orbits = 1500
+da_min_km = -10.0
+da_max_km = 10.0
+[[satellites]]
+name = "sat-1"
+[[satellites]]
+name = "sat-2"
+dtheta_f_deg = 0.0
+l = 2
+"#;
+
+    #[test]
+    fn a_valid_scenario_becomes_a_request() {
+        let v = Scenario::from_toml(BASE).unwrap().validate().unwrap();
+        assert_eq!(v.names, ["sat-1", "sat-2"]);
+        assert_eq!(v.request.targets[0].l, 2);
+        assert!((v.request.w_theta - 1.0).abs() < f64::EPSILON);
+    }
+
+    #[test]
+    fn a_non_integer_l_names_the_field() {
+        let e = Scenario::from_toml(&BASE.replace("l = 2", "l = 2.5")).unwrap().validate().unwrap_err();
+        assert!(e.to_string().contains("satellites[2].l"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_key_is_refused_with_its_name() {
+        let e = Scenario::from_toml(&BASE.replace("w_theta", "x").replace("da_max_km = 10.0", "da_max_km = 10.0\nhorizon = 3"))
+            .unwrap_err();
+        assert!(e.to_string().contains("horizon"), "{e}");
+    }
+
+    #[test]
+    fn a_missing_key_is_named() {
+        let e = Scenario::from_toml(&BASE.replace("mass_kg = 1.5\n", "")).unwrap_err();
+        assert!(e.to_string().contains("mass_kg"), "{e}");
+    }
+}
