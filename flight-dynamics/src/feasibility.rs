@@ -91,8 +91,12 @@ mod tests {
 
     fn iss() -> LinearCoefficients {
         let orbit = ReferenceOrbit::from_altitude(440e3, 51.5_f64.to_radians()).unwrap();
-        LinearCoefficients::new(&orbit, &Spacecraft::paper_cubesat(), &ExponentialAtmosphere::vallado())
-            .unwrap()
+        LinearCoefficients::new(
+            &orbit,
+            &Spacecraft::paper_cubesat(),
+            &ExponentialAtmosphere::vallado(),
+        )
+        .unwrap()
     }
 
     #[test]

@@ -48,8 +48,7 @@ impl ReferenceOrbit {
                 altitude_km: altitude_m / 1e3,
             });
         }
-        if !(inclination_rad.is_finite() && (0.0..=std::f64::consts::PI).contains(&inclination_rad))
-        {
+        if !(inclination_rad.is_finite() && (0.0..=std::f64::consts::PI).contains(&inclination_rad)) {
             return Err(OrbitError::Inclination {
                 inclination_deg: inclination_rad.to_degrees(),
             });
@@ -93,7 +92,10 @@ impl ReferenceOrbit {
     /// Mean J2 nodal precession rate Ω̇ = −(3/2) J2 √μ R_E² a^(−7/2) cos i [rad/s] (paper eq. 4).
     #[must_use]
     pub fn raan_rate_rad_s(&self) -> f64 {
-        -1.5 * J2 * MU_EARTH_M3_S2.sqrt() * R_EARTH_M.powi(2) * self.semi_major_axis_m.powf(-3.5)
+        -1.5 * J2
+            * MU_EARTH_M3_S2.sqrt()
+            * R_EARTH_M.powi(2)
+            * self.semi_major_axis_m.powf(-3.5)
             * self.inclination_rad.cos()
     }
 }
@@ -136,8 +138,8 @@ impl LinearCoefficients {
         let v2 = mu / a;
         let drag_accel_m_s2 = 0.5 * density_kg_m3 * spacecraft.drag_area_per_mass_m2_kg() * v2;
         let k1 = -1.5 * (mu / a.powi(5)).sqrt();
-        let k2 = 21.0 / 4.0 * J2 * (mu / a.powi(9)).sqrt() * R_EARTH_M.powi(2)
-            * orbit.inclination_rad().cos();
+        let k2 =
+            21.0 / 4.0 * J2 * (mu / a.powi(9)).sqrt() * R_EARTH_M.powi(2) * orbit.inclination_rad().cos();
         let k3 = -2.0 * (a.powi(3) / mu).sqrt() * drag_accel_m_s2;
         Self {
             k1_rad_per_m_s: k1,
@@ -212,7 +214,10 @@ mod tests {
         for (h_km, inc_deg) in [(500.0, 97.40), (600.0, 97.79), (800.0, 98.60)] {
             let orbit = ReferenceOrbit::from_altitude(h_km * 1e3, f64::to_radians(inc_deg)).unwrap();
             let deg_per_day = orbit.raan_rate_rad_s().to_degrees() * 86_400.0;
-            assert!((deg_per_day / (360.0 / 365.2422) - 1.0).abs() < 1e-3, "{h_km}: {deg_per_day}");
+            assert!(
+                (deg_per_day / (360.0 / 365.2422) - 1.0).abs() < 1e-3,
+                "{h_km}: {deg_per_day}"
+            );
         }
     }
 
@@ -221,8 +226,12 @@ mod tests {
         // k2 = dΩ̇/da analytically; check against a central difference of Ω̇(a). Tolerance 1e-6.
         let i = 51.5_f64.to_radians();
         let h = 1.0;
-        let lo = ReferenceOrbit::from_altitude(440e3 - h, i).unwrap().raan_rate_rad_s();
-        let hi = ReferenceOrbit::from_altitude(440e3 + h, i).unwrap().raan_rate_rad_s();
+        let lo = ReferenceOrbit::from_altitude(440e3 - h, i)
+            .unwrap()
+            .raan_rate_rad_s();
+        let hi = ReferenceOrbit::from_altitude(440e3 + h, i)
+            .unwrap()
+            .raan_rate_rad_s();
         let numeric = (hi - lo) / (2.0 * h);
         let k2 = coeffs(440.0, 51.5).k2_rad_per_m_s;
         assert!((numeric / k2 - 1.0).abs() < 1e-6, "{numeric} vs {k2}");
@@ -230,7 +239,17 @@ mod tests {
 
     #[test]
     fn bad_orbit_fields_are_named() {
-        assert!(ReferenceOrbit::from_altitude(-1.0, 0.5).unwrap_err().to_string().contains("altitude_km"));
-        assert!(ReferenceOrbit::from_altitude(4e5, 4.0).unwrap_err().to_string().contains("inclination_deg"));
+        assert!(
+            ReferenceOrbit::from_altitude(-1.0, 0.5)
+                .unwrap_err()
+                .to_string()
+                .contains("altitude_km")
+        );
+        assert!(
+            ReferenceOrbit::from_altitude(4e5, 4.0)
+                .unwrap_err()
+                .to_string()
+                .contains("inclination_deg")
+        );
     }
 }

@@ -1,10 +1,15 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 //! Planner tests against the paper (§V-A), analytic results and physics.
 //! Tolerances are stated at each assertion.
 
 use std::f64::consts::TAU;
 
-use flight_dynamics::planner::{FormationProblem, PlanError, PlanRequest, PlannerSettings, RelativeState, Target};
-use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft, minimum_maneuver};
+use flight_dynamics::planner::{
+    FormationProblem, PlanError, PlanRequest, PlannerSettings, RelativeState, Target,
+};
+use flight_dynamics::{
+    ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft, minimum_maneuver,
+};
 
 fn request(alt_km: f64, inc_deg: f64, da_km: f64, horizon: usize, targets: &[(f64, i64)]) -> PlanRequest {
     let orbit = ReferenceOrbit::from_altitude(alt_km * 1e3, inc_deg.to_radians()).unwrap();
@@ -22,7 +27,10 @@ fn request(alt_km: f64, inc_deg: f64, da_km: f64, horizon: usize, targets: &[(f6
         w_theta: 1.0,
         targets: targets
             .iter()
-            .map(|&(deg, l)| Target { dtheta_f_rad: f64::to_radians(deg), l })
+            .map(|&(deg, l)| Target {
+                dtheta_f_rad: f64::to_radians(deg),
+                l,
+            })
             .collect(),
         initial: vec![RelativeState::default(); targets.len()],
     }
@@ -35,12 +43,23 @@ fn paper_lp() -> PlanRequest {
 
 #[test]
 fn val_paper_lp_reaches_720_deg_and_minus_1_486_deg_of_raan() {
-    let plan = FormationProblem::new(paper_lp()).unwrap().solve(&PlannerSettings::default()).unwrap();
+    let plan = FormationProblem::new(paper_lp())
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
     let p = &plan.pairs[0];
     // Paper §V-A: "the relative AoL increases by 720°". Tolerance: the settling tolerance 1e-6 rad.
-    assert!((p.final_dtheta_rad - 2.0 * TAU).abs() < 1e-6, "{}", p.final_dtheta_rad);
+    assert!(
+        (p.final_dtheta_rad - 2.0 * TAU).abs() < 1e-6,
+        "{}",
+        p.final_dtheta_rad
+    );
     // design.md: ΔΩ ≈ −1.486° (k4·4π). Tolerance 0.002°.
-    assert!((p.final_draan_rad.to_degrees() + 1.486).abs() < 2e-3, "{}", p.final_draan_rad.to_degrees());
+    assert!(
+        (p.final_draan_rad.to_degrees() + 1.486).abs() < 2e-3,
+        "{}",
+        p.final_draan_rad.to_degrees()
+    );
     // Constraint Δa_N = 0 and |Δa| ≤ 10 km (paper: "the 10 km altitude constraint was satisfied");
     // tolerance 1 mm, far below the planner's residual acceptance.
     assert!(p.final_da_m.abs() < 1e-3, "{}", p.final_da_m);
@@ -57,7 +76,10 @@ fn val_paper_lp_reaches_720_deg_and_minus_1_486_deg_of_raan() {
             at_bound += 1;
         }
     }
-    assert!(at_bound as f64 >= 0.95 * total as f64, "{at_bound}/{total} at bounds");
+    assert!(
+        at_bound as f64 >= 0.95 * total as f64,
+        "{at_bound}/{total} at bounds"
+    );
     assert_eq!(plan.status, "solved");
 }
 
@@ -65,7 +87,10 @@ fn val_paper_lp_reaches_720_deg_and_minus_1_486_deg_of_raan() {
 fn val_paper_lp_maneuver_time_is_at_least_and_near_the_analytic_minimum() {
     let req = paper_lp();
     let c = req.coefficients;
-    let plan = FormationProblem::new(req).unwrap().solve(&PlannerSettings::default()).unwrap();
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
     // Analytic bang-bang minimum (design.md: ≈ 1116 orbits). The LP's nodes are whole orbits, so
     // it cannot settle before floor(minimum); "a few percent": within 3%.
     let m = minimum_maneuver(&c, 0.2, 1.0, -10e3, 10e3, 2.0 * TAU);
@@ -80,11 +105,19 @@ fn val_iss_line_maneuver_time_is_near_the_analytic_minimum() {
     // sets the time; each pair's minimum bounds the LP from below; within 5% above it.
     let req = request(440.0, 51.5, 100.0, 1400, &[(0.0, 1), (0.0, 2), (0.0, 3)]);
     let c = req.coefficients;
-    let plan = FormationProblem::new(req).unwrap().solve(&PlannerSettings::default()).unwrap();
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
     for p in &plan.pairs {
         let m = minimum_maneuver(&c, 0.2, 1.0, -100e3, 100e3, p.target_dtheta_rad);
         let s = p.settled_orbit.unwrap() as f64;
-        assert!(s >= m.orbits.floor(), "satellite {}: {s} < {}", p.satellite, m.orbits);
+        assert!(
+            s >= m.orbits.floor(),
+            "satellite {}: {s} < {}",
+            p.satellite,
+            m.orbits
+        );
     }
     let worst = minimum_maneuver(&c, 0.2, 1.0, -100e3, 100e3, 3.0 * TAU).orbits;
     let settled = plan.maneuver_orbits.unwrap() as f64;
@@ -101,11 +134,18 @@ fn val_iss_line_maneuver_time_is_near_the_analytic_minimum() {
 fn val_spherical_distance_is_the_node_separation_when_dtheta_is_zero() {
     // With Δθ = 0 both satellites cross the equator together, ΔΩ apart: distance = a·|ΔΩ|
     // (spherical geometry), to 1e-9 relative.
-    let plan = FormationProblem::new(paper_lp()).unwrap().solve(&PlannerSettings::default()).unwrap();
+    let plan = FormationProblem::new(paper_lp())
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
     let p = &plan.pairs[0];
     let a = paper_lp().orbit.semi_major_axis_m();
     let expected = a * p.final_draan_rad.abs();
-    assert!((p.spherical_distance_m / expected - 1.0).abs() < 1e-6, "{} vs {expected}", p.spherical_distance_m);
+    assert!(
+        (p.spherical_distance_m / expected - 1.0).abs() < 1e-6,
+        "{} vs {expected}",
+        p.spherical_distance_m
+    );
 }
 
 #[test]
@@ -115,8 +155,20 @@ fn regress_a_solution_over_tolerance_is_a_failure_whatever_the_solver_says() {
         max_dynamics_residual_rad: 1e-30,
         ..PlannerSettings::default()
     };
-    let err = FormationProblem::new(paper_lp()).unwrap().solve(&settings).unwrap_err();
-    assert!(matches!(err, PlanError::ResidualTooLarge { what: "max_dynamics_residual_rad", .. }), "{err}");
+    let err = FormationProblem::new(paper_lp())
+        .unwrap()
+        .solve(&settings)
+        .unwrap_err();
+    assert!(
+        matches!(
+            err,
+            PlanError::ResidualTooLarge {
+                what: "max_dynamics_residual_rad",
+                ..
+            }
+        ),
+        "{err}"
+    );
     assert_eq!(err.kind(), "residual_too_large");
 }
 
@@ -127,7 +179,10 @@ fn a_horizon_shorter_than_the_minimum_names_the_minimum_horizon() {
     let err = FormationProblem::new(req).unwrap_err();
     // Analytic minimum ≈ 1116 orbits (design.md) → at least 1118 nodes.
     match &err {
-        PlanError::HorizonShorterThanMinimum { minimum_horizon_orbits, .. } => {
+        PlanError::HorizonShorterThanMinimum {
+            minimum_horizon_orbits,
+            ..
+        } => {
             assert!((1117..=1118).contains(minimum_horizon_orbits), "{err}");
         }
         other => panic!("unexpected {other}"),
@@ -138,7 +193,8 @@ fn a_horizon_shorter_than_the_minimum_names_the_minimum_horizon() {
 
 #[test]
 fn each_bad_input_gets_its_error_naming_the_field() {
-    let cases: Vec<(&str, Box<dyn Fn(&mut PlanRequest)>)> = vec![
+    type Mutation = Box<dyn Fn(&mut PlanRequest)>;
+    let cases: Vec<(&str, Mutation)> = vec![
         ("spacecraft.u_min", Box::new(|r| r.u_min = 1.0)),
         ("spacecraft.u_min", Box::new(|r| r.u_min = 1.5)),
         ("planner.da_min_km", Box::new(|r| r.da_min_m = 1e3)),
@@ -147,12 +203,18 @@ fn each_bad_input_gets_its_error_naming_the_field() {
         ("planner.w_theta", Box::new(|r| r.w_theta = 0.0)),
         ("planner.w_theta", Box::new(|r| r.w_theta = f64::INFINITY)),
         ("planner.horizon_orbits", Box::new(|r| r.horizon_orbits = 1)),
-        ("satellites[2].dtheta_f", Box::new(|r| r.targets[0].dtheta_f_rad = f64::NAN)),
-        ("satellites", Box::new(|r| {
-            r.n_satellites = 1;
-            r.targets.clear();
-            r.initial.clear();
-        })),
+        (
+            "satellites[2].dtheta_f",
+            Box::new(|r| r.targets[0].dtheta_f_rad = f64::NAN),
+        ),
+        (
+            "satellites",
+            Box::new(|r| {
+                r.n_satellites = 1;
+                r.targets.clear();
+                r.initial.clear();
+            }),
+        ),
         ("satellites[2].initial", Box::new(|r| r.initial[0].da_m = 20e3)),
     ];
     for (field, mutate) in cases {
@@ -168,12 +230,19 @@ fn each_bad_input_gets_its_error_naming_the_field() {
 fn val_a_pair_with_nothing_to_do_stays_put_at_minimum_drag() {
     // Target Δθ* = 0 from rest: the optimum is to do nothing, all u = u_min (the L1 cost on u).
     let req = request(440.0, 51.5, 10.0, 50, &[(0.0, 0)]);
-    let plan = FormationProblem::new(req).unwrap().solve(&PlannerSettings::default()).unwrap();
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
     for u in plan.u.iter().flatten() {
         assert!((u - 0.2).abs() < 1e-6, "{u}");
     }
     // Objective = Σ u = 2 satellites × 49 steps × 0.2 (analytic).
-    assert!((plan.objective - 2.0 * 49.0 * 0.2).abs() < 1e-6, "{}", plan.objective);
+    assert!(
+        (plan.objective - 2.0 * 49.0 * 0.2).abs() < 1e-6,
+        "{}",
+        plan.objective
+    );
     assert_eq!(plan.maneuver_orbits, Some(0));
 }
 
@@ -181,9 +250,17 @@ fn val_a_pair_with_nothing_to_do_stays_put_at_minimum_drag() {
 fn val_a_member_that_must_climb_makes_the_chief_descend() {
     // Δθ* < 0 needs the member above the chief; only the chief can create that, by high drag.
     let req = request(440.0, 51.5, 10.0, 400, &[(-60.0, 0)]);
-    let plan = FormationProblem::new(req).unwrap().solve(&PlannerSettings::default()).unwrap();
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
     let first = plan.da_m[0].iter().find(|a| a.abs() > 1.0).copied().unwrap();
     assert!(first > 0.0, "{first}");
-    assert!(plan.u[0][0] > 0.99 && plan.u[1][0] < 0.21, "chief {} member {}", plan.u[0][0], plan.u[1][0]);
+    assert!(
+        plan.u[0][0] > 0.99 && plan.u[1][0] < 0.21,
+        "chief {} member {}",
+        plan.u[0][0],
+        plan.u[1][0]
+    );
     assert!((plan.pairs[0].final_dtheta_rad - f64::to_radians(-60.0)).abs() < 1e-6);
 }

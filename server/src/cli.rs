@@ -8,12 +8,18 @@ use std::process::ExitCode;
 
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::planner::{FormationProblem, Plan, PlanError, PlannerSettings};
-use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft, minimum_maneuver};
+use flight_dynamics::{
+    ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft, minimum_maneuver,
+};
 
 use crate::scenario::{Scenario, ValidScenario};
 
 #[derive(Debug, Parser)]
-#[command(name = "dragfleet", version, about = "Propulsion-free formation control by differential drag")]
+#[command(
+    name = "dragfleet",
+    version,
+    about = "Propulsion-free formation control by differential drag"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -119,15 +125,20 @@ impl From<PlanError> for CliError {
 }
 
 fn load_scenario(path: &Path) -> Result<ValidScenario, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::new("io_error", format!("cannot read scenario {}: {e}", path.display())))?;
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CliError::new(
+            "io_error",
+            format!("cannot read scenario {}: {e}", path.display()),
+        )
+    })?;
     Scenario::from_toml(&text)
         .and_then(|s| s.validate())
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", path.display())))
 }
 
 fn write_file(path: &Path, contents: &str) -> Result<(), CliError> {
-    std::fs::write(path, contents).map_err(|e| CliError::new("io_error", format!("cannot write {}: {e}", path.display())))
+    std::fs::write(path, contents)
+        .map_err(|e| CliError::new("io_error", format!("cannot write {}: {e}", path.display())))
 }
 
 /// `plan --json` output; field names are a contract for tools.
@@ -182,7 +193,8 @@ fn plan(args: &PlanArgs) -> Result<String, CliError> {
     }
     let report = report(&sc, &plan);
     if args.json {
-        let mut s = serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
+        let mut s =
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
         s.push('\n');
         Ok(s)
     } else {
@@ -231,7 +243,10 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
         maneuver_orbits: plan.maneuver_orbits,
         maneuver_days: plan.maneuver_orbits.map(days),
         maneuver_months: plan.maneuver_orbits.map(|o| days(o) / DAYS_PER_MONTH),
-        minimum_maneuver_orbits: pairs.iter().map(|p| p.minimum_maneuver_orbits).fold(0.0, f64::max),
+        minimum_maneuver_orbits: pairs
+            .iter()
+            .map(|p| p.minimum_maneuver_orbits)
+            .fold(0.0, f64::max),
         pairs,
         max_dynamics_residual_rad: plan.residuals.max_dynamics_residual_rad,
         max_dynamics_residual_m: plan.residuals.max_dynamics_residual_m,
@@ -246,14 +261,23 @@ fn opt<T: std::fmt::Display>(v: Option<T>) -> String {
 fn plan_table(r: &PlanReport) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "scenario        {}", r.scenario);
-    let _ = writeln!(s, "status          {} ({} iterations, {:.1} ms)", r.status, r.iterations, r.solve_time_ms);
+    let _ = writeln!(
+        s,
+        "status          {} ({} iterations, {:.1} ms)",
+        r.status, r.iterations, r.solve_time_ms
+    );
     let _ = writeln!(s, "objective       {:.9e}", r.objective);
-    let _ = writeln!(s, "satellites      {}   horizon {} orbits   period {:.1} s", r.n_satellites, r.horizon_orbits, r.period_s);
+    let _ = writeln!(
+        s,
+        "satellites      {}   horizon {} orbits   period {:.1} s",
+        r.n_satellites, r.horizon_orbits, r.period_s
+    );
     let _ = writeln!(
         s,
         "maneuver        {} orbits = {} days (analytic minimum {:.1} orbits)",
         opt(r.maneuver_orbits),
-        r.maneuver_days.map_or_else(|| "—".to_owned(), |d| format!("{d:.1}")),
+        r.maneuver_days
+            .map_or_else(|| "—".to_owned(), |d| format!("{d:.1}")),
         r.minimum_maneuver_orbits
     );
     let _ = writeln!(
@@ -325,8 +349,13 @@ struct FeasibilityReport {
 
 fn feasibility(a: &FeasibilityArgs) -> Result<String, CliError> {
     let inv = |e: &dyn std::fmt::Display| CliError::new("invalid_input", e.to_string());
-    let orbit = ReferenceOrbit::from_altitude(a.altitude_km * 1e3, a.inclination_deg.to_radians())
-        .map_err(|e| inv(&e.to_string().replace("orbit.altitude_km", "--altitude-km").replace("orbit.inclination_deg", "--inclination-deg")))?;
+    let orbit =
+        ReferenceOrbit::from_altitude(a.altitude_km * 1e3, a.inclination_deg.to_radians()).map_err(|e| {
+            inv(&e
+                .to_string()
+                .replace("orbit.altitude_km", "--altitude-km")
+                .replace("orbit.inclination_deg", "--inclination-deg"))
+        })?;
     let sc = Spacecraft::new(a.mass_kg, a.drag_coefficient, a.area_high_m2, a.u_min, a.u_max)
         .map_err(|e| inv(&e.to_string().replace("spacecraft.", "--").replace('_', "-")))?;
     let c = LinearCoefficients::new(&orbit, &sc, &ExponentialAtmosphere::vallado())
@@ -357,7 +386,11 @@ fn feasibility(a: &FeasibilityArgs) -> Result<String, CliError> {
         return Ok(s);
     }
     let mut s = String::new();
-    let _ = writeln!(s, "orbit                 {:.1} km, {:.2}°  (a = {:.3} km, T = {:.1} s)", r.altitude_km, r.inclination_deg, r.semi_major_axis_km, r.period_s);
+    let _ = writeln!(
+        s,
+        "orbit                 {:.1} km, {:.2}°  (a = {:.3} km, T = {:.1} s)",
+        r.altitude_km, r.inclination_deg, r.semi_major_axis_km, r.period_s
+    );
     let _ = writeln!(s, "density (Vallado)     {:.4e} kg/m³", r.density_kg_m3);
     let _ = writeln!(s, "k1                    {:.6e} rad/(m·s)", r.k1_rad_per_m_s);
     let _ = writeln!(s, "k2                    {:.6e} rad/(m·s)", r.k2_rad_per_m_s);
@@ -365,7 +398,15 @@ fn feasibility(a: &FeasibilityArgs) -> Result<String, CliError> {
     let _ = writeln!(s, "k4                    {:.6e}", r.k4);
     let _ = writeln!(s, "ΔΩ per 2π of Δθ       {:.4}°", r.draan_per_revolution_deg);
     let _ = writeln!(s, "nodal rate            {:.4}°/day", r.raan_rate_deg_per_day);
-    let _ = writeln!(s, "decay per orbit       {:.2} m at full drag, {:.2} m at minimum drag, {:.2} m differential", r.decay_per_orbit_full_drag_m, r.decay_per_orbit_min_drag_m, r.differential_decay_per_orbit_m);
-    let _ = writeln!(s, "one revolution of Δθ  ≥ {:.1} orbits within ±10 km", r.minimum_maneuver_one_revolution_orbits_10km);
+    let _ = writeln!(
+        s,
+        "decay per orbit       {:.2} m at full drag, {:.2} m at minimum drag, {:.2} m differential",
+        r.decay_per_orbit_full_drag_m, r.decay_per_orbit_min_drag_m, r.differential_decay_per_orbit_m
+    );
+    let _ = writeln!(
+        s,
+        "one revolution of Δθ  ≥ {:.1} orbits within ±10 km",
+        r.minimum_maneuver_one_revolution_orbits_10km
+    );
     Ok(s)
 }

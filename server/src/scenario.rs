@@ -28,7 +28,10 @@ pub struct Scenario {
     /// Closed-loop simulation settings, read by the simulator (issue 3); `plan` ignores them so that
     /// one file serves both.
     #[serde(default)]
-    #[expect(dead_code, reason = "read by the closed-loop simulator, which `plan` does not run")]
+    #[expect(
+        dead_code,
+        reason = "read by the closed-loop simulator, which `plan` does not run"
+    )]
     pub simulation: Option<toml::Table>,
 }
 
@@ -147,12 +150,18 @@ impl Scenario {
             .map_err(|e| field("orbit.altitude_km", e.to_string()))?;
         let p = &self.planner;
         if p.horizon_orbits < 2 {
-            return Err(field("planner.horizon_orbits", format!("must be an integer ≥ 2, got {}", p.horizon_orbits)));
+            return Err(field(
+                "planner.horizon_orbits",
+                format!("must be an integer ≥ 2, got {}", p.horizon_orbits),
+            ));
         }
         if self.satellites.len() < 2 {
             return Err(field(
                 "satellites",
-                format!("a formation needs at least 2 satellites (a chief and a member), got {}", self.satellites.len()),
+                format!(
+                    "a formation needs at least 2 satellites (a chief and a member), got {}",
+                    self.satellites.len()
+                ),
             ));
         }
         let mut names = Vec::with_capacity(self.satellites.len());
@@ -163,18 +172,27 @@ impl Scenario {
                 return Err(field(format!("{at}.name"), "must not be empty"));
             }
             if names.contains(&sat.name) {
-                return Err(field(format!("{at}.name"), format!("duplicate satellite name {:?}", sat.name)));
+                return Err(field(
+                    format!("{at}.name"),
+                    format!("duplicate satellite name {:?}", sat.name),
+                ));
             }
             names.push(sat.name.clone());
             if i == 0 {
                 if sat.dtheta_f_deg.is_some() || sat.dtheta_f_rev.is_some() || sat.l.is_some() {
-                    return Err(field(at, "the first satellite is the chief and takes no target (dtheta_f_*, l)"));
+                    return Err(field(
+                        at,
+                        "the first satellite is the chief and takes no target (dtheta_f_*, l)",
+                    ));
                 }
                 continue;
             }
             let dtheta_f_rad = match (sat.dtheta_f_deg, sat.dtheta_f_rev) {
                 (Some(_), Some(_)) => {
-                    return Err(field(format!("{at}.dtheta_f_deg"), "give dtheta_f_deg or dtheta_f_rev, not both"));
+                    return Err(field(
+                        format!("{at}.dtheta_f_deg"),
+                        "give dtheta_f_deg or dtheta_f_rev, not both",
+                    ));
                 }
                 (Some(d), None) => d.to_radians(),
                 (None, Some(r)) => r * TAU,
@@ -185,9 +203,15 @@ impl Scenario {
             }
             let l = sat.l.unwrap_or(0.0);
             if !(l.is_finite() && l.fract() == 0.0 && l.abs() <= 1e6) {
-                return Err(field(format!("{at}.l"), format!("must be an integer (whole relative revolutions), got {l}")));
+                return Err(field(
+                    format!("{at}.l"),
+                    format!("must be an integer (whole relative revolutions), got {l}"),
+                ));
             }
-            targets.push(Target { dtheta_f_rad, l: l as i64 });
+            targets.push(Target {
+                dtheta_f_rad,
+                l: l as i64,
+            });
         }
         let n = names.len();
         let request = PlanRequest {
@@ -248,14 +272,21 @@ l = 2
 
     #[test]
     fn a_non_integer_l_names_the_field() {
-        let e = Scenario::from_toml(&BASE.replace("l = 2", "l = 2.5")).unwrap().validate().unwrap_err();
+        let e = Scenario::from_toml(&BASE.replace("l = 2", "l = 2.5"))
+            .unwrap()
+            .validate()
+            .unwrap_err();
         assert!(e.to_string().contains("satellites[2].l"), "{e}");
     }
 
     #[test]
     fn an_unknown_key_is_refused_with_its_name() {
-        let e = Scenario::from_toml(&BASE.replace("w_theta", "x").replace("da_max_km = 10.0", "da_max_km = 10.0\nhorizon = 3"))
-            .unwrap_err();
+        let e = Scenario::from_toml(
+            &BASE
+                .replace("w_theta", "x")
+                .replace("da_max_km = 10.0", "da_max_km = 10.0\nhorizon = 3"),
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("horizon"), "{e}");
     }
 

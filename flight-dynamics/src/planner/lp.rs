@@ -89,7 +89,11 @@ impl LinearProgram {
         }
         let mut s = String::with_capacity(64 * (self.n_vars() + self.eq_rows.len()) * 3);
         let _ = writeln!(s, "* dragfleet differential-drag LP (free MPS), SI units");
-        let _ = writeln!(s, "* objective constant (add to the MPS optimum): {:e}", self.cost_constant);
+        let _ = writeln!(
+            s,
+            "* objective constant (add to the MPS optimum): {:e}",
+            self.cost_constant
+        );
         let _ = writeln!(s, "NAME {name}");
         let _ = writeln!(s, "OBJSENSE\n    MIN");
         let _ = writeln!(s, "ROWS\n N COST");
@@ -120,7 +124,7 @@ impl LinearProgram {
         for j in 0..self.n_vars() {
             let (lo, up, n) = (self.lower[j], self.upper[j], &self.var_names[j]);
             match (lo.is_finite(), up.is_finite()) {
-                (true, true) if lo == up => {
+                (true, true) if is_fixed(lo, up) => {
                     let _ = writeln!(s, " FX BND {n} {lo:e}");
                 }
                 (true, true) => {
@@ -142,6 +146,13 @@ impl LinearProgram {
         let _ = writeln!(s, "ENDATA");
         s
     }
+}
+
+/// A variable whose bounds coincide is fixed; bounds are set, not computed, so exact equality is
+/// the test.
+#[allow(clippy::float_cmp)]
+fn is_fixed(lower: f64, upper: f64) -> bool {
+    lower == upper
 }
 
 /// The program in clarabel's standard form after diagonal scaling x = S x', rows scaled by R,
@@ -190,24 +201,24 @@ impl ScaledProgram {
         for ((entries, &rhs), &r) in lp.eq_rows.iter().zip(&lp.eq_rhs).zip(row_scale_eq) {
             push_row(entries, rhs, r, &mut b);
         }
-        for j in 0..n {
-            if lp.lower[j] == lp.upper[j] {
-                push_row(&[(j, 1.0)], lp.lower[j], 1.0 / col_scale[j], &mut b);
+        for (j, s) in col_scale.iter().enumerate() {
+            if is_fixed(lp.lower[j], lp.upper[j]) {
+                push_row(&[(j, 1.0)], lp.lower[j], 1.0 / s, &mut b);
             }
         }
         let n_eq = b.len();
         for ((entries, &rhs), &r) in lp.le_rows.iter().zip(&lp.le_rhs).zip(row_scale_le) {
             push_row(entries, rhs, r, &mut b);
         }
-        for j in 0..n {
-            if lp.lower[j] == lp.upper[j] {
+        for (j, s) in col_scale.iter().enumerate() {
+            if is_fixed(lp.lower[j], lp.upper[j]) {
                 continue;
             }
             if lp.upper[j].is_finite() {
-                push_row(&[(j, 1.0)], lp.upper[j], 1.0 / col_scale[j], &mut b);
+                push_row(&[(j, 1.0)], lp.upper[j], 1.0 / s, &mut b);
             }
             if lp.lower[j].is_finite() {
-                push_row(&[(j, -1.0)], -lp.lower[j], 1.0 / col_scale[j], &mut b);
+                push_row(&[(j, -1.0)], -lp.lower[j], 1.0 / s, &mut b);
             }
         }
         let m = b.len();
@@ -259,8 +270,18 @@ mod tests {
         lp.add_eq("e".into(), vec![(x, 1.0), (y, -1.0)], 0.5);
         lp.add_le("l".into(), vec![(y, 1.0)], 2.0);
         let mps = lp.to_free_mps("t");
-        for needle in [" E e", " L l", " x COST 1e0", " x e 1e0", " y e -1e0", " RHS e 5e-1",
-            " LO BND x 2e-1", " UP BND x 1e0", " FR BND y", "ENDATA"] {
+        for needle in [
+            " E e",
+            " L l",
+            " x COST 1e0",
+            " x e 1e0",
+            " y e -1e0",
+            " RHS e 5e-1",
+            " LO BND x 2e-1",
+            " UP BND x 1e0",
+            " FR BND y",
+            "ENDATA",
+        ] {
             assert!(mps.contains(needle), "missing {needle:?} in\n{mps}");
         }
     }

@@ -101,7 +101,11 @@ fn position_unit(raan: f64, theta: f64, inc: f64) -> [f64; 3] {
 pub fn central_angle_rad(draan_rad: f64, dtheta_rad: f64, inclination_rad: f64) -> f64 {
     let a = position_unit(0.0, 0.0, inclination_rad);
     let b = position_unit(draan_rad, dtheta_rad, inclination_rad);
-    let cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let cross = [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ];
     let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     (cross[0].hypot(cross[1]).hypot(cross[2])).atan2(dot)
 }
@@ -136,11 +140,15 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
     let row_eq: Vec<f64> = (0..lp.eq_rows.len())
         .map(|i| if i % 2 == 0 { 1.0 / s_th } else { 1.0 / s_a })
         .collect();
-    let row_le = vec![1.0 / s_th; lp.le_rows.len()];
-    let scaled = super::ScaledProgram::new(&lp, col_scale, &row_eq, &row_le, 1.0);
+    let lp_s = problem.solver_program();
+    let row_le = vec![1.0 / s_th; lp_s.le_rows.len()];
+    let scaled = super::ScaledProgram::new(&lp_s, col_scale, &row_eq, &row_le, 1.0);
 
     let p_zero = CscMatrix::<f64>::zeros((lp.n_vars(), lp.n_vars()));
-    let cones = [SupportedConeT::ZeroConeT(scaled.n_eq), SupportedConeT::NonnegativeConeT(scaled.n_le)];
+    let cones = [
+        SupportedConeT::ZeroConeT(scaled.n_eq),
+        SupportedConeT::NonnegativeConeT(scaled.n_le),
+    ];
     let clarabel_settings = DefaultSettingsBuilder::default()
         .verbose(settings.verbose)
         .max_iter(settings.max_iter)
@@ -149,8 +157,15 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
         .tol_gap_rel(settings.solver_tolerance)
         .build()
         .map_err(|e| PlanError::SolverSetup(format!("{e:?}")))?;
-    let mut solver = DefaultSolver::new(&p_zero, &scaled.q, &scaled.a, &scaled.b, &cones, clarabel_settings)
-        .map_err(|e| PlanError::SolverSetup(format!("{e:?}")))?;
+    let mut solver = DefaultSolver::new(
+        &p_zero,
+        &scaled.q,
+        &scaled.a,
+        &scaled.b,
+        &cones,
+        clarabel_settings,
+    )
+    .map_err(|e| PlanError::SolverSetup(format!("{e:?}")))?;
     solver.solve();
     let sol = &solver.solution;
     let status = status_name(sol.status);
@@ -165,7 +180,9 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
     // Trajectories in SI, node 1 included.
     let c = &r.coefficients;
     let steps = nn - 1;
-    let u: Vec<Vec<f64>> = (0..n).map(|p| (0..steps).map(|k| x[lay.u(p, k)]).collect()).collect();
+    let u: Vec<Vec<f64>> = (0..n)
+        .map(|p| (0..steps).map(|k| x[lay.u(p, k)]).collect())
+        .collect();
     let mut dtheta = Vec::with_capacity(n - 1);
     let mut da = Vec::with_capacity(n - 1);
     for (j, x0) in r.initial.iter().enumerate() {
@@ -181,11 +198,23 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
 
     let residuals = residuals(problem, &u, &dtheta, &da);
     for (what, value, tolerance) in [
-        ("max_dynamics_residual_rad", residuals.max_dynamics_residual_rad, settings.max_dynamics_residual_rad),
-        ("max_dynamics_residual_m", residuals.max_dynamics_residual_m, settings.max_dynamics_residual_m),
-        ("max_bound_violation", residuals.max_bound_violation, settings.max_bound_violation),
+        (
+            "max_dynamics_residual_rad",
+            residuals.max_dynamics_residual_rad,
+            settings.max_dynamics_residual_rad,
+        ),
+        (
+            "max_dynamics_residual_m",
+            residuals.max_dynamics_residual_m,
+            settings.max_dynamics_residual_m,
+        ),
+        (
+            "max_bound_violation",
+            residuals.max_bound_violation,
+            settings.max_bound_violation,
+        ),
     ] {
-        if !(value <= tolerance) {
+        if value.is_nan() || value > tolerance {
             return Err(PlanError::ResidualTooLarge {
                 what,
                 value,
@@ -242,7 +271,12 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
 
 /// Residuals of a trajectory against the canonical dynamics and bounds, in SI.
 #[must_use]
-pub fn residuals(problem: &FormationProblem, u: &[Vec<f64>], dtheta: &[Vec<f64>], da: &[Vec<f64>]) -> Residuals {
+pub fn residuals(
+    problem: &FormationProblem,
+    u: &[Vec<f64>],
+    dtheta: &[Vec<f64>],
+    da: &[Vec<f64>],
+) -> Residuals {
     let r = problem.request();
     let c = &r.coefficients;
     let t = c.period_s;

@@ -1,0 +1,44 @@
+//! Large-fleet planner timing: median wall time of repeated solves of 20 and 100 satellites ×
+//! 1500 orbits (criterion's ten samples would take most of an hour at 100 satellites).
+//! `cargo bench -p flight-dynamics --bench fleet [-- RUNS]`, RUNS = 3 by default;
+//! `DRAGFLEET_BENCH_SATELLITES=20,100` picks the fleet sizes.
+#![allow(clippy::expect_used)]
+
+mod common;
+
+use std::time::Instant;
+
+use flight_dynamics::planner::{FormationProblem, PlannerSettings};
+
+fn main() {
+    let runs: usize = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(3);
+    let sizes: Vec<usize> = std::env::var("DRAGFLEET_BENCH_SATELLITES")
+        .unwrap_or_else(|_| "20,100".into())
+        .split(',')
+        .filter_map(|s| s.trim().parse().ok())
+        .collect();
+    for n in sizes {
+        let problem = FormationProblem::new(common::fleet(n)).expect("valid fleet");
+        let mut walls = Vec::with_capacity(runs);
+        let mut last = None;
+        for _ in 0..runs {
+            let t0 = Instant::now();
+            let plan = problem.solve(&PlannerSettings::default()).expect("solves");
+            walls.push(t0.elapsed().as_secs_f64());
+            last = Some(plan);
+        }
+        walls.sort_by(f64::total_cmp);
+        let plan = last.expect("at least one run");
+        println!(
+            "fleet-{n}sat-1500: median {:.2} s over {runs} runs (min {:.2}, max {:.2}); status {}, {} iterations, residuals {:.1e} rad {:.1e} m {:.1e}",
+            walls[walls.len() / 2],
+            walls[0],
+            walls[walls.len() - 1],
+            plan.status,
+            plan.iterations,
+            plan.residuals.max_dynamics_residual_rad,
+            plan.residuals.max_dynamics_residual_m,
+            plan.residuals.max_bound_violation
+        );
+    }
+}
