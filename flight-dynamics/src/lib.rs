@@ -10,9 +10,14 @@
 
 pub mod atmosphere;
 pub mod constants;
+pub mod elements;
 pub mod feasibility;
+pub mod forces;
+pub mod integrator;
 pub mod mean_dynamics;
+pub mod mean_elements;
 pub mod planner;
+pub mod propagator;
 pub mod spacecraft;
 
 pub use atmosphere::{Atmosphere, AtmosphereError, ExponentialAtmosphere};

@@ -1,0 +1,155 @@
+//! Mean elements by numerical averaging over one orbit.
+//!
+//! Definition used throughout dragfleet: the mean elements of a state at epoch t0 are the
+//! averages of the osculating a, e-vector, i, Ω and unwrapped argument of latitude θ over one
+//! mean orbital period centred on t0, the state being propagated backwards and forwards in the
+//! zonal (J2..J6) field without drag. Why averaging and not first-order Brouwer–Lyddane: it removes
+//! the short-period terms of every zonal harmonic the simulator flies, not only J2's, it has no
+//! small-eccentricity or critical-inclination singularities (our orbits have e ≈ 0.005), and the
+//! same definition applies unchanged to a GPS state, an OEM record or a simulated state, so mean
+//! elements from different sources agree. Linear (secular) trends average to their value at t0
+//! because the samples are symmetric about t0.
+
+use serde::Serialize;
+use std::f64::consts::{PI, TAU};
+
+use crate::constants::MU_EARTH_M3_S2;
+use crate::elements::{CartesianState, KeplerianElements};
+use crate::forces::ZonalGravity;
+use crate::integrator::IntegratorSettings;
+use crate::propagator::{AttitudeMode, ForceModel, PropagationError, Propagator};
+
+/// Mean elements at an epoch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeanElements {
+    /// Mean semi-major axis [m].
+    pub a_m: f64,
+    /// Mean eccentricity (norm of the averaged eccentricity vector).
+    pub e: f64,
+    /// Mean inclination [rad].
+    pub i_rad: f64,
+    /// Mean RAAN [rad], in [0, 2π).
+    pub raan_rad: f64,
+    /// Mean argument of latitude [rad], in [0, 2π).
+    pub theta_rad: f64,
+}
+
+/// Settings of the averaging.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AveragingSettings {
+    /// Samples over the period (the rectangle rule is exact for harmonics below this count).
+    pub samples: usize,
+    /// Integrator settings for the averaging propagation.
+    pub integrator: IntegratorSettings,
+    /// Gravity field of the averaging propagation (J2..J6 by default, as the simulator flies).
+    pub gravity: ZonalGravity,
+}
+
+impl Default for AveragingSettings {
+    fn default() -> Self {
+        Self {
+            samples: 72,
+            integrator: IntegratorSettings {
+                rel_tol: 1e-12,
+                abs_tol_m: 1e-5,
+                ..IntegratorSettings::default()
+            },
+            gravity: ZonalGravity::j2_to_j6(),
+        }
+    }
+}
+
+/// Unwrap `x` to the branch nearest `reference`.
+fn unwrap_near(x: f64, reference: f64) -> f64 {
+    x + TAU * ((reference - x) / TAU).round()
+}
+
+/// Mean elements of `state` (osculating, inertial) by averaging over one mean period about it.
+pub fn mean_elements(
+    state: &CartesianState,
+    settings: &AveragingSettings,
+) -> Result<MeanElements, PropagationError> {
+    let forces = ForceModel {
+        gravity: settings.gravity,
+        drag: None,
+    };
+    let mut prop = Propagator::new(forces, settings.integrator, 0.0, 0.0)?;
+    let osc = KeplerianElements::from_cartesian(state);
+    // The short-period terms repeat with the argument of latitude, so the window must span one
+    // draconic period (θ advancing exactly 2π), which differs from the Keplerian one by O(J2):
+    // averaging over the Keplerian period leaves metres of error in a. Start from the osculating
+    // Keplerian period and correct it from the θ advance across the window.
+    let mut period = TAU * (osc.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
+    let mut out = None;
+    for _ in 0..3 {
+        let (m, advance) = average(&mut prop, state, period, settings.samples)?;
+        period *= TAU / advance;
+        out = Some(m);
+    }
+    out.ok_or(PropagationError::Schedule("no averaging pass"))
+}
+
+/// Averages over [−T/2, T/2] and the unwrapped θ advance across that window.
+fn average(
+    prop: &mut Propagator,
+    state: &CartesianState,
+    period: f64,
+    samples: usize,
+) -> Result<(MeanElements, f64), PropagationError> {
+    let n = samples.max(8);
+    let half = n / 2;
+    // Sample times t_j = (j + 1/2 − n/2) T / n, symmetric about 0.
+    let times: Vec<f64> = (0..n)
+        .map(|j| (j as f64 + 0.5 - n as f64 / 2.0) * period / n as f64)
+        .collect();
+    let mut states = vec![*state; n];
+    // Forward from 0 through the positive times, backward through the negative ones.
+    let mut s = *state;
+    let mut t = 0.0;
+    for j in half..n {
+        s = prop.propagate_constant(&s, t, times[j], AttitudeMode::LowDrag)?;
+        t = times[j];
+        states[j] = s;
+    }
+    let end_hi = prop.propagate_constant(&s, t, period / 2.0, AttitudeMode::LowDrag)?;
+    let mut s = *state;
+    let mut t = 0.0;
+    for j in (0..half).rev() {
+        s = prop.propagate_constant(&s, t, times[j], AttitudeMode::LowDrag)?;
+        t = times[j];
+        states[j] = s;
+    }
+    let end_lo = prop.propagate_constant(&s, t, -period / 2.0, AttitudeMode::LowDrag)?;
+    let center = KeplerianElements::from_cartesian(state);
+    let (mut a, mut i, mut raan, mut theta, mut ex, mut ey) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    let mean_motion = TAU / period;
+    for (st, &tj) in states.iter().zip(&times) {
+        let el = KeplerianElements::from_cartesian(st);
+        a += el.a_m;
+        i += el.i_rad;
+        raan += unwrap_near(el.raan_rad, center.raan_rad);
+        // θ advances ~ n t: unwrap against the linear prediction, then average.
+        let th_pred = center.argument_of_latitude_rad() + mean_motion * tj;
+        theta += unwrap_near(el.argument_of_latitude_rad(), th_pred);
+        ex += el.e * el.argp_rad.cos();
+        ey += el.e * el.argp_rad.sin();
+    }
+    let nf = n as f64;
+    let th0 = center.argument_of_latitude_rad();
+    let th_hi = unwrap_near(
+        KeplerianElements::from_cartesian(&end_hi).argument_of_latitude_rad(),
+        th0 + PI,
+    );
+    let th_lo = unwrap_near(
+        KeplerianElements::from_cartesian(&end_lo).argument_of_latitude_rad(),
+        th0 - PI,
+    );
+    let m = MeanElements {
+        a_m: a / nf,
+        e: (ex / nf).hypot(ey / nf),
+        i_rad: i / nf,
+        raan_rad: (raan / nf).rem_euclid(TAU),
+        theta_rad: (theta / nf).rem_euclid(TAU),
+    };
+    Ok((m, th_hi - th_lo))
+}

@@ -1,0 +1,199 @@
+//! Cowell propagation of one satellite: zonal gravity, drag with an attitude-dependent area
+//! switched at exact times, adaptive RKF7(8).
+
+use std::sync::Arc;
+
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::atmosphere::{Atmosphere, AtmosphereError};
+use crate::elements::CartesianState;
+use crate::forces::{ZonalGravity, drag_acceleration};
+use crate::integrator::{IntegratorError, IntegratorSettings, Rkf78};
+
+/// The two attitude configurations of a drag-modulating satellite.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "SCREAMING_SNAKE_CASE")]
+pub enum AttitudeMode {
+    /// High-drag attitude (area A_high).
+    HighDrag,
+    /// Low-drag attitude (area A_low = u_min A_high).
+    LowDrag,
+}
+
+/// A multiplicative factor on the model density, to test robustness to a wrong atmosphere.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum DensityScale {
+    /// ρ_true = s ρ_model.
+    Constant(f64),
+    /// s(t) = mean + amplitude · sin(2π t / period + phase), t from the propagation epoch.
+    Sinusoidal {
+        /// Mean factor.
+        mean: f64,
+        /// Amplitude.
+        amplitude: f64,
+        /// Period [s].
+        period_s: f64,
+        /// Phase [rad].
+        phase_rad: f64,
+    },
+}
+
+impl DensityScale {
+    /// The factor at `t_s`.
+    #[must_use]
+    pub fn at(&self, t_s: f64) -> f64 {
+        match *self {
+            Self::Constant(s) => s,
+            Self::Sinusoidal {
+                mean,
+                amplitude,
+                period_s,
+                phase_rad,
+            } => mean + amplitude * (std::f64::consts::TAU * t_s / period_s + phase_rad).sin(),
+        }
+    }
+}
+
+/// Drag configuration of the force model.
+#[derive(Debug, Clone)]
+pub struct DragModel {
+    /// Density model.
+    pub atmosphere: Arc<dyn Atmosphere>,
+    /// Density scale factor (true / model).
+    pub density_scale: DensityScale,
+}
+
+/// The force model: gravity and, optionally, drag.
+#[derive(Debug, Clone)]
+pub struct ForceModel {
+    /// Gravity field.
+    pub gravity: ZonalGravity,
+    /// Drag; `None` for a drag-free propagation.
+    pub drag: Option<DragModel>,
+}
+
+/// Propagation failures.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PropagationError {
+    /// The integrator failed.
+    #[error(transparent)]
+    Integrator(#[from] IntegratorError),
+    /// The satellite left the atmosphere model's range (re-entry, typically).
+    #[error("atmosphere: {0}")]
+    Atmosphere(#[from] AtmosphereError),
+    /// Switch times not sorted or outside the span.
+    #[error("attitude schedule: {0}")]
+    Schedule(&'static str),
+}
+
+/// A propagator for one satellite with drag-area-per-mass values for each attitude.
+#[derive(Debug, Clone)]
+pub struct Propagator {
+    forces: ForceModel,
+    integrator: Rkf78,
+    /// C_d A / m [m²/kg] in each mode (high, low).
+    area_per_mass_m2_kg: (f64, f64),
+}
+
+impl Propagator {
+    /// A propagator. `high_m2_kg` / `low_m2_kg` are C_d A / m in the two attitudes.
+    pub fn new(
+        forces: ForceModel,
+        settings: IntegratorSettings,
+        high_m2_kg: f64,
+        low_m2_kg: f64,
+    ) -> Result<Self, PropagationError> {
+        Ok(Self {
+            forces,
+            integrator: Rkf78::new(settings)?,
+            area_per_mass_m2_kg: (high_m2_kg, low_m2_kg),
+        })
+    }
+
+    /// Accepted and rejected integrator steps so far.
+    #[must_use]
+    pub fn steps(&self) -> (u64, u64) {
+        (self.integrator.accepted_steps, self.integrator.rejected_steps)
+    }
+
+    /// The force model.
+    #[must_use]
+    pub fn forces(&self) -> &ForceModel {
+        &self.forces
+    }
+
+    /// Propagate from `t0_s` to `t1_s` in one attitude mode (no switch inside).
+    pub fn propagate_constant(
+        &mut self,
+        state: &CartesianState,
+        t0_s: f64,
+        t1_s: f64,
+        mode: AttitudeMode,
+    ) -> Result<CartesianState, PropagationError> {
+        let bc = match mode {
+            AttitudeMode::HighDrag => self.area_per_mass_m2_kg.0,
+            AttitudeMode::LowDrag => self.area_per_mass_m2_kg.1,
+        };
+        let mut y = state.to_array();
+        let forces = &self.forces;
+        let mut failure: Option<AtmosphereError> = None;
+        let mut rhs = |t: f64, y: &[f64; 6]| {
+            let r = [y[0], y[1], y[2]];
+            let v = [y[3], y[4], y[5]];
+            let mut a = forces.gravity.acceleration(&r);
+            if let Some(d) = &forces.drag {
+                match drag_acceleration(d.atmosphere.as_ref(), d.density_scale.at(t), bc, &r, &v) {
+                    Ok(ad) => {
+                        for k in 0..3 {
+                            a[k] += ad[k];
+                        }
+                    }
+                    Err(e) => {
+                        failure.get_or_insert(e);
+                        return [f64::NAN; 6];
+                    }
+                }
+            }
+            [v[0], v[1], v[2], a[0], a[1], a[2]]
+        };
+        let res = self.integrator.integrate(&mut rhs, t0_s, t1_s, &mut y);
+        if let Some(e) = failure {
+            return Err(e.into());
+        }
+        res?;
+        Ok(CartesianState::from_array(&y))
+    }
+
+    /// Propagate from `t0_s` to `t1_s` through a piecewise-constant attitude: `switches` are
+    /// (time, mode from then on), sorted, and `initial` is the mode at `t0_s`. The integrator is
+    /// stopped at every switch, never stepping across one.
+    pub fn propagate_schedule(
+        &mut self,
+        state: &CartesianState,
+        t0_s: f64,
+        t1_s: f64,
+        initial: AttitudeMode,
+        switches: &[(f64, AttitudeMode)],
+    ) -> Result<CartesianState, PropagationError> {
+        if switches.windows(2).any(|w| w[1].0 < w[0].0) {
+            return Err(PropagationError::Schedule("switch times must be sorted"));
+        }
+        let mut s = *state;
+        let mut t = t0_s;
+        let mut mode = initial;
+        for &(ts, m) in switches {
+            if ts <= t {
+                mode = m;
+                continue;
+            }
+            if ts >= t1_s {
+                break;
+            }
+            s = self.propagate_constant(&s, t, ts, mode)?;
+            t = ts;
+            mode = m;
+        }
+        self.propagate_constant(&s, t, t1_s, mode)
+    }
+}
