@@ -135,23 +135,21 @@ mod tests {
 
     #[test]
     fn val_zonal_acceleration_is_the_gradient_of_the_potential() {
-        // Central differences of Φ (step 1 m) against the analytic gradient; 1e-7 relative on the
-        // perturbation part, which is ~1e-3 of the total.
+        // Central differences (step 10 m) of the perturbing potential Φ − μ/r against the analytic
+        // perturbing acceleration; 1e-7 relative (differencing the perturbation alone avoids the
+        // round-off of the 1e3 times larger point-mass term).
         let g = ZonalGravity::j2_to_j6();
+        let pert_pot = |r: &[f64; 3]| g.potential(r) - MU_EARTH_M3_S2 / norm(r);
         let r = [4.1e6, -3.3e6, 4.2e6];
         let a = g.acceleration(&r);
         let pm = ZonalGravity { max_degree: 0 }.acceleration(&r);
         for d in 0..3 {
             let (mut rp, mut rm) = (r, r);
-            rp[d] += 1.0;
-            rm[d] -= 1.0;
-            let num = (g.potential(&rp) - g.potential(&rm)) / 2.0;
+            rp[d] += 10.0;
+            rm[d] -= 10.0;
+            let num = (pert_pot(&rp) - pert_pot(&rm)) / 20.0;
             let pert = a[d] - pm[d];
-            let num_pert = num - pm[d];
-            assert!(
-                (num_pert - pert).abs() < 1e-7 * pert.abs().max(1e-6),
-                "axis {d}: {num_pert} vs {pert}"
-            );
+            assert!((num - pert).abs() < 1e-7 * pert.abs(), "axis {d}: {num} vs {pert}");
         }
     }
 
