@@ -310,8 +310,8 @@ fn plan_table(r: &PlanReport) -> String {
 fn trajectory_csv(sc: &ValidScenario, plan: &Plan) -> String {
     let k4 = sc.request.coefficients.k4;
     let mut s = String::from("orbit,time_s,satellite,u,dtheta_rad,da_m,draan_rad\n");
-    for k in 0..plan.horizon_orbits {
-        let t = k as f64 * plan.period_s;
+    for k in 0..plan.node_orbits.len() {
+        let t = plan.node_orbits[k] * plan.period_s;
         for (p, name) in sc.names.iter().enumerate() {
             let u = plan.u[p].get(k).map_or_else(String::new, |v| format!("{v:.9}"));
             let (th, a, om) = if p == 0 {
@@ -322,7 +322,8 @@ fn trajectory_csv(sc: &ValidScenario, plan: &Plan) -> String {
                 let om = sc.request.initial[j].draan_rad + k4 * (th - plan.dtheta_rad[j][0]);
                 (th, plan.da_m[j][k], om)
             };
-            let _ = writeln!(s, "{k},{t:.3},{name},{u},{th:.12e},{a:.6},{om:.12e}");
+            let orbit = plan.node_orbits[k];
+            let _ = writeln!(s, "{orbit},{t:.3},{name},{u},{th:.12e},{a:.6},{om:.12e}");
         }
     }
     s

@@ -81,6 +81,68 @@ pub struct PlanRequest {
     pub initial: Vec<RelativeState>,
 }
 
+/// The time grid of the LP.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum TimeGrid {
+    /// One orbit per step: the canonical formulation.
+    Uniform,
+    /// An approximation for receding-horizon re-planning: `fine_orbits` one-orbit steps, then the
+    /// step doubles after every `block_steps` steps up to `max_step_orbits`; the u of a long step
+    /// is held for all of it (exact zero-order hold over the step). Only the near steps are flown
+    /// before the next re-plan, so the coarse tail only has to be a good enough cost-to-go.
+    Graded {
+        /// One-orbit steps at the start.
+        fine_orbits: usize,
+        /// Steps per block before the step length doubles.
+        block_steps: usize,
+        /// Longest step [orbits].
+        max_step_orbits: usize,
+    },
+}
+
+/// Options that depart from the canonical problem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanOptions {
+    /// Time grid (canonical: uniform).
+    pub time_grid: TimeGrid,
+    /// Refuse horizons shorter than the analytic minimum maneuver time (canonical: yes). A
+    /// receding-horizon controller near the end of its window plans anyway.
+    pub enforce_minimum_horizon: bool,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        Self {
+            time_grid: TimeGrid::Uniform,
+            enforce_minimum_horizon: true,
+        }
+    }
+}
+
+impl TimeGrid {
+    /// Step lengths [orbits] covering `span_orbits`.
+    #[must_use]
+    pub fn steps(&self, span_orbits: usize) -> Vec<f64> {
+        match *self {
+            Self::Uniform => vec![1.0; span_orbits],
+            Self::Graded { fine_orbits, block_steps, max_step_orbits } => {
+                let mut out = Vec::new();
+                let (mut remaining, mut h, mut count) = (span_orbits, 1usize, 0usize);
+                while remaining > 0 {
+                    let step = h.min(remaining);
+                    out.push(step as f64);
+                    remaining -= step;
+                    count += 1;
+                    if count >= fine_orbits && (count - fine_orbits) % block_steps.max(1) == 0 {
+                        h = (2 * h).min(max_step_orbits.max(1));
+                    }
+                }
+                out
+            }
+        }
+    }
+}
+
 /// Solver and acceptance settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlannerSettings {
@@ -223,11 +285,19 @@ impl PlanError {
 #[derive(Debug, Clone, PartialEq)]
 pub struct FormationProblem {
     req: PlanRequest,
+    options: PlanOptions,
+    /// Length of each step [orbits of the reference period].
+    steps_orbits: Vec<f64>,
 }
 
 impl FormationProblem {
     /// Validate a request, including that the horizon covers every pair's analytic minimum time.
     pub fn new(req: PlanRequest) -> Result<Self, PlanError> {
+        Self::with_options(req, PlanOptions::default())
+    }
+
+    /// Validate a request with options that depart from the canonical problem.
+    pub fn with_options(req: PlanRequest, options: PlanOptions) -> Result<Self, PlanError> {
         let n = req.n_satellites;
         if n < 2 {
             return Err(PlanError::TooFewSatellites(n));
@@ -313,7 +383,7 @@ impl FormationProblem {
                 worst = Some((j + 2, m.orbits));
             }
         }
-        if let Some((satellite, minimum_orbits)) = worst {
+        if let Some((satellite, minimum_orbits)) = worst.filter(|_| options.enforce_minimum_horizon) {
             // N nodes span N − 1 orbits.
             let minimum_horizon_orbits = minimum_orbits.ceil() as usize + 1;
             if req.horizon_orbits < minimum_horizon_orbits {
@@ -325,7 +395,20 @@ impl FormationProblem {
                 });
             }
         }
-        Ok(Self { req })
+        let steps_orbits = options.time_grid.steps(req.horizon_orbits - 1);
+        Ok(Self { req, options, steps_orbits })
+    }
+
+    /// The options.
+    #[must_use]
+    pub fn options(&self) -> &PlanOptions {
+        &self.options
+    }
+
+    /// Step lengths [orbits].
+    #[must_use]
+    pub fn steps_orbits(&self) -> &[f64] {
+        &self.steps_orbits
     }
 
     /// The validated request.
@@ -339,7 +422,7 @@ impl FormationProblem {
     pub fn layout(&self) -> Layout {
         Layout {
             n_satellites: self.req.n_satellites,
-            n_nodes: self.req.horizon_orbits,
+            n_nodes: self.steps_orbits.len() + 1,
         }
     }
 
@@ -351,14 +434,11 @@ impl FormationProblem {
         let (n, nn) = (lay.n_satellites, lay.n_nodes);
         let steps = nn - 1;
         let c = &r.coefficients;
-        let t = c.period_s;
-        let k1t = c.k1_rad_per_m_s * t;
-        let k3t = c.k3_m_per_s * t;
-        let ct = 0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * t * t;
+        let zoh = |s: usize| step_coefficients(c, self.steps_orbits[s]);
         let mut lp = LinearProgram::default();
         for p in 0..n {
             for k in 0..steps {
-                let idx = lp.add_var(format!("u_{}_{}", p + 1, k + 1), 1.0, r.u_min, r.u_max);
+                let idx = lp.add_var(format!("u_{}_{}", p + 1, k + 1), self.steps_orbits[k], r.u_min, r.u_max);
                 debug_assert_eq!(idx, lay.u(p, k));
             }
         }
@@ -393,6 +473,7 @@ impl FormationProblem {
             let star = target.unwrapped_rad();
             lp.cost_constant += r.w_theta * (x0.dtheta_rad - star).abs();
             for s in 0..steps {
+                let (k1t, k3t, ct) = zoh(s);
                 let (up, u1) = (lay.u(j + 1, s), lay.u(0, s));
                 // Δθ_{s+1} − Δθ_s − k1T Δa_s − cθ (u_p − u_1) = 0, node 1 moved to the RHS.
                 let mut row_th = vec![(lay.theta(j, s + 1), 1.0), (up, -ct), (u1, ct)];
@@ -438,21 +519,30 @@ impl FormationProblem {
         let lay = self.layout();
         let nn = lay.n_nodes;
         let c = &r.coefficients;
-        let t = c.period_s;
         let span = r.u_max - r.u_min;
-        let ramp_m = (c.k3_m_per_s * t).abs() * span;
         let amax = r.da_max_m.abs().max(r.da_min_m.abs());
-        let theta_step = (c.k1_rad_per_m_s * t).abs() * amax
-            + 0.5 * (c.k1_rad_per_m_s * c.k3_m_per_s).abs() * t * t * span;
+        // Largest |ΔΔa| and |ΔΔθ| over each step.
+        let ramp: Vec<f64> = (0..nn - 1).map(|s| step_coefficients(c, self.steps_orbits[s]).1.abs() * span).collect();
+        let dth: Vec<f64> = (0..nn - 1)
+            .map(|s| {
+                let (k1t, _, ct) = step_coefficients(c, self.steps_orbits[s]);
+                k1t.abs() * amax + ct.abs() * span
+            })
+            .collect();
+        let mut to_end = vec![0.0; nn];
+        for k in (0..nn - 1).rev() {
+            to_end[k] = to_end[k + 1] + ramp[k];
+        }
         for (j, (target, x0)) in r.targets.iter().zip(&r.initial).enumerate() {
+            let (mut from_start, mut b) = (0.0, 0.0);
             for k in 1..nn {
+                from_start += ramp[k - 1];
+                b += dth[k - 1];
                 if k < nn - 1 {
-                    let to_end = ramp_m * (nn - 1 - k) as f64;
                     let i = lay.da(j, k);
-                    lp.lower[i] = lp.lower[i].max(-to_end).max(x0.da_m - ramp_m * k as f64);
-                    lp.upper[i] = lp.upper[i].min(to_end).min(x0.da_m + ramp_m * k as f64);
+                    lp.lower[i] = lp.lower[i].max(-to_end[k]).max(x0.da_m - from_start);
+                    lp.upper[i] = lp.upper[i].min(to_end[k]).min(x0.da_m + from_start);
                 }
-                let b = theta_step * k as f64;
                 lp.lower[lay.theta(j, k)] = x0.dtheta_rad - b;
                 lp.upper[lay.theta(j, k)] = x0.dtheta_rad + b;
                 lp.lower[lay.slack(j, k)] = 0.0;
@@ -472,6 +562,13 @@ impl FormationProblem {
     pub fn solve(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
         solve::solve(self, settings)
     }
+}
+
+/// Exact zero-order-hold coefficients of a step of `orbits` reference periods: (k1 h, k3 h, ½ k1 k3 h²).
+#[must_use]
+pub fn step_coefficients(c: &LinearCoefficients, orbits: f64) -> (f64, f64, f64) {
+    let h = orbits * c.period_s;
+    (c.k1_rad_per_m_s * h, c.k3_m_per_s * h, 0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * h * h)
 }
 
 /// Where each variable of the canonical LP lives.

@@ -39,7 +39,7 @@ pub struct PairResult {
     /// Central angle between chief and member when the chief crosses its ascending node, times the
     /// reference semi-major axis [m].
     pub spherical_distance_m: f64,
-    /// First node (counted in orbits from node 1) from which |Δθ − Δθ*| stays below the settling
+    /// First node (as orbits elapsed since node 1) from which |Δθ − Δθ*| stays below the settling
     /// tolerance to the end; `None` if it never settles.
     pub settled_orbit: Option<usize>,
 }
@@ -59,8 +59,10 @@ pub struct Plan {
     pub wall_time_s: f64,
     /// Nodes N.
     pub horizon_orbits: usize,
-    /// Step length, the reference period [s].
+    /// The reference period [s] (one step of the uniform grid).
     pub period_s: f64,
+    /// Elapsed time of each node [orbits of the reference period].
+    pub node_orbits: Vec<f64>,
     /// u[p][k], p = 0 the chief, k = 0..N−2.
     pub u: Vec<Vec<f64>>,
     /// Δθ[j][k] of satellite j + 2 at nodes k = 0..N−1 [rad].
@@ -225,6 +227,12 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
     }
 
     let inc = r.orbit.inclination_rad();
+    let node_orbits: Vec<f64> = std::iter::once(0.0)
+        .chain(problem.steps_orbits().iter().scan(0.0, |acc, h| {
+            *acc += h;
+            Some(*acc)
+        }))
+        .collect();
     let pairs: Vec<PairResult> = (0..n - 1)
         .map(|j| {
             let star = r.targets[j].unwrapped_rad();
@@ -234,7 +242,8 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
             let settled_orbit = th
                 .iter()
                 .rposition(|v| (v - star).abs() >= settings.settle_tolerance_rad)
-                .map_or(Some(0), |last_bad| (last_bad + 1 < nn).then_some(last_bad + 1));
+                .map_or(Some(0), |last_bad| (last_bad + 1 < nn).then_some(last_bad + 1))
+                .map(|node| node_orbits[node].round() as usize);
             PairResult {
                 satellite: j + 2,
                 target_dtheta_rad: star,
@@ -258,8 +267,9 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
         iterations: sol.iterations,
         solve_time_s: sol.solve_time,
         wall_time_s: wall.elapsed().as_secs_f64(),
-        horizon_orbits: nn,
+        horizon_orbits: r.horizon_orbits,
         period_s: c.period_s,
+        node_orbits,
         u,
         dtheta_rad: dtheta,
         da_m: da,
@@ -279,9 +289,6 @@ pub fn residuals(
 ) -> Residuals {
     let r = problem.request();
     let c = &r.coefficients;
-    let t = c.period_s;
-    let (k1t, k3t) = (c.k1_rad_per_m_s * t, c.k3_m_per_s * t);
-    let ct = 0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * t * t;
     let mut out = Residuals::default();
     let u_range = r.u_max - r.u_min;
     let a_range = r.da_max_m - r.da_min_m;
@@ -293,6 +300,7 @@ pub fn residuals(
     }
     for (j, (th, a)) in dtheta.iter().zip(da).enumerate() {
         for k in 0..th.len() - 1 {
+            let (k1t, k3t, ct) = super::step_coefficients(c, problem.steps_orbits()[k]);
             let du = u[j + 1][k] - u[0][k];
             let rth = th[k + 1] - (th[k] + k1t * a[k] + ct * du);
             let ra = a[k + 1] - (a[k] + k3t * du);
