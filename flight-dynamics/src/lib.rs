@@ -18,6 +18,7 @@ pub mod mean_dynamics;
 pub mod mean_elements;
 pub mod planner;
 pub mod propagator;
+pub mod simulation;
 pub mod spacecraft;
 
 pub use atmosphere::{Atmosphere, AtmosphereError, ExponentialAtmosphere};

@@ -31,6 +31,8 @@ enum Command {
     Plan(PlanArgs),
     /// Linear coefficients and reachable cross-track separation at an orbit.
     Feasibility(FeasibilityArgs),
+    /// Fly a scenario closed-loop through the high-fidelity simulator (its `[simulation]` table).
+    Simulate(crate::simulate::SimulateArgs),
 }
 
 #[derive(Debug, Args)]
@@ -85,6 +87,7 @@ pub fn run() -> ExitCode {
     let (json, result) = match cli.command {
         Command::Plan(a) => (a.json, plan(&a)),
         Command::Feasibility(a) => (a.json, feasibility(&a)),
+        Command::Simulate(a) => (a.json, crate::simulate::simulate(&a)),
     };
     match result {
         Ok(out) => {
@@ -104,13 +107,13 @@ pub fn run() -> ExitCode {
 
 /// A CLI failure: a stable kind and a message naming the field or file.
 #[derive(Debug)]
-struct CliError {
+pub struct CliError {
     kind: &'static str,
     message: String,
 }
 
 impl CliError {
-    fn new(kind: &'static str, message: impl Into<String>) -> Self {
+    pub fn new(kind: &'static str, message: impl Into<String>) -> Self {
         Self {
             kind,
             message: message.into(),
@@ -122,6 +125,12 @@ impl From<PlanError> for CliError {
     fn from(e: PlanError) -> Self {
         Self::new(e.kind(), e.to_string())
     }
+}
+
+pub fn read_scenario(path: &Path) -> Result<Scenario, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::new("io_error", format!("cannot read scenario {}: {e}", path.display())))?;
+    Scenario::from_toml(&text).map_err(|e| CliError::new("invalid_input", format!("{}: {e}", path.display())))
 }
 
 fn load_scenario(path: &Path) -> Result<ValidScenario, CliError> {
@@ -136,7 +145,7 @@ fn load_scenario(path: &Path) -> Result<ValidScenario, CliError> {
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", path.display())))
 }
 
-fn write_file(path: &Path, contents: &str) -> Result<(), CliError> {
+pub fn write_file(path: &Path, contents: &str) -> Result<(), CliError> {
     std::fs::write(path, contents)
         .map_err(|e| CliError::new("io_error", format!("cannot write {}: {e}", path.display())))
 }

@@ -4,7 +4,12 @@ use serde::Deserialize;
 use std::f64::consts::TAU;
 use thiserror::Error;
 
-use flight_dynamics::planner::{PlanRequest, RelativeState, Target};
+use std::sync::Arc;
+
+use flight_dynamics::integrator::IntegratorSettings;
+use flight_dynamics::planner::{PlanRequest, RelativeState, Target, TimeGrid};
+use flight_dynamics::propagator::DensityScale;
+use flight_dynamics::simulation::{MeasurementNoise, SettleCriteria, SimulationConfig, deployment};
 use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 
 /// A scenario as written in TOML (km and degrees, as analysts write them).
@@ -25,14 +30,9 @@ pub struct Scenario {
     pub planner: PlannerSection,
     /// Satellites; the first is the chief.
     pub satellites: Vec<SatelliteSection>,
-    /// Closed-loop simulation settings, read by the simulator (issue 3); `plan` ignores them so that
-    /// one file serves both.
+    /// Closed-loop simulation settings (`simulate`); `plan` ignores them so one file serves both.
     #[serde(default)]
-    #[expect(
-        dead_code,
-        reason = "read by the closed-loop simulator, which `plan` does not run"
-    )]
-    pub simulation: Option<toml::Table>,
+    pub simulation: Option<SimulationSection>,
 }
 
 /// `[orbit]`
@@ -80,6 +80,44 @@ fn one() -> f64 {
     1.0
 }
 
+/// `[simulation]`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSection {
+    /// Re-plan cadence [orbits].
+    pub replan_every_orbits: i64,
+    /// Initial osculating eccentricity shared by all satellites.
+    #[serde(default)]
+    pub eccentricity: f64,
+    /// Re-plan time grid: "graded" (default) or "uniform" (the canonical LP at every re-plan).
+    #[serde(default)]
+    pub grid: Option<String>,
+    /// True density / model density (constant).
+    #[serde(default)]
+    pub density_scale: Option<f64>,
+    /// 1-σ GPS-like position noise per axis [m].
+    #[serde(default)]
+    pub position_noise_m: Option<f64>,
+    /// 1-σ velocity noise per axis [m/s].
+    #[serde(default)]
+    pub velocity_noise_m_s: Option<f64>,
+    /// Noise seed.
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// Settling: |Δa| tolerance [m].
+    #[serde(default)]
+    pub settle_da_m: Option<f64>,
+    /// Settling: |Δθ − Δθ*| tolerance [deg].
+    #[serde(default)]
+    pub settle_dtheta_deg: Option<f64>,
+    /// Settling window [orbits].
+    #[serde(default)]
+    pub settle_window_orbits: Option<i64>,
+    /// Orbits flown past the window before giving up.
+    #[serde(default)]
+    pub overrun_orbits: Option<i64>,
+}
+
 /// `[[satellites]]`
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -113,6 +151,11 @@ pub enum ScenarioError {
     },
 }
 
+fn positive_or(name: &'static str, v: Option<f64>, default: f64) -> Result<f64, ScenarioError> {
+    let v = v.unwrap_or(default);
+    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(field(name, format!("must be a positive number, got {v}"))) }
+}
+
 fn field(field: impl Into<String>, reason: impl Into<String>) -> ScenarioError {
     ScenarioError::Field {
         field: field.into(),
@@ -129,6 +172,8 @@ pub struct ValidScenario {
     pub name: String,
     /// The planning request.
     pub request: PlanRequest,
+    /// The spacecraft.
+    pub spacecraft: Spacecraft,
 }
 
 impl Scenario {
@@ -231,7 +276,81 @@ impl Scenario {
             name: self.name.clone(),
             names,
             request,
+            spacecraft,
         })
+    }
+
+    /// Validate the scenario and its `[simulation]` table into a closed-loop configuration.
+    pub fn simulation_config(&self) -> Result<(ValidScenario, SimulationConfig), ScenarioError> {
+        let valid = self.validate()?;
+        let sim = self
+            .simulation
+            .as_ref()
+            .ok_or_else(|| field("simulation", "the scenario has no [simulation] table"))?;
+        if sim.replan_every_orbits < 1 {
+            return Err(field("simulation.replan_every_orbits", format!("must be an integer ≥ 1, got {}", sim.replan_every_orbits)));
+        }
+        if !(sim.eccentricity.is_finite() && (0.0..0.1).contains(&sim.eccentricity)) {
+            return Err(field("simulation.eccentricity", format!("must be within [0, 0.1), got {}", sim.eccentricity)));
+        }
+        let time_grid = match sim.grid.as_deref().unwrap_or("graded") {
+            "graded" => TimeGrid::Graded { fine_orbits: 24, block_steps: 8, max_step_orbits: 32 },
+            "uniform" => TimeGrid::Uniform,
+            other => return Err(field("simulation.grid", format!("must be \"graded\" or \"uniform\", got {other:?}"))),
+        };
+        let scale = sim.density_scale.unwrap_or(1.0);
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(field("simulation.density_scale", format!("must be a positive number, got {scale}")));
+        }
+        let nonneg = |name: &'static str, v: Option<f64>| -> Result<f64, ScenarioError> {
+            let v = v.unwrap_or(0.0);
+            if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(field(name, format!("must be ≥ 0, got {v}"))) }
+        };
+        let pos = nonneg("simulation.position_noise_m", sim.position_noise_m)?;
+        let vel = nonneg("simulation.velocity_noise_m_s", sim.velocity_noise_m_s)?;
+        let noise = (pos > 0.0 || vel > 0.0).then_some(MeasurementNoise {
+            position_sigma_m: pos,
+            velocity_sigma_m_s: vel,
+            seed: sim.seed.unwrap_or(1),
+        });
+        let defaults = SettleCriteria::default();
+        let window = sim.settle_window_orbits.unwrap_or(defaults.window_orbits as i64);
+        if window < 1 {
+            return Err(field("simulation.settle_window_orbits", format!("must be ≥ 1, got {window}")));
+        }
+        let settle = SettleCriteria {
+            da_tolerance_m: positive_or("simulation.settle_da_m", sim.settle_da_m, defaults.da_tolerance_m)?,
+            dtheta_tolerance_rad: positive_or(
+                "simulation.settle_dtheta_deg",
+                sim.settle_dtheta_deg,
+                defaults.dtheta_tolerance_rad.to_degrees(),
+            )?
+            .to_radians(),
+            window_orbits: window as usize,
+        };
+        let overrun = sim.overrun_orbits.unwrap_or(valid.request.horizon_orbits as i64 / 2);
+        if overrun < 0 {
+            return Err(field("simulation.overrun_orbits", format!("must be ≥ 0, got {overrun}")));
+        }
+        let r = &valid.request;
+        let cfg = SimulationConfig {
+            initial: deployment(r.orbit.altitude_m(), sim.eccentricity, r.orbit.inclination_rad()),
+            spacecraft: valid.spacecraft,
+            targets: r.targets.clone(),
+            da_min_m: r.da_min_m,
+            da_max_m: r.da_max_m,
+            w_theta: r.w_theta,
+            horizon_orbits: r.horizon_orbits,
+            replan_every_orbits: sim.replan_every_orbits as usize,
+            time_grid,
+            atmosphere: Arc::new(ExponentialAtmosphere::vallado()),
+            density_scale: DensityScale::Constant(scale),
+            noise,
+            settle,
+            overrun_orbits: overrun as usize,
+            integrator: IntegratorSettings { rel_tol: 1e-10, abs_tol_m: 1e-3, ..IntegratorSettings::default() },
+        };
+        Ok((valid, cfg))
     }
 }
 

@@ -457,9 +457,10 @@ impl FormationProblem {
                     f64::INFINITY,
                 );
                 let i_da = lp.add_var(format!("da_{}_{}", j + 2, k + 1), 0.0, alo, ahi);
+                // Each node stands for the step that reaches it (1 orbit on the canonical grid).
                 let i_t = lp.add_var(
                     format!("t_{}_{}", j + 2, k + 1),
-                    r.w_theta,
+                    r.w_theta * self.steps_orbits[k - 1],
                     f64::NEG_INFINITY,
                     f64::INFINITY,
                 );

@@ -1,0 +1,407 @@
+//! Closed-loop simulation: the receding-horizon LP flying satellites through the high-fidelity
+//! propagator (J2..J6, co-rotating drag), seeing only mean elements measured from the simulated
+//! osculating states.
+//!
+//! Every `replan_every_orbits` the controller measures the mean elements of every satellite
+//! (one-orbit averaging, optionally from noisy states), forms the relative state (unwrapped Δθ,
+//! Δa), re-linearizes about the chief's current mean semi-major axis and the model density there,
+//! and solves the LP again over the remaining window — a *shrinking* horizon ending at
+//! `horizon_orbits` (the end of the maneuver window), never shorter than what the current Δa needs
+//! to be brought back to zero. The first orbits' u are flown as duty cycles: HIGH_DRAG for the
+//! fraction (u − u_min)/(u_max − u_min) of each orbit, starting at the orbit's start, LOW_DRAG the
+//! rest.
+
+use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
+use std::time::Instant;
+
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::atmosphere::{Atmosphere, AtmosphereError};
+use crate::constants::{MU_EARTH_M3_S2, R_EARTH_M};
+use crate::elements::KeplerianElements;
+use crate::forces::ZonalGravity;
+use crate::integrator::IntegratorSettings;
+use crate::mean_dynamics::{LinearCoefficients, OrbitError, ReferenceOrbit};
+use crate::mean_elements::{AveragingSettings, MeanElements, mean_elements};
+use crate::planner::{
+    FormationProblem, PlanError, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Target, TimeGrid,
+    central_angle_rad,
+};
+use crate::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, PropagationError, Propagator};
+use crate::spacecraft::Spacecraft;
+
+/// GPS-like measurement noise on the osculating states the controller sees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeasurementNoise {
+    /// 1-σ position noise per axis [m].
+    pub position_sigma_m: f64,
+    /// 1-σ velocity noise per axis [m/s].
+    pub velocity_sigma_m_s: f64,
+    /// Random seed.
+    pub seed: u64,
+}
+
+/// When the formation counts as established.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SettleCriteria {
+    /// |Δa| below this for every pair [m].
+    pub da_tolerance_m: f64,
+    /// |Δθ − Δθ*| below this for every pair [rad].
+    pub dtheta_tolerance_rad: f64,
+    /// Held for this many orbits.
+    pub window_orbits: usize,
+}
+
+impl Default for SettleCriteria {
+    fn default() -> Self {
+        Self {
+            da_tolerance_m: 100.0,
+            dtheta_tolerance_rad: 0.05_f64.to_radians(),
+            window_orbits: 30,
+        }
+    }
+}
+
+/// A closed-loop scenario.
+#[derive(Debug, Clone)]
+pub struct SimulationConfig {
+    /// Initial osculating orbit shared by all satellites (altitude a − R_E, e, i, Ω, ω, ν).
+    pub initial: KeplerianElements,
+    /// Spacecraft (all alike); the low-drag area is u_min times the high-drag one.
+    pub spacecraft: Spacecraft,
+    /// Targets of satellites 2..n.
+    pub targets: Vec<Target>,
+    /// Δa bounds [m].
+    pub da_min_m: f64,
+    /// Δa bounds [m].
+    pub da_max_m: f64,
+    /// LP tracking weight.
+    pub w_theta: f64,
+    /// End of the maneuver window [orbits].
+    pub horizon_orbits: usize,
+    /// Re-plan cadence [orbits].
+    pub replan_every_orbits: usize,
+    /// Time grid of the re-plans (the canonical uniform one, or graded).
+    pub time_grid: TimeGrid,
+    /// Atmosphere of the truth and of the controller's model.
+    pub atmosphere: Arc<dyn Atmosphere>,
+    /// True density / model density.
+    pub density_scale: DensityScale,
+    /// Noise on the measured states.
+    pub noise: Option<MeasurementNoise>,
+    /// Settling criteria.
+    pub settle: SettleCriteria,
+    /// Extra orbits flown after the window before giving up.
+    pub overrun_orbits: usize,
+    /// Integrator of the truth.
+    pub integrator: IntegratorSettings,
+}
+
+/// Why the simulation stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    /// Every pair held its target for the settling window.
+    Converged,
+    /// The window (plus overrun) ended first.
+    WindowEnded,
+}
+
+/// One measurement of the formation, at a re-plan time.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time since deployment [s].
+    pub t_s: f64,
+    /// Mean semi-major axis per satellite [m].
+    pub mean_a_m: Vec<f64>,
+    /// Unwrapped Δθ per member [rad].
+    pub dtheta_rad: Vec<f64>,
+    /// ΔΩ per member, wrapped to (−π, π] [rad].
+    pub draan_rad: Vec<f64>,
+    /// Δa per member [m].
+    pub da_m: Vec<f64>,
+}
+
+/// The outcome of a closed-loop run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimulationResult {
+    /// Why it stopped.
+    pub stop: StopReason,
+    /// Start of the settled window, or the end time if not converged [s].
+    pub t_f_s: f64,
+    /// LP solves.
+    pub replans: usize,
+    /// Measurements, one per re-plan.
+    pub samples: Vec<Sample>,
+    /// u flown per satellite per orbit.
+    pub u_per_orbit: Vec<Vec<f64>>,
+    /// Chief's mean elements at the end.
+    pub final_chief: MeanElements,
+    /// Total LP solve wall time [s].
+    pub planner_time_s: f64,
+    /// Total wall time [s].
+    pub wall_time_s: f64,
+}
+
+/// Simulation failures.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SimulationError {
+    /// The configuration is invalid; names the field.
+    #[error("simulation.{field}: {reason}")]
+    Config {
+        /// Field.
+        field: &'static str,
+        /// Reason.
+        reason: String,
+    },
+    /// Propagation failed (re-entry, say).
+    #[error("propagation at t = {t_days:.2} days: {source}")]
+    Propagation {
+        /// Time [days].
+        t_days: f64,
+        /// Cause.
+        source: PropagationError,
+    },
+    /// A re-plan failed.
+    #[error("re-plan at t = {t_days:.2} days: {source}")]
+    Plan {
+        /// Time [days].
+        t_days: f64,
+        /// Cause.
+        source: PlanError,
+    },
+    /// The chief's orbit left the model's range.
+    #[error("reference orbit: {0}")]
+    Orbit(String),
+}
+
+impl From<OrbitError> for SimulationError {
+    fn from(e: OrbitError) -> Self {
+        Self::Orbit(e.to_string())
+    }
+}
+
+impl From<AtmosphereError> for SimulationError {
+    fn from(e: AtmosphereError) -> Self {
+        Self::Orbit(e.to_string())
+    }
+}
+
+/// A deterministic normal generator (SplitMix64 + Box–Muller), so runs are reproducible.
+#[derive(Debug, Clone)]
+struct Gaussian {
+    state: u64,
+}
+
+impl Gaussian {
+    fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn normal(&mut self) -> f64 {
+        let (u1, u2) = (self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (TAU * u2).cos()
+    }
+}
+
+fn wrap_pi(x: f64) -> f64 {
+    let y = x.rem_euclid(TAU);
+    if y > PI { y - TAU } else { y }
+}
+
+/// Run the closed loop.
+pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationError> {
+    let wall = Instant::now();
+    let n = cfg.targets.len() + 1;
+    if n < 2 {
+        return Err(SimulationError::Config { field: "satellites", reason: "at least 2 satellites".into() });
+    }
+    if cfg.replan_every_orbits == 0 {
+        return Err(SimulationError::Config { field: "replan_every_orbits", reason: "must be at least 1".into() });
+    }
+    let sc = cfg.spacecraft;
+    let high = sc.drag_area_per_mass_m2_kg();
+    let low = high * sc.u_min() / sc.u_max();
+    let forces = ForceModel {
+        gravity: ZonalGravity::j2_to_j6(),
+        drag: Some(DragModel { atmosphere: cfg.atmosphere.clone(), density_scale: cfg.density_scale }),
+    };
+    let mut props: Vec<Propagator> = (0..n)
+        .map(|_| Propagator::new(forces.clone(), cfg.integrator, high, low))
+        .collect::<Result<_, _>>()
+        .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
+    let s0 = cfg.initial.to_cartesian();
+    let mut states = vec![s0; n];
+    let mut rng = cfg.noise.map(|nz| Gaussian { state: nz.seed });
+    let avg = AveragingSettings::default();
+
+    let mut t = 0.0;
+    let mut orbit = 0usize;
+    let mut samples = Vec::new();
+    let mut u_per_orbit: Vec<Vec<f64>> = vec![Vec::new(); n];
+    let mut replans = 0usize;
+    let mut planner_time_s = 0.0;
+    let mut prev_dtheta = vec![0.0; n - 1];
+    let mut settled_since: Option<(usize, f64)> = None;
+    let last_orbit = cfg.horizon_orbits + cfg.overrun_orbits;
+    let settle = cfg.settle;
+    // Re-plans are checked too, at tolerances matched to their purpose: a millimetre of Δa and a
+    // microradian of Δθ per step are far below what one orbit of flying adds.
+    let replan_settings = PlannerSettings {
+        max_dynamics_residual_rad: 1e-6,
+        max_dynamics_residual_m: 1e-2,
+        max_bound_violation: 1e-6,
+        ..PlannerSettings::default()
+    };
+    let (stop, t_f_s, final_chief) = loop {
+        // Measure.
+        let mut means = Vec::with_capacity(n);
+        for s in &states {
+            let mut m = *s;
+            if let (Some(g), Some(nz)) = (rng.as_mut(), cfg.noise) {
+                for k in 0..3 {
+                    m.r_m[k] += nz.position_sigma_m * g.normal();
+                    m.v_m_s[k] += nz.velocity_sigma_m_s * g.normal();
+                }
+            }
+            means.push(
+                mean_elements(&m, &avg).map_err(|source| SimulationError::Propagation { t_days: t / 86_400.0, source })?,
+            );
+        }
+        let chief = means[0];
+        let mut rel = Vec::with_capacity(n - 1);
+        let mut sample = Sample {
+            t_s: t,
+            mean_a_m: means.iter().map(|m| m.a_m).collect(),
+            dtheta_rad: Vec::new(),
+            draan_rad: Vec::new(),
+            da_m: Vec::new(),
+        };
+        for j in 0..n - 1 {
+            let m = means[j + 1];
+            let raw = m.theta_rad - chief.theta_rad;
+            let dtheta = raw + TAU * ((prev_dtheta[j] - raw) / TAU).round();
+            prev_dtheta[j] = dtheta;
+            let draan = wrap_pi(m.raan_rad - chief.raan_rad);
+            let da = m.a_m - chief.a_m;
+            sample.dtheta_rad.push(dtheta);
+            sample.draan_rad.push(draan);
+            sample.da_m.push(da);
+            rel.push(RelativeState { dtheta_rad: dtheta, da_m: da, draan_rad: draan });
+        }
+        let on_target = rel.iter().zip(&cfg.targets).all(|(r, tg)| {
+            r.da_m.abs() < settle.da_tolerance_m && (r.dtheta_rad - tg.unwrapped_rad()).abs() < settle.dtheta_tolerance_rad
+        });
+        samples.push(sample);
+        settled_since = if on_target { settled_since.or(Some((orbit, t))) } else { None };
+        if let Some((o, ts)) = settled_since
+            && orbit - o >= settle.window_orbits
+        {
+            break (StopReason::Converged, ts, chief);
+        }
+        if orbit >= last_orbit {
+            break (StopReason::WindowEnded, t, chief);
+        }
+
+        // Re-plan about the chief's current mean orbit.
+        let reference = ReferenceOrbit::from_altitude(chief.a_m - R_EARTH_M, chief.i_rad)?;
+        let coefficients = LinearCoefficients::new(&reference, &sc, cfg.atmosphere.as_ref())?;
+        let ramp = (coefficients.k3_m_per_s * coefficients.period_s).abs() * (sc.u_max() - sc.u_min());
+        let need = rel.iter().map(|r| (r.da_m.abs() / ramp).ceil() as usize).max().unwrap_or(0);
+        let remaining = cfg.horizon_orbits.saturating_sub(orbit).max(need + 2 * cfg.replan_every_orbits).max(10);
+        let request = PlanRequest {
+            orbit: reference,
+            coefficients,
+            n_satellites: n,
+            u_min: sc.u_min(),
+            u_max: sc.u_max(),
+            da_min_m: cfg.da_min_m.min(rel.iter().map(|r| r.da_m).fold(0.0, f64::min)),
+            da_max_m: cfg.da_max_m.max(rel.iter().map(|r| r.da_m).fold(0.0, f64::max)),
+            horizon_orbits: remaining + 1,
+            w_theta: cfg.w_theta,
+            targets: cfg.targets.clone(),
+            initial: rel,
+        };
+        let options = PlanOptions { time_grid: cfg.time_grid, enforce_minimum_horizon: false };
+        let plan_err = |source| SimulationError::Plan { t_days: t / 86_400.0, source };
+        let t_plan = Instant::now();
+        let plan = FormationProblem::with_options(request, options)
+            .and_then(|p| p.solve(&replan_settings))
+            .map_err(plan_err)?;
+        planner_time_s += t_plan.elapsed().as_secs_f64();
+        replans += 1;
+        let planned = &plan.u;
+
+        // Fly the next orbits of the plan as duty cycles.
+        let period = TAU * (chief.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
+        let fly = cfg.replan_every_orbits.min(planned[0].len());
+        for k in 0..fly {
+            for p in 0..n {
+                let u = planned[p][k].clamp(sc.u_min(), sc.u_max());
+                u_per_orbit[p].push(u);
+                let duty = (u - sc.u_min()) / (sc.u_max() - sc.u_min());
+                let t_switch = t + duty * period;
+                let (initial, switches): (AttitudeMode, Vec<(f64, AttitudeMode)>) = if duty <= 0.0 {
+                    (AttitudeMode::LowDrag, vec![])
+                } else if duty >= 1.0 {
+                    (AttitudeMode::HighDrag, vec![])
+                } else {
+                    (AttitudeMode::HighDrag, vec![(t_switch, AttitudeMode::LowDrag)])
+                };
+                states[p] = props[p]
+                    .propagate_schedule(&states[p], t, t + period, initial, &switches)
+                    .map_err(|source| SimulationError::Propagation { t_days: t / 86_400.0, source })?;
+            }
+            t += period;
+            orbit += 1;
+        }
+    };
+    Ok(SimulationResult {
+        stop,
+        t_f_s,
+        replans,
+        samples,
+        u_per_orbit,
+        final_chief,
+        planner_time_s,
+        wall_time_s: wall.elapsed().as_secs_f64(),
+    })
+}
+
+/// Spherical distance [m] between the chief and a member at their final mean relative state,
+/// at the chief's mean semi-major axis (see [`central_angle_rad`]).
+#[must_use]
+pub fn spherical_distance_m(chief: &MeanElements, draan_rad: f64, dtheta_rad: f64) -> f64 {
+    central_angle_rad(draan_rad, dtheta_rad, chief.i_rad) * chief.a_m
+}
+
+/// Mean eccentricity, inclination and altitude helpers for reports.
+impl MeanElements {
+    /// Mean altitude a − R_E [m].
+    #[must_use]
+    pub fn altitude_m(&self) -> f64 {
+        self.a_m - R_EARTH_M
+    }
+}
+
+/// Convenience: the initial elements of a deployment at `altitude_m` with eccentricity `e` and
+/// inclination `i_rad` (Ω = ω = ν = 0).
+#[must_use]
+pub fn deployment(altitude_m: f64, e: f64, i_rad: f64) -> KeplerianElements {
+    KeplerianElements {
+        a_m: R_EARTH_M + altitude_m,
+        e,
+        i_rad,
+        raan_rad: 0.0,
+        argp_rad: 0.0,
+        true_anomaly_rad: 0.0,
+    }
+}

@@ -1,0 +1,240 @@
+//! `dragfleet simulate`: the closed loop of a scenario, its report, CSV series and SVG figures.
+
+use clap::Args;
+use serde::Serialize;
+use std::f64::consts::TAU;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
+use flight_dynamics::planner::{FormationProblem, PlannerSettings};
+use flight_dynamics::simulation::{SimulationResult, StopReason, simulate as run_closed_loop, spherical_distance_m};
+
+use crate::cli::{CliError, read_scenario, write_file};
+use crate::plots::{Series, line_chart};
+use crate::scenario::ValidScenario;
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Scenario TOML file with a `[simulation]` table.
+    scenario: PathBuf,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write CSV time series and SVG figures into this directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Skip the open-loop LP solved for comparison.
+    #[arg(long)]
+    no_open_loop: bool,
+}
+
+#[derive(Debug, Serialize)]
+struct PairOut {
+    satellite: String,
+    target_dtheta_deg: f64,
+    final_dtheta_deg: f64,
+    final_draan_deg: f64,
+    target_draan_deg: f64,
+    final_da_m: f64,
+    spherical_distance_km: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct SimulateReport {
+    scenario: String,
+    stop: StopReason,
+    t_f_days: f64,
+    t_f_months: f64,
+    open_loop_maneuver_days: Option<f64>,
+    t_f_over_open_loop: Option<f64>,
+    final_altitude_km: f64,
+    final_eccentricity: f64,
+    final_inclination_deg: f64,
+    replans: usize,
+    planner_time_s: f64,
+    wall_time_s: f64,
+    pairs: Vec<PairOut>,
+}
+
+/// Wrap to (−180°, 180°].
+fn wrap_deg(x: f64) -> f64 {
+    let y = x.rem_euclid(360.0);
+    if y > 180.0 { y - 360.0 } else { y }
+}
+
+pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
+    let scenario = read_scenario(&args.scenario)?;
+    let (valid, cfg) = scenario
+        .simulation_config()
+        .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", args.scenario.display())))?;
+    let open_loop = if args.no_open_loop {
+        None
+    } else {
+        let plan = FormationProblem::new(valid.request.clone())
+            .and_then(|p| p.solve(&PlannerSettings::default()))
+            .map_err(|e| CliError::new(e.kind(), format!("open-loop plan: {e}")))?;
+        plan.maneuver_orbits.map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
+    };
+    let result = run_closed_loop(&cfg).map_err(|e| CliError::new("simulation_failed", e.to_string()))?;
+    let report = report(&valid, &result, open_loop);
+    if let Some(dir) = &args.out {
+        write_outputs(dir, &valid, &result)?;
+    }
+    if args.json {
+        let mut s = serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
+        s.push('\n');
+        return Ok(s);
+    }
+    Ok(table(&report))
+}
+
+fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f64>) -> SimulateReport {
+    let k4 = valid.request.coefficients.k4;
+    let last = r.samples.last();
+    let pairs = valid
+        .request
+        .targets
+        .iter()
+        .enumerate()
+        .map(|(j, t)| {
+            let (dth, dom, da) = last.map_or((0.0, 0.0, 0.0), |s| (s.dtheta_rad[j], s.draan_rad[j], s.da_m[j]));
+            PairOut {
+                satellite: valid.names[j + 1].clone(),
+                target_dtheta_deg: wrap_deg(t.dtheta_f_rad.to_degrees()),
+                final_dtheta_deg: wrap_deg(dth.to_degrees()),
+                final_draan_deg: dom.to_degrees(),
+                target_draan_deg: (k4 * t.unwrapped_rad()).to_degrees(),
+                final_da_m: da,
+                spherical_distance_km: spherical_distance_m(&r.final_chief, dom, dth.rem_euclid(TAU)) / 1e3,
+            }
+        })
+        .collect();
+    let days = r.t_f_s / SECONDS_PER_DAY;
+    SimulateReport {
+        scenario: valid.name.clone(),
+        stop: r.stop,
+        t_f_days: days,
+        t_f_months: days / DAYS_PER_MONTH,
+        open_loop_maneuver_days: open_loop_days,
+        t_f_over_open_loop: open_loop_days.map(|o| days / o),
+        final_altitude_km: r.final_chief.altitude_m() / 1e3,
+        final_eccentricity: r.final_chief.e,
+        final_inclination_deg: r.final_chief.i_rad.to_degrees(),
+        replans: r.replans,
+        planner_time_s: r.planner_time_s,
+        wall_time_s: r.wall_time_s,
+        pairs,
+    }
+}
+
+fn table(r: &SimulateReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "scenario      {}", r.scenario);
+    let _ = writeln!(s, "stop          {:?}", r.stop);
+    let _ = writeln!(
+        s,
+        "t_f           {:.1} days = {:.2} months (open-loop LP: {})",
+        r.t_f_days,
+        r.t_f_months,
+        r.open_loop_maneuver_days.map_or_else(|| "—".to_owned(), |d| format!("{d:.1} days"))
+    );
+    let _ = writeln!(
+        s,
+        "final orbit   {:.1} km, e = {:.4}, i = {:.3}°",
+        r.final_altitude_km, r.final_eccentricity, r.final_inclination_deg
+    );
+    let _ = writeln!(s, "replans       {}  (planner {:.1} s, total {:.1} s)", r.replans, r.planner_time_s, r.wall_time_s);
+    let _ = writeln!(
+        s,
+        "\n{:<12} {:>10} {:>10} {:>11} {:>11} {:>10} {:>9}",
+        "satellite", "Δθ_f° tgt", "Δθ_f°", "ΔΩ_f° tgt", "ΔΩ_f°", "Δa [m]", "dist km"
+    );
+    for p in &r.pairs {
+        let _ = writeln!(
+            s,
+            "{:<12} {:>10.3} {:>10.3} {:>11.4} {:>11.4} {:>10.1} {:>9.1}",
+            p.satellite,
+            p.target_dtheta_deg,
+            p.final_dtheta_deg,
+            p.target_draan_deg,
+            p.final_draan_deg,
+            p.final_da_m,
+            p.spherical_distance_km
+        );
+    }
+    s
+}
+
+fn write_outputs(dir: &Path, v: &ValidScenario, r: &SimulationResult) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(|e| CliError::new("io_error", format!("cannot create {}: {e}", dir.display())))?;
+    let days = |t: f64| t / SECONDS_PER_DAY;
+    let mut a = String::from("t_days");
+    for name in &v.names {
+        let _ = write!(a, ",{name}_mean_a_km");
+    }
+    a.push('\n');
+    let mut pairs = String::from("t_days,satellite,dtheta_deg,draan_deg,da_m\n");
+    for s in &r.samples {
+        let _ = write!(a, "{:.6}", days(s.t_s));
+        for m in &s.mean_a_m {
+            let _ = write!(a, ",{:.6}", m / 1e3);
+        }
+        a.push('\n');
+        for j in 0..s.dtheta_rad.len() {
+            let _ = writeln!(
+                pairs,
+                "{:.6},{},{:.9},{:.9},{:.3}",
+                days(s.t_s),
+                v.names[j + 1],
+                s.dtheta_rad[j].to_degrees(),
+                s.draan_rad[j].to_degrees(),
+                s.da_m[j]
+            );
+        }
+    }
+    let mut u = String::from("orbit,satellite,u\n");
+    for (p, us) in r.u_per_orbit.iter().enumerate() {
+        for (k, val) in us.iter().enumerate() {
+            let _ = writeln!(u, "{k},{},{val:.6}", v.names[p]);
+        }
+    }
+    write_file(&dir.join("mean_a.csv"), &a)?;
+    write_file(&dir.join("pairs.csv"), &pairs)?;
+    write_file(&dir.join("controls.csv"), &u)?;
+
+    let series_of = |f: &dyn Fn(&flight_dynamics::simulation::Sample, usize) -> f64, count: usize, names: &[String]| {
+        (0..count)
+            .map(|j| Series {
+                label: names[j].clone(),
+                points: r.samples.iter().map(|s| (days(s.t_s), f(s, j))).collect(),
+            })
+            .collect::<Vec<_>>()
+    };
+    let members: Vec<String> = v.names[1..].iter().map(|n| format!("{} − {}", v.names[0], n)).collect();
+    let n_pairs = members.len();
+    let alt = series_of(&|s, p| (s.mean_a_m[p] - flight_dynamics::constants::R_EARTH_M) / 1e3, v.names.len(), &v.names);
+    let dth = series_of(&|s, j| s.dtheta_rad[j].to_degrees(), n_pairs, &members);
+    let dom = series_of(&|s, j| s.draan_rad[j].to_degrees(), n_pairs, &members);
+    let da = series_of(&|s, j| s.da_m[j] / 1e3, n_pairs, &members);
+    let controls: Vec<Series> = r
+        .u_per_orbit
+        .iter()
+        .zip(&v.names)
+        .map(|(us, name)| Series {
+            label: name.clone(),
+            points: us.iter().enumerate().map(|(k, u)| (k as f64, *u)).collect(),
+        })
+        .collect();
+    let figs = [
+        ("altitude.svg", line_chart(&format!("{}: mean altitude", v.name), "time [days]", "mean altitude a − R_E [km]", &alt)),
+        ("dtheta.svg", line_chart(&format!("{}: Δθ (unwrapped)", v.name), "time [days]", "Δθ [deg]", &dth)),
+        ("draan.svg", line_chart(&format!("{}: ΔΩ", v.name), "time [days]", "ΔΩ [deg]", &dom)),
+        ("da.svg", line_chart(&format!("{}: Δa", v.name), "time [days]", "Δa [km]", &da)),
+        ("controls.svg", line_chart(&format!("{}: drag ratio flown", v.name), "orbit", "u", &controls)),
+    ];
+    for (name, svg) in figs {
+        write_file(&dir.join(name), &svg)?;
+    }
+    Ok(())
+}
