@@ -4,8 +4,21 @@ use thiserror::Error;
 
 /// An atmospheric density model, as a function of altitude above the reference ellipsoid or sphere.
 pub trait Atmosphere: Send + Sync + std::fmt::Debug {
-    /// Mass density ρ [kg/m³] at `altitude_m` [m].
+    /// Mass density ρ [kg/m³] at `altitude_m` [m]: the model's static (or globally averaged)
+    /// profile, which the planner linearizes about.
     fn density_kg_m3(&self, altitude_m: f64) -> Result<f64, AtmosphereError>;
+
+    /// Mass density at an inertial position [m] with geodetic altitude `altitude_m` at `mjd_tt`
+    /// (Terrestrial Time). Models without local-time structure use the static profile.
+    fn density_at_kg_m3(
+        &self,
+        position_m: &[f64; 3],
+        altitude_m: f64,
+        mjd_tt: f64,
+    ) -> Result<f64, AtmosphereError> {
+        let _ = (position_m, mjd_tt);
+        self.density_kg_m3(altitude_m)
+    }
 }
 
 /// Errors from an atmosphere model.
@@ -125,6 +138,132 @@ impl Atmosphere for ExponentialAtmosphere {
     }
 }
 
+/// Harris–Priester heights [km] and minimum / maximum (antapex / apex of the diurnal bulge)
+/// densities [g/km³] for mean solar activity: Montenbruck & Gill, *Satellite Orbits* (2000),
+/// Table 3.8.
+const HARRIS_PRIESTER: [(f64, f64, f64); 50] = [
+    (100.0, 4.974e5, 4.974e5),
+    (120.0, 2.490e4, 2.490e4),
+    (130.0, 8.377e3, 8.710e3),
+    (140.0, 3.899e3, 4.059e3),
+    (150.0, 2.122e3, 2.215e3),
+    (160.0, 1.263e3, 1.344e3),
+    (170.0, 8.008e2, 8.758e2),
+    (180.0, 5.283e2, 6.010e2),
+    (190.0, 3.617e2, 4.297e2),
+    (200.0, 2.557e2, 3.162e2),
+    (210.0, 1.839e2, 2.396e2),
+    (220.0, 1.341e2, 1.853e2),
+    (230.0, 9.949e1, 1.455e2),
+    (240.0, 7.488e1, 1.157e2),
+    (250.0, 5.709e1, 9.308e1),
+    (260.0, 4.403e1, 7.555e1),
+    (270.0, 3.430e1, 6.182e1),
+    (280.0, 2.697e1, 5.095e1),
+    (290.0, 2.139e1, 4.226e1),
+    (300.0, 1.708e1, 3.526e1),
+    (320.0, 1.099e1, 2.511e1),
+    (340.0, 7.214e0, 1.819e1),
+    (360.0, 4.824e0, 1.337e1),
+    (380.0, 3.274e0, 9.955e0),
+    (400.0, 2.249e0, 7.492e0),
+    (420.0, 1.558e0, 5.684e0),
+    (440.0, 1.091e0, 4.355e0),
+    (460.0, 7.701e-1, 3.362e0),
+    (480.0, 5.474e-1, 2.612e0),
+    (500.0, 3.916e-1, 2.042e0),
+    (520.0, 2.819e-1, 1.605e0),
+    (540.0, 2.042e-1, 1.267e0),
+    (560.0, 1.488e-1, 1.005e0),
+    (580.0, 1.092e-1, 7.997e-1),
+    (600.0, 8.070e-2, 6.390e-1),
+    (620.0, 6.012e-2, 5.123e-1),
+    (640.0, 4.519e-2, 4.121e-1),
+    (660.0, 3.430e-2, 3.325e-1),
+    (680.0, 2.632e-2, 2.691e-1),
+    (700.0, 2.043e-2, 2.185e-1),
+    (720.0, 1.607e-2, 1.779e-1),
+    (740.0, 1.281e-2, 1.452e-1),
+    (760.0, 1.036e-2, 1.190e-1),
+    (780.0, 8.496e-3, 9.776e-2),
+    (800.0, 7.069e-3, 8.059e-2),
+    (840.0, 4.680e-3, 5.741e-2),
+    (880.0, 3.200e-3, 4.210e-2),
+    (920.0, 2.210e-3, 3.130e-2),
+    (960.0, 1.560e-3, 2.360e-2),
+    (1000.0, 1.150e-3, 1.810e-2),
+];
+
+/// The modified Harris–Priester model (Montenbruck & Gill §3.5.2): exponential interpolation
+/// between a night-side minimum and a day-side maximum profile, weighted by cos^n(ψ/2), ψ the angle
+/// between the satellite and the apex of the diurnal bulge, which lags the Sun by 30° in right
+/// ascension. n = 2 suits low inclinations, 6 polar orbits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HarrisPriester {
+    /// Exponent n of cos^n(ψ/2).
+    pub exponent: f64,
+}
+
+impl HarrisPriester {
+    /// Right-ascension lag of the bulge apex behind the Sun [rad] (30°).
+    pub const LAG_RAD: f64 = std::f64::consts::PI / 6.0;
+
+    /// The exponent Montenbruck & Gill suggest for an inclination: 2 (low) to 6 (polar), linear in
+    /// between.
+    #[must_use]
+    pub fn for_inclination(inclination_rad: f64) -> Self {
+        let s = inclination_rad.sin().abs();
+        Self {
+            exponent: 2.0 + 4.0 * s * s,
+        }
+    }
+
+    fn profiles(altitude_m: f64) -> Result<(f64, f64), AtmosphereError> {
+        let h = altitude_m / 1e3;
+        let (lo, hi) = (HARRIS_PRIESTER[0].0, HARRIS_PRIESTER[49].0);
+        if !(h >= lo && h <= hi) {
+            return Err(AtmosphereError::OutOfRange {
+                altitude_km: h,
+                min_km: lo,
+                max_km: hi,
+            });
+        }
+        let i = HARRIS_PRIESTER.partition_point(|row| row.0 <= h).clamp(1, 49) - 1;
+        let (h0, mn0, mx0) = HARRIS_PRIESTER[i];
+        let (h1, mn1, mx1) = HARRIS_PRIESTER[i + 1];
+        let f = (h - h0) / (h1 - h0);
+        // Exponential interpolation; g/km³ = 1e-12 kg/m³.
+        let interp = |a: f64, b: f64| a * (b / a).powf(f) * 1e-12;
+        Ok((interp(mn0, mn1), interp(mx0, mx1)))
+    }
+}
+
+impl Atmosphere for HarrisPriester {
+    /// The profile averaged over directions: ⟨cos^n(ψ/2)⟩ over the sphere is 1/(n/2 + 1).
+    fn density_kg_m3(&self, altitude_m: f64) -> Result<f64, AtmosphereError> {
+        let (mn, mx) = Self::profiles(altitude_m)?;
+        Ok(mn + (mx - mn) / (self.exponent / 2.0 + 1.0))
+    }
+
+    fn density_at_kg_m3(
+        &self,
+        position_m: &[f64; 3],
+        altitude_m: f64,
+        mjd_tt: f64,
+    ) -> Result<f64, AtmosphereError> {
+        let (mn, mx) = Self::profiles(altitude_m)?;
+        let sun = crate::sun::sun_position_m(mjd_tt);
+        let rs = (sun[0] * sun[0] + sun[1] * sun[1] + sun[2] * sun[2]).sqrt();
+        let ra = sun[1].atan2(sun[0]) + Self::LAG_RAD;
+        let dec = (sun[2] / rs).asin();
+        let apex = [dec.cos() * ra.cos(), dec.cos() * ra.sin(), dec.sin()];
+        let r = (position_m[0].powi(2) + position_m[1].powi(2) + position_m[2].powi(2)).sqrt();
+        let cos_psi = (position_m[0] * apex[0] + position_m[1] * apex[1] + position_m[2] * apex[2]) / r;
+        let c2 = (0.5 + 0.5 * cos_psi).max(0.0); // cos²(ψ/2)
+        Ok(mn + (mx - mn) * c2.powf(self.exponent / 2.0))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,6 +283,26 @@ mod tests {
         // Hand evaluation of Vallado's formula: 3.725e-12 · exp(−40/58.515) = 1.8804e-12 kg/m³.
         let rho = ExponentialAtmosphere::vallado().density_kg_m3(440e3).unwrap();
         assert!((rho / 1.8804e-12 - 1.0).abs() < 1e-4, "{rho}");
+    }
+
+    #[test]
+    fn val_harris_priester_at_table_heights_spans_its_min_and_max() {
+        // Montenbruck & Gill Table 3.8 at 400 km: 2.249 / 7.492 g/km³. At the bulge apex the
+        // density is the maximum, at the antapex the minimum (cos(ψ/2) = 1, 0).
+        let hp = HarrisPriester { exponent: 2.0 };
+        let mjd = crate::sun::parse_utc_mjd("2025-03-20T09:01:00Z").unwrap();
+        let sun = crate::sun::sun_position_m(mjd);
+        let ra = sun[1].atan2(sun[0]) + HarrisPriester::LAG_RAD;
+        let r = crate::constants::R_EARTH_M + 400e3;
+        let apex = [r * ra.cos(), r * ra.sin(), 0.0];
+        let anti = [-apex[0], -apex[1], 0.0];
+        let max = hp.density_at_kg_m3(&apex, 400e3, mjd).unwrap();
+        let min = hp.density_at_kg_m3(&anti, 400e3, mjd).unwrap();
+        assert!((max / 7.492e-12 - 1.0).abs() < 1e-3, "{max}");
+        assert!((min / 2.249e-12 - 1.0).abs() < 1e-3, "{min}");
+        // Exponential interpolation halfway: the geometric mean of the bracketing rows.
+        let mid = HarrisPriester::profiles(410e3).unwrap().0;
+        assert!((mid / (2.249e-12_f64 * 1.558e-12).sqrt() - 1.0).abs() < 1e-9);
     }
 
     #[test]

@@ -121,8 +121,9 @@ pub fn drag_acceleration(
     drag_area_per_mass_m2_kg: f64,
     r: &[f64; 3],
     v: &[f64; 3],
+    mjd_tt: f64,
 ) -> Result<[f64; 3], AtmosphereError> {
-    let rho = atmosphere.density_kg_m3(geodetic_altitude_m(r))? * density_scale;
+    let rho = atmosphere.density_at_kg_m3(r, geodetic_altitude_m(r), mjd_tt)? * density_scale;
     let vr = velocity_relative_to_atmosphere(r, v);
     let k = -0.5 * rho * drag_area_per_mass_m2_kg * norm(&vr);
     Ok([k * vr[0], k * vr[1], k * vr[2]])
@@ -149,7 +150,10 @@ mod tests {
             rm[d] -= 10.0;
             let num = (pert_pot(&rp) - pert_pot(&rm)) / 20.0;
             let pert = a[d] - pm[d];
-            assert!((num - pert).abs() < 1e-7 * pert.abs(), "axis {d}: {num} vs {pert}");
+            assert!(
+                (num - pert).abs() < 1e-7 * pert.abs(),
+                "axis {d}: {num} vs {pert}"
+            );
         }
     }
 

@@ -20,6 +20,7 @@ pub mod planner;
 pub mod propagator;
 pub mod simulation;
 pub mod spacecraft;
+pub mod sun;
 
 pub use atmosphere::{Atmosphere, AtmosphereError, ExponentialAtmosphere};
 pub use feasibility::{MinimumManeuver, delta_raan_limit_rad, minimum_maneuver, nearest_l};

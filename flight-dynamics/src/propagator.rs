@@ -62,6 +62,8 @@ pub struct DragModel {
     pub atmosphere: Arc<dyn Atmosphere>,
     /// Density scale factor (true / model).
     pub density_scale: DensityScale,
+    /// Epoch of t = 0 as a Modified Julian Date in TT (for the Sun, in local-time models).
+    pub epoch_mjd_tt: f64,
 }
 
 /// The force model: gravity and, optionally, drag.
@@ -143,7 +145,14 @@ impl Propagator {
             let v = [y[3], y[4], y[5]];
             let mut a = forces.gravity.acceleration(&r);
             if let Some(d) = &forces.drag {
-                match drag_acceleration(d.atmosphere.as_ref(), d.density_scale.at(t), bc, &r, &v) {
+                match drag_acceleration(
+                    d.atmosphere.as_ref(),
+                    d.density_scale.at(t),
+                    bc,
+                    &r,
+                    &v,
+                    d.epoch_mjd_tt + t / 86_400.0,
+                ) {
                     Ok(ad) => {
                         for k in 0..3 {
                             a[k] += ad[k];

@@ -87,6 +87,8 @@ pub struct SimulationConfig {
     pub time_grid: TimeGrid,
     /// Atmosphere of the truth and of the controller's model.
     pub atmosphere: Arc<dyn Atmosphere>,
+    /// Deployment epoch, Modified Julian Date (UTC).
+    pub epoch_mjd_utc: f64,
     /// True density / model density.
     pub density_scale: DensityScale,
     /// Noise on the measured states.
@@ -222,17 +224,27 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
     let wall = Instant::now();
     let n = cfg.targets.len() + 1;
     if n < 2 {
-        return Err(SimulationError::Config { field: "satellites", reason: "at least 2 satellites".into() });
+        return Err(SimulationError::Config {
+            field: "satellites",
+            reason: "at least 2 satellites".into(),
+        });
     }
     if cfg.replan_every_orbits == 0 {
-        return Err(SimulationError::Config { field: "replan_every_orbits", reason: "must be at least 1".into() });
+        return Err(SimulationError::Config {
+            field: "replan_every_orbits",
+            reason: "must be at least 1".into(),
+        });
     }
     let sc = cfg.spacecraft;
     let high = sc.drag_area_per_mass_m2_kg();
     let low = high * sc.u_min() / sc.u_max();
     let forces = ForceModel {
         gravity: ZonalGravity::j2_to_j6(),
-        drag: Some(DragModel { atmosphere: cfg.atmosphere.clone(), density_scale: cfg.density_scale }),
+        drag: Some(DragModel {
+            atmosphere: cfg.atmosphere.clone(),
+            density_scale: cfg.density_scale,
+            epoch_mjd_tt: cfg.epoch_mjd_utc + crate::sun::TT_MINUS_UTC_S / 86_400.0,
+        }),
     };
     let mut props: Vec<Propagator> = (0..n)
         .map(|_| Propagator::new(forces.clone(), cfg.integrator, high, low))
@@ -273,7 +285,10 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
                 }
             }
             means.push(
-                mean_elements(&m, &avg).map_err(|source| SimulationError::Propagation { t_days: t / 86_400.0, source })?,
+                mean_elements(&m, &avg).map_err(|source| SimulationError::Propagation {
+                    t_days: t / 86_400.0,
+                    source,
+                })?,
             );
         }
         let chief = means[0];
@@ -295,13 +310,22 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
             sample.dtheta_rad.push(dtheta);
             sample.draan_rad.push(draan);
             sample.da_m.push(da);
-            rel.push(RelativeState { dtheta_rad: dtheta, da_m: da, draan_rad: draan });
+            rel.push(RelativeState {
+                dtheta_rad: dtheta,
+                da_m: da,
+                draan_rad: draan,
+            });
         }
         let on_target = rel.iter().zip(&cfg.targets).all(|(r, tg)| {
-            r.da_m.abs() < settle.da_tolerance_m && (r.dtheta_rad - tg.unwrapped_rad()).abs() < settle.dtheta_tolerance_rad
+            r.da_m.abs() < settle.da_tolerance_m
+                && (r.dtheta_rad - tg.unwrapped_rad()).abs() < settle.dtheta_tolerance_rad
         });
         samples.push(sample);
-        settled_since = if on_target { settled_since.or(Some((orbit, t))) } else { None };
+        settled_since = if on_target {
+            settled_since.or(Some((orbit, t)))
+        } else {
+            None
+        };
         if let Some((o, ts)) = settled_since
             && orbit - o >= settle.window_orbits
         {
@@ -315,8 +339,16 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
         let reference = ReferenceOrbit::from_altitude(chief.a_m - R_EARTH_M, chief.i_rad)?;
         let coefficients = LinearCoefficients::new(&reference, &sc, cfg.atmosphere.as_ref())?;
         let ramp = (coefficients.k3_m_per_s * coefficients.period_s).abs() * (sc.u_max() - sc.u_min());
-        let need = rel.iter().map(|r| (r.da_m.abs() / ramp).ceil() as usize).max().unwrap_or(0);
-        let remaining = cfg.horizon_orbits.saturating_sub(orbit).max(need + 2 * cfg.replan_every_orbits).max(10);
+        let need = rel
+            .iter()
+            .map(|r| (r.da_m.abs() / ramp).ceil() as usize)
+            .max()
+            .unwrap_or(0);
+        let remaining = cfg
+            .horizon_orbits
+            .saturating_sub(orbit)
+            .max(need + 2 * cfg.replan_every_orbits)
+            .max(10);
         let request = PlanRequest {
             orbit: reference,
             coefficients,
@@ -330,8 +362,14 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
             targets: cfg.targets.clone(),
             initial: rel,
         };
-        let options = PlanOptions { time_grid: cfg.time_grid, enforce_minimum_horizon: false };
-        let plan_err = |source| SimulationError::Plan { t_days: t / 86_400.0, source };
+        let options = PlanOptions {
+            time_grid: cfg.time_grid,
+            enforce_minimum_horizon: false,
+        };
+        let plan_err = |source| SimulationError::Plan {
+            t_days: t / 86_400.0,
+            source,
+        };
         let t_plan = Instant::now();
         let plan = FormationProblem::with_options(request, options)
             .and_then(|p| p.solve(&replan_settings))
@@ -358,7 +396,10 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
                 };
                 states[p] = props[p]
                     .propagate_schedule(&states[p], t, t + period, initial, &switches)
-                    .map_err(|source| SimulationError::Propagation { t_days: t / 86_400.0, source })?;
+                    .map_err(|source| SimulationError::Propagation {
+                        t_days: t / 86_400.0,
+                        source,
+                    })?;
             }
             t += period;
             orbit += 1;

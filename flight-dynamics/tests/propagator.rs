@@ -115,6 +115,7 @@ fn val_drag_decay_of_mean_a_matches_the_gauss_equation() {
             drag: Some(DragModel {
                 atmosphere: atm.clone(),
                 density_scale: DensityScale::Constant(1.0),
+                epoch_mjd_tt: 60_000.0,
             }),
         };
         let mut prop = Propagator::new(forces, IntegratorSettings::default(), b, b * sc.u_min()).unwrap();
@@ -186,6 +187,7 @@ fn val_attitude_switches_are_flown_at_their_exact_times() {
         drag: Some(DragModel {
             atmosphere: atm,
             density_scale: DensityScale::Constant(1.0),
+            epoch_mjd_tt: 60_000.0,
         }),
     };
     let mut prop = Propagator::new(forces, tight(), b, 0.2 * b).unwrap();
@@ -273,4 +275,70 @@ fn val_mean_elements_are_invariant_along_a_zonal_orbit() {
     // The osculating a swings by kilometres over an orbit (paper/issue): ~ (3/2) J2 R²/a sin² i.
     let osc = KeplerianElements::from_cartesian(&s0).a_m;
     assert!((osc - m0.a_m).abs() < 10e3);
+}
+
+#[test]
+fn val_mean_elements_agree_with_basilisk_brouwer_lyddane() {
+    // Reference: Basilisk 2.12.1 clMeanOscMap (first-order Brouwer–Lyddane J2, Schaub & Junkins
+    // App. F), our R and J2 (scripts/mean_elements_reference.py, cross-checked with brahe). The two
+    // definitions agree to first order in J2 and differ at O(J2²) and by J3..J6 short-period terms,
+    // which the first-order theory itself scatters by 25–54 m in a over a day. Tolerances: 80 m in
+    // a, 2e-4 in e, 2e-3° in i, 5e-3° in Ω, 0.02° in θ (θ = ω̄ + M̄ there; the time average of the
+    // osculating ω + ν equals it, since ν − M averages to zero over the orbit).
+    let path = format!(
+        "{}/tests/data/propagator/mean_elements_reference.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let avg = AveragingSettings::default();
+    let wrap = |d: f64| (d + 180.0).rem_euclid(360.0) - 180.0;
+    for (case, c) in v["cases"].as_object().unwrap() {
+        for ep in c["epochs"].as_array().unwrap() {
+            let s: Vec<f64> = ep["state_osc"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            let state = CartesianState {
+                r_m: [s[0], s[1], s[2]],
+                v_m_s: [s[3], s[4], s[5]],
+            };
+            let m = mean_elements(&state, &avg).unwrap();
+            let g = |k: &str| ep[k].as_f64().unwrap();
+            let t = g("t_s");
+            eprintln!(
+                "{case} t={t}: Δa {:.2} m, Δe {:.2e}, Δi {:.2e}°, ΔΩ {:.2e}°, Δθ {:.2e}°",
+                m.a_m - g("a_m"),
+                m.e - g("e"),
+                m.i_rad.to_degrees() - g("i_deg"),
+                wrap(m.raan_rad.to_degrees() - g("raan_deg")),
+                wrap(m.theta_rad.to_degrees() - g("arglat_deg"))
+            );
+            assert!(
+                (m.a_m - g("a_m")).abs() < 80.0,
+                "{case} t={t}: a {} vs {}",
+                m.a_m,
+                g("a_m")
+            );
+            assert!(
+                (m.e - g("e")).abs() < 2e-4,
+                "{case} t={t}: e {} vs {}",
+                m.e,
+                g("e")
+            );
+            assert!(
+                (m.i_rad.to_degrees() - g("i_deg")).abs() < 2e-3,
+                "{case} t={t}: i"
+            );
+            assert!(
+                wrap(m.raan_rad.to_degrees() - g("raan_deg")).abs() < 5e-3,
+                "{case} t={t}: raan"
+            );
+            assert!(
+                wrap(m.theta_rad.to_degrees() - g("arglat_deg")).abs() < 0.02,
+                "{case} t={t}: arglat"
+            );
+        }
+    }
 }

@@ -128,8 +128,12 @@ impl From<PlanError> for CliError {
 }
 
 pub fn read_scenario(path: &Path) -> Result<Scenario, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::new("io_error", format!("cannot read scenario {}: {e}", path.display())))?;
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CliError::new(
+            "io_error",
+            format!("cannot read scenario {}: {e}", path.display()),
+        )
+    })?;
     Scenario::from_toml(&text).map_err(|e| CliError::new("invalid_input", format!("{}: {e}", path.display())))
 }
 

@@ -6,10 +6,13 @@ use thiserror::Error;
 
 use std::sync::Arc;
 
+use flight_dynamics::Atmosphere;
+use flight_dynamics::atmosphere::HarrisPriester;
 use flight_dynamics::integrator::IntegratorSettings;
 use flight_dynamics::planner::{PlanRequest, RelativeState, Target, TimeGrid};
 use flight_dynamics::propagator::DensityScale;
 use flight_dynamics::simulation::{MeasurementNoise, SettleCriteria, SimulationConfig, deployment};
+use flight_dynamics::sun::parse_utc_mjd;
 use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 
 /// A scenario as written in TOML (km and degrees, as analysts write them).
@@ -92,9 +95,21 @@ pub struct SimulationSection {
     /// Re-plan time grid: "graded" (default) or "uniform" (the canonical LP at every re-plan).
     #[serde(default)]
     pub grid: Option<String>,
-    /// True density / model density (constant).
+    /// True density / model density (constant, or the mean of a sinusoid).
     #[serde(default)]
     pub density_scale: Option<f64>,
+    /// Amplitude of a sinusoidal density scale (true / model), 0 for constant.
+    #[serde(default)]
+    pub density_scale_amplitude: Option<f64>,
+    /// Period of the sinusoidal density scale [days].
+    #[serde(default)]
+    pub density_scale_period_days: Option<f64>,
+    /// Atmosphere of the truth and the controller: "vallado" (default) or "harris-priester".
+    #[serde(default)]
+    pub atmosphere: Option<String>,
+    /// Deployment epoch, ISO 8601 UTC (for the Sun in Harris–Priester). Default 2025-01-01T00:00:00Z.
+    #[serde(default)]
+    pub start_utc: Option<String>,
     /// 1-σ GPS-like position noise per axis [m].
     #[serde(default)]
     pub position_noise_m: Option<f64>,
@@ -153,7 +168,11 @@ pub enum ScenarioError {
 
 fn positive_or(name: &'static str, v: Option<f64>, default: f64) -> Result<f64, ScenarioError> {
     let v = v.unwrap_or(default);
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(field(name, format!("must be a positive number, got {v}"))) }
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(field(name, format!("must be a positive number, got {v}")))
+    }
 }
 
 fn field(field: impl Into<String>, reason: impl Into<String>) -> ScenarioError {
@@ -288,23 +307,83 @@ impl Scenario {
             .as_ref()
             .ok_or_else(|| field("simulation", "the scenario has no [simulation] table"))?;
         if sim.replan_every_orbits < 1 {
-            return Err(field("simulation.replan_every_orbits", format!("must be an integer ≥ 1, got {}", sim.replan_every_orbits)));
+            return Err(field(
+                "simulation.replan_every_orbits",
+                format!("must be an integer ≥ 1, got {}", sim.replan_every_orbits),
+            ));
         }
         if !(sim.eccentricity.is_finite() && (0.0..0.1).contains(&sim.eccentricity)) {
-            return Err(field("simulation.eccentricity", format!("must be within [0, 0.1), got {}", sim.eccentricity)));
+            return Err(field(
+                "simulation.eccentricity",
+                format!("must be within [0, 0.1), got {}", sim.eccentricity),
+            ));
         }
         let time_grid = match sim.grid.as_deref().unwrap_or("graded") {
-            "graded" => TimeGrid::Graded { fine_orbits: 24, block_steps: 8, max_step_orbits: 32 },
+            "graded" => TimeGrid::Graded {
+                fine_orbits: 24,
+                block_steps: 8,
+                max_step_orbits: 32,
+            },
             "uniform" => TimeGrid::Uniform,
-            other => return Err(field("simulation.grid", format!("must be \"graded\" or \"uniform\", got {other:?}"))),
+            other => {
+                return Err(field(
+                    "simulation.grid",
+                    format!("must be \"graded\" or \"uniform\", got {other:?}"),
+                ));
+            }
         };
         let scale = sim.density_scale.unwrap_or(1.0);
         if !(scale.is_finite() && scale > 0.0) {
-            return Err(field("simulation.density_scale", format!("must be a positive number, got {scale}")));
+            return Err(field(
+                "simulation.density_scale",
+                format!("must be a positive number, got {scale}"),
+            ));
         }
+        let amplitude = sim.density_scale_amplitude.unwrap_or(0.0);
+        if !(amplitude.is_finite() && amplitude >= 0.0 && amplitude < scale) {
+            return Err(field(
+                "simulation.density_scale_amplitude",
+                format!("must be within [0, density_scale), got {amplitude}"),
+            ));
+        }
+        let density_scale = if amplitude > 0.0 {
+            let period_days = sim.density_scale_period_days.unwrap_or(27.0);
+            if !(period_days.is_finite() && period_days > 0.0) {
+                return Err(field(
+                    "simulation.density_scale_period_days",
+                    format!("must be positive, got {period_days}"),
+                ));
+            }
+            DensityScale::Sinusoidal {
+                mean: scale,
+                amplitude,
+                period_s: period_days * 86_400.0,
+                phase_rad: 0.0,
+            }
+        } else {
+            DensityScale::Constant(scale)
+        };
+        let atmosphere: Arc<dyn Atmosphere> = match sim.atmosphere.as_deref().unwrap_or("vallado") {
+            "vallado" => Arc::new(ExponentialAtmosphere::vallado()),
+            "harris-priester" => Arc::new(HarrisPriester::for_inclination(
+                valid.request.orbit.inclination_rad(),
+            )),
+            other => {
+                return Err(field(
+                    "simulation.atmosphere",
+                    format!("must be \"vallado\" or \"harris-priester\", got {other:?}"),
+                ));
+            }
+        };
+        let epoch_mjd_utc = parse_utc_mjd(sim.start_utc.as_deref().unwrap_or("2025-01-01T00:00:00Z"))
+            .map_err(|e| field("simulation.start_utc", e))?;
         let nonneg = |name: &'static str, v: Option<f64>| -> Result<f64, ScenarioError> {
             let v = v.unwrap_or(0.0);
-            if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(field(name, format!("must be ≥ 0, got {v}"))) }
+            if v.is_finite() && v >= 0.0 {
+                Ok(v)
+            } else {
+                Err(field(name, format!("must be ≥ 0, got {v}")))
+            }
         };
         let pos = nonneg("simulation.position_noise_m", sim.position_noise_m)?;
         let vel = nonneg("simulation.velocity_noise_m_s", sim.velocity_noise_m_s)?;
@@ -316,7 +395,10 @@ impl Scenario {
         let defaults = SettleCriteria::default();
         let window = sim.settle_window_orbits.unwrap_or(defaults.window_orbits as i64);
         if window < 1 {
-            return Err(field("simulation.settle_window_orbits", format!("must be ≥ 1, got {window}")));
+            return Err(field(
+                "simulation.settle_window_orbits",
+                format!("must be ≥ 1, got {window}"),
+            ));
         }
         let settle = SettleCriteria {
             da_tolerance_m: positive_or("simulation.settle_da_m", sim.settle_da_m, defaults.da_tolerance_m)?,
@@ -328,9 +410,14 @@ impl Scenario {
             .to_radians(),
             window_orbits: window as usize,
         };
-        let overrun = sim.overrun_orbits.unwrap_or(valid.request.horizon_orbits as i64 / 2);
+        let overrun = sim
+            .overrun_orbits
+            .unwrap_or(valid.request.horizon_orbits as i64 / 2);
         if overrun < 0 {
-            return Err(field("simulation.overrun_orbits", format!("must be ≥ 0, got {overrun}")));
+            return Err(field(
+                "simulation.overrun_orbits",
+                format!("must be ≥ 0, got {overrun}"),
+            ));
         }
         let r = &valid.request;
         let cfg = SimulationConfig {
@@ -343,12 +430,17 @@ impl Scenario {
             horizon_orbits: r.horizon_orbits,
             replan_every_orbits: sim.replan_every_orbits as usize,
             time_grid,
-            atmosphere: Arc::new(ExponentialAtmosphere::vallado()),
-            density_scale: DensityScale::Constant(scale),
+            atmosphere,
+            epoch_mjd_utc,
+            density_scale,
             noise,
             settle,
             overrun_orbits: overrun as usize,
-            integrator: IntegratorSettings { rel_tol: 1e-10, abs_tol_m: 1e-3, ..IntegratorSettings::default() },
+            integrator: IntegratorSettings {
+                rel_tol: 1e-10,
+                abs_tol_m: 1e-3,
+                ..IntegratorSettings::default()
+            },
         };
         Ok((valid, cfg))
     }

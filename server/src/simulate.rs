@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::planner::{FormationProblem, PlannerSettings};
-use flight_dynamics::simulation::{SimulationResult, StopReason, simulate as run_closed_loop, spherical_distance_m};
+use flight_dynamics::simulation::{
+    SimulationResult, StopReason, simulate as run_closed_loop, spherical_distance_m,
+};
 
 use crate::cli::{CliError, read_scenario, write_file};
 use crate::plots::{Series, line_chart};
@@ -74,7 +76,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         let plan = FormationProblem::new(valid.request.clone())
             .and_then(|p| p.solve(&PlannerSettings::default()))
             .map_err(|e| CliError::new(e.kind(), format!("open-loop plan: {e}")))?;
-        plan.maneuver_orbits.map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
+        plan.maneuver_orbits
+            .map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
     };
     let result = run_closed_loop(&cfg).map_err(|e| CliError::new("simulation_failed", e.to_string()))?;
     let report = report(&valid, &result, open_loop);
@@ -82,7 +85,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         write_outputs(dir, &valid, &result)?;
     }
     if args.json {
-        let mut s = serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
+        let mut s =
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
         s.push('\n');
         return Ok(s);
     }
@@ -98,7 +102,8 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
         .iter()
         .enumerate()
         .map(|(j, t)| {
-            let (dth, dom, da) = last.map_or((0.0, 0.0, 0.0), |s| (s.dtheta_rad[j], s.draan_rad[j], s.da_m[j]));
+            let (dth, dom, da) =
+                last.map_or((0.0, 0.0, 0.0), |s| (s.dtheta_rad[j], s.draan_rad[j], s.da_m[j]));
             PairOut {
                 satellite: valid.names[j + 1].clone(),
                 target_dtheta_deg: wrap_deg(t.dtheta_f_rad.to_degrees()),
@@ -137,14 +142,19 @@ fn table(r: &SimulateReport) -> String {
         "t_f           {:.1} days = {:.2} months (open-loop LP: {})",
         r.t_f_days,
         r.t_f_months,
-        r.open_loop_maneuver_days.map_or_else(|| "—".to_owned(), |d| format!("{d:.1} days"))
+        r.open_loop_maneuver_days
+            .map_or_else(|| "—".to_owned(), |d| format!("{d:.1} days"))
     );
     let _ = writeln!(
         s,
         "final orbit   {:.1} km, e = {:.4}, i = {:.3}°",
         r.final_altitude_km, r.final_eccentricity, r.final_inclination_deg
     );
-    let _ = writeln!(s, "replans       {}  (planner {:.1} s, total {:.1} s)", r.replans, r.planner_time_s, r.wall_time_s);
+    let _ = writeln!(
+        s,
+        "replans       {}  (planner {:.1} s, total {:.1} s)",
+        r.replans, r.planner_time_s, r.wall_time_s
+    );
     let _ = writeln!(
         s,
         "\n{:<12} {:>10} {:>10} {:>11} {:>11} {:>10} {:>9}",
@@ -167,7 +177,8 @@ fn table(r: &SimulateReport) -> String {
 }
 
 fn write_outputs(dir: &Path, v: &ValidScenario, r: &SimulationResult) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|e| CliError::new("io_error", format!("cannot create {}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::new("io_error", format!("cannot create {}: {e}", dir.display())))?;
     let days = |t: f64| t / SECONDS_PER_DAY;
     let mut a = String::from("t_days");
     for name in &v.names {
@@ -203,17 +214,25 @@ fn write_outputs(dir: &Path, v: &ValidScenario, r: &SimulationResult) -> Result<
     write_file(&dir.join("pairs.csv"), &pairs)?;
     write_file(&dir.join("controls.csv"), &u)?;
 
-    let series_of = |f: &dyn Fn(&flight_dynamics::simulation::Sample, usize) -> f64, count: usize, names: &[String]| {
-        (0..count)
-            .map(|j| Series {
-                label: names[j].clone(),
-                points: r.samples.iter().map(|s| (days(s.t_s), f(s, j))).collect(),
-            })
-            .collect::<Vec<_>>()
-    };
-    let members: Vec<String> = v.names[1..].iter().map(|n| format!("{} − {}", v.names[0], n)).collect();
+    let series_of =
+        |f: &dyn Fn(&flight_dynamics::simulation::Sample, usize) -> f64, count: usize, names: &[String]| {
+            (0..count)
+                .map(|j| Series {
+                    label: names[j].clone(),
+                    points: r.samples.iter().map(|s| (days(s.t_s), f(s, j))).collect(),
+                })
+                .collect::<Vec<_>>()
+        };
+    let members: Vec<String> = v.names[1..]
+        .iter()
+        .map(|n| format!("{} − {}", v.names[0], n))
+        .collect();
     let n_pairs = members.len();
-    let alt = series_of(&|s, p| (s.mean_a_m[p] - flight_dynamics::constants::R_EARTH_M) / 1e3, v.names.len(), &v.names);
+    let alt = series_of(
+        &|s, p| (s.mean_a_m[p] - flight_dynamics::constants::R_EARTH_M) / 1e3,
+        v.names.len(),
+        &v.names,
+    );
     let dth = series_of(&|s, j| s.dtheta_rad[j].to_degrees(), n_pairs, &members);
     let dom = series_of(&|s, j| s.draan_rad[j].to_degrees(), n_pairs, &members);
     let da = series_of(&|s, j| s.da_m[j] / 1e3, n_pairs, &members);
@@ -227,11 +246,36 @@ fn write_outputs(dir: &Path, v: &ValidScenario, r: &SimulationResult) -> Result<
         })
         .collect();
     let figs = [
-        ("altitude.svg", line_chart(&format!("{}: mean altitude", v.name), "time [days]", "mean altitude a − R_E [km]", &alt)),
-        ("dtheta.svg", line_chart(&format!("{}: Δθ (unwrapped)", v.name), "time [days]", "Δθ [deg]", &dth)),
-        ("draan.svg", line_chart(&format!("{}: ΔΩ", v.name), "time [days]", "ΔΩ [deg]", &dom)),
-        ("da.svg", line_chart(&format!("{}: Δa", v.name), "time [days]", "Δa [km]", &da)),
-        ("controls.svg", line_chart(&format!("{}: drag ratio flown", v.name), "orbit", "u", &controls)),
+        (
+            "altitude.svg",
+            line_chart(
+                &format!("{}: mean altitude", v.name),
+                "time [days]",
+                "mean altitude a − R_E [km]",
+                &alt,
+            ),
+        ),
+        (
+            "dtheta.svg",
+            line_chart(
+                &format!("{}: Δθ (unwrapped)", v.name),
+                "time [days]",
+                "Δθ [deg]",
+                &dth,
+            ),
+        ),
+        (
+            "draan.svg",
+            line_chart(&format!("{}: ΔΩ", v.name), "time [days]", "ΔΩ [deg]", &dom),
+        ),
+        (
+            "da.svg",
+            line_chart(&format!("{}: Δa", v.name), "time [days]", "Δa [km]", &da),
+        ),
+        (
+            "controls.svg",
+            line_chart(&format!("{}: drag ratio flown", v.name), "orbit", "u", &controls),
+        ),
     ];
     for (name, svg) in figs {
         write_file(&dir.join(name), &svg)?;

@@ -8,8 +8,14 @@ use std::process::Command;
 use serde_json::Value;
 
 fn simulate(name: &str) -> Value {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios").join(name);
-    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet")).args(["simulate", "--json"]).arg(path).output().unwrap();
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../scenarios")
+        .join(name);
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["simulate", "--json"])
+        .arg(path)
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     serde_json::from_slice(&out.stdout).unwrap()
 }
@@ -24,7 +30,11 @@ fn check_common(v: &Value) {
     assert_eq!(v["stop"], "converged", "{v}");
     for p in v["pairs"].as_array().unwrap() {
         let (dom, dom_t) = (f(p, "final_draan_deg"), f(p, "target_draan_deg"));
-        assert!((dom - dom_t).abs() < 0.05, "{}: ΔΩ {dom} vs {dom_t}", p["satellite"]);
+        assert!(
+            (dom - dom_t).abs() < 0.05,
+            "{}: ΔΩ {dom} vs {dom_t}",
+            p["satellite"]
+        );
         let (dth, dth_t) = (f(p, "final_dtheta_deg"), f(p, "target_dtheta_deg"));
         let mut d = (dth - dth_t).rem_euclid(360.0);
         if d > 180.0 {
@@ -44,7 +54,11 @@ fn val_scenario_1_iss_line_reaches_the_papers_line_formation() {
     let paper = [89.26, 178.7, 268.2];
     for (p, d) in v["pairs"].as_array().unwrap().iter().zip(paper) {
         let km = f(p, "spherical_distance_km");
-        assert!((km / d - 1.0).abs() < 0.03, "{}: {km} km vs paper {d}", p["satellite"]);
+        assert!(
+            (km / d - 1.0).abs() < 0.03,
+            "{}: {km} km vs paper {d}",
+            p["satellite"]
+        );
     }
     // Paper: 3 months; the final orbit 385.5 km, e 0.002, i 51.49°. Our density model and
     // controller differ, so: within a month, 10 km, 0.002 and 0.05°.
@@ -62,10 +76,18 @@ fn val_scenario_2_sso_square_reaches_the_papers_square() {
     let paper = [1300.78, 114.12, 1317.45];
     for (p, d) in v["pairs"].as_array().unwrap().iter().zip(paper) {
         let km = f(p, "spherical_distance_km");
-        assert!((km / d - 1.0).abs() < 0.03, "{}: {km} km vs paper {d}", p["satellite"]);
+        assert!(
+            (km / d - 1.0).abs() < 0.03,
+            "{}: {km} km vs paper {d}",
+            p["satellite"]
+        );
     }
     // Paper: 10.8 months; final 518.1 km, e 0.0022, i 98°: within 1.5 months, 15 km, 0.003, 0.05°.
-    assert!((f(&v, "t_f_months") - 10.8).abs() < 1.5, "{}", f(&v, "t_f_months"));
+    assert!(
+        (f(&v, "t_f_months") - 10.8).abs() < 1.5,
+        "{}",
+        f(&v, "t_f_months")
+    );
     assert!((f(&v, "final_altitude_km") - 518.1).abs() < 15.0);
     assert!((f(&v, "final_eccentricity") - 0.0022).abs() < 0.003);
     assert!((f(&v, "final_inclination_deg") - 98.0).abs() < 0.05);

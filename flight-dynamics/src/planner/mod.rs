@@ -125,7 +125,11 @@ impl TimeGrid {
     pub fn steps(&self, span_orbits: usize) -> Vec<f64> {
         match *self {
             Self::Uniform => vec![1.0; span_orbits],
-            Self::Graded { fine_orbits, block_steps, max_step_orbits } => {
+            Self::Graded {
+                fine_orbits,
+                block_steps,
+                max_step_orbits,
+            } => {
                 let mut out = Vec::new();
                 let (mut remaining, mut h, mut count) = (span_orbits, 1usize, 0usize);
                 while remaining > 0 {
@@ -396,7 +400,11 @@ impl FormationProblem {
             }
         }
         let steps_orbits = options.time_grid.steps(req.horizon_orbits - 1);
-        Ok(Self { req, options, steps_orbits })
+        Ok(Self {
+            req,
+            options,
+            steps_orbits,
+        })
     }
 
     /// The options.
@@ -438,7 +446,12 @@ impl FormationProblem {
         let mut lp = LinearProgram::default();
         for p in 0..n {
             for k in 0..steps {
-                let idx = lp.add_var(format!("u_{}_{}", p + 1, k + 1), self.steps_orbits[k], r.u_min, r.u_max);
+                let idx = lp.add_var(
+                    format!("u_{}_{}", p + 1, k + 1),
+                    self.steps_orbits[k],
+                    r.u_min,
+                    r.u_max,
+                );
                 debug_assert_eq!(idx, lay.u(p, k));
             }
         }
@@ -523,7 +536,9 @@ impl FormationProblem {
         let span = r.u_max - r.u_min;
         let amax = r.da_max_m.abs().max(r.da_min_m.abs());
         // Largest |ΔΔa| and |ΔΔθ| over each step.
-        let ramp: Vec<f64> = (0..nn - 1).map(|s| step_coefficients(c, self.steps_orbits[s]).1.abs() * span).collect();
+        let ramp: Vec<f64> = (0..nn - 1)
+            .map(|s| step_coefficients(c, self.steps_orbits[s]).1.abs() * span)
+            .collect();
         let dth: Vec<f64> = (0..nn - 1)
             .map(|s| {
                 let (k1t, _, ct) = step_coefficients(c, self.steps_orbits[s]);
@@ -569,7 +584,11 @@ impl FormationProblem {
 #[must_use]
 pub fn step_coefficients(c: &LinearCoefficients, orbits: f64) -> (f64, f64, f64) {
     let h = orbits * c.period_s;
-    (c.k1_rad_per_m_s * h, c.k3_m_per_s * h, 0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * h * h)
+    (
+        c.k1_rad_per_m_s * h,
+        c.k3_m_per_s * h,
+        0.5 * c.k1_rad_per_m_s * c.k3_m_per_s * h * h,
+    )
 }
 
 /// Where each variable of the canonical LP lives.
