@@ -93,6 +93,9 @@ pub struct SimulationConfig {
     pub density_scale: DensityScale,
     /// Noise on the measured states.
     pub noise: Option<MeasurementNoise>,
+    /// Deployment dispersion: 1-σ velocity per axis [m/s] added to every satellite but the chief,
+    /// with its seed.
+    pub dispersion: Option<(f64, u64)>,
     /// Settling criteria.
     pub settle: SettleCriteria,
     /// Extra orbits flown after the window before giving up.
@@ -252,6 +255,14 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
         .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
     let s0 = cfg.initial.to_cartesian();
     let mut states = vec![s0; n];
+    if let Some((sigma, seed)) = cfg.dispersion {
+        let mut g = Gaussian { state: seed ^ 0xD1B5_4A32_D192_ED03 };
+        for s in states.iter_mut().skip(1) {
+            for k in 0..3 {
+                s.v_m_s[k] += sigma * g.normal();
+            }
+        }
+    }
     let mut rng = cfg.noise.map(|nz| Gaussian { state: nz.seed });
     let avg = AveragingSettings::default();
 

@@ -119,6 +119,9 @@ pub struct SimulationSection {
     /// Noise seed.
     #[serde(default)]
     pub seed: Option<u64>,
+    /// Deployment dispersion: 1-σ velocity per axis [m/s] for every satellite but the chief.
+    #[serde(default)]
+    pub dispersion_m_s: Option<f64>,
     /// Settling: |Δa| tolerance [m].
     #[serde(default)]
     pub settle_da_m: Option<f64>,
@@ -387,6 +390,7 @@ impl Scenario {
         };
         let pos = nonneg("simulation.position_noise_m", sim.position_noise_m)?;
         let vel = nonneg("simulation.velocity_noise_m_s", sim.velocity_noise_m_s)?;
+        let dispersion = nonneg("simulation.dispersion_m_s", sim.dispersion_m_s)?;
         let noise = (pos > 0.0 || vel > 0.0).then_some(MeasurementNoise {
             position_sigma_m: pos,
             velocity_sigma_m_s: vel,
@@ -434,6 +438,7 @@ impl Scenario {
             epoch_mjd_utc,
             density_scale,
             noise,
+            dispersion: (dispersion > 0.0).then_some((dispersion, sim.seed.unwrap_or(1))),
             settle,
             overrun_orbits: overrun as usize,
             integrator: IntegratorSettings {

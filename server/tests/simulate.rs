@@ -92,3 +92,49 @@ fn val_scenario_2_sso_square_reaches_the_papers_square() {
     assert!((f(&v, "final_eccentricity") - 0.0022).abs() < 0.003);
     assert!((f(&v, "final_inclination_deg") - 98.0).abs() < 0.05);
 }
+
+#[test]
+fn closed_loop_is_robust_to_gps_noise_dispersion_and_a_wrong_density() {
+    // 5 m / 5 mm/s measurement noise, 5 cm/s deployment dispersion, true density 1.3 ± 0.3 × model.
+    // The target is the fundamental limit for ℓ = 1 (paper eq. 9); same acceptance bounds as the
+    // paper scenarios: ΔΩ within 0.05°, Δθ within 0.25°.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/scenarios/robust-2sat.toml");
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["simulate", "--json", "--no-open-loop"])
+        .arg(path)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["stop"], "converged", "{v}");
+    let p = &v["pairs"][0];
+    assert!((f(p, "final_draan_deg") - f(p, "target_draan_deg")).abs() < 0.05, "{p}");
+    assert!(f(p, "final_dtheta_deg").abs() < 0.25, "{p}");
+}
+
+#[test]
+fn simulate_writes_csv_series_and_svg_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/scenarios/robust-2sat.toml");
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["simulate", "--no-open-loop", "--out"])
+        .arg(dir.path())
+        .arg(path)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["mean_a.csv", "pairs.csv", "controls.csv", "altitude.svg", "dtheta.svg", "draan.svg", "da.svg", "controls.svg"] {
+        let text = std::fs::read_to_string(dir.path().join(f)).unwrap();
+        assert!(text.lines().count() > 10, "{f} is too short");
+    }
+    let pairs = std::fs::read_to_string(dir.path().join("pairs.csv")).unwrap();
+    assert!(pairs.starts_with("t_days,satellite,dtheta_deg,draan_deg,da_m"));
+}
+
+#[test]
+fn a_scenario_without_a_simulation_table_is_refused_by_name() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-lp-2sat.toml");
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet")).args(["simulate"]).arg(path).output().unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("[simulation]"));
+}
