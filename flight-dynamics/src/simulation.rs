@@ -256,7 +256,9 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
     let s0 = cfg.initial.to_cartesian();
     let mut states = vec![s0; n];
     if let Some((sigma, seed)) = cfg.dispersion {
-        let mut g = Gaussian { state: seed ^ 0xD1B5_4A32_D192_ED03 };
+        let mut g = Gaussian {
+            state: seed ^ 0xD1B5_4A32_D192_ED03,
+        };
         for s in states.iter_mut().skip(1) {
             for k in 0..3 {
                 s.v_m_s[k] += sigma * g.normal();
@@ -387,14 +389,15 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
             .map_err(plan_err)?;
         planner_time_s += t_plan.elapsed().as_secs_f64();
         replans += 1;
-        let planned = &plan.u;
-
-        // Fly the next orbits of the plan as duty cycles.
+        // Fly the next orbits of the plan as duty cycles; orbit o lies in the step whose start node
+        // is the last one at or before it (steps may span several orbits on a graded grid).
         let period = TAU * (chief.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
-        let fly = cfg.replan_every_orbits.min(planned[0].len());
-        for k in 0..fly {
+        let span = plan.node_orbits.last().copied().unwrap_or(0.0);
+        let fly = cfg.replan_every_orbits.min(span as usize).max(1);
+        for o in 0..fly {
+            let step = plan.node_orbits.partition_point(|&x| x <= o as f64).saturating_sub(1);
             for p in 0..n {
-                let u = planned[p][k].clamp(sc.u_min(), sc.u_max());
+                let u = plan.u[p][step.min(plan.u[p].len() - 1)].clamp(sc.u_min(), sc.u_max());
                 u_per_orbit[p].push(u);
                 let duty = (u - sc.u_min()) / (sc.u_max() - sc.u_min());
                 let t_switch = t + duty * period;

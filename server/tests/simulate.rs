@@ -108,7 +108,10 @@ fn closed_loop_is_robust_to_gps_noise_dispersion_and_a_wrong_density() {
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["stop"], "converged", "{v}");
     let p = &v["pairs"][0];
-    assert!((f(p, "final_draan_deg") - f(p, "target_draan_deg")).abs() < 0.05, "{p}");
+    assert!(
+        (f(p, "final_draan_deg") - f(p, "target_draan_deg")).abs() < 0.05,
+        "{p}"
+    );
     assert!(f(p, "final_dtheta_deg").abs() < 0.25, "{p}");
 }
 
@@ -123,7 +126,16 @@ fn simulate_writes_csv_series_and_svg_figures() {
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    for f in ["mean_a.csv", "pairs.csv", "controls.csv", "altitude.svg", "dtheta.svg", "draan.svg", "da.svg", "controls.svg"] {
+    for f in [
+        "mean_a.csv",
+        "pairs.csv",
+        "controls.csv",
+        "altitude.svg",
+        "dtheta.svg",
+        "draan.svg",
+        "da.svg",
+        "controls.svg",
+    ] {
         let text = std::fs::read_to_string(dir.path().join(f)).unwrap();
         assert!(text.lines().count() > 10, "{f} is too short");
     }
@@ -134,7 +146,11 @@ fn simulate_writes_csv_series_and_svg_figures() {
 #[test]
 fn a_scenario_without_a_simulation_table_is_refused_by_name() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper-lp-2sat.toml");
-    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet")).args(["simulate"]).arg(path).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["simulate"])
+        .arg(path)
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("[simulation]"));
 }
