@@ -395,7 +395,10 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
         let span = plan.node_orbits.last().copied().unwrap_or(0.0);
         let fly = cfg.replan_every_orbits.min(span as usize).max(1);
         for o in 0..fly {
-            let step = plan.node_orbits.partition_point(|&x| x <= o as f64).saturating_sub(1);
+            let step = plan
+                .node_orbits
+                .partition_point(|&x| x <= o as f64)
+                .saturating_sub(1);
             for p in 0..n {
                 let u = plan.u[p][step.min(plan.u[p].len() - 1)].clamp(sc.u_min(), sc.u_max());
                 u_per_orbit[p].push(u);
