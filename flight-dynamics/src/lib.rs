@@ -13,6 +13,7 @@ pub mod constants;
 pub mod elements;
 pub mod feasibility;
 pub mod forces;
+pub mod frames;
 pub mod integrator;
 pub mod mean_dynamics;
 pub mod mean_elements;

@@ -33,6 +33,24 @@ enum Command {
     Feasibility(FeasibilityArgs),
     /// Fly a scenario closed-loop through the high-fidelity simulator (its `[simulation]` table).
     Simulate(crate::simulate::SimulateArgs),
+    /// Run the HTTP service (creates and migrates ./dragfleet.db by default).
+    Serve(ServiceArgs),
+    /// Apply database migrations and exit.
+    Migrate(ServiceArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ServiceArgs {
+    /// TOML configuration file (bind, database_url, max_body_bytes).
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Listen address (DRAGFLEET_BIND), default 127.0.0.1:8080.
+    #[arg(long, value_name = "ADDR")]
+    bind: Option<String>,
+    /// Database URL (DRAGFLEET_DATABASE_URL): postgres://… selects PostgreSQL, otherwise SQLite;
+    /// default sqlite://dragfleet.db.
+    #[arg(long, value_name = "URL")]
+    database_url: Option<String>,
 }
 
 #[derive(Debug, Args)]
@@ -88,6 +106,8 @@ pub fn run() -> ExitCode {
         Command::Plan(a) => (a.json, plan(&a)),
         Command::Feasibility(a) => (a.json, feasibility(&a)),
         Command::Simulate(a) => (a.json, crate::simulate::simulate(&a)),
+        Command::Serve(a) => (false, service(&a, true)),
+        Command::Migrate(a) => (false, service(&a, false)),
     };
     match result {
         Ok(out) => {
@@ -103,6 +123,39 @@ pub fn run() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn service(a: &ServiceArgs, serve: bool) -> Result<String, CliError> {
+    let env = |k: &str| std::env::var(k).ok();
+    let config = crate::config::Config::load(
+        a.config.as_deref(),
+        &env,
+        a.bind.as_deref(),
+        a.database_url.as_deref(),
+    )
+    .map_err(|e| CliError::new("invalid_input", e))?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| CliError::new("internal", format!("cannot start the runtime: {e}")))?;
+    rt.block_on(async move {
+        if serve {
+            crate::server::run(config).await.map(|()| String::new())
+        } else {
+            let store = crate::storage::open(&config.database_url)
+                .await
+                .map_err(|e| CliError::new("database", format!("{}: {e}", config.database_url)))?;
+            store
+                .migrate()
+                .await
+                .map_err(|e| CliError::new("database", e.to_string()))?;
+            Ok(format!(
+                "migrated {} ({})\n",
+                config.database_url,
+                store.backend()
+            ))
+        }
+    })
 }
 
 /// A CLI failure: a stable kind and a message naming the field or file.

@@ -1,12 +1,7 @@
-//! `dragfleet`: ground software for propulsion-free formation control by differential drag.
-
-mod cli;
-mod plots;
-mod scenario;
-mod simulate;
+//! `dragfleet`: the command line (see `dragfleet --help`).
 
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    cli::run()
+    dragfleet::cli::run()
 }

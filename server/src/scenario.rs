@@ -23,7 +23,6 @@ pub struct Scenario {
     pub name: String,
     /// Free text.
     #[serde(default)]
-    #[expect(dead_code, reason = "documentation for the reader of the file")]
     pub description: Option<String>,
     /// Reference orbit.
     pub orbit: OrbitSection,

@@ -1,0 +1,447 @@
+openapi: 3.1.0
+info:
+  title: dragfleet
+  version: 0.1.0
+  summary: Ground software for propulsion-free formation control by differential drag.
+  description: |
+    Satellites, tracking data (TLE/3LE, CCSDS OMM JSON, CCSDS OEM KVN, GPS state vectors),
+    formations and their relative state. Every timestamp is ISO 8601 UTC with `Z`. Errors are
+    RFC 9457 `application/problem+json` with a stable `type` and, for validation, the `field`.
+  license:
+    name: Apache-2.0
+servers:
+  - url: http://127.0.0.1:8080
+paths:
+  /healthz:
+    get:
+      summary: Liveness.
+      operationId: healthz
+      responses:
+        "200":
+          description: The process is up.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Health" }
+  /readyz:
+    get:
+      summary: Readiness (the database is reachable).
+      operationId: readyz
+      responses:
+        "200":
+          description: Ready.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Ready" }
+        "503":
+          description: The database is unreachable.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Ready" }
+  /metrics:
+    get:
+      summary: Prometheus text exposition (requests, latencies, ingested records, planner runs).
+      operationId: metrics
+      responses:
+        "200":
+          description: Metrics.
+          content:
+            text/plain:
+              schema: { type: string }
+  /api/v1/satellites:
+    get:
+      summary: List satellites.
+      operationId: listSatellites
+      responses:
+        "200":
+          description: All satellites, by id.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/Satellite" } }
+    post:
+      summary: Create a satellite.
+      operationId: createSatellite
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/SatelliteInput" }
+      responses:
+        "201":
+          description: Created.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Satellite" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/satellites/{id}:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: One satellite.
+      operationId: getSatellite
+      responses:
+        "200":
+          description: The satellite.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Satellite" }
+        default: { $ref: "#/components/responses/Problem" }
+    put:
+      summary: Replace a satellite's fields.
+      operationId: updateSatellite
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/SatelliteInput" }
+      responses:
+        "200":
+          description: Updated.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Satellite" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/satellites/{id}/states:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+      - { name: from, in: query, schema: { type: string, format: date-time } }
+      - { name: to, in: query, schema: { type: string, format: date-time } }
+    get:
+      summary: The satellite's mean-element history, by epoch.
+      operationId: listStates
+      responses:
+        "200":
+          description: States with from ≤ epoch ≤ to.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/State" } }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/tracking:
+    post:
+      summary: Ingest tracking data; one bad record never sinks the batch.
+      description: |
+        The format comes from `format` or the Content-Type: `text/plain` (TLE/3LE),
+        `application/json` (OMM JSON when it has MEAN_MOTION, else GPS states),
+        `application/x-ccsds-oem` (OEM KVN). Frames accepted: TEME, GCRF, EME2000, ICRF, ITRF.
+        Re-posting the same record creates nothing (`duplicate`).
+      operationId: ingestTracking
+      parameters:
+        - { name: format, in: query, schema: { type: string, enum: [tle, 3le, omm, omm-json, oem, oem-kvn, gps, gps-json] } }
+        - { name: source, in: query, schema: { type: string } }
+      requestBody:
+        required: true
+        content:
+          text/plain:
+            schema: { type: string }
+          application/json:
+            schema:
+              oneOf:
+                - { $ref: "#/components/schemas/GpsState" }
+                - { type: array }
+                - { type: object }
+          application/x-ccsds-oem:
+            schema: { type: string }
+      responses:
+        "200":
+          description: The per-record report.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/IngestReport" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations:
+    get:
+      summary: List formations.
+      operationId: listFormations
+      responses:
+        "200":
+          description: All formations.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/Formation" } }
+    post:
+      summary: Create a formation; targets are checked against the fundamental limit, the minimum maneuver time and the altitude floor.
+      operationId: createFormation
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/FormationInput" }
+      responses:
+        "201":
+          description: Created.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Formation" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: One formation.
+      operationId: getFormation
+      responses:
+        "200":
+          description: The formation.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Formation" }
+        default: { $ref: "#/components/responses/Problem" }
+    put:
+      summary: Replace a formation.
+      operationId: updateFormation
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/FormationInput" }
+      responses:
+        "200":
+          description: Updated.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Formation" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}/state:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: The relative state now, members carried to one epoch (J2 secular rates, low-drag decay).
+      operationId: formationState
+      responses:
+        "200":
+          description: Relative state.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/FormationState" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/feasibility:
+    get:
+      summary: Linear coefficients k1..k4 and ΔΩ per revolution of Δθ at an orbit.
+      operationId: feasibility
+      parameters:
+        - { name: altitude_km, in: query, required: true, schema: { type: number } }
+        - { name: inclination_deg, in: query, required: true, schema: { type: number } }
+        - { name: mass_kg, in: query, schema: { type: number } }
+        - { name: drag_coefficient, in: query, schema: { type: number } }
+        - { name: area_high_m2, in: query, schema: { type: number } }
+        - { name: u_min, in: query, schema: { type: number } }
+        - { name: u_max, in: query, schema: { type: number } }
+      responses:
+        "200":
+          description: Coefficients.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Feasibility" }
+        default: { $ref: "#/components/responses/Problem" }
+components:
+  responses:
+    Problem:
+      description: An RFC 9457 problem.
+      content:
+        application/problem+json:
+          schema: { $ref: "#/components/schemas/Problem" }
+  schemas:
+    Problem:
+      type: object
+      required: [type, title, status, detail]
+      properties:
+        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, unsupported-media-type, infeasible, payload-too-large, internal)" }
+        title: { type: string }
+        status: { type: integer }
+        detail: { type: string }
+        field: { type: string, description: The offending field, for validation and infeasible targets. }
+    Health:
+      type: object
+      required: [status]
+      properties:
+        status: { const: ok }
+    Ready:
+      type: object
+      required: [status, database]
+      properties:
+        status: { enum: [ready, unavailable] }
+        database: { enum: [sqlite, postgres] }
+    SatelliteInput:
+      type: object
+      required: [name, mass_kg, drag_coefficient, area_high_m2, area_low_m2]
+      additionalProperties: false
+      properties:
+        name: { type: string, minLength: 1, maxLength: 64 }
+        norad_id:
+          description: Catalog number as an integer, digits, or TLE Alpha-5 (A0000 = 100000).
+          oneOf: [{ type: integer }, { type: string }, { type: "null" }]
+        cospar_id: { type: [string, "null"], examples: ["1998-067A"] }
+        mass_kg: { type: number, exclusiveMinimum: 0 }
+        drag_coefficient: { type: number, exclusiveMinimum: 0 }
+        area_high_m2: { type: number, exclusiveMinimum: 0 }
+        area_low_m2: { type: number, exclusiveMinimum: 0 }
+    Satellite:
+      type: object
+      required: [id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at, updated_at]
+      properties:
+        id: { type: integer }
+        name: { type: string }
+        norad_id: { type: [integer, "null"] }
+        cospar_id: { type: [string, "null"] }
+        mass_kg: { type: number }
+        drag_coefficient: { type: number }
+        area_high_m2: { type: number }
+        area_low_m2: { type: number }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        updated_at: { $ref: "#/components/schemas/Instant" }
+    Instant:
+      type: string
+      format: date-time
+      pattern: "Z$"
+    MeanElements:
+      type: object
+      required: [a_m, altitude_km, e, inclination_deg, raan_deg, arg_latitude_deg]
+      properties:
+        a_m: { type: number, description: Mean semi-major axis (one-orbit average; angles in TEME of the epoch). }
+        altitude_km: { type: number }
+        e: { type: number }
+        inclination_deg: { type: number }
+        raan_deg: { type: number }
+        arg_latitude_deg: { type: number }
+    State:
+      type: object
+      required: [record_id, epoch, format, frame, source, received_at, mean_elements]
+      properties:
+        record_id: { type: integer }
+        epoch: { $ref: "#/components/schemas/Instant" }
+        format: { enum: [tle, omm, oem, gps] }
+        frame: { type: string }
+        source: { type: [string, "null"] }
+        received_at: { $ref: "#/components/schemas/Instant" }
+        mean_elements: { $ref: "#/components/schemas/MeanElements" }
+    GpsState:
+      type: object
+      required: [epoch, position_m, velocity_m_s]
+      properties:
+        norad_id: { oneOf: [{ type: integer }, { type: string }] }
+        name: { type: string }
+        epoch: { type: string, format: date-time }
+        frame: { enum: [GCRF, EME2000, ICRF, J2000, TEME, ITRF] }
+        position_m: { type: array, items: { type: number }, minItems: 3, maxItems: 3 }
+        velocity_m_s: { type: array, items: { type: number }, minItems: 3, maxItems: 3 }
+    RecordError:
+      type: object
+      required: [line, message]
+      properties:
+        line: { type: integer }
+        column: { type: integer }
+        field: { type: string }
+        message: { type: string }
+    RecordReport:
+      type: object
+      required: [index, line, status]
+      properties:
+        index: { type: integer }
+        line: { type: integer }
+        status: { enum: [accepted, duplicate, rejected] }
+        satellite_id: { type: integer }
+        record_id: { type: integer }
+        epoch: { $ref: "#/components/schemas/Instant" }
+        error: { $ref: "#/components/schemas/RecordError" }
+    IngestReport:
+      type: object
+      required: [format, accepted, duplicate, rejected, records]
+      properties:
+        format: { enum: [tle, omm, oem, gps] }
+        accepted: { type: integer }
+        duplicate: { type: integer }
+        rejected: { type: integer }
+        records: { type: array, items: { $ref: "#/components/schemas/RecordReport" } }
+    MemberInput:
+      type: object
+      required: [satellite_id]
+      additionalProperties: false
+      properties:
+        satellite_id: { type: integer }
+        dtheta_f_deg: { type: number }
+        dtheta_f_rev: { type: number }
+        l: { type: integer, description: Whole relative revolutions. }
+        draan_f_deg: { type: number, description: "Wanted ΔΩ_f instead of l: must lie on ΔΩ_f = k4 (Δθ_f + 2πℓ)." }
+    FormationInput:
+      type: object
+      required: [name, chief_id, members, da_min_km, da_max_km, horizon_orbits]
+      additionalProperties: false
+      properties:
+        name: { type: string }
+        chief_id: { type: integer }
+        members: { type: array, minItems: 1, items: { $ref: "#/components/schemas/MemberInput" } }
+        da_min_km: { type: number, maximum: 0 }
+        da_max_km: { type: number, minimum: 0 }
+        u_min: { type: number, default: 0.2 }
+        u_max: { type: number, default: 1.0 }
+        horizon_orbits: { type: integer, minimum: 2 }
+        w_theta: { type: number, default: 1.0 }
+        replan_every_hours: { type: number, default: 24 }
+        replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
+        altitude_floor_km: { type: number, default: 250 }
+    Formation:
+      type: object
+      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, replan_every_hours, replan_at_utc, altitude_floor_km, created_at, updated_at]
+      properties:
+        id: { type: integer }
+        name: { type: string }
+        chief_id: { type: integer }
+        members:
+          type: array
+          items:
+            type: object
+            required: [satellite_id, dtheta_f_deg, l, target_dtheta_deg]
+            properties:
+              satellite_id: { type: integer }
+              dtheta_f_deg: { type: number }
+              l: { type: integer }
+              target_dtheta_deg: { type: number, description: Unwrapped Δθ* = Δθ_f + 360° ℓ. }
+              target_draan_deg: { type: number, description: "k4 Δθ* at the chief's latest mean orbit." }
+        da_min_km: { type: number }
+        da_max_km: { type: number }
+        u_min: { type: number }
+        u_max: { type: number }
+        horizon_orbits: { type: integer }
+        w_theta: { type: number }
+        replan_every_hours: { type: number }
+        replan_at_utc: { type: string }
+        altitude_floor_km: { type: number }
+        k4: { type: number }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        updated_at: { $ref: "#/components/schemas/Instant" }
+    FormationState:
+      type: object
+      required: [formation_id, epoch, oldest_tracking_age_s, chief_altitude_km, members]
+      properties:
+        formation_id: { type: integer }
+        epoch: { $ref: "#/components/schemas/Instant" }
+        oldest_tracking_age_s: { type: number }
+        chief_altitude_km: { type: number }
+        members:
+          type: array
+          items:
+            type: object
+            required: [satellite_id, tracking_epoch, dtheta_deg, dtheta_wrapped_deg, draan_deg, da_m, spherical_distance_km, target_dtheta_deg]
+            properties:
+              satellite_id: { type: integer }
+              tracking_epoch: { $ref: "#/components/schemas/Instant" }
+              dtheta_deg: { type: number, description: "Unwrapped (revolution count from ΔΩ / k4)." }
+              dtheta_wrapped_deg: { type: number }
+              draan_deg: { type: number }
+              da_m: { type: number }
+              spherical_distance_km: { type: number }
+              target_dtheta_deg: { type: number }
+    Feasibility:
+      type: object
+      required: [altitude_km, inclination_deg, period_s, density_kg_m3, k1_rad_per_m_s, k2_rad_per_m_s, k3_m_per_s, k4, draan_per_revolution_deg, decay_per_orbit_full_drag_m, differential_decay_per_orbit_m]
+      properties:
+        altitude_km: { type: number }
+        inclination_deg: { type: number }
+        period_s: { type: number }
+        density_kg_m3: { type: number }
+        k1_rad_per_m_s: { type: number }
+        k2_rad_per_m_s: { type: number }
+        k3_m_per_s: { type: number }
+        k4: { type: number }
+        draan_per_revolution_deg: { type: number }
+        decay_per_orbit_full_drag_m: { type: number }
+        differential_decay_per_orbit_m: { type: number }

@@ -1,0 +1,89 @@
+//! `GET /api/v1/feasibility?altitude_km=&inclination_deg=`: the linear coefficients and ΔΩ per
+//! revolution of Δθ.
+
+use axum::Json;
+use axum::extract::{Query, State};
+use serde::{Deserialize, Serialize};
+
+use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
+
+use super::{ApiError, AppState};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    altitude_km: Option<f64>,
+    inclination_deg: Option<f64>,
+    mass_kg: Option<f64>,
+    drag_coefficient: Option<f64>,
+    area_high_m2: Option<f64>,
+    u_min: Option<f64>,
+    u_max: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Feasibility {
+    altitude_km: f64,
+    inclination_deg: f64,
+    period_s: f64,
+    density_kg_m3: f64,
+    k1_rad_per_m_s: f64,
+    k2_rad_per_m_s: f64,
+    k3_m_per_s: f64,
+    k4: f64,
+    draan_per_revolution_deg: f64,
+    decay_per_orbit_full_drag_m: f64,
+    differential_decay_per_orbit_m: f64,
+}
+
+pub async fn feasibility(
+    State(_): State<AppState>,
+    q: Result<Query<Params>, axum::extract::rejection::QueryRejection>,
+) -> Result<Json<Feasibility>, ApiError> {
+    let Query(q) = q?;
+    let alt = q
+        .altitude_km
+        .ok_or_else(|| ApiError::field("altitude_km", "is required"))?;
+    let inc = q
+        .inclination_deg
+        .ok_or_else(|| ApiError::field("inclination_deg", "is required"))?;
+    let orbit = ReferenceOrbit::from_altitude(alt * 1e3, inc.to_radians()).map_err(|e| {
+        let field = if e.to_string().contains("altitude") {
+            "altitude_km"
+        } else {
+            "inclination_deg"
+        };
+        ApiError::field(field, e.to_string())
+    })?;
+    let d = Spacecraft::paper_cubesat();
+    let sc = Spacecraft::new(
+        q.mass_kg.unwrap_or(d.mass_kg()),
+        q.drag_coefficient.unwrap_or(d.drag_coefficient()),
+        q.area_high_m2.unwrap_or(d.area_high_m2()),
+        q.u_min.unwrap_or(d.u_min()),
+        q.u_max.unwrap_or(d.u_max()),
+    )
+    .map_err(|e| {
+        let s = e.to_string();
+        let field = ["mass_kg", "drag_coefficient", "area_high_m2", "u_min"]
+            .into_iter()
+            .find(|f| s.contains(f))
+            .unwrap_or("u_min");
+        ApiError::field(field, s)
+    })?;
+    let c = LinearCoefficients::new(&orbit, &sc, &ExponentialAtmosphere::vallado())
+        .map_err(|e| ApiError::field("altitude_km", e.to_string()))?;
+    Ok(Json(Feasibility {
+        altitude_km: alt,
+        inclination_deg: inc,
+        period_s: c.period_s,
+        density_kg_m3: c.density_kg_m3,
+        k1_rad_per_m_s: c.k1_rad_per_m_s,
+        k2_rad_per_m_s: c.k2_rad_per_m_s,
+        k3_m_per_s: c.k3_m_per_s,
+        k4: c.k4,
+        draan_per_revolution_deg: c.draan_per_revolution_rad().to_degrees(),
+        decay_per_orbit_full_drag_m: -c.decay_per_orbit_full_drag_m() * sc.u_max(),
+        differential_decay_per_orbit_m: -c.decay_per_orbit_full_drag_m() * (sc.u_max() - sc.u_min()),
+    }))
+}

@@ -1,0 +1,136 @@
+//! The HTTP API: `app(state) -> Router`, one module per resource.
+
+mod error;
+mod feasibility;
+mod formations;
+mod health;
+mod satellites;
+mod tracking;
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use axum::Router;
+use axum::extract::{FromRequest, MatchedPath, Request, State};
+use axum::middleware::{self, Next};
+use axum::response::Response;
+use axum::routing::get;
+
+pub use error::{ApiError, problem_type};
+pub use health::Metrics;
+
+use crate::storage::Storage;
+
+/// Shared state of the service.
+#[derive(Debug, Clone)]
+pub struct AppState {
+    /// The database.
+    pub store: Arc<dyn Storage>,
+    /// Prometheus counters.
+    pub metrics: Arc<Metrics>,
+}
+
+impl AppState {
+    /// State over a store.
+    #[must_use]
+    pub fn new(store: Arc<dyn Storage>) -> Self {
+        Self {
+            store,
+            metrics: Arc::new(Metrics::default()),
+        }
+    }
+}
+
+/// A JSON body whose rejections become problem+json.
+#[derive(Debug, FromRequest)]
+#[from_request(via(axum::Json), rejection(ApiError))]
+pub struct JsonBody<T>(pub T);
+
+/// The service's routes; `max_body_bytes` limits request bodies.
+pub fn app(state: AppState, max_body_bytes: usize) -> Router {
+    Router::new()
+        .route("/healthz", get(health::healthz))
+        .route("/readyz", get(health::readyz))
+        .route("/metrics", get(health::metrics))
+        .route(
+            "/api/v1/satellites",
+            get(satellites::list).post(satellites::create),
+        )
+        .route(
+            "/api/v1/satellites/{id}",
+            get(satellites::get_one).put(satellites::update),
+        )
+        .route("/api/v1/satellites/{id}/states", get(tracking::states))
+        .route("/api/v1/tracking", axum::routing::post(tracking::ingest))
+        .route(
+            "/api/v1/formations",
+            get(formations::list).post(formations::create),
+        )
+        .route(
+            "/api/v1/formations/{id}",
+            get(formations::get_one).put(formations::update),
+        )
+        .route("/api/v1/formations/{id}/state", get(formations::state))
+        .route("/api/v1/feasibility", get(feasibility::feasibility))
+        .fallback(|| async { ApiError::NotFound("no such route".into()) })
+        .layer(middleware::from_fn_with_state(state.clone(), track))
+        .layer(tower_http::limit::RequestBodyLimitLayer::new(max_body_bytes))
+        .with_state(state)
+}
+
+/// Count requests and latencies per route for `/metrics`.
+async fn track(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    let route = req
+        .extensions()
+        .get::<MatchedPath>()
+        .map_or_else(|| "unmatched".to_owned(), |m| m.as_str().to_owned());
+    let method = req.method().to_string();
+    let start = Instant::now();
+    let mut resp = next.run(req).await;
+    // The body limit answers 413 in plain text; make it a problem like every other error.
+    if resp.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE
+        && resp
+            .headers()
+            .get(axum::http::header::CONTENT_TYPE)
+            .is_none_or(|v| v != "application/problem+json")
+    {
+        resp = payload_too_large();
+    }
+    state.metrics.observe(
+        &method,
+        &route,
+        resp.status().as_u16(),
+        start.elapsed().as_secs_f64(),
+    );
+    resp
+}
+
+fn payload_too_large() -> Response {
+    use axum::response::IntoResponse;
+    let body = serde_json::json!({
+        "type": problem_type("payload-too-large"),
+        "title": "Payload too large",
+        "status": 413,
+        "detail": "the request body exceeds the server's limit (max_body_bytes)",
+    });
+    let mut r = (axum::http::StatusCode::PAYLOAD_TOO_LARGE, axum::Json(body)).into_response();
+    r.headers_mut().insert(
+        axum::http::header::CONTENT_TYPE,
+        axum::http::HeaderValue::from_static("application/problem+json"),
+    );
+    r
+}
+
+/// A catalog number from JSON (integer, digits or Alpha-5), if it is one.
+#[must_use]
+pub fn norad_value(v: &serde_json::Value) -> Option<i64> {
+    satellites::norad_from_json(v, "norad_id").ok()
+}
+
+/// Parse a path id.
+pub(crate) fn parse_id(raw: &str, what: &str) -> Result<i64, ApiError> {
+    raw.parse::<i64>()
+        .ok()
+        .filter(|v| *v > 0)
+        .ok_or_else(|| ApiError::NotFound(format!("{what} {raw:?} does not exist")))
+}

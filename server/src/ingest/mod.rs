@@ -1,0 +1,373 @@
+//! Tracking ingest: parse each supported format into records (epoch, state in J2000, identity),
+//! one result per record so that one bad record never sinks the batch, then mean elements.
+//!
+//! Frames accepted: TEME (TLE/OMM by definition, and in OEM/GPS), GCRF / EME2000 / ICRF / J2000
+//! (precessed to the epoch) and ITRF (rotated by GMST, polar motion ignored). Mean elements are
+//! computed in TEME of each record's epoch, whose z axis is the Earth's spin axis (where the zonal
+//! field is axisymmetric); between records days apart that frame moves by ~0.05″.
+//! TLE and OMM are SGP4 (Kozai/Brouwer) mean elements, never osculating: they are turned into an
+//! osculating state at their epoch by SGP4 itself, and then into dragfleet's mean elements by
+//! the simulator's definition (one-orbit averaging in the J2..J6 field), so every source agrees.
+
+pub mod oem;
+pub mod tle;
+
+use serde::Serialize;
+use serde_json::Value;
+
+use flight_dynamics::elements::CartesianState;
+use flight_dynamics::frames::{itrf_to_teme, j2000_to_teme};
+use flight_dynamics::mean_elements::{AveragingSettings, mean_elements};
+use flight_dynamics::sun::TT_MINUS_UTC_S;
+
+use crate::storage::StoredMeanElements;
+use crate::time::{mjd_utc, parse_iso_us};
+
+/// Where and why a record was rejected.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct RecordError {
+    /// 1-based line of the record's start in the posted text (for JSON: the array index + 1).
+    pub line: usize,
+    /// 1-based column, where it applies.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub column: Option<usize>,
+    /// The offending field.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub field: Option<String>,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// A parsed record before storage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParsedRecord {
+    /// Format name.
+    pub format: &'static str,
+    /// The record verbatim.
+    pub raw: String,
+    /// Catalog number, if the record carries one.
+    pub catalog: Option<i64>,
+    /// Object name, if the record carries one.
+    pub name: Option<String>,
+    /// Epoch [µs since the Unix epoch, UTC].
+    pub epoch_us: i64,
+    /// Frame of the original data.
+    pub frame: String,
+    /// Osculating state at the epoch in TEME of the epoch.
+    pub state: CartesianState,
+    /// Line of the record in the posted text.
+    pub line: usize,
+}
+
+fn tt(mjd_utc: f64) -> f64 {
+    mjd_utc + TT_MINUS_UTC_S / 86_400.0
+}
+
+/// A state given in `frame` at `epoch_us` → TEME of the epoch (≈ mean equator and equinox of
+/// date): the frame whose z axis is the Earth's spin axis, in which the zonal field the mean
+/// elements are averaged in is axisymmetric, and the frame of TLE/OMM.
+pub fn to_teme(frame: &str, s: &CartesianState, epoch_us: i64) -> Result<CartesianState, String> {
+    let mjd = mjd_utc(epoch_us);
+    match frame.to_ascii_uppercase().as_str() {
+        "GCRF" | "EME2000" | "ICRF" | "J2000" => Ok(j2000_to_teme(s, tt(mjd))),
+        "TEME" => Ok(*s),
+        "ITRF" | "ITRF93" | "ITRF2000" | "ITRF2008" | "ITRF2014" | "ITRF2020" => Ok(itrf_to_teme(s, mjd)),
+        other => Err(format!(
+            "frame {other:?} is not accepted; use TEME, GCRF, EME2000 or ITRF"
+        )),
+    }
+}
+
+/// The osculating state of SGP4 elements at their epoch (TEME).
+pub(crate) fn sgp4_state(
+    e: &sgp4::Elements,
+    format: &'static str,
+    raw: String,
+    catalog: Option<i64>,
+    name: Option<String>,
+    line: usize,
+) -> Result<ParsedRecord, RecordError> {
+    let err = |m: String| RecordError {
+        line,
+        column: None,
+        field: Some("elements".into()),
+        message: m,
+    };
+    let constants =
+        sgp4::Constants::from_elements(e).map_err(|x| err(format!("SGP4 cannot use these elements: {x}")))?;
+    let p = constants
+        .propagate(sgp4::MinutesSinceEpoch(0.0))
+        .map_err(|x| err(format!("SGP4 failed at the epoch: {x}")))?;
+    let epoch_us = e.datetime.and_utc().timestamp_micros();
+    let teme = CartesianState {
+        r_m: p.position.map(|v| v * 1e3),
+        v_m_s: p.velocity.map(|v| v * 1e3),
+    };
+    let state = to_teme("TEME", &teme, epoch_us).map_err(err)?;
+    Ok(ParsedRecord {
+        format,
+        raw,
+        catalog,
+        name,
+        epoch_us,
+        frame: "TEME".into(),
+        state,
+        line,
+    })
+}
+
+/// dragfleet mean elements of a parsed record.
+pub fn mean_of(r: &ParsedRecord) -> Result<StoredMeanElements, RecordError> {
+    let m = mean_elements(&r.state, &AveragingSettings::default()).map_err(|e| RecordError {
+        line: r.line,
+        column: None,
+        field: Some("state".into()),
+        message: format!("no mean elements: {e} (is the orbit above the atmosphere model's floor?)"),
+    })?;
+    Ok(StoredMeanElements {
+        a_m: m.a_m,
+        e: m.e,
+        i_rad: m.i_rad,
+        raan_rad: m.raan_rad,
+        theta_rad: m.theta_rad,
+    })
+}
+
+fn items(v: Value, key: &str) -> Vec<Value> {
+    match v {
+        Value::Array(a) => a,
+        Value::Object(mut o) if o.contains_key(key) => match o.remove(key) {
+            Some(Value::Array(a)) => a,
+            Some(other) => vec![other],
+            None => vec![],
+        },
+        other => vec![other],
+    }
+}
+
+const OMM_TEXT_KEYS: [&str; 11] = [
+    "OBJECT_NAME",
+    "OBJECT_ID",
+    "EPOCH",
+    "CLASSIFICATION_TYPE",
+    "CENTER_NAME",
+    "REF_FRAME",
+    "TIME_SYSTEM",
+    "MEAN_ELEMENT_THEORY",
+    "CCSDS_OMM_VERS",
+    "CREATION_DATE",
+    "ORIGINATOR",
+];
+
+/// OMM in JSON: CelesTrak's numbers or Space-Track's strings, one object or an array.
+pub fn parse_omm_json(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
+    let v: Value = match serde_json::from_str(text) {
+        Ok(v) => v,
+        Err(e) => {
+            return vec![Err(RecordError {
+                line: e.line(),
+                column: Some(e.column()),
+                field: None,
+                message: format!("invalid JSON: {e}"),
+            })];
+        }
+    };
+    items(v, "omm")
+        .into_iter()
+        .enumerate()
+        .map(|(i, item)| omm_object(item, i + 1))
+        .collect()
+}
+
+/// One OMM as key → value pairs (from JSON, KVN or XML), `line` for error reports.
+pub fn omm_from_pairs(
+    pairs: Vec<(String, String)>,
+    raw: String,
+    line: usize,
+) -> Result<ParsedRecord, RecordError> {
+    let mut o = serde_json::Map::new();
+    for (k, v) in pairs {
+        o.insert(k, Value::String(v));
+    }
+    omm_object_raw(o, raw, line)
+}
+
+fn omm_object(item: Value, line: usize) -> Result<ParsedRecord, RecordError> {
+    let raw = item.to_string();
+    let Value::Object(o) = item else {
+        return Err(RecordError {
+            line,
+            column: None,
+            field: None,
+            message: "an OMM must be a JSON object".into(),
+        });
+    };
+    omm_object_raw(o, raw, line)
+}
+
+fn omm_object_raw(
+    o: serde_json::Map<String, Value>,
+    raw: String,
+    line: usize,
+) -> Result<ParsedRecord, RecordError> {
+    let err = |field: &str, message: String| RecordError {
+        line,
+        column: None,
+        field: Some(field.to_owned()),
+        message,
+    };
+    let mut norm = serde_json::Map::new();
+    for (k, v) in o {
+        let key = k.to_ascii_uppercase();
+        let v = match v {
+            Value::String(s) if !OMM_TEXT_KEYS.contains(&key.as_str()) => {
+                let t = s.trim();
+                if let Ok(i) = t.parse::<i64>() {
+                    Value::from(i)
+                } else if let Ok(f) = t.parse::<f64>() {
+                    Value::from(f)
+                } else {
+                    return Err(err(&key, format!("{t:?} is not a number")));
+                }
+            }
+            Value::String(s) if key == "EPOCH" => Value::String(s.trim().trim_end_matches('Z').to_owned()),
+            other => other,
+        };
+        norm.insert(key, v);
+    }
+    if let Some(frame) = norm.get("REF_FRAME").and_then(Value::as_str)
+        && !frame.eq_ignore_ascii_case("TEME")
+    {
+        return Err(err(
+            "REF_FRAME",
+            format!("SGP4 mean elements are in TEME, got {frame:?}"),
+        ));
+    }
+    for key in [
+        "EPOCH",
+        "MEAN_MOTION",
+        "ECCENTRICITY",
+        "INCLINATION",
+        "RA_OF_ASC_NODE",
+        "ARG_OF_PERICENTER",
+        "MEAN_ANOMALY",
+    ] {
+        if !norm.contains_key(key) {
+            return Err(err(key, "is required".into()));
+        }
+    }
+    let catalog = norm.get("NORAD_CAT_ID").and_then(Value::as_i64);
+    let name = norm.get("OBJECT_NAME").and_then(Value::as_str).map(str::to_owned);
+    if let Some(epoch) = norm.get("EPOCH").and_then(Value::as_str)
+        && let Err(e) = parse_iso_us(epoch)
+    {
+        return Err(err("EPOCH", e));
+    }
+    // Fill the optional SGP4 fields OMMs may leave out.
+    for (k, d) in [
+        ("NORAD_CAT_ID", Value::from(0)),
+        ("ELEMENT_SET_NO", Value::from(999)),
+        ("REV_AT_EPOCH", Value::from(0)),
+        ("BSTAR", Value::from(0.0)),
+        ("MEAN_MOTION_DOT", Value::from(0.0)),
+        ("MEAN_MOTION_DDOT", Value::from(0.0)),
+        ("EPHEMERIS_TYPE", Value::from(0)),
+        ("CLASSIFICATION_TYPE", Value::from("U")),
+    ] {
+        norm.entry(k).or_insert(d);
+    }
+    let elements: sgp4::Elements = serde_json::from_value(Value::Object(norm))
+        .map_err(|e| err("elements", format!("not a usable OMM: {e}")))?;
+    sgp4_state(&elements, "omm", raw, catalog, name, line)
+}
+
+/// dragfleet's GPS state-vector JSON: one object, an array, or `{"states": [...]}`, each
+/// `{"norad_id" | "name", "epoch": ISO 8601 UTC, "frame": "GCRF"|"EME2000"|"TEME"|"ITRF",
+/// "position_m": [x, y, z], "velocity_m_s": [vx, vy, vz]}`.
+pub fn parse_gps_json(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
+    let v: Value = match serde_json::from_str(text) {
+        Ok(v) => v,
+        Err(e) => {
+            return vec![Err(RecordError {
+                line: e.line(),
+                column: Some(e.column()),
+                field: None,
+                message: format!("invalid JSON: {e}"),
+            })];
+        }
+    };
+    items(v, "states")
+        .into_iter()
+        .enumerate()
+        .map(|(i, item)| gps_object(&item, i + 1))
+        .collect()
+}
+
+fn gps_object(item: &Value, line: usize) -> Result<ParsedRecord, RecordError> {
+    let err = |field: &str, message: &str| RecordError {
+        line,
+        column: None,
+        field: Some(field.to_owned()),
+        message: message.to_owned(),
+    };
+    let vec3 = |key: &str| -> Result<[f64; 3], RecordError> {
+        let a = item
+            .get(key)
+            .and_then(Value::as_array)
+            .ok_or_else(|| err(key, "must be an array of 3 numbers"))?;
+        if a.len() != 3 {
+            return Err(err(key, "must be an array of 3 numbers"));
+        }
+        let mut out = [0.0; 3];
+        for (o, x) in out.iter_mut().zip(a) {
+            *o = x
+                .as_f64()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| err(key, "must be an array of 3 numbers"))?;
+        }
+        Ok(out)
+    };
+    let epoch = item
+        .get("epoch")
+        .and_then(Value::as_str)
+        .ok_or_else(|| err("epoch", "is required (ISO 8601 UTC)"))?;
+    let epoch_us = parse_iso_us(epoch).map_err(|m| err("epoch", &m))?;
+    let frame = item
+        .get("frame")
+        .and_then(Value::as_str)
+        .unwrap_or("GCRF")
+        .to_owned();
+    let s = CartesianState {
+        r_m: vec3("position_m")?,
+        v_m_s: vec3("velocity_m_s")?,
+    };
+    let r = (s.r_m[0].powi(2) + s.r_m[1].powi(2) + s.r_m[2].powi(2)).sqrt();
+    if !(6.4e6..5e7).contains(&r) {
+        return Err(err(
+            "position_m",
+            "is not an Earth orbit (|r| must be 6400–50000 km, in metres)",
+        ));
+    }
+    let state = to_teme(&frame, &s, epoch_us).map_err(|m| err("frame", &m))?;
+    let catalog = item
+        .get("norad_id")
+        .map(|v| crate::api::norad_value(v).ok_or_else(|| err("norad_id", "must be a catalog number")))
+        .transpose()?;
+    let name = item.get("name").and_then(Value::as_str).map(str::to_owned);
+    if catalog.is_none() && name.is_none() {
+        return Err(err(
+            "norad_id",
+            "a state needs norad_id or name to find its satellite",
+        ));
+    }
+    Ok(ParsedRecord {
+        format: "gps",
+        raw: item.to_string(),
+        catalog,
+        name,
+        epoch_us,
+        frame,
+        state,
+        line,
+    })
+}

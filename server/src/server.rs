@@ -1,0 +1,75 @@
+//! `dragfleet serve`: open and migrate the store, serve the API, stop gracefully on SIGTERM or
+//! Ctrl-C.
+
+use crate::api::{AppState, app};
+use crate::cli::CliError;
+use crate::config::Config;
+
+/// Serve until a shutdown signal.
+pub async fn run(config: Config) -> Result<(), CliError> {
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,sqlx=warn")),
+        )
+        .try_init();
+    let store = crate::storage::open(&config.database_url)
+        .await
+        .map_err(|e| CliError::new("database", format!("{}: {e}", redact(&config.database_url))))?;
+    store
+        .migrate()
+        .await
+        .map_err(|e| CliError::new("database", e.to_string()))?;
+    let listener = tokio::net::TcpListener::bind(config.bind)
+        .await
+        .map_err(|e| CliError::new("io_error", format!("cannot listen on {}: {e}", config.bind)))?;
+    let addr = listener
+        .local_addr()
+        .map_err(|e| CliError::new("io_error", e.to_string()))?;
+    // The first line a supervisor (or a test) reads: where to connect.
+    println!(
+        "dragfleet listening on http://{addr} ({} database)",
+        store.backend()
+    );
+    tracing::info!(%addr, backend = store.backend(), "serving");
+    let router = app(AppState::new(store), config.max_body_bytes);
+    axum::serve(listener, router)
+        .with_graceful_shutdown(shutdown())
+        .await
+        .map_err(|e| CliError::new("io_error", e.to_string()))?;
+    tracing::info!("stopped");
+    Ok(())
+}
+
+fn redact(url: &str) -> String {
+    // Keep credentials out of messages: postgres://user:secret@host → postgres://user:***@host.
+    match (url.find("://"), url.find('@')) {
+        (Some(s), Some(at)) if at > s => {
+            let creds = &url[s + 3..at];
+            match creds.split_once(':') {
+                Some((user, _)) => format!("{}{user}:***{}", &url[..s + 3], &url[at..]),
+                None => url.to_owned(),
+            }
+        }
+        _ => url.to_owned(),
+    }
+}
+
+async fn shutdown() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let term = async {
+        if let Ok(mut s) = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            s.recv().await;
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! {
+        () = ctrl_c => {},
+        () = term => {},
+    }
+    tracing::info!("shutdown signal received; finishing in-flight requests");
+}
