@@ -23,6 +23,8 @@ pub enum ApiError {
     NotFound(String),
     /// A unique value is taken.
     Conflict(String),
+    /// The route does not answer this method.
+    MethodNotAllowed(String),
     /// The body's media type is not accepted here.
     UnsupportedMediaType(String),
     /// A target the physics cannot reach.
@@ -62,6 +64,11 @@ impl ApiError {
             Self::BadRequest(_) => (StatusCode::BAD_REQUEST, "bad-request", "Malformed request"),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not-found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
+            Self::MethodNotAllowed(_) => (
+                StatusCode::METHOD_NOT_ALLOWED,
+                "method-not-allowed",
+                "Method not allowed",
+            ),
             Self::UnsupportedMediaType(_) => (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
                 "unsupported-media-type",
@@ -90,9 +97,11 @@ impl IntoResponse for ApiError {
             Self::Validation { field, detail } | Self::Unprocessable { field, detail } => {
                 (detail.as_str(), Some(field.as_str()))
             }
-            Self::BadRequest(d) | Self::NotFound(d) | Self::Conflict(d) | Self::UnsupportedMediaType(d) => {
-                (d.as_str(), None)
-            }
+            Self::BadRequest(d)
+            | Self::NotFound(d)
+            | Self::Conflict(d)
+            | Self::MethodNotAllowed(d)
+            | Self::UnsupportedMediaType(d) => (d.as_str(), None),
             Self::Internal(cause) => {
                 tracing::error!(%cause, "internal error");
                 (

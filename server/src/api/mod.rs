@@ -14,7 +14,7 @@ use axum::Router;
 use axum::extract::{FromRequest, MatchedPath, Request, State};
 use axum::middleware::{self, Next};
 use axum::response::Response;
-use axum::routing::get;
+use axum::routing::{MethodRouter, get, post};
 
 pub use error::{ApiError, problem_type};
 pub use health::Metrics;
@@ -46,33 +46,52 @@ impl AppState {
 #[from_request(via(axum::Json), rejection(ApiError))]
 pub struct JsonBody<T>(pub T);
 
-/// The service's routes; `max_body_bytes` limits request bodies.
-pub fn app(state: AppState, max_body_bytes: usize) -> Router {
-    Router::new()
-        .route("/healthz", get(health::healthz))
-        .route("/readyz", get(health::readyz))
-        .route("/metrics", get(health::metrics))
-        .route(
+/// Every route: path, the methods it answers, and its handlers. `app` serves exactly these, and
+/// a test holds them against openapi.yaml.
+#[must_use]
+pub fn routes() -> Vec<(&'static str, &'static [&'static str], MethodRouter<AppState>)> {
+    vec![
+        ("/healthz", &["GET"], get(health::healthz)),
+        ("/readyz", &["GET"], get(health::readyz)),
+        ("/metrics", &["GET"], get(health::metrics)),
+        (
             "/api/v1/satellites",
+            &["GET", "POST"],
             get(satellites::list).post(satellites::create),
-        )
-        .route(
+        ),
+        (
             "/api/v1/satellites/{id}",
+            &["GET", "PUT"],
             get(satellites::get_one).put(satellites::update),
-        )
-        .route("/api/v1/satellites/{id}/states", get(tracking::states))
-        .route("/api/v1/tracking", axum::routing::post(tracking::ingest))
-        .route(
+        ),
+        ("/api/v1/satellites/{id}/states", &["GET"], get(tracking::states)),
+        ("/api/v1/tracking", &["POST"], post(tracking::ingest)),
+        (
             "/api/v1/formations",
+            &["GET", "POST"],
             get(formations::list).post(formations::create),
-        )
-        .route(
+        ),
+        (
             "/api/v1/formations/{id}",
+            &["GET", "PUT"],
             get(formations::get_one).put(formations::update),
-        )
-        .route("/api/v1/formations/{id}/state", get(formations::state))
-        .route("/api/v1/feasibility", get(feasibility::feasibility))
+        ),
+        ("/api/v1/formations/{id}/state", &["GET"], get(formations::state)),
+        ("/api/v1/feasibility", &["GET"], get(feasibility::feasibility)),
+    ]
+}
+
+/// The service's router; `max_body_bytes` limits request bodies.
+pub fn app(state: AppState, max_body_bytes: usize) -> Router {
+    let mut router = Router::new();
+    for (path, _, handler) in routes() {
+        router = router.route(path, handler);
+    }
+    router
         .fallback(|| async { ApiError::NotFound("no such route".into()) })
+        .method_not_allowed_fallback(|| async {
+            ApiError::MethodNotAllowed("this route does not answer that method".into())
+        })
         .layer(middleware::from_fn_with_state(state.clone(), track))
         .layer(tower_http::limit::RequestBodyLimitLayer::new(max_body_bytes))
         .with_state(state)

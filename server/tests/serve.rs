@@ -1,0 +1,103 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! One real server on port 0: `dragfleet serve` started as a process, spoken to over TCP, stopped
+//! with SIGTERM (graceful shutdown: exit status 0).
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::process::{Child, Command, Stdio};
+
+struct Server {
+    child: Child,
+    addr: String,
+}
+
+impl Server {
+    fn start(db_url: &str) -> Self {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+            .args(["serve", "--bind", "127.0.0.1:0", "--database-url", db_url])
+            .env("RUST_LOG", "warn")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        // "dragfleet listening on http://127.0.0.1:PORT (sqlite database)"
+        let addr = line
+            .split("http://")
+            .nth(1)
+            .and_then(|r| r.split_whitespace().next())
+            .unwrap_or_else(|| panic!("{line}"))
+            .to_owned();
+        Self { child, addr }
+    }
+
+    fn request(&self, method: &str, path: &str, content_type: &str, body: &str) -> (u16, String) {
+        let mut s = TcpStream::connect(&self.addr).unwrap();
+        write!(s, "{method} {path} HTTP/1.1\r\nHost: {}\r\nContent-Type: {content_type}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}", self.addr, body.len()).unwrap();
+        let mut resp = String::new();
+        s.read_to_string(&mut resp).unwrap();
+        let status = resp.split_whitespace().nth(1).unwrap().parse().unwrap();
+        let body = resp
+            .split_once("\r\n\r\n")
+            .map(|(_, b)| b.to_owned())
+            .unwrap_or_default();
+        (status, body)
+    }
+
+    fn stop(mut self) -> std::process::ExitStatus {
+        let pid = self.child.id().to_string();
+        Command::new("kill").args(["-TERM", &pid]).status().unwrap();
+        self.child.wait().unwrap()
+    }
+}
+
+#[test]
+fn a_real_server_on_port_0_serves_ingests_and_stops_gracefully_on_sigterm() {
+    let dir = tempfile::tempdir().unwrap();
+    let url = format!("sqlite://{}", dir.path().join("dragfleet.db").display());
+    let server = Server::start(&url);
+    let (s, body) = server.request("GET", "/readyz", "text/plain", "");
+    assert_eq!(s, 200, "{body}");
+    assert!(body.contains("sqlite"));
+    let sat = r#"{"name":"ISS (ZARYA)","norad_id":25544,"mass_kg":420000,"drag_coefficient":2.2,"area_high_m2":2000,"area_low_m2":1000}"#;
+    let (s, body) = server.request("POST", "/api/v1/satellites", "application/json", sat);
+    assert_eq!(s, 201, "{body}");
+    let tle =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/data/iss.tle")).unwrap();
+    let (s, body) = server.request("POST", "/api/v1/tracking", "text/plain", &tle);
+    assert_eq!(s, 200, "{body}");
+    assert!(body.contains("\"accepted\":1"), "{body}");
+    let status = server.stop();
+    assert!(status.success(), "graceful shutdown exits 0, got {status:?}");
+
+    // The data survived the restart, and `migrate` on a migrated database is a no-op.
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["migrate", "--database-url", &url])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let server = Server::start(&url);
+    let (s, body) = server.request("GET", "/api/v1/satellites/1/states", "text/plain", "");
+    assert_eq!(s, 200);
+    assert!(body.contains("\"format\":\"tle\""), "{body}");
+    server.stop();
+}
+
+#[test]
+fn a_bad_bind_address_is_named() {
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["serve", "--bind", "not-an-address"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--bind"));
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["serve"])
+        .env("DRAGFLEET_BIND", "nope")
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&out.stderr).contains("DRAGFLEET_BIND"));
+}
