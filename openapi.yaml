@@ -121,11 +121,12 @@ paths:
       description: |
         The format comes from `format` or the Content-Type: `text/plain` (TLE/3LE),
         `application/json` (OMM JSON when it has MEAN_MOTION, else GPS states),
+        `application/x-ccsds-omm` (OMM KVN), `application/xml` (OMM XML, `<omm>` or `<ndm>`),
         `application/x-ccsds-oem` (OEM KVN). Frames accepted: TEME, GCRF, EME2000, ICRF, ITRF.
         Re-posting the same record creates nothing (`duplicate`).
       operationId: ingestTracking
       parameters:
-        - { name: format, in: query, schema: { type: string, enum: [tle, 3le, omm, omm-json, oem, oem-kvn, gps, gps-json] } }
+        - { name: format, in: query, schema: { type: string, enum: [tle, 3le, omm, omm-json, omm-kvn, omm-xml, oem, oem-kvn, gps, gps-json] } }
         - { name: source, in: query, schema: { type: string } }
       requestBody:
         required: true
@@ -139,6 +140,10 @@ paths:
                 - { type: array }
                 - { type: object }
           application/x-ccsds-oem:
+            schema: { type: string }
+          application/x-ccsds-omm:
+            schema: { type: string }
+          application/xml:
             schema: { type: string }
       responses:
         "200":
@@ -346,7 +351,7 @@ components:
       type: object
       required: [format, accepted, duplicate, rejected, records]
       properties:
-        format: { enum: [tle, omm, oem, gps] }
+        format: { enum: [tle, omm, omm-kvn, omm-xml, oem, gps] }
         accepted: { type: integer }
         duplicate: { type: integer }
         rejected: { type: integer }

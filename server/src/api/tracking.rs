@@ -54,6 +54,8 @@ fn detect_format(params: &IngestParams, headers: &HeaderMap, body: &str) -> Resu
         return match f.to_ascii_lowercase().as_str() {
             "tle" | "3le" => Ok("tle"),
             "omm" | "omm-json" => Ok("omm"),
+            "omm-kvn" => Ok("omm-kvn"),
+            "omm-xml" => Ok("omm-xml"),
             "oem" | "oem-kvn" => Ok("oem"),
             "gps" | "gps-json" => Ok("gps"),
             other => Err(ApiError::field(
@@ -71,6 +73,8 @@ fn detect_format(params: &IngestParams, headers: &HeaderMap, body: &str) -> Resu
     match base {
         "text/plain" | "application/x-tle" | "text/x-tle" => Ok("tle"),
         "application/x-ccsds-oem" | "text/x-ccsds-oem" | "application/ccsds-oem+kvn" => Ok("oem"),
+        "application/x-ccsds-omm" | "text/x-ccsds-omm" => Ok("omm-kvn"),
+        "application/xml" | "text/xml" => Ok("omm-xml"),
         "application/json" => Ok(if body.to_ascii_uppercase().contains("MEAN_MOTION") { "omm" } else { "gps" }),
         "" => Err(ApiError::UnsupportedMediaType(
             "give a Content-Type (text/plain for TLE, application/json for OMM or GPS states, application/x-ccsds-oem for OEM) or ?format=".into(),
@@ -94,6 +98,8 @@ pub async fn ingest(
         let recs = match format {
             "tle" => ingest::tle::parse_tle_text(&text),
             "omm" => ingest::parse_omm_json(&text),
+            "omm-kvn" => ingest::parse_omm_kvn(&text),
+            "omm-xml" => ingest::parse_omm_xml(&text),
             "oem" => ingest::oem::parse_oem_kvn(&text),
             _ => ingest::parse_gps_json(&text),
         };

@@ -231,6 +231,17 @@ fn omm_object_raw(
                 }
             }
             Value::String(s) if key == "EPOCH" => Value::String(s.trim().trim_end_matches('Z').to_owned()),
+            // Counters SGP4 reads as integers may come as 25544.0.
+            Value::Number(n)
+                if ["NORAD_CAT_ID", "ELEMENT_SET_NO", "REV_AT_EPOCH", "EPHEMERIS_TYPE"]
+                    .contains(&key.as_str())
+                    && n.as_i64().is_none() =>
+            {
+                match n.as_f64().filter(|f| f.fract() == 0.0 && *f >= 0.0) {
+                    Some(f) => Value::from(f as i64),
+                    None => return Err(err(&key, format!("{n} is not a whole number"))),
+                }
+            }
             other => other,
         };
         norm.insert(key, v);
@@ -370,4 +381,112 @@ fn gps_object(item: &Value, line: usize) -> Result<ParsedRecord, RecordError> {
         state,
         line,
     })
+}
+
+/// OMM in KVN (CCSDS 502.0-B-3 §4): `KEY = value` lines; each `CCSDS_OMM_VERS` starts a message.
+pub fn parse_omm_kvn(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
+    let mut out = Vec::new();
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    let mut raw = String::new();
+    let mut start = 0usize;
+    let flush = |pairs: &mut Vec<(String, String)>, raw: &mut String, start: usize, out: &mut Vec<_>| {
+        if !pairs.is_empty() {
+            out.push(omm_from_pairs(std::mem::take(pairs), std::mem::take(raw), start));
+        }
+    };
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.is_empty() || t.starts_with("COMMENT") || t == "META_START" || t == "META_STOP" {
+            if !t.is_empty() && !pairs.is_empty() {
+                raw.push_str(line);
+                raw.push('\n');
+            }
+            continue;
+        }
+        let Some((k, v)) = t.split_once('=') else {
+            out.push(Err(RecordError {
+                line: i + 1,
+                column: Some(1),
+                field: None,
+                message: "expected KEY = value".into(),
+            }));
+            continue;
+        };
+        let (k, v) = (k.trim().to_ascii_uppercase(), v.trim());
+        // Values may carry units in brackets: "15.5 [rev/day]".
+        let v = v.split(" [").next().unwrap_or(v).trim().to_owned();
+        if k == "CCSDS_OMM_VERS" {
+            flush(&mut pairs, &mut raw, start, &mut out);
+            start = i + 1;
+        } else if pairs.is_empty() && raw.is_empty() {
+            start = i + 1;
+        }
+        raw.push_str(line);
+        raw.push('\n');
+        pairs.push((k, v));
+    }
+    flush(&mut pairs, &mut raw, start, &mut out);
+    if out.is_empty() {
+        out.push(Err(RecordError {
+            line: 1,
+            column: None,
+            field: None,
+            message: "no OMM found (expected CCSDS_OMM_VERS = 3.0 …)".into(),
+        }));
+    }
+    out
+}
+
+/// OMM in XML (CCSDS NDM/XML): every `<omm>` element (alone or inside `<ndm>`), its leaf
+/// elements read as key/value pairs. A small scanner: OMM leaves carry no attributes that matter
+/// here (units are implied by the standard).
+pub fn parse_omm_xml(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
+    let mut out = Vec::new();
+    let lower = text.to_ascii_lowercase();
+    let mut pos = 0;
+    while let Some(s) = lower[pos..].find("<omm").map(|p| p + pos) {
+        let line = text[..s].lines().count().max(1);
+        let Some(e) = lower[s..].find("</omm>").map(|p| p + s) else {
+            out.push(Err(RecordError {
+                line,
+                column: None,
+                field: None,
+                message: "<omm> is not closed".into(),
+            }));
+            break;
+        };
+        let block = &text[s..e + 6];
+        let mut pairs = Vec::new();
+        let mut q = 0;
+        while let Some(open) = block[q..].find('<').map(|p| p + q) {
+            let Some(close) = block[open..].find('>').map(|p| p + open) else {
+                break;
+            };
+            let tag = &block[open + 1..close];
+            q = close + 1;
+            if tag.starts_with('/') || tag.starts_with('?') || tag.starts_with('!') || tag.ends_with('/') {
+                continue;
+            }
+            let name = tag.split_whitespace().next().unwrap_or("").to_owned();
+            let end_tag = format!("</{name}>");
+            if let Some(end) = block[q..].find(&end_tag).map(|p| p + q) {
+                let value = &block[q..end];
+                if !value.contains('<') {
+                    pairs.push((name.to_ascii_uppercase(), value.trim().to_owned()));
+                    q = end + end_tag.len();
+                }
+            }
+        }
+        out.push(omm_from_pairs(pairs, block.to_owned(), line));
+        pos = e + 6;
+    }
+    if out.is_empty() {
+        out.push(Err(RecordError {
+            line: 1,
+            column: None,
+            field: None,
+            message: "no <omm> element found".into(),
+        }));
+    }
+    out
 }

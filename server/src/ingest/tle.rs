@@ -105,7 +105,8 @@ pub fn parse_tle_text(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
     while i < lines.len() {
         let (n, l) = lines[i];
         let mut name = None;
-        let (n1, l1) = if l.starts_with("1 ") && l.len() == 69 {
+        let next_is_line_2 = lines.get(i + 1).is_some_and(|(_, nl)| nl.starts_with("2 "));
+        let (n1, l1) = if l.starts_with("1 ") && (l.len() == 69 || next_is_line_2) {
             (n, l)
         } else {
             // A name line must be followed by line 1.
