@@ -94,7 +94,10 @@ pub(crate) fn sgp4_state(
         message: m,
     };
     let constants =
-        sgp4::Constants::from_elements(e).map_err(|x| err(format!("SGP4 cannot use these elements: {x}")))?;
+        // Element sets are fitted with SGP4's WGS-72 constants (and AFSPC's sidereal time): propagate
+        // with them; the crate's default (WGS-84) puts the epoch state 15–40 m off.
+        sgp4::Constants::from_elements_afspc_compatibility_mode(e)
+            .map_err(|x| err(format!("SGP4 cannot use these elements: {x}")))?;
     let p = constants
         .propagate(sgp4::MinutesSinceEpoch(0.0))
         .map_err(|x| err(format!("SGP4 failed at the epoch: {x}")))?;
@@ -145,19 +148,26 @@ fn items(v: Value, key: &str) -> Vec<Value> {
     }
 }
 
-const OMM_TEXT_KEYS: [&str; 11] = [
-    "OBJECT_NAME",
-    "OBJECT_ID",
-    "EPOCH",
-    "CLASSIFICATION_TYPE",
-    "CENTER_NAME",
-    "REF_FRAME",
-    "TIME_SYSTEM",
-    "MEAN_ELEMENT_THEORY",
-    "CCSDS_OMM_VERS",
-    "CREATION_DATE",
-    "ORIGINATOR",
+/// The OMM fields SGP4 reads as numbers (Space-Track sends them as strings).
+const OMM_NUMBER_KEYS: [&str; 13] = [
+    "MEAN_MOTION",
+    "ECCENTRICITY",
+    "INCLINATION",
+    "RA_OF_ASC_NODE",
+    "ARG_OF_PERICENTER",
+    "MEAN_ANOMALY",
+    "EPHEMERIS_TYPE",
+    "NORAD_CAT_ID",
+    "ELEMENT_SET_NO",
+    "REV_AT_EPOCH",
+    "BSTAR",
+    "MEAN_MOTION_DOT",
+    "MEAN_MOTION_DDOT",
 ];
+
+/// The OMM text fields SGP4 reads; every other field (COMMENT, DECAY_DATE, …) stays in the
+/// verbatim record only.
+const OMM_TEXT_KEYS: [&str; 4] = ["OBJECT_NAME", "OBJECT_ID", "EPOCH", "CLASSIFICATION_TYPE"];
 
 /// OMM in JSON: CelesTrak's numbers or Space-Track's strings, one object or an array.
 pub fn parse_omm_json(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
@@ -219,8 +229,22 @@ fn omm_object_raw(
     let mut norm = serde_json::Map::new();
     for (k, v) in o {
         let key = k.to_ascii_uppercase();
+        if key == "REF_FRAME" {
+            if let Some(frame) = v.as_str()
+                && !frame.eq_ignore_ascii_case("TEME")
+            {
+                return Err(err(
+                    "REF_FRAME",
+                    format!("SGP4 mean elements are in TEME, got {frame:?}"),
+                ));
+            }
+            continue;
+        }
+        if !OMM_NUMBER_KEYS.contains(&key.as_str()) && !OMM_TEXT_KEYS.contains(&key.as_str()) {
+            continue;
+        }
         let v = match v {
-            Value::String(s) if !OMM_TEXT_KEYS.contains(&key.as_str()) => {
+            Value::String(s) if OMM_NUMBER_KEYS.contains(&key.as_str()) => {
                 let t = s.trim();
                 if let Ok(i) = t.parse::<i64>() {
                     Value::from(i)
