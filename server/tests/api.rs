@@ -158,6 +158,27 @@ async fn suite(c: Client) {
         )
         .await;
     assert_eq!((s, r["accepted"].as_i64()), (StatusCode::OK, Some(2)), "{r}");
+    let (_, st) = c.get(&format!("/api/v1/satellites/{}/states", sat_a["id"])).await;
+    assert_eq!(
+        (st[0]["source"].as_str(), st[0]["frame"].as_str()),
+        (Some("test"), Some("GCRF")),
+        "{st}"
+    );
+    let (s, v) = c
+        .post_text("/api/v1/tracking?format=fax", "text/plain", "x")
+        .await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("format"))
+    );
+    let (s, r) = c
+        .post_text(
+            "/api/v1/tracking?format=gps",
+            "application/json",
+            "{\"epoch\": 3}",
+        )
+        .await;
+    assert_eq!((s, r["rejected"].as_i64()), (StatusCode::OK, Some(1)), "{r}");
 
     // Formations: validation against physics, then create and read the state.
     let chief = sat_a["id"].as_i64().unwrap();
@@ -216,6 +237,36 @@ async fn suite(c: Client) {
     assert!((da + 100.0).abs() < 30.0, "{fs}");
     let (s, v) = c.get("/api/v1/formations").await;
     assert_eq!((s, v.as_array().unwrap().len()), (StatusCode::OK, 1));
+    let (s, v) = c
+        .put_json(
+            &format!("/api/v1/formations/{fid}"),
+            &formation(json!({"name": "pair-renamed", "replan_at_utc": "03:30"})),
+        )
+        .await;
+    assert_eq!(
+        (s, v["name"].as_str(), v["replan_at_utc"].as_str()),
+        (StatusCode::OK, Some("pair-renamed"), Some("03:30")),
+        "{v}"
+    );
+    let (s, v) = c
+        .put_json(
+            &format!("/api/v1/formations/{fid}"),
+            &formation(json!({"replan_at_utc": "25:00"})),
+        )
+        .await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("replan_at_utc")),
+        "{v}"
+    );
+    let (s, v) = c.get(&format!("/api/v1/formations/{fid}")).await;
+    assert_eq!(
+        (s, v["name"].as_str()),
+        (StatusCode::OK, Some("pair-renamed")),
+        "a refused update changes nothing"
+    );
+    let (s, _) = c.get("/api/v1/formations/424242/state").await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
 
     // Feasibility: paper k4 per revolution (−0.743°).
     let (s, v) = c
