@@ -169,18 +169,21 @@ const OMM_NUMBER_KEYS: [&str; 13] = [
 /// verbatim record only.
 const OMM_TEXT_KEYS: [&str; 4] = ["OBJECT_NAME", "OBJECT_ID", "EPOCH", "CLASSIFICATION_TYPE"];
 
+/// A JSON document, or where its syntax breaks.
+fn parse_json(text: &str) -> Result<Value, RecordError> {
+    serde_json::from_str(text).map_err(|e| RecordError {
+        line: e.line(),
+        column: Some(e.column()),
+        field: None,
+        message: format!("invalid JSON: {e}"),
+    })
+}
+
 /// OMM in JSON: CelesTrak's numbers or Space-Track's strings, one object or an array.
 pub fn parse_omm_json(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
-    let v: Value = match serde_json::from_str(text) {
+    let v = match parse_json(text) {
         Ok(v) => v,
-        Err(e) => {
-            return vec![Err(RecordError {
-                line: e.line(),
-                column: Some(e.column()),
-                field: None,
-                message: format!("invalid JSON: {e}"),
-            })];
-        }
+        Err(e) => return vec![Err(e)],
     };
     items(v, "omm")
         .into_iter()
@@ -320,16 +323,9 @@ fn omm_object_raw(
 /// `{"norad_id" | "name", "epoch": ISO 8601 UTC, "frame": "GCRF"|"EME2000"|"TEME"|"ITRF",
 /// "position_m": [x, y, z], "velocity_m_s": [vx, vy, vz]}`.
 pub fn parse_gps_json(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
-    let v: Value = match serde_json::from_str(text) {
+    let v = match parse_json(text) {
         Ok(v) => v,
-        Err(e) => {
-            return vec![Err(RecordError {
-                line: e.line(),
-                column: Some(e.column()),
-                field: None,
-                message: format!("invalid JSON: {e}"),
-            })];
-        }
+        Err(e) => return vec![Err(e)],
     };
     items(v, "states")
         .into_iter()

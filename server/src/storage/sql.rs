@@ -177,14 +177,7 @@ macro_rules! impl_storage {
                     "INSERT INTO satellites (name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us) \
                      VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $8) RETURNING {SAT_COLS}"
                 ));
-                let row = sqlx::query(&sql)
-                    .bind(&s.name)
-                    .bind(s.norad_id)
-                    .bind(&s.cospar_id)
-                    .bind(s.mass_kg)
-                    .bind(s.drag_coefficient)
-                    .bind(s.area_high_m2)
-                    .bind(s.area_low_m2)
+                let row = bind_satellite(sqlx::query(&sql), s)
                     .bind(now_us)
                     .fetch_one(&self.pool)
                     .await
@@ -207,14 +200,7 @@ macro_rules! impl_storage {
                     "UPDATE satellites SET name = $1, norad_id = $2, cospar_id = $3, mass_kg = $4, drag_coefficient = $5, \
                      area_high_m2 = $6, area_low_m2 = $7, updated_at_us = $8 WHERE id = $9 RETURNING {SAT_COLS}"
                 ));
-                let row = sqlx::query(&sql)
-                    .bind(&s.name)
-                    .bind(s.norad_id)
-                    .bind(&s.cospar_id)
-                    .bind(s.mass_kg)
-                    .bind(s.drag_coefficient)
-                    .bind(s.area_high_m2)
-                    .bind(s.area_low_m2)
+                let row = bind_satellite(sqlx::query(&sql), s)
                     .bind(now_us)
                     .bind(id)
                     .fetch_optional(&self.pool)
@@ -358,6 +344,26 @@ macro_rules! impl_storage {
             }
         }
     };
+}
+
+/// Bind a satellite's fields as $1..$7 (name, norad_id, cospar_id, mass, C_d, areas).
+fn bind_satellite<'q, DB: sqlx::Database>(
+    q: sqlx::query::Query<'q, DB, <DB as sqlx::Database>::Arguments<'q>>,
+    s: &'q SatelliteFields,
+) -> sqlx::query::Query<'q, DB, <DB as sqlx::Database>::Arguments<'q>>
+where
+    String: sqlx::Encode<'q, DB> + sqlx::Type<DB>,
+    Option<String>: sqlx::Encode<'q, DB> + sqlx::Type<DB>,
+    Option<i64>: sqlx::Encode<'q, DB> + sqlx::Type<DB>,
+    f64: sqlx::Encode<'q, DB> + sqlx::Type<DB>,
+{
+    q.bind(&s.name)
+        .bind(s.norad_id)
+        .bind(&s.cospar_id)
+        .bind(s.mass_kg)
+        .bind(s.drag_coefficient)
+        .bind(s.area_high_m2)
+        .bind(s.area_low_m2)
 }
 
 /// A satellite lookup key.
