@@ -223,8 +223,8 @@ paths:
       summary: Linear coefficients k1..k4 and ΔΩ per revolution of Δθ at an orbit.
       operationId: feasibility
       parameters:
-        - { name: altitude_km, in: query, required: true, schema: { type: number } }
-        - { name: inclination_deg, in: query, required: true, schema: { type: number } }
+        - { name: altitude_km, in: query, required: true, schema: { type: number, exclusiveMinimum: 0, maximum: 1000 } }
+        - { name: inclination_deg, in: query, required: true, schema: { type: number, minimum: 0, maximum: 180 } }
         - { name: mass_kg, in: query, schema: { type: number } }
         - { name: drag_coefficient, in: query, schema: { type: number } }
         - { name: area_high_m2, in: query, schema: { type: number } }
@@ -371,7 +371,7 @@ components:
       required: [name, chief_id, members, da_min_km, da_max_km, horizon_orbits]
       additionalProperties: false
       properties:
-        name: { type: string }
+        name: { type: string, minLength: 1, maxLength: 64 }
         chief_id: { type: integer }
         members: { type: array, minItems: 1, items: { $ref: "#/components/schemas/MemberInput" } }
         da_min_km: { type: number, maximum: 0 }

@@ -290,6 +290,20 @@ async fn suite(c: Client) {
     ));
 
     // Errors: unknown route, wrong media type, body too large — all problem+json.
+    let (s, v) = c.get(&format!("/api/v1/satellites/{id}/states?bogus=1")).await;
+    assert_eq!(
+        (s, v["type"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("urn:dragfleet:problem:bad-request")),
+        "{v}"
+    );
+    let (s, v) = c
+        .get("/api/v1/feasibility?altitude_km=abc&inclination_deg=51.5")
+        .await;
+    assert_eq!(
+        (s, v["status"].as_i64()),
+        (StatusCode::BAD_REQUEST, Some(400)),
+        "{v}"
+    );
     let (s, v) = c.get("/api/v1/nothing").await;
     assert_eq!((s, v["status"].as_i64()), (StatusCode::NOT_FOUND, Some(404)));
     let (s, v) = c.post_text("/api/v1/tracking", "image/png", "x").await;

@@ -2,12 +2,12 @@
 //! revolution of Δθ.
 
 use axum::Json;
-use axum::extract::{Query, State};
+use axum::extract::State;
 use serde::{Deserialize, Serialize};
 
 use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 
-use super::{ApiError, AppState};
+use super::{ApiError, AppState, QueryParams};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -38,9 +38,8 @@ pub struct Feasibility {
 
 pub async fn feasibility(
     State(_): State<AppState>,
-    q: Result<Query<Params>, axum::extract::rejection::QueryRejection>,
+    QueryParams(q): QueryParams<Params>,
 ) -> Result<Json<Feasibility>, ApiError> {
-    let Query(q) = q?;
     let alt = q
         .altitude_km
         .ok_or_else(|| ApiError::field("altitude_km", "is required"))?;

@@ -41,6 +41,11 @@ impl AppState {
     }
 }
 
+/// Query parameters whose rejections (unknown or mistyped parameters) become problem+json.
+#[derive(Debug, axum::extract::FromRequestParts)]
+#[from_request(via(axum::extract::Query), rejection(ApiError))]
+pub struct QueryParams<T>(pub T);
+
 /// A JSON body whose rejections become problem+json.
 #[derive(Debug, FromRequest)]
 #[from_request(via(axum::Json), rejection(ApiError))]

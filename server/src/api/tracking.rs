@@ -6,12 +6,12 @@ use std::sync::atomic::Ordering;
 
 use axum::Json;
 use axum::body::Bytes;
-use axum::extract::{Path, Query, State};
+use axum::extract::{Path, State};
 use axum::http::{HeaderMap, header};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-use super::{ApiError, AppState, parse_id};
+use super::{ApiError, AppState, QueryParams, parse_id};
 use crate::ingest::{self, ParsedRecord, RecordError};
 use crate::storage::{InsertOutcome, NewTrackingRecord, StoredMeanElements};
 use crate::time::{iso, now_us, parse_iso_us};
@@ -85,7 +85,7 @@ fn detect_format(params: &IngestParams, headers: &HeaderMap, body: &str) -> Resu
 
 pub async fn ingest(
     State(state): State<AppState>,
-    Query(params): Query<IngestParams>,
+    QueryParams(params): QueryParams<IngestParams>,
     headers: HeaderMap,
     body: Bytes,
 ) -> Result<Json<IngestReport>, ApiError> {
@@ -284,7 +284,7 @@ pub struct StateView {
 pub async fn states(
     State(state): State<AppState>,
     Path(id): Path<String>,
-    Query(q): Query<StatesParams>,
+    QueryParams(q): QueryParams<StatesParams>,
 ) -> Result<Json<Vec<StateView>>, ApiError> {
     let id = parse_id(&id, "satellite")?;
     state
