@@ -218,6 +218,53 @@ paths:
             application/json:
               schema: { $ref: "#/components/schemas/FormationState" }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}/plans:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: The formation's plans, newest first.
+      operationId: listPlans
+      responses:
+        "200":
+          description: Plans.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/Plan" } }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      summary: Run the planner from the formation's current state and store the (immutable) plan.
+      description: |
+        Re-linearized about the chief's current mean a and the model density there; the canonical LP
+        over the formation's horizon from the measured relative state. One solve at a time: a busy
+        planner answers 503 with Retry-After.
+      operationId: createPlan
+      responses:
+        "201":
+          description: The stored plan.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Plan" }
+        "503":
+          description: The planner is busy; see Retry-After.
+          headers:
+            Retry-After: { schema: { type: integer } }
+          content:
+            application/problem+json:
+              schema: { $ref: "#/components/schemas/Problem" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/plans/{id}:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: One plan.
+      operationId: getPlan
+      responses:
+        "200":
+          description: The plan.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Plan" }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/feasibility:
     get:
       summary: Linear coefficients k1..k4 and ΔΩ per revolution of Δθ at an orbit.
@@ -435,6 +482,46 @@ components:
               da_m: { type: number }
               spherical_distance_km: { type: number }
               target_dtheta_deg: { type: number }
+    Plan:
+      type: object
+      required: [id, formation_id, created_at, epoch, status, input, result]
+      properties:
+        id: { type: integer }
+        formation_id: { type: integer }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        epoch: { $ref: "#/components/schemas/Instant" }
+        status: { type: string }
+        input:
+          type: object
+          required: [epoch, chief_tracking_record_id, tracking_record_ids, reference_altitude_km, reference_inclination_deg, density_kg_m3, initial]
+          properties:
+            epoch: { $ref: "#/components/schemas/Instant" }
+            chief_tracking_record_id: { type: integer }
+            tracking_record_ids: { type: array, items: { type: integer } }
+            reference_altitude_km: { type: number }
+            reference_inclination_deg: { type: number }
+            density_kg_m3: { type: number }
+            initial:
+              type: array
+              items:
+                type: object
+                required: [satellite_id, dtheta_deg, da_m, draan_deg, target_dtheta_deg]
+        result:
+          type: object
+          required: [status, objective, iterations, solve_time_ms, period_s, maneuver_orbits, predicted_completion, satellite_ids, u, node_orbits, dtheta_deg, da_m]
+          properties:
+            status: { type: string }
+            objective: { type: number }
+            iterations: { type: integer }
+            solve_time_ms: { type: number }
+            period_s: { type: number }
+            maneuver_orbits: { type: [integer, "null"] }
+            predicted_completion: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+            satellite_ids: { type: array, items: { type: integer }, description: Rows of u, the chief first. }
+            u: { type: array, items: { type: array, items: { type: number } }, description: "u per satellite per orbit." }
+            node_orbits: { type: array, items: { type: number } }
+            dtheta_deg: { type: array, items: { type: array, items: { type: number } } }
+            da_m: { type: array, items: { type: array, items: { type: number } } }
     Feasibility:
       type: object
       required: [altitude_km, inclination_deg, period_s, density_kg_m3, k1_rad_per_m_s, k2_rad_per_m_s, k3_m_per_s, k4, draan_per_revolution_deg, decay_per_orbit_full_drag_m, differential_decay_per_orbit_m]

@@ -37,6 +37,17 @@ enum Command {
     Serve(ServiceArgs),
     /// Apply database migrations and exit.
     Migrate(ServiceArgs),
+    /// Run the planner for a formation from its current state and store the plan (for cron).
+    Replan(ReplanArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ReplanArgs {
+    /// Formation id.
+    #[arg(long)]
+    formation: i64,
+    #[command(flatten)]
+    service: ServiceArgs,
 }
 
 #[derive(Debug, Args)]
@@ -108,6 +119,7 @@ pub fn run() -> ExitCode {
         Command::Simulate(a) => (a.json, crate::simulate::simulate(&a)),
         Command::Serve(a) => (false, service(&a, true)),
         Command::Migrate(a) => (false, service(&a, false)),
+        Command::Replan(a) => (true, replan(&a)),
     };
     match result {
         Ok(out) => {
@@ -155,6 +167,43 @@ fn service(a: &ServiceArgs, serve: bool) -> Result<String, CliError> {
                 store.backend()
             ))
         }
+    })
+}
+
+fn replan(a: &ReplanArgs) -> Result<String, CliError> {
+    let env = |k: &str| std::env::var(k).ok();
+    let s = &a.service;
+    let config = crate::config::Config::load(
+        s.config.as_deref(),
+        &env,
+        s.bind.as_deref(),
+        s.database_url.as_deref(),
+    )
+    .map_err(|e| CliError::new("invalid_input", e))?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| CliError::new("internal", format!("cannot start the runtime: {e}")))?;
+    rt.block_on(async move {
+        let store = crate::storage::open(&config.database_url)
+            .await
+            .map_err(|e| CliError::new("database", e.to_string()))?;
+        store
+            .migrate()
+            .await
+            .map_err(|e| CliError::new("database", e.to_string()))?;
+        let state = crate::api::AppState::new(store);
+        let problem = |e: crate::api::ApiError| CliError::new("replan_failed", format!("{e:?}"));
+        let plan = match crate::api::plans::make_plan(&state, a.formation).await {
+            Ok(Ok(p)) => p,
+            Ok(Err(e)) => return Err(problem(e)),
+            Err(_) => return Err(CliError::new("busy", "the planner is busy")),
+        };
+        let view = crate::api::plans::view(plan).map_err(problem)?;
+        let mut out =
+            serde_json::to_string_pretty(&view).map_err(|e| CliError::new("internal", e.to_string()))?;
+        out.push('\n');
+        Ok(out)
     })
 }
 

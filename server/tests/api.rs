@@ -268,6 +268,51 @@ async fn suite(c: Client) {
     let (s, _) = c.get("/api/v1/formations/424242/state").await;
     assert_eq!(s, StatusCode::NOT_FOUND);
 
+    // Plans: from the measured state (member 1 km... here 100 m below), stored, listed, immutable.
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{fid}/plans"), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    assert_eq!(p["result"]["status"], "solved");
+    // Rows of u: chief and member; N − 1 = 999 one-orbit controls each, within [u_min, u_max].
+    let u = p["result"]["u"].as_array().unwrap();
+    assert_eq!(u.len(), 2);
+    assert_eq!(u[0].as_array().unwrap().len(), 999);
+    assert!(
+        u.iter()
+            .flat_map(|r| r.as_array().unwrap())
+            .all(|x| (0.2 - 1e-6..=1.0 + 1e-6).contains(&x.as_f64().unwrap()))
+    );
+    // The plan starts from the measured Δa (−100 m) and ends at rest, one revolution on (ℓ = 1).
+    let da = p["result"]["da_m"][0].as_array().unwrap();
+    assert!(
+        (da[0].as_f64().unwrap() + 100.0).abs() < 30.0 && da.last().unwrap().as_f64().unwrap().abs() < 1e-3
+    );
+    let dth = p["result"]["dtheta_deg"][0].as_array().unwrap();
+    assert!(
+        (dth.last().unwrap().as_f64().unwrap() - 360.0).abs() < 1e-3,
+        "{}",
+        dth.last().unwrap()
+    );
+    assert!(
+        p["result"]["predicted_completion"]
+            .as_str()
+            .unwrap()
+            .ends_with('Z')
+    );
+    let pid = p["id"].as_i64().unwrap();
+    let (s, list) = c.get(&format!("/api/v1/formations/{fid}/plans")).await;
+    assert_eq!((s, list.as_array().unwrap().len()), (StatusCode::OK, 1));
+    let (s, one) = c.get(&format!("/api/v1/plans/{pid}")).await;
+    assert_eq!(
+        (s, &one["result"]["objective"]),
+        (StatusCode::OK, &p["result"]["objective"])
+    );
+    let (s, _) = c.post_json("/api/v1/formations/424242/plans", &json!({})).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    let (s, _) = c.put_json(&format!("/api/v1/plans/{pid}"), &json!({})).await;
+    assert_eq!(s, StatusCode::METHOD_NOT_ALLOWED, "plans are immutable");
+
     // Feasibility: paper k4 per revolution (−0.743°).
     let (s, v) = c
         .get("/api/v1/feasibility?altitude_km=440&inclination_deg=51.5")
@@ -285,6 +330,7 @@ async fn suite(c: Client) {
     // Metrics count what happened.
     let text = c.get_text("/metrics").await;
     assert!(text.contains("dragfleet_ingested_records_total 3"), "{text}");
+    assert!(text.contains("dragfleet_planner_runs_total 1"), "{text}");
     assert!(text.contains(
         "dragfleet_http_requests_total{method=\"POST\",route=\"/api/v1/tracking\",status=\"200\"}"
     ));
@@ -326,4 +372,32 @@ async fn the_api_suite_passes_on_postgres() {
         return;
     };
     suite(Client::new(store)).await;
+}
+
+#[tokio::test]
+async fn a_busy_planner_answers_503_with_retry_after() {
+    use axum::body::Body;
+    use axum::http::Request;
+    use tower::ServiceExt;
+    let (store, _dir) = sqlite_store().await;
+    let state = dragfleet::api::AppState::new(store);
+    let _held = state.planner.clone().try_acquire_owned().unwrap();
+    let router = dragfleet::api::app(state, common::BODY_LIMIT);
+    let resp = router
+        .oneshot(
+            Request::post("/api/v1/formations/1/plans")
+                .body(Body::empty())
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    assert_eq!(resp.status(), StatusCode::SERVICE_UNAVAILABLE);
+    assert_eq!(
+        resp.headers().get("retry-after").and_then(|v| v.to_str().ok()),
+        Some("10")
+    );
+    assert_eq!(
+        resp.headers().get("content-type").and_then(|v| v.to_str().ok()),
+        Some("application/problem+json")
+    );
 }

@@ -70,8 +70,43 @@ fn a_real_server_on_port_0_serves_ingests_and_stops_gracefully_on_sigterm() {
     let (s, body) = server.request("POST", "/api/v1/tracking", "text/plain", &tle);
     assert_eq!(s, 200, "{body}");
     assert!(body.contains("\"accepted\":1"), "{body}");
+    // A formation of the tour's two CubeSats, for the cron-style `replan` below.
+    for (name, norad) in [("CUBE-A", 90001), ("CUBE-B", 90002)] {
+        let body = format!(
+            r#"{{"name":"{name}","norad_id":{norad},"mass_kg":1.5,"drag_coefficient":2.2,"area_high_m2":0.075,"area_low_m2":0.015}}"#
+        );
+        assert_eq!(
+            server
+                .request("POST", "/api/v1/satellites", "application/json", &body)
+                .0,
+            201
+        );
+    }
+    let cubes = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/data/cubes.tle"
+    ))
+    .unwrap();
+    assert_eq!(
+        server.request("POST", "/api/v1/tracking", "text/plain", &cubes).0,
+        200
+    );
+    let f = r#"{"name":"pair","chief_id":2,"members":[{"satellite_id":3,"dtheta_f_deg":0,"l":1}],"da_min_km":-10,"da_max_km":10,"horizon_orbits":1000}"#;
+    let (s, body) = server.request("POST", "/api/v1/formations", "application/json", f);
+    assert_eq!(s, 201, "{body}");
     let status = server.stop();
     assert!(status.success(), "graceful shutdown exits 0, got {status:?}");
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["replan", "--formation", "1", "--database-url", &url])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let plan: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        (plan["formation_id"].as_i64(), plan["result"]["status"].as_str()),
+        (Some(1), Some("solved")),
+        "{plan}"
+    );
 
     // The data survived the restart, and `migrate` on a migrated database is a no-op.
     let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))

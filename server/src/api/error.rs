@@ -34,6 +34,8 @@ pub enum ApiError {
         /// Why, with the nearest feasible alternative.
         detail: String,
     },
+    /// The planner is busy; retry later.
+    Busy(String),
     /// Our fault; the cause is logged.
     Internal(String),
 }
@@ -79,6 +81,7 @@ impl ApiError {
                 "infeasible",
                 "Infeasible request",
             ),
+            Self::Busy(_) => (StatusCode::SERVICE_UNAVAILABLE, "busy", "Planner busy"),
             Self::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, "internal", "Internal error"),
         }
     }
@@ -101,6 +104,7 @@ impl IntoResponse for ApiError {
             | Self::NotFound(d)
             | Self::Conflict(d)
             | Self::MethodNotAllowed(d)
+            | Self::Busy(d)
             | Self::UnsupportedMediaType(d) => (d.as_str(), None),
             Self::Internal(cause) => {
                 tracing::error!(%cause, "internal error");

@@ -509,11 +509,60 @@ fn wrap(x: f64) -> f64 {
     if y > PI { y - TAU } else { y }
 }
 
-pub async fn state(
-    State(state): State<AppState>,
-    Path(id): Path<String>,
-) -> Result<Json<FormationState>, ApiError> {
-    let id = parse_id(&id, "formation")?;
+/// A member's relative state at the snapshot epoch.
+#[derive(Debug, Clone)]
+pub(crate) struct MemberSnapshot {
+    pub spec: MemberSpec,
+    pub tracking_id: i64,
+    pub tracking_epoch_us: i64,
+    /// Unwrapped Δθ [rad].
+    pub dtheta_rad: f64,
+    pub dtheta_wrapped_rad: f64,
+    pub draan_rad: f64,
+    pub da_m: f64,
+    pub distance_m: f64,
+}
+
+/// A formation's members carried to one epoch, and the linearization about the chief there.
+#[derive(Debug, Clone)]
+pub(crate) struct Snapshot {
+    pub chief_id: i64,
+    pub spec: FormationSpec,
+    pub chief_tracking_id: i64,
+    pub epoch_us: i64,
+    pub oldest_us: i64,
+    pub chief_mean: StoredMeanElements,
+    pub coefficients: LinearCoefficients,
+    pub members: Vec<MemberSnapshot>,
+}
+
+impl MemberSpec {
+    /// Satellite id.
+    pub(crate) fn satellite_id(&self) -> i64 {
+        self.satellite_id
+    }
+    /// Δθ_f [deg] and ℓ.
+    pub(crate) fn target(&self) -> (f64, i64) {
+        (self.dtheta_f_deg, self.l)
+    }
+}
+
+impl FormationSpec {
+    /// Planner bounds: (u_min, u_max, da_min_km, da_max_km, horizon_orbits, w_theta).
+    pub(crate) fn bounds(&self) -> (f64, f64, f64, f64, i64, f64) {
+        (
+            self.u_min,
+            self.u_max,
+            self.da_min_km,
+            self.da_max_km,
+            self.horizon_orbits,
+            self.w_theta,
+        )
+    }
+}
+
+/// The formation's relative state from each member's latest tracking.
+pub(crate) async fn snapshot(state: &AppState, id: i64) -> Result<Snapshot, ApiError> {
     let f = state
         .store
         .get_formation(id)
@@ -541,20 +590,14 @@ pub async fn state(
     let chief_t = latest(chief.id).await?;
     let mut member_t = Vec::new();
     for m in &spec.members {
-        member_t.push((m, latest(m.satellite_id).await?));
+        member_t.push((m.clone(), latest(m.satellite_id).await?));
     }
-    let epoch_us = member_t
+    let epochs = member_t
         .iter()
         .map(|(_, t)| t.record.epoch_us)
-        .chain([chief_t.record.epoch_us])
-        .max()
-        .unwrap_or(0);
-    let oldest_us = member_t
-        .iter()
-        .map(|(_, t)| t.record.epoch_us)
-        .chain([chief_t.record.epoch_us])
-        .min()
-        .unwrap_or(0);
+        .chain([chief_t.record.epoch_us]);
+    let epoch_us = epochs.clone().max().unwrap_or(0);
+    let oldest_us = epochs.min().unwrap_or(0);
     let c = coefficients(&chief, &chief_t.record.mean, spec.u_min, spec.u_max)?;
     let decay = c.k3_m_per_s.abs() * spec.u_min;
     let at = |t: &crate::storage::TrackingRecord| {
@@ -566,9 +609,9 @@ pub async fn state(
     };
     let cm = at(&chief_t);
     let members = member_t
-        .iter()
+        .into_iter()
         .map(|(m, t)| {
-            let mm = at(t);
+            let mm = at(&t);
             let draan = wrap(mm.raan_rad - cm.raan_rad);
             let wrapped = wrap(mm.theta_rad - cm.theta_rad);
             // Δθ unwrapped: since deployment ΔΩ = k4 Δθ, so the revolution count is the one that
@@ -578,23 +621,54 @@ pub async fn state(
             } else {
                 wrapped
             };
-            MemberState {
-                satellite_id: m.satellite_id,
-                tracking_epoch: iso(t.record.epoch_us),
-                dtheta_deg: dtheta.to_degrees(),
-                dtheta_wrapped_deg: wrapped.to_degrees(),
-                draan_deg: draan.to_degrees(),
+            MemberSnapshot {
+                spec: m,
+                tracking_id: t.id,
+                tracking_epoch_us: t.record.epoch_us,
+                dtheta_rad: dtheta,
+                dtheta_wrapped_rad: wrapped,
+                draan_rad: draan,
                 da_m: mm.a_m - cm.a_m,
-                spherical_distance_km: central_angle_rad(draan, wrapped, cm.i_rad) * cm.a_m / 1e3,
-                target_dtheta_deg: m.dtheta_f_deg + 360.0 * m.l as f64,
+                distance_m: central_angle_rad(draan, wrapped, cm.i_rad) * cm.a_m,
             }
         })
         .collect();
+    Ok(Snapshot {
+        chief_id: chief.id,
+        spec,
+        chief_tracking_id: chief_t.id,
+        epoch_us,
+        oldest_us,
+        chief_mean: cm,
+        coefficients: c,
+        members,
+    })
+}
+
+pub async fn state(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<FormationState>, ApiError> {
+    let id = parse_id(&id, "formation")?;
+    let snap = snapshot(&state, id).await?;
     Ok(Json(FormationState {
         formation_id: id,
-        epoch: iso(epoch_us),
-        oldest_tracking_age_s: (now_us() - oldest_us) as f64 * 1e-6,
-        chief_altitude_km: (cm.a_m - R_EARTH_M) / 1e3,
-        members,
+        epoch: iso(snap.epoch_us),
+        oldest_tracking_age_s: (now_us() - snap.oldest_us) as f64 * 1e-6,
+        chief_altitude_km: (snap.chief_mean.a_m - R_EARTH_M) / 1e3,
+        members: snap
+            .members
+            .iter()
+            .map(|m| MemberState {
+                satellite_id: m.spec.satellite_id,
+                tracking_epoch: iso(m.tracking_epoch_us),
+                dtheta_deg: m.dtheta_rad.to_degrees(),
+                dtheta_wrapped_deg: m.dtheta_wrapped_rad.to_degrees(),
+                draan_deg: m.draan_rad.to_degrees(),
+                da_m: m.da_m,
+                spherical_distance_km: m.distance_m / 1e3,
+                target_dtheta_deg: m.spec.dtheta_f_deg + 360.0 * m.spec.l as f64,
+            })
+            .collect(),
     }))
 }

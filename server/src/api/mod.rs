@@ -4,6 +4,7 @@ mod error;
 mod feasibility;
 mod formations;
 mod health;
+pub mod plans;
 mod satellites;
 mod tracking;
 
@@ -28,6 +29,8 @@ pub struct AppState {
     pub store: Arc<dyn Storage>,
     /// Prometheus counters.
     pub metrics: Arc<Metrics>,
+    /// Planner slots: LP solves are CPU-bound, so at most this many run at once.
+    pub planner: Arc<tokio::sync::Semaphore>,
 }
 
 impl AppState {
@@ -37,6 +40,7 @@ impl AppState {
         Self {
             store,
             metrics: Arc::new(Metrics::default()),
+            planner: Arc::new(tokio::sync::Semaphore::new(1)),
         }
     }
 }
@@ -82,6 +86,12 @@ pub fn routes() -> Vec<(&'static str, &'static [&'static str], MethodRouter<AppS
             get(formations::get_one).put(formations::update),
         ),
         ("/api/v1/formations/{id}/state", &["GET"], get(formations::state)),
+        (
+            "/api/v1/formations/{id}/plans",
+            &["GET", "POST"],
+            get(plans::list).post(plans::create),
+        ),
+        ("/api/v1/plans/{id}", &["GET"], get(plans::get_one)),
         ("/api/v1/feasibility", &["GET"], get(feasibility::feasibility)),
     ]
 }

@@ -138,6 +138,25 @@ pub struct Formation {
     pub updated_at_us: i64,
 }
 
+/// A stored plan: immutable input snapshot and result documents (JSON).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredPlan {
+    /// Id.
+    pub id: i64,
+    /// Formation.
+    pub formation_id: i64,
+    /// Creation time [µs].
+    pub created_at_us: i64,
+    /// Epoch of the input state [µs].
+    pub epoch_us: i64,
+    /// Solver status.
+    pub status: String,
+    /// Input snapshot (JSON).
+    pub input: String,
+    /// Result (JSON).
+    pub result: String,
+}
+
 /// The storage interface the service uses; every write is one transaction.
 #[async_trait]
 pub trait Storage: Send + Sync + std::fmt::Debug {
@@ -204,6 +223,13 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
         spec: &str,
         now_us: i64,
     ) -> Result<Formation, StoreError>;
+
+    /// Store a plan (plans are never updated).
+    async fn create_plan(&self, plan: &StoredPlan) -> Result<StoredPlan, StoreError>;
+    /// Plans of a formation, newest first.
+    async fn list_plans(&self, formation_id: i64) -> Result<Vec<StoredPlan>, StoreError>;
+    /// One plan.
+    async fn get_plan(&self, id: i64) -> Result<Option<StoredPlan>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

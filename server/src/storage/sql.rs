@@ -12,7 +12,7 @@ use sqlx::sqlite::{
 
 use super::{
     Formation, InsertOutcome, NewTrackingRecord, Satellite, SatelliteFields, Storage, StoreError,
-    StoredMeanElements, TrackingRecord,
+    StoredMeanElements, StoredPlan, TrackingRecord,
 };
 
 /// SQLite, the embedded default.
@@ -89,6 +89,7 @@ fn map_write(e: sqlx::Error, what: &str) -> StoreError {
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
 const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, received_at_us";
 const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us";
+const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
     ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal) => {
@@ -141,6 +142,18 @@ macro_rules! impl_storage {
                     spec: r.try_get("spec")?,
                     created_at_us: r.try_get("created_at_us")?,
                     updated_at_us: r.try_get("updated_at_us")?,
+                })
+            }
+
+            fn plan(r: &$row) -> Result<StoredPlan, sqlx::Error> {
+                Ok(StoredPlan {
+                    id: r.try_get("id")?,
+                    formation_id: r.try_get("formation_id")?,
+                    created_at_us: r.try_get("created_at_us")?,
+                    epoch_us: r.try_get("epoch_us")?,
+                    status: r.try_get("status")?,
+                    input: r.try_get("input")?,
+                    result: r.try_get("result")?,
                 })
             }
 
@@ -341,6 +354,36 @@ macro_rules! impl_storage {
                     .map_err(|e| map_write(e, "a formation with this name"))?;
                 let row = row.ok_or_else(|| StoreError::NotFound(format!("formation {id} does not exist")))?;
                 Ok(Self::formation(&row)?)
+            }
+
+            async fn create_plan(&self, p: &StoredPlan) -> Result<StoredPlan, StoreError> {
+                let sql = $sql(&format!(
+                    "INSERT INTO plans (formation_id, created_at_us, epoch_us, status, input, result) \
+                     VALUES ($1, $2, $3, $4, $5, $6) RETURNING {PLAN_COLS}"
+                ));
+                let row = sqlx::query(&sql)
+                    .bind(p.formation_id)
+                    .bind(p.created_at_us)
+                    .bind(p.epoch_us)
+                    .bind(&p.status)
+                    .bind(&p.input)
+                    .bind(&p.result)
+                    .fetch_one(&self.pool)
+                    .await
+                    .map_err(|e| map_write(e, "a plan"))?;
+                Ok(Self::plan(&row)?)
+            }
+
+            async fn list_plans(&self, formation_id: i64) -> Result<Vec<StoredPlan>, StoreError> {
+                let sql = $sql(&format!("SELECT {PLAN_COLS} FROM plans WHERE formation_id = $1 ORDER BY id DESC"));
+                let rows = sqlx::query(&sql).bind(formation_id).fetch_all(&self.pool).await?;
+                Ok(rows.iter().map(Self::plan).collect::<Result<_, _>>()?)
+            }
+
+            async fn get_plan(&self, id: i64) -> Result<Option<StoredPlan>, StoreError> {
+                let sql = $sql(&format!("SELECT {PLAN_COLS} FROM plans WHERE id = $1"));
+                let row = sqlx::query(&sql).bind(id).fetch_optional(&self.pool).await?;
+                Ok(row.as_ref().map(Self::plan).transpose()?)
             }
         }
     };

@@ -117,6 +117,15 @@ pub fn check_against_openapi(method: &str, path: &str, status: StatusCode, conte
         return;
     };
     let op = &openapi()["paths"][&template][method.to_ascii_lowercase()];
+    if !op.is_object() && status == StatusCode::METHOD_NOT_ALLOWED {
+        // An undocumented method on a documented path: the shared problem answers it.
+        check_schema(
+            &serde_json::json!({"$ref": "#/components/schemas/Problem"}),
+            body,
+            path,
+        );
+        return;
+    }
     assert!(op.is_object(), "openapi.yaml has no {method} {template}");
     let code = status.as_u16().to_string();
     let resp = if op["responses"][&code].is_object() {
