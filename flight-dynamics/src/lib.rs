@@ -9,6 +9,7 @@
 //! `*_deg` / `*_km` convenience accessors meant for the edges of the program.
 
 pub mod atmosphere;
+pub mod commands;
 pub mod constants;
 pub mod elements;
 pub mod feasibility;
