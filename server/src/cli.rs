@@ -137,33 +137,47 @@ pub fn run() -> ExitCode {
     }
 }
 
+impl ServiceArgs {
+    /// The layered configuration and a runtime to run it on.
+    fn setup(&self) -> Result<(crate::config::Config, tokio::runtime::Runtime), CliError> {
+        let env = |k: &str| std::env::var(k).ok();
+        let config = crate::config::Config::load(
+            self.config.as_deref(),
+            &env,
+            self.bind.as_deref(),
+            self.database_url.as_deref(),
+        )
+        .map_err(|e| CliError::new("invalid_input", e))?;
+        let rt = tokio::runtime::Builder::new_multi_thread()
+            .enable_all()
+            .build()
+            .map_err(|e| CliError::new("internal", format!("cannot start the runtime: {e}")))?;
+        Ok((config, rt))
+    }
+}
+
+/// Open and migrate the store a URL names; messages keep credentials out.
+async fn open_migrated(url: &str) -> Result<std::sync::Arc<dyn crate::storage::Storage>, CliError> {
+    let store = crate::storage::open(url)
+        .await
+        .map_err(|e| CliError::new("database", format!("{}: {e}", crate::server::redact(url))))?;
+    store
+        .migrate()
+        .await
+        .map_err(|e| CliError::new("database", e.to_string()))?;
+    Ok(store)
+}
+
 fn service(a: &ServiceArgs, serve: bool) -> Result<String, CliError> {
-    let env = |k: &str| std::env::var(k).ok();
-    let config = crate::config::Config::load(
-        a.config.as_deref(),
-        &env,
-        a.bind.as_deref(),
-        a.database_url.as_deref(),
-    )
-    .map_err(|e| CliError::new("invalid_input", e))?;
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .map_err(|e| CliError::new("internal", format!("cannot start the runtime: {e}")))?;
+    let (config, rt) = a.setup()?;
     rt.block_on(async move {
         if serve {
             crate::server::run(config).await.map(|()| String::new())
         } else {
-            let store = crate::storage::open(&config.database_url)
-                .await
-                .map_err(|e| CliError::new("database", format!("{}: {e}", config.database_url)))?;
-            store
-                .migrate()
-                .await
-                .map_err(|e| CliError::new("database", e.to_string()))?;
+            let store = open_migrated(&config.database_url).await?;
             Ok(format!(
                 "migrated {} ({})\n",
-                config.database_url,
+                crate::server::redact(&config.database_url),
                 store.backend()
             ))
         }
@@ -171,28 +185,9 @@ fn service(a: &ServiceArgs, serve: bool) -> Result<String, CliError> {
 }
 
 fn replan(a: &ReplanArgs) -> Result<String, CliError> {
-    let env = |k: &str| std::env::var(k).ok();
-    let s = &a.service;
-    let config = crate::config::Config::load(
-        s.config.as_deref(),
-        &env,
-        s.bind.as_deref(),
-        s.database_url.as_deref(),
-    )
-    .map_err(|e| CliError::new("invalid_input", e))?;
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .map_err(|e| CliError::new("internal", format!("cannot start the runtime: {e}")))?;
+    let (config, rt) = a.service.setup()?;
     rt.block_on(async move {
-        let store = crate::storage::open(&config.database_url)
-            .await
-            .map_err(|e| CliError::new("database", e.to_string()))?;
-        store
-            .migrate()
-            .await
-            .map_err(|e| CliError::new("database", e.to_string()))?;
-        let state = crate::api::AppState::new(store);
+        let state = crate::api::AppState::new(open_migrated(&config.database_url).await?);
         let problem = |e: crate::api::ApiError| CliError::new("replan_failed", format!("{e:?}"));
         let plan = match crate::api::plans::make_plan(&state, a.formation).await {
             Ok(Ok(p)) => p,

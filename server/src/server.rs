@@ -41,7 +41,9 @@ pub async fn run(config: Config) -> Result<(), CliError> {
     Ok(())
 }
 
-fn redact(url: &str) -> String {
+/// A database URL with its password replaced by ***, for messages.
+#[must_use]
+pub fn redact(url: &str) -> String {
     // Keep credentials out of messages: postgres://user:secret@host → postgres://user:***@host.
     match (url.find("://"), url.find('@')) {
         (Some(s), Some(at)) if at > s => {
@@ -72,4 +74,19 @@ async fn shutdown() {
         () = term => {},
     }
     tracing::info!("shutdown signal received; finishing in-flight requests");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::redact;
+
+    #[test]
+    fn passwords_never_reach_messages() {
+        assert_eq!(
+            redact("postgres://dragfleet:s3cret@db:5432/x"),
+            "postgres://dragfleet:***@db:5432/x"
+        );
+        assert_eq!(redact("postgres://user@db/x"), "postgres://user@db/x");
+        assert_eq!(redact("sqlite://dragfleet.db"), "sqlite://dragfleet.db");
+    }
 }
