@@ -34,6 +34,14 @@ pub struct MeanElements {
     pub theta_rad: f64,
 }
 
+impl MeanElements {
+    /// Mean altitude a − R_E [m].
+    #[must_use]
+    pub fn altitude_m(&self) -> f64 {
+        self.a_m - crate::constants::R_EARTH_M
+    }
+}
+
 /// Settings of the averaging.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AveragingSettings {

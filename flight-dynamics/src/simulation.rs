@@ -441,15 +441,6 @@ pub fn spherical_distance_m(chief: &MeanElements, draan_rad: f64, dtheta_rad: f6
     central_angle_rad(draan_rad, dtheta_rad, chief.i_rad) * chief.a_m
 }
 
-/// Mean eccentricity, inclination and altitude helpers for reports.
-impl MeanElements {
-    /// Mean altitude a − R_E [m].
-    #[must_use]
-    pub fn altitude_m(&self) -> f64 {
-        self.a_m - R_EARTH_M
-    }
-}
-
 /// Convenience: the initial elements of a deployment at `altitude_m` with eccentricity `e` and
 /// inclination `i_rad` (Ω = ω = ν = 0).
 #[must_use]

@@ -364,8 +364,7 @@ async fn validate(state: &AppState, input: FormationInput) -> Result<(String, i6
 }
 
 async fn view(state: &AppState, f: Formation) -> Result<FormationView, ApiError> {
-    let spec: FormationSpec = serde_json::from_str(&f.spec)
-        .map_err(|e| ApiError::Internal(format!("formation {} spec: {e}", f.id)))?;
+    let spec = parse_spec(&f)?;
     let k4 = match (
         state.store.get_satellite(f.chief_id).await?,
         state.store.latest_tracking(f.chief_id).await?,
@@ -437,11 +436,7 @@ pub async fn get_one(
     Path(id): Path<String>,
 ) -> Result<Json<FormationView>, ApiError> {
     let id = parse_id(&id, "formation")?;
-    let f = state
-        .store
-        .get_formation(id)
-        .await?
-        .ok_or_else(|| ApiError::NotFound(format!("formation {id} does not exist")))?;
+    let f = formation_or_404(&state, id).await?;
     Ok(Json(view(&state, f).await?))
 }
 
@@ -451,11 +446,7 @@ pub async fn update(
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<Json<FormationView>, ApiError> {
     let id = parse_id(&id, "formation")?;
-    state
-        .store
-        .get_formation(id)
-        .await?
-        .ok_or_else(|| ApiError::NotFound(format!("formation {id} does not exist")))?;
+    formation_or_404(&state, id).await?;
     let (name, chief, spec) = validate(&state, input).await?;
     let f = state
         .store
@@ -561,15 +552,24 @@ impl FormationSpec {
     }
 }
 
-/// The formation's relative state from each member's latest tracking.
-pub(crate) async fn snapshot(state: &AppState, id: i64) -> Result<Snapshot, ApiError> {
-    let f = state
+/// A stored formation, or 404.
+pub(crate) async fn formation_or_404(state: &AppState, id: i64) -> Result<Formation, ApiError> {
+    state
         .store
         .get_formation(id)
         .await?
-        .ok_or_else(|| ApiError::NotFound(format!("formation {id} does not exist")))?;
-    let spec: FormationSpec =
-        serde_json::from_str(&f.spec).map_err(|e| ApiError::Internal(format!("formation {id} spec: {e}")))?;
+        .ok_or_else(|| ApiError::NotFound(format!("formation {id} does not exist")))
+}
+
+/// A stored formation's specification.
+fn parse_spec(f: &Formation) -> Result<FormationSpec, ApiError> {
+    serde_json::from_str(&f.spec).map_err(|e| ApiError::Internal(format!("formation {} spec: {e}", f.id)))
+}
+
+/// The formation's relative state from each member's latest tracking.
+pub(crate) async fn snapshot(state: &AppState, id: i64) -> Result<Snapshot, ApiError> {
+    let f = formation_or_404(state, id).await?;
+    let spec = parse_spec(&f)?;
     let chief = state
         .store
         .get_satellite(f.chief_id)

@@ -265,11 +265,7 @@ pub async fn list(
     Path(id): Path<String>,
 ) -> Result<Json<Vec<PlanView>>, ApiError> {
     let id = parse_id(&id, "formation")?;
-    state
-        .store
-        .get_formation(id)
-        .await?
-        .ok_or_else(|| ApiError::NotFound(format!("formation {id} does not exist")))?;
+    super::formations::formation_or_404(&state, id).await?;
     Ok(Json(
         state
             .store
