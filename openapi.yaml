@@ -265,6 +265,179 @@ paths:
             application/json:
               schema: { $ref: "#/components/schemas/Plan" }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}/history:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: Measured relative states of each member at its tracking epochs (default the last 30 days).
+      operationId: formationHistory
+      parameters:
+        - { name: from, in: query, schema: { type: string, format: date-time } }
+        - { name: to, in: query, schema: { type: string, format: date-time } }
+      responses:
+        "200":
+          description: History.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/History" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}/command-plans:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: Command plans of a formation, newest first.
+      operationId: listCommandPlans
+      responses:
+        "200":
+          description: Command plans.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/CommandPlan" } }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      summary: "A draft command plan from the latest (or a named) plan: HIGH_DRAG / LOW_DRAG commands per satellite over [start, start + days)."
+      operationId: createCommandPlan
+      parameters:
+      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                plan_id: { type: integer }
+                start: { type: string, format: date-time, description: "Default: the next whole minute." }
+                days: { type: integer, minimum: 1, maximum: 14, description: "Default: the formation's command_plan_days." }
+      responses:
+        "201":
+          description: The draft.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CommandPlan" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/command-plans/{id}:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      summary: One command plan.
+      operationId: getCommandPlan
+      responses:
+        "200":
+          description: The command plan.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CommandPlan" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/command-plans/{id}/approve:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    post:
+      summary: "Approve a draft (403 for its creator, 409 unless a draft); the formation's approved and exported plans become superseded."
+      operationId: approveCommandPlan
+      parameters:
+      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+      responses:
+        "200":
+          description: The approved plan.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CommandPlan" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/command-plans/{id}/export:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+      - { name: format, in: query, schema: { type: string, enum: [json, csv, openmct], default: json } }
+    post:
+      summary: "Export (uplink) an approved plan: records the export and returns the file (409 unless approved or exported)."
+      operationId: exportCommandPlan
+      parameters:
+      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+      responses:
+        "200":
+          description: "The file: JSON, CSV (satellite,norad_id,time_utc,command,orbit,duty) or an Open MCT plan (activities per satellite)."
+          content:
+            application/json:
+              schema: { type: object }
+            text/csv:
+              schema: { type: string }
+        default: { $ref: "#/components/responses/Problem" }
+    get:
+      summary: The file of a plan already exported.
+      operationId: downloadCommandPlan
+      responses:
+        "200":
+          description: The file.
+          content:
+            application/json:
+              schema: { type: object }
+            text/csv:
+              schema: { type: string }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/jobs:
+    get:
+      summary: Scheduled and queued jobs, newest first.
+      operationId: listJobs
+      parameters:
+        - { name: formation_id, in: query, schema: { type: integer } }
+        - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 500, default: 50 } }
+      responses:
+        "200":
+          description: Jobs.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/Job" } }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      summary: Queue a re-plan or a command plan now (reason manual).
+      operationId: queueJob
+      parameters:
+      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [formation_id, kind]
+              additionalProperties: false
+              properties:
+                formation_id: { type: integer }
+                kind: { type: string, enum: [replan, command_plan] }
+      responses:
+        "202":
+          description: Queued.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Job" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/audit:
+    get:
+      summary: Who did what and when, newest first.
+      operationId: listAudit
+      parameters:
+        - { name: subject_kind, in: query, schema: { type: string, enum: [command_plan, plan, formation] } }
+        - { name: subject_id, in: query, schema: { type: integer } }
+        - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 1000, default: 100 } }
+      responses:
+        "200":
+          description: Entries.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/AuditEntry" } }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/fleet:
+    get:
+      summary: Every satellite with its latest tracking, mean altitude, decay rate and attitude on board (from the latest exported command plan).
+      operationId: fleet
+      responses:
+        "200":
+          description: The fleet.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/FleetEntry" } }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/feasibility:
     get:
       summary: Linear coefficients k1..k4 and ΔΩ per revolution of Δθ at an orbit.
@@ -296,7 +469,7 @@ components:
       type: object
       required: [type, title, status, detail]
       properties:
-        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, unsupported-media-type, infeasible, payload-too-large, internal)" }
+        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, forbidden, unsupported-media-type, infeasible, busy, payload-too-large, internal)" }
         title: { type: string }
         status: { type: integer }
         detail: { type: string }
@@ -430,9 +603,18 @@ components:
         replan_every_hours: { type: number, default: 24 }
         replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
         altitude_floor_km: { type: number, default: 250 }
+        placement: { type: string, enum: [eclipse_only, argument_of_latitude], default: argument_of_latitude, description: "Where HIGH_DRAG windows go: only in eclipse (centred on it), or centred on an argument of latitude." }
+        placement_center_deg: { type: number, minimum: 0, exclusiveMaximum: 360, default: 180, description: "180: the descending node." }
+        min_dwell_s: { type: number, minimum: 0, maximum: 3600, default: 120 }
+        eclipse_margin_s: { type: number, minimum: 0, maximum: 600, default: 30 }
+        command_plan_weekday: { type: string, default: monday }
+        command_plan_at_utc: { type: string, default: "00:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
+        command_plan_days: { type: integer, minimum: 1, maximum: 14, default: 7 }
+        drift_dtheta_deg: { type: number, exclusiveMinimum: 0, default: 0.5 }
+        drift_da_m: { type: number, exclusiveMinimum: 0, default: 200 }
     Formation:
       type: object
-      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, replan_every_hours, replan_at_utc, altitude_floor_km, created_at, updated_at]
+      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, drift, schedule, created_at, updated_at]
       properties:
         id: { type: integer }
         name: { type: string }
@@ -457,6 +639,35 @@ components:
         replan_every_hours: { type: number }
         replan_at_utc: { type: string }
         altitude_floor_km: { type: number }
+        placement: { type: string, enum: [eclipse_only, argument_of_latitude] }
+        placement_center_deg: { type: number }
+        min_dwell_s: { type: number }
+        eclipse_margin_s: { type: number }
+        command_plan_weekday: { type: string }
+        command_plan_at_utc: { type: string }
+        command_plan_days: { type: integer }
+        drift_dtheta_deg: { type: number }
+        drift_da_m: { type: number }
+        drift:
+          description: "Set by the drift watch when tracking departed from the latest plan by more than a threshold; cleared by the next plan."
+          oneOf:
+            - type: "null"
+            - type: object
+              required: [detected_at, satellite_id, dtheta_departure_deg, da_departure_m, plan_id]
+              properties:
+                detected_at: { $ref: "#/components/schemas/Instant" }
+                satellite_id: { type: integer }
+                tracking_epoch: { $ref: "#/components/schemas/Instant" }
+                dtheta_departure_deg: { type: number }
+                da_departure_m: { type: number }
+                plan_id: { type: integer }
+                replan_job_id: { type: [integer, "null"] }
+        schedule:
+          type: object
+          required: [next_replan, next_command_plan]
+          properties:
+            next_replan: { $ref: "#/components/schemas/Instant" }
+            next_command_plan: { $ref: "#/components/schemas/Instant" }
         k4: { type: number }
         created_at: { $ref: "#/components/schemas/Instant" }
         updated_at: { $ref: "#/components/schemas/Instant" }
@@ -522,6 +733,157 @@ components:
             node_orbits: { type: array, items: { type: number } }
             dtheta_deg: { type: array, items: { type: array, items: { type: number } } }
             da_m: { type: array, items: { type: array, items: { type: number } } }
+            draan_deg: { type: array, items: { type: array, items: { type: number } } }
+    CommandPlan:
+      type: object
+      required: [id, formation_id, plan_id, state, start, end, created_at, created_by, placement, min_dwell_s, eclipse_margin_s, shadow_model, sun_model, satellites]
+      properties:
+        id: { type: integer }
+        formation_id: { type: integer }
+        plan_id: { type: integer }
+        state: { type: string, enum: [draft, approved, exported, superseded] }
+        start: { $ref: "#/components/schemas/Instant" }
+        end: { $ref: "#/components/schemas/Instant" }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        created_by: { type: string }
+        approved_by: { type: [string, "null"] }
+        approved_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        exported_by: { type: [string, "null"] }
+        exported_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        superseded_by: { type: [integer, "null"] }
+        superseded_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        placement:
+          type: object
+          required: [mode]
+          properties:
+            mode: { type: string, enum: [eclipse_only, argument_of_latitude] }
+            center_deg: { type: number }
+        min_dwell_s: { type: number }
+        eclipse_margin_s: { type: number }
+        shadow_model: { type: string }
+        sun_model: { type: string }
+        satellites:
+          type: array
+          items:
+            type: object
+            required: [satellite_id, name, norad_id, tracking_record_id, commands, commands_count, high_drag_s, planned_high_drag_s, owed_high_drag_s, adjusted_passes, max_pass_drag_error, eclipses, passes]
+            properties:
+              satellite_id: { type: integer }
+              name: { type: string }
+              norad_id: { type: [integer, "null"] }
+              tracking_record_id: { type: integer }
+              commands:
+                type: array
+                items:
+                  type: object
+                  required: [time, command, orbit, duty]
+                  properties:
+                    time: { $ref: "#/components/schemas/Instant" }
+                    command: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
+                    orbit: { type: integer, description: "The plan's orbit number (1 = the first planned orbit)." }
+                    duty: { type: number, minimum: 0, maximum: 1, description: "HIGH_DRAG fraction of the pass." }
+              commands_count: { type: integer, description: Commands this window (a week by default). }
+              high_drag_s: { type: number }
+              planned_high_drag_s: { type: number }
+              owed_high_drag_s: { type: number, description: "HIGH_DRAG time asked for that could not be flown by the end (dwell, eclipse)." }
+              adjusted_passes: { type: integer }
+              max_pass_drag_error: { type: number, description: "Largest |commanded − planned| / planned u over the other passes." }
+              eclipses: { type: array, items: { $ref: "#/components/schemas/Interval" } }
+              passes:
+                type: array
+                items:
+                  type: object
+                  required: [start, end, orbit, planned_u, commanded_u, adjusted]
+                  properties:
+                    start: { $ref: "#/components/schemas/Instant" }
+                    end: { $ref: "#/components/schemas/Instant" }
+                    orbit: { type: integer }
+                    planned_u: { type: number }
+                    commanded_u: { type: number }
+                    adjusted: { type: boolean }
+    Interval:
+      type: object
+      required: [start, end]
+      properties:
+        start: { $ref: "#/components/schemas/Instant" }
+        end: { $ref: "#/components/schemas/Instant" }
+    Job:
+      type: object
+      required: [id, formation_id, kind, slot, reason, state, attempts, max_attempts, run_after, error, plan_id, command_plan_id, created_at, started_at, finished_at]
+      properties:
+        id: { type: integer }
+        formation_id: { type: integer }
+        kind: { type: string, enum: [replan, command_plan] }
+        slot: { $ref: "#/components/schemas/Instant" }
+        reason: { type: string, enum: [schedule, drift, manual] }
+        state: { type: string, enum: [queued, running, succeeded, failed] }
+        attempts: { type: integer }
+        max_attempts: { type: integer }
+        run_after: { $ref: "#/components/schemas/Instant" }
+        error: { type: [string, "null"] }
+        plan_id: { type: [integer, "null"] }
+        command_plan_id: { type: [integer, "null"] }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        started_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        finished_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        lease_owner: { type: [string, "null"] }
+        lease_expires_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+    AuditEntry:
+      type: object
+      required: [id, at, actor, action, subject_kind, subject_id, detail]
+      properties:
+        id: { type: integer }
+        at: { $ref: "#/components/schemas/Instant" }
+        actor: { type: string }
+        action: { type: string, description: "plan.create, command_plan.create / approve / export / supersede, formation.drift, job.queue" }
+        subject_kind: { type: string, enum: [command_plan, plan, formation] }
+        subject_id: { type: integer }
+        detail: {}
+    FleetEntry:
+      type: object
+      required: [satellite_id, name, norad_id, latest_tracking_epoch, tracking_age_s, mean_altitude_km, decay_rate_m_per_day, attitude]
+      properties:
+        satellite_id: { type: integer }
+        name: { type: string }
+        norad_id: { type: [integer, "null"] }
+        latest_tracking_epoch: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        tracking_age_s: { type: [number, "null"] }
+        mean_altitude_km: { type: [number, "null"] }
+        decay_rate_m_per_day: { type: [number, "null"] }
+        attitude:
+          oneOf:
+            - type: "null"
+            - type: object
+              required: [mode, since, command_plan_id]
+              properties:
+                mode: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
+                since: { $ref: "#/components/schemas/Instant" }
+                command_plan_id: { type: integer }
+    History:
+      type: object
+      required: [formation_id, from, to, members]
+      properties:
+        formation_id: { type: integer }
+        from: { $ref: "#/components/schemas/Instant" }
+        to: { $ref: "#/components/schemas/Instant" }
+        members:
+          type: array
+          items:
+            type: object
+            required: [satellite_id, points]
+            properties:
+              satellite_id: { type: integer }
+              points:
+                type: array
+                items:
+                  type: object
+                  required: [epoch, dtheta_deg, draan_deg, da_m, distance_km]
+                  properties:
+                    epoch: { $ref: "#/components/schemas/Instant" }
+                    dtheta_deg: { type: number }
+                    draan_deg: { type: number }
+                    da_m: { type: number }
+                    distance_km: { type: number }
     Feasibility:
       type: object
       required: [altitude_km, inclination_deg, period_s, density_kg_m3, k1_rad_per_m_s, k2_rad_per_m_s, k3_m_per_s, k4, draan_per_revolution_deg, decay_per_orbit_full_drag_m, differential_decay_per_orbit_m]

@@ -165,6 +165,20 @@ impl LinearCoefficients {
     }
 }
 
+/// J2 secular rates of a mean orbit (Vallado eq. 9-41): (Ω̇, θ̇ = Ṁ + ω̇ + n) [rad/s].
+#[must_use]
+pub fn j2_secular_rates(a_m: f64, e: f64, i_rad: f64) -> (f64, f64) {
+    let n = (MU_EARTH_M3_S2 / a_m.powi(3)).sqrt();
+    let p = a_m * (1.0 - e * e);
+    let k = 1.5 * n * J2 * (R_EARTH_M / p).powi(2);
+    let (c, eta) = (i_rad.cos(), (1.0 - e * e).sqrt());
+    // θ̇ = n + ω̇ + Ṁ_J2: (3/4) n J2 (R/p)² [(5c² − 1) + η (3c² − 1)] beyond n.
+    (
+        -k * c,
+        n + 0.5 * k * ((5.0 * c * c - 1.0) + eta * (3.0 * c * c - 1.0)),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,8 +1,7 @@
 //! Low-precision Sun position and the time scales it needs.
 //!
-//! The Sun's geocentric position to a few arcminutes (Montenbruck & Gill, *Satellite Orbits*, §3.3.2,
-//! after the Astronomical Almanac's low-precision formulae), in the mean equator and equinox of
-//! date, which dragfleet's inertial frame approximates (precession over a mission changes the Sun's
+//! The Sun's geocentric position to 0.01° (the Astronomical Almanac's low-precision formulae), in
+//! the mean equator and equinox of date, which dragfleet's inertial frame approximates (precession over a mission changes the Sun's
 //! direction by well under the diurnal bulge's own width).
 
 use std::f64::consts::TAU;
@@ -13,9 +12,6 @@ pub const TT_MINUS_UTC_S: f64 = 69.184;
 
 /// Modified Julian Date of J2000.0 (2000-01-01 12:00 TT).
 pub const MJD_J2000: f64 = 51_544.5;
-
-/// Obliquity of the ecliptic at J2000 [rad], 23.43929111° (IAU 1976).
-const OBLIQUITY_RAD: f64 = 23.439_291_11 * std::f64::consts::PI / 180.0;
 
 /// Astronomical unit [m] (IAU 2012).
 pub const AU_M: f64 = 149_597_870_700.0;
@@ -66,23 +62,22 @@ pub fn parse_utc_mjd(text: &str) -> Result<f64, String> {
     ))
 }
 
-/// Geocentric Sun position [m] at `mjd_tt` (Terrestrial Time).
+/// Geocentric Sun position [m] at `mjd_tt` (Terrestrial Time), in the mean equator and equinox
+/// of date: the Astronomical Almanac's low-precision formulae (section C, "Sun"; 0.01° from 1950
+/// to 2050, apparent place). Why not Montenbruck & Gill's eq. 3.43: it holds the perihelion
+/// fixed, which by 2027 puts the Sun 0.09° late in longitude (1.4 s in eclipse timing, caught
+/// against Orekit's DE440 Sun).
 #[must_use]
 pub fn sun_position_m(mjd_tt: f64) -> [f64; 3] {
-    let t = (mjd_tt - MJD_J2000) / 36_525.0; // Julian centuries
+    let n = mjd_tt - MJD_J2000; // days from J2000.0
     let deg = std::f64::consts::PI / 180.0;
-    let m = (357.525_6 * deg + 35_999.049 * deg * t).rem_euclid(TAU);
-    let arcsec = deg / 3600.0;
-    // Ecliptic longitude and distance, with the precession of the equinox since J2000 (1.3972°/cy).
-    let lambda = (282.940_0 * deg
-        + m
-        + 6_892.0 * arcsec * m.sin()
-        + 72.0 * arcsec * (2.0 * m).sin()
-        + 1.397_2 * deg * t)
-        .rem_euclid(TAU);
-    let r = (149.619 - 2.499 * m.cos() - 0.021 * (2.0 * m).cos()) * 1e9;
+    let l = (280.460 + 0.985_647_4 * n) * deg;
+    let g = ((357.528 + 0.985_600_3 * n) * deg).rem_euclid(TAU);
+    let lambda = (l + 1.915 * deg * g.sin() + 0.020 * deg * (2.0 * g).sin()).rem_euclid(TAU);
+    let eps = (23.439 - 0.000_000_4 * n) * deg;
+    let r = (1.000_14 - 0.016_71 * g.cos() - 0.000_14 * (2.0 * g).cos()) * AU_M;
     let (sl, cl) = lambda.sin_cos();
-    let (se, ce) = OBLIQUITY_RAD.sin_cos();
+    let (se, ce) = eps.sin_cos();
     [r * cl, r * sl * ce, r * sl * se]
 }
 

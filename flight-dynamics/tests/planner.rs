@@ -264,3 +264,37 @@ fn val_a_member_that_must_climb_makes_the_chief_descend() {
     );
     assert!((plan.pairs[0].final_dtheta_rad - f64::to_radians(-60.0)).abs() < 1e-6);
 }
+
+#[test]
+fn val_capped_drag_slows_the_maneuver_to_the_analytic_minimum_of_the_cap() {
+    // An attitude held only in eclipse caps u below u_max. With every step capped at 0.6, the
+    // problem is the paper LP with u_max = 0.6, whose bang-bang minimum is analytic; the LP must
+    // respect every cap and settle within 2% of that minimum (the paper LP itself lands on its
+    // minimum to the orbit).
+    let c = paper_lp().coefficients;
+    let m = minimum_maneuver(&c, 0.2, 0.6, -10e3, 10e3, 2.0 * TAU);
+    let horizon = (1.3 * m.orbits) as usize;
+    let problem = FormationProblem::new(request(440.0, 51.5, 10.0, horizon, &[(0.0, 2)])).unwrap();
+    let steps = problem.steps_orbits().len();
+    let capped = problem.with_u_caps(vec![vec![0.6; steps]; 2]).unwrap();
+    let plan = capped.solve(&PlannerSettings::default()).unwrap();
+    assert!(plan.u.iter().flatten().all(|&u| u <= 0.6 + 1e-7));
+    let settled = plan.maneuver_orbits.unwrap() as f64;
+    assert!(
+        settled >= m.orbits - 1.0 && settled <= 1.02 * m.orbits,
+        "{settled} vs {}",
+        m.orbits
+    );
+    // A cap outside [u_min, u_max] or of the wrong shape is refused, naming the field.
+    let e = FormationProblem::new(paper_lp())
+        .unwrap()
+        .with_u_caps(vec![vec![0.1; steps]; 2])
+        .unwrap_err();
+    assert!(e.to_string().contains("u_caps"), "{e}");
+    assert!(
+        FormationProblem::new(paper_lp())
+            .unwrap()
+            .with_u_caps(vec![vec![0.5; 3]; 2])
+            .is_err()
+    );
+}

@@ -189,7 +189,7 @@ fn replan(a: &ReplanArgs) -> Result<String, CliError> {
     rt.block_on(async move {
         let state = crate::api::AppState::new(open_migrated(&config.database_url).await?);
         let problem = |e: crate::api::ApiError| CliError::new("replan_failed", format!("{e:?}"));
-        let plan = match crate::api::plans::make_plan(&state, a.formation).await {
+        let plan = match crate::api::plans::make_plan(&state, a.formation, "cli").await {
             Ok(Ok(p)) => p,
             Ok(Err(e)) => return Err(problem(e)),
             Err(_) => return Err(CliError::new("busy", "the planner is busy")),

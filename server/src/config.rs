@@ -14,6 +14,15 @@ pub struct Config {
     pub database_url: String,
     /// Largest accepted request body [bytes].
     pub max_body_bytes: usize,
+    /// Run the scheduler in this process.
+    pub scheduler: bool,
+    /// Wall-clock time between scheduler ticks [ms].
+    pub scheduler_tick_ms: u64,
+    /// Lease of a running job [s].
+    pub job_lease_s: u64,
+    /// Start the scheduling clock at this UTC instant [µs] and run it from there (drills and
+    /// end-to-end tests); the system clock when unset.
+    pub clock_start_us: Option<i64>,
 }
 
 impl Default for Config {
@@ -22,6 +31,10 @@ impl Default for Config {
             bind: SocketAddr::from(([127, 0, 0, 1], 8080)),
             database_url: "sqlite://dragfleet.db".to_owned(),
             max_body_bytes: 8 * 1024 * 1024,
+            scheduler: true,
+            scheduler_tick_ms: 15_000,
+            job_lease_s: 300,
+            clock_start_us: None,
         }
     }
 }
@@ -32,6 +45,10 @@ struct FileConfig {
     bind: Option<String>,
     database_url: Option<String>,
     max_body_bytes: Option<usize>,
+    scheduler: Option<bool>,
+    scheduler_tick_ms: Option<u64>,
+    job_lease_s: Option<u64>,
+    clock_start: Option<String>,
 }
 
 impl Config {
@@ -58,6 +75,19 @@ impl Config {
             if let Some(m) = f.max_body_bytes {
                 c.max_body_bytes = m;
             }
+            if let Some(v) = f.scheduler {
+                c.scheduler = v;
+            }
+            if let Some(v) = f.scheduler_tick_ms {
+                c.scheduler_tick_ms = v;
+            }
+            if let Some(v) = f.job_lease_s {
+                c.job_lease_s = v;
+            }
+            if let Some(v) = f.clock_start {
+                c.clock_start_us =
+                    Some(crate::time::parse_iso_us(&v).map_err(|e| format!("clock_start: {e}"))?);
+            }
         }
         if let Some(b) = env("DRAGFLEET_BIND") {
             c.bind = parse_bind("DRAGFLEET_BIND", &b)?;
@@ -69,6 +99,30 @@ impl Config {
             c.max_body_bytes = m
                 .parse()
                 .map_err(|_| format!("DRAGFLEET_MAX_BODY_BYTES: not a byte count: {m:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_SCHEDULER") {
+            c.scheduler = match v.as_str() {
+                "1" | "true" | "on" => true,
+                "0" | "false" | "off" => false,
+                _ => return Err(format!("DRAGFLEET_SCHEDULER: on or off, got {v:?}")),
+            };
+        }
+        if let Some(v) = env("DRAGFLEET_SCHEDULER_TICK_MS") {
+            c.scheduler_tick_ms = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_SCHEDULER_TICK_MS: not a number of milliseconds: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_JOB_LEASE_S") {
+            c.job_lease_s = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_JOB_LEASE_S: not a number of seconds: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_CLOCK_START") {
+            c.clock_start_us =
+                Some(crate::time::parse_iso_us(&v).map_err(|e| format!("DRAGFLEET_CLOCK_START: {e}"))?);
+        }
+        if c.scheduler_tick_ms == 0 || c.job_lease_s == 0 {
+            return Err("scheduler_tick_ms and job_lease_s must be positive".into());
         }
         if let Some(b) = bind {
             c.bind = parse_bind("--bind", b)?;

@@ -4,10 +4,12 @@
 use crate::api::{AppState, app};
 use crate::cli::CliError;
 use crate::config::Config;
+use crate::scheduler::{Scheduler, SchedulerSettings};
 
 /// Serve until a shutdown signal.
 pub async fn run(config: Config) -> Result<(), CliError> {
     let _ = tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
                 .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,sqlx=warn")),
@@ -32,11 +34,37 @@ pub async fn run(config: Config) -> Result<(), CliError> {
         store.backend()
     );
     tracing::info!(%addr, backend = store.backend(), "serving");
-    let router = app(AppState::new(store), config.max_body_bytes);
+    let mut state = AppState::new(store);
+    if let Some(start) = config.clock_start_us {
+        tracing::warn!(start = %crate::time::iso(start), "scheduling clock offset from the system clock");
+        state = state.with_clock(std::sync::Arc::new(crate::schedule::OffsetClock::starting_at(
+            start,
+        )));
+    }
+    let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
+    let scheduler = config.scheduler.then(|| {
+        let s = std::sync::Arc::new(Scheduler::new(
+            state.clone(),
+            Scheduler::unique_owner(),
+            SchedulerSettings {
+                tick_s: config.scheduler_tick_ms as f64 / 1e3,
+                lease_s: config.job_lease_s as f64,
+                ..SchedulerSettings::default()
+            },
+        ));
+        tracing::info!(owner = s.owner(), "scheduler running");
+        tokio::spawn(s.run(stop_rx))
+    });
+    let router = app(state, config.max_body_bytes);
     axum::serve(listener, router)
         .with_graceful_shutdown(shutdown())
         .await
         .map_err(|e| CliError::new("io_error", e.to_string()))?;
+    let _ = stop_tx.send(true);
+    if let Some(task) = scheduler {
+        // A job in flight finishes (or its lease expires and another worker runs it).
+        let _ = tokio::time::timeout(std::time::Duration::from_secs(30), task).await;
+    }
     tracing::info!("stopped");
     Ok(())
 }

@@ -292,6 +292,9 @@ pub struct FormationProblem {
     options: PlanOptions,
     /// Length of each step [orbits of the reference period].
     steps_orbits: Vec<f64>,
+    /// Reachable upper bound of u per satellite per step, where it is below u_max (an attitude
+    /// that may only be held in eclipse, say).
+    u_caps: Option<Vec<Vec<f64>>>,
 }
 
 impl FormationProblem {
@@ -404,7 +407,41 @@ impl FormationProblem {
             req,
             options,
             steps_orbits,
+            u_caps: None,
         })
+    }
+
+    /// Cap u per satellite (chief first) per step at what the satellite can fly: the LP's upper
+    /// bound of u_{p,k} becomes min(u_max, caps[p][k]). Every cap must lie in [u_min, u_max].
+    pub fn with_u_caps(mut self, caps: Vec<Vec<f64>>) -> Result<Self, PlanError> {
+        let (n, steps) = (self.req.n_satellites, self.steps_orbits.len());
+        if caps.len() != n || caps.iter().any(|c| c.len() != steps) {
+            return Err(PlanError::Satellite {
+                index: caps.len(),
+                field: "u_caps",
+                reason: format!("caps must be {n} satellites × {steps} steps"),
+            });
+        }
+        for (p, row) in caps.iter().enumerate() {
+            if let Some(k) = row
+                .iter()
+                .position(|&c| !(c.is_finite() && c >= self.req.u_min && c <= self.req.u_max))
+            {
+                return Err(PlanError::Satellite {
+                    index: p + 1,
+                    field: "u_caps",
+                    reason: format!("step {}: cap {} is outside [u_min, u_max]", k + 1, row[k]),
+                });
+            }
+        }
+        self.u_caps = Some(caps);
+        Ok(self)
+    }
+
+    /// The upper bound of u of satellite p (0 = chief) at step k.
+    #[must_use]
+    pub fn u_upper(&self, p: usize, k: usize) -> f64 {
+        self.u_caps.as_ref().map_or(self.req.u_max, |c| c[p][k])
     }
 
     /// The options.
@@ -450,7 +487,7 @@ impl FormationProblem {
                     format!("u_{}_{}", p + 1, k + 1),
                     self.steps_orbits[k],
                     r.u_min,
-                    r.u_max,
+                    self.u_upper(p, k),
                 );
                 debug_assert_eq!(idx, lay.u(p, k));
             }

@@ -292,9 +292,9 @@ pub fn residuals(
     let mut out = Residuals::default();
     let u_range = r.u_max - r.u_min;
     let a_range = r.da_max_m - r.da_min_m;
-    for up in u {
-        for &v in up {
-            let viol = (r.u_min - v).max(v - r.u_max).max(0.0) / u_range;
+    for (p, up) in u.iter().enumerate() {
+        for (k, &v) in up.iter().enumerate() {
+            let viol = (r.u_min - v).max(v - problem.u_upper(p, k)).max(0.0) / u_range;
             out.max_bound_violation = out.max_bound_violation.max(viol);
         }
     }

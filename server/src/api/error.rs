@@ -21,8 +21,10 @@ pub enum ApiError {
     BadRequest(String),
     /// The resource does not exist.
     NotFound(String),
-    /// A unique value is taken.
+    /// A unique value is taken, or the resource's state does not allow the change.
     Conflict(String),
+    /// The operator may not do this (approving their own plan, say).
+    Forbidden(String),
     /// The route does not answer this method.
     MethodNotAllowed(String),
     /// The body's media type is not accepted here.
@@ -60,12 +62,35 @@ impl ApiError {
         }
     }
 
+    /// The message an operator may see (job records): the detail, or for our own faults a fixed
+    /// text (the cause is logged).
+    #[must_use]
+    pub fn public_message(&self) -> String {
+        match self {
+            Self::Validation { field, detail } | Self::Unprocessable { field, detail } => {
+                format!("{field}: {detail}")
+            }
+            Self::BadRequest(d)
+            | Self::NotFound(d)
+            | Self::Conflict(d)
+            | Self::Forbidden(d)
+            | Self::MethodNotAllowed(d)
+            | Self::Busy(d)
+            | Self::UnsupportedMediaType(d) => d.clone(),
+            Self::Internal(cause) => {
+                tracing::error!(%cause, "internal error");
+                "internal error; the cause is in the server's log".into()
+            }
+        }
+    }
+
     fn parts(&self) -> (StatusCode, &'static str, &'static str) {
         match self {
             Self::Validation { .. } => (StatusCode::BAD_REQUEST, "validation", "Invalid request field"),
             Self::BadRequest(_) => (StatusCode::BAD_REQUEST, "bad-request", "Malformed request"),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not-found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
+            Self::Forbidden(_) => (StatusCode::FORBIDDEN, "forbidden", "Forbidden"),
             Self::MethodNotAllowed(_) => (
                 StatusCode::METHOD_NOT_ALLOWED,
                 "method-not-allowed",
@@ -103,6 +128,7 @@ impl IntoResponse for ApiError {
             Self::BadRequest(d)
             | Self::NotFound(d)
             | Self::Conflict(d)
+            | Self::Forbidden(d)
             | Self::MethodNotAllowed(d)
             | Self::Busy(d)
             | Self::UnsupportedMediaType(d) => (d.as_str(), None),
@@ -135,6 +161,7 @@ impl From<StoreError> for ApiError {
         match e {
             StoreError::Conflict(d) => Self::Conflict(d),
             StoreError::NotFound(d) => Self::NotFound(d),
+            StoreError::Rejected(d) => Self::Conflict(d),
             other => Self::Internal(other.to_string()),
         }
     }

@@ -7,13 +7,16 @@ use axum::extract::{Path, State};
 use axum::http::StatusCode;
 use serde::{Deserialize, Serialize};
 
-use flight_dynamics::constants::{J2, MU_EARTH_M3_S2, R_EARTH_M};
+use flight_dynamics::commands::eclipse_duty_cap;
+use flight_dynamics::constants::R_EARTH_M;
+use flight_dynamics::mean_dynamics::j2_secular_rates;
 use flight_dynamics::planner::central_angle_rad;
 use flight_dynamics::{
     ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft, minimum_maneuver, nearest_l,
 };
 
 use super::{ApiError, AppState, JsonBody, parse_id};
+use crate::schedule::{Cadence, hhmm_minutes, weekday_index};
 use crate::storage::{Formation, Satellite, StoredMeanElements};
 use crate::time::{iso, now_us};
 
@@ -59,6 +62,33 @@ pub struct FormationInput {
     /// Lowest mean altitude the formation may end at [km].
     #[serde(default = "floor")]
     altitude_floor_km: f64,
+    /// Where HIGH_DRAG windows go: `eclipse_only` or `argument_of_latitude`.
+    #[serde(default = "placement_default")]
+    placement: String,
+    /// Centre of the windows for `argument_of_latitude` [deg] (180: the descending node).
+    #[serde(default = "descending_node")]
+    placement_center_deg: f64,
+    /// Shortest time between attitude switches [s].
+    #[serde(default = "dwell_default")]
+    min_dwell_s: f64,
+    /// Kept clear of each eclipse edge [s].
+    #[serde(default = "margin_default")]
+    eclipse_margin_s: f64,
+    /// Weekday of the command plan (English name, UTC).
+    #[serde(default = "monday")]
+    command_plan_weekday: String,
+    /// Time of day of the command plan, HH:MM UTC.
+    #[serde(default = "midnight")]
+    command_plan_at_utc: String,
+    /// Days a command plan covers.
+    #[serde(default = "week")]
+    command_plan_days: i64,
+    /// Departure of measured Δθ from the plan's prediction that flags drift [deg].
+    #[serde(default = "drift_theta_default")]
+    drift_dtheta_deg: f64,
+    /// Departure of measured Δa from the plan's prediction that flags drift [m].
+    #[serde(default = "drift_a_default")]
+    drift_da_m: f64,
 }
 
 fn u_min_default() -> f64 {
@@ -78,6 +108,33 @@ fn two_am() -> String {
 }
 fn floor() -> f64 {
     250.0
+}
+fn placement_default() -> String {
+    "argument_of_latitude".into()
+}
+fn descending_node() -> f64 {
+    180.0
+}
+fn dwell_default() -> f64 {
+    120.0
+}
+fn margin_default() -> f64 {
+    30.0
+}
+fn monday() -> String {
+    "monday".into()
+}
+fn midnight() -> String {
+    "00:00".into()
+}
+fn week() -> i64 {
+    7
+}
+fn drift_theta_default() -> f64 {
+    0.5
+}
+fn drift_a_default() -> f64 {
+    200.0
 }
 
 /// A stored member with its resolved target.
@@ -101,6 +158,31 @@ pub struct FormationSpec {
     replan_every_hours: f64,
     replan_at_utc: String,
     altitude_floor_km: f64,
+    #[serde(default = "placement_default")]
+    pub(crate) placement: String,
+    #[serde(default = "descending_node")]
+    pub(crate) placement_center_deg: f64,
+    #[serde(default = "dwell_default")]
+    pub(crate) min_dwell_s: f64,
+    #[serde(default = "margin_default")]
+    pub(crate) eclipse_margin_s: f64,
+    #[serde(default = "monday")]
+    pub(crate) command_plan_weekday: String,
+    #[serde(default = "midnight")]
+    pub(crate) command_plan_at_utc: String,
+    #[serde(default = "week")]
+    pub(crate) command_plan_days: i64,
+    #[serde(default = "drift_theta_default")]
+    pub(crate) drift_dtheta_deg: f64,
+    #[serde(default = "drift_a_default")]
+    pub(crate) drift_da_m: f64,
+}
+
+/// When the scheduled jobs run next.
+#[derive(Debug, Serialize)]
+pub struct ScheduleView {
+    next_replan: String,
+    next_command_plan: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -128,6 +210,18 @@ pub struct FormationView {
     replan_every_hours: f64,
     replan_at_utc: String,
     altitude_floor_km: f64,
+    placement: String,
+    placement_center_deg: f64,
+    min_dwell_s: f64,
+    eclipse_margin_s: f64,
+    command_plan_weekday: String,
+    command_plan_at_utc: String,
+    command_plan_days: i64,
+    drift_dtheta_deg: f64,
+    drift_da_m: f64,
+    /// The drift flag, when new tracking departed from the latest plan.
+    drift: Option<serde_json::Value>,
+    schedule: ScheduleView,
     /// k4 of the chief's latest mean orbit, when it has tracking.
     #[serde(skip_serializing_if = "Option::is_none")]
     k4: Option<f64>,
@@ -136,7 +230,7 @@ pub struct FormationView {
 }
 
 /// Linear coefficients about a satellite's mean orbit.
-fn coefficients(
+pub(crate) fn coefficients(
     sat: &Satellite,
     mean: &StoredMeanElements,
     u_min: f64,
@@ -212,12 +306,53 @@ async fn validate(state: &AppState, input: FormationInput) -> Result<(String, i6
             "must be between 1 and 336 hours",
         ));
     }
-    let hm: Vec<&str> = input.replan_at_utc.split(':').collect();
-    if hm.len() != 2
-        || hm[0].parse::<u32>().map_or(true, |h| h > 23)
-        || hm[1].parse::<u32>().map_or(true, |m| m > 59)
-    {
+    if hhmm_minutes(&input.replan_at_utc).is_none() {
         return Err(ApiError::field("replan_at_utc", "must be HH:MM (UTC)"));
+    }
+    if !matches!(input.placement.as_str(), "eclipse_only" | "argument_of_latitude") {
+        return Err(ApiError::field(
+            "placement",
+            "must be eclipse_only or argument_of_latitude",
+        ));
+    }
+    if !(input.placement_center_deg.is_finite() && (0.0..360.0).contains(&input.placement_center_deg)) {
+        return Err(ApiError::field(
+            "placement_center_deg",
+            "must be in [0, 360) degrees",
+        ));
+    }
+    if !(input.min_dwell_s.is_finite() && (0.0..=3600.0).contains(&input.min_dwell_s)) {
+        return Err(ApiError::field("min_dwell_s", "must be between 0 and 3600 s"));
+    }
+    if !(input.eclipse_margin_s.is_finite() && (0.0..=600.0).contains(&input.eclipse_margin_s)) {
+        return Err(ApiError::field("eclipse_margin_s", "must be between 0 and 600 s"));
+    }
+    if weekday_index(&input.command_plan_weekday).is_none() {
+        return Err(ApiError::field(
+            "command_plan_weekday",
+            "must be an English weekday name (monday … sunday)",
+        ));
+    }
+    if hhmm_minutes(&input.command_plan_at_utc).is_none() {
+        return Err(ApiError::field("command_plan_at_utc", "must be HH:MM (UTC)"));
+    }
+    if !(1..=14).contains(&input.command_plan_days) {
+        return Err(ApiError::field(
+            "command_plan_days",
+            "must be an integer in 1..14",
+        ));
+    }
+    if !(input.drift_dtheta_deg.is_finite() && input.drift_dtheta_deg > 0.0) {
+        return Err(ApiError::field(
+            "drift_dtheta_deg",
+            "must be a positive number of degrees",
+        ));
+    }
+    if !(input.drift_da_m.is_finite() && input.drift_da_m > 0.0) {
+        return Err(ApiError::field(
+            "drift_da_m",
+            "must be a positive number of metres",
+        ));
     }
     if !(input.altitude_floor_km.is_finite() && input.altitude_floor_km >= 0.0) {
         return Err(ApiError::field(
@@ -309,13 +444,37 @@ async fn validate(state: &AppState, input: FormationInput) -> Result<(String, i6
     }
     if let (Some(c), Some(mean)) = (coeffs, chief_mean) {
         // Horizon against the analytic minimum, and the altitude the formation ends at.
+        // In eclipse only, the highest drag an orbit can fly is bounded by its eclipse: at best
+        // (β = 0) the full shadow less the margins.
+        let u_hi = if input.placement == "eclipse_only" {
+            let (_, theta_dot) = j2_secular_rates(mean.a_m, mean.e, mean.i_rad);
+            let duty = eclipse_duty_cap(
+                mean.a_m,
+                0.0,
+                theta_dot,
+                c.period_s,
+                input.eclipse_margin_s,
+                input.min_dwell_s,
+            );
+            if duty <= 0.0 {
+                return Err(ApiError::Unprocessable {
+                    field: "placement".into(),
+                    detail:
+                        "the eclipse is never long enough for a HIGH_DRAG window with these margins and dwell"
+                            .into(),
+                });
+            }
+            input.u_min + (input.u_max - input.u_min) * duty
+        } else {
+            input.u_max
+        };
         let mut worst: f64 = 0.0;
         for m in &members {
             let target = (m.dtheta_f_deg.to_radians()) + TAU * m.l as f64;
             let mm = minimum_maneuver(
                 &c,
                 input.u_min,
-                input.u_max,
+                u_hi,
                 input.da_min_km * 1e3,
                 input.da_max_km * 1e3,
                 target,
@@ -359,12 +518,22 @@ async fn validate(state: &AppState, input: FormationInput) -> Result<(String, i6
         replan_every_hours: input.replan_every_hours,
         replan_at_utc: input.replan_at_utc,
         altitude_floor_km: input.altitude_floor_km,
+        placement: input.placement,
+        placement_center_deg: input.placement_center_deg,
+        min_dwell_s: input.min_dwell_s,
+        eclipse_margin_s: input.eclipse_margin_s,
+        command_plan_weekday: input.command_plan_weekday.to_ascii_lowercase(),
+        command_plan_at_utc: input.command_plan_at_utc,
+        command_plan_days: input.command_plan_days,
+        drift_dtheta_deg: input.drift_dtheta_deg,
+        drift_da_m: input.drift_da_m,
     };
     Ok((name, chief.id, spec))
 }
 
 async fn view(state: &AppState, f: Formation) -> Result<FormationView, ApiError> {
     let spec = parse_spec(&f)?;
+    let now = state.clock.now_us();
     let k4 = match (
         state.store.get_satellite(f.chief_id).await?,
         state.store.latest_tracking(f.chief_id).await?,
@@ -399,8 +568,22 @@ async fn view(state: &AppState, f: Formation) -> Result<FormationView, ApiError>
         horizon_orbits: spec.horizon_orbits,
         w_theta: spec.w_theta,
         replan_every_hours: spec.replan_every_hours,
-        replan_at_utc: spec.replan_at_utc,
+        replan_at_utc: spec.replan_at_utc.clone(),
         altitude_floor_km: spec.altitude_floor_km,
+        placement: spec.placement.clone(),
+        placement_center_deg: spec.placement_center_deg,
+        min_dwell_s: spec.min_dwell_s,
+        eclipse_margin_s: spec.eclipse_margin_s,
+        command_plan_weekday: spec.command_plan_weekday.clone(),
+        command_plan_at_utc: spec.command_plan_at_utc.clone(),
+        command_plan_days: spec.command_plan_days,
+        drift_dtheta_deg: spec.drift_dtheta_deg,
+        drift_da_m: spec.drift_da_m,
+        drift: f.drift.as_deref().and_then(|d| serde_json::from_str(d).ok()),
+        schedule: ScheduleView {
+            next_replan: iso(spec.replan_cadence().next(now)),
+            next_command_plan: iso(spec.command_cadence().next(now)),
+        },
         k4,
         created_at: iso(f.created_at_us),
         updated_at: iso(f.updated_at_us),
@@ -457,14 +640,8 @@ pub async fn update(
 
 /// Mean elements carried from their epoch by `dt_s`: J2 secular rates of Ω, ω + M, and a decay of
 /// a at the low-drag rate (the attitude flown is not known here).
-fn carry(m: &StoredMeanElements, dt_s: f64, decay_m_s: f64) -> StoredMeanElements {
-    let n = (MU_EARTH_M3_S2 / m.a_m.powi(3)).sqrt();
-    let p = m.a_m * (1.0 - m.e * m.e);
-    let k = 1.5 * n * J2 * (R_EARTH_M / p).powi(2);
-    let (c, eta) = (m.i_rad.cos(), (1.0 - m.e * m.e).sqrt());
-    let raan_dot = -k * c;
-    // dθ/dt = n + ω̇ + Ṁ_J2 (Vallado eq. 9-41): (3/4) n J2 (R/p)² [(5c² − 1) + η (3c² − 1)].
-    let theta_dot = n + 0.5 * k * ((5.0 * c * c - 1.0) + eta * (3.0 * c * c - 1.0));
+pub(crate) fn carry(m: &StoredMeanElements, dt_s: f64, decay_m_s: f64) -> StoredMeanElements {
+    let (raan_dot, theta_dot) = j2_secular_rates(m.a_m, m.e, m.i_rad);
     StoredMeanElements {
         a_m: m.a_m - decay_m_s * dt_s,
         e: m.e,
@@ -539,6 +716,27 @@ impl MemberSpec {
 }
 
 impl FormationSpec {
+    /// The re-plan cadence.
+    pub(crate) fn replan_cadence(&self) -> Cadence {
+        Cadence::every(
+            self.replan_every_hours,
+            hhmm_minutes(&self.replan_at_utc).unwrap_or(120),
+        )
+    }
+
+    /// The command-plan cadence.
+    pub(crate) fn command_cadence(&self) -> Cadence {
+        Cadence::weekly(
+            weekday_index(&self.command_plan_weekday).unwrap_or(0),
+            hhmm_minutes(&self.command_plan_at_utc).unwrap_or(0),
+        )
+    }
+
+    /// Members' satellite ids, in order.
+    pub(crate) fn member_ids(&self) -> Vec<i64> {
+        self.members.iter().map(|m| m.satellite_id).collect()
+    }
+
     /// Planner bounds: (u_min, u_max, da_min_km, da_max_km, horizon_orbits, w_theta).
     pub(crate) fn bounds(&self) -> (f64, f64, f64, f64, i64, f64) {
         (
@@ -562,7 +760,7 @@ pub(crate) async fn formation_or_404(state: &AppState, id: i64) -> Result<Format
 }
 
 /// A stored formation's specification.
-fn parse_spec(f: &Formation) -> Result<FormationSpec, ApiError> {
+pub(crate) fn parse_spec(f: &Formation) -> Result<FormationSpec, ApiError> {
     serde_json::from_str(&f.spec).map_err(|e| ApiError::Internal(format!("formation {} spec: {e}", f.id)))
 }
 

@@ -1,9 +1,12 @@
 //! The HTTP API: `app(state) -> Router`, one module per resource.
 
+pub mod command_plans;
+mod drift;
 mod error;
 mod feasibility;
-mod formations;
+pub(crate) mod formations;
 mod health;
+pub mod operations;
 pub mod plans;
 mod satellites;
 mod tracking;
@@ -31,6 +34,8 @@ pub struct AppState {
     pub metrics: Arc<Metrics>,
     /// Planner slots: LP solves are CPU-bound, so at most this many run at once.
     pub planner: Arc<tokio::sync::Semaphore>,
+    /// The scheduler's and the drift watch's clock.
+    pub clock: Arc<dyn crate::schedule::Clock>,
 }
 
 impl AppState {
@@ -41,7 +46,69 @@ impl AppState {
             store,
             metrics: Arc::new(Metrics::default()),
             planner: Arc::new(tokio::sync::Semaphore::new(1)),
+            clock: Arc::new(crate::schedule::SystemClock),
         }
+    }
+
+    /// The same state reading another clock.
+    #[must_use]
+    pub fn with_clock(mut self, clock: Arc<dyn crate::schedule::Clock>) -> Self {
+        self.clock = clock;
+        self
+    }
+}
+
+/// The operator named in the `X-Dragfleet-User` header: plain user names until authentication
+/// lands. Names the service uses for itself are reserved.
+#[derive(Debug, Clone)]
+pub struct Actor(Option<String>);
+
+/// The header naming the operator.
+pub const USER_HEADER: &str = "x-dragfleet-user";
+
+const RESERVED_USERS: [&str; 4] = ["scheduler", "drift-watch", "anonymous", "cli"];
+
+impl<S: Send + Sync> axum::extract::FromRequestParts<S> for Actor {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut axum::http::request::Parts, _: &S) -> Result<Self, ApiError> {
+        let Some(v) = parts.headers.get(USER_HEADER) else {
+            return Ok(Self(None));
+        };
+        let bad = |why: &str| ApiError::field("X-Dragfleet-User", why.to_owned());
+        let name = v.to_str().map_err(|_| bad("must be printable ASCII"))?.trim();
+        if name.is_empty()
+            || name.len() > 64
+            || !name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-' | '@'))
+        {
+            return Err(bad(
+                "must be 1 to 64 characters of letters, digits, '.', '_', '-' or '@'",
+            ));
+        }
+        if RESERVED_USERS.contains(&name.to_ascii_lowercase().as_str()) {
+            return Err(bad("is reserved for the service itself"));
+        }
+        Ok(Self(Some(name.to_owned())))
+    }
+}
+
+impl Actor {
+    /// The operator, or a 400 naming the header.
+    pub fn required(&self) -> Result<&str, ApiError> {
+        self.0.as_deref().ok_or_else(|| {
+            ApiError::field(
+                "X-Dragfleet-User",
+                "this action is recorded against an operator: send the X-Dragfleet-User header",
+            )
+        })
+    }
+
+    /// The operator, or `anonymous`.
+    #[must_use]
+    pub fn name_or_anonymous(&self) -> String {
+        self.0.clone().unwrap_or_else(|| "anonymous".into())
     }
 }
 
@@ -92,6 +159,38 @@ pub fn routes() -> Vec<(&'static str, &'static [&'static str], MethodRouter<AppS
             get(plans::list).post(plans::create),
         ),
         ("/api/v1/plans/{id}", &["GET"], get(plans::get_one)),
+        (
+            "/api/v1/formations/{id}/command-plans",
+            &["GET", "POST"],
+            get(command_plans::list).post(command_plans::create),
+        ),
+        (
+            "/api/v1/formations/{id}/history",
+            &["GET"],
+            get(operations::history),
+        ),
+        (
+            "/api/v1/command-plans/{id}",
+            &["GET"],
+            get(command_plans::get_one),
+        ),
+        (
+            "/api/v1/command-plans/{id}/approve",
+            &["POST"],
+            post(command_plans::approve),
+        ),
+        (
+            "/api/v1/command-plans/{id}/export",
+            &["GET", "POST"],
+            get(command_plans::download).post(command_plans::export),
+        ),
+        (
+            "/api/v1/jobs",
+            &["GET", "POST"],
+            get(operations::jobs).post(operations::queue_job),
+        ),
+        ("/api/v1/audit", &["GET"], get(operations::audit)),
+        ("/api/v1/fleet", &["GET"], get(operations::fleet)),
         ("/api/v1/feasibility", &["GET"], get(feasibility::feasibility)),
     ]
 }
@@ -103,6 +202,7 @@ pub fn app(state: AppState, max_body_bytes: usize) -> Router {
         router = router.route(path, handler);
     }
     router
+        .merge(crate::web::routes())
         .fallback(|| async { ApiError::NotFound("no such route".into()) })
         .method_not_allowed_fallback(|| async {
             ApiError::MethodNotAllowed("this route does not answer that method".into())

@@ -16,10 +16,15 @@ use flight_dynamics::planner::{
     FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Target, TimeGrid,
 };
 
-use super::formations::snapshot;
-use super::{ApiError, AppState, parse_id};
-use crate::storage::StoredPlan;
-use crate::time::{iso, now_us};
+use flight_dynamics::commands::{beta_angle_rad, eclipse_duty_cap};
+use flight_dynamics::mean_dynamics::j2_secular_rates;
+use tokio::sync::OwnedSemaphorePermit;
+
+use super::command_plans::sun_unit_at;
+use super::formations::{Snapshot, snapshot};
+use super::{Actor, ApiError, AppState, parse_id};
+use crate::storage::{JobFence, StoredPlan};
+use crate::time::iso;
 
 /// What the plan was computed from.
 #[derive(Debug, Serialize, Deserialize)]
@@ -31,6 +36,11 @@ pub struct PlanInput {
     reference_inclination_deg: f64,
     density_kg_m3: f64,
     initial: Vec<InitialState>,
+    /// `eclipse_only`: u capped per orbit at what eclipse allows; otherwise none.
+    u_caps: String,
+    /// The lowest cap [u] when capped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    lowest_u_cap: Option<f64>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -49,16 +59,18 @@ pub struct PlanResult {
     objective: f64,
     iterations: u32,
     solve_time_ms: f64,
-    period_s: f64,
+    pub(crate) period_s: f64,
     maneuver_orbits: Option<usize>,
     predicted_completion: Option<String>,
-    satellite_ids: Vec<i64>,
+    pub(crate) satellite_ids: Vec<i64>,
     /// u[satellite][orbit], the chief first.
-    u: Vec<Vec<f64>>,
-    node_orbits: Vec<f64>,
-    /// Predicted Δθ [deg] and Δa [m] per member per node.
-    dtheta_deg: Vec<Vec<f64>>,
-    da_m: Vec<Vec<f64>>,
+    pub(crate) u: Vec<Vec<f64>>,
+    pub(crate) node_orbits: Vec<f64>,
+    /// Predicted Δθ [deg], Δa [m] and ΔΩ [deg] per member per node.
+    pub(crate) dtheta_deg: Vec<Vec<f64>>,
+    pub(crate) da_m: Vec<Vec<f64>>,
+    #[serde(default)]
+    pub(crate) draan_deg: Vec<Vec<f64>>,
     max_dynamics_residual_rad: f64,
     max_dynamics_residual_m: f64,
 }
@@ -98,29 +110,89 @@ fn busy() -> Response {
     r
 }
 
-/// Run the planner for a formation and store the plan.
+/// Run the planner for a formation and store the plan (API and CLI): a busy planner is the
+/// outer `Err` (503 + Retry-After).
 pub async fn make_plan(
     state: &AppState,
     formation_id: i64,
+    actor: &str,
 ) -> Result<Result<StoredPlan, ApiError>, Response> {
     let Ok(permit) = state.planner.clone().try_acquire_owned() else {
         return Err(busy());
     };
-    let snap = match snapshot(state, formation_id).await {
-        Ok(s) => s,
-        Err(e) => return Ok(Err(e)),
-    };
+    Ok(async {
+        let plan = compute_plan(state, formation_id, permit).await?;
+        state
+            .store
+            .create_plan(&plan, actor, None)
+            .await?
+            .ok_or_else(|| ApiError::Internal("plan insert returned nothing".into()))
+    }
+    .await)
+}
+
+/// The scheduler's re-plan: wait for a planner slot, and store the plan only while the job's
+/// lease is held (`None` when it was lost).
+pub(crate) async fn plan_for_job(
+    state: &AppState,
+    formation_id: i64,
+    fence: &JobFence,
+) -> Result<Option<StoredPlan>, ApiError> {
+    let permit = state
+        .planner
+        .clone()
+        .acquire_owned()
+        .await
+        .map_err(|e| ApiError::Internal(format!("planner slots closed: {e}")))?;
+    let plan = compute_plan(state, formation_id, permit).await?;
+    Ok(state.store.create_plan(&plan, "scheduler", Some(fence)).await?)
+}
+
+/// Per-satellite per-orbit caps of u when HIGH_DRAG is flown in eclipse only: the eclipse (closed
+/// form, cylindrical shadow, at each orbit's β) less the margins, over the period.
+fn eclipse_caps(snap: &Snapshot, u_min: f64, u_max: f64, period_s: f64, steps: usize) -> Vec<Vec<f64>> {
+    let cm = &snap.chief_mean;
+    let sats = std::iter::once((cm.a_m, cm.raan_rad)).chain(
+        snap.members
+            .iter()
+            .map(|m| (cm.a_m + m.da_m, cm.raan_rad + m.draan_rad)),
+    );
+    let t0 = snap.epoch_us as f64 * 1e-6;
+    sats.map(|(a, raan0)| {
+        let (raan_dot, theta_dot) = j2_secular_rates(a, cm.e, cm.i_rad);
+        (0..steps)
+            .map(|k| {
+                let dt = (k as f64 + 0.5) * period_s;
+                let beta = beta_angle_rad(raan0 + raan_dot * dt, cm.i_rad, &sun_unit_at(t0 + dt));
+                let duty = eclipse_duty_cap(
+                    a,
+                    beta,
+                    theta_dot,
+                    period_s,
+                    snap.spec.eclipse_margin_s,
+                    snap.spec.min_dwell_s,
+                );
+                u_min + (u_max - u_min) * duty
+            })
+            .collect()
+    })
+    .collect()
+}
+
+/// Plan a formation from its current state (not stored yet), holding a planner slot.
+async fn compute_plan(
+    state: &AppState,
+    formation_id: i64,
+    permit: OwnedSemaphorePermit,
+) -> Result<StoredPlan, ApiError> {
+    let snap = snapshot(state, formation_id).await?;
     let (u_min, u_max, da_min_km, da_max_km, horizon, w_theta) = snap.spec.bounds();
     let c = snap.coefficients;
-    let orbit = match ReferenceOrbit::from_altitude(snap.chief_mean.a_m - R_EARTH_M, snap.chief_mean.i_rad) {
-        Ok(o) => o,
-        Err(e) => {
-            return Ok(Err(ApiError::Unprocessable {
-                field: "chief".into(),
-                detail: e.to_string(),
-            }));
-        }
-    };
+    let orbit = ReferenceOrbit::from_altitude(snap.chief_mean.a_m - R_EARTH_M, snap.chief_mean.i_rad)
+        .map_err(|e| ApiError::Unprocessable {
+            field: "chief".into(),
+            detail: e.to_string(),
+        })?;
     let targets: Vec<Target> = snap
         .members
         .iter()
@@ -141,6 +213,9 @@ pub async fn make_plan(
             draan_rad: m.draan_rad,
         })
         .collect();
+    let horizon_orbits = horizon.max(2) as usize;
+    let caps = (snap.spec.placement == "eclipse_only")
+        .then(|| eclipse_caps(&snap, u_min, u_max, c.period_s, horizon_orbits - 1));
     let request = PlanRequest {
         orbit,
         coefficients: c,
@@ -149,7 +224,7 @@ pub async fn make_plan(
         u_max,
         da_min_m: (da_min_km * 1e3).min(initial.iter().map(|r| r.da_m).fold(0.0, f64::min)),
         da_max_m: (da_max_km * 1e3).max(initial.iter().map(|r| r.da_m).fold(0.0, f64::max)),
-        horizon_orbits: horizon.max(2) as usize,
+        horizon_orbits,
         w_theta,
         targets,
         initial,
@@ -175,6 +250,10 @@ pub async fn make_plan(
                 }
             })
             .collect(),
+        u_caps: if caps.is_some() { "eclipse_only" } else { "none" }.into(),
+        lowest_u_cap: caps
+            .as_ref()
+            .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min)),
     };
     // The chief first, then the members in order: the rows of `u`.
     let ids: Vec<i64> = std::iter::once(snap.chief_id)
@@ -187,24 +266,47 @@ pub async fn make_plan(
             time_grid: TimeGrid::Uniform,
             enforce_minimum_horizon: false,
         };
-        FormationProblem::with_options(request, options).and_then(|p| p.solve(&PlannerSettings::default()))
+        let problem = FormationProblem::with_options(request, options)?;
+        let problem = match caps {
+            Some(caps) => problem.with_u_caps(caps)?,
+            None => problem,
+        };
+        problem.solve(&PlannerSettings::default())
     })
     .await;
     state.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
     let plan = match solved {
         Ok(Ok(p)) => p,
         Ok(Err(e)) => {
-            return Ok(Err(ApiError::Unprocessable {
+            return Err(ApiError::Unprocessable {
                 field: "formation".into(),
                 detail: format!("the planner could not plan: {e}"),
-            }));
+            });
         }
-        Err(e) => return Ok(Err(ApiError::Internal(format!("planner worker: {e}")))),
+        Err(e) => return Err(ApiError::Internal(format!("planner worker: {e}"))),
     };
     let completion = plan
         .maneuver_orbits
         .map(|o| snap.epoch_us + (o as f64 * plan.period_s * 1e6) as i64)
         .map(iso);
+    // ΔΩ follows from Δa: ΔΩ_{k+1} = ΔΩ_k + k2 T Δa_k + ½ k2 k3 T² Δu_k (the LP's hold).
+    let t = plan.period_s;
+    let draan_deg = snap
+        .members
+        .iter()
+        .enumerate()
+        .map(|(j, m)| {
+            let mut om = m.draan_rad;
+            let mut out = vec![om.to_degrees()];
+            for k in 0..plan.da_m[j].len().saturating_sub(1) {
+                let du = plan.u[j + 1][k] - plan.u[0][k];
+                om += c.k2_rad_per_m_s * t * plan.da_m[j][k]
+                    + 0.5 * c.k2_rad_per_m_s * c.k3_m_per_s * t * t * du;
+                out.push(om.to_degrees());
+            }
+            out
+        })
+        .collect();
     let result = PlanResult {
         status: plan.status.clone(),
         objective: plan.objective,
@@ -222,35 +324,31 @@ pub async fn make_plan(
             .map(|v| v.iter().map(|x| x.to_degrees()).collect())
             .collect(),
         da_m: plan.da_m.clone(),
+        draan_deg,
         max_dynamics_residual_rad: plan.residuals.max_dynamics_residual_rad,
         max_dynamics_residual_m: plan.residuals.max_dynamics_residual_m,
     };
-    let (input, result) = match (to_json(&input), to_json(&result)) {
-        (Ok(i), Ok(r)) => (i, r),
-        (Err(e), _) | (_, Err(e)) => return Ok(Err(e)),
-    };
-    let stored = StoredPlan {
+    Ok(StoredPlan {
         id: 0,
         formation_id,
-        created_at_us: now_us(),
+        created_at_us: state.clock.now_us(),
         epoch_us: snap.epoch_us,
         status: plan.status,
-        input,
-        result,
-    };
-    Ok(state.store.create_plan(&stored).await.map_err(Into::into))
+        input: to_json(&input)?,
+        result: to_json(&result)?,
+    })
 }
 
 fn to_json<T: Serialize>(v: &T) -> Result<String, ApiError> {
     serde_json::to_string(v).map_err(|e| ApiError::Internal(format!("plan document: {e}")))
 }
 
-pub async fn create(State(state): State<AppState>, Path(id): Path<String>) -> Response {
+pub async fn create(State(state): State<AppState>, actor: Actor, Path(id): Path<String>) -> Response {
     let id = match parse_id(&id, "formation") {
         Ok(id) => id,
         Err(e) => return e.into_response(),
     };
-    match make_plan(&state, id).await {
+    match make_plan(&state, id, &actor.name_or_anonymous()).await {
         Err(busy) => busy,
         Ok(Err(e)) => e.into_response(),
         Ok(Ok(p)) => match view(p) {

@@ -221,6 +221,15 @@ pub async fn ingest(
             }
         }
     }
+    // New tracking may depart from a plan's prediction.
+    let touched: std::collections::BTreeSet<i64> = reports
+        .iter()
+        .filter(|r| r.status == "accepted")
+        .filter_map(|r| r.satellite_id)
+        .collect();
+    if !touched.is_empty() {
+        super::drift::check_after_ingest(&state, &touched).await;
+    }
     let count = |s: &str| reports.iter().filter(|r| r.status == s).count();
     let (accepted, duplicate, rejected) = (count("accepted"), count("duplicate"), count("rejected"));
     state

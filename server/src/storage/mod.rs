@@ -28,6 +28,9 @@ pub enum StoreError {
     /// A stored document could not be decoded.
     #[error("stored data: {0}")]
     Corrupt(String),
+    /// The change is not allowed in the row's current state.
+    #[error("{0}")]
+    Rejected(String),
 }
 
 /// A satellite's fields as written by clients.
@@ -136,6 +139,8 @@ pub struct Formation {
     pub created_at_us: i64,
     /// Last update [µs].
     pub updated_at_us: i64,
+    /// The drift flag (JSON), set by the drift watch and cleared by the next plan.
+    pub drift: Option<String>,
 }
 
 /// A stored plan: immutable input snapshot and result documents (JSON).
@@ -155,6 +160,147 @@ pub struct StoredPlan {
     pub input: String,
     /// Result (JSON).
     pub result: String,
+}
+
+/// A weekly command plan and its lifecycle: draft → approved → exported → superseded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredCommandPlan {
+    /// Id.
+    pub id: i64,
+    /// Formation.
+    pub formation_id: i64,
+    /// The plan it quantizes.
+    pub plan_id: i64,
+    /// Lifecycle state.
+    pub state: String,
+    /// Start of the window [µs].
+    pub start_us: i64,
+    /// End of the window [µs].
+    pub end_us: i64,
+    /// Commands per satellite (JSON).
+    pub document: String,
+    /// Creation time [µs].
+    pub created_at_us: i64,
+    /// Who created it.
+    pub created_by: String,
+    /// Who approved it.
+    pub approved_by: Option<String>,
+    /// When [µs].
+    pub approved_at_us: Option<i64>,
+    /// Who first exported it.
+    pub exported_by: Option<String>,
+    /// When [µs].
+    pub exported_at_us: Option<i64>,
+    /// The approved plan that replaced it.
+    pub superseded_by: Option<i64>,
+    /// When [µs].
+    pub superseded_at_us: Option<i64>,
+}
+
+/// A scheduled or queued job.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Job {
+    /// Id.
+    pub id: i64,
+    /// Formation.
+    pub formation_id: i64,
+    /// `replan` or `command_plan`.
+    pub kind: String,
+    /// The instant the job stands for [µs]; (formation, kind, slot) is unique.
+    pub slot_us: i64,
+    /// `schedule`, `drift` or `manual`.
+    pub reason: String,
+    /// `queued`, `running`, `succeeded` or `failed`.
+    pub state: String,
+    /// Attempts started.
+    pub attempts: i64,
+    /// Attempts allowed.
+    pub max_attempts: i64,
+    /// Not before [µs].
+    pub run_after_us: i64,
+    /// The worker holding the lease.
+    pub lease_owner: Option<String>,
+    /// The lease's expiry [µs].
+    pub lease_expires_us: Option<i64>,
+    /// The last error.
+    pub error: Option<String>,
+    /// The plan it made.
+    pub plan_id: Option<i64>,
+    /// The command plan it made.
+    pub command_plan_id: Option<i64>,
+    /// Creation [µs].
+    pub created_at_us: i64,
+    /// Start of the last attempt [µs].
+    pub started_at_us: Option<i64>,
+    /// End [µs].
+    pub finished_at_us: Option<i64>,
+}
+
+/// A job to enqueue.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NewJob {
+    /// Formation.
+    pub formation_id: i64,
+    /// Kind.
+    pub kind: String,
+    /// Slot [µs].
+    pub slot_us: i64,
+    /// Why.
+    pub reason: String,
+    /// Attempts allowed.
+    pub max_attempts: i64,
+}
+
+/// How an attempt ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JobOutcome {
+    /// Failed; run again after this instant [µs].
+    Retry {
+        /// Why.
+        error: String,
+        /// Not before [µs].
+        run_after_us: i64,
+    },
+    /// Failed for good.
+    Failed {
+        /// Why.
+        error: String,
+    },
+}
+
+/// A running job's lease: writes made on its behalf commit only while it is still held.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct JobFence {
+    /// Job.
+    pub job_id: i64,
+    /// Lease owner.
+    pub owner: String,
+}
+
+/// An audit entry to append.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NewAudit {
+    /// Who.
+    pub actor: String,
+    /// What (`command_plan.approve`, …).
+    pub action: String,
+    /// Kind of subject (`command_plan`, `plan`, `formation`).
+    pub subject_kind: String,
+    /// Subject id.
+    pub subject_id: i64,
+    /// Details (JSON).
+    pub detail: String,
+}
+
+/// A stored audit entry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AuditEntry {
+    /// Id.
+    pub id: i64,
+    /// When [µs].
+    pub at_us: i64,
+    /// Contents.
+    pub entry: NewAudit,
 }
 
 /// The storage interface the service uses; every write is one transaction.
@@ -224,12 +370,83 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
         now_us: i64,
     ) -> Result<Formation, StoreError>;
 
-    /// Store a plan (plans are never updated).
-    async fn create_plan(&self, plan: &StoredPlan) -> Result<StoredPlan, StoreError>;
+    /// Store a plan (plans are never updated), clear the formation's drift flag and audit it, in
+    /// one transaction. With a fence, only while the job's lease is held (then the job is marked
+    /// succeeded in the same transaction); `None` when the lease was lost.
+    async fn create_plan(
+        &self,
+        plan: &StoredPlan,
+        actor: &str,
+        fence: Option<&JobFence>,
+    ) -> Result<Option<StoredPlan>, StoreError>;
     /// Plans of a formation, newest first.
     async fn list_plans(&self, formation_id: i64) -> Result<Vec<StoredPlan>, StoreError>;
     /// One plan.
     async fn get_plan(&self, id: i64) -> Result<Option<StoredPlan>, StoreError>;
+
+    /// Store a draft command plan and audit it; with a fence as `create_plan`.
+    async fn create_command_plan(
+        &self,
+        cp: &StoredCommandPlan,
+        fence: Option<&JobFence>,
+    ) -> Result<Option<StoredCommandPlan>, StoreError>;
+    /// Command plans of a formation, newest first.
+    async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<StoredCommandPlan>, StoreError>;
+    /// One command plan.
+    async fn get_command_plan(&self, id: i64) -> Result<Option<StoredCommandPlan>, StoreError>;
+    /// The latest command plan of every formation that was exported (what is on board).
+    async fn latest_exported_command_plans(&self) -> Result<Vec<StoredCommandPlan>, StoreError>;
+    /// Approve a draft (by someone other than its creator); the formation's approved and
+    /// exported plans become superseded by it. Audited, one transaction.
+    async fn approve_command_plan(
+        &self,
+        id: i64,
+        actor: &str,
+        now_us: i64,
+    ) -> Result<StoredCommandPlan, StoreError>;
+    /// Mark an approved (or already exported) plan exported, audited with the format.
+    async fn export_command_plan(
+        &self,
+        id: i64,
+        actor: &str,
+        format: &str,
+        now_us: i64,
+    ) -> Result<StoredCommandPlan, StoreError>;
+
+    /// Enqueue a job unless its (formation, kind, slot) exists; the new job, or `None`.
+    async fn enqueue_job(&self, job: &NewJob, now_us: i64) -> Result<Option<Job>, StoreError>;
+    /// Is a job of this kind queued or running for the formation?
+    async fn has_pending_job(&self, formation_id: i64, kind: &str) -> Result<bool, StoreError>;
+    /// Take the next runnable job (queued and due, or running with an expired lease and attempts
+    /// left) under a lease, skipping jobs other workers hold.
+    async fn claim_job(&self, owner: &str, now_us: i64, lease_us: i64) -> Result<Option<Job>, StoreError>;
+    /// Fail running jobs whose lease expired with no attempts left; how many.
+    async fn expire_jobs(&self, now_us: i64) -> Result<u64, StoreError>;
+    /// Extend a held lease; false when it is no longer held.
+    async fn renew_lease(&self, fence: &JobFence, until_us: i64) -> Result<bool, StoreError>;
+    /// End a failed attempt; false when the lease is no longer held.
+    async fn fail_job(&self, fence: &JobFence, outcome: &JobOutcome, now_us: i64)
+    -> Result<bool, StoreError>;
+    /// Jobs, newest first, optionally of one formation.
+    async fn list_jobs(&self, formation_id: Option<i64>, limit: i64) -> Result<Vec<Job>, StoreError>;
+
+    /// Set (or clear) a formation's drift flag, audited.
+    async fn set_drift(
+        &self,
+        formation_id: i64,
+        drift: Option<&str>,
+        audit: &NewAudit,
+        now_us: i64,
+    ) -> Result<(), StoreError>;
+    /// Append an audit entry.
+    async fn append_audit(&self, audit: &NewAudit, now_us: i64) -> Result<(), StoreError>;
+    /// Audit entries, newest first, optionally of one subject.
+    async fn list_audit(
+        &self,
+        subject_kind: Option<&str>,
+        subject_id: Option<i64>,
+        limit: i64,
+    ) -> Result<Vec<AuditEntry>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

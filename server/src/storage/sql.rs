@@ -11,8 +11,9 @@ use sqlx::sqlite::{
 };
 
 use super::{
-    Formation, InsertOutcome, NewTrackingRecord, Satellite, SatelliteFields, Storage, StoreError,
-    StoredMeanElements, StoredPlan, TrackingRecord,
+    AuditEntry, Formation, InsertOutcome, Job, JobFence, JobOutcome, NewAudit, NewJob, NewTrackingRecord,
+    Satellite, SatelliteFields, Storage, StoreError, StoredCommandPlan, StoredMeanElements, StoredPlan,
+    TrackingRecord,
 };
 
 /// SQLite, the embedded default.
@@ -88,11 +89,14 @@ fn map_write(e: sqlx::Error, what: &str) -> StoreError {
 
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
 const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, received_at_us";
-const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us";
+const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, drift";
+const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
+const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
+const AUDIT_COLS: &str = "id, at_us, actor, action, subject_kind, subject_id, detail";
 const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
-    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal) => {
+    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal) => {
         impl $store {
             fn satellite(r: &$row) -> Result<Satellite, sqlx::Error> {
                 Ok(Satellite {
@@ -142,7 +146,108 @@ macro_rules! impl_storage {
                     spec: r.try_get("spec")?,
                     created_at_us: r.try_get("created_at_us")?,
                     updated_at_us: r.try_get("updated_at_us")?,
+                    drift: r.try_get("drift")?,
                 })
+            }
+
+            fn command_plan(r: &$row) -> Result<StoredCommandPlan, sqlx::Error> {
+                Ok(StoredCommandPlan {
+                    id: r.try_get("id")?,
+                    formation_id: r.try_get("formation_id")?,
+                    plan_id: r.try_get("plan_id")?,
+                    state: r.try_get("state")?,
+                    start_us: r.try_get("start_us")?,
+                    end_us: r.try_get("end_us")?,
+                    document: r.try_get("document")?,
+                    created_at_us: r.try_get("created_at_us")?,
+                    created_by: r.try_get("created_by")?,
+                    approved_by: r.try_get("approved_by")?,
+                    approved_at_us: r.try_get("approved_at_us")?,
+                    exported_by: r.try_get("exported_by")?,
+                    exported_at_us: r.try_get("exported_at_us")?,
+                    superseded_by: r.try_get("superseded_by")?,
+                    superseded_at_us: r.try_get("superseded_at_us")?,
+                })
+            }
+
+            fn job(r: &$row) -> Result<Job, sqlx::Error> {
+                Ok(Job {
+                    id: r.try_get("id")?,
+                    formation_id: r.try_get("formation_id")?,
+                    kind: r.try_get("kind")?,
+                    slot_us: r.try_get("slot_us")?,
+                    reason: r.try_get("reason")?,
+                    state: r.try_get("state")?,
+                    attempts: r.try_get("attempts")?,
+                    max_attempts: r.try_get("max_attempts")?,
+                    run_after_us: r.try_get("run_after_us")?,
+                    lease_owner: r.try_get("lease_owner")?,
+                    lease_expires_us: r.try_get("lease_expires_us")?,
+                    error: r.try_get("error")?,
+                    plan_id: r.try_get("plan_id")?,
+                    command_plan_id: r.try_get("command_plan_id")?,
+                    created_at_us: r.try_get("created_at_us")?,
+                    started_at_us: r.try_get("started_at_us")?,
+                    finished_at_us: r.try_get("finished_at_us")?,
+                })
+            }
+
+            fn audit(r: &$row) -> Result<AuditEntry, sqlx::Error> {
+                Ok(AuditEntry {
+                    id: r.try_get("id")?,
+                    at_us: r.try_get("at_us")?,
+                    entry: NewAudit {
+                        actor: r.try_get("actor")?,
+                        action: r.try_get("action")?,
+                        subject_kind: r.try_get("subject_kind")?,
+                        subject_id: r.try_get("subject_id")?,
+                        detail: r.try_get("detail")?,
+                    },
+                })
+            }
+
+            /// Mark a fenced job succeeded inside `tx`; false when its lease is no longer held.
+            async fn succeed_job(
+                tx: &mut sqlx::Transaction<'_, <$row as sqlx::Row>::Database>,
+                fence: &JobFence,
+                plan_id: Option<i64>,
+                command_plan_id: Option<i64>,
+                now_us: i64,
+            ) -> Result<bool, sqlx::Error> {
+                let sql = $sql(
+                    "UPDATE jobs SET state = 'succeeded', finished_at_us = $1, plan_id = COALESCE($2, plan_id), \
+                     command_plan_id = COALESCE($3, command_plan_id), lease_owner = NULL, lease_expires_us = NULL, error = NULL \
+                     WHERE id = $4 AND lease_owner = $5 AND state = 'running'",
+                );
+                let done = sqlx::query(&sql)
+                    .bind(now_us)
+                    .bind(plan_id)
+                    .bind(command_plan_id)
+                    .bind(fence.job_id)
+                    .bind(&fence.owner)
+                    .execute(&mut **tx)
+                    .await?;
+                Ok(done.rows_affected() == 1)
+            }
+
+            async fn audit_in(
+                tx: &mut sqlx::Transaction<'_, <$row as sqlx::Row>::Database>,
+                a: &NewAudit,
+                now_us: i64,
+            ) -> Result<(), sqlx::Error> {
+                let sql = $sql(
+                    "INSERT INTO audit_log (at_us, actor, action, subject_kind, subject_id, detail) VALUES ($1, $2, $3, $4, $5, $6)",
+                );
+                sqlx::query(&sql)
+                    .bind(now_us)
+                    .bind(&a.actor)
+                    .bind(&a.action)
+                    .bind(&a.subject_kind)
+                    .bind(a.subject_id)
+                    .bind(&a.detail)
+                    .execute(&mut **tx)
+                    .await?;
+                Ok(())
             }
 
             fn plan(r: &$row) -> Result<StoredPlan, sqlx::Error> {
@@ -356,11 +461,17 @@ macro_rules! impl_storage {
                 Ok(Self::formation(&row)?)
             }
 
-            async fn create_plan(&self, p: &StoredPlan) -> Result<StoredPlan, StoreError> {
+            async fn create_plan(
+                &self,
+                p: &StoredPlan,
+                actor: &str,
+                fence: Option<&JobFence>,
+            ) -> Result<Option<StoredPlan>, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO plans (formation_id, created_at_us, epoch_us, status, input, result) \
                      VALUES ($1, $2, $3, $4, $5, $6) RETURNING {PLAN_COLS}"
                 ));
+                let mut tx = self.pool.begin().await?;
                 let row = sqlx::query(&sql)
                     .bind(p.formation_id)
                     .bind(p.created_at_us)
@@ -368,10 +479,30 @@ macro_rules! impl_storage {
                     .bind(&p.status)
                     .bind(&p.input)
                     .bind(&p.result)
-                    .fetch_one(&self.pool)
+                    .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a plan"))?;
-                Ok(Self::plan(&row)?)
+                let plan = Self::plan(&row)?;
+                if let Some(f) = fence {
+                    if !Self::succeed_job(&mut tx, f, Some(plan.id), None, p.created_at_us).await? {
+                        tx.rollback().await?;
+                        return Ok(None);
+                    }
+                }
+                sqlx::query(&$sql("UPDATE formations SET drift = NULL WHERE id = $1"))
+                    .bind(p.formation_id)
+                    .execute(&mut *tx)
+                    .await?;
+                let audit = NewAudit {
+                    actor: actor.to_owned(),
+                    action: "plan.create".into(),
+                    subject_kind: "plan".into(),
+                    subject_id: plan.id,
+                    detail: serde_json::json!({"formation_id": p.formation_id, "status": p.status, "job_id": fence.map(|f| f.job_id)}).to_string(),
+                };
+                Self::audit_in(&mut tx, &audit, p.created_at_us).await?;
+                tx.commit().await?;
+                Ok(Some(plan))
             }
 
             async fn list_plans(&self, formation_id: i64) -> Result<Vec<StoredPlan>, StoreError> {
@@ -384,6 +515,321 @@ macro_rules! impl_storage {
                 let sql = $sql(&format!("SELECT {PLAN_COLS} FROM plans WHERE id = $1"));
                 let row = sqlx::query(&sql).bind(id).fetch_optional(&self.pool).await?;
                 Ok(row.as_ref().map(Self::plan).transpose()?)
+            }
+
+            async fn create_command_plan(
+                &self,
+                cp: &StoredCommandPlan,
+                fence: Option<&JobFence>,
+            ) -> Result<Option<StoredCommandPlan>, StoreError> {
+                let sql = $sql(&format!(
+                    "INSERT INTO command_plans (formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by) \
+                     VALUES ($1, $2, 'draft', $3, $4, $5, $6, $7) RETURNING {CP_COLS}"
+                ));
+                let mut tx = self.pool.begin().await?;
+                let row = sqlx::query(&sql)
+                    .bind(cp.formation_id)
+                    .bind(cp.plan_id)
+                    .bind(cp.start_us)
+                    .bind(cp.end_us)
+                    .bind(&cp.document)
+                    .bind(cp.created_at_us)
+                    .bind(&cp.created_by)
+                    .fetch_one(&mut *tx)
+                    .await
+                    .map_err(|e| map_write(e, "a command plan"))?;
+                let stored = Self::command_plan(&row)?;
+                if let Some(f) = fence {
+                    if !Self::succeed_job(&mut tx, f, None, Some(stored.id), cp.created_at_us).await? {
+                        tx.rollback().await?;
+                        return Ok(None);
+                    }
+                }
+                let audit = NewAudit {
+                    actor: cp.created_by.clone(),
+                    action: "command_plan.create".into(),
+                    subject_kind: "command_plan".into(),
+                    subject_id: stored.id,
+                    detail: serde_json::json!({"formation_id": cp.formation_id, "plan_id": cp.plan_id, "job_id": fence.map(|f| f.job_id)}).to_string(),
+                };
+                Self::audit_in(&mut tx, &audit, cp.created_at_us).await?;
+                tx.commit().await?;
+                Ok(Some(stored))
+            }
+
+            async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<StoredCommandPlan>, StoreError> {
+                let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE formation_id = $1 ORDER BY id DESC"));
+                let rows = sqlx::query(&sql).bind(formation_id).fetch_all(&self.pool).await?;
+                Ok(rows.iter().map(Self::command_plan).collect::<Result<_, _>>()?)
+            }
+
+            async fn get_command_plan(&self, id: i64) -> Result<Option<StoredCommandPlan>, StoreError> {
+                let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE id = $1"));
+                let row = sqlx::query(&sql).bind(id).fetch_optional(&self.pool).await?;
+                Ok(row.as_ref().map(Self::command_plan).transpose()?)
+            }
+
+            async fn latest_exported_command_plans(&self) -> Result<Vec<StoredCommandPlan>, StoreError> {
+                let sql = format!(
+                    "SELECT {CP_COLS} FROM command_plans WHERE id IN \
+                     (SELECT MAX(id) FROM command_plans WHERE exported_at_us IS NOT NULL GROUP BY formation_id) ORDER BY id"
+                );
+                let rows = sqlx::query(&sql).fetch_all(&self.pool).await?;
+                Ok(rows.iter().map(Self::command_plan).collect::<Result<_, _>>()?)
+            }
+
+            async fn approve_command_plan(
+                &self,
+                id: i64,
+                actor: &str,
+                now_us: i64,
+            ) -> Result<StoredCommandPlan, StoreError> {
+                let mut tx = self.pool.begin().await?;
+                let sql = $sql(&format!(
+                    "UPDATE command_plans SET state = 'approved', approved_by = $1, approved_at_us = $2 \
+                     WHERE id = $3 AND state = 'draft' AND created_by <> $1 RETURNING {CP_COLS}"
+                ));
+                let row = sqlx::query(&sql).bind(actor).bind(now_us).bind(id).fetch_optional(&mut *tx).await?;
+                let Some(row) = row else {
+                    tx.rollback().await?;
+                    let current = self
+                        .get_command_plan(id)
+                        .await?
+                        .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
+                    return Err(StoreError::Rejected(if current.state != "draft" {
+                        format!("command plan {id} is {}; only a draft can be approved", current.state)
+                    } else {
+                        format!("command plan {id} was created by {}; another operator must approve it", current.created_by)
+                    }));
+                };
+                let approved = Self::command_plan(&row)?;
+                let sup = $sql(
+                    "UPDATE command_plans SET state = 'superseded', superseded_by = $1, superseded_at_us = $2 \
+                     WHERE formation_id = $3 AND id <> $1 AND state IN ('approved', 'exported') RETURNING id",
+                );
+                let old = sqlx::query(&sup)
+                    .bind(id)
+                    .bind(now_us)
+                    .bind(approved.formation_id)
+                    .fetch_all(&mut *tx)
+                    .await?;
+                let detail = serde_json::json!({"formation_id": approved.formation_id, "plan_id": approved.plan_id});
+                Self::audit_in(
+                    &mut tx,
+                    &NewAudit {
+                        actor: actor.to_owned(),
+                        action: "command_plan.approve".into(),
+                        subject_kind: "command_plan".into(),
+                        subject_id: id,
+                        detail: detail.to_string(),
+                    },
+                    now_us,
+                )
+                .await?;
+                for r in &old {
+                    let old_id: i64 = r.try_get("id")?;
+                    Self::audit_in(
+                        &mut tx,
+                        &NewAudit {
+                            actor: actor.to_owned(),
+                            action: "command_plan.supersede".into(),
+                            subject_kind: "command_plan".into(),
+                            subject_id: old_id,
+                            detail: serde_json::json!({"superseded_by": id}).to_string(),
+                        },
+                        now_us,
+                    )
+                    .await?;
+                }
+                tx.commit().await?;
+                Ok(approved)
+            }
+
+            async fn export_command_plan(
+                &self,
+                id: i64,
+                actor: &str,
+                format: &str,
+                now_us: i64,
+            ) -> Result<StoredCommandPlan, StoreError> {
+                let mut tx = self.pool.begin().await?;
+                let sql = $sql(&format!(
+                    "UPDATE command_plans SET state = 'exported', exported_by = COALESCE(exported_by, $1), \
+                     exported_at_us = COALESCE(exported_at_us, $2) \
+                     WHERE id = $3 AND state IN ('approved', 'exported') RETURNING {CP_COLS}"
+                ));
+                let row = sqlx::query(&sql).bind(actor).bind(now_us).bind(id).fetch_optional(&mut *tx).await?;
+                let Some(row) = row else {
+                    tx.rollback().await?;
+                    let current = self
+                        .get_command_plan(id)
+                        .await?
+                        .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
+                    return Err(StoreError::Rejected(format!(
+                        "command plan {id} is {}; only an approved plan can be exported",
+                        current.state
+                    )));
+                };
+                Self::audit_in(
+                    &mut tx,
+                    &NewAudit {
+                        actor: actor.to_owned(),
+                        action: "command_plan.export".into(),
+                        subject_kind: "command_plan".into(),
+                        subject_id: id,
+                        detail: serde_json::json!({"format": format}).to_string(),
+                    },
+                    now_us,
+                )
+                .await?;
+                tx.commit().await?;
+                Ok(Self::command_plan(&row)?)
+            }
+
+            async fn enqueue_job(&self, j: &NewJob, now_us: i64) -> Result<Option<Job>, StoreError> {
+                let sql = $sql(&format!(
+                    "INSERT INTO jobs (formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, created_at_us) \
+                     VALUES ($1, $2, $3, $4, 'queued', 0, $5, $6, $6) ON CONFLICT (formation_id, kind, slot_us) DO NOTHING RETURNING {JOB_COLS}"
+                ));
+                let row = sqlx::query(&sql)
+                    .bind(j.formation_id)
+                    .bind(&j.kind)
+                    .bind(j.slot_us)
+                    .bind(&j.reason)
+                    .bind(j.max_attempts)
+                    .bind(now_us)
+                    .fetch_optional(&self.pool)
+                    .await
+                    .map_err(|e| map_write(e, "a job"))?;
+                Ok(row.as_ref().map(Self::job).transpose()?)
+            }
+
+            async fn has_pending_job(&self, formation_id: i64, kind: &str) -> Result<bool, StoreError> {
+                let sql = $sql(
+                    "SELECT COUNT(*) AS n FROM jobs WHERE formation_id = $1 AND kind = $2 AND state IN ('queued', 'running')",
+                );
+                let row = sqlx::query(&sql).bind(formation_id).bind(kind).fetch_one(&self.pool).await?;
+                let n: i64 = row.try_get("n")?;
+                Ok(n > 0)
+            }
+
+            async fn claim_job(&self, owner: &str, now_us: i64, lease_us: i64) -> Result<Option<Job>, StoreError> {
+                // One statement: the subquery picks a runnable row and (on PostgreSQL) locks it,
+                // skipping rows another worker is claiming; SQLite serializes writers. A command
+                // plan waits while a re-plan of its formation is due or running (commands come from the
+                // freshest plan).
+                let sql = $sql(&format!(
+                    "UPDATE jobs SET state = 'running', lease_owner = $1, lease_expires_us = $2, attempts = attempts + 1, \
+                     started_at_us = $3, finished_at_us = NULL \
+                     WHERE id = (SELECT id FROM jobs AS j WHERE ((state = 'queued' AND run_after_us <= $3) \
+                     OR (state = 'running' AND lease_expires_us < $3 AND attempts < max_attempts)) \
+                     AND NOT (kind = 'command_plan' AND EXISTS (SELECT 1 FROM jobs AS r WHERE r.formation_id = j.formation_id \
+                     AND r.kind = 'replan' AND (r.state = 'running' OR (r.state = 'queued' AND r.run_after_us <= $3)))) \
+                     ORDER BY run_after_us, id LIMIT 1 {}) RETURNING {JOB_COLS}",
+                    $skip_locked
+                ));
+                let row = sqlx::query(&sql)
+                    .bind(owner)
+                    .bind(now_us + lease_us)
+                    .bind(now_us)
+                    .fetch_optional(&self.pool)
+                    .await?;
+                Ok(row.as_ref().map(Self::job).transpose()?)
+            }
+
+            async fn expire_jobs(&self, now_us: i64) -> Result<u64, StoreError> {
+                let sql = $sql(
+                    "UPDATE jobs SET state = 'failed', finished_at_us = $1, lease_owner = NULL, \
+                     error = COALESCE(error || '; ', '') || 'the worker holding the lease stopped and no attempts are left' \
+                     WHERE state = 'running' AND lease_expires_us < $1 AND attempts >= max_attempts",
+                );
+                Ok(sqlx::query(&sql).bind(now_us).execute(&self.pool).await?.rows_affected())
+            }
+
+            async fn renew_lease(&self, fence: &JobFence, until_us: i64) -> Result<bool, StoreError> {
+                let sql = $sql(
+                    "UPDATE jobs SET lease_expires_us = $1 WHERE id = $2 AND lease_owner = $3 AND state = 'running'",
+                );
+                let done = sqlx::query(&sql)
+                    .bind(until_us)
+                    .bind(fence.job_id)
+                    .bind(&fence.owner)
+                    .execute(&self.pool)
+                    .await?;
+                Ok(done.rows_affected() == 1)
+            }
+
+            async fn fail_job(&self, fence: &JobFence, outcome: &JobOutcome, now_us: i64) -> Result<bool, StoreError> {
+                let (state, error, run_after) = match outcome {
+                    JobOutcome::Retry { error, run_after_us } => ("queued", error, *run_after_us),
+                    JobOutcome::Failed { error } => ("failed", error, now_us),
+                };
+                let sql = $sql(
+                    "UPDATE jobs SET state = $1, error = $2, run_after_us = $3, finished_at_us = $4, lease_owner = NULL, \
+                     lease_expires_us = NULL WHERE id = $5 AND lease_owner = $6 AND state = 'running'",
+                );
+                let done = sqlx::query(&sql)
+                    .bind(state)
+                    .bind(error)
+                    .bind(run_after)
+                    .bind(now_us)
+                    .bind(fence.job_id)
+                    .bind(&fence.owner)
+                    .execute(&self.pool)
+                    .await?;
+                Ok(done.rows_affected() == 1)
+            }
+
+            async fn list_jobs(&self, formation_id: Option<i64>, limit: i64) -> Result<Vec<Job>, StoreError> {
+                let sql = $sql(&format!(
+                    "SELECT {JOB_COLS} FROM jobs WHERE ($1 IS NULL OR formation_id = $1) ORDER BY id DESC LIMIT $2"
+                ));
+                let rows = sqlx::query(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
+                Ok(rows.iter().map(Self::job).collect::<Result<_, _>>()?)
+            }
+
+            async fn set_drift(
+                &self,
+                formation_id: i64,
+                drift: Option<&str>,
+                audit: &NewAudit,
+                now_us: i64,
+            ) -> Result<(), StoreError> {
+                let mut tx = self.pool.begin().await?;
+                sqlx::query(&$sql("UPDATE formations SET drift = $1 WHERE id = $2"))
+                    .bind(drift)
+                    .bind(formation_id)
+                    .execute(&mut *tx)
+                    .await?;
+                Self::audit_in(&mut tx, audit, now_us).await?;
+                tx.commit().await?;
+                Ok(())
+            }
+
+            async fn append_audit(&self, audit: &NewAudit, now_us: i64) -> Result<(), StoreError> {
+                let mut tx = self.pool.begin().await?;
+                Self::audit_in(&mut tx, audit, now_us).await?;
+                tx.commit().await?;
+                Ok(())
+            }
+
+            async fn list_audit(
+                &self,
+                subject_kind: Option<&str>,
+                subject_id: Option<i64>,
+                limit: i64,
+            ) -> Result<Vec<AuditEntry>, StoreError> {
+                let sql = $sql(&format!(
+                    "SELECT {AUDIT_COLS} FROM audit_log WHERE ($1 IS NULL OR subject_kind = $1) \
+                     AND ($2 IS NULL OR subject_id = $2) ORDER BY id DESC LIMIT $3"
+                ));
+                let rows = sqlx::query(&sql)
+                    .bind(subject_kind)
+                    .bind(subject_id)
+                    .bind(limit)
+                    .fetch_all(&self.pool)
+                    .await?;
+                Ok(rows.iter().map(Self::audit).collect::<Result<_, _>>()?)
             }
         }
     };
@@ -420,12 +866,14 @@ impl_storage!(
     sqlx::sqlite::SqliteRow,
     sqlite_sql,
     "sqlite",
-    "../migrations/sqlite"
+    "../migrations/sqlite",
+    ""
 );
 impl_storage!(
     PostgresStore,
     sqlx::postgres::PgRow,
     pg_sql,
     "postgres",
-    "../migrations/postgres"
+    "../migrations/postgres",
+    "FOR UPDATE SKIP LOCKED"
 );

@@ -54,6 +54,14 @@ impl Drop for PgGuard {
 /// A fresh PostgreSQL database from `DRAGFLEET_TEST_POSTGRES_URL`, or `None` (with the reason
 /// printed) where it is unset.
 pub async fn postgres_store() -> Option<(Arc<dyn Storage>, PgGuard)> {
+    let (url, guard) = postgres_database().await?;
+    let s = PostgresStore::connect(&url).await.unwrap();
+    s.migrate().await.unwrap();
+    Some((Arc::new(s), guard))
+}
+
+/// A fresh, empty PostgreSQL database: its URL, dropped with the guard.
+pub async fn postgres_database() -> Option<(String, PgGuard)> {
     let Ok(admin_url) = std::env::var("DRAGFLEET_TEST_POSTGRES_URL") else {
         eprintln!(
             "skipping: DRAGFLEET_TEST_POSTGRES_URL is unset (e.g. postgres://postgres@127.0.0.1:5432/test)"
@@ -79,9 +87,7 @@ pub async fn postgres_store() -> Option<(Arc<dyn Storage>, PgGuard)> {
     admin.close().await;
     let base = admin_url.rsplit_once('/').map_or(admin_url.as_str(), |(b, _)| b);
     let url = format!("{base}/{name}");
-    let s = PostgresStore::connect(&url).await.unwrap();
-    s.migrate().await.unwrap();
-    Some((Arc::new(s), PgGuard { admin_url, name }))
+    Some((url, PgGuard { admin_url, name }))
 }
 
 fn openapi() -> &'static Value {
@@ -175,9 +181,43 @@ pub struct Client {
 
 impl Client {
     pub fn new(store: Arc<dyn Storage>) -> Self {
+        Self::with_state(AppState::new(store))
+    }
+
+    pub fn with_state(state: AppState) -> Self {
         Self {
-            router: app(AppState::new(store), BODY_LIMIT),
+            router: app(state, BODY_LIMIT),
         }
+    }
+
+    /// Send with headers; (status, content type, body text).
+    pub async fn request(
+        &self,
+        method: &str,
+        path: &str,
+        headers: &[(&str, &str)],
+        body: Option<&Value>,
+    ) -> (StatusCode, String, String) {
+        let mut b = Request::builder().method(method).uri(path);
+        for (k, v) in headers {
+            b = b.header(*k, *v);
+        }
+        let req = match body {
+            Some(v) => b
+                .header(header::CONTENT_TYPE, "application/json")
+                .body(Body::from(v.to_string()))
+                .unwrap(),
+            None => b.body(Body::empty()).unwrap(),
+        };
+        self.send(req).await
+    }
+
+    /// POST as an operator; (status, JSON).
+    pub async fn post_as(&self, user: &str, path: &str, body: &Value) -> (StatusCode, Value) {
+        let (s, _, t) = self
+            .request("POST", path, &[("x-dragfleet-user", user)], Some(body))
+            .await;
+        (s, serde_json::from_str(&t).unwrap_or(Value::Null))
     }
 
     async fn send(&self, req: Request<Body>) -> (StatusCode, String, String) {

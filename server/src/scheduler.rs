@@ -1,0 +1,232 @@
+//! The scheduler: per formation, a re-plan at each slot of its re-plan cadence (nightly 02:00 UTC
+//! by default) and a command plan at each slot of its command cadence (Monday 00:00 UTC, covering
+//! the next 7 days). Slots become job rows whose (formation, kind, slot) key is unique, so every
+//! process that sees a slot due may enqueue it and only one row exists. Workers claim runnable
+//! jobs under a lease (`FOR UPDATE SKIP LOCKED` on PostgreSQL); the job's result is written in the
+//! same transaction that marks it succeeded, and only while the lease is still held, so a job
+//! runs to a stored result exactly once. A worker that dies leaves its lease to expire, and the
+//! job runs again (up to its attempts).
+//!
+//! Nothing here sleeps on the clock it reads: tests drive `tick` with a manual clock.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use crate::api::AppState;
+use crate::api::formations::parse_spec;
+use crate::storage::{Job, JobFence, JobOutcome, NewJob, StoreError};
+
+/// Attempts a job gets.
+pub const MAX_ATTEMPTS: i64 = 3;
+
+/// How the scheduler runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SchedulerSettings {
+    /// Wall-clock time between ticks of `run` [s].
+    pub tick_s: f64,
+    /// Lease of a running job [s]; renewed every third of it while the job runs.
+    pub lease_s: f64,
+    /// Wait before the first retry [s]; doubled for each later one.
+    pub retry_backoff_s: f64,
+}
+
+impl Default for SchedulerSettings {
+    fn default() -> Self {
+        Self {
+            tick_s: 15.0,
+            lease_s: 300.0,
+            retry_backoff_s: 300.0,
+        }
+    }
+}
+
+/// What a tick did.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct TickReport {
+    /// Jobs enqueued.
+    pub enqueued: usize,
+    /// Jobs run (to success, retry or failure).
+    pub ran: Vec<i64>,
+}
+
+/// One worker.
+#[derive(Debug, Clone)]
+pub struct Scheduler {
+    state: AppState,
+    owner: String,
+    settings: SchedulerSettings,
+}
+
+impl Scheduler {
+    /// A worker named `owner` (unique per process).
+    #[must_use]
+    pub fn new(state: AppState, owner: impl Into<String>, settings: SchedulerSettings) -> Self {
+        Self {
+            state,
+            owner: owner.into(),
+            settings,
+        }
+    }
+
+    /// A process-unique worker name.
+    #[must_use]
+    pub fn unique_owner() -> String {
+        let host = std::env::var("HOSTNAME").unwrap_or_else(|_| "host".into());
+        format!(
+            "{host}-{}-{}",
+            std::process::id(),
+            crate::time::now_us() % 1_000_000
+        )
+    }
+
+    /// The worker's name.
+    #[must_use]
+    pub fn owner(&self) -> &str {
+        &self.owner
+    }
+
+    /// Enqueue every formation's latest due slot of each cadence (slots before the formation
+    /// existed are not run; a service that was down runs the latest missed slot once).
+    pub async fn enqueue_due(&self) -> Result<usize, StoreError> {
+        let now = self.state.clock.now_us();
+        let mut n = 0;
+        for f in self.state.store.list_formations().await? {
+            let spec = match parse_spec(&f) {
+                Ok(s) => s,
+                Err(e) => {
+                    tracing::error!(formation = f.id, ?e, "unreadable formation spec; not scheduled");
+                    continue;
+                }
+            };
+            for (kind, cadence) in [
+                ("replan", spec.replan_cadence()),
+                ("command_plan", spec.command_cadence()),
+            ] {
+                let slot = cadence.latest(now);
+                if slot < f.created_at_us {
+                    continue;
+                }
+                let job = NewJob {
+                    formation_id: f.id,
+                    kind: kind.into(),
+                    slot_us: slot,
+                    reason: "schedule".into(),
+                    max_attempts: MAX_ATTEMPTS,
+                };
+                if self.state.store.enqueue_job(&job, now).await?.is_some() {
+                    n += 1;
+                }
+            }
+        }
+        Ok(n)
+    }
+
+    /// Claim and run one job, if one is runnable.
+    pub async fn run_next(&self) -> Result<Option<Job>, StoreError> {
+        let store = &self.state.store;
+        let now = self.state.clock.now_us();
+        let expired = store.expire_jobs(now).await?;
+        if expired > 0 {
+            tracing::warn!(
+                expired,
+                "jobs failed: their worker's lease expired with no attempts left"
+            );
+        }
+        let lease_us = (self.settings.lease_s * 1e6) as i64;
+        let Some(job) = store.claim_job(&self.owner, now, lease_us).await? else {
+            return Ok(None);
+        };
+        let fence = JobFence {
+            job_id: job.id,
+            owner: self.owner.clone(),
+        };
+        tracing::info!(job = job.id, kind = %job.kind, formation = job.formation_id, attempt = job.attempts, "job started");
+        let heartbeat = self.heartbeat(fence.clone());
+        let result = match job.kind.as_str() {
+            "replan" => crate::api::plans::plan_for_job(&self.state, job.formation_id, &fence)
+                .await
+                .map(|p| p.is_some()),
+            "command_plan" => crate::api::command_plans::command_plan_for_job(
+                &self.state,
+                job.formation_id,
+                job.slot_us,
+                &fence,
+            )
+            .await
+            .map(|p| p.is_some()),
+            other => Err(crate::api::ApiError::Internal(format!(
+                "unknown job kind {other}"
+            ))),
+        };
+        heartbeat.abort();
+        let now = self.state.clock.now_us();
+        match result {
+            Ok(true) => tracing::info!(job = job.id, "job succeeded"),
+            Ok(false) => tracing::warn!(
+                job = job.id,
+                "job lost its lease before it finished; its result was discarded"
+            ),
+            Err(e) => {
+                let error = e.public_message();
+                let outcome = if job.attempts < job.max_attempts {
+                    let backoff = self.settings.retry_backoff_s * 2f64.powi(job.attempts as i32 - 1);
+                    JobOutcome::Retry {
+                        error: error.clone(),
+                        run_after_us: now + (backoff * 1e6) as i64,
+                    }
+                } else {
+                    JobOutcome::Failed { error: error.clone() }
+                };
+                tracing::warn!(job = job.id, %error, ?outcome, "job attempt failed");
+                store.fail_job(&fence, &outcome, now).await?;
+            }
+        }
+        Ok(Some(job))
+    }
+
+    /// Renew the lease every third of it while a job runs.
+    fn heartbeat(&self, fence: JobFence) -> tokio::task::JoinHandle<()> {
+        let state = self.state.clone();
+        let lease_s = self.settings.lease_s;
+        tokio::spawn(async move {
+            let mut every = tokio::time::interval(Duration::from_secs_f64((lease_s / 3.0).max(0.1)));
+            every.tick().await;
+            loop {
+                every.tick().await;
+                let until = state.clock.now_us() + (lease_s * 1e6) as i64;
+                match state.store.renew_lease(&fence, until).await {
+                    Ok(true) => {}
+                    Ok(false) => return,
+                    Err(e) => tracing::warn!(%e, "lease renewal failed"),
+                }
+            }
+        })
+    }
+
+    /// Enqueue what is due, then run until nothing is runnable.
+    pub async fn tick(&self) -> Result<TickReport, StoreError> {
+        let enqueued = self.enqueue_due().await?;
+        let mut ran = Vec::new();
+        while let Some(job) = self.run_next().await? {
+            ran.push(job.id);
+        }
+        Ok(TickReport { enqueued, ran })
+    }
+
+    /// Tick every `tick_s` of wall-clock time until `shutdown` resolves.
+    pub async fn run(self: Arc<Self>, shutdown: tokio::sync::watch::Receiver<bool>) {
+        let mut shutdown = shutdown;
+        let mut every = tokio::time::interval(Duration::from_secs_f64(self.settings.tick_s.max(0.05)));
+        every.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        loop {
+            tokio::select! {
+                _ = every.tick() => {
+                    if let Err(e) = self.tick().await {
+                        tracing::error!(%e, "scheduler tick failed");
+                    }
+                }
+                _ = shutdown.changed() => return,
+            }
+        }
+    }
+}

@@ -1,0 +1,379 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! The dashboard in a real browser: `dragfleet serve` on a temporary SQLite file, seeded through
+//! the HTTP API (satellites, a week of element sets, a formation, a plan, a draft command plan),
+//! then `node tests/browser/dashboard.mjs BASE_URL ARTIFACT_DIR SCENARIO` drives Debian's chromium
+//! with playwright-core. Screenshots land in `target/browser-artifacts/`.
+//!
+//! Needs `/usr/bin/chromium` (or `DRAGFLEET_CHROMIUM`), `node`, and `npm ci` in `tests/browser`.
+//! Without them each test is skipped with the reason printed, unless `DRAGFLEET_BROWSER_REQUIRED=1`
+//! (CI), where that is a failure.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use chrono::{DateTime, Datelike, Timelike, Utc};
+use serde_json::{Value, json};
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+
+/// What the browser test needs, or why it cannot run.
+struct Browser {
+    node: PathBuf,
+    script: PathBuf,
+    chromium: PathBuf,
+}
+
+fn browser() -> Option<Browser> {
+    let chromium =
+        PathBuf::from(std::env::var("DRAGFLEET_CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into()));
+    let node = std::env::var("DRAGFLEET_NODE")
+        .map(PathBuf::from)
+        .ok()
+        .or_else(|| {
+            std::env::var_os("PATH").and_then(|paths| {
+                std::env::split_paths(&paths)
+                    .map(|p| p.join("node"))
+                    .find(|p| p.is_file())
+            })
+        });
+    let dir = Path::new(ROOT).join("tests/browser");
+    let reason = if !chromium.is_file() {
+        Some(format!(
+            "{} not found (apt-get install -y chromium)",
+            chromium.display()
+        ))
+    } else if node.is_none() {
+        Some("node not found on PATH".to_owned())
+    } else if !dir.join("node_modules/playwright-core/package.json").is_file() {
+        Some(format!(
+            "{}/node_modules has no playwright-core (run npm ci there)",
+            dir.display()
+        ))
+    } else {
+        None
+    };
+    if let Some(reason) = reason {
+        assert!(
+            std::env::var("DRAGFLEET_BROWSER_REQUIRED").as_deref() != Ok("1"),
+            "DRAGFLEET_BROWSER_REQUIRED=1 but the browser test cannot run: {reason}"
+        );
+        eprintln!("skipping the browser test: {reason}");
+        return None;
+    }
+    Some(Browser {
+        node: node.unwrap(),
+        script: dir.join("dashboard.mjs"),
+        chromium,
+    })
+}
+
+/// `dragfleet serve` on port 0 and a temporary SQLite file; killed when dropped.
+struct Server {
+    child: Child,
+    addr: String,
+    _dir: tempfile::TempDir,
+}
+
+impl Server {
+    fn start() -> Self {
+        let dir = tempfile::tempdir().unwrap();
+        let url = format!("sqlite://{}", dir.path().join("dragfleet.db").display());
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+            .args(["serve", "--bind", "127.0.0.1:0", "--database-url", &url])
+            .env("RUST_LOG", "warn")
+            // Jobs queued from the Jobs page run within a second.
+            .env("DRAGFLEET_SCHEDULER_TICK_MS", "300")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        // "dragfleet listening on http://127.0.0.1:PORT (sqlite database)"
+        let addr = line
+            .split("http://")
+            .nth(1)
+            .and_then(|r| r.split_whitespace().next())
+            .unwrap_or_else(|| panic!("{line}"))
+            .to_owned();
+        Self {
+            child,
+            addr,
+            _dir: dir,
+        }
+    }
+
+    fn base_url(&self) -> String {
+        format!("http://{}", self.addr)
+    }
+
+    fn request(&self, method: &str, path: &str, headers: &[(&str, &str)], body: &str) -> (u16, String) {
+        let mut s = TcpStream::connect(&self.addr).unwrap();
+        let mut head = format!(
+            "{method} {path} HTTP/1.1\r\nHost: {}\r\nContent-Length: {}\r\nConnection: close\r\n",
+            self.addr,
+            body.len()
+        );
+        for (k, v) in headers {
+            head.push_str(&format!("{k}: {v}\r\n"));
+        }
+        write!(s, "{head}\r\n{body}").unwrap();
+        let mut resp = Vec::new();
+        s.read_to_end(&mut resp).unwrap();
+        let resp = String::from_utf8_lossy(&resp).into_owned();
+        let status = resp.split_whitespace().nth(1).unwrap().parse().unwrap();
+        let (head, body) = resp.split_once("\r\n\r\n").unwrap_or((&resp, ""));
+        let body = if head.to_ascii_lowercase().contains("transfer-encoding: chunked") {
+            dechunk(body)
+        } else {
+            body.to_owned()
+        };
+        (status, body)
+    }
+
+    /// A JSON request that must answer `want`; the parsed body.
+    fn json(&self, method: &str, path: &str, user: Option<&str>, body: &Value, want: u16) -> Value {
+        let mut headers = vec![("Content-Type", "application/json")];
+        if let Some(u) = user {
+            headers.push(("X-Dragfleet-User", u));
+        }
+        let (s, text) = self.request(method, path, &headers, &body.to_string());
+        assert_eq!(s, want, "{method} {path}: {text}");
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{method} {path}: {e}: {text}"))
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn dechunk(body: &str) -> String {
+    let mut out = String::new();
+    let mut rest = body;
+    while let Some((size, tail)) = rest.split_once("\r\n") {
+        let n = usize::from_str_radix(size.trim(), 16).unwrap_or(0);
+        if n == 0 || tail.len() < n {
+            break;
+        }
+        out.push_str(&tail[..n]);
+        rest = tail[n..].trim_start_matches("\r\n");
+    }
+    out
+}
+
+/// TLE checksum: digits summed, '-' counts 1, modulo 10.
+fn checksum(line: &str) -> u32 {
+    line.chars()
+        .take(68)
+        .map(|c| match c {
+            '0'..='9' => c.to_digit(10).unwrap_or(0),
+            '-' => 1,
+            _ => 0,
+        })
+        .sum::<u32>()
+        % 10
+}
+
+/// A 3LE with the given mean elements at `epoch` (the tour's CubeSat element set as template).
+#[allow(clippy::too_many_arguments)]
+fn tle(name: &str, norad: u32, epoch: DateTime<Utc>, raan: f64, argp: f64, m: f64, n: f64) -> String {
+    let day = f64::from(epoch.ordinal())
+        + (f64::from(epoch.num_seconds_from_midnight()) + f64::from(epoch.nanosecond()) * 1e-9) / 86_400.0;
+    let epoch_field = format!("{:02}{:012.8}", epoch.year() % 100, day);
+    let l1 = format!("1 {norad:05}U 26001A   {epoch_field}  .00010000  00000-0  50000-3 0  999");
+    let l2 = format!(
+        "2 {norad:05}  51.5000 {:8.4} 0005000 {:8.4} {:8.4} {n:11.8}{:5}",
+        raan.rem_euclid(360.0),
+        argp.rem_euclid(360.0),
+        m.rem_euclid(360.0),
+        7
+    );
+    assert_eq!((l1.len(), l2.len()), (68, 68), "{l1}\n{l2}");
+    format!("0 {name}\n{l1}{}\n{l2}{}\n", checksum(&l1), checksum(&l2))
+}
+
+/// A week of daily element sets for three CubeSats at 440 km, the last one three hours old:
+/// CUBE-B 1 km and CUBE-C 2 km below CUBE-A (so they drift ahead in θ), all decaying ~190 m/day,
+/// ΔΩ following Δθ by k4 as the linear model has it.
+fn week_of_tracking(now: DateTime<Utc>) -> String {
+    let n_a = 15.420_703_14;
+    let dn = 0.003_393_20; // rev/day per km lower
+    let ndot = 6.4e-4; // rev/day² from ~190 m/day decay
+    let k4 = -2.065e-3;
+    let mut out = String::new();
+    for k in 0..8 {
+        let days_back = 7.0 - f64::from(k) + 0.125;
+        let epoch = now - chrono::Duration::seconds((days_back * 86_400.0) as i64);
+        let t = 7.0 - days_back + 0.125; // days since the first epoch
+        let argp = 90.0 + 3.69 * t;
+        let raan_a = 120.0 - 4.91 * t;
+        for (i, (name, norad)) in [("CUBE-A", 90_001), ("CUBE-B", 90_002), ("CUBE-C", 90_003)]
+            .into_iter()
+            .enumerate()
+        {
+            let n0 = n_a + dn * i as f64;
+            let m0 = 10.0 + 0.05 * i as f64;
+            let m = m0 + 360.0 * (n0 * t + 0.5 * ndot * t * t);
+            let dtheta = m - (10.0 + 360.0 * (n_a * t + 0.5 * ndot * t * t));
+            out.push_str(&tle(
+                name,
+                norad,
+                epoch,
+                raan_a + k4 * dtheta,
+                argp,
+                m,
+                n0 + ndot * t,
+            ));
+        }
+    }
+    out
+}
+
+/// Seed the server: satellites, tracking, a formation, a plan, a draft command plan by alice.
+fn seed(server: &Server) {
+    let cubesat = |name: &str, norad: u32| json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
+    let mut ids = Vec::new();
+    for (name, norad) in [("CUBE-A", 90_001), ("CUBE-B", 90_002), ("CUBE-C", 90_003)] {
+        let s = server.json("POST", "/api/v1/satellites", None, &cubesat(name, norad), 201);
+        ids.push(s["id"].as_i64().unwrap());
+    }
+    // The ISS has no tracking yet: the upload test sends its element set through the form.
+    let iss = json!({"name": "ISS (ZARYA)", "norad_id": 25544, "mass_kg": 420000, "drag_coefficient": 2.2, "area_high_m2": 2000, "area_low_m2": 1000});
+    server.json("POST", "/api/v1/satellites", None, &iss, 201);
+    let (s, body) = server.request(
+        "POST",
+        "/api/v1/tracking?source=browser-test",
+        &[("Content-Type", "text/plain")],
+        &week_of_tracking(Utc::now()),
+    );
+    assert_eq!(s, 200, "{body}");
+    let report: Value = serde_json::from_str(&body).unwrap();
+    assert_eq!(report["accepted"], 24, "{report}");
+    let formation = json!({
+        "name": "iss-line", "chief_id": ids[0],
+        "members": [{"satellite_id": ids[1], "dtheta_f_deg": 0.0, "l": 1}, {"satellite_id": ids[2], "dtheta_f_deg": 0.0, "l": 2}],
+        "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1500
+    });
+    let f = server.json("POST", "/api/v1/formations", None, &formation, 201);
+    let fid = f["id"].as_i64().unwrap();
+    let plan = server.json(
+        "POST",
+        &format!("/api/v1/formations/{fid}/plans"),
+        None,
+        &json!({}),
+        201,
+    );
+    assert_eq!(plan["result"]["status"], "solved", "{plan}");
+    // Two weeks: the plan's first switches (about ten days in) are on the timeline.
+    let cp = server.json(
+        "POST",
+        &format!("/api/v1/formations/{fid}/command-plans"),
+        Some("alice"),
+        &json!({"days": 14}),
+        201,
+    );
+    assert_eq!(cp["state"], "draft", "{cp}");
+}
+
+/// Start a seeded server and run one scenario of the browser script against it.
+fn run(scenario: &str) {
+    let Some(b) = browser() else { return };
+    let started = Instant::now();
+    let server = Server::start();
+    seed(&server);
+    let artifacts = Path::new(ROOT).join("target/browser-artifacts");
+    std::fs::create_dir_all(&artifacts).unwrap();
+    let mut child = Command::new(&b.node)
+        .arg(&b.script)
+        .arg(server.base_url())
+        .arg(&artifacts)
+        .arg(scenario)
+        .env("DRAGFLEET_CHROMIUM", &b.chromium)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Read both pipes while waiting, so a chatty script never blocks on a full pipe.
+    let drain = |mut r: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut s = String::new();
+            let _ = r.read_to_string(&mut s);
+            s
+        })
+    };
+    let out = drain(Box::new(child.stdout.take().unwrap()));
+    let err = drain(Box::new(child.stderr.take().unwrap()));
+    let deadline = Instant::now() + Duration::from_secs(240);
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break Some(s);
+        }
+        if Instant::now() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let (out, err) = (out.join().unwrap(), err.join().unwrap());
+    println!("{out}");
+    eprintln!("{err}");
+    let status =
+        status.unwrap_or_else(|| panic!("the browser scenario {scenario} took over 240 s\n{out}\n{err}"));
+    assert!(
+        status.success(),
+        "browser scenario {scenario} failed ({status}):\n{out}\n{err}"
+    );
+    println!(
+        "browser scenario {scenario}: {:.1} s with seeding",
+        started.elapsed().as_secs_f64()
+    );
+    drop(server);
+}
+
+#[test]
+fn every_page_loads_without_console_errors_and_is_saved_as_a_screenshot() {
+    run("pages");
+}
+
+#[test]
+fn a_tle_uploaded_through_the_form_is_counted_in_the_report() {
+    run("upload");
+}
+
+#[test]
+fn a_command_plan_is_approved_by_a_second_operator_and_exported_through_the_buttons() {
+    run("approve");
+}
+
+#[test]
+fn a_re_plan_queued_on_the_jobs_page_runs_and_its_outcome_is_listed() {
+    run("jobs");
+}
+
+#[test]
+fn api_errors_reach_the_operator_in_words() {
+    run("errors");
+}
+
+#[test]
+fn generated_element_sets_have_valid_checksums() {
+    let text = week_of_tracking(Utc::now());
+    for line in text.lines().filter(|l| l.starts_with('1') || l.starts_with('2')) {
+        assert_eq!(line.len(), 69, "{line}");
+        assert_eq!(line[68..].parse::<u32>().unwrap(), checksum(line), "{line}");
+    }
+    // The tour's file, for the checksum itself.
+    let cubes = std::fs::read_to_string(Path::new(ROOT).join("scenarios/data/cubes.tle")).unwrap();
+    for line in cubes.lines().filter(|l| l.starts_with('1') || l.starts_with('2')) {
+        assert_eq!(line[68..].parse::<u32>().unwrap(), checksum(line), "{line}");
+    }
+}

@@ -1,0 +1,166 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! Two `dragfleet serve` processes on one PostgreSQL database, both running the scheduler with
+//! their clock started just after Monday 02:00 UTC: every (formation, kind, slot) job runs exactly
+//! once, to exactly one stored plan and one command plan per formation. (Skipped with the reason
+//! printed where DRAGFLEET_TEST_POSTGRES_URL is unset.)
+
+mod common;
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::process::{Child, Command, Stdio};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+
+use common::{Client, postgres_database};
+use dragfleet::storage::{PostgresStore, Storage};
+
+struct Server {
+    child: Child,
+    addr: String,
+}
+
+impl Server {
+    fn start(db_url: &str) -> Self {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+            .args(["serve", "--bind", "127.0.0.1:0", "--database-url", db_url])
+            .env("RUST_LOG", "warn")
+            .env("DRAGFLEET_CLOCK_START", "2027-01-04T02:00:30Z")
+            .env("DRAGFLEET_SCHEDULER_TICK_MS", "50")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let addr = line
+            .split("http://")
+            .nth(1)
+            .and_then(|r| r.split_whitespace().next())
+            .unwrap_or_else(|| panic!("{line}"))
+            .to_owned();
+        Self { child, addr }
+    }
+
+    fn get(&self, path: &str) -> Value {
+        let mut s = TcpStream::connect(&self.addr).unwrap();
+        write!(
+            s,
+            "GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
+            self.addr
+        )
+        .unwrap();
+        let mut resp = String::new();
+        s.read_to_string(&mut resp).unwrap();
+        let body = resp
+            .split_once("\r\n\r\n")
+            .map(|(_, b)| b.to_owned())
+            .unwrap_or_default();
+        serde_json::from_str(&body).unwrap_or_else(|e| panic!("{e}: {resp}"))
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status();
+        let _ = self.child.wait();
+    }
+}
+
+fn gps(norad: i64, r: f64) -> Value {
+    let v = (3.986_004_418e14_f64 / r).sqrt();
+    let i = 51.5_f64.to_radians();
+    json!({"norad_id": norad, "epoch": "2027-01-03T12:00:00Z", "frame": "GCRF",
+           "position_m": [r, 0.0, 0.0], "velocity_m_s": [0.0, v * i.cos(), v * i.sin()]})
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once() {
+    let Some((url, _guard)) = postgres_database().await else {
+        return;
+    };
+    let store = PostgresStore::connect(&url).await.unwrap();
+    store.migrate().await.unwrap();
+    let store: Arc<dyn Storage> = Arc::new(store);
+    // Three pairs, seeded through the API before either process starts.
+    let c = Client::new(store.clone());
+    let r0 = 6_378_137.0 + 440e3;
+    let n_formations = 3;
+    for k in 0..n_formations {
+        let (a, b) = (80_000 + 2 * k, 80_001 + 2 * k);
+        let mut ids = Vec::new();
+        for norad in [a, b] {
+            let (_, s) = c
+                .post_json(
+                    "/api/v1/satellites",
+                    &json!({"name": format!("sat-{norad}"), "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2,
+                            "area_high_m2": 0.075, "area_low_m2": 0.015}),
+                )
+                .await;
+            ids.push(s["id"].as_i64().unwrap());
+        }
+        let body = json!({"states": [gps(a, r0), gps(b, r0 - 100.0 * (k + 1) as f64)]});
+        c.post_text(
+            "/api/v1/tracking?format=gps",
+            "application/json",
+            &body.to_string(),
+        )
+        .await;
+        let (s, f) = c
+            .post_json(
+                "/api/v1/formations",
+                &json!({"name": format!("pair-{k}"), "chief_id": ids[0], "members": [{"satellite_id": ids[1], "l": 1}],
+                        "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000}),
+            )
+            .await;
+        assert_eq!(s, axum::http::StatusCode::CREATED, "{f}");
+    }
+    let (a, b) = (Server::start(&url), Server::start(&url));
+    // Each formation has two due slots: Monday's 02:00 re-plan and Monday's 00:00 command plan.
+    let want = 2 * n_formations as usize;
+    let t0 = Instant::now();
+    let jobs = loop {
+        let jobs = a.get("/api/v1/jobs?limit=500");
+        let done = jobs
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|j| j["state"] == "succeeded")
+            .count();
+        if done >= want || t0.elapsed() > Duration::from_secs(120) {
+            break jobs;
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    // Let both keep ticking a little longer: nothing more may appear.
+    std::thread::sleep(Duration::from_millis(500));
+    let jobs_b = b.get("/api/v1/jobs?limit=500");
+    assert_eq!(jobs_b.as_array().unwrap().len(), want, "{jobs_b}");
+    let jobs = jobs.as_array().unwrap();
+    assert_eq!(jobs.len(), want, "{jobs:?}");
+    for j in jobs {
+        assert_eq!(
+            (j["state"].as_str(), j["attempts"].as_i64()),
+            (Some("succeeded"), Some(1)),
+            "{j}"
+        );
+    }
+    for f in a.get("/api/v1/formations").as_array().unwrap() {
+        let id = f["id"].as_i64().unwrap();
+        let plans = a.get(&format!("/api/v1/formations/{id}/plans"));
+        assert_eq!(plans.as_array().unwrap().len(), 1, "formation {id}: one plan");
+        let cps = b.get(&format!("/api/v1/formations/{id}/command-plans"));
+        assert_eq!(
+            cps.as_array().unwrap().len(),
+            1,
+            "formation {id}: one command plan"
+        );
+        assert_eq!(cps[0]["created_by"], "scheduler");
+    }
+}

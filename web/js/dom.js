@@ -1,0 +1,133 @@
+// Tiny DOM helpers: elements are built with h(), never from HTML strings (names and messages from
+// the server are text, not markup).
+
+/**
+ * h('div', {class: 'x', onclick: fn}, 'text', child, [more]) → element.
+ * Attribute values null/undefined/false are left out; true sets an empty attribute.
+ */
+export function h(tag, attrs, ...children) {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs || {})) {
+    if (v === null || v === undefined || v === false) continue;
+    if (k.startsWith('on') && typeof v === 'function') {
+      el.addEventListener(k.slice(2), v);
+    } else if (k === 'dataset') {
+      Object.assign(el.dataset, v);
+    } else if (k in el && typeof v !== 'string' && k !== 'list') {
+      el[k] = v;
+    } else {
+      el.setAttribute(k, v === true ? '' : String(v));
+    }
+  }
+  append(el, children);
+  return el;
+}
+
+function append(el, children) {
+  for (const c of children) {
+    if (c === null || c === undefined || c === false) continue;
+    if (Array.isArray(c)) append(el, c);
+    else el.append(c instanceof Node ? c : document.createTextNode(String(c)));
+  }
+}
+
+/** Replace an element's children. */
+export function replace(el, ...children) {
+  el.replaceChildren();
+  append(el, children);
+  return el;
+}
+
+/** A table: columns [{label, cell: row => node|string, class?, num?}], rows. */
+export function table(columns, rows, { caption, empty = 'Nothing to show.', className } = {}) {
+  if (!rows.length) return h('p', { class: 'empty' }, empty);
+  return h(
+    'div',
+    { class: 'table-wrap' },
+    h(
+      'table',
+      { class: className },
+      caption ? h('caption', {}, caption) : null,
+      h('thead', {}, h('tr', {}, columns.map((c) => h('th', { scope: 'col', class: c.num ? 'num' : null }, c.label)))),
+      h(
+        'tbody',
+        {},
+        rows.map((r) =>
+          h(
+            'tr',
+            { class: columns.rowClass ? columns.rowClass(r) : null },
+            columns.map((c) => h('td', { class: [c.num ? 'num' : '', c.class || ''].join(' ').trim() || null }, c.cell(r)))
+          )
+        )
+      )
+    )
+  );
+}
+
+/** A definition list of [term, value] pairs. */
+export function facts(pairs) {
+  return h(
+    'dl',
+    { class: 'facts' },
+    pairs.filter(Boolean).map(([k, v]) => h('div', {}, h('dt', {}, k), h('dd', {}, v)))
+  );
+}
+
+/** A labelled form control: returns the wrapper; the control gets id. */
+export function field(label, control, hint) {
+  const id = control.id || `f-${Math.random().toString(36).slice(2, 9)}`;
+  control.id = id;
+  const hintEl = hint ? h('span', { class: 'hint', id: `${id}-hint` }, hint) : null;
+  if (hintEl) control.setAttribute('aria-describedby', hintEl.id);
+  return h('div', { class: 'field' }, h('label', { for: id }, label), control, hintEl);
+}
+
+/** A section with a heading. */
+export function section(title, ...children) {
+  const id = `s-${title.toLowerCase().replace(/[^a-z0-9]+/g, '-')}`;
+  return h('section', { class: 'card', 'aria-labelledby': id }, h('h2', { id }, title), ...children);
+}
+
+/** A status badge. */
+export function badge(text, kind = 'neutral', title) {
+  return h('span', { class: `badge badge-${kind}`, title }, text);
+}
+
+/** An error in words: title, detail, the offending field. Never a blank page. */
+export function errorBox(err, context) {
+  const title = err && err.title ? err.title : 'Something went wrong';
+  const detail = err && (err.detail || (!err.title && err.message)) ? err.detail || err.message : '';
+  return h(
+    'div',
+    { class: 'error', role: 'alert' },
+    h('strong', {}, context ? `${context}: ${title}` : title),
+    detail ? h('p', {}, detail) : null,
+    err && err.field ? h('p', { class: 'error-field' }, 'Field: ', h('code', {}, err.field)) : null,
+    err && err.status ? h('p', { class: 'error-status' }, `HTTP ${err.status}${err.path ? ` from ${err.path}` : ''}`) : null
+  );
+}
+
+/** A note for an API this server does not offer yet. */
+export function missingApi(what, route) {
+  return h(
+    'p',
+    { class: 'note', role: 'note' },
+    `${what} is not available: this server does not serve `,
+    h('code', {}, route),
+    ' yet.'
+  );
+}
+
+/** A busy button: disables it while the promise runs. */
+export async function busy(button, fn) {
+  const label = button.textContent;
+  button.disabled = true;
+  button.setAttribute('aria-busy', 'true');
+  try {
+    return await fn();
+  } finally {
+    button.disabled = false;
+    button.removeAttribute('aria-busy');
+    button.textContent = label;
+  }
+}

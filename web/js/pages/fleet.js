@@ -1,0 +1,163 @@
+// Fleet: every satellite, its latest tracking and age (stale past 24 h), mean altitude, decay
+// rate, and the attitude mode commanded by the latest exported command plan.
+
+import { api, optional } from '../api.js';
+import { chart, joinSeries } from '../charts.js';
+import { badge, errorBox, h, missingApi, section, table } from '../dom.js';
+import { duration, mode, num, relative, signed, toSeconds, utc } from '../format.js';
+import { slope } from '../physics.js';
+import { href } from '../main.js';
+
+export const STALE_S = 24 * 3600;
+const HISTORY_DAYS = 30;
+const MAX_CHARTED = 24;
+
+/** Fleet rows from /api/v1/fleet, or built from satellites + states on a server without it. */
+async function fleetRows() {
+  const fleet = await optional('/api/v1/fleet');
+  if (fleet) return { rows: fleet, native: true };
+  const sats = await api('/api/v1/satellites');
+  const now = Date.now() / 1000;
+  const rows = await Promise.all(
+    sats.map(async (s) => {
+      const states = await api(`/api/v1/satellites/${s.id}/states`);
+      const last = states[states.length - 1];
+      let decay = null;
+      if (last) {
+        const t1 = toSeconds(last.epoch);
+        const recent = states.filter((x) => toSeconds(x.epoch) >= t1 - 7 * 86400);
+        const k = slope(recent.map((x) => toSeconds(x.epoch) / 86400), recent.map((x) => x.mean_elements.altitude_km * 1e3));
+        decay = Number.isFinite(k) ? k : null;
+      }
+      return {
+        satellite_id: s.id,
+        name: s.name,
+        norad_id: s.norad_id,
+        latest_tracking_epoch: last ? last.epoch : null,
+        tracking_age_s: last ? now - toSeconds(last.epoch) : null,
+        mean_altitude_km: last ? last.mean_elements.altitude_km : null,
+        decay_rate_m_per_day: decay,
+        attitude: undefined,
+      };
+    })
+  );
+  return { rows, native: false };
+}
+
+export async function render(root) {
+  const summary = h('div', { class: 'summary', role: 'status' });
+  const tableBox = h('div');
+  const note = h('div');
+  root.append(
+    section(
+      'Satellites',
+      h('p', { class: 'hint' }, `Tracking older than 24 h is marked stale. Decay rate: the change of mean altitude per day (negative: decaying). Attitude: the mode commanded now by the latest exported command plan.`),
+      summary,
+      tableBox,
+      note
+    )
+  );
+  const chartBox = h('div', { class: 'chart-box' });
+  const chartSection = section(`Mean altitude, last ${HISTORY_DAYS} days of tracking`, chartBox);
+  root.append(chartSection);
+
+  let rows;
+  let native;
+  let formations = [];
+  try {
+    [{ rows, native }, formations] = await Promise.all([fleetRows(), api('/api/v1/formations').catch(() => [])]);
+  } catch (e) {
+    tableBox.append(errorBox(e, 'The fleet could not be loaded'));
+    chartSection.remove();
+    return;
+  }
+  const roles = new Map();
+  for (const f of formations) {
+    const add = (id, role) => {
+      if (!roles.has(id)) roles.set(id, []);
+      roles.get(id).push({ f, role });
+    };
+    add(f.chief_id, 'chief');
+    for (const m of f.members) add(m.satellite_id, 'member');
+  }
+  const stale = rows.filter((r) => r.tracking_age_s === null || r.tracking_age_s === undefined || r.tracking_age_s > STALE_S);
+  summary.textContent = `${rows.length} satellite${rows.length === 1 ? '' : 's'}; ${stale.length} with stale or no tracking.`;
+  const columns = [
+    { label: 'Satellite', cell: (r) => h('span', {}, h('strong', {}, r.name), r.norad_id ? h('span', { class: 'muted' }, ` · NORAD ${r.norad_id}`) : null) },
+    {
+      label: 'Formation',
+      cell: (r) =>
+        (roles.get(r.satellite_id) || []).map(({ f, role }, i) => [
+          i ? ', ' : '',
+          h('a', { href: href('formation', { id: f.id }) }, f.name),
+          ` (${role})`,
+        ]),
+    },
+    { label: 'Latest tracking (UTC)', cell: (r) => (r.latest_tracking_epoch ? utc(r.latest_tracking_epoch) : 'none') },
+    {
+      label: 'Tracking age',
+      cell: (r) => {
+        if (r.tracking_age_s === null || r.tracking_age_s === undefined) return badge('no tracking', 'bad');
+        const text = duration(r.tracking_age_s);
+        return r.tracking_age_s > STALE_S
+          ? h('span', {}, text, ' ', badge('stale', 'warn', `older than ${duration(STALE_S)}`))
+          : h('span', {}, text, ' ', badge('fresh', 'ok'));
+      },
+    },
+    { label: 'Mean altitude', num: true, cell: (r) => num(r.mean_altitude_km, 2, 'km') },
+    { label: 'Decay rate', num: true, cell: (r) => signed(r.decay_rate_m_per_day, 1, 'm/day') },
+    {
+      label: 'Attitude now',
+      cell: (r) => {
+        if (r.attitude === undefined) return h('span', { class: 'muted' }, 'not reported');
+        if (r.attitude === null) return h('span', { class: 'muted' }, 'no exported command plan');
+        const a = r.attitude;
+        return h(
+          'span',
+          {},
+          badge(mode(a.mode), a.mode === 'HIGH_DRAG' ? 'high' : 'low'),
+          a.since ? h('span', { class: 'muted' }, ` since ${utc(a.since)}`) : null,
+          a.command_plan_id ? [' · ', h('a', { href: href('plan', { command_plan: a.command_plan_id }) }, `command plan #${a.command_plan_id}`)] : null
+        );
+      },
+    },
+  ];
+  columns.rowClass = (r) => (stale.includes(r) ? 'row-stale' : null);
+  tableBox.append(table(columns, rows, { caption: 'Satellites and their latest tracking', empty: 'No satellites yet: create them through POST /api/v1/satellites.' }));
+  if (!native) note.append(missingApi('The attitude column', 'GET /api/v1/fleet'));
+
+  // Altitude history of the satellites with tracking.
+  const tracked = rows.filter((r) => r.latest_tracking_epoch).slice(0, MAX_CHARTED);
+  if (!tracked.length) {
+    chartBox.append(h('p', { class: 'empty' }, 'No tracking yet: upload element sets on the Tracking upload page.'));
+    return;
+  }
+  try {
+    const series = await Promise.all(
+      tracked.map(async (r) => {
+        const to = r.latest_tracking_epoch;
+        const from = new Date(toSeconds(to) * 1000 - HISTORY_DAYS * 86400e3).toISOString();
+        const states = await api(`/api/v1/satellites/${r.satellite_id}/states`, { query: { from } });
+        return { r, x: states.map((s) => toSeconds(s.epoch)), y: states.map((s) => s.mean_elements.altitude_km) };
+      })
+    );
+    // Satellites tracked at very different times would squash the axis: chart those within
+    // HISTORY_DAYS of the most recent tracking.
+    const newest = Math.max(...series.map((s) => Math.max(...s.x)));
+    const shown = series.filter((s) => Math.max(...s.x) >= newest - HISTORY_DAYS * 86400);
+    const joined = joinSeries(shown);
+    chart(chartBox, {
+      title: 'Mean altitude',
+      x: joined.x,
+      yLabel: 'Mean altitude',
+      unit: 'km',
+      digits: 3,
+      series: shown.map((s, i) => ({ label: s.r.name, y: joined.ys[i], points: true })),
+    });
+    const left = series.length - shown.length;
+    if (left) chartBox.append(h('p', { class: 'hint' }, `${left} satellite(s) whose latest tracking is more than ${HISTORY_DAYS} days older than the newest are not drawn (see their tracking age above).`));
+    chartBox.append(h('p', { class: 'hint' }, `Newest tracking ${relative(new Date(newest * 1000).toISOString())}.`));
+  } catch (e) {
+    chartBox.append(errorBox(e, 'The altitude history could not be loaded'));
+  }
+}

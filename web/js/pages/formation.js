@@ -1,0 +1,284 @@
+// Formation: measured relative Δθ, ΔΩ and Δa against the latest plan's prediction, the targets,
+// spherical distances, the predicted completion date, the drift flag, and the achievable set
+// ΔΩ = k4 (Δθ_f + 2πℓ) with the targets on it.
+
+import { api, optional } from '../api.js';
+import { PALETTE, chart, joinSeries } from '../charts.js';
+import { badge, errorBox, facts, field, h, missingApi, replace, section, table } from '../dom.js';
+import { duration, num, relative, signed, toSeconds, utc } from '../format.js';
+import { achievableLines, wrapDeg } from '../physics.js';
+import { href, setParams } from '../main.js';
+import { STALE_S } from './fleet.js';
+
+/** Pick a formation: a labelled select that navigates; resolves the chosen id. */
+export async function formationPicker(root, params, page, key = 'id') {
+  const formations = await api('/api/v1/formations');
+  if (!formations.length) {
+    root.append(
+      h('p', { class: 'empty' }, 'No formations yet. Create one through POST /api/v1/formations (see the README’s tour), then come back.')
+    );
+    return null;
+  }
+  const wanted = Number(params[key]);
+  const chosen = formations.find((f) => f.id === wanted) || formations[0];
+  const select = h(
+    'select',
+    { id: `${page}-formation`, name: 'formation' },
+    formations.map((f) => h('option', { value: String(f.id), selected: f.id === chosen.id }, `${f.name} (#${f.id})`))
+  );
+  select.addEventListener('change', () => {
+    location.hash = href(page, { [key]: select.value });
+  });
+  root.append(h('div', { class: 'row picker' }, field('Formation', select)));
+  return { formations, formation: chosen };
+}
+
+/** Times [s] of a plan's nodes. */
+export function nodeTimes(plan) {
+  const t0 = toSeconds(plan.epoch);
+  const T = plan.result.period_s;
+  return plan.result.node_orbits.map((k) => t0 + k * T);
+}
+
+export async function render(root, params) {
+  const picked = await formationPicker(root, params, 'formation');
+  if (!picked) return;
+  const id = picked.formation.id;
+  setParams({ id });
+  const [sats, formation, stateR, plans, history] = await Promise.all([
+    api('/api/v1/satellites').catch(() => []),
+    api(`/api/v1/formations/${id}`),
+    api(`/api/v1/formations/${id}/state`).then((v) => ({ v }), (e) => ({ e })),
+    api(`/api/v1/formations/${id}/plans`).catch((e) => ({ error: e })),
+    optional(`/api/v1/formations/${id}/history`).catch((e) => ({ error: e })),
+  ]);
+  const name = new Map(sats.map((s) => [s.id, s.name]));
+  const satName = (sid) => name.get(sid) || `satellite #${sid}`;
+  const plan = Array.isArray(plans) && plans.length ? plans[0] : null;
+  const state = stateR.v || null;
+
+  // Summary and drift flag.
+  const summary = section('Status');
+  root.append(summary);
+  summary.append(driftFlag(formation, satName));
+  if (stateR.e) summary.append(errorBox(stateR.e, 'The relative state could not be computed'));
+  const completion = plan && plan.result.predicted_completion;
+  summary.append(
+    h(
+      'div',
+      { class: 'grid2' },
+      facts([
+        ['Chief', satName(formation.chief_id)],
+        ['Members', formation.members.map((m) => satName(m.satellite_id)).join(', ')],
+        ['State epoch', state ? utc(state.epoch) : '—'],
+        [
+          'Oldest tracking used',
+          state
+            ? h('span', {}, duration(state.oldest_tracking_age_s), ' old ', state.oldest_tracking_age_s > STALE_S ? badge('stale', 'warn') : badge('fresh', 'ok'))
+            : '—',
+        ],
+        ['Chief mean altitude', state ? num(state.chief_altitude_km, 2, 'km') : '—'],
+        ['k4 (ΔΩ per Δθ)', formation.k4 !== undefined ? num(formation.k4, 6) : 'needs the chief’s tracking'],
+      ]),
+      facts([
+        [
+          'Predicted completion',
+          completion
+            ? h('strong', { id: 'predicted-completion' }, `${utc(completion)} (${relative(completion)})`)
+            : plan
+              ? 'not within the plan’s horizon'
+              : 'no plan yet',
+        ],
+        ['Maneuver', plan && plan.result.maneuver_orbits !== null ? `${num(plan.result.maneuver_orbits, 0, 'orbits')} = ${num((plan.result.maneuver_orbits * plan.result.period_s) / 86400, 1, 'days')}` : '—'],
+        ['Latest plan', plan ? h('a', { href: href('plan', { formation: id, plan: plan.id }) }, `#${plan.id}, ${utc(plan.created_at)} (${plan.result.status})`) : 'none: run the planner on the Plan page'],
+        ['Δa bounds', `${num(formation.da_min_km, 1, 'km')} … ${num(formation.da_max_km, 1, 'km')}`],
+        ['Horizon', num(formation.horizon_orbits, 0, 'orbits')],
+        ['Re-plan', `every ${num(formation.replan_every_hours, 0, 'h')} at ${formation.replan_at_utc} UTC${formation.schedule && formation.schedule.next_replan ? `; next ${utc(formation.schedule.next_replan)}` : ''}`],
+        formation.placement
+          ? ['HIGH-drag placement', formation.placement === 'eclipse_only' ? 'in eclipse only' : `around argument of latitude ${num(formation.placement_center_deg, 1, 'deg')}`]
+          : null,
+      ])
+    )
+  );
+  if (plans && plans.error) summary.append(errorBox(plans.error, 'The plans could not be loaded'));
+
+  // Members now.
+  const members = section('Members now');
+  root.append(members);
+  const byMember = new Map((state ? state.members : []).map((m) => [m.satellite_id, m]));
+  members.append(
+    table(
+      [
+        { label: 'Member', cell: (m) => satName(m.satellite_id) },
+        { label: 'Target Δθ* = Δθ_f + 360°ℓ', num: true, cell: (m) => `${num(m.target_dtheta_deg, 3, 'deg')} (ℓ = ${m.l})` },
+        { label: 'Target ΔΩ*', num: true, cell: (m) => num(m.target_draan_deg, 4, 'deg') },
+        { label: 'Δθ now', num: true, cell: (m) => num(byMember.get(m.satellite_id)?.dtheta_deg, 3, 'deg') },
+        { label: 'Δθ to go', num: true, cell: (m) => { const s = byMember.get(m.satellite_id); return s ? signed(m.target_dtheta_deg - s.dtheta_deg, 3, 'deg') : '—'; } },
+        { label: 'ΔΩ now', num: true, cell: (m) => num(byMember.get(m.satellite_id)?.draan_deg, 4, 'deg') },
+        { label: 'Δa now', num: true, cell: (m) => num(byMember.get(m.satellite_id)?.da_m, 1, 'm') },
+        { label: 'Spherical distance', num: true, cell: (m) => num(byMember.get(m.satellite_id)?.spherical_distance_km, 1, 'km') },
+        { label: 'Tracking epoch (UTC)', cell: (m) => utc(byMember.get(m.satellite_id)?.tracking_epoch) },
+      ],
+      formation.members,
+      { caption: 'Relative state of each member with respect to the chief' }
+    )
+  );
+
+  // Histories against the plan.
+  const plots = section('Relative state: measured against the latest plan');
+  root.append(plots);
+  let measured;
+  if (history && history.error) {
+    plots.append(errorBox(history.error, 'The measured history could not be loaded'));
+  }
+  if (history && history.members) {
+    measured = new Map(history.members.map((m) => [m.satellite_id, m.points]));
+  } else {
+    if (!history) plots.append(missingApi('The measured history', 'GET /api/v1/formations/{id}/history'), h('p', { class: 'hint' }, 'Only the current state is drawn.'));
+    measured = new Map(
+      (state ? state.members : []).map((m) => [
+        m.satellite_id,
+        [{ epoch: state.epoch, dtheta_deg: m.dtheta_deg, draan_deg: m.draan_deg, da_m: m.da_m, distance_km: m.spherical_distance_km }],
+      ])
+    );
+  }
+  plots.append(
+    h('p', { class: 'hint' }, 'Points: measured (tracking). Dashed: the latest plan’s prediction from its epoch. Dotted: the target. The four charts zoom together.')
+  );
+  const times = plan ? nodeTimes(plan) : [];
+  const rowOf = (sid) => (plan ? plan.result.satellite_ids.indexOf(sid) - 1 : -1);
+  const grid = h('div', { class: 'grid2' });
+  plots.append(grid);
+  // One time range for the four charts: the measurements and the plan's nodes.
+  const allTimes = [...[...measured.values()].flat().map((p) => toSeconds(p.epoch)), ...(times.length ? [times[0], times[times.length - 1]] : [])].filter(Number.isFinite);
+  const xRange = allTimes.length ? [Math.min(...allTimes), Math.max(...allTimes)] : undefined;
+  const quantities = [
+    { key: 'dtheta_deg', title: 'Δθ (along-track)', unit: 'deg', digits: 3, predicted: (r) => plan.result.dtheta_deg[r], target: (m) => m.target_dtheta_deg },
+    {
+      key: 'draan_deg',
+      title: 'ΔΩ (cross-track)',
+      unit: 'deg',
+      digits: 4,
+      predicted: (r, m) => {
+        if (plan.result.draan_deg) return plan.result.draan_deg[r];
+        // The linear model: ΔΩ moves with Δθ by k4 (ΔΩ_k = ΔΩ_0 + k4 (Δθ_k − Δθ_0)).
+        const init = (plan.input.initial || []).find((x) => x.satellite_id === m.satellite_id);
+        const k4 = formation.k4;
+        if (!init || k4 === undefined) return null;
+        const d = plan.result.dtheta_deg[r];
+        return d.map((v) => init.draan_deg + k4 * (v - d[0]));
+      },
+      target: (m) => m.target_draan_deg,
+    },
+    { key: 'da_m', title: 'Δa (semi-major axis)', unit: 'm', digits: 1, predicted: (r) => plan.result.da_m[r], target: () => 0 },
+    { key: 'distance_km', title: 'Spherical distance', unit: 'km', digits: 1, predicted: null, target: null },
+  ];
+  for (const q of quantities) {
+    const parts = [];
+    const series = [];
+    formation.members.forEach((m, i) => {
+      const color = PALETTE[i % PALETTE.length];
+      const pts = measured.get(m.satellite_id) || [];
+      parts.push({ x: pts.map((p) => toSeconds(p.epoch)), y: pts.map((p) => p[q.key]) });
+      series.push({ label: `${satName(m.satellite_id)} measured`, color, points: true, width: 1 });
+      const r = rowOf(m.satellite_id);
+      if (plan && q.predicted && r >= 0) {
+        const y = q.predicted(r, m);
+        if (y) {
+          parts.push({ x: times, y });
+          series.push({ label: `${satName(m.satellite_id)} plan #${plan.id}`, color, dash: [8, 5], width: 1.5 });
+        }
+      }
+      if (q.target) {
+        const t = q.target(m);
+        if (t !== undefined && t !== null) {
+          if (xRange) {
+            parts.push({ x: xRange, y: [t, t] });
+            series.push({ label: `${satName(m.satellite_id)} target`, color, dash: [2, 5], width: 1.5 });
+          }
+        }
+      }
+    });
+    const box = h('div', { class: 'chart-box' });
+    grid.append(box);
+    const j = joinSeries(parts);
+    if (!j.x.length) {
+      box.append(h('p', { class: 'empty' }, `${q.title}: no data yet.`));
+      continue;
+    }
+    chart(box, {
+      title: `${q.title} [${q.unit}]`,
+      x: j.x,
+      yLabel: q.title.split(' ')[0],
+      unit: q.unit,
+      digits: q.digits,
+      group: `formation-${id}`,
+      height: 250,
+      xRange,
+      series: series.map((s, i) => ({ ...s, y: j.ys[i] })),
+    });
+  }
+
+  // The achievable set.
+  const ach = section('Achievable set: ΔΩ_f = k4 (Δθ_f + 2πℓ)');
+  root.append(ach);
+  if (formation.k4 === undefined) {
+    ach.append(h('p', { class: 'empty' }, 'k4 needs the chief’s tracking: upload tracking first.'));
+  } else {
+    const ls = formation.members.map((m) => m.l);
+    const lo = Math.min(0, ...ls) - 1;
+    const hi = Math.max(0, ...ls) + 1;
+    const range = [];
+    for (let k = lo; k <= hi; k++) range.push(k);
+    const lines = achievableLines(formation.k4, range);
+    const parts = lines.map((ln) => ({ x: ln.x, y: ln.y }));
+    const series = lines.map((ln) => ({ label: `ℓ = ${ln.l}`, y: null, color: '#8a94a6', width: ls.includes(ln.l) ? 2 : 1, dash: ls.includes(ln.l) ? undefined : [4, 4] }));
+    formation.members.forEach((m, i) => {
+      const color = PALETTE[i % PALETTE.length];
+      parts.push({ x: [wrapDeg(m.dtheta_f_deg) + 1e-9 * (i + 1)], y: [formation.k4 * m.target_dtheta_deg] });
+      series.push({ label: `${satName(m.satellite_id)} target (ℓ = ${m.l})`, color, line: false, points: true, pointSize: 12 });
+      const s = byMember.get(m.satellite_id);
+      if (s) {
+        parts.push({ x: [s.dtheta_wrapped_deg + 2e-9 * (i + 1)], y: [s.draan_deg] });
+        series.push({ label: `${satName(m.satellite_id)} now`, color, line: false, points: true, pointSize: 7 });
+      }
+    });
+    const j = joinSeries(parts);
+    const box = h('div', { class: 'chart-box' });
+    ach.append(
+      h('p', { class: 'hint' }, `Every reachable final state lies on one of these lines (k4 = ${num(formation.k4, 6)} at the chief’s latest orbit): ΔΩ changes by ${num(formation.k4 * 360, 4, 'deg')} per relative revolution. Large points: targets; small points: the members now.`),
+      box
+    );
+    chart(box, {
+      title: 'ΔΩ_f against Δθ_f [deg]',
+      xTime: false,
+      x: j.x,
+      xLabel: 'Δθ_f (wrapped) [deg]',
+      xUnit: 'deg',
+      yLabel: 'ΔΩ_f',
+      unit: 'deg',
+      digits: 4,
+      height: 300,
+      series: series.map((s, i) => ({ ...s, y: j.ys[i] })),
+    });
+  }
+}
+
+function driftFlag(formation, satName) {
+  if (!('drift' in formation)) {
+    return h('p', { class: 'note' }, 'Drift monitoring is not reported by this server.');
+  }
+  const limits = formation.drift_dtheta_deg !== undefined ? ` (limits: Δθ ${num(formation.drift_dtheta_deg, 3, 'deg')}, Δa ${num(formation.drift_da_m, 0, 'm')} from the plan)` : '';
+  if (!formation.drift) {
+    return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the latest plan${limits}.`);
+  }
+  const d = formation.drift;
+  return h(
+    'div',
+    { class: 'flag flag-bad', role: 'alert', id: 'drift-flag' },
+    badge('DRIFT', 'bad'),
+    ` Detected ${utc(d.detected_at)}: ${satName(d.satellite_id)}${d.tracking_epoch ? ` (tracking of ${utc(d.tracking_epoch)})` : ''} departed from plan #${d.plan_id} by ${signed(d.dtheta_departure_deg, 3, 'deg')} in Δθ and ${signed(d.da_departure_m, 0, 'm')} in Δa${limits}. `,
+    d.replan_job_id ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Re-plan job #${d.replan_job_id} queued.`) : 'A re-plan is due.'
+  );
+}
+

@@ -1,0 +1,437 @@
+// Plan: u per satellite per orbit and the solver's figures; the weekly command plans (HIGH/LOW
+// drag per satellite, eclipses shaded) with their approve and export buttons and audit trail.
+
+import { ApiError, api, operator, optional, requireOperator } from '../api.js';
+import { chart, joinSeries } from '../charts.js';
+import { badge, busy, errorBox, facts, h, missingApi, replace, section, table } from '../dom.js';
+import { duration, mode, num, relative, sci, toSeconds, utc } from '../format.js';
+import { href, setParams } from '../main.js';
+import { formationPicker, nodeTimes } from './formation.js';
+
+const STATE_KIND = { draft: 'warn', approved: 'ok', exported: 'high', superseded: 'neutral' };
+const EXPORTS = [
+  ['json', 'JSON', 'json'],
+  ['csv', 'CSV', 'csv'],
+  ['openmct', 'Open MCT', 'json'],
+];
+
+export async function render(root, params) {
+  // A command plan linked from elsewhere (the fleet's attitude column) names its formation.
+  if (params.command_plan && !params.formation) {
+    try {
+      const cp = await api(`/api/v1/command-plans/${Number(params.command_plan)}`);
+      params = { ...params, formation: String(cp.formation_id) };
+    } catch (e) {
+      root.append(errorBox(e, `Command plan #${params.command_plan} could not be loaded`));
+    }
+  }
+  const picked = await formationPicker(root, params, 'plan', 'formation');
+  if (!picked) return;
+  const formation = picked.formation;
+  const fid = formation.id;
+  const sats = await api('/api/v1/satellites').catch(() => []);
+  const names = new Map(sats.map((s) => [s.id, s.name]));
+  const satName = (sid) => names.get(sid) || `satellite #${sid}`;
+  const state = { formation: fid, plan: params.plan ? Number(params.plan) : undefined, command_plan: params.command_plan ? Number(params.command_plan) : undefined };
+  const remember = () => setParams(state);
+
+  // Plans.
+  const plansBox = h('div');
+  const planDetail = h('div');
+  const runStatus = h('div', { 'aria-live': 'polite' });
+  const runButton = h('button', { type: 'button', class: 'primary', id: 'run-planner' }, 'Run the planner now');
+  root.append(
+    section(
+      'Plans',
+      h('p', { class: 'hint' }, 'Plans are computed from the formation’s measured state and stored unchanged. The nightly job runs the same planner.'),
+      h('div', { class: 'row' }, runButton),
+      runStatus,
+      plansBox
+    ),
+    planDetail
+  );
+  let plans = [];
+  const showPlans = async () => {
+    try {
+      plans = await api(`/api/v1/formations/${fid}/plans`);
+    } catch (e) {
+      replace(plansBox, errorBox(e, 'The plans could not be loaded'));
+      return;
+    }
+    replace(
+      plansBox,
+      table(
+        [
+          { label: 'Plan', cell: (p) => h('a', { href: href('plan', { formation: fid, plan: p.id }), 'aria-current': p.id === selectedPlan()?.id ? 'true' : null }, `#${p.id}`) },
+          { label: 'Created (UTC)', cell: (p) => utc(p.created_at) },
+          { label: 'State epoch (UTC)', cell: (p) => utc(p.epoch) },
+          { label: 'Solver', cell: (p) => badge(p.result.status, p.result.status === 'solved' ? 'ok' : 'warn') },
+          { label: 'Maneuver', num: true, cell: (p) => (p.result.maneuver_orbits === null ? 'beyond horizon' : num(p.result.maneuver_orbits, 0, 'orbits')) },
+          { label: 'Predicted completion (UTC)', cell: (p) => utc(p.result.predicted_completion) },
+        ],
+        plans,
+        { caption: 'Plans of this formation, newest first', empty: 'No plans yet: run the planner.' }
+      )
+    );
+  };
+  const selectedPlan = () => plans.find((p) => p.id === state.plan) || plans[0];
+  runButton.addEventListener('click', () =>
+    busy(runButton, async () => {
+      runButton.textContent = 'Planning…';
+      replace(runStatus, h('p', { role: 'status' }, 'The planner is running; large formations take a while.'));
+      try {
+        const p = await api(`/api/v1/formations/${fid}/plans`, { method: 'POST' });
+        state.plan = p.id;
+        remember();
+        replace(runStatus, h('p', { role: 'status', class: 'ok-text' }, `Plan #${p.id} stored (${p.result.status}, ${num(p.result.solve_time_ms, 0, 'ms')}).`));
+        await showPlans();
+        showPlan();
+      } catch (e) {
+        replace(runStatus, errorBox(e, 'The planner did not produce a plan'));
+      }
+    })
+  );
+  const showPlan = () => {
+    const p = selectedPlan();
+    replace(planDetail);
+    if (!p) return;
+    const r = p.result;
+    const inp = p.input;
+    const detail = section(`Plan #${p.id}`);
+    planDetail.append(detail);
+    detail.append(
+      h(
+        'div',
+        { class: 'grid2' },
+        facts([
+          ['Solver status', badge(r.status, r.status === 'solved' ? 'ok' : 'warn')],
+          ['Objective', sci(r.objective, 6)],
+          ['Iterations', num(r.iterations, 0)],
+          ['Solve time', num(r.solve_time_ms, 1, 'ms')],
+          ['Max dynamics residual', r.max_dynamics_residual_rad !== undefined ? `${sci(r.max_dynamics_residual_rad, 2, 'rad')}, ${sci(r.max_dynamics_residual_m, 2, 'm')}` : '—'],
+          ['Maneuver', r.maneuver_orbits === null ? 'not settled within the horizon' : `${num(r.maneuver_orbits, 0, 'orbits')} = ${num((r.maneuver_orbits * r.period_s) / 86400, 1, 'days')}`],
+          ['Predicted completion', r.predicted_completion ? `${utc(r.predicted_completion)} (${relative(r.predicted_completion)})` : '—'],
+        ]),
+        facts([
+          ['State epoch', utc(p.epoch)],
+          ['Created', utc(p.created_at)],
+          ['Reference orbit', `${num(inp.reference_altitude_km, 2, 'km')}, ${num(inp.reference_inclination_deg, 3, 'deg')}`],
+          ['Model density', sci(inp.density_kg_m3, 3, 'kg/m³')],
+          ['Orbital period', num(r.period_s, 1, 's')],
+          ['Horizon', `${num(r.node_orbits.length - 1, 0, 'orbits')} (${duration((r.node_orbits.length - 1) * r.period_s)})`],
+          ['Tracking records used', [inp.chief_tracking_record_id, ...inp.tracking_record_ids].map((x) => `#${x}`).join(', ')],
+        ])
+      )
+    );
+    // u per satellite per orbit: a step per orbit, held to the next node.
+    const t = nodeTimes(p);
+    const box = h('div', { class: 'chart-box' });
+    detail.append(h('h3', {}, 'Drag ratio u per satellite per orbit'), h('p', { class: 'hint' }, `u = 1: HIGH drag for the whole orbit; u = ${num(formation.u_min, 2)}: LOW drag throughout; between: HIGH for that fraction of the orbit.`), box);
+    const series = r.u.map((row, i) => ({
+      label: satName(r.satellite_ids[i]),
+      y: [...row, row[row.length - 1]],
+      stepped: true,
+      width: 1.5,
+    }));
+    const x = t.slice(0, r.u[0].length + 1);
+    chart(box, { title: 'u per orbit', x, yLabel: 'u (drag ratio)', unit: '1', digits: 3, series, height: 260, yRange: [0, 1.05] });
+  };
+  await showPlans();
+  showPlan();
+
+  // Command plans.
+  const cpSection = section('Command plans');
+  root.append(cpSection);
+  const cpList = h('div');
+  const cpDetail = h('div');
+  const cpStatus = h('div', { 'aria-live': 'polite' });
+  const auditBox = h('div');
+  const createButton = h('button', { type: 'button', id: 'create-command-plan' }, 'Create a draft command plan');
+  cpSection.append(
+    h('p', { class: 'hint' }, 'A command plan turns a plan into timed HIGH/LOW drag commands for the next days. One operator creates the draft, a different operator approves it, then it is exported for uplink.'),
+    h('div', { class: 'row' }, createButton),
+    cpStatus,
+    cpList
+  );
+  root.append(cpDetail, section('Audit trail', auditBox));
+
+  let commandPlans = null;
+  const showCommandPlans = async () => {
+    try {
+      commandPlans = await optional(`/api/v1/formations/${fid}/command-plans`);
+    } catch (e) {
+      replace(cpList, errorBox(e, 'The command plans could not be loaded'));
+      return;
+    }
+    if (!commandPlans) {
+      createButton.disabled = true;
+      replace(cpList, missingApi('Command plans', 'GET /api/v1/formations/{id}/command-plans'));
+      return;
+    }
+    replace(
+      cpList,
+      table(
+        [
+          { label: 'Command plan', cell: (c) => h('a', { href: href('plan', { formation: fid, plan: state.plan, command_plan: c.id }) }, `#${c.id}`) },
+          { label: 'State', cell: (c) => badge(c.state, STATE_KIND[c.state] || 'neutral') },
+          { label: 'From plan', cell: (c) => (c.plan_id ? `#${c.plan_id}` : '—') },
+          { label: 'Start (UTC)', cell: (c) => utc(c.start) },
+          { label: 'End (UTC)', cell: (c) => utc(c.end) },
+          { label: 'Created by', cell: (c) => c.created_by || '—' },
+          { label: 'Approved by', cell: (c) => c.approved_by || '—' },
+          { label: 'Exported', cell: (c) => (c.exported_at ? `${utc(c.exported_at)} by ${c.exported_by}` : '—') },
+        ],
+        commandPlans,
+        { caption: 'Command plans of this formation', empty: 'No command plans yet.' }
+      )
+    );
+  };
+  const selectedCommandPlanId = () => {
+    if (state.command_plan) return state.command_plan;
+    return commandPlans && commandPlans.length ? commandPlans[0].id : undefined;
+  };
+
+  const showAudit = async () => {
+    const cpid = selectedCommandPlanId();
+    let rows;
+    try {
+      rows = await optional('/api/v1/audit', { query: cpid ? { subject_kind: 'command_plan', subject_id: cpid, limit: 100 } : { limit: 50 } });
+    } catch (e) {
+      replace(auditBox, errorBox(e, 'The audit trail could not be loaded'));
+      return;
+    }
+    if (!rows) {
+      replace(auditBox, missingApi('The audit trail', 'GET /api/v1/audit'));
+      return;
+    }
+    replace(
+      auditBox,
+      h('p', { class: 'hint' }, cpid ? `Everything recorded about command plan #${cpid}.` : 'The latest recorded actions.'),
+      table(
+        [
+          { label: 'When (UTC)', cell: (a) => utc(a.at) },
+          { label: 'Who', cell: (a) => a.actor || '—' },
+          { label: 'Action', cell: (a) => h('strong', {}, a.action) },
+          { label: 'Subject', cell: (a) => `${a.subject_kind} #${a.subject_id}` },
+          { label: 'Detail', cell: (a) => detailText(a.detail) },
+        ],
+        rows,
+        { caption: 'Audit trail, newest first', empty: 'Nothing recorded yet.' }
+      )
+    );
+  };
+
+  const showCommandPlan = async () => {
+    replace(cpDetail);
+    const cpid = selectedCommandPlanId();
+    if (!cpid || !commandPlans) return;
+    let cp;
+    try {
+      cp = await api(`/api/v1/command-plans/${cpid}`);
+    } catch (e) {
+      cpDetail.append(errorBox(e, `Command plan #${cpid} could not be loaded`));
+      return;
+    }
+    const sec = section(`Command plan #${cp.id}`);
+    cpDetail.append(sec);
+    const actionStatus = h('div', { 'aria-live': 'polite', id: 'command-plan-status' });
+    const approve = h('button', { type: 'button', class: 'primary', disabled: cp.state !== 'draft', id: 'approve-command-plan' }, 'Approve');
+    approve.addEventListener('click', () =>
+      busy(approve, async () => {
+        try {
+          const who = requireOperator('approve a command plan');
+          if (who === cp.created_by) {
+            throw new ApiError(0, { title: 'A second operator must approve', detail: `Command plan #${cp.id} was created by ${cp.created_by}; another operator has to approve it (the four-eyes rule).`, field: 'operator' });
+          }
+          await api(`/api/v1/command-plans/${cp.id}/approve`, { method: 'POST', json: {} });
+          await refresh(`Command plan #${cp.id} approved by ${who}.`);
+        } catch (e) {
+          replace(actionStatus, errorBox(e, 'Not approved'));
+        }
+      })
+    );
+    const exportButtons = EXPORTS.map(([fmt, label, ext]) => {
+      const again = cp.state === 'exported';
+      const b = h(
+        'button',
+        { type: 'button', disabled: !(cp.state === 'approved' || cp.state === 'exported'), dataset: { format: fmt } },
+        again ? `Download ${label} again` : `Export ${label}`
+      );
+      b.addEventListener('click', () =>
+        busy(b, async () => {
+          try {
+            const who = requireOperator('export a command plan');
+            const resp = await api(`/api/v1/command-plans/${cp.id}/export`, { method: again ? 'GET' : 'POST', query: { format: fmt }, raw: true, write: true });
+            const blob = await resp.blob();
+            const name = fileName(resp.headers.get('content-disposition')) || `command-plan-${cp.id}-${fmt}.${ext}`;
+            download(blob, name);
+            await refresh(`Command plan #${cp.id} exported as ${label} by ${who} (${name}, ${blob.size} bytes).`);
+          } catch (e) {
+            replace(actionStatus, errorBox(e, 'Not exported'));
+          }
+        })
+      );
+      return b;
+    });
+    sec.append(
+      h(
+        'div',
+        { class: 'grid2' },
+        facts([
+          ['State', h('span', { id: 'command-plan-state' }, badge(cp.state, STATE_KIND[cp.state] || 'neutral'))],
+          ['From plan', cp.plan_id ? h('a', { href: href('plan', { formation: fid, plan: cp.plan_id, command_plan: cp.id }) }, `#${cp.plan_id}`) : '—'],
+          ['Window', `${utc(cp.start)} → ${utc(cp.end)} (${duration(toSeconds(cp.end) - toSeconds(cp.start))})`],
+          ['HIGH-drag placement', placementText(cp.placement)],
+          ['Minimum dwell', num(cp.min_dwell_s, 0, 's')],
+          ['Eclipse margin', num(cp.eclipse_margin_s, 0, 's')],
+          ['Shadow and Sun models', [cp.shadow_model, cp.sun_model].filter(Boolean).join(', ') || '—'],
+        ]),
+        facts([
+          ['Created', `${utc(cp.created_at)} by ${cp.created_by || '—'}`],
+          ['Approved', cp.approved_at ? `${utc(cp.approved_at)} by ${cp.approved_by}` : 'not yet'],
+          ['Exported', cp.exported_at ? `${utc(cp.exported_at)} by ${cp.exported_by}` : 'not yet'],
+          cp.superseded_at ? ['Superseded', `${utc(cp.superseded_at)}${cp.superseded_by ? ` by command plan #${cp.superseded_by}` : ''}`] : null,
+        ])
+      ),
+      h('div', { class: 'row actions', role: 'group', 'aria-label': 'Command plan actions' }, approve, ...exportButtons),
+      h('p', { class: 'hint' }, operator() ? `Acting as ${operator()}.` : 'Enter your operator name at the top of the page to approve or export.'),
+      actionStatus
+    );
+    // The weekly timeline: one chart per satellite, zoomed together.
+    sec.append(h('h3', {}, 'Command timeline (shaded: eclipse)'));
+    const end = toSeconds(cp.end);
+    const start = toSeconds(cp.start);
+    for (const s of cp.satellites) {
+      const box = h('div', { class: 'chart-box timeline' });
+      sec.append(box);
+      const cmds = [...s.commands].sort((a, b) => toSeconds(a.time) - toSeconds(b.time));
+      const x = [start, ...cmds.map((c) => toSeconds(c.time)), end];
+      const first = cmds.length ? cmds[0].command : 'LOW_DRAG';
+      const y = [first === 'HIGH_DRAG' && toSeconds(cmds[0].time) <= start ? 1 : 0, ...cmds.map((c) => (c.command === 'HIGH_DRAG' ? 1 : 0))];
+      y.push(y[y.length - 1]);
+      const j = joinSeries([{ x, y }]);
+      chart(box, {
+        title: `${s.name || satName(s.satellite_id)}${s.norad_id ? ` (NORAD ${s.norad_id})` : ''}: ${s.commands_count ?? s.commands.length} commands, HIGH drag ${num((s.high_drag_s || 0) / 3600, 1, 'h')}`,
+        x: j.x,
+        yLabel: 'Attitude',
+        unit: '',
+        height: 150,
+        group: `command-plan-${cp.id}`,
+        yRange: [-0.15, 1.15],
+        yTicks: [[0, 'LOW'], [1, 'HIGH']],
+        bands: (s.eclipses || []).map((e) => [toSeconds(e.start), toSeconds(e.end)]),
+        series: [
+          {
+            label: 'Commanded mode',
+            y: j.ys[0],
+            stepped: true,
+            color: '#c2271f',
+            width: 1.5,
+            valueText: (v) => (v >= 0.5 ? 'HIGH drag' : 'LOW drag'),
+            uplot: { fill: 'rgba(194, 39, 31, 0.22)', fillTo: 0 },
+          },
+        ],
+      });
+    }
+    sec.append(
+      table(
+        [
+          { label: 'Satellite', cell: (s) => s.name || satName(s.satellite_id) },
+          { label: 'Commands', num: true, cell: (s) => num(s.commands_count ?? s.commands.length, 0) },
+          { label: 'HIGH drag commanded', num: true, cell: (s) => num((s.high_drag_s || 0) / 3600, 2, 'h') },
+          { label: 'HIGH drag planned', num: true, cell: (s) => (s.planned_high_drag_s === undefined ? '—' : num(s.planned_high_drag_s / 3600, 2, 'h')) },
+          { label: 'Owed at the end', num: true, cell: (s) => (s.owed_high_drag_s === undefined ? '—' : num(s.owed_high_drag_s / 60, 1, 'min')) },
+          { label: 'Adjusted passes', num: true, cell: (s) => (s.adjusted_passes === undefined ? '—' : num(s.adjusted_passes, 0)) },
+          { label: 'Max drag error, other passes', num: true, cell: (s) => (s.max_pass_drag_error === undefined ? '—' : num(100 * s.max_pass_drag_error, 2, '%')) },
+          { label: 'Eclipses', num: true, cell: (s) => num((s.eclipses || []).length, 0) },
+          { label: 'First command (UTC)', cell: (s) => (s.commands[0] ? `${utc(s.commands[0].time)} ${mode(s.commands[0].command)}` : '—') },
+        ],
+        cp.satellites,
+        { caption: 'Commands per satellite' }
+      ),
+      ...cp.satellites.map((s) =>
+        h(
+          'details',
+          { class: 'data-table' },
+          h('summary', {}, `Passes of ${s.name || satName(s.satellite_id)}: planned against commanded u (${(s.passes || []).length} orbits)`),
+          table(
+            [
+              { label: 'Orbit', num: true, cell: (p) => String(p.orbit) },
+              { label: 'Start (UTC)', cell: (p) => utc(p.start) },
+              { label: 'End (UTC)', cell: (p) => utc(p.end) },
+              { label: 'Planned u', num: true, cell: (p) => num(p.planned_u, 3) },
+              { label: 'Commanded u', num: true, cell: (p) => num(p.commanded_u, 3) },
+              { label: 'Adjusted', cell: (p) => (p.adjusted ? badge('adjusted', 'warn', 'dwell or eclipse limits changed this pass') : '') },
+            ],
+            s.passes || []
+          )
+        )
+      )
+    );
+  };
+
+  const refresh = async (message) => {
+    await showCommandPlans();
+    await showCommandPlan();
+    await showAudit();
+    if (message) {
+      const st = document.getElementById('command-plan-status');
+      if (st) replace(st, h('p', { role: 'status', class: 'ok-text' }, message));
+    }
+  };
+
+  createButton.addEventListener('click', () =>
+    busy(createButton, async () => {
+      try {
+        requireOperator('create a command plan');
+        const p = selectedPlan();
+        const cp = await api(`/api/v1/formations/${fid}/command-plans`, { method: 'POST', json: p ? { plan_id: p.id } : {} });
+        state.command_plan = cp.id;
+        remember();
+        replace(cpStatus, h('p', { role: 'status', class: 'ok-text' }, `Draft command plan #${cp.id} created by ${cp.created_by}.`));
+        await refresh();
+      } catch (e) {
+        replace(cpStatus, errorBox(e, 'No command plan was created'));
+      }
+    })
+  );
+
+  await showCommandPlans();
+  await showCommandPlan();
+  await showAudit();
+  remember();
+}
+
+function placementText(p) {
+  if (!p) return '—';
+  const mode = typeof p === 'string' ? p : p.mode;
+  if (mode === 'eclipse_only') return 'in eclipse only';
+  if (mode === 'argument_of_latitude') {
+    const c = typeof p === 'object' ? p.center_deg : undefined;
+    return c === undefined ? 'around an argument of latitude' : `centred on argument of latitude ${num(c, 1, 'deg')}`;
+  }
+  return String(mode);
+}
+
+function detailText(d) {
+  if (d === null || d === undefined) return '';
+  if (typeof d === 'string') return d;
+  return Object.entries(d)
+    .map(([k, v]) => `${k}: ${typeof v === 'object' ? JSON.stringify(v) : v}`)
+    .join('; ');
+}
+
+function fileName(disposition) {
+  if (!disposition) return null;
+  const m = /filename\*?=(?:UTF-8'')?"?([^";]+)"?/i.exec(disposition);
+  return m ? decodeURIComponent(m[1]) : null;
+}
+
+function download(blob, name) {
+  const url = URL.createObjectURL(blob);
+  const a = h('a', { href: url, download: name, class: 'visually-hidden' }, name);
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
