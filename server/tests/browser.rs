@@ -123,8 +123,18 @@ impl Server {
             head.push_str(&format!("{k}: {v}\r\n"));
         }
         write!(s, "{head}\r\n{body}").unwrap();
+        // A handler that ignores the body answers before reading it; closing then may reset the
+        // connection after the whole answer arrived: keep what was read.
         let mut resp = Vec::new();
-        s.read_to_end(&mut resp).unwrap();
+        let mut buf = [0_u8; 16 * 1024];
+        loop {
+            match s.read(&mut buf) {
+                Ok(0) => break,
+                Ok(n) => resp.extend_from_slice(&buf[..n]),
+                Err(e) if !resp.is_empty() && e.kind() == std::io::ErrorKind::ConnectionReset => break,
+                Err(e) => panic!("{method} {path}: {e}"),
+            }
+        }
         let resp = String::from_utf8_lossy(&resp).into_owned();
         let status = resp.split_whitespace().nth(1).unwrap().parse().unwrap();
         let (head, body) = resp.split_once("\r\n\r\n").unwrap_or((&resp, ""));
@@ -257,20 +267,25 @@ fn seed(server: &Server) {
     assert_eq!(s, 200, "{body}");
     let report: Value = serde_json::from_str(&body).unwrap();
     assert_eq!(report["accepted"], 24, "{report}");
+    // The scheduler runs in the server: its slots are put half a day (re-plan) and days (command
+    // plan) away, so only the jobs a scenario queues run during the test.
+    let now = Utc::now();
+    let replan_at = (now + chrono::Duration::hours(12)).format("%H:00").to_string();
+    let weekday = (now + chrono::Duration::days(3))
+        .format("%A")
+        .to_string()
+        .to_lowercase();
     let formation = json!({
         "name": "iss-line", "chief_id": ids[0],
         "members": [{"satellite_id": ids[1], "dtheta_f_deg": 0.0, "l": 1}, {"satellite_id": ids[2], "dtheta_f_deg": 0.0, "l": 2}],
-        "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1500
+        "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1500,
+        "replan_at_utc": replan_at, "command_plan_weekday": weekday, "command_plan_at_utc": "12:00"
     });
     let f = server.json("POST", "/api/v1/formations", None, &formation, 201);
     let fid = f["id"].as_i64().unwrap();
-    let plan = server.json(
-        "POST",
-        &format!("/api/v1/formations/{fid}/plans"),
-        None,
-        &json!({}),
-        201,
-    );
+    let (s, body) = server.request("POST", &format!("/api/v1/formations/{fid}/plans"), &[], "");
+    assert_eq!(s, 201, "{body}");
+    let plan: Value = serde_json::from_str(&body).unwrap();
     assert_eq!(plan["result"]["status"], "solved", "{plan}");
     // Two weeks: the plan's first switches (about ten days in) are on the timeline.
     let cp = server.json(
@@ -362,6 +377,63 @@ fn a_re_plan_queued_on_the_jobs_page_runs_and_its_outcome_is_listed() {
 #[test]
 fn api_errors_reach_the_operator_in_words() {
     run("errors");
+}
+
+/// A response's header value (case-insensitive name), from the raw head.
+fn header(raw_head: &str, name: &str) -> Option<String> {
+    raw_head.lines().find_map(|l| {
+        let (k, v) = l.split_once(':')?;
+        k.trim().eq_ignore_ascii_case(name).then(|| v.trim().to_owned())
+    })
+}
+
+#[test]
+fn the_dashboard_is_served_from_the_binary_with_content_types_etags_and_a_content_security_policy() {
+    let server = Server::start();
+    let head = |path: &str, extra: &[(&str, &str)]| {
+        let mut s = TcpStream::connect(&server.addr).unwrap();
+        let mut req = format!(
+            "GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n",
+            server.addr
+        );
+        for (k, v) in extra {
+            req.push_str(&format!("{k}: {v}\r\n"));
+        }
+        write!(s, "{req}\r\n").unwrap();
+        let mut resp = Vec::new();
+        s.read_to_end(&mut resp).unwrap();
+        let text = String::from_utf8_lossy(&resp).into_owned();
+        text.split_once("\r\n\r\n")
+            .map_or(text.clone(), |(h, _)| h.to_owned())
+    };
+    let index = head("/", &[]);
+    assert!(index.starts_with("HTTP/1.1 200"), "{index}");
+    assert_eq!(
+        header(&index, "content-type").as_deref(),
+        Some("text/html; charset=utf-8")
+    );
+    assert!(header(&index, "content-security-policy").is_some_and(|v| v.contains("default-src 'self'")));
+    let etag = header(&index, "etag").unwrap();
+    let again = head("/", &[("If-None-Match", &etag)]);
+    assert!(again.starts_with("HTTP/1.1 304"), "{again}");
+    let js = head("/ui/js/main.js", &[]);
+    assert_eq!(
+        header(&js, "content-type").as_deref(),
+        Some("text/javascript; charset=utf-8")
+    );
+    assert_eq!(header(&js, "cache-control").as_deref(), Some("no-cache"));
+    let lib = head("/ui/vendor/uplot-1.6.32/uPlot.iife.min.js", &[]);
+    assert_eq!(
+        header(&lib, "cache-control").as_deref(),
+        Some("public, max-age=31536000, immutable")
+    );
+    let (s, body) = server.request("GET", "/ui/../Cargo.toml", &[], "");
+    assert_eq!(s, 404, "{body}");
+    let (s, body) = server.request("GET", "/ui/nothing.js", &[], "");
+    assert!(
+        s == 404 && body.contains("urn:dragfleet:problem:not-found"),
+        "{body}"
+    );
 }
 
 #[test]

@@ -17,7 +17,6 @@ if (!base || !artifacts || !scenario) {
 }
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 mkdirSync(artifacts, { recursive: true });
-const allowMissingApis = process.env.DRAGFLEET_BROWSER_ALLOW_MISSING_API === '1';
 
 function log(...a) {
   console.log(`[${scenario}]`, ...a);
@@ -73,11 +72,10 @@ async function checkLabels(page) {
   assert(!unlabelled.length, `controls without a label: ${unlabelled.join(', ')}`);
 }
 
-/** Notes about APIs the server does not serve yet. */
+/** The page found every API it uses (it says so in a note otherwise). */
 async function missingApis(page) {
   const notes = await page.locator('main .note[role="note"]').allTextContents();
-  for (const n of notes) log('note:', n);
-  if (!allowMissingApis) assert(!notes.length, `the page reports missing APIs: ${notes.join(' | ')}`);
+  assert(!notes.length, `the page reports missing APIs: ${notes.join(' | ')}`);
 }
 
 async function noErrorBoxes(page) {
@@ -156,7 +154,7 @@ const scenarios = {
       await ready(page, p.name);
       await noErrorBoxes(page);
     }
-    expectClean(problems, allowMissingApis ? [/404 GET .*\/api\/v1\//, /status of 404/] : []);
+    expectClean(problems);
   },
 
   /** A TLE pasted into the form is counted; again it is a duplicate; a file upload reports each record. */
@@ -196,7 +194,7 @@ const scenarios = {
     const row = page.locator('main table tbody tr', { hasText: 'ISS (ZARYA)' });
     const rowText = await row.textContent();
     assert(/2018-05-15/.test(rowText) && /stale/.test(rowText), `the fleet shows the new, stale tracking (${rowText})`);
-    expectClean(problems, allowMissingApis ? [/404 GET .*\/api\/v1\/fleet/, /status of 404/] : []);
+    expectClean(problems);
   },
 
   /** alice drafted the command plan (seeded); alice cannot approve it, bob approves and exports it. */
@@ -304,7 +302,6 @@ const scenarios = {
       /api\/v1\/formations/,
       /ERR_CONNECTION_REFUSED|ERR_FAILED/,
       /status of 500/,
-      ...(allowMissingApis ? [/status of 404/, /404 GET .*\/api\/v1\//] : []),
     ]);
   },
 };

@@ -70,7 +70,7 @@ export function chart(container, spec) {
   } = spec;
   const plotBox = h('div', { class: 'plot' });
   const toolbar = h('div', { class: 'chart-tools', role: 'group', 'aria-label': `${title}: zoom` });
-  const figure = h('figure', { class: 'chart' }, toolbar, plotBox);
+  const figure = h('figure', { class: 'chart', 'aria-label': `Chart: ${title}` }, toolbar, plotBox);
   container.append(figure);
 
   const fmtX = (v) => (v === null || v === undefined ? '—' : xTime ? utc(v) : num(v, xDigits, xUnit));

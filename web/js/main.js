@@ -67,7 +67,10 @@ async function render() {
   } catch (e) {
     if (gen !== generation) return;
     console.warn('page failed', e);
-    body.append(errorBox(e, `The ${def.title} page could not be shown`));
+    body.append(
+      errorBox(e, `The ${def.title} page could not be shown`),
+      h('button', { type: 'button', onclick: () => render() }, 'Try again')
+    );
   } finally {
     if (gen === generation) main.dataset.ready = 'true';
   }

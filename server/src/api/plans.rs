@@ -343,7 +343,14 @@ fn to_json<T: Serialize>(v: &T) -> Result<String, ApiError> {
     serde_json::to_string(v).map_err(|e| ApiError::Internal(format!("plan document: {e}")))
 }
 
-pub async fn create(State(state): State<AppState>, actor: Actor, Path(id): Path<String>) -> Response {
+/// `POST /api/v1/formations/{id}/plans`. The body, if any, is read (and ignored) before the
+/// answer, so a client that sends one is not reset mid-send.
+pub async fn create(
+    State(state): State<AppState>,
+    actor: Actor,
+    Path(id): Path<String>,
+    _body: axum::body::Bytes,
+) -> Response {
     let id = match parse_id(&id, "formation") {
         Ok(id) => id,
         Err(e) => return e.into_response(),

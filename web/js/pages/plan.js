@@ -243,7 +243,7 @@ export async function render(root, params) {
           if (who === cp.created_by) {
             throw new ApiError(0, { title: 'A second operator must approve', detail: `Command plan #${cp.id} was created by ${cp.created_by}; another operator has to approve it (the four-eyes rule).`, field: 'operator' });
           }
-          await api(`/api/v1/command-plans/${cp.id}/approve`, { method: 'POST', json: {} });
+          await api(`/api/v1/command-plans/${cp.id}/approve`, { method: 'POST' });
           await refresh(`Command plan #${cp.id} approved by ${who}.`);
         } catch (e) {
           replace(actionStatus, errorBox(e, 'Not approved'));
