@@ -224,6 +224,8 @@ paths:
     get:
       summary: The formation's plans, newest first.
       operationId: listPlans
+      parameters:
+        - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 500, default: 20 } }
       responses:
         "200":
           description: Plans.
@@ -450,6 +452,10 @@ paths:
         - { name: area_high_m2, in: query, schema: { type: number } }
         - { name: u_min, in: query, schema: { type: number } }
         - { name: u_max, in: query, schema: { type: number } }
+        - { name: dtheta_f_deg, in: query, schema: { type: number }, description: "A target's Δθ_f: with it (or l) the answer has `target`." }
+        - { name: l, in: query, schema: { type: integer, minimum: -1000, maximum: 1000 } }
+        - { name: da_min_km, in: query, schema: { type: number, maximum: 0, default: -10 } }
+        - { name: da_max_km, in: query, schema: { type: number, minimum: 0, default: 10 } }
       responses:
         "200":
           description: Coefficients.
@@ -899,3 +905,16 @@ components:
         draan_per_revolution_deg: { type: number }
         decay_per_orbit_full_drag_m: { type: number }
         differential_decay_per_orbit_m: { type: number }
+        target:
+          type: object
+          description: "The target's reachable ΔΩ_f = k4 (Δθ_f + 2πℓ) and the analytic bang-bang minimum maneuver time from rest to rest (a lower bound for any plan)."
+          required: [target_dtheta_deg, draan_f_deg, reachable, time_s, orbits, days, peak_abs_da_km, reaches_da_bound]
+          properties:
+            target_dtheta_deg: { type: number }
+            draan_f_deg: { type: number }
+            reachable: { type: boolean }
+            time_s: { type: [number, "null"] }
+            orbits: { type: [number, "null"] }
+            days: { type: [number, "null"] }
+            peak_abs_da_km: { type: [number, "null"] }
+            reaches_da_bound: { type: boolean }

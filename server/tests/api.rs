@@ -319,6 +319,21 @@ async fn suite(c: Client) {
         .await;
     assert_eq!(s, StatusCode::OK);
     assert!((v["draan_per_revolution_deg"].as_f64().unwrap() + 0.743).abs() < 0.005);
+    // With the paper's target (Δθ* = 720°, ±10 km): ΔΩ_f = 2·(−0.743)° and the bang-bang minimum
+    // that the paper LP settles in (1116 orbits, the planner tests), 72.4 days.
+    let (s, v) = c
+        .get("/api/v1/feasibility?altitude_km=440&inclination_deg=51.5&dtheta_f_deg=0&l=2&da_min_km=-10&da_max_km=10")
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert!(
+        (v["target"]["draan_f_deg"].as_f64().unwrap() + 1.486).abs() < 0.01,
+        "{v}"
+    );
+    assert!(
+        (v["target"]["orbits"].as_f64().unwrap() - 1116.0).abs() < 1.0,
+        "{v}"
+    );
+    assert_eq!(v["target"]["reaches_da_bound"], true);
     let (s, v) = c
         .get("/api/v1/feasibility?altitude_km=-3&inclination_deg=51.5")
         .await;

@@ -381,7 +381,7 @@ pub(crate) async fn command_plan_for_job(
 async fn latest_plan(state: &AppState, formation_id: i64) -> Result<StoredPlan, ApiError> {
     state
         .store
-        .list_plans(formation_id)
+        .list_plans(formation_id, 1)
         .await?
         .into_iter()
         .next()

@@ -50,7 +50,7 @@ fn interpolate(nodes: &[f64], values: &[f64], x: f64) -> Option<f64> {
 
 /// Compare the formation's state now with its latest plan's prediction.
 pub(crate) async fn check(state: &AppState, formation_id: i64) -> Result<(), ApiError> {
-    let Some(plan) = state.store.list_plans(formation_id).await?.into_iter().next() else {
+    let Some(plan) = state.store.list_plans(formation_id, 1).await?.into_iter().next() else {
         return Ok(());
     };
     let snap = match snapshot(state, formation_id).await {

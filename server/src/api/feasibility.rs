@@ -1,11 +1,14 @@
 //! `GET /api/v1/feasibility?altitude_km=&inclination_deg=`: the linear coefficients and ΔΩ per
-//! revolution of Δθ.
+//! revolution of Δθ; with a target (`dtheta_f_deg`, `l`, Δa bounds), its reachable ΔΩ_f and the
+//! analytic minimum maneuver time.
 
 use axum::Json;
 use axum::extract::State;
 use serde::{Deserialize, Serialize};
 
-use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
+use flight_dynamics::{
+    ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft, minimum_maneuver,
+};
 
 use super::{ApiError, AppState, QueryParams};
 
@@ -19,6 +22,23 @@ pub struct Params {
     area_high_m2: Option<f64>,
     u_min: Option<f64>,
     u_max: Option<f64>,
+    dtheta_f_deg: Option<f64>,
+    l: Option<i64>,
+    da_min_km: Option<f64>,
+    da_max_km: Option<f64>,
+}
+
+/// A target's reachable ΔΩ and the analytic (bang-bang, rest to rest) minimum maneuver time.
+#[derive(Debug, Serialize)]
+pub struct TargetView {
+    target_dtheta_deg: f64,
+    draan_f_deg: f64,
+    reachable: bool,
+    time_s: Option<f64>,
+    orbits: Option<f64>,
+    days: Option<f64>,
+    peak_abs_da_km: Option<f64>,
+    reaches_da_bound: bool,
 }
 
 #[derive(Debug, Serialize)]
@@ -34,6 +54,8 @@ pub struct Feasibility {
     draan_per_revolution_deg: f64,
     decay_per_orbit_full_drag_m: f64,
     differential_decay_per_orbit_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    target: Option<TargetView>,
 }
 
 pub async fn feasibility(
@@ -72,6 +94,38 @@ pub async fn feasibility(
     })?;
     let c = LinearCoefficients::new(&orbit, &sc, &ExponentialAtmosphere::vallado())
         .map_err(|e| ApiError::field("altitude_km", e.to_string()))?;
+    let target = if q.dtheta_f_deg.is_some() || q.l.is_some() {
+        let d = q.dtheta_f_deg.unwrap_or(0.0);
+        if !d.is_finite() {
+            return Err(ApiError::field("dtheta_f_deg", "must be a finite number"));
+        }
+        let l = q.l.unwrap_or(0);
+        if l.abs() > 1000 {
+            return Err(ApiError::field("l", "must be an integer in -1000..1000"));
+        }
+        let (lo, hi) = (q.da_min_km.unwrap_or(-10.0), q.da_max_km.unwrap_or(10.0));
+        if !(lo.is_finite() && hi.is_finite() && lo <= 0.0 && hi >= 0.0 && lo < hi) {
+            return Err(ApiError::field(
+                "da_min_km",
+                "must satisfy da_min_km ≤ 0 ≤ da_max_km and da_min_km < da_max_km",
+            ));
+        }
+        let star = d + 360.0 * l as f64;
+        let m = minimum_maneuver(&c, sc.u_min(), sc.u_max(), lo * 1e3, hi * 1e3, star.to_radians());
+        let ok = m.time_s.is_finite();
+        Some(TargetView {
+            target_dtheta_deg: star,
+            draan_f_deg: (c.k4 * star.to_radians()).to_degrees(),
+            reachable: ok,
+            time_s: ok.then_some(m.time_s),
+            orbits: ok.then_some(m.orbits),
+            days: ok.then_some(m.time_s / 86_400.0),
+            peak_abs_da_km: ok.then_some(m.peak_abs_da_m / 1e3),
+            reaches_da_bound: m.reaches_bound,
+        })
+    } else {
+        None
+    };
     Ok(Json(Feasibility {
         altitude_km: alt,
         inclination_deg: inc,
@@ -84,5 +138,6 @@ pub async fn feasibility(
         draan_per_revolution_deg: c.draan_per_revolution_rad().to_degrees(),
         decay_per_orbit_full_drag_m: -c.decay_per_orbit_full_drag_m() * sc.u_max(),
         differential_decay_per_orbit_m: -c.decay_per_orbit_full_drag_m() * (sc.u_max() - sc.u_min()),
+        target,
     }))
 }

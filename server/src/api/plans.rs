@@ -22,7 +22,7 @@ use tokio::sync::OwnedSemaphorePermit;
 
 use super::command_plans::sun_unit_at;
 use super::formations::{Snapshot, snapshot};
-use super::{Actor, ApiError, AppState, parse_id};
+use super::{Actor, ApiError, AppState, QueryParams, parse_id};
 use crate::storage::{JobFence, StoredPlan};
 use crate::time::iso;
 
@@ -365,16 +365,29 @@ pub async fn create(
     }
 }
 
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ListQuery {
+    limit: Option<i64>,
+}
+
+/// `GET /api/v1/formations/{id}/plans?limit=`: newest first (default 20, at most 500).
 pub async fn list(
     State(state): State<AppState>,
     Path(id): Path<String>,
+    QueryParams(q): QueryParams<ListQuery>,
 ) -> Result<Json<Vec<PlanView>>, ApiError> {
     let id = parse_id(&id, "formation")?;
+    let limit = match q.limit {
+        None => 20,
+        Some(n) if (1..=500).contains(&n) => n,
+        Some(_) => return Err(ApiError::field("limit", "must be in 1..500")),
+    };
     super::formations::formation_or_404(&state, id).await?;
     Ok(Json(
         state
             .store
-            .list_plans(id)
+            .list_plans(id, limit)
             .await?
             .into_iter()
             .map(view)

@@ -379,8 +379,8 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
         actor: &str,
         fence: Option<&JobFence>,
     ) -> Result<Option<StoredPlan>, StoreError>;
-    /// Plans of a formation, newest first.
-    async fn list_plans(&self, formation_id: i64) -> Result<Vec<StoredPlan>, StoreError>;
+    /// The newest `limit` plans of a formation, newest first.
+    async fn list_plans(&self, formation_id: i64, limit: i64) -> Result<Vec<StoredPlan>, StoreError>;
     /// One plan.
     async fn get_plan(&self, id: i64) -> Result<Option<StoredPlan>, StoreError>;
 

@@ -505,9 +505,11 @@ macro_rules! impl_storage {
                 Ok(Some(plan))
             }
 
-            async fn list_plans(&self, formation_id: i64) -> Result<Vec<StoredPlan>, StoreError> {
-                let sql = $sql(&format!("SELECT {PLAN_COLS} FROM plans WHERE formation_id = $1 ORDER BY id DESC"));
-                let rows = sqlx::query(&sql).bind(formation_id).fetch_all(&self.pool).await?;
+            async fn list_plans(&self, formation_id: i64, limit: i64) -> Result<Vec<StoredPlan>, StoreError> {
+                let sql = $sql(&format!(
+                    "SELECT {PLAN_COLS} FROM plans WHERE formation_id = $1 ORDER BY id DESC LIMIT $2"
+                ));
+                let rows = sqlx::query(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
                 Ok(rows.iter().map(Self::plan).collect::<Result<_, _>>()?)
             }
 

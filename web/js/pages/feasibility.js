@@ -5,7 +5,7 @@ import { api } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
 import { busy, errorBox, facts, field, h, replace, section } from '../dom.js';
 import { duration, num, sci } from '../format.js';
-import { achievableLines, minimumManeuver } from '../physics.js';
+import { achievableLines } from '../physics.js';
 import { setParams } from '../main.js';
 
 const INPUTS = [
@@ -56,7 +56,8 @@ export async function render(root, params) {
     }
     setParams(v);
     const query = {};
-    for (const k of ['altitude_km', 'inclination_deg', ...SPACECRAFT.map((s) => s[0])]) if (v[k] !== '') query[k] = v[k];
+    for (const k of ['altitude_km', 'inclination_deg', 'dtheta_f_deg', 'l', 'da_min_km', 'da_max_km', ...SPACECRAFT.map((s) => s[0])]) if (v[k] !== '') query[k] = v[k];
+    if (query.dtheta_f_deg === undefined && query.l === undefined) query.l = 0;
     let f;
     try {
       f = await api('/api/v1/feasibility', { query });
@@ -67,12 +68,11 @@ export async function render(root, params) {
       return;
     }
     for (const el of Object.values(controls)) el.removeAttribute('aria-invalid');
-    const uMin = Number(v.u_min || 0.2);
-    const uMax = Number(v.u_max || 1);
     const dthetaF = Number(v.dtheta_f_deg || 0);
     const l = Math.round(Number(v.l || 0));
-    const target = dthetaF + 360 * l;
-    const mm = minimumManeuver(f, uMin, uMax, Number(v.da_min_km || 0) * 1e3, Number(v.da_max_km || 0) * 1e3, (target * Math.PI) / 180);
+    // The server computes the target's ΔΩ_f and minimum maneuver (flight_dynamics::minimum_maneuver).
+    const mm = f.target;
+    const target = mm.target_dtheta_deg;
     replace(
       out,
       h(
@@ -99,17 +99,17 @@ export async function render(root, params) {
           {},
           h('h3', {}, `Target Δθ* = Δθ_f + 360°·ℓ = ${num(target, 2, 'deg')}`),
           facts([
-            ['Reachable ΔΩ_f = k4 (Δθ_f + 2πℓ)', h('strong', {}, num(f.k4 * target, 4, 'deg'))],
+            ['Reachable ΔΩ_f = k4 (Δθ_f + 2πℓ)', h('strong', {}, num(mm.draan_f_deg, 4, 'deg'))],
             [
               'Minimum maneuver time',
               h(
                 'strong',
                 { id: 'fz-min-time' },
-                Number.isFinite(mm.orbits) ? `${num(mm.orbits, 1, 'orbits')} = ${num(mm.time_s / 86400, 1, 'days')} (${duration(mm.time_s)})` : 'not reachable with these Δa bounds'
+                mm.reachable ? `${num(mm.orbits, 1, 'orbits')} = ${num(mm.days, 1, 'days')} (${duration(mm.time_s)})` : 'not reachable with these Δa bounds'
               ),
             ],
-            ['Peak |Δa| on the way', num(mm.peak_abs_da_m / 1e3, 3, 'km')],
-            ['Reaches the Δa bound', mm.reaches_bound ? 'yes (holds at the bound)' : 'no (two ramps)'],
+            ['Peak |Δa| on the way', mm.reachable ? num(mm.peak_abs_da_km, 3, 'km') : '—'],
+            ['Reaches the Δa bound', mm.reaches_da_bound ? 'yes (holds at the bound)' : 'no (two ramps)'],
           ]),
           h('p', { class: 'hint' }, 'Analytic bang-bang minimum (descend at full differential drag, hold at the Δa bound if reached, come back): a lower bound for any plan; set the formation’s horizon above it.')
         )

@@ -49,7 +49,7 @@ export async function render(root, params) {
     api('/api/v1/satellites').catch(() => []),
     api(`/api/v1/formations/${id}`),
     api(`/api/v1/formations/${id}/state`).then((v) => ({ v }), (e) => ({ e })),
-    api(`/api/v1/formations/${id}/plans`).catch((e) => ({ error: e })),
+    api(`/api/v1/formations/${id}/plans`, { query: { limit: 1 } }).catch((e) => ({ error: e })),
     optional(`/api/v1/formations/${id}/history`).catch((e) => ({ error: e })),
   ]);
   const name = new Map(sats.map((s) => [s.id, s.name]));
