@@ -274,19 +274,20 @@ impl MeanTrack {
         self.i_rad
     }
 
-    /// Times in [t0, t1] where θ(t) ≡ target(t) (mod 2π), θ increasing.
+    /// Times in [t0, t1] where θ(t) ≡ target(t) (mod 2π), θ increasing. The target may be given
+    /// wrapped (an `atan2`): it is unwrapped step by step, so its jumps of 2π are not crossings.
     pub fn crossings(&self, target: &mut dyn FnMut(f64) -> f64, t0: f64, t1: f64) -> Vec<f64> {
-        let phase = |t: f64, target: &mut dyn FnMut(f64) -> f64| {
-            let (_, _, theta) = self.state_at(t);
-            theta - target(t)
-        };
+        let near = |raw: f64, reference: f64| raw + TAU * ((reference - raw) / TAU).round();
+        let theta = |t: f64| self.state_at(t).2;
         let mut out = Vec::new();
         let step = self.step_s;
         let mut t = t0;
-        let mut f = phase(t, target);
+        let mut tgt = target(t0);
+        let mut f = theta(t) - tgt;
         while t < t1 {
             let tn = (t + step).min(t1);
-            let fnext = phase(tn, target);
+            let tgt_n = near(target(tn), tgt);
+            let fnext = theta(tn) - tgt_n;
             // A crossing of a multiple of 2π between samples (the phase rises ~n·step per step).
             let m = (fnext / TAU).floor();
             if (f / TAU).floor() < m {
@@ -294,7 +295,7 @@ impl MeanTrack {
                 let (mut lo, mut hi) = (t, tn);
                 while hi - lo > 1e-3 {
                     let mid = 0.5 * (lo + hi);
-                    if phase(mid, target) < goal {
+                    if theta(mid) - near(target(mid), tgt) < goal {
                         lo = mid;
                     } else {
                         hi = mid;
@@ -303,6 +304,7 @@ impl MeanTrack {
                 out.push(0.5 * (lo + hi));
             }
             t = tn;
+            tgt = tgt_n;
             f = fnext;
         }
         out
@@ -461,17 +463,21 @@ pub fn build_timeline(
     if !(settings.u_min > 0.0 && settings.u_min < settings.u_max) {
         return Err(bad("u_min", "must satisfy 0 < u_min < u_max"));
     }
+    if !(settings.step_s.is_finite() && settings.step_s > 0.0) {
+        return Err(bad("step_s", "must be a positive number of seconds"));
+    }
     let step = settings.step_s.clamp(1.0, 120.0);
     let i = track.inclination_rad();
-    let eclipses = shadow_intervals(
-        &mut |t| in_cylindrical_shadow(&track.position_m(t), &sun_dir_at(t)),
-        start_s,
-        end_s,
-        step,
-    );
-    // Pass centres, a revolution beyond each end so the edge passes have both neighbours.
+    // Pass centres and eclipses a revolution beyond each end, so the edge passes have both
+    // neighbours and their eclipses.
     let period = schedule.period_s;
     let (c0, c1) = ((start_s - period).max(t0), (end_s + period).min(t1));
+    let eclipses = shadow_intervals(
+        &mut |t| in_cylindrical_shadow(&track.position_m(t), &sun_dir_at(t)),
+        c0,
+        c1,
+        step,
+    );
     let centres = match settings.placement {
         Placement::EclipseOnly => track.crossings(
             &mut |t| {
@@ -534,12 +540,13 @@ pub fn build_timeline(
                 let on = (p.center_s - 0.5 * len).clamp(lo, (hi - len).max(lo));
                 let off = on + len;
                 match windows.last_mut() {
-                    Some(prev) if on - prev.1 < dwell => match settings.placement {
+                    Some(prev) if on - prev.1 < dwell.max(1e-6) => match settings.placement {
                         // Fill a LOW gap shorter than the dwell; its HIGH time is taken off
-                        // later passes through the carry.
+                        // later passes through the carry. The window now ends in this pass.
                         Placement::ArgumentOfLatitude { .. } => {
                             flown = off - prev.1;
                             prev.1 = off;
+                            prev.2 = j;
                         }
                         // In eclipse only: start later, or not at all.
                         Placement::EclipseOnly => {
@@ -616,7 +623,10 @@ pub fn build_timeline(
     Ok(Timeline {
         commands,
         windows: windows.iter().map(|(a, b, _)| (*a, *b)).collect(),
-        eclipses,
+        eclipses: eclipses
+            .into_iter()
+            .filter(|(a, b)| *b > start_s && *a < end_s)
+            .collect(),
         passes,
         high_drag_s: high_total,
         planned_high_drag_s: planned_high,
@@ -776,6 +786,37 @@ mod tests {
         // Windows are centred on θ = π where they fit: the satellite is at the descending node.
         let (_, _, th) = track.state_at(tl.passes[3].center_s);
         assert!((th.rem_euclid(TAU) - PI).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_wrapped_target_crossing_pi_makes_no_extra_pass_centre() {
+        // The anti-solar argument of latitude comes from atan2 and jumps by 2π at ±π. A target
+        // rising slowly through π must still give one centre per revolution (the count from the
+        // rates: (θ̇ − target rate) · span / 2π).
+        let (st, period) = circular(440e3, 51.5);
+        let sched = DragSchedule {
+            t0_s: 0.0,
+            period_s: period,
+            u: vec![],
+            hold_u: 0.2,
+        };
+        let track = MeanTrack::propagate(&st, 0.0, &sched, 86_400.0, 30.0);
+        let rate = 1e-5; // rad/s, through π at t = 4000 s
+        let wrapped = |t: f64| {
+            let x = PI - 0.04 + rate * t;
+            (x + PI).rem_euclid(TAU) - PI
+        };
+        let c = track.crossings(&mut |t| wrapped(t), 0.0, 86_400.0);
+        let (_, theta_dot) = j2_secular_rates(st.a_m, 0.0, st.i_rad);
+        let expected = (theta_dot - rate) * 86_400.0 / TAU;
+        assert!(
+            (c.len() as f64 - expected).abs() <= 1.0,
+            "{} vs {expected}",
+            c.len()
+        );
+        for w in c.windows(2) {
+            assert!(w[1] - w[0] > 0.9 * period, "centres {} s apart", w[1] - w[0]);
+        }
     }
 
     #[test]

@@ -141,7 +141,7 @@ impl Scheduler {
             owner: self.owner.clone(),
         };
         tracing::info!(job = job.id, kind = %job.kind, formation = job.formation_id, attempt = job.attempts, "job started");
-        let heartbeat = self.heartbeat(fence.clone());
+        let heartbeat = AbortOnDrop(self.heartbeat(fence.clone()));
         let result = match job.kind.as_str() {
             "replan" => crate::api::plans::plan_for_job(&self.state, job.formation_id, &fence)
                 .await
@@ -158,7 +158,7 @@ impl Scheduler {
                 "unknown job kind {other}"
             ))),
         };
-        heartbeat.abort();
+        drop(heartbeat);
         let now = self.state.clock.now_us();
         match result {
             Ok(true) => tracing::info!(job = job.id, "job succeeded"),
@@ -228,5 +228,15 @@ impl Scheduler {
                 _ = shutdown.changed() => return,
             }
         }
+    }
+}
+
+/// Stops the lease heartbeat however the job ends (a panic or a dropped future included), so a
+/// dead job's lease expires.
+struct AbortOnDrop(tokio::task::JoinHandle<()>);
+
+impl Drop for AbortOnDrop {
+    fn drop(&mut self) {
+        self.0.abort();
     }
 }

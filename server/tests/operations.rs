@@ -533,6 +533,28 @@ async fn lifecycle_suite(store: Arc<dyn Storage>) {
     assert_eq!(seen, want);
     let (s, _) = c.get("/api/v1/audit?subject_kind=planet").await;
     assert_eq!(s, StatusCode::BAD_REQUEST);
+    // Two drafts approved at once by two operators: one plan ends on board, the other superseded.
+    let (_, d1) = c
+        .post_as("alice", &path, &json!({"start": "2027-01-18T00:00:00Z"}))
+        .await;
+    let (_, d2) = c
+        .post_as("alice", &path, &json!({"start": "2027-01-18T00:00:00Z"}))
+        .await;
+    let (p1, p2) = (
+        format!("/api/v1/command-plans/{}/approve", d1["id"]),
+        format!("/api/v1/command-plans/{}/approve", d2["id"]),
+    );
+    let empty = json!({});
+    let (r1, r2) = tokio::join!(c.post_as("bob", &p1, &empty), c.post_as("carol", &p2, &empty));
+    assert_eq!((r1.0, r2.0), (StatusCode::OK, StatusCode::OK), "{r1:?} {r2:?}");
+    let (_, all) = c.get(&path).await;
+    let current: Vec<_> = all
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| matches!(p["state"].as_str(), Some("approved" | "exported")))
+        .collect();
+    assert_eq!(current.len(), 1, "{all}");
 }
 
 async fn drift_suite(store: Arc<dyn Storage>) {

@@ -162,13 +162,13 @@ struct SatelliteInput {
     schedule: DragSchedule,
 }
 
-/// Quantize a stored plan into a command plan over [start, start + days) (not stored yet).
+/// Quantize a stored plan into a command plan over [start, end) (not stored yet).
 pub(crate) async fn compute(
     state: &AppState,
     formation_id: i64,
     plan: &StoredPlan,
     start_us: i64,
-    days: i64,
+    end_us: i64,
     created_by: &str,
 ) -> Result<StoredCommandPlan, ApiError> {
     let formation = formation_or_404(state, formation_id).await?;
@@ -190,7 +190,6 @@ pub(crate) async fn compute(
     }
     let result: PlanResult = serde_json::from_str(&plan.result)
         .map_err(|e| ApiError::Internal(format!("plan {} result: {e}", plan.id)))?;
-    let end_us = start_us + days * DAY_US;
     let (u_min, u_max, ..) = spec.bounds();
     let mut inputs = Vec::new();
     for (row, &sid) in result.satellite_ids.iter().enumerate() {
@@ -366,15 +365,17 @@ pub(crate) async fn command_plan_for_job(
     let formation = formation_or_404(state, formation_id).await?;
     let spec = parse_spec(&formation)?;
     let plan = latest_plan(state, formation_id).await?;
-    let cp = compute(
-        state,
-        formation_id,
-        &plan,
-        start_us,
-        spec.command_plan_days,
-        "scheduler",
-    )
-    .await?;
+    // The week is the slot's; a plan made from tracking newer than the slot (after downtime, or
+    // a drift re-plan just after it) starts the commands at its epoch, on the next whole minute.
+    let end_us = start_us + spec.command_plan_days * DAY_US;
+    let start_us = start_us.max((plan.epoch_us + 59_999_999) / 60_000_000 * 60_000_000);
+    if start_us >= end_us {
+        return Err(ApiError::field(
+            "start",
+            "the latest plan's epoch is after the window's end",
+        ));
+    }
+    let cp = compute(state, formation_id, &plan, start_us, end_us, "scheduler").await?;
     Ok(state.store.create_command_plan(&cp, Some(fence)).await?)
 }
 
@@ -440,7 +441,7 @@ pub async fn create(
     if !(1..=14).contains(&days) {
         return Err(ApiError::field("days", "must be an integer in 1..14"));
     }
-    let cp = compute(&state, id, &plan, start_us, days, who).await?;
+    let cp = compute(&state, id, &plan, start_us, start_us + days * DAY_US, who).await?;
     let stored = state
         .store
         .create_command_plan(&cp, None)

@@ -114,7 +114,9 @@ pub(crate) async fn check(state: &AppState, formation_id: i64) -> Result<(), Api
                 &NewJob {
                     formation_id,
                     kind: "replan".into(),
-                    slot_us: now,
+                    // One drift re-plan per plan departed from: concurrent ingests, or a
+                    // re-plan that keeps failing, do not queue more.
+                    slot_us: plan.created_at_us,
                     reason: "drift".into(),
                     max_attempts: crate::scheduler::MAX_ATTEMPTS,
                 },

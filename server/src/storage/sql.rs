@@ -96,7 +96,7 @@ const AUDIT_COLS: &str = "id, at_us, actor, action, subject_kind, subject_id, de
 const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
-    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal) => {
+    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal, $for_update:literal) => {
         impl $store {
             fn satellite(r: &$row) -> Result<Satellite, sqlx::Error> {
                 Ok(Satellite {
@@ -586,25 +586,34 @@ macro_rules! impl_storage {
                 actor: &str,
                 now_us: i64,
             ) -> Result<StoredCommandPlan, StoreError> {
+                let current = self
+                    .get_command_plan(id)
+                    .await?
+                    .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
                 let mut tx = self.pool.begin().await?;
-                let sql = $sql(&format!(
-                    "UPDATE command_plans SET state = 'approved', approved_by = $1, approved_at_us = $2 \
-                     WHERE id = $3 AND state = 'draft' AND created_by <> $1 RETURNING {CP_COLS}"
-                ));
-                let row = sqlx::query(&sql).bind(actor).bind(now_us).bind(id).fetch_optional(&mut *tx).await?;
-                let Some(row) = row else {
+                // Approvals of one formation queue behind each other (PostgreSQL: the formation's
+                // row lock; SQLite serializes writers), and a unique index keeps one plan on board.
+                sqlx::query(&$sql(&format!("SELECT id FROM formations WHERE id = $1 {}", $for_update)))
+                    .bind(current.formation_id)
+                    .fetch_optional(&mut *tx)
+                    .await?;
+                let draft = sqlx::query(&$sql("SELECT state, created_by FROM command_plans WHERE id = $1"))
+                    .bind(id)
+                    .fetch_one(&mut *tx)
+                    .await?;
+                let (state, created_by): (String, String) = (draft.try_get("state")?, draft.try_get("created_by")?);
+                if state != "draft" {
                     tx.rollback().await?;
-                    let current = self
-                        .get_command_plan(id)
-                        .await?
-                        .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
-                    return Err(StoreError::Rejected(if current.state != "draft" {
-                        format!("command plan {id} is {}; only a draft can be approved", current.state)
-                    } else {
-                        format!("command plan {id} was created by {}; another operator must approve it", current.created_by)
-                    }));
-                };
-                let approved = Self::command_plan(&row)?;
+                    return Err(StoreError::Rejected(format!(
+                        "command plan {id} is {state}; only a draft can be approved"
+                    )));
+                }
+                if created_by == actor {
+                    tx.rollback().await?;
+                    return Err(StoreError::Rejected(format!(
+                        "command plan {id} was created by {created_by}; another operator must approve it"
+                    )));
+                }
                 let sup = $sql(
                     "UPDATE command_plans SET state = 'superseded', superseded_by = $1, superseded_at_us = $2 \
                      WHERE formation_id = $3 AND id <> $1 AND state IN ('approved', 'exported') RETURNING id",
@@ -612,9 +621,21 @@ macro_rules! impl_storage {
                 let old = sqlx::query(&sup)
                     .bind(id)
                     .bind(now_us)
-                    .bind(approved.formation_id)
+                    .bind(current.formation_id)
                     .fetch_all(&mut *tx)
                     .await?;
+                let sql = $sql(&format!(
+                    "UPDATE command_plans SET state = 'approved', approved_by = $1, approved_at_us = $2 \
+                     WHERE id = $3 AND state = 'draft' RETURNING {CP_COLS}"
+                ));
+                let row = sqlx::query(&sql)
+                    .bind(actor)
+                    .bind(now_us)
+                    .bind(id)
+                    .fetch_one(&mut *tx)
+                    .await
+                    .map_err(|e| map_write(e, "an approved command plan of this formation"))?;
+                let approved = Self::command_plan(&row)?;
                 let detail = serde_json::json!({"formation_id": approved.formation_id, "plan_id": approved.plan_id});
                 Self::audit_in(
                     &mut tx,
@@ -869,6 +890,7 @@ impl_storage!(
     sqlite_sql,
     "sqlite",
     "../migrations/sqlite",
+    "",
     ""
 );
 impl_storage!(
@@ -877,5 +899,6 @@ impl_storage!(
     pg_sql,
     "postgres",
     "../migrations/postgres",
-    "FOR UPDATE SKIP LOCKED"
+    "FOR UPDATE SKIP LOCKED",
+    "FOR UPDATE"
 );
