@@ -319,8 +319,10 @@ async fn suite(c: Client) {
         .await;
     assert_eq!(s, StatusCode::OK);
     assert!((v["draan_per_revolution_deg"].as_f64().unwrap() + 0.743).abs() < 0.005);
-    // With the paper's target (Δθ* = 720°, ±10 km): ΔΩ_f = 2·(−0.743)° and the bang-bang minimum
-    // that the paper LP settles in (1116 orbits, the planner tests), 72.4 days.
+    // With the paper's target (Δθ* = 720°, ±10 km): ΔΩ_f = 2·(−0.743)° (design.md: −1.486°), and
+    // the bang-bang minimum derived here from the answer's own k1, k3: ramp |Δa| up at the full
+    // differential rate r = |k3|(u_max − u_min) to the 10 km bound (t_r = A/r, covering
+    // |k1| r t_r²), hold it while Δθ grows at |k1| A, ramp back.
     let (s, v) = c
         .get("/api/v1/feasibility?altitude_km=440&inclination_deg=51.5&dtheta_f_deg=0&l=2&da_min_km=-10&da_max_km=10")
         .await;
@@ -329,9 +331,17 @@ async fn suite(c: Client) {
         (v["target"]["draan_f_deg"].as_f64().unwrap() + 1.486).abs() < 0.01,
         "{v}"
     );
+    let (k1, k3) = (
+        v["k1_rad_per_m_s"].as_f64().unwrap().abs(),
+        v["k3_m_per_s"].as_f64().unwrap().abs(),
+    );
+    let (rate, bound, target) = (k3 * (1.0 - 0.2), 10e3, 4.0 * std::f64::consts::PI);
+    let ramp = bound / rate;
+    assert!(k1 * rate * ramp * ramp < target, "the bound is reached");
+    let time = 2.0 * ramp + (target - k1 * rate * ramp * ramp) / (k1 * bound);
     assert!(
-        (v["target"]["orbits"].as_f64().unwrap() - 1116.0).abs() < 1.0,
-        "{v}"
+        (v["target"]["time_s"].as_f64().unwrap() - time).abs() < 1e-6 * time,
+        "{v} vs {time}"
     );
     assert_eq!(v["target"]["reaches_da_bound"], true);
     let (s, v) = c

@@ -8,14 +8,17 @@
 //! Without them each test is skipped with the reason printed, unless `DRAGFLEET_BROWSER_REQUIRED=1`
 //! (CI), where that is a failure.
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::TcpStream;
+mod common;
+
+use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use chrono::{DateTime, Datelike, Timelike, Utc};
 use serde_json::{Value, json};
+
+use common::process::ServeProcess;
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
@@ -70,113 +73,9 @@ fn browser() -> Option<Browser> {
     })
 }
 
-/// `dragfleet serve` on port 0 and a temporary SQLite file; killed when dropped.
-struct Server {
-    child: Child,
-    addr: String,
-    _dir: tempfile::TempDir,
-}
-
-impl Server {
-    fn start() -> Self {
-        let dir = tempfile::tempdir().unwrap();
-        let url = format!("sqlite://{}", dir.path().join("dragfleet.db").display());
-        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
-            .args(["serve", "--bind", "127.0.0.1:0", "--database-url", &url])
-            .env("RUST_LOG", "warn")
-            // Jobs queued from the Jobs page run within a second.
-            .env("DRAGFLEET_SCHEDULER_TICK_MS", "300")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        // "dragfleet listening on http://127.0.0.1:PORT (sqlite database)"
-        let addr = line
-            .split("http://")
-            .nth(1)
-            .and_then(|r| r.split_whitespace().next())
-            .unwrap_or_else(|| panic!("{line}"))
-            .to_owned();
-        Self {
-            child,
-            addr,
-            _dir: dir,
-        }
-    }
-
-    fn base_url(&self) -> String {
-        format!("http://{}", self.addr)
-    }
-
-    fn request(&self, method: &str, path: &str, headers: &[(&str, &str)], body: &str) -> (u16, String) {
-        let mut s = TcpStream::connect(&self.addr).unwrap();
-        let mut head = format!(
-            "{method} {path} HTTP/1.1\r\nHost: {}\r\nContent-Length: {}\r\nConnection: close\r\n",
-            self.addr,
-            body.len()
-        );
-        for (k, v) in headers {
-            head.push_str(&format!("{k}: {v}\r\n"));
-        }
-        write!(s, "{head}\r\n{body}").unwrap();
-        // A handler that ignores the body answers before reading it; closing then may reset the
-        // connection after the whole answer arrived: keep what was read.
-        let mut resp = Vec::new();
-        let mut buf = [0_u8; 16 * 1024];
-        loop {
-            match s.read(&mut buf) {
-                Ok(0) => break,
-                Ok(n) => resp.extend_from_slice(&buf[..n]),
-                Err(e) if !resp.is_empty() && e.kind() == std::io::ErrorKind::ConnectionReset => break,
-                Err(e) => panic!("{method} {path}: {e}"),
-            }
-        }
-        let resp = String::from_utf8_lossy(&resp).into_owned();
-        let status = resp.split_whitespace().nth(1).unwrap().parse().unwrap();
-        let (head, body) = resp.split_once("\r\n\r\n").unwrap_or((&resp, ""));
-        let body = if head.to_ascii_lowercase().contains("transfer-encoding: chunked") {
-            dechunk(body)
-        } else {
-            body.to_owned()
-        };
-        (status, body)
-    }
-
-    /// A JSON request that must answer `want`; the parsed body.
-    fn json(&self, method: &str, path: &str, user: Option<&str>, body: &Value, want: u16) -> Value {
-        let mut headers = vec![("Content-Type", "application/json")];
-        if let Some(u) = user {
-            headers.push(("X-Dragfleet-User", u));
-        }
-        let (s, text) = self.request(method, path, &headers, &body.to_string());
-        assert_eq!(s, want, "{method} {path}: {text}");
-        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{method} {path}: {e}: {text}"))
-    }
-}
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn dechunk(body: &str) -> String {
-    let mut out = String::new();
-    let mut rest = body;
-    while let Some((size, tail)) = rest.split_once("\r\n") {
-        let n = usize::from_str_radix(size.trim(), 16).unwrap_or(0);
-        if n == 0 || tail.len() < n {
-            break;
-        }
-        out.push_str(&tail[..n]);
-        rest = tail[n..].trim_start_matches("\r\n");
-    }
-    out
+/// The real binary on a temporary SQLite file; queued jobs run within a second.
+fn start_server() -> ServeProcess {
+    ServeProcess::start_sqlite(&[("DRAGFLEET_SCHEDULER_TICK_MS", "300")])
 }
 
 /// TLE checksum: digits summed, '-' counts 1, modulo 10.
@@ -248,7 +147,7 @@ fn week_of_tracking(now: DateTime<Utc>) -> String {
 }
 
 /// Seed the server: satellites, tracking, a formation, a plan, a draft command plan by alice.
-fn seed(server: &Server) {
+fn seed(server: &ServeProcess) {
     let cubesat = |name: &str, norad: u32| json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
     let mut ids = Vec::new();
     for (name, norad) in [("CUBE-A", 90_001), ("CUBE-B", 90_002), ("CUBE-C", 90_003)] {
@@ -302,7 +201,7 @@ fn seed(server: &Server) {
 fn run(scenario: &str) {
     let Some(b) = browser() else { return };
     let started = Instant::now();
-    let server = Server::start();
+    let server = start_server();
     seed(&server);
     let artifacts = Path::new(ROOT).join("target/browser-artifacts");
     std::fs::create_dir_all(&artifacts).unwrap();
@@ -389,23 +288,8 @@ fn header(raw_head: &str, name: &str) -> Option<String> {
 
 #[test]
 fn the_dashboard_is_served_from_the_binary_with_content_types_etags_and_a_content_security_policy() {
-    let server = Server::start();
-    let head = |path: &str, extra: &[(&str, &str)]| {
-        let mut s = TcpStream::connect(&server.addr).unwrap();
-        let mut req = format!(
-            "GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n",
-            server.addr
-        );
-        for (k, v) in extra {
-            req.push_str(&format!("{k}: {v}\r\n"));
-        }
-        write!(s, "{req}\r\n").unwrap();
-        let mut resp = Vec::new();
-        s.read_to_end(&mut resp).unwrap();
-        let text = String::from_utf8_lossy(&resp).into_owned();
-        text.split_once("\r\n\r\n")
-            .map_or(text.clone(), |(h, _)| h.to_owned())
-    };
+    let server = start_server();
+    let head = |path: &str, extra: &[(&str, &str)]| server.exchange("GET", path, extra, "").1;
     let index = head("/", &[]);
     assert!(index.starts_with("HTTP/1.1 200"), "{index}");
     assert_eq!(

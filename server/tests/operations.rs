@@ -12,7 +12,7 @@ use serde_json::{Value, json};
 
 use common::{Client, postgres_store, sqlite_store};
 use dragfleet::api::AppState;
-use dragfleet::schedule::ManualClock;
+use dragfleet::schedule::{Clock, ManualClock};
 use dragfleet::scheduler::{Scheduler, SchedulerSettings};
 use dragfleet::storage::{JobFence, Storage};
 use dragfleet::time::{iso, parse_iso_us};
@@ -236,7 +236,7 @@ async fn scheduler_suite(store: Arc<dyn Storage>) {
         )
         .await;
     assert_eq!(s, StatusCode::ACCEPTED, "{j}");
-    let now = t.clock.now_us_for_test();
+    let now = t.clock.now_us();
     let dead = t
         .state
         .store
@@ -706,15 +706,6 @@ async fn eclipse_suite(store: Arc<dyn Storage>) {
     }
     // The member flies HIGH_DRAG in nearly every eclipse of the week (the chief stays low).
     assert!(highs > 90, "{highs}");
-}
-
-trait ClockExt {
-    fn now_us_for_test(&self) -> i64;
-}
-impl ClockExt for ManualClock {
-    fn now_us_for_test(&self) -> i64 {
-        dragfleet::schedule::Clock::now_us(self)
-    }
 }
 
 macro_rules! on_both_backends {

@@ -6,71 +6,24 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::TcpStream;
-use std::process::{Child, Command, Stdio};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
 
+use common::process::ServeProcess;
 use common::{Client, postgres_database};
 use dragfleet::storage::{PostgresStore, Storage};
 
-struct Server {
-    child: Child,
-    addr: String,
-}
-
-impl Server {
-    fn start(db_url: &str) -> Self {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
-            .args(["serve", "--bind", "127.0.0.1:0", "--database-url", db_url])
-            .env("RUST_LOG", "warn")
-            .env("DRAGFLEET_CLOCK_START", "2027-01-04T02:00:30Z")
-            .env("DRAGFLEET_SCHEDULER_TICK_MS", "50")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        let addr = line
-            .split("http://")
-            .nth(1)
-            .and_then(|r| r.split_whitespace().next())
-            .unwrap_or_else(|| panic!("{line}"))
-            .to_owned();
-        Self { child, addr }
-    }
-
-    fn get(&self, path: &str) -> Value {
-        let mut s = TcpStream::connect(&self.addr).unwrap();
-        write!(
-            s,
-            "GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
-            self.addr
-        )
-        .unwrap();
-        let mut resp = String::new();
-        s.read_to_string(&mut resp).unwrap();
-        let body = resp
-            .split_once("\r\n\r\n")
-            .map(|(_, b)| b.to_owned())
-            .unwrap_or_default();
-        serde_json::from_str(&body).unwrap_or_else(|e| panic!("{e}: {resp}"))
-    }
-}
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = Command::new("kill")
-            .args(["-TERM", &self.child.id().to_string()])
-            .status();
-        let _ = self.child.wait();
-    }
+/// A serve process whose scheduling clock starts just after Monday 02:00 UTC, ticking fast.
+fn start(url: &str) -> ServeProcess {
+    ServeProcess::start(
+        url,
+        &[
+            ("DRAGFLEET_CLOCK_START", "2027-01-04T02:00:30Z"),
+            ("DRAGFLEET_SCHEDULER_TICK_MS", "50"),
+        ],
+    )
 }
 
 fn gps(norad: i64, r: f64) -> Value {
@@ -121,12 +74,12 @@ async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once
             .await;
         assert_eq!(s, axum::http::StatusCode::CREATED, "{f}");
     }
-    let (a, b) = (Server::start(&url), Server::start(&url));
+    let (a, b) = (start(&url), start(&url));
     // Each formation has two due slots: Monday's 02:00 re-plan and Monday's 00:00 command plan.
     let want = 2 * n_formations as usize;
     let t0 = Instant::now();
     let jobs = loop {
-        let jobs = a.get("/api/v1/jobs?limit=500");
+        let jobs = a.get_json("/api/v1/jobs?limit=500");
         let done = jobs
             .as_array()
             .unwrap()
@@ -140,7 +93,7 @@ async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once
     };
     // Let both keep ticking a little longer: nothing more may appear.
     std::thread::sleep(Duration::from_millis(500));
-    let jobs_b = b.get("/api/v1/jobs?limit=500");
+    let jobs_b = b.get_json("/api/v1/jobs?limit=500");
     assert_eq!(jobs_b.as_array().unwrap().len(), want, "{jobs_b}");
     let jobs = jobs.as_array().unwrap();
     assert_eq!(jobs.len(), want, "{jobs:?}");
@@ -151,11 +104,11 @@ async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once
             "{j}"
         );
     }
-    for f in a.get("/api/v1/formations").as_array().unwrap() {
+    for f in a.get_json("/api/v1/formations").as_array().unwrap() {
         let id = f["id"].as_i64().unwrap();
-        let plans = a.get(&format!("/api/v1/formations/{id}/plans"));
+        let plans = a.get_json(&format!("/api/v1/formations/{id}/plans"));
         assert_eq!(plans.as_array().unwrap().len(), 1, "formation {id}: one plan");
-        let cps = b.get(&format!("/api/v1/formations/{id}/command-plans"));
+        let cps = b.get_json(&format!("/api/v1/formations/{id}/command-plans"));
         assert_eq!(
             cps.as_array().unwrap().len(),
             1,

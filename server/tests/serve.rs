@@ -2,55 +2,27 @@
 //! One real server on port 0: `dragfleet serve` started as a process, spoken to over TCP, stopped
 //! with SIGTERM (graceful shutdown: exit status 0).
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::TcpStream;
-use std::process::{Child, Command, Stdio};
+mod common;
 
-struct Server {
-    child: Child,
-    addr: String,
-}
+use std::process::Command;
+
+use common::process::ServeProcess;
+
+/// `dragfleet serve` on `db_url`; requests with a Content-Type.
+struct Server(ServeProcess);
 
 impl Server {
     fn start(db_url: &str) -> Self {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
-            .args(["serve", "--bind", "127.0.0.1:0", "--database-url", db_url])
-            .env("RUST_LOG", "warn")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        // "dragfleet listening on http://127.0.0.1:PORT (sqlite database)"
-        let addr = line
-            .split("http://")
-            .nth(1)
-            .and_then(|r| r.split_whitespace().next())
-            .unwrap_or_else(|| panic!("{line}"))
-            .to_owned();
-        Self { child, addr }
+        Self(ServeProcess::start(db_url, &[]))
     }
 
     fn request(&self, method: &str, path: &str, content_type: &str, body: &str) -> (u16, String) {
-        let mut s = TcpStream::connect(&self.addr).unwrap();
-        write!(s, "{method} {path} HTTP/1.1\r\nHost: {}\r\nContent-Type: {content_type}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}", self.addr, body.len()).unwrap();
-        let mut resp = String::new();
-        s.read_to_string(&mut resp).unwrap();
-        let status = resp.split_whitespace().nth(1).unwrap().parse().unwrap();
-        let body = resp
-            .split_once("\r\n\r\n")
-            .map(|(_, b)| b.to_owned())
-            .unwrap_or_default();
-        (status, body)
+        self.0
+            .request(method, path, &[("Content-Type", content_type)], body)
     }
 
-    fn stop(mut self) -> std::process::ExitStatus {
-        let pid = self.child.id().to_string();
-        Command::new("kill").args(["-TERM", &pid]).status().unwrap();
-        self.child.wait().unwrap()
+    fn stop(self) -> std::process::ExitStatus {
+        self.0.stop()
     }
 }
 

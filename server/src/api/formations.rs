@@ -677,6 +677,40 @@ fn wrap(x: f64) -> f64 {
     if y > PI { y - TAU } else { y }
 }
 
+/// A member's mean state relative to the chief's at the same epoch.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Relative {
+    /// Unwrapped Δθ [rad].
+    pub dtheta_rad: f64,
+    pub dtheta_wrapped_rad: f64,
+    pub draan_rad: f64,
+    pub da_m: f64,
+    /// Spherical distance [m].
+    pub distance_m: f64,
+}
+
+impl Relative {
+    /// Member `mm` against chief `cm` (both at one epoch), k4 of the chief's orbit.
+    pub(crate) fn between(cm: &StoredMeanElements, mm: &StoredMeanElements, k4: f64) -> Self {
+        let draan = wrap(mm.raan_rad - cm.raan_rad);
+        let wrapped = wrap(mm.theta_rad - cm.theta_rad);
+        // Δθ unwrapped: since deployment ΔΩ = k4 Δθ, so the revolution count is the one that
+        // puts Δθ nearest ΔΩ / k4 (needs |ΔΩ| known to better than k4·π).
+        let dtheta = if k4.abs() > 1e-9 {
+            wrapped + TAU * ((draan / k4 - wrapped) / TAU).round()
+        } else {
+            wrapped
+        };
+        Self {
+            dtheta_rad: dtheta,
+            dtheta_wrapped_rad: wrapped,
+            draan_rad: draan,
+            da_m: mm.a_m - cm.a_m,
+            distance_m: central_angle_rad(draan, wrapped, cm.i_rad) * cm.a_m,
+        }
+    }
+}
+
 /// A member's relative state at the snapshot epoch.
 #[derive(Debug, Clone)]
 pub(crate) struct MemberSnapshot {
@@ -809,25 +843,16 @@ pub(crate) async fn snapshot(state: &AppState, id: i64) -> Result<Snapshot, ApiE
     let members = member_t
         .into_iter()
         .map(|(m, t)| {
-            let mm = at(&t);
-            let draan = wrap(mm.raan_rad - cm.raan_rad);
-            let wrapped = wrap(mm.theta_rad - cm.theta_rad);
-            // Δθ unwrapped: since deployment ΔΩ = k4 Δθ, so the revolution count is the one that
-            // puts Δθ nearest ΔΩ / k4 (needs |ΔΩ| known to better than k4·π).
-            let dtheta = if c.k4.abs() > 1e-9 {
-                wrapped + TAU * ((draan / c.k4 - wrapped) / TAU).round()
-            } else {
-                wrapped
-            };
+            let r = Relative::between(&cm, &at(&t), c.k4);
             MemberSnapshot {
                 spec: m,
                 tracking_id: t.id,
                 tracking_epoch_us: t.record.epoch_us,
-                dtheta_rad: dtheta,
-                dtheta_wrapped_rad: wrapped,
-                draan_rad: draan,
-                da_m: mm.a_m - cm.a_m,
-                distance_m: central_angle_rad(draan, wrapped, cm.i_rad) * cm.a_m,
+                dtheta_rad: r.dtheta_rad,
+                dtheta_wrapped_rad: r.dtheta_wrapped_rad,
+                draan_rad: r.draan_rad,
+                da_m: r.da_m,
+                distance_m: r.distance_m,
             }
         })
         .collect();

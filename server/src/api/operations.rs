@@ -1,17 +1,14 @@
 //! Operations views: jobs, the audit log, the fleet at a glance, and a formation's measured
 //! history.
 
-use std::f64::consts::{PI, TAU};
-
 use axum::Json;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 use serde::{Deserialize, Serialize};
 
 use flight_dynamics::constants::R_EARTH_M;
-use flight_dynamics::planner::central_angle_rad;
 
-use super::formations::{carry, coefficients, formation_or_404, parse_spec};
+use super::formations::{Relative, carry, coefficients, formation_or_404, parse_spec};
 use super::{Actor, ApiError, AppState, JsonBody, QueryParams, parse_id};
 use crate::schedule::DAY_US;
 use crate::storage::{Job, NewJob};
@@ -318,11 +315,6 @@ pub struct History {
     members: Vec<MemberHistory>,
 }
 
-fn wrap(x: f64) -> f64 {
-    let y = x.rem_euclid(TAU);
-    if y > PI { y - TAU } else { y }
-}
-
 /// `GET /api/v1/formations/{id}/history`: each member's measured relative state at each of its
 /// tracking epochs, against the chief's latest earlier tracking carried to that epoch (default:
 /// the last 30 days; at most 2000 points per member, evenly thinned).
@@ -379,20 +371,13 @@ pub async fn history(
                     (e - ref_c.record.epoch_us) as f64 * 1e-6,
                     decay,
                 );
-                let mm = t.record.mean;
-                let draan = wrap(mm.raan_rad - cm.raan_rad);
-                let wrapped = wrap(mm.theta_rad - cm.theta_rad);
-                let dtheta = if c.k4.abs() > 1e-9 {
-                    wrapped + TAU * ((draan / c.k4 - wrapped) / TAU).round()
-                } else {
-                    wrapped
-                };
+                let r = Relative::between(&cm, &t.record.mean, c.k4);
                 points.push(HistoryPoint {
                     epoch: iso(e),
-                    dtheta_deg: dtheta.to_degrees(),
-                    draan_deg: draan.to_degrees(),
-                    da_m: mm.a_m - cm.a_m,
-                    distance_km: central_angle_rad(draan, wrapped, cm.i_rad) * cm.a_m / 1e3,
+                    dtheta_deg: r.dtheta_rad.to_degrees(),
+                    draan_deg: r.draan_rad.to_degrees(),
+                    da_m: r.da_m,
+                    distance_km: r.distance_m / 1e3,
                 });
             }
         }

@@ -198,7 +198,7 @@ pub struct StoredCommandPlan {
 }
 
 /// A scheduled or queued job.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Job {
     /// Id.
     pub id: i64,

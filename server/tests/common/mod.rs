@@ -14,6 +14,8 @@ use tower::ServiceExt;
 use dragfleet::api::{AppState, app};
 use dragfleet::storage::{PostgresStore, SqliteStore, Storage};
 
+pub mod process;
+
 /// Body limit used by the test router.
 pub const BODY_LIMIT: usize = 256 * 1024;
 
