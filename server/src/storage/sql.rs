@@ -96,7 +96,7 @@ const AUDIT_COLS: &str = "id, at_us, actor, action, subject_kind, subject_id, de
 const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
-    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal, $for_update:literal) => {
+    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal, $begin_write:literal) => {
         impl $store {
             fn satellite(r: &$row) -> Result<Satellite, sqlx::Error> {
                 Ok(Satellite {
@@ -590,12 +590,14 @@ macro_rules! impl_storage {
                     .get_command_plan(id)
                     .await?
                     .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
-                let mut tx = self.pool.begin().await?;
-                // Approvals of one formation queue behind each other (PostgreSQL: the formation's
-                // row lock; SQLite serializes writers), and a unique index keeps one plan on board.
-                sqlx::query(&$sql(&format!("SELECT id FROM formations WHERE id = $1 {}", $for_update)))
+                let mut tx = self.pool.begin_with($begin_write).await?;
+                // Approvals of one formation queue behind each other: SQLite takes the write lock
+                // at BEGIN IMMEDIATE (a deferred transaction that read first would be refused as
+                // busy, not made to wait); PostgreSQL locks the formation's row. A unique index
+                // keeps one plan on board.
+                sqlx::query(&$sql("UPDATE formations SET updated_at_us = updated_at_us WHERE id = $1"))
                     .bind(current.formation_id)
-                    .fetch_optional(&mut *tx)
+                    .execute(&mut *tx)
                     .await?;
                 let draft = sqlx::query(&$sql("SELECT state, created_by FROM command_plans WHERE id = $1"))
                     .bind(id)
@@ -891,7 +893,7 @@ impl_storage!(
     "sqlite",
     "../migrations/sqlite",
     "",
-    ""
+    "BEGIN IMMEDIATE"
 );
 impl_storage!(
     PostgresStore,
@@ -900,5 +902,5 @@ impl_storage!(
     "postgres",
     "../migrations/postgres",
     "FOR UPDATE SKIP LOCKED",
-    "FOR UPDATE"
+    "BEGIN"
 );
