@@ -22,7 +22,12 @@ fn main() {
         drag: Some(DragModel {
             atmosphere: Arc::new(ExponentialAtmosphere::vallado()),
             density_scale: DensityScale::Constant(1.0),
-            epoch_mjd_tt: 60_000.0,
+            // MJD 60000 (TT) is 2023-02-25T00:00:00 TT.
+            epoch: flight_dynamics::time::Epoch::parse_in(
+                "2023-02-25T00:00:00",
+                flight_dynamics::time::TimeScale::Tt,
+            )
+            .expect("a valid epoch"),
         }),
     };
     let settings = IntegratorSettings {

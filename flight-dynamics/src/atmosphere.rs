@@ -1,5 +1,6 @@
 //! Atmospheric density models.
 
+use nalgebra::Vector3;
 use thiserror::Error;
 
 /// An atmospheric density model, as a function of altitude above the reference ellipsoid or sphere.
@@ -12,7 +13,7 @@ pub trait Atmosphere: Send + Sync + std::fmt::Debug {
     /// (Terrestrial Time). Models without local-time structure use the static profile.
     fn density_at_kg_m3(
         &self,
-        position_m: &[f64; 3],
+        position_m: &Vector3<f64>,
         altitude_m: f64,
         mjd_tt: f64,
     ) -> Result<f64, AtmosphereError> {
@@ -247,18 +248,16 @@ impl Atmosphere for HarrisPriester {
 
     fn density_at_kg_m3(
         &self,
-        position_m: &[f64; 3],
+        position_m: &Vector3<f64>,
         altitude_m: f64,
         mjd_tt: f64,
     ) -> Result<f64, AtmosphereError> {
         let (mn, mx) = Self::profiles(altitude_m)?;
         let sun = crate::sun::sun_position_m(mjd_tt);
-        let rs = (sun[0] * sun[0] + sun[1] * sun[1] + sun[2] * sun[2]).sqrt();
-        let ra = sun[1].atan2(sun[0]) + Self::LAG_RAD;
-        let dec = (sun[2] / rs).asin();
-        let apex = [dec.cos() * ra.cos(), dec.cos() * ra.sin(), dec.sin()];
-        let r = (position_m[0].powi(2) + position_m[1].powi(2) + position_m[2].powi(2)).sqrt();
-        let cos_psi = (position_m[0] * apex[0] + position_m[1] * apex[1] + position_m[2] * apex[2]) / r;
+        let ra = sun.y.atan2(sun.x) + Self::LAG_RAD;
+        let dec = (sun.z / sun.norm()).asin();
+        let apex = Vector3::new(dec.cos() * ra.cos(), dec.cos() * ra.sin(), dec.sin());
+        let cos_psi = position_m.dot(&apex) / position_m.norm();
         let c2 = (0.5 + 0.5 * cos_psi).max(0.0); // cos²(ψ/2)
         Ok(mn + (mx - mn) * c2.powf(self.exponent / 2.0))
     }
@@ -290,12 +289,14 @@ mod tests {
         // Montenbruck & Gill Table 3.8 at 400 km: 2.249 / 7.492 g/km³. At the bulge apex the
         // density is the maximum, at the antapex the minimum (cos(ψ/2) = 1, 0).
         let hp = HarrisPriester { exponent: 2.0 };
-        let mjd = crate::sun::parse_utc_mjd("2025-03-20T09:01:00Z").unwrap();
+        let mjd = crate::time::Epoch::parse("2025-03-20T09:01:00Z")
+            .unwrap()
+            .mjd_utc();
         let sun = crate::sun::sun_position_m(mjd);
         let ra = sun[1].atan2(sun[0]) + HarrisPriester::LAG_RAD;
         let r = crate::constants::R_EARTH_M + 400e3;
-        let apex = [r * ra.cos(), r * ra.sin(), 0.0];
-        let anti = [-apex[0], -apex[1], 0.0];
+        let apex = Vector3::new(r * ra.cos(), r * ra.sin(), 0.0);
+        let anti = -apex;
         let max = hp.density_at_kg_m3(&apex, 400e3, mjd).unwrap();
         let min = hp.density_at_kg_m3(&anti, 400e3, mjd).unwrap();
         assert!((max / 7.492e-12 - 1.0).abs() < 1e-3, "{max}");

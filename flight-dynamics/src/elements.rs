@@ -1,39 +1,39 @@
 //! Osculating Keplerian elements and Cartesian states.
 
+use nalgebra::{Vector3, Vector6};
 use serde::Serialize;
 use std::f64::consts::TAU;
 
 use crate::constants::MU_EARTH_M3_S2;
-use crate::forces::norm;
 
 /// An inertial Cartesian state: position [m] and velocity [m/s].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CartesianState {
     /// Position [m].
-    pub r_m: [f64; 3],
+    pub r_m: Vector3<f64>,
     /// Velocity [m/s].
-    pub v_m_s: [f64; 3],
+    pub v_m_s: Vector3<f64>,
 }
 
 impl CartesianState {
-    /// As one 6-vector.
+    /// As one 6-vector (r, v), the integrator's state.
     #[must_use]
-    pub fn to_array(&self) -> [f64; 6] {
-        [
-            self.r_m[0],
-            self.r_m[1],
-            self.r_m[2],
-            self.v_m_s[0],
-            self.v_m_s[1],
-            self.v_m_s[2],
-        ]
+    pub fn to_vector(&self) -> Vector6<f64> {
+        Vector6::new(
+            self.r_m.x,
+            self.r_m.y,
+            self.r_m.z,
+            self.v_m_s.x,
+            self.v_m_s.y,
+            self.v_m_s.z,
+        )
     }
-    /// From one 6-vector.
+    /// From one 6-vector (r, v).
     #[must_use]
-    pub fn from_array(y: &[f64; 6]) -> Self {
+    pub fn from_vector(y: &Vector6<f64>) -> Self {
         Self {
-            r_m: [y[0], y[1], y[2]],
-            v_m_s: [y[3], y[4], y[5]],
+            r_m: y.fixed_rows::<3>(0).into_owned(),
+            v_m_s: y.fixed_rows::<3>(3).into_owned(),
         }
     }
 }
@@ -69,27 +69,16 @@ impl KeplerianElements {
         let (sn, cn) = self.true_anomaly_rad.sin_cos();
         let r = p / (1.0 + self.e * cn);
         let sqrt_mu_p = (MU_EARTH_M3_S2 / p).sqrt();
-        // Perifocal frame.
-        let rp = [r * cn, r * sn, 0.0];
-        let vp = [-sqrt_mu_p * sn, sqrt_mu_p * (self.e + cn), 0.0];
         let (so, co) = self.raan_rad.sin_cos();
         let (sw, cw) = self.argp_rad.sin_cos();
         let (si, ci) = self.i_rad.sin_cos();
-        let m = [
-            [co * cw - so * sw * ci, -co * sw - so * cw * ci],
-            [so * cw + co * sw * ci, -so * sw + co * cw * ci],
-            [sw * si, cw * si],
-        ];
-        let rot = |x: [f64; 3]| {
-            [
-                m[0][0] * x[0] + m[0][1] * x[1],
-                m[1][0] * x[0] + m[1][1] * x[1],
-                m[2][0] * x[0] + m[2][1] * x[1],
-            ]
-        };
+        // Inertial directions of the perifocal x (perigee) and y axes: the first two columns of
+        // R3(−Ω) R1(−i) R3(−ω); the perifocal state has no z component, so the third is not needed.
+        let p_hat = Vector3::new(co * cw - so * sw * ci, so * cw + co * sw * ci, sw * si);
+        let q_hat = Vector3::new(-co * sw - so * cw * ci, -so * sw + co * cw * ci, cw * si);
         CartesianState {
-            r_m: rot(rp),
-            v_m_s: rot(vp),
+            r_m: p_hat * (r * cn) + q_hat * (r * sn),
+            v_m_s: p_hat * (-sqrt_mu_p * sn) + q_hat * (sqrt_mu_p * (self.e + cn)),
         }
     }
 
@@ -99,36 +88,32 @@ impl KeplerianElements {
     #[must_use]
     pub fn from_cartesian(s: &CartesianState) -> Self {
         let mu = MU_EARTH_M3_S2;
-        let (r, v) = (s.r_m, s.v_m_s);
-        let rn = norm(&r);
-        let v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        let h = cross(&r, &v);
-        let hn = norm(&h);
-        let nvec = [-h[1], h[0], 0.0];
-        let nn = norm(&nvec);
-        let rv = dot(&r, &v);
-        let evec: [f64; 3] = std::array::from_fn(|k| ((v2 - mu / rn) * r[k] - rv * v[k]) / mu);
-        let e = norm(&evec);
+        let (r, v) = (&s.r_m, &s.v_m_s);
+        let rn = r.norm();
+        let v2 = v.norm_squared();
+        let h = r.cross(v);
+        let hn = h.norm();
+        let nvec = Vector3::new(-h.y, h.x, 0.0);
+        let nn = nvec.norm();
+        let rv = r.dot(v);
+        let evec = (r * (v2 - mu / rn) - v * rv) / mu;
+        let e = evec.norm();
         let a_m = 1.0 / (2.0 / rn - v2 / mu);
-        let i_rad = (h[2] / hn).clamp(-1.0, 1.0).acos();
+        let i_rad = (h.z / hn).clamp(-1.0, 1.0).acos();
         let raan_rad = if nn > 1e-12 * hn {
-            nvec[1].atan2(nvec[0]).rem_euclid(TAU)
+            nvec.y.atan2(nvec.x).rem_euclid(TAU)
         } else {
             0.0
         };
         // Argument of latitude from the node line (or x axis) to r, measured in the orbit plane.
-        let node_dir = if nn > 1e-12 * hn {
-            [nvec[0] / nn, nvec[1] / nn, 0.0]
-        } else {
-            [1.0, 0.0, 0.0]
-        };
-        let hhat = [h[0] / hn, h[1] / hn, h[2] / hn];
-        let arg_of = |x: &[f64; 3]| {
-            let c = dot(&node_dir, x);
-            let sn = dot(&cross(&node_dir, x), &hhat);
+        let node_dir = if nn > 1e-12 * hn { nvec / nn } else { Vector3::x() };
+        let hhat = h / hn;
+        let arg_of = |x: &Vector3<f64>| {
+            let c = node_dir.dot(x);
+            let sn = node_dir.cross(x).dot(&hhat);
             sn.atan2(c).rem_euclid(TAU)
         };
-        let u = arg_of(&r);
+        let u = arg_of(r);
         let (argp_rad, true_anomaly_rad) = if e > 1e-11 {
             let w = arg_of(&evec);
             (w, (u - w).rem_euclid(TAU))
@@ -144,18 +129,6 @@ impl KeplerianElements {
             true_anomaly_rad,
         }
     }
-}
-
-fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Mean anomaly from true anomaly (elliptic orbits).
@@ -181,7 +154,7 @@ mod tests {
             true_anomaly_rad: 0.0,
         };
         let s = el.to_cartesian();
-        assert!((norm(&s.v_m_s) - (MU_EARTH_M3_S2 / 7.0e6).sqrt()).abs() < 1e-9);
-        assert!((s.r_m[0] - 7.0e6).abs() < 1e-6);
+        assert!((s.v_m_s.norm() - (MU_EARTH_M3_S2 / 7.0e6).sqrt()).abs() < 1e-9);
+        assert!((s.r_m.x - 7.0e6).abs() < 1e-6);
     }
 }

@@ -22,6 +22,32 @@ pub fn nearest_l(k4: f64, dtheta_f_rad: f64, draan_wanted_rad: f64) -> Option<i6
     (l.abs() < 9.0e15).then_some(l as i64)
 }
 
+/// The lowest mean altitude a formation can end at [m]: every satellite decays at least at u_min
+/// for the whole horizon (the linear model's k3 u_min per orbit), and a member may sit |Δa_min|
+/// below the chief.
+#[must_use]
+pub fn lowest_end_altitude_m(
+    c: &LinearCoefficients,
+    start_altitude_m: f64,
+    u_min: f64,
+    horizon_orbits: f64,
+    da_min_m: f64,
+) -> f64 {
+    start_altitude_m - c.decay_per_orbit_full_drag_m().abs() * u_min * horizon_orbits - da_min_m.abs()
+}
+
+/// The longest horizon [orbits] whose [`lowest_end_altitude_m`] stays at or above `floor_m`.
+#[must_use]
+pub fn longest_horizon_above(
+    c: &LinearCoefficients,
+    start_altitude_m: f64,
+    u_min: f64,
+    da_min_m: f64,
+    floor_m: f64,
+) -> f64 {
+    ((start_altitude_m - da_min_m.abs() - floor_m) / (c.decay_per_orbit_full_drag_m().abs() * u_min)).floor()
+}
+
 /// The bang-bang minimum-time maneuver of one pair in the continuous linear dynamics: descend (or
 /// climb) at the full differential drag, hold at the Δa bound if it is reached, and come back.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -4,6 +4,7 @@
 //! controlled by the difference from the embedded 7th-order one. The integrator never steps past
 //! the requested end time, so callers stop it exactly at attitude switches and output times.
 
+use nalgebra::SVector;
 use thiserror::Error;
 
 /// Nodes c_i of RKF7(8).
@@ -194,6 +195,9 @@ const B7: [f64; 13] = [
 /// State dimension: Cartesian position and velocity.
 pub const DIM: usize = 6;
 
+/// The integrated state (position then velocity).
+pub type State = SVector<f64, DIM>;
+
 /// Integrator tolerances and step limits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IntegratorSettings {
@@ -273,20 +277,14 @@ impl Rkf78 {
     }
 
     /// Integrate y' = f(t, y) from `t0` to `t1` (forward or backward), in place.
-    pub fn integrate<F>(
-        &mut self,
-        f: &mut F,
-        t0: f64,
-        t1: f64,
-        y: &mut [f64; DIM],
-    ) -> Result<(), IntegratorError>
+    pub fn integrate<F>(&mut self, f: &mut F, t0: f64, t1: f64, y: &mut State) -> Result<(), IntegratorError>
     where
-        F: FnMut(f64, &[f64; DIM]) -> [f64; DIM],
+        F: FnMut(f64, &State) -> State,
     {
         let dir = if t1 >= t0 { 1.0 } else { -1.0 };
         let mut t = t0;
         let mut h = self.step_s.abs().min(self.settings.max_step_s);
-        let mut k = [[0.0; DIM]; 13];
+        let mut k = [State::zeros(); 13];
         while (t1 - t) * dir > 0.0 {
             let remaining = (t1 - t).abs();
             let last = h >= remaining;
@@ -296,30 +294,27 @@ impl Rkf78 {
                 for (j, kj) in k.iter().enumerate().take(i) {
                     let a = A[i][j];
                     if a != 0.0 {
-                        for d in 0..DIM {
-                            yi[d] += hs * a * kj[d];
-                        }
+                        yi += kj * (hs * a);
                     }
                 }
                 k[i] = f(t + C[i] * hs, &yi);
             }
-            let mut y8 = *y;
+            let mut s8 = State::zeros();
+            let mut s7 = State::zeros();
+            for (ki, (b8, b7)) in k.iter().zip(B8.iter().zip(&B7)) {
+                s8 += ki * *b8;
+                s7 += ki * *b7;
+            }
+            let y8 = *y + s8 * hs;
             let mut err: f64 = 0.0;
             for d in 0..DIM {
-                let mut s8 = 0.0;
-                let mut s7 = 0.0;
-                for i in 0..13 {
-                    s8 += B8[i] * k[i][d];
-                    s7 += B7[i] * k[i][d];
-                }
-                y8[d] += hs * s8;
                 let scale_abs = if d < 3 {
                     self.settings.abs_tol_m
                 } else {
                     self.settings.abs_tol_m * 1e-3
                 };
                 let sc = scale_abs + self.settings.rel_tol * y[d].abs().max(y8[d].abs());
-                err = err.max((hs * (s8 - s7)).abs() / sc);
+                err = err.max((hs * (s8[d] - s7[d])).abs() / sc);
             }
             if !err.is_finite() || y8.iter().any(|v| !v.is_finite()) {
                 return Err(IntegratorError::NonFinite { t_s: t });
@@ -385,8 +380,8 @@ mod tests {
             max_step_s: 1.0,
         })
         .unwrap();
-        let mut y = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let mut f = |_t: f64, y: &[f64; DIM]| [y[3], 0.0, 0.0, -y[0], 0.0, 0.0];
+        let mut y = State::new(1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let mut f = |_t: f64, y: &State| State::new(y[3], 0.0, 0.0, -y[0], 0.0, 0.0);
         let t1 = 20.0 * std::f64::consts::PI;
         rk.integrate(&mut f, 0.0, t1, &mut y).unwrap();
         assert!((y[0] - t1.cos()).abs() < 1e-9, "{}", y[0]);

@@ -7,10 +7,14 @@
 //!
 //! Units are SI throughout (m, s, rad, kg); degrees and kilometres appear only in the
 //! `*_deg` / `*_km` convenience accessors meant for the edges of the program.
+//!
+//! Vectors and rotations are [nalgebra]'s fixed-size types (`Vector3<f64>` positions and
+//! velocities, `Rotation3<f64>` frame rotations); [`Vector3`] is re-exported so callers can build
+//! a [`elements::CartesianState`] without depending on nalgebra themselves.
 
 pub mod atmosphere;
-pub mod commands;
 pub mod constants;
+pub mod eclipse;
 pub mod elements;
 pub mod feasibility;
 pub mod forces;
@@ -18,13 +22,18 @@ pub mod frames;
 pub mod integrator;
 pub mod mean_dynamics;
 pub mod mean_elements;
+pub mod mean_track;
 pub mod planner;
 pub mod propagator;
+pub mod relative;
 pub mod simulation;
 pub mod spacecraft;
 pub mod sun;
+pub mod time;
+pub mod timeline;
 
 pub use atmosphere::{Atmosphere, AtmosphereError, ExponentialAtmosphere};
 pub use feasibility::{MinimumManeuver, delta_raan_limit_rad, minimum_maneuver, nearest_l};
 pub use mean_dynamics::{LinearCoefficients, ReferenceOrbit};
+pub use nalgebra::Vector3;
 pub use spacecraft::{Spacecraft, SpacecraftError};

@@ -40,6 +40,28 @@ pub enum OrbitError {
     },
 }
 
+impl OrbitError {
+    /// The offending input, as the scenario and the API name it.
+    #[must_use]
+    pub fn field(&self) -> &'static str {
+        match self {
+            Self::Altitude { .. } => "altitude_km",
+            Self::Inclination { .. } => "inclination_deg",
+        }
+    }
+
+    /// What is wrong with it, without the field's name.
+    #[must_use]
+    pub fn reason(&self) -> String {
+        match self {
+            Self::Altitude { altitude_km } => format!("must be a positive finite number, got {altitude_km}"),
+            Self::Inclination { inclination_deg } => {
+                format!("must be within [0, 180], got {inclination_deg}")
+            }
+        }
+    }
+}
+
 impl ReferenceOrbit {
     /// A reference orbit from the altitude above the equatorial radius and the inclination.
     pub fn from_altitude(altitude_m: f64, inclination_rad: f64) -> Result<Self, OrbitError> {

@@ -10,7 +10,7 @@
 //! elements from different sources agree. Linear (secular) trends average to their value at t0
 //! because the samples are symmetric about t0.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
 use crate::constants::MU_EARTH_M3_S2;
@@ -20,7 +20,7 @@ use crate::integrator::IntegratorSettings;
 use crate::propagator::{AttitudeMode, ForceModel, PropagationError, Propagator};
 
 /// Mean elements at an epoch.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MeanElements {
     /// Mean semi-major axis [m].
     pub a_m: f64,

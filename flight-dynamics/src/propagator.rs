@@ -3,16 +3,16 @@
 
 use std::sync::Arc;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::atmosphere::{Atmosphere, AtmosphereError};
 use crate::elements::CartesianState;
 use crate::forces::{ZonalGravity, drag_acceleration};
-use crate::integrator::{IntegratorError, IntegratorSettings, Rkf78};
+use crate::integrator::{IntegratorError, IntegratorSettings, Rkf78, State};
 
 /// The two attitude configurations of a drag-modulating satellite.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "SCREAMING_SNAKE_CASE")]
 pub enum AttitudeMode {
     /// High-drag attitude (area A_high).
@@ -62,8 +62,8 @@ pub struct DragModel {
     pub atmosphere: Arc<dyn Atmosphere>,
     /// Density scale factor (true / model).
     pub density_scale: DensityScale,
-    /// Epoch of t = 0 as a Modified Julian Date in TT (for the Sun, in local-time models).
-    pub epoch_mjd_tt: f64,
+    /// The instant of t = 0 (for the Sun, in local-time models).
+    pub epoch: crate::time::Epoch,
 }
 
 /// The force model: gravity and, optionally, drag.
@@ -137,12 +137,13 @@ impl Propagator {
             AttitudeMode::HighDrag => self.area_per_mass_m2_kg.0,
             AttitudeMode::LowDrag => self.area_per_mass_m2_kg.1,
         };
-        let mut y = state.to_array();
+        let mut y = state.to_vector();
         let forces = &self.forces;
         let mut failure: Option<AtmosphereError> = None;
-        let mut rhs = |t: f64, y: &[f64; 6]| {
-            let r = [y[0], y[1], y[2]];
-            let v = [y[3], y[4], y[5]];
+        // The Sun's argument (local-time density models): TT of t = 0, once.
+        let epoch_mjd_tt = forces.drag.as_ref().map_or(0.0, |d| d.epoch.mjd_tt());
+        let mut rhs = |t: f64, y: &State| {
+            let CartesianState { r_m: r, v_m_s: v } = CartesianState::from_vector(y);
             let mut a = forces.gravity.acceleration(&r);
             if let Some(d) = &forces.drag {
                 match drag_acceleration(
@@ -151,27 +152,23 @@ impl Propagator {
                     bc,
                     &r,
                     &v,
-                    d.epoch_mjd_tt + t / 86_400.0,
+                    epoch_mjd_tt + t / 86_400.0,
                 ) {
-                    Ok(ad) => {
-                        for k in 0..3 {
-                            a[k] += ad[k];
-                        }
-                    }
+                    Ok(ad) => a += ad,
                     Err(e) => {
                         failure.get_or_insert(e);
-                        return [f64::NAN; 6];
+                        return State::repeat(f64::NAN);
                     }
                 }
             }
-            [v[0], v[1], v[2], a[0], a[1], a[2]]
+            State::new(v.x, v.y, v.z, a.x, a.y, a.z)
         };
         let res = self.integrator.integrate(&mut rhs, t0_s, t1_s, &mut y);
         if let Some(e) = failure {
             return Err(e.into());
         }
         res?;
-        Ok(CartesianState::from_array(&y))
+        Ok(CartesianState::from_vector(&y))
     }
 
     /// Propagate from `t0_s` to `t1_s` through a piecewise-constant attitude: `switches` are

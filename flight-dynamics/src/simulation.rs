@@ -87,8 +87,8 @@ pub struct SimulationConfig {
     pub time_grid: TimeGrid,
     /// Atmosphere of the truth and of the controller's model.
     pub atmosphere: Arc<dyn Atmosphere>,
-    /// Deployment epoch, Modified Julian Date (UTC).
-    pub epoch_mjd_utc: f64,
+    /// Deployment epoch.
+    pub epoch: crate::time::Epoch,
     /// True density / model density.
     pub density_scale: DensityScale,
     /// Noise on the measured states.
@@ -246,7 +246,7 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
         drag: Some(DragModel {
             atmosphere: cfg.atmosphere.clone(),
             density_scale: cfg.density_scale,
-            epoch_mjd_tt: cfg.epoch_mjd_utc + crate::sun::TT_MINUS_UTC_S / 86_400.0,
+            epoch: cfg.epoch,
         }),
     };
     let mut props: Vec<Propagator> = (0..n)

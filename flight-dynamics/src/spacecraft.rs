@@ -34,6 +34,28 @@ pub enum SpacecraftError {
     },
 }
 
+impl SpacecraftError {
+    /// The offending input (`mass_kg`, `drag_coefficient`, `area_high_m2`, `u_min`).
+    #[must_use]
+    pub fn field(&self) -> &'static str {
+        match self {
+            Self::NotPositive { field, .. } => field,
+            Self::ControlLimits { .. } => "u_min",
+        }
+    }
+
+    /// What is wrong with it, without the field's name.
+    #[must_use]
+    pub fn reason(&self) -> String {
+        match self {
+            Self::NotPositive { value, .. } => format!("must be a positive finite number, got {value}"),
+            Self::ControlLimits { u_min, u_max } => {
+                format!("must satisfy 0 < u_min < u_max, got u_min = {u_min}, u_max = {u_max}")
+            }
+        }
+    }
+}
+
 fn positive(field: &'static str, value: f64) -> Result<f64, SpacecraftError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)

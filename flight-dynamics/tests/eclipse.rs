@@ -11,16 +11,13 @@
 
 use std::f64::consts::TAU;
 
-use flight_dynamics::commands::{
-    anti_solar_argument_of_latitude, beta_angle_rad, circular_position_m, cylindrical_eclipse_fraction,
-    in_cylindrical_shadow, shadow_intervals,
+use flight_dynamics::eclipse::{
+    anti_solar_argument_of_latitude, beta_angle_rad, cylindrical_eclipse_fraction, in_cylindrical_shadow,
+    shadow_intervals,
 };
-use flight_dynamics::sun::{TT_MINUS_UTC_S, parse_utc_mjd, sun_position_m};
-
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0] / n, v[1] / n, v[2] / n]
-}
+use flight_dynamics::mean_track::circular_position_m;
+use flight_dynamics::sun::sun_direction;
+use flight_dynamics::time::Epoch;
 
 #[test]
 fn val_cylindrical_eclipses_match_orekit_eclipse_detector() {
@@ -36,14 +33,14 @@ fn val_cylindrical_eclipses_match_orekit_eclipse_detector() {
     let mut compared = 0;
     for case in doc["cases"].as_array().unwrap() {
         let name = case["name"].as_str().unwrap();
-        let mjd0_tt = parse_utc_mjd(case["epoch_utc"].as_str().unwrap()).unwrap() + TT_MINUS_UTC_S / 86_400.0;
+        let epoch = Epoch::parse(case["epoch_utc"].as_str().unwrap()).unwrap();
         let a = r_e + case["altitude_m"].as_f64().unwrap();
         let i = case["inclination_deg"].as_f64().unwrap().to_radians();
         let raan = case["raan_deg"].as_f64().unwrap().to_radians();
         let u0 = case["u0_deg"].as_f64().unwrap().to_radians();
         let span = case["span_s"].as_f64().unwrap();
         let n = (mu / a.powi(3)).sqrt();
-        let sun = |t: f64| unit(sun_position_m(mjd0_tt + t / 86_400.0));
+        let sun = |t: f64| sun_direction(&epoch.plus_seconds(t));
         let pos = |t: f64| circular_position_m(a, i, raan, u0 + n * t);
         let ours = shadow_intervals(&mut |t| in_cylindrical_shadow(&pos(t), &sun(t)), 0.0, span, 20.0);
         let refs = case["eclipses"].as_array().unwrap();

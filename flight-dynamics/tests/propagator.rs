@@ -6,11 +6,11 @@ use std::sync::Arc;
 
 use flight_dynamics::constants::{J2, MU_EARTH_M3_S2, OMEGA_EARTH_RAD_S, R_EARTH_M};
 use flight_dynamics::elements::{CartesianState, KeplerianElements};
-use flight_dynamics::forces::{WGS84_FLATTENING, ZonalGravity, norm};
+use flight_dynamics::forces::{WGS84_FLATTENING, ZonalGravity};
 use flight_dynamics::integrator::IntegratorSettings;
 use flight_dynamics::mean_elements::{AveragingSettings, mean_elements};
 use flight_dynamics::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, Propagator};
-use flight_dynamics::{Atmosphere, ExponentialAtmosphere, Spacecraft};
+use flight_dynamics::{Atmosphere, ExponentialAtmosphere, Spacecraft, Vector3};
 
 fn tight() -> IntegratorSettings {
     IntegratorSettings {
@@ -44,8 +44,8 @@ fn val_zonal_field_conserves_energy_and_polar_angular_momentum_over_ten_days() {
     let g = ZonalGravity::j2_to_j6();
     let mut prop = zonal(g);
     let s0 = orbit(440.0, 0.005, 51.5, 30.0, 40.0, 10.0);
-    let energy = |s: &CartesianState| 0.5 * norm(&s.v_m_s).powi(2) - g.potential(&s.r_m);
-    let hz = |s: &CartesianState| s.r_m[0] * s.v_m_s[1] - s.r_m[1] * s.v_m_s[0];
+    let energy = |s: &CartesianState| 0.5 * s.v_m_s.norm().powi(2) - g.potential(&s.r_m);
+    let hz = |s: &CartesianState| s.r_m.x * s.v_m_s.y - s.r_m.y * s.v_m_s.x;
     let (e0, h0) = (energy(&s0), hz(&s0));
     let mut s = s0;
     let day = 86_400.0;
@@ -115,7 +115,12 @@ fn val_drag_decay_of_mean_a_matches_the_gauss_equation() {
             drag: Some(DragModel {
                 atmosphere: atm.clone(),
                 density_scale: DensityScale::Constant(1.0),
-                epoch_mjd_tt: 60_000.0,
+                // MJD 60000 (TT) is 2023-02-25T00:00:00 TT.
+                epoch: flight_dynamics::time::Epoch::parse_in(
+                    "2023-02-25T00:00:00",
+                    flight_dynamics::time::TimeScale::Tt,
+                )
+                .unwrap(),
             }),
         };
         let mut prop = Propagator::new(forces, IntegratorSettings::default(), b, b * sc.u_min()).unwrap();
@@ -126,19 +131,15 @@ fn val_drag_decay_of_mean_a_matches_the_gauss_equation() {
         let steps = (t1 / dt) as usize;
         for k in 0..steps {
             let (r, v) = (s.r_m, s.v_m_s);
-            let vr = [
-                v[0] + OMEGA_EARTH_RAD_S * r[1],
-                v[1] - OMEGA_EARTH_RAD_S * r[0],
-                v[2],
-            ];
-            let vn = norm(&v);
-            let lat_s2 = (r[2] / norm(&r)).powi(2);
-            let h = norm(&r) - R_EARTH_M * (1.0 - WGS84_FLATTENING * lat_s2);
+            let vr = v - Vector3::new(0.0, 0.0, OMEGA_EARTH_RAD_S).cross(&r);
+            let vn = v.norm();
+            let lat_s2 = (r.z / r.norm()).powi(2);
+            let h = r.norm() - R_EARTH_M * (1.0 - WGS84_FLATTENING * lat_s2);
             let rho = atm.density_kg_m3(h).unwrap();
-            let along = (vr[0] * v[0] + vr[1] * v[1] + vr[2] * v[2]) / vn;
+            let along = vr.dot(&v) / vn;
             // Trapezoid weights on the sampled day.
             let w = if k == 0 { 0.5 } else { 1.0 };
-            d_sum += w * 0.5 * rho * b * norm(&vr) * along;
+            d_sum += w * 0.5 * rho * b * vr.norm() * along;
             s = prop
                 .propagate_constant(&s, k as f64 * dt, (k + 1) as f64 * dt, AttitudeMode::HighDrag)
                 .unwrap();
@@ -187,7 +188,12 @@ fn val_attitude_switches_are_flown_at_their_exact_times() {
         drag: Some(DragModel {
             atmosphere: atm,
             density_scale: DensityScale::Constant(1.0),
-            epoch_mjd_tt: 60_000.0,
+            // MJD 60000 (TT) is 2023-02-25T00:00:00 TT.
+            epoch: flight_dynamics::time::Epoch::parse_in(
+                "2023-02-25T00:00:00",
+                flight_dynamics::time::TimeScale::Tt,
+            )
+            .unwrap(),
         }),
     };
     let mut prop = Propagator::new(forces, tight(), b, 0.2 * b).unwrap();
@@ -211,7 +217,7 @@ fn val_attitude_switches_are_flown_at_their_exact_times() {
     let all_high = prop
         .propagate_constant(&s0, 0.0, 11_000.0, AttitudeMode::HighDrag)
         .unwrap();
-    let diff = |a: &CartesianState, b: &CartesianState| norm(&std::array::from_fn(|k| a.r_m[k] - b.r_m[k]));
+    let diff = |a: &CartesianState, b: &CartesianState| (a.r_m - b.r_m).norm();
     assert!(diff(&sched, &two) < 1e-3, "{}", diff(&sched, &two));
     // And the switch matters: low drag for 8000 s leaves the satellite ahead of an all-high one.
     assert!(diff(&sched, &all_high) > 1.0);
@@ -238,8 +244,8 @@ fn val_matches_brahe_over_one_day_with_the_same_zonal_field() {
         let rows = reference(name);
         let mut prop = zonal(ZonalGravity::j2_to_j6());
         let mut s = CartesianState {
-            r_m: [rows[0][1], rows[0][2], rows[0][3]],
-            v_m_s: [rows[0][4], rows[0][5], rows[0][6]],
+            r_m: Vector3::new(rows[0][1], rows[0][2], rows[0][3]),
+            v_m_s: Vector3::new(rows[0][4], rows[0][5], rows[0][6]),
         };
         let mut t = 0.0;
         let mut worst: f64 = 0.0;
@@ -248,7 +254,7 @@ fn val_matches_brahe_over_one_day_with_the_same_zonal_field() {
                 .propagate_constant(&s, t, row[0], AttitudeMode::LowDrag)
                 .unwrap();
             t = row[0];
-            let d = norm(&[s.r_m[0] - row[1], s.r_m[1] - row[2], s.r_m[2] - row[3]]);
+            let d = (s.r_m - Vector3::new(row[1], row[2], row[3])).norm();
             worst = worst.max(d);
         }
         assert!(worst < 1.0, "{name}: {worst} m");
@@ -301,8 +307,8 @@ fn val_mean_elements_agree_with_basilisk_brouwer_lyddane() {
                 .map(|x| x.as_f64().unwrap())
                 .collect();
             let state = CartesianState {
-                r_m: [s[0], s[1], s[2]],
-                v_m_s: [s[3], s[4], s[5]],
+                r_m: Vector3::new(s[0], s[1], s[2]),
+                v_m_s: Vector3::new(s[3], s[4], s[5]),
             };
             let m = mean_elements(&state, &avg).unwrap();
             let g = |k: &str| ep[k].as_f64().unwrap();

@@ -12,8 +12,9 @@ use axum::http::Request;
 use http_body_util::BodyExt;
 use tower::ServiceExt;
 
-use dragfleet::api::{AppState, app};
+use dragfleet::api::app;
 use dragfleet::ingest::tle::checksum;
+use dragfleet::ops::Context;
 use dragfleet::storage::{PostgresStore, SqliteStore, Storage};
 
 fn line_with_checksum(body: &str) -> String {
@@ -36,7 +37,7 @@ fn batch(run: usize, n: usize) -> String {
 
 async fn run(name: &str, store: Arc<dyn Storage>, runs: usize) {
     store.migrate().await.unwrap();
-    let router = app(AppState::new(store), 64 * 1024 * 1024);
+    let router = app(Context::new(store), 64 * 1024 * 1024);
     let sat = r#"{"name":"ISS","norad_id":25544,"mass_kg":420000,"drag_coefficient":2.2,"area_high_m2":2000,"area_low_m2":1000}"#;
     let req = Request::post("/api/v1/satellites")
         .header("content-type", "application/json")

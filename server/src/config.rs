@@ -5,8 +5,10 @@ use serde::Deserialize;
 use std::net::SocketAddr;
 use std::path::Path;
 
+use crate::model::Epoch;
+
 /// Service configuration.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Config {
     /// Listen address.
     pub bind: SocketAddr,
@@ -20,9 +22,9 @@ pub struct Config {
     pub scheduler_tick_ms: u64,
     /// Lease of a running job [s].
     pub job_lease_s: u64,
-    /// Start the scheduling clock at this UTC instant [µs] and run it from there (drills and
-    /// end-to-end tests); the system clock when unset.
-    pub clock_start_us: Option<i64>,
+    /// Start the service clock at this instant and run it from there (drills and end-to-end
+    /// tests); the system clock when unset.
+    pub clock_start: Option<Epoch>,
 }
 
 impl Default for Config {
@@ -34,7 +36,7 @@ impl Default for Config {
             scheduler: true,
             scheduler_tick_ms: 15_000,
             job_lease_s: 300,
-            clock_start_us: None,
+            clock_start: None,
         }
     }
 }
@@ -85,8 +87,7 @@ impl Config {
                 c.job_lease_s = v;
             }
             if let Some(v) = f.clock_start {
-                c.clock_start_us =
-                    Some(crate::time::parse_iso_us(&v).map_err(|e| format!("clock_start: {e}"))?);
+                c.clock_start = Some(Epoch::parse(&v).map_err(|e| format!("clock_start: {e}"))?);
             }
         }
         if let Some(b) = env("DRAGFLEET_BIND") {
@@ -118,8 +119,7 @@ impl Config {
                 .map_err(|_| format!("DRAGFLEET_JOB_LEASE_S: not a number of seconds: {v:?}"))?;
         }
         if let Some(v) = env("DRAGFLEET_CLOCK_START") {
-            c.clock_start_us =
-                Some(crate::time::parse_iso_us(&v).map_err(|e| format!("DRAGFLEET_CLOCK_START: {e}"))?);
+            c.clock_start = Some(Epoch::parse(&v).map_err(|e| format!("DRAGFLEET_CLOCK_START: {e}"))?);
         }
         if c.scheduler_tick_ms == 0 || c.job_lease_s == 0 {
             return Err("scheduler_tick_ms and job_lease_s must be positive".into());

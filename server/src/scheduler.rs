@@ -7,17 +7,20 @@
 //! runs to a stored result exactly once. A worker that dies leaves its lease to expire, and the
 //! job runs again (up to its attempts).
 //!
-//! Nothing here sleeps on the clock it reads: tests drive `tick` with a manual clock.
+//! Nothing here sleeps on the clock it reads: tests drive `tick` with a manual clock. Slots, job
+//! rows and formations are all on the service clock, so a drill clock started in the past or the
+//! future schedules on itself.
+//!
+//! A new kind of job is a `model::job::JobKind` variant, its cadence (if scheduled) in
+//! `enqueue_due`, and its operation in `run_next`'s dispatch; the job's result is stored by the
+//! operation under the job's fence.
 
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::api::AppState;
-use crate::api::formations::parse_spec;
-use crate::storage::{Job, JobFence, JobOutcome, NewJob, StoreError};
-
-/// Attempts a job gets.
-pub const MAX_ATTEMPTS: i64 = 3;
+use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobReason, MAX_ATTEMPTS, NewJob};
+use crate::ops::{Clock, Context, SystemClock, command_plans, plans};
+use crate::storage::StoreError;
 
 /// How the scheduler runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,7 +55,7 @@ pub struct TickReport {
 /// One worker.
 #[derive(Debug, Clone)]
 pub struct Scheduler {
-    state: AppState,
+    ctx: Context,
     owner: String,
     settings: SchedulerSettings,
 }
@@ -60,9 +63,9 @@ pub struct Scheduler {
 impl Scheduler {
     /// A worker named `owner` (unique per process).
     #[must_use]
-    pub fn new(state: AppState, owner: impl Into<String>, settings: SchedulerSettings) -> Self {
+    pub fn new(ctx: Context, owner: impl Into<String>, settings: SchedulerSettings) -> Self {
         Self {
-            state,
+            ctx,
             owner: owner.into(),
             settings,
         }
@@ -75,7 +78,7 @@ impl Scheduler {
         format!(
             "{host}-{}-{}",
             std::process::id(),
-            crate::time::now_us() % 1_000_000
+            SystemClock.now().unix_us() % 1_000_000
         )
     }
 
@@ -88,32 +91,26 @@ impl Scheduler {
     /// Enqueue every formation's latest due slot of each cadence (slots before the formation
     /// existed are not run; a service that was down runs the latest missed slot once).
     pub async fn enqueue_due(&self) -> Result<usize, StoreError> {
-        let now = self.state.clock.now_us();
+        let now = self.ctx.now();
         let mut n = 0;
-        for f in self.state.store.list_formations().await? {
-            let spec = match parse_spec(&f) {
-                Ok(s) => s,
-                Err(e) => {
-                    tracing::error!(formation = f.id, ?e, "unreadable formation spec; not scheduled");
-                    continue;
-                }
-            };
+        for f in self.ctx.store.list_formations().await? {
             for (kind, cadence) in [
-                ("replan", spec.replan_cadence()),
-                ("command_plan", spec.command_cadence()),
+                (JobKind::Replan, f.spec.replan_cadence()),
+                (JobKind::CommandPlan, f.spec.command_cadence()),
             ] {
-                let slot = cadence.latest(now);
-                if slot < f.created_at_us {
+                let slot = cadence.latest(&now);
+                // Slots before the formation existed are not run.
+                if slot < f.created_at {
                     continue;
                 }
                 let job = NewJob {
                     formation_id: f.id,
-                    kind: kind.into(),
-                    slot_us: slot,
-                    reason: "schedule".into(),
+                    kind,
+                    slot,
+                    reason: JobReason::Schedule,
                     max_attempts: MAX_ATTEMPTS,
                 };
-                if self.state.store.enqueue_job(&job, now).await?.is_some() {
+                if self.ctx.store.enqueue_job(&job, now).await?.is_some() {
                     n += 1;
                 }
             }
@@ -123,8 +120,8 @@ impl Scheduler {
 
     /// Claim and run one job, if one is runnable.
     pub async fn run_next(&self) -> Result<Option<Job>, StoreError> {
-        let store = &self.state.store;
-        let now = self.state.clock.now_us();
+        let store = &self.ctx.store;
+        let now = self.ctx.now();
         let expired = store.expire_jobs(now).await?;
         if expired > 0 {
             tracing::warn!(
@@ -132,8 +129,10 @@ impl Scheduler {
                 "jobs failed: their worker's lease expired with no attempts left"
             );
         }
-        let lease_us = (self.settings.lease_s * 1e6) as i64;
-        let Some(job) = store.claim_job(&self.owner, now, lease_us).await? else {
+        let Some(job) = store
+            .claim_job(&self.owner, now, now.plus_seconds(self.settings.lease_s))
+            .await?
+        else {
             return Ok(None);
         };
         let fence = JobFence {
@@ -142,24 +141,16 @@ impl Scheduler {
         };
         tracing::info!(job = job.id, kind = %job.kind, formation = job.formation_id, attempt = job.attempts, "job started");
         let heartbeat = AbortOnDrop(self.heartbeat(fence.clone()));
-        let result = match job.kind.as_str() {
-            "replan" => crate::api::plans::plan_for_job(&self.state, job.formation_id, &fence)
+        let result = match job.kind {
+            JobKind::Replan => plans::plan_for_job(&self.ctx, job.formation_id, &fence)
                 .await
                 .map(|p| p.is_some()),
-            "command_plan" => crate::api::command_plans::command_plan_for_job(
-                &self.state,
-                job.formation_id,
-                job.slot_us,
-                &fence,
-            )
-            .await
-            .map(|p| p.is_some()),
-            other => Err(crate::api::ApiError::Internal(format!(
-                "unknown job kind {other}"
-            ))),
+            JobKind::CommandPlan => command_plans::for_job(&self.ctx, job.formation_id, job.slot, &fence)
+                .await
+                .map(|p| p.is_some()),
         };
         drop(heartbeat);
-        let now = self.state.clock.now_us();
+        let now = self.ctx.now();
         match result {
             Ok(true) => tracing::info!(job = job.id, "job succeeded"),
             Ok(false) => tracing::warn!(
@@ -167,12 +158,12 @@ impl Scheduler {
                 "job lost its lease before it finished; its result was discarded"
             ),
             Err(e) => {
-                let error = e.public_message();
+                let error = e.operator_message();
                 let outcome = if job.attempts < job.max_attempts {
                     let backoff = self.settings.retry_backoff_s * 2f64.powi(job.attempts as i32 - 1);
                     JobOutcome::Retry {
                         error: error.clone(),
-                        run_after_us: now + (backoff * 1e6) as i64,
+                        run_after: now.plus_seconds(backoff).round_to_us(),
                     }
                 } else {
                     JobOutcome::Failed { error: error.clone() }
@@ -186,15 +177,15 @@ impl Scheduler {
 
     /// Renew the lease every third of it while a job runs.
     fn heartbeat(&self, fence: JobFence) -> tokio::task::JoinHandle<()> {
-        let state = self.state.clone();
+        let ctx = self.ctx.clone();
         let lease_s = self.settings.lease_s;
         tokio::spawn(async move {
             let mut every = tokio::time::interval(Duration::from_secs_f64((lease_s / 3.0).max(0.1)));
             every.tick().await;
             loop {
                 every.tick().await;
-                let until = state.clock.now_us() + (lease_s * 1e6) as i64;
-                match state.store.renew_lease(&fence, until).await {
+                let until = ctx.now().plus_seconds(lease_s);
+                match ctx.store.renew_lease(&fence, until).await {
                     Ok(true) => {}
                     Ok(false) => return,
                     Err(e) => tracing::warn!(%e, "lease renewal failed"),

@@ -1,13 +1,42 @@
-//! `dragfleet serve`: open and migrate the store, serve the API, stop gracefully on SIGTERM or
-//! Ctrl-C.
+//! The service assembled: open and migrate the store, serve the HTTP API and the dashboard, run
+//! the scheduler, stop gracefully on SIGTERM or Ctrl-C. The one place that wires `api`,
+//! `scheduler` and `ops` together (`cli` calls it for `serve`).
 
-use crate::api::{AppState, app};
-use crate::cli::CliError;
+use std::sync::Arc;
+
+use thiserror::Error;
+
+use crate::api::app;
 use crate::config::Config;
+use crate::ops::{Context, OffsetClock};
 use crate::scheduler::{Scheduler, SchedulerSettings};
+use crate::storage::Storage;
+
+/// Why the service could not start or stopped with an error.
+#[derive(Debug, Error)]
+pub enum ServeError {
+    /// The database could not be opened or migrated.
+    #[error("{0}")]
+    Database(String),
+    /// The listener failed.
+    #[error("{0}")]
+    Io(String),
+}
+
+/// Open and migrate the store a URL names; messages keep credentials out.
+pub async fn open_store(url: &str) -> Result<Arc<dyn Storage>, ServeError> {
+    let store = crate::storage::open(url)
+        .await
+        .map_err(|e| ServeError::Database(format!("{}: {e}", redact(url))))?;
+    store
+        .migrate()
+        .await
+        .map_err(|e| ServeError::Database(e.to_string()))?;
+    Ok(store)
+}
 
 /// Serve until a shutdown signal.
-pub async fn run(config: Config) -> Result<(), CliError> {
+pub async fn run(config: Config) -> Result<(), ServeError> {
     let _ = tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
         .with_env_filter(
@@ -15,36 +44,26 @@ pub async fn run(config: Config) -> Result<(), CliError> {
                 .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,sqlx=warn")),
         )
         .try_init();
-    let store = crate::storage::open(&config.database_url)
-        .await
-        .map_err(|e| CliError::new("database", format!("{}: {e}", redact(&config.database_url))))?;
-    store
-        .migrate()
-        .await
-        .map_err(|e| CliError::new("database", e.to_string()))?;
+    let store = open_store(&config.database_url).await?;
     let listener = tokio::net::TcpListener::bind(config.bind)
         .await
-        .map_err(|e| CliError::new("io_error", format!("cannot listen on {}: {e}", config.bind)))?;
-    let addr = listener
-        .local_addr()
-        .map_err(|e| CliError::new("io_error", e.to_string()))?;
+        .map_err(|e| ServeError::Io(format!("cannot listen on {}: {e}", config.bind)))?;
+    let addr = listener.local_addr().map_err(|e| ServeError::Io(e.to_string()))?;
     // The first line a supervisor (or a test) reads: where to connect.
     println!(
         "dragfleet listening on http://{addr} ({} database)",
         store.backend()
     );
     tracing::info!(%addr, backend = store.backend(), "serving");
-    let mut state = AppState::new(store);
-    if let Some(start) = config.clock_start_us {
-        tracing::warn!(start = %crate::time::iso(start), "scheduling clock offset from the system clock");
-        state = state.with_clock(std::sync::Arc::new(crate::schedule::OffsetClock::starting_at(
-            start,
-        )));
+    let mut ctx = Context::new(store);
+    if let Some(start) = config.clock_start {
+        tracing::warn!(%start, "service clock offset from the system clock");
+        ctx = ctx.with_clock(Arc::new(OffsetClock::starting_at(&start)));
     }
     let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
     let scheduler = config.scheduler.then(|| {
-        let s = std::sync::Arc::new(Scheduler::new(
-            state.clone(),
+        let s = Arc::new(Scheduler::new(
+            ctx.clone(),
             Scheduler::unique_owner(),
             SchedulerSettings {
                 tick_s: config.scheduler_tick_ms as f64 / 1e3,
@@ -55,11 +74,11 @@ pub async fn run(config: Config) -> Result<(), CliError> {
         tracing::info!(owner = s.owner(), "scheduler running");
         tokio::spawn(s.run(stop_rx))
     });
-    let router = app(state, config.max_body_bytes);
+    let router = app(ctx, config.max_body_bytes);
     axum::serve(listener, router)
         .with_graceful_shutdown(shutdown())
         .await
-        .map_err(|e| CliError::new("io_error", e.to_string()))?;
+        .map_err(|e| ServeError::Io(e.to_string()))?;
     let _ = stop_tx.send(true);
     if let Some(task) = scheduler {
         // A job in flight finishes (or its lease expires and another worker runs it).

@@ -4,9 +4,9 @@
 //! then `node tests/browser/dashboard.mjs BASE_URL ARTIFACT_DIR SCENARIO` drives Debian's chromium
 //! with playwright-core. Screenshots land in `target/browser-artifacts/`.
 //!
-//! Needs `/usr/bin/chromium` (or `DRAGFLEET_CHROMIUM`), `node`, and `npm ci` in `tests/browser`.
-//! Without them each test is skipped with the reason printed, unless `DRAGFLEET_BROWSER_REQUIRED=1`
-//! (CI), where that is a failure.
+//! The scenarios need `/usr/bin/chromium` (or `DRAGFLEET_CHROMIUM`), `node`, and `npm ci` in
+//! `tests/browser`: they are ignored unless `DRAGFLEET_TEST_BROWSER=1` was set when the tests were
+//! built (CI sets it), and then a missing browser fails them.
 
 mod common;
 
@@ -29,7 +29,7 @@ struct Browser {
     chromium: PathBuf,
 }
 
-fn browser() -> Option<Browser> {
+fn browser() -> Browser {
     let chromium =
         PathBuf::from(std::env::var("DRAGFLEET_CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into()));
     let node = std::env::var("DRAGFLEET_NODE")
@@ -43,34 +43,22 @@ fn browser() -> Option<Browser> {
             })
         });
     let dir = Path::new(ROOT).join("tests/browser");
-    let reason = if !chromium.is_file() {
-        Some(format!(
-            "{} not found (apt-get install -y chromium)",
-            chromium.display()
-        ))
-    } else if node.is_none() {
-        Some("node not found on PATH".to_owned())
-    } else if !dir.join("node_modules/playwright-core/package.json").is_file() {
-        Some(format!(
-            "{}/node_modules has no playwright-core (run npm ci there)",
-            dir.display()
-        ))
-    } else {
-        None
-    };
-    if let Some(reason) = reason {
-        assert!(
-            std::env::var("DRAGFLEET_BROWSER_REQUIRED").as_deref() != Ok("1"),
-            "DRAGFLEET_BROWSER_REQUIRED=1 but the browser test cannot run: {reason}"
-        );
-        eprintln!("skipping the browser test: {reason}");
-        return None;
-    }
-    Some(Browser {
-        node: node.unwrap(),
+    assert!(
+        chromium.is_file(),
+        "{} not found (apt-get install -y chromium)",
+        chromium.display()
+    );
+    let node = node.expect("node not found on PATH");
+    assert!(
+        dir.join("node_modules/playwright-core/package.json").is_file(),
+        "{}/node_modules has no playwright-core (run npm ci there)",
+        dir.display()
+    );
+    Browser {
+        node,
         script: dir.join("dashboard.mjs"),
         chromium,
-    })
+    }
 }
 
 /// The real binary on a temporary SQLite file; queued jobs run within a second.
@@ -199,7 +187,7 @@ fn seed(server: &ServeProcess) {
 
 /// Start a seeded server and run one scenario of the browser script against it.
 fn run(scenario: &str) {
-    let Some(b) = browser() else { return };
+    let b = browser();
     let started = Instant::now();
     let server = start_server();
     seed(&server);
@@ -254,26 +242,46 @@ fn run(scenario: &str) {
 }
 
 #[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn every_page_loads_without_console_errors_and_is_saved_as_a_screenshot() {
     run("pages");
 }
 
 #[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn a_tle_uploaded_through_the_form_is_counted_in_the_report() {
     run("upload");
 }
 
 #[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn a_command_plan_is_approved_by_a_second_operator_and_exported_through_the_buttons() {
     run("approve");
 }
 
 #[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn a_re_plan_queued_on_the_jobs_page_runs_and_its_outcome_is_listed() {
     run("jobs");
 }
 
 #[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn api_errors_reach_the_operator_in_words() {
     run("errors");
 }

@@ -89,10 +89,10 @@ fn the_same_element_set_in_every_format_gives_the_same_state() {
     ] {
         // Epoch 08264.51782528 = 2008-09-20T12:25:40.104192Z to the TLE's 1e-8 day (0.9 ms).
         assert!(
-            (r.epoch_us - tle.epoch_us).abs() < 1_000,
+            (r.epoch.unix_us() - tle.epoch.unix_us()).abs() < 1_000,
             "{what}: epoch {} vs {}",
-            r.epoch_us,
-            tle.epoch_us
+            r.epoch,
+            tle.epoch
         );
         for k in 0..3 {
             // Same SGP4 elements → the same state to the epoch rounding (< 1 cm at 7.7 km/s × 1 ms).

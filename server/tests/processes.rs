@@ -1,8 +1,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 //! Two `dragfleet serve` processes on one PostgreSQL database, both running the scheduler with
 //! their clock started just after Monday 02:00 UTC: every (formation, kind, slot) job runs exactly
-//! once, to exactly one stored plan and one command plan per formation. (Skipped with the reason
-//! printed where DRAGFLEET_TEST_POSTGRES_URL is unset.)
+//! once, to exactly one stored plan and one command plan per formation. (Ignored unless
+//! DRAGFLEET_TEST_POSTGRES_URL is set.)
 
 mod common;
 
@@ -13,6 +13,7 @@ use serde_json::{Value, json};
 
 use common::process::ServeProcess;
 use common::{Client, postgres_database};
+use dragfleet::ops::Context;
 use dragfleet::storage::{PostgresStore, Storage};
 
 /// A serve process whose scheduling clock starts just after Monday 02:00 UTC, ticking fast.
@@ -34,15 +35,17 @@ fn gps(norad: i64, r: f64) -> Value {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+#[cfg_attr(
+    not(dragfleet_postgres),
+    ignore = "needs PostgreSQL: set DRAGFLEET_TEST_POSTGRES_URL when building the tests"
+)]
 async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once() {
-    let Some((url, _guard)) = postgres_database().await else {
-        return;
-    };
+    let (url, _guard) = postgres_database().await;
     let store = PostgresStore::connect(&url).await.unwrap();
     store.migrate().await.unwrap();
     let store: Arc<dyn Storage> = Arc::new(store);
     // Three pairs, seeded through the API before either process starts.
-    let c = Client::new(store.clone());
+    let c = Client::new(&Context::new(store.clone()));
     let r0 = 6_378_137.0 + 440e3;
     let n_formations = 3;
     for k in 0..n_formations {

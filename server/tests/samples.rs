@@ -7,7 +7,8 @@
 use serde_json::Value;
 
 use dragfleet::ingest::{self, ParsedRecord};
-use dragfleet::time::parse_iso_us;
+use dragfleet::model::Epoch;
+use flight_dynamics::Vector3;
 
 fn data(name: &str) -> String {
     std::fs::read_to_string(format!(
@@ -21,11 +22,11 @@ fn reference() -> Value {
     serde_json::from_str(&data("reference.json")).unwrap()
 }
 
-fn vec3(v: &Value) -> [f64; 3] {
-    std::array::from_fn(|k| v[k].as_f64().unwrap())
+fn vec3(v: &Value) -> Vector3<f64> {
+    Vector3::from_fn(|k, _| v[k].as_f64().unwrap())
 }
 
-fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+fn dist(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
@@ -45,20 +46,20 @@ fn val_tle_states_at_epoch_match_python_sgp4() {
     assert_eq!(recs.len(), refs.len());
     for (r, x) in recs.iter().zip(&refs) {
         assert_eq!(r.catalog, x["norad_cat_id"].as_i64());
-        let epoch = parse_iso_us(x["epoch_utc"].as_str().unwrap()).unwrap();
+        let epoch = Epoch::parse(x["epoch_utc"].as_str().unwrap()).unwrap();
 
         let dr = dist(&r.state.r_m, &vec3(&x["teme_at_epoch"]["position_m"]));
         let dv = dist(&r.state.v_m_s, &vec3(&x["teme_at_epoch"]["velocity_m_s"]));
         eprintln!(
             "{}: Δr {dr:.4} m, Δv {dv:.2e} m/s, Δepoch {} µs",
             r.catalog.unwrap(),
-            r.epoch_us - epoch
+            r.epoch.unix_us() - epoch.unix_us()
         );
         assert!(
-            (r.epoch_us - epoch).abs() <= 2,
+            (r.epoch.unix_us() - epoch.unix_us()).abs() <= 2,
             "{}: epoch {} vs {}",
             r.catalog.unwrap(),
-            r.epoch_us,
+            r.epoch,
             epoch
         );
         assert!(
@@ -135,15 +136,15 @@ fn val_oem_states_are_read_in_si_and_rotated_to_teme_within_nutation() {
     assert_eq!(recs.len() as u64, x["n_states"].as_u64().unwrap());
     let first = &recs[0];
     let r_file = vec3(&x["first_state"]["position_m"]);
-    let norm = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let norm = |v: &Vector3<f64>| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     assert!((norm(&first.state.r_m) - norm(&r_file)).abs() < 1e-3);
     assert_eq!(
-        first.epoch_us,
-        parse_iso_us(x["first_state"]["epoch_utc"].as_str().unwrap()).unwrap()
+        first.epoch,
+        Epoch::parse(x["first_state"]["epoch_utc"].as_str().unwrap()).unwrap()
     );
     let tles = ok(ingest::tle::parse_tle_text(&data("sample.tle")));
     let iss = tles.iter().find(|t| t.catalog == Some(25544)).unwrap();
-    assert!((iss.epoch_us - first.epoch_us).abs() <= 2);
+    assert!((iss.epoch.unix_us() - first.epoch.unix_us()).abs() <= 2);
     let d = dist(&first.state.r_m, &iss.state.r_m);
     assert!(d < 1_000.0, "GCRF→TEME vs SGP4's TEME: {d} m");
 }

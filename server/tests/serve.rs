@@ -80,6 +80,16 @@ fn a_real_server_on_port_0_serves_ingests_and_stops_gracefully_on_sigterm() {
         "{plan}"
     );
 
+    // A formation that does not exist: a sentence, the kind cron matches on, a non-zero exit.
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["replan", "--formation", "99", "--database-url", &url])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let e: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(e["status"], "replan_failed", "{e}");
+    assert_eq!(e["error"], "formation 99 does not exist", "{e}");
+
     // The data survived the restart, and `migrate` on a migrated database is a no-op.
     let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
         .args(["migrate", "--database-url", &url])
@@ -107,4 +117,77 @@ fn a_bad_bind_address_is_named() {
         .output()
         .unwrap();
     assert!(String::from_utf8_lossy(&out.stderr).contains("DRAGFLEET_BIND"));
+}
+
+#[test]
+fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
+    // DRAGFLEET_CLOCK_START=2020-01-01T00:00:00Z and GPS tracking of 2019-12-31T00:00:00Z: rows
+    // are created in 2020 and every view says the tracking is a day old (plus the test's seconds).
+    let server = ServeProcess::start_sqlite(&[("DRAGFLEET_CLOCK_START", "2020-01-01T00:00:00Z")]);
+    let json = |s: &str| -> serde_json::Value { serde_json::from_str(s).unwrap() };
+    let (r, v) = (
+        6_378_137.0_f64 + 440e3,
+        (3.986_004_418e14_f64 / (6_378_137.0 + 440e3)).sqrt(),
+    );
+    let mut ids = Vec::new();
+    for (name, norad) in [("a", 70001), ("b", 70002)] {
+        let body = format!(
+            r#"{{"name":"{name}","norad_id":{norad},"mass_kg":1.5,"drag_coefficient":2.2,"area_high_m2":0.075,"area_low_m2":0.015}}"#
+        );
+        let (s, text) = server.request(
+            "POST",
+            "/api/v1/satellites",
+            &[("Content-Type", "application/json")],
+            &body,
+        );
+        assert_eq!(s, 201, "{text}");
+        let sat = json(&text);
+        assert!(
+            sat["created_at"].as_str().unwrap().starts_with("2020-01-01T00:0"),
+            "{sat}"
+        );
+        ids.push(sat["id"].as_i64().unwrap());
+    }
+    let i = 51.5_f64.to_radians();
+    let state = |norad: i64, dr: f64| {
+        format!(
+            r#"{{"norad_id":{norad},"epoch":"2019-12-31T00:00:00Z","frame":"GCRF","position_m":[{},0,0],"velocity_m_s":[0,{},{}]}}"#,
+            r - dr,
+            v * i.cos(),
+            v * i.sin()
+        )
+    };
+    let body = format!("[{},{}]", state(70001, 0.0), state(70002, 100.0));
+    let (s, text) = server.request(
+        "POST",
+        "/api/v1/tracking?format=gps",
+        &[("Content-Type", "application/json")],
+        &body,
+    );
+    assert_eq!(s, 200, "{text}");
+    let f = format!(
+        r#"{{"name":"pair","chief_id":{},"members":[{{"satellite_id":{},"l":1}}],"da_min_km":-10,"da_max_km":10,"horizon_orbits":1000}}"#,
+        ids[0], ids[1]
+    );
+    let (s, text) = server.request(
+        "POST",
+        "/api/v1/formations",
+        &[("Content-Type", "application/json")],
+        &f,
+    );
+    assert_eq!(s, 201, "{text}");
+    let fid = json(&text)["id"].as_i64().unwrap();
+    let day_old = |age: f64| (86_400.0..86_400.0 + 120.0).contains(&age);
+    let st = server.get_json(&format!("/api/v1/formations/{fid}/state"));
+    assert!(day_old(st["oldest_tracking_age_s"].as_f64().unwrap()), "{st}");
+    for e in server.get_json("/api/v1/fleet").as_array().unwrap() {
+        assert!(day_old(e["tracking_age_s"].as_f64().unwrap()), "{e}");
+    }
+    let f = server.get_json(&format!("/api/v1/formations/{fid}"));
+    assert!(
+        f["created_at"].as_str().unwrap().starts_with("2020-01-01T00:0"),
+        "{f}"
+    );
+    // The next nightly re-plan is the service clock's: 2020-01-01T02:00Z.
+    assert_eq!(f["schedule"]["next_replan"], "2020-01-01T02:00:00.000000Z", "{f}");
 }

@@ -72,12 +72,6 @@ async function checkLabels(page) {
   assert(!unlabelled.length, `controls without a label: ${unlabelled.join(', ')}`);
 }
 
-/** The page found every API it uses (it says so in a note otherwise). */
-async function missingApis(page) {
-  const notes = await page.locator('main .note[role="note"]').allTextContents();
-  assert(!notes.length, `the page reports missing APIs: ${notes.join(' | ')}`);
-}
-
 async function noErrorBoxes(page) {
   const errors = await page.locator('main .error').allTextContents();
   assert(!errors.length, `the page shows errors: ${errors.join(' | ')}`);
@@ -121,7 +115,6 @@ const scenarios = {
       log(`page ${p.name}: "${title}"`);
       await noErrorBoxes(page);
       await checkLabels(page);
-      await missingApis(page);
       for (const [sel, n] of Object.entries(p.min)) {
         const count = await page.locator(`main ${sel}`).count();
         assert(count >= n, `${p.name}: at least ${n} × ${sel}, found ${count}`);

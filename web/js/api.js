@@ -14,11 +14,6 @@ export class ApiError extends Error {
     this.type = problem.type || null;
     this.path = path;
   }
-
-  /** The server does not serve this route at all (an older server, or an API not yet deployed). */
-  get missingRoute() {
-    return (this.status === 404 && /no such route/i.test(this.detail)) || this.status === 405;
-  }
 }
 
 /** What the server accepts in X-Dragfleet-User (names it uses itself are reserved). */
@@ -115,14 +110,4 @@ export async function api(path, options = {}) {
   if (resp.status === 204) return null;
   const ct = resp.headers.get('content-type') || '';
   return ct.includes('json') ? resp.json() : resp.text();
-}
-
-/** GET that answers null when the route does not exist on this server (optional APIs). */
-export async function optional(path, options) {
-  try {
-    return await api(path, options);
-  } catch (e) {
-    if (e instanceof ApiError && e.missingRoute) return null;
-    throw e;
-  }
 }

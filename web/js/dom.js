@@ -107,17 +107,6 @@ export function errorBox(err, context) {
   );
 }
 
-/** A note for an API this server does not offer yet. */
-export function missingApi(what, route) {
-  return h(
-    'p',
-    { class: 'note', role: 'note' },
-    `${what} is not available: this server does not serve `,
-    h('code', {}, route),
-    ' yet.'
-  );
-}
-
 /** A busy button: disables it while the promise runs. */
 export async function busy(button, fn) {
   const label = button.textContent;

@@ -46,6 +46,20 @@ export function signed(v, digits = 2, unit = '') {
   return v > 0 ? `+${t}` : t;
 }
 
+/**
+ * The decay rate of mean altitude: the server's `decay_rate_m_per_day` (GET /api/v1/fleet), the
+ * only definition the dashboard shows. Every page labels, explains and formats it with these.
+ */
+export const DECAY_RATE = {
+  label: 'Decay rate',
+  definition: 'the change of mean altitude per day over the last three days of tracking (negative: decaying)',
+};
+
+/** A decay rate [m/day] as shown everywhere: "-190.4 m/day". */
+export function decayRate(mPerDay) {
+  return signed(mPerDay, 1, 'm/day');
+}
+
 /** A duration in words: "3 d 4 h", "45 min", "12 s". */
 export function duration(seconds) {
   if (seconds === null || seconds === undefined || !Number.isFinite(seconds)) return '—';

@@ -1,43 +1,24 @@
-// The dashboard shell: hash routes (#/fleet, #/formation?id=1, ...), the operator's name, errors in
-// words instead of a blank page.
+// The dashboard shell: shows the page of the hash route (routes.js), the operator's name, errors in
+// words instead of a blank page. It imports the pages; nothing imports it.
 
 import { api, operator, operatorProblem, setOperator } from './api.js';
 import { disposeCharts } from './charts.js';
 import { errorBox, h, replace } from './dom.js';
+import { ROUTES, currentRoute } from './routes.js';
 
+/** Each page's module, loaded when first shown (the only place that imports pages). */
 const PAGES = {
-  fleet: { title: 'Fleet', load: () => import('./pages/fleet.js') },
-  formation: { title: 'Formation', load: () => import('./pages/formation.js') },
-  plan: { title: 'Plan', load: () => import('./pages/plan.js') },
-  tracking: { title: 'Tracking upload', load: () => import('./pages/tracking.js') },
-  jobs: { title: 'Jobs', load: () => import('./pages/jobs.js') },
-  feasibility: { title: 'Feasibility explorer', load: () => import('./pages/feasibility.js') },
+  fleet: () => import('./pages/fleet.js'),
+  formation: () => import('./pages/formation.js'),
+  plan: () => import('./pages/plan.js'),
+  tracking: () => import('./pages/tracking.js'),
+  jobs: () => import('./pages/jobs.js'),
+  feasibility: () => import('./pages/feasibility.js'),
 };
 
 const main = document.getElementById('main');
 const banner = document.getElementById('banner');
 let generation = 0;
-
-/** The current route: {page, params}. */
-export function currentRoute() {
-  const hash = location.hash.replace(/^#\/?/, '');
-  const [name, query = ''] = hash.split('?');
-  const page = PAGES[name] ? name : 'fleet';
-  return { page, params: Object.fromEntries(new URLSearchParams(query)) };
-}
-
-/** Link to a page with parameters. */
-export function href(page, params = {}) {
-  const q = new URLSearchParams(Object.entries(params).filter(([, v]) => v !== undefined && v !== null && v !== ''));
-  const s = q.toString();
-  return `#/${page}${s ? `?${s}` : ''}`;
-}
-
-/** Update the current page's parameters in the address bar without re-rendering. */
-export function setParams(params) {
-  const { page } = currentRoute();
-  history.replaceState(null, '', href(page, params));
-}
 
 function showBanner(err) {
   replace(banner, errorBox(err, 'Unexpected error'), h('button', { type: 'button', onclick: () => (banner.hidden = true) }, 'Dismiss'));
@@ -47,20 +28,20 @@ function showBanner(err) {
 async function render() {
   const gen = ++generation;
   const { page, params } = currentRoute();
-  const def = PAGES[page];
-  document.title = `${def.title} · dragfleet`;
+  const title = ROUTES[page];
+  document.title = `${title} · dragfleet`;
   for (const a of document.querySelectorAll('nav a[data-page]')) {
     if (a.dataset.page === page) a.setAttribute('aria-current', 'page');
     else a.removeAttribute('aria-current');
   }
   disposeCharts();
-  const heading = h('h1', { tabindex: '-1' }, def.title);
+  const heading = h('h1', { tabindex: '-1' }, title);
   const body = h('div', { class: 'page-body' }, h('p', { class: 'loading', role: 'status' }, 'Loading…'));
   replace(main, heading, body);
   main.dataset.page = page;
   main.dataset.ready = 'false';
   try {
-    const mod = await def.load();
+    const mod = await PAGES[page]();
     if (gen !== generation) return;
     replace(body);
     await mod.render(body, params, { heading });
@@ -68,7 +49,7 @@ async function render() {
     if (gen !== generation) return;
     console.warn('page failed', e);
     body.append(
-      errorBox(e, `The ${def.title} page could not be shown`),
+      errorBox(e, `The ${title} page could not be shown`),
       h('button', { type: 'button', onclick: () => render() }, 'Try again')
     );
   } finally {

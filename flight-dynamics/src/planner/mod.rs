@@ -628,6 +628,33 @@ pub fn step_coefficients(c: &LinearCoefficients, orbits: f64) -> (f64, f64, f64)
     )
 }
 
+impl Plan {
+    /// ΔΩ of each member at each node [rad], from its initial ΔΩ. ΔΩ follows from Δa through k2
+    /// with the same zero-order hold the LP uses for Δθ: over a step of h seconds,
+    /// ΔΩ_{k+1} = ΔΩ_k + k2 h Δa_k + ½ k2 k3 h² (u_p − u_1)_k.
+    #[must_use]
+    pub fn predicted_draan_rad(&self, c: &LinearCoefficients, initial_draan_rad: &[f64]) -> Vec<Vec<f64>> {
+        let (k2, k3) = (c.k2_rad_per_m_s, c.k3_m_per_s);
+        self.da_m
+            .iter()
+            .zip(initial_draan_rad)
+            .enumerate()
+            .map(|(j, (da, &om0))| {
+                let mut om = om0;
+                let mut out = Vec::with_capacity(da.len());
+                out.push(om);
+                for (k, da_k) in da.iter().take(da.len().saturating_sub(1)).enumerate() {
+                    let h = (self.node_orbits[k + 1] - self.node_orbits[k]) * self.period_s;
+                    let du = self.u[j + 1][k] - self.u[0][k];
+                    om += k2 * h * da_k + 0.5 * k2 * k3 * h * h * du;
+                    out.push(om);
+                }
+                out
+            })
+            .collect()
+    }
+}
+
 /// Where each variable of the canonical LP lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Layout {

@@ -2,6 +2,7 @@
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -90,11 +91,11 @@ fn status_name(s: SolverStatus) -> String {
 }
 
 /// Unit vector of a circular orbit's position at argument of latitude θ, node Ω, inclination i.
-fn position_unit(raan: f64, theta: f64, inc: f64) -> [f64; 3] {
+fn position_unit(raan: f64, theta: f64, inc: f64) -> Vector3<f64> {
     let (so, co) = raan.sin_cos();
     let (st, ct) = theta.sin_cos();
     let (si, ci) = inc.sin_cos();
-    [co * ct - so * st * ci, so * ct + co * st * ci, st * si]
+    Vector3::new(co * ct - so * st * ci, so * ct + co * st * ci, st * si)
 }
 
 /// Central angle [rad] between the chief at its ascending node (Ω = 0, θ = 0) and a member at
@@ -103,13 +104,9 @@ fn position_unit(raan: f64, theta: f64, inc: f64) -> [f64; 3] {
 pub fn central_angle_rad(draan_rad: f64, dtheta_rad: f64, inclination_rad: f64) -> f64 {
     let a = position_unit(0.0, 0.0, inclination_rad);
     let b = position_unit(draan_rad, dtheta_rad, inclination_rad);
-    let cross = [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ];
-    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    (cross[0].hypot(cross[1]).hypot(cross[2])).atan2(dot)
+    let cross = a.cross(&b);
+    // hypot, not norm(): keeps, to the last bit, the angles (and distances) reported before nalgebra.
+    (cross.x.hypot(cross.y).hypot(cross.z)).atan2(a.dot(&b))
 }
 
 pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {

@@ -15,13 +15,69 @@ pub mod tle;
 use serde::Serialize;
 use serde_json::Value;
 
+use flight_dynamics::Vector3;
 use flight_dynamics::elements::CartesianState;
 use flight_dynamics::frames::{itrf_to_teme, j2000_to_teme};
-use flight_dynamics::mean_elements::{AveragingSettings, mean_elements};
-use flight_dynamics::sun::TT_MINUS_UTC_S;
+use flight_dynamics::mean_elements::{AveragingSettings, MeanElements, mean_elements};
 
-use crate::storage::StoredMeanElements;
-use crate::time::{mjd_utc, parse_iso_us};
+use crate::model::Epoch;
+use crate::model::satellite::catalog_number;
+use crate::model::tracking::RecordFormat;
+
+/// The formats a tracking upload comes in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BodyFormat {
+    /// TLE / 3LE text.
+    Tle,
+    /// CCSDS OMM in JSON (CelesTrak's numbers or Space-Track's strings).
+    OmmJson,
+    /// CCSDS OMM in KVN.
+    OmmKvn,
+    /// CCSDS OMM in XML.
+    OmmXml,
+    /// CCSDS OEM 2.0 in KVN.
+    Oem,
+    /// dragfleet's GPS state-vector JSON.
+    Gps,
+}
+
+crate::model::named_enum!(BodyFormat {
+    Tle => "tle",
+    OmmJson => "omm",
+    OmmKvn => "omm-kvn",
+    OmmXml => "omm-xml",
+    Oem => "oem",
+    Gps => "gps",
+});
+
+impl BodyFormat {
+    /// A format by the name an upload gives it (`?format=`), aliases included.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name.to_ascii_lowercase().as_str() {
+            "tle" | "3le" => Some(Self::Tle),
+            "omm" | "omm-json" => Some(Self::OmmJson),
+            "omm-kvn" => Some(Self::OmmKvn),
+            "omm-xml" => Some(Self::OmmXml),
+            "oem" | "oem-kvn" => Some(Self::Oem),
+            "gps" | "gps-json" => Some(Self::Gps),
+            _ => None,
+        }
+    }
+
+    /// Every record of `text` in this format, each parsed or rejected on its own.
+    #[must_use]
+    pub fn parse(self, text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
+        match self {
+            Self::Tle => tle::parse_tle_text(text),
+            Self::OmmJson => parse_omm_json(text),
+            Self::OmmKvn => parse_omm_kvn(text),
+            Self::OmmXml => parse_omm_xml(text),
+            Self::Oem => oem::parse_oem_kvn(text),
+            Self::Gps => parse_gps_json(text),
+        }
+    }
+}
 
 /// Where and why a record was rejected.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -41,16 +97,16 @@ pub struct RecordError {
 /// A parsed record before storage.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParsedRecord {
-    /// Format name.
-    pub format: &'static str,
+    /// What kind of record it is.
+    pub format: RecordFormat,
     /// The record verbatim.
     pub raw: String,
     /// Catalog number, if the record carries one.
     pub catalog: Option<i64>,
     /// Object name, if the record carries one.
     pub name: Option<String>,
-    /// Epoch [µs since the Unix epoch, UTC].
-    pub epoch_us: i64,
+    /// Epoch.
+    pub epoch: Epoch,
     /// Frame of the original data.
     pub frame: String,
     /// Osculating state at the epoch in TEME of the epoch.
@@ -59,19 +115,14 @@ pub struct ParsedRecord {
     pub line: usize,
 }
 
-fn tt(mjd_utc: f64) -> f64 {
-    mjd_utc + TT_MINUS_UTC_S / 86_400.0
-}
-
-/// A state given in `frame` at `epoch_us` → TEME of the epoch (≈ mean equator and equinox of
-/// date): the frame whose z axis is the Earth's spin axis, in which the zonal field the mean
-/// elements are averaged in is axisymmetric, and the frame of TLE/OMM.
-pub fn to_teme(frame: &str, s: &CartesianState, epoch_us: i64) -> Result<CartesianState, String> {
-    let mjd = mjd_utc(epoch_us);
+/// A state given in `frame` at `epoch` → TEME of the epoch (≈ mean equator and equinox of date):
+/// the frame whose z axis is the Earth's spin axis, in which the zonal field the mean elements are
+/// averaged in is axisymmetric, and the frame of TLE/OMM.
+pub fn to_teme(frame: &str, s: &CartesianState, epoch: &Epoch) -> Result<CartesianState, String> {
     match frame.to_ascii_uppercase().as_str() {
-        "GCRF" | "EME2000" | "ICRF" | "J2000" => Ok(j2000_to_teme(s, tt(mjd))),
+        "GCRF" | "EME2000" | "ICRF" | "J2000" => Ok(j2000_to_teme(s, epoch)),
         "TEME" => Ok(*s),
-        "ITRF" | "ITRF93" | "ITRF2000" | "ITRF2008" | "ITRF2014" | "ITRF2020" => Ok(itrf_to_teme(s, mjd)),
+        "ITRF" | "ITRF93" | "ITRF2000" | "ITRF2008" | "ITRF2014" | "ITRF2020" => Ok(itrf_to_teme(s, epoch)),
         other => Err(format!(
             "frame {other:?} is not accepted; use TEME, GCRF, EME2000 or ITRF"
         )),
@@ -81,7 +132,7 @@ pub fn to_teme(frame: &str, s: &CartesianState, epoch_us: i64) -> Result<Cartesi
 /// The osculating state of SGP4 elements at their epoch (TEME).
 pub(crate) fn sgp4_state(
     e: &sgp4::Elements,
-    format: &'static str,
+    format: RecordFormat,
     raw: String,
     catalog: Option<i64>,
     name: Option<String>,
@@ -101,18 +152,18 @@ pub(crate) fn sgp4_state(
     let p = constants
         .propagate(sgp4::MinutesSinceEpoch(0.0))
         .map_err(|x| err(format!("SGP4 failed at the epoch: {x}")))?;
-    let epoch_us = e.datetime.and_utc().timestamp_micros();
+    let epoch = Epoch::from_unix_us(e.datetime.and_utc().timestamp_micros());
     let teme = CartesianState {
-        r_m: p.position.map(|v| v * 1e3),
-        v_m_s: p.velocity.map(|v| v * 1e3),
+        r_m: Vector3::from(p.position.map(|v| v * 1e3)),
+        v_m_s: Vector3::from(p.velocity.map(|v| v * 1e3)),
     };
-    let state = to_teme("TEME", &teme, epoch_us).map_err(err)?;
+    let state = to_teme("TEME", &teme, &epoch).map_err(err)?;
     Ok(ParsedRecord {
         format,
         raw,
         catalog,
         name,
-        epoch_us,
+        epoch,
         frame: "TEME".into(),
         state,
         line,
@@ -120,19 +171,12 @@ pub(crate) fn sgp4_state(
 }
 
 /// dragfleet mean elements of a parsed record.
-pub fn mean_of(r: &ParsedRecord) -> Result<StoredMeanElements, RecordError> {
-    let m = mean_elements(&r.state, &AveragingSettings::default()).map_err(|e| RecordError {
+pub fn mean_of(r: &ParsedRecord) -> Result<MeanElements, RecordError> {
+    mean_elements(&r.state, &AveragingSettings::default()).map_err(|e| RecordError {
         line: r.line,
         column: None,
         field: Some("state".into()),
         message: format!("no mean elements: {e} (is the orbit above the atmosphere model's floor?)"),
-    })?;
-    Ok(StoredMeanElements {
-        a_m: m.a_m,
-        e: m.e,
-        i_rad: m.i_rad,
-        raan_rad: m.raan_rad,
-        theta_rad: m.theta_rad,
     })
 }
 
@@ -297,9 +341,9 @@ fn omm_object_raw(
     let catalog = norm.get("NORAD_CAT_ID").and_then(Value::as_i64);
     let name = norm.get("OBJECT_NAME").and_then(Value::as_str).map(str::to_owned);
     if let Some(epoch) = norm.get("EPOCH").and_then(Value::as_str)
-        && let Err(e) = parse_iso_us(epoch)
+        && let Err(e) = Epoch::parse(epoch)
     {
-        return Err(err("EPOCH", e));
+        return Err(err("EPOCH", e.to_string()));
     }
     // Fill the optional SGP4 fields OMMs may leave out.
     for (k, d) in [
@@ -316,7 +360,7 @@ fn omm_object_raw(
     }
     let elements: sgp4::Elements = serde_json::from_value(Value::Object(norm))
         .map_err(|e| err("elements", format!("not a usable OMM: {e}")))?;
-    sgp4_state(&elements, "omm", raw, catalog, name, line)
+    sgp4_state(&elements, RecordFormat::Omm, raw, catalog, name, line)
 }
 
 /// dragfleet's GPS state-vector JSON: one object, an array, or `{"states": [...]}`, each
@@ -362,27 +406,27 @@ fn gps_object(item: &Value, line: usize) -> Result<ParsedRecord, RecordError> {
         .get("epoch")
         .and_then(Value::as_str)
         .ok_or_else(|| err("epoch", "is required (ISO 8601 UTC)"))?;
-    let epoch_us = parse_iso_us(epoch).map_err(|m| err("epoch", &m))?;
+    let epoch = Epoch::parse(epoch).map_err(|m| err("epoch", &m.to_string()))?;
     let frame = item
         .get("frame")
         .and_then(Value::as_str)
         .unwrap_or("GCRF")
         .to_owned();
     let s = CartesianState {
-        r_m: vec3("position_m")?,
-        v_m_s: vec3("velocity_m_s")?,
+        r_m: Vector3::from(vec3("position_m")?),
+        v_m_s: Vector3::from(vec3("velocity_m_s")?),
     };
-    let r = (s.r_m[0].powi(2) + s.r_m[1].powi(2) + s.r_m[2].powi(2)).sqrt();
+    let r = s.r_m.norm();
     if !(6.4e6..5e7).contains(&r) {
         return Err(err(
             "position_m",
             "is not an Earth orbit (|r| must be 6400–50000 km, in metres)",
         ));
     }
-    let state = to_teme(&frame, &s, epoch_us).map_err(|m| err("frame", &m))?;
+    let state = to_teme(&frame, &s, &epoch).map_err(|m| err("frame", &m))?;
     let catalog = item
         .get("norad_id")
-        .map(|v| crate::api::norad_value(v).ok_or_else(|| err("norad_id", "must be a catalog number")))
+        .map(|v| catalog_number(v).ok_or_else(|| err("norad_id", "must be a catalog number")))
         .transpose()?;
     let name = item.get("name").and_then(Value::as_str).map(str::to_owned);
     if catalog.is_none() && name.is_none() {
@@ -392,11 +436,11 @@ fn gps_object(item: &Value, line: usize) -> Result<ParsedRecord, RecordError> {
         ));
     }
     Ok(ParsedRecord {
-        format: "gps",
+        format: RecordFormat::Gps,
         raw: item.to_string(),
         catalog,
         name,
-        epoch_us,
+        epoch,
         frame,
         state,
         line,

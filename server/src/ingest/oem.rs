@@ -1,10 +1,12 @@
 //! CCSDS Orbit Ephemeris Message (OEM 2.0), KVN: one record per ephemeris data line, with its
 //! segment's metadata. Positions in km and velocities in km/s (CCSDS 502.0-B-2 §5.2.4).
 
+use flight_dynamics::Vector3;
 use flight_dynamics::elements::CartesianState;
 
 use super::{ParsedRecord, RecordError, to_teme};
-use crate::time::parse_iso_us;
+use crate::model::tracking::RecordFormat;
+use flight_dynamics::time::{Epoch, TimeScale};
 
 #[derive(Debug, Default, Clone)]
 struct Meta {
@@ -114,31 +116,22 @@ pub fn parse_oem_kvn(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
             )));
             continue;
         };
-        let offset_s = match meta
-            .time_system
-            .as_deref()
-            .map(str::to_ascii_uppercase)
-            .as_deref()
-        {
-            Some("UTC") => 0.0,
-            Some("TT") => -flight_dynamics::sun::TT_MINUS_UTC_S,
-            Some("GPS") => -18.0,
-            other => {
-                out.push(Err(err(
-                    "TIME_SYSTEM",
-                    format!("UTC, TT or GPS are accepted, got {other:?}"),
-                )));
-                continue;
-            }
+        // Epochs are in the segment's time system; leap seconds come from the table.
+        let Some(scale) = meta.time_system.as_deref().and_then(TimeScale::from_ccsds) else {
+            out.push(Err(err(
+                "TIME_SYSTEM",
+                format!("UTC, TT, TAI or GPS are accepted, got {:?}", meta.time_system),
+            )));
+            continue;
         };
-        let epoch_us = match parse_iso_us(parts[0]) {
-            Ok(us) => us + (offset_s * 1e6) as i64,
+        let epoch = match Epoch::parse_in(parts[0], scale) {
+            Ok(e) => e,
             Err(m) => {
                 out.push(Err(RecordError {
                     line: n,
                     column: Some(1),
                     field: Some("epoch".into()),
-                    message: m,
+                    message: m.to_string(),
                 }));
                 continue;
             }
@@ -162,10 +155,10 @@ pub fn parse_oem_kvn(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
             continue;
         }
         let s = CartesianState {
-            r_m: [v[0], v[1], v[2]],
-            v_m_s: [v[3], v[4], v[5]],
+            r_m: Vector3::new(v[0], v[1], v[2]),
+            v_m_s: Vector3::new(v[3], v[4], v[5]),
         };
-        let state = match to_teme(&frame, &s, epoch_us) {
+        let state = match to_teme(&frame, &s, &epoch) {
             Ok(s) => s,
             Err(m) => {
                 out.push(Err(err("REF_FRAME", m)));
@@ -184,11 +177,11 @@ pub fn parse_oem_kvn(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
             meta.time_system.as_deref().unwrap_or("")
         );
         out.push(Ok(ParsedRecord {
-            format: "oem",
+            format: RecordFormat::Oem,
             raw,
             catalog,
             name: meta.object_name.clone(),
-            epoch_us,
+            epoch,
             frame,
             state,
             line: n,

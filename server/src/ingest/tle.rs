@@ -1,38 +1,8 @@
 //! Two- and three-line element sets: column format, checksums, Alpha-5 catalog numbers.
 
 use super::{ParsedRecord, RecordError, sgp4_state};
-
-/// Catalog number of a TLE's columns 3–7: five digits, or Alpha-5 (a letter A–Z without I and O
-/// followed by four digits: A0000 = 100000, Z9999 = 339999).
-pub fn parse_alpha5(field: &str) -> Result<i64, String> {
-    let f = field.trim();
-    let bad = || format!("catalog number {f:?} is neither 5 digits nor Alpha-5 (A0000–Z9999 without I, O)");
-    if f.len() > 5 || f.is_empty() {
-        return Err(bad());
-    }
-    let mut chars = f.chars();
-    let first = chars.next().ok_or_else(bad)?;
-    let rest: String = chars.collect();
-    if first.is_ascii_digit() || first == ' ' {
-        return f.parse::<i64>().map_err(|_| bad());
-    }
-    if f.len() != 5 || !rest.chars().all(|c| c.is_ascii_digit()) {
-        return Err(bad());
-    }
-    let c = first.to_ascii_uppercase();
-    if !c.is_ascii_uppercase() || c == 'I' || c == 'O' {
-        return Err(bad());
-    }
-    // A = 10, …, H = 17, J = 18, …, N = 22, P = 23, …, Z = 33.
-    let mut v = i64::from(c as u8 - b'A') + 10;
-    if c > 'I' {
-        v -= 1;
-    }
-    if c > 'O' {
-        v -= 1;
-    }
-    Ok(v * 10_000 + rest.parse::<i64>().map_err(|_| bad())?)
-}
+use crate::model::satellite::parse_alpha5;
+use crate::model::tracking::RecordFormat;
 
 /// The TLE checksum of the first 68 columns: digits count their value, '-' counts 1.
 #[must_use]
@@ -191,26 +161,12 @@ fn parse_set(
                 message: format!("not a valid element set: {e}"),
             }
         })?;
-    sgp4_state(&elements, "tle", raw, Some(c1), name, n1)
+    sgp4_state(&elements, RecordFormat::Tle, raw, Some(c1), name, n1)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn alpha5_follows_the_space_force_table() {
-        // 18th SDS Alpha-5 definition: A0000 = 100000, H = 17, J = 18 (I skipped), P = 23 (O skipped),
-        // Z9999 = 339999.
-        assert_eq!(parse_alpha5("A0000").unwrap(), 100_000);
-        assert_eq!(parse_alpha5("H5432").unwrap(), 175_432);
-        assert_eq!(parse_alpha5("J0001").unwrap(), 180_001);
-        assert_eq!(parse_alpha5("P0000").unwrap(), 230_000);
-        assert_eq!(parse_alpha5("Z9999").unwrap(), 339_999);
-        assert_eq!(parse_alpha5("25544").unwrap(), 25_544);
-        assert!(parse_alpha5("I0000").is_err());
-        assert!(parse_alpha5("O1234").is_err());
-    }
 
     #[test]
     fn checksum_counts_minus_as_one() {

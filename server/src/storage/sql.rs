@@ -10,11 +10,20 @@ use sqlx::sqlite::{
     SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
 };
 
-use super::{
-    AuditEntry, Formation, InsertOutcome, Job, JobFence, JobOutcome, NewAudit, NewJob, NewTrackingRecord,
-    Satellite, SatelliteFields, Storage, StoreError, StoredCommandPlan, StoredMeanElements, StoredPlan,
-    TrackingRecord,
+use super::rows::{
+    AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingRow, convert,
+    convert_readable, formation_document, to_json,
 };
+use super::{Storage, StoreError};
+use crate::model::Epoch;
+use crate::model::audit::{AuditDetail, AuditEntry, NewAudit, SubjectKind};
+use crate::model::command_plan::{CommandPlan, ExportFormat, NewCommandPlan};
+use crate::model::drift::DriftFlag;
+use crate::model::formation::{Formation, FormationSpec, MemberTarget};
+use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, NewJob};
+use crate::model::plan::{NewPlan, Plan};
+use crate::model::satellite::{Satellite, SatelliteFields};
+use crate::model::tracking::{InsertOutcome, NewTrackingRecord, TrackingRecord};
 
 /// SQLite, the embedded default.
 #[derive(Debug, Clone)]
@@ -87,6 +96,10 @@ fn map_write(e: sqlx::Error, what: &str) -> StoreError {
     }
 }
 
+fn us(e: &Epoch) -> i64 {
+    e.unix_us()
+}
+
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
 const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, received_at_us";
 const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, drift";
@@ -96,123 +109,15 @@ const AUDIT_COLS: &str = "id, at_us, actor, action, subject_kind, subject_id, de
 const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
-    ($store:ty, $row:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal, $begin_write:literal) => {
+    ($store:ty, $db:ty, $sql:ident, $backend:literal, $migrations:literal, $skip_locked:literal, $begin_write:literal) => {
         impl $store {
-            fn satellite(r: &$row) -> Result<Satellite, sqlx::Error> {
-                Ok(Satellite {
-                    id: r.try_get("id")?,
-                    fields: SatelliteFields {
-                        name: r.try_get("name")?,
-                        norad_id: r.try_get("norad_id")?,
-                        cospar_id: r.try_get("cospar_id")?,
-                        mass_kg: r.try_get("mass_kg")?,
-                        drag_coefficient: r.try_get("drag_coefficient")?,
-                        area_high_m2: r.try_get("area_high_m2")?,
-                        area_low_m2: r.try_get("area_low_m2")?,
-                    },
-                    created_at_us: r.try_get("created_at_us")?,
-                    updated_at_us: r.try_get("updated_at_us")?,
-                })
-            }
-
-            fn tracking(r: &$row) -> Result<TrackingRecord, sqlx::Error> {
-                Ok(TrackingRecord {
-                    id: r.try_get("id")?,
-                    record: NewTrackingRecord {
-                        satellite_id: r.try_get("satellite_id")?,
-                        format: r.try_get("format")?,
-                        source: r.try_get("source")?,
-                        raw: r.try_get("raw")?,
-                        raw_sha256: r.try_get("raw_sha256")?,
-                        epoch_us: r.try_get("epoch_us")?,
-                        frame: r.try_get("frame")?,
-                        mean: StoredMeanElements {
-                            a_m: r.try_get("mean_a_m")?,
-                            e: r.try_get("mean_e")?,
-                            i_rad: r.try_get("mean_i_rad")?,
-                            raan_rad: r.try_get("mean_raan_rad")?,
-                            theta_rad: r.try_get("mean_theta_rad")?,
-                        },
-                    },
-                    received_at_us: r.try_get("received_at_us")?,
-                })
-            }
-
-            fn formation(r: &$row) -> Result<Formation, sqlx::Error> {
-                Ok(Formation {
-                    id: r.try_get("id")?,
-                    name: r.try_get("name")?,
-                    chief_id: r.try_get("chief_id")?,
-                    spec: r.try_get("spec")?,
-                    created_at_us: r.try_get("created_at_us")?,
-                    updated_at_us: r.try_get("updated_at_us")?,
-                    drift: r.try_get("drift")?,
-                })
-            }
-
-            fn command_plan(r: &$row) -> Result<StoredCommandPlan, sqlx::Error> {
-                Ok(StoredCommandPlan {
-                    id: r.try_get("id")?,
-                    formation_id: r.try_get("formation_id")?,
-                    plan_id: r.try_get("plan_id")?,
-                    state: r.try_get("state")?,
-                    start_us: r.try_get("start_us")?,
-                    end_us: r.try_get("end_us")?,
-                    document: r.try_get("document")?,
-                    created_at_us: r.try_get("created_at_us")?,
-                    created_by: r.try_get("created_by")?,
-                    approved_by: r.try_get("approved_by")?,
-                    approved_at_us: r.try_get("approved_at_us")?,
-                    exported_by: r.try_get("exported_by")?,
-                    exported_at_us: r.try_get("exported_at_us")?,
-                    superseded_by: r.try_get("superseded_by")?,
-                    superseded_at_us: r.try_get("superseded_at_us")?,
-                })
-            }
-
-            fn job(r: &$row) -> Result<Job, sqlx::Error> {
-                Ok(Job {
-                    id: r.try_get("id")?,
-                    formation_id: r.try_get("formation_id")?,
-                    kind: r.try_get("kind")?,
-                    slot_us: r.try_get("slot_us")?,
-                    reason: r.try_get("reason")?,
-                    state: r.try_get("state")?,
-                    attempts: r.try_get("attempts")?,
-                    max_attempts: r.try_get("max_attempts")?,
-                    run_after_us: r.try_get("run_after_us")?,
-                    lease_owner: r.try_get("lease_owner")?,
-                    lease_expires_us: r.try_get("lease_expires_us")?,
-                    error: r.try_get("error")?,
-                    plan_id: r.try_get("plan_id")?,
-                    command_plan_id: r.try_get("command_plan_id")?,
-                    created_at_us: r.try_get("created_at_us")?,
-                    started_at_us: r.try_get("started_at_us")?,
-                    finished_at_us: r.try_get("finished_at_us")?,
-                })
-            }
-
-            fn audit(r: &$row) -> Result<AuditEntry, sqlx::Error> {
-                Ok(AuditEntry {
-                    id: r.try_get("id")?,
-                    at_us: r.try_get("at_us")?,
-                    entry: NewAudit {
-                        actor: r.try_get("actor")?,
-                        action: r.try_get("action")?,
-                        subject_kind: r.try_get("subject_kind")?,
-                        subject_id: r.try_get("subject_id")?,
-                        detail: r.try_get("detail")?,
-                    },
-                })
-            }
-
             /// Mark a fenced job succeeded inside `tx`; false when its lease is no longer held.
             async fn succeed_job(
-                tx: &mut sqlx::Transaction<'_, <$row as sqlx::Row>::Database>,
+                tx: &mut sqlx::Transaction<'_, $db>,
                 fence: &JobFence,
                 plan_id: Option<i64>,
                 command_plan_id: Option<i64>,
-                now_us: i64,
+                at: &Epoch,
             ) -> Result<bool, sqlx::Error> {
                 let sql = $sql(
                     "UPDATE jobs SET state = 'succeeded', finished_at_us = $1, plan_id = COALESCE($2, plan_id), \
@@ -220,7 +125,7 @@ macro_rules! impl_storage {
                      WHERE id = $4 AND lease_owner = $5 AND state = 'running'",
                 );
                 let done = sqlx::query(&sql)
-                    .bind(now_us)
+                    .bind(us(at))
                     .bind(plan_id)
                     .bind(command_plan_id)
                     .bind(fence.job_id)
@@ -230,47 +135,29 @@ macro_rules! impl_storage {
                 Ok(done.rows_affected() == 1)
             }
 
-            async fn audit_in(
-                tx: &mut sqlx::Transaction<'_, <$row as sqlx::Row>::Database>,
-                a: &NewAudit,
-                now_us: i64,
-            ) -> Result<(), sqlx::Error> {
+            async fn audit_in(tx: &mut sqlx::Transaction<'_, $db>, a: &NewAudit, at: &Epoch) -> Result<(), StoreError> {
                 let sql = $sql(
                     "INSERT INTO audit_log (at_us, actor, action, subject_kind, subject_id, detail) VALUES ($1, $2, $3, $4, $5, $6)",
                 );
                 sqlx::query(&sql)
-                    .bind(now_us)
+                    .bind(us(at))
                     .bind(&a.actor)
-                    .bind(&a.action)
-                    .bind(&a.subject_kind)
+                    .bind(a.detail.action().as_str())
+                    .bind(a.subject_kind.as_str())
                     .bind(a.subject_id)
-                    .bind(&a.detail)
+                    .bind(to_json("audit detail", &a.detail)?)
                     .execute(&mut **tx)
                     .await?;
                 Ok(())
             }
 
-            fn plan(r: &$row) -> Result<StoredPlan, sqlx::Error> {
-                Ok(StoredPlan {
-                    id: r.try_get("id")?,
-                    formation_id: r.try_get("formation_id")?,
-                    created_at_us: r.try_get("created_at_us")?,
-                    epoch_us: r.try_get("epoch_us")?,
-                    status: r.try_get("status")?,
-                    input: r.try_get("input")?,
-                    result: r.try_get("result")?,
-                })
-            }
-
-            async fn satellite_where(&self, clause: &str, bind: SatKey<'_>) -> Result<Option<Satellite>, StoreError> {
+            async fn satellite_where<T>(&self, clause: &str, key: T) -> Result<Option<Satellite>, StoreError>
+            where
+                T: 'static + Send + for<'q> sqlx::Encode<'q, $db> + sqlx::Type<$db>,
+            {
                 let sql = $sql(&format!("SELECT {SAT_COLS} FROM satellites WHERE {clause}"));
-                let q = sqlx::query(&sql);
-                let q = match bind {
-                    SatKey::Int(v) => q.bind(v),
-                    SatKey::Text(v) => q.bind(v),
-                };
-                let row = q.fetch_optional(&self.pool).await?;
-                Ok(row.as_ref().map(Self::satellite).transpose()?)
+                let row: Option<SatelliteRow> = sqlx::query_as(&sql).bind(key).fetch_optional(&self.pool).await?;
+                Ok(row.map(Into::into))
             }
         }
 
@@ -290,56 +177,56 @@ macro_rules! impl_storage {
                 Ok(())
             }
 
-            async fn create_satellite(&self, s: &SatelliteFields, now_us: i64) -> Result<Satellite, StoreError> {
+            async fn create_satellite(&self, s: &SatelliteFields, at: Epoch) -> Result<Satellite, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO satellites (name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us) \
                      VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $8) RETURNING {SAT_COLS}"
                 ));
-                let row = bind_satellite(sqlx::query(&sql), s)
-                    .bind(now_us)
+                let row: SatelliteRow = bind_satellite(sqlx::query_as(&sql), s)
+                    .bind(us(&at))
                     .fetch_one(&self.pool)
                     .await
                     .map_err(|e| map_write(e, "a satellite with this name or catalog number"))?;
-                Ok(Self::satellite(&row)?)
+                Ok(row.into())
             }
 
             async fn list_satellites(&self) -> Result<Vec<Satellite>, StoreError> {
                 let sql = format!("SELECT {SAT_COLS} FROM satellites ORDER BY id");
-                let rows = sqlx::query(&sql).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::satellite).collect::<Result<_, _>>()?)
+                let rows: Vec<SatelliteRow> = sqlx::query_as(&sql).fetch_all(&self.pool).await?;
+                Ok(rows.into_iter().map(Into::into).collect())
             }
 
             async fn get_satellite(&self, id: i64) -> Result<Option<Satellite>, StoreError> {
-                self.satellite_where("id = $1", SatKey::Int(id)).await
+                self.satellite_where("id = $1", id).await
             }
 
-            async fn update_satellite(&self, id: i64, s: &SatelliteFields, now_us: i64) -> Result<Satellite, StoreError> {
+            async fn update_satellite(&self, id: i64, s: &SatelliteFields, at: Epoch) -> Result<Satellite, StoreError> {
                 let sql = $sql(&format!(
                     "UPDATE satellites SET name = $1, norad_id = $2, cospar_id = $3, mass_kg = $4, drag_coefficient = $5, \
                      area_high_m2 = $6, area_low_m2 = $7, updated_at_us = $8 WHERE id = $9 RETURNING {SAT_COLS}"
                 ));
-                let row = bind_satellite(sqlx::query(&sql), s)
-                    .bind(now_us)
+                let row: Option<SatelliteRow> = bind_satellite(sqlx::query_as(&sql), s)
+                    .bind(us(&at))
                     .bind(id)
                     .fetch_optional(&self.pool)
                     .await
                     .map_err(|e| map_write(e, "a satellite with this name or catalog number"))?;
-                let row = row.ok_or_else(|| StoreError::NotFound(format!("satellite {id} does not exist")))?;
-                Ok(Self::satellite(&row)?)
+                row.map(Into::into)
+                    .ok_or_else(|| StoreError::NotFound(format!("satellite {id} does not exist")))
             }
 
             async fn satellite_by_norad(&self, norad_id: i64) -> Result<Option<Satellite>, StoreError> {
-                self.satellite_where("norad_id = $1", SatKey::Int(norad_id)).await
+                self.satellite_where("norad_id = $1", norad_id).await
             }
 
             async fn satellite_by_name(&self, name: &str) -> Result<Option<Satellite>, StoreError> {
-                self.satellite_where("name = $1", SatKey::Text(name)).await
+                self.satellite_where("name = $1", name.to_owned()).await
             }
 
             async fn insert_tracking(
                 &self,
                 records: &[NewTrackingRecord],
-                now_us: i64,
+                at: Epoch,
             ) -> Result<Vec<InsertOutcome>, StoreError> {
                 let insert = $sql(
                     "INSERT INTO tracking_records (satellite_id, format, source, raw, raw_sha256, epoch_us, frame, \
@@ -353,18 +240,18 @@ macro_rules! impl_storage {
                 for r in records {
                     let row = sqlx::query(&insert)
                         .bind(r.satellite_id)
-                        .bind(&r.format)
+                        .bind(r.format.as_str())
                         .bind(&r.source)
                         .bind(&r.raw)
                         .bind(&r.raw_sha256)
-                        .bind(r.epoch_us)
+                        .bind(us(&r.epoch))
                         .bind(&r.frame)
                         .bind(r.mean.a_m)
                         .bind(r.mean.e)
                         .bind(r.mean.i_rad)
                         .bind(r.mean.raan_rad)
                         .bind(r.mean.theta_rad)
-                        .bind(now_us)
+                        .bind(us(&at))
                         .fetch_optional(&mut *tx)
                         .await
                         .map_err(|e| map_write(e, "a tracking record"))?;
@@ -383,111 +270,111 @@ macro_rules! impl_storage {
             async fn tracking_between(
                 &self,
                 satellite_id: i64,
-                from_us: i64,
-                to_us: i64,
+                from: Option<Epoch>,
+                to: Option<Epoch>,
             ) -> Result<Vec<TrackingRecord>, StoreError> {
                 let sql = $sql(&format!(
                     "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 AND epoch_us >= $2 AND epoch_us <= $3 \
                      ORDER BY epoch_us, id"
                 ));
-                let rows =
-                    sqlx::query(&sql).bind(satellite_id).bind(from_us).bind(to_us).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::tracking).collect::<Result<_, _>>()?)
+                let rows: Vec<TrackingRow> = sqlx::query_as(&sql)
+                    .bind(satellite_id)
+                    .bind(from.as_ref().map_or(i64::MIN, us))
+                    .bind(to.as_ref().map_or(i64::MAX, us))
+                    .fetch_all(&self.pool)
+                    .await?;
+                convert(rows)
             }
 
             async fn latest_tracking(&self, satellite_id: i64) -> Result<Option<TrackingRecord>, StoreError> {
                 let sql = $sql(&format!(
                     "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 ORDER BY epoch_us DESC, id DESC LIMIT 1"
                 ));
-                let row = sqlx::query(&sql).bind(satellite_id).fetch_optional(&self.pool).await?;
-                Ok(row.as_ref().map(Self::tracking).transpose()?)
+                let row: Option<TrackingRow> = sqlx::query_as(&sql).bind(satellite_id).fetch_optional(&self.pool).await?;
+                row.map(TryInto::try_into).transpose()
             }
 
             async fn create_formation(
                 &self,
-                name: &str,
-                chief_id: i64,
-                spec: &str,
-                now_us: i64,
+                spec: &FormationSpec<MemberTarget>,
+                at: Epoch,
             ) -> Result<Formation, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO formations (name, chief_id, spec, created_at_us, updated_at_us) VALUES ($1, $2, $3, $4, $4) \
                      RETURNING {FRM_COLS}"
                 ));
-                let row = sqlx::query(&sql)
-                    .bind(name)
-                    .bind(chief_id)
-                    .bind(spec)
-                    .bind(now_us)
+                let row: FormationRow = sqlx::query_as(&sql)
+                    .bind(&spec.name)
+                    .bind(spec.chief_id)
+                    .bind(formation_document(spec)?)
+                    .bind(us(&at))
                     .fetch_one(&self.pool)
                     .await
                     .map_err(|e| map_write(e, "a formation with this name"))?;
-                Ok(Self::formation(&row)?)
+                row.try_into()
             }
 
             async fn list_formations(&self) -> Result<Vec<Formation>, StoreError> {
                 let sql = format!("SELECT {FRM_COLS} FROM formations ORDER BY id");
-                let rows = sqlx::query(&sql).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::formation).collect::<Result<_, _>>()?)
+                let rows: Vec<FormationRow> = sqlx::query_as(&sql).fetch_all(&self.pool).await?;
+                Ok(convert_readable(rows, "formation"))
             }
 
             async fn get_formation(&self, id: i64) -> Result<Option<Formation>, StoreError> {
                 let sql = $sql(&format!("SELECT {FRM_COLS} FROM formations WHERE id = $1"));
-                let row = sqlx::query(&sql).bind(id).fetch_optional(&self.pool).await?;
-                Ok(row.as_ref().map(Self::formation).transpose()?)
+                let row: Option<FormationRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&self.pool).await?;
+                row.map(TryInto::try_into).transpose()
             }
 
             async fn update_formation(
                 &self,
                 id: i64,
-                name: &str,
-                chief_id: i64,
-                spec: &str,
-                now_us: i64,
+                spec: &FormationSpec<MemberTarget>,
+                at: Epoch,
             ) -> Result<Formation, StoreError> {
                 let sql = $sql(&format!(
                     "UPDATE formations SET name = $1, chief_id = $2, spec = $3, updated_at_us = $4 WHERE id = $5 RETURNING {FRM_COLS}"
                 ));
-                let row = sqlx::query(&sql)
-                    .bind(name)
-                    .bind(chief_id)
-                    .bind(spec)
-                    .bind(now_us)
+                let row: Option<FormationRow> = sqlx::query_as(&sql)
+                    .bind(&spec.name)
+                    .bind(spec.chief_id)
+                    .bind(formation_document(spec)?)
+                    .bind(us(&at))
                     .bind(id)
                     .fetch_optional(&self.pool)
                     .await
                     .map_err(|e| map_write(e, "a formation with this name"))?;
-                let row = row.ok_or_else(|| StoreError::NotFound(format!("formation {id} does not exist")))?;
-                Ok(Self::formation(&row)?)
+                row.ok_or_else(|| StoreError::NotFound(format!("formation {id} does not exist")))?
+                    .try_into()
             }
 
             async fn create_plan(
                 &self,
-                p: &StoredPlan,
+                p: &NewPlan,
                 actor: &str,
                 fence: Option<&JobFence>,
-            ) -> Result<Option<StoredPlan>, StoreError> {
+            ) -> Result<Option<Plan>, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO plans (formation_id, created_at_us, epoch_us, status, input, result) \
                      VALUES ($1, $2, $3, $4, $5, $6) RETURNING {PLAN_COLS}"
                 ));
                 let mut tx = self.pool.begin().await?;
-                let row = sqlx::query(&sql)
+                let row: PlanRow = sqlx::query_as(&sql)
                     .bind(p.formation_id)
-                    .bind(p.created_at_us)
-                    .bind(p.epoch_us)
-                    .bind(&p.status)
-                    .bind(&p.input)
-                    .bind(&p.result)
+                    .bind(us(&p.created_at))
+                    .bind(us(&p.input.epoch))
+                    .bind(&p.result.status)
+                    .bind(to_json("plan input", &p.input)?)
+                    .bind(to_json("plan result", &p.result)?)
                     .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a plan"))?;
-                let plan = Self::plan(&row)?;
-                if let Some(f) = fence {
-                    if !Self::succeed_job(&mut tx, f, Some(plan.id), None, p.created_at_us).await? {
-                        tx.rollback().await?;
-                        return Ok(None);
-                    }
+                let plan = Plan::try_from(row)?;
+                if let Some(f) = fence
+                    && !Self::succeed_job(&mut tx, f, Some(plan.id), None, &p.created_at).await?
+                {
+                    tx.rollback().await?;
+                    return Ok(None);
                 }
                 sqlx::query(&$sql("UPDATE formations SET drift = NULL WHERE id = $1"))
                     .bind(p.formation_id)
@@ -495,97 +382,98 @@ macro_rules! impl_storage {
                     .await?;
                 let audit = NewAudit {
                     actor: actor.to_owned(),
-                    action: "plan.create".into(),
-                    subject_kind: "plan".into(),
+                    subject_kind: SubjectKind::Plan,
                     subject_id: plan.id,
-                    detail: serde_json::json!({"formation_id": p.formation_id, "status": p.status, "job_id": fence.map(|f| f.job_id)}).to_string(),
+                    detail: AuditDetail::PlanCreated {
+                        formation_id: p.formation_id,
+                        status: p.result.status.clone(),
+                        job_id: fence.map(|f| f.job_id),
+                    },
                 };
-                Self::audit_in(&mut tx, &audit, p.created_at_us).await?;
+                Self::audit_in(&mut tx, &audit, &p.created_at).await?;
                 tx.commit().await?;
                 Ok(Some(plan))
             }
 
-            async fn list_plans(&self, formation_id: i64, limit: i64) -> Result<Vec<StoredPlan>, StoreError> {
+            async fn list_plans(&self, formation_id: i64, limit: i64) -> Result<Vec<Plan>, StoreError> {
                 let sql = $sql(&format!(
                     "SELECT {PLAN_COLS} FROM plans WHERE formation_id = $1 ORDER BY id DESC LIMIT $2"
                 ));
-                let rows = sqlx::query(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::plan).collect::<Result<_, _>>()?)
+                let rows: Vec<PlanRow> = sqlx::query_as(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
+                convert(rows)
             }
 
-            async fn get_plan(&self, id: i64) -> Result<Option<StoredPlan>, StoreError> {
+            async fn get_plan(&self, id: i64) -> Result<Option<Plan>, StoreError> {
                 let sql = $sql(&format!("SELECT {PLAN_COLS} FROM plans WHERE id = $1"));
-                let row = sqlx::query(&sql).bind(id).fetch_optional(&self.pool).await?;
-                Ok(row.as_ref().map(Self::plan).transpose()?)
+                let row: Option<PlanRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&self.pool).await?;
+                row.map(TryInto::try_into).transpose()
             }
 
             async fn create_command_plan(
                 &self,
-                cp: &StoredCommandPlan,
+                cp: &NewCommandPlan,
                 fence: Option<&JobFence>,
-            ) -> Result<Option<StoredCommandPlan>, StoreError> {
+            ) -> Result<Option<CommandPlan>, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO command_plans (formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by) \
                      VALUES ($1, $2, 'draft', $3, $4, $5, $6, $7) RETURNING {CP_COLS}"
                 ));
                 let mut tx = self.pool.begin().await?;
-                let row = sqlx::query(&sql)
+                let row: CommandPlanRow = sqlx::query_as(&sql)
                     .bind(cp.formation_id)
                     .bind(cp.plan_id)
-                    .bind(cp.start_us)
-                    .bind(cp.end_us)
-                    .bind(&cp.document)
-                    .bind(cp.created_at_us)
+                    .bind(us(&cp.start))
+                    .bind(us(&cp.end))
+                    .bind(to_json("command plan document", &cp.document)?)
+                    .bind(us(&cp.created_at))
                     .bind(&cp.created_by)
                     .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a command plan"))?;
-                let stored = Self::command_plan(&row)?;
-                if let Some(f) = fence {
-                    if !Self::succeed_job(&mut tx, f, None, Some(stored.id), cp.created_at_us).await? {
-                        tx.rollback().await?;
-                        return Ok(None);
-                    }
+                let stored = CommandPlan::try_from(row)?;
+                if let Some(f) = fence
+                    && !Self::succeed_job(&mut tx, f, None, Some(stored.id), &cp.created_at).await?
+                {
+                    tx.rollback().await?;
+                    return Ok(None);
                 }
                 let audit = NewAudit {
                     actor: cp.created_by.clone(),
-                    action: "command_plan.create".into(),
-                    subject_kind: "command_plan".into(),
+                    subject_kind: SubjectKind::CommandPlan,
                     subject_id: stored.id,
-                    detail: serde_json::json!({"formation_id": cp.formation_id, "plan_id": cp.plan_id, "job_id": fence.map(|f| f.job_id)}).to_string(),
+                    detail: AuditDetail::CommandPlanCreated {
+                        formation_id: cp.formation_id,
+                        plan_id: cp.plan_id,
+                        job_id: fence.map(|f| f.job_id),
+                    },
                 };
-                Self::audit_in(&mut tx, &audit, cp.created_at_us).await?;
+                Self::audit_in(&mut tx, &audit, &cp.created_at).await?;
                 tx.commit().await?;
                 Ok(Some(stored))
             }
 
-            async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<StoredCommandPlan>, StoreError> {
+            async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<CommandPlan>, StoreError> {
                 let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE formation_id = $1 ORDER BY id DESC"));
-                let rows = sqlx::query(&sql).bind(formation_id).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::command_plan).collect::<Result<_, _>>()?)
+                let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).bind(formation_id).fetch_all(&self.pool).await?;
+                convert(rows)
             }
 
-            async fn get_command_plan(&self, id: i64) -> Result<Option<StoredCommandPlan>, StoreError> {
+            async fn get_command_plan(&self, id: i64) -> Result<Option<CommandPlan>, StoreError> {
                 let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE id = $1"));
-                let row = sqlx::query(&sql).bind(id).fetch_optional(&self.pool).await?;
-                Ok(row.as_ref().map(Self::command_plan).transpose()?)
+                let row: Option<CommandPlanRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&self.pool).await?;
+                row.map(TryInto::try_into).transpose()
             }
 
-            async fn latest_exported_command_plans(&self) -> Result<Vec<StoredCommandPlan>, StoreError> {
+            async fn latest_exported_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError> {
                 let sql = format!(
                     "SELECT {CP_COLS} FROM command_plans WHERE id IN \
                      (SELECT MAX(id) FROM command_plans WHERE exported_at_us IS NOT NULL GROUP BY formation_id) ORDER BY id"
                 );
-                let rows = sqlx::query(&sql).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::command_plan).collect::<Result<_, _>>()?)
+                let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).fetch_all(&self.pool).await?;
+                Ok(convert_readable(rows, "command plan"))
             }
 
-            async fn approve_command_plan(
-                &self,
-                id: i64,
-                actor: &str,
-                now_us: i64,
-            ) -> Result<StoredCommandPlan, StoreError> {
+            async fn approve_command_plan(&self, id: i64, actor: &str, at: Epoch) -> Result<CommandPlan, StoreError> {
                 let current = self
                     .get_command_plan(id)
                     .await?
@@ -604,7 +492,7 @@ macro_rules! impl_storage {
                     .fetch_one(&mut *tx)
                     .await?;
                 let (state, created_by): (String, String) = (draft.try_get("state")?, draft.try_get("created_by")?);
-                if state != "draft" {
+                if state != crate::model::command_plan::CommandPlanState::Draft.as_str() {
                     tx.rollback().await?;
                     return Err(StoreError::Rejected(format!(
                         "command plan {id} is {state}; only a draft can be approved"
@@ -622,7 +510,7 @@ macro_rules! impl_storage {
                 );
                 let old = sqlx::query(&sup)
                     .bind(id)
-                    .bind(now_us)
+                    .bind(us(&at))
                     .bind(current.formation_id)
                     .fetch_all(&mut *tx)
                     .await?;
@@ -630,25 +518,26 @@ macro_rules! impl_storage {
                     "UPDATE command_plans SET state = 'approved', approved_by = $1, approved_at_us = $2 \
                      WHERE id = $3 AND state = 'draft' RETURNING {CP_COLS}"
                 ));
-                let row = sqlx::query(&sql)
+                let row: CommandPlanRow = sqlx::query_as(&sql)
                     .bind(actor)
-                    .bind(now_us)
+                    .bind(us(&at))
                     .bind(id)
                     .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "an approved command plan of this formation"))?;
-                let approved = Self::command_plan(&row)?;
-                let detail = serde_json::json!({"formation_id": approved.formation_id, "plan_id": approved.plan_id});
+                let approved = CommandPlan::try_from(row)?;
                 Self::audit_in(
                     &mut tx,
                     &NewAudit {
                         actor: actor.to_owned(),
-                        action: "command_plan.approve".into(),
-                        subject_kind: "command_plan".into(),
+                        subject_kind: SubjectKind::CommandPlan,
                         subject_id: id,
-                        detail: detail.to_string(),
+                        detail: AuditDetail::CommandPlanApproved {
+                            formation_id: approved.formation_id,
+                            plan_id: approved.plan_id,
+                        },
                     },
-                    now_us,
+                    &at,
                 )
                 .await?;
                 for r in &old {
@@ -657,12 +546,11 @@ macro_rules! impl_storage {
                         &mut tx,
                         &NewAudit {
                             actor: actor.to_owned(),
-                            action: "command_plan.supersede".into(),
-                            subject_kind: "command_plan".into(),
+                            subject_kind: SubjectKind::CommandPlan,
                             subject_id: old_id,
-                            detail: serde_json::json!({"superseded_by": id}).to_string(),
+                            detail: AuditDetail::CommandPlanSuperseded { superseded_by: id },
                         },
-                        now_us,
+                        &at,
                     )
                     .await?;
                 }
@@ -674,16 +562,17 @@ macro_rules! impl_storage {
                 &self,
                 id: i64,
                 actor: &str,
-                format: &str,
-                now_us: i64,
-            ) -> Result<StoredCommandPlan, StoreError> {
+                format: ExportFormat,
+                at: Epoch,
+            ) -> Result<CommandPlan, StoreError> {
                 let mut tx = self.pool.begin().await?;
                 let sql = $sql(&format!(
                     "UPDATE command_plans SET state = 'exported', exported_by = COALESCE(exported_by, $1), \
                      exported_at_us = COALESCE(exported_at_us, $2) \
                      WHERE id = $3 AND state IN ('approved', 'exported') RETURNING {CP_COLS}"
                 ));
-                let row = sqlx::query(&sql).bind(actor).bind(now_us).bind(id).fetch_optional(&mut *tx).await?;
+                let row: Option<CommandPlanRow> =
+                    sqlx::query_as(&sql).bind(actor).bind(us(&at)).bind(id).fetch_optional(&mut *tx).await?;
                 let Some(row) = row else {
                     tx.rollback().await?;
                     let current = self
@@ -699,46 +588,45 @@ macro_rules! impl_storage {
                     &mut tx,
                     &NewAudit {
                         actor: actor.to_owned(),
-                        action: "command_plan.export".into(),
-                        subject_kind: "command_plan".into(),
+                        subject_kind: SubjectKind::CommandPlan,
                         subject_id: id,
-                        detail: serde_json::json!({"format": format}).to_string(),
+                        detail: AuditDetail::CommandPlanExported { format },
                     },
-                    now_us,
+                    &at,
                 )
                 .await?;
                 tx.commit().await?;
-                Ok(Self::command_plan(&row)?)
+                CommandPlan::try_from(row)
             }
 
-            async fn enqueue_job(&self, j: &NewJob, now_us: i64) -> Result<Option<Job>, StoreError> {
+            async fn enqueue_job(&self, j: &NewJob, at: Epoch) -> Result<Option<Job>, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO jobs (formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, created_at_us) \
                      VALUES ($1, $2, $3, $4, 'queued', 0, $5, $6, $6) ON CONFLICT (formation_id, kind, slot_us) DO NOTHING RETURNING {JOB_COLS}"
                 ));
-                let row = sqlx::query(&sql)
+                let row: Option<JobRow> = sqlx::query_as(&sql)
                     .bind(j.formation_id)
-                    .bind(&j.kind)
-                    .bind(j.slot_us)
-                    .bind(&j.reason)
+                    .bind(j.kind.as_str())
+                    .bind(us(&j.slot))
+                    .bind(j.reason.as_str())
                     .bind(j.max_attempts)
-                    .bind(now_us)
+                    .bind(us(&at))
                     .fetch_optional(&self.pool)
                     .await
                     .map_err(|e| map_write(e, "a job"))?;
-                Ok(row.as_ref().map(Self::job).transpose()?)
+                row.map(TryInto::try_into).transpose()
             }
 
-            async fn has_pending_job(&self, formation_id: i64, kind: &str) -> Result<bool, StoreError> {
+            async fn has_pending_job(&self, formation_id: i64, kind: JobKind) -> Result<bool, StoreError> {
                 let sql = $sql(
                     "SELECT COUNT(*) AS n FROM jobs WHERE formation_id = $1 AND kind = $2 AND state IN ('queued', 'running')",
                 );
-                let row = sqlx::query(&sql).bind(formation_id).bind(kind).fetch_one(&self.pool).await?;
+                let row = sqlx::query(&sql).bind(formation_id).bind(kind.as_str()).fetch_one(&self.pool).await?;
                 let n: i64 = row.try_get("n")?;
                 Ok(n > 0)
             }
 
-            async fn claim_job(&self, owner: &str, now_us: i64, lease_us: i64) -> Result<Option<Job>, StoreError> {
+            async fn claim_job(&self, owner: &str, now: Epoch, lease_until: Epoch) -> Result<Option<Job>, StoreError> {
                 // One statement: the subquery picks a runnable row and (on PostgreSQL) locks it,
                 // skipping rows another worker is claiming; SQLite serializes writers. A command
                 // plan waits while a re-plan of its formation is due or running (commands come from the
@@ -753,30 +641,30 @@ macro_rules! impl_storage {
                      ORDER BY run_after_us, id LIMIT 1 {}) RETURNING {JOB_COLS}",
                     $skip_locked
                 ));
-                let row = sqlx::query(&sql)
+                let row: Option<JobRow> = sqlx::query_as(&sql)
                     .bind(owner)
-                    .bind(now_us + lease_us)
-                    .bind(now_us)
+                    .bind(us(&lease_until))
+                    .bind(us(&now))
                     .fetch_optional(&self.pool)
                     .await?;
-                Ok(row.as_ref().map(Self::job).transpose()?)
+                row.map(TryInto::try_into).transpose()
             }
 
-            async fn expire_jobs(&self, now_us: i64) -> Result<u64, StoreError> {
+            async fn expire_jobs(&self, now: Epoch) -> Result<u64, StoreError> {
                 let sql = $sql(
                     "UPDATE jobs SET state = 'failed', finished_at_us = $1, lease_owner = NULL, \
                      error = COALESCE(error || '; ', '') || 'the worker holding the lease stopped and no attempts are left' \
                      WHERE state = 'running' AND lease_expires_us < $1 AND attempts >= max_attempts",
                 );
-                Ok(sqlx::query(&sql).bind(now_us).execute(&self.pool).await?.rows_affected())
+                Ok(sqlx::query(&sql).bind(us(&now)).execute(&self.pool).await?.rows_affected())
             }
 
-            async fn renew_lease(&self, fence: &JobFence, until_us: i64) -> Result<bool, StoreError> {
+            async fn renew_lease(&self, fence: &JobFence, until: Epoch) -> Result<bool, StoreError> {
                 let sql = $sql(
                     "UPDATE jobs SET lease_expires_us = $1 WHERE id = $2 AND lease_owner = $3 AND state = 'running'",
                 );
                 let done = sqlx::query(&sql)
-                    .bind(until_us)
+                    .bind(us(&until))
                     .bind(fence.job_id)
                     .bind(&fence.owner)
                     .execute(&self.pool)
@@ -784,20 +672,20 @@ macro_rules! impl_storage {
                 Ok(done.rows_affected() == 1)
             }
 
-            async fn fail_job(&self, fence: &JobFence, outcome: &JobOutcome, now_us: i64) -> Result<bool, StoreError> {
+            async fn fail_job(&self, fence: &JobFence, outcome: &JobOutcome, at: Epoch) -> Result<bool, StoreError> {
                 let (state, error, run_after) = match outcome {
-                    JobOutcome::Retry { error, run_after_us } => ("queued", error, *run_after_us),
-                    JobOutcome::Failed { error } => ("failed", error, now_us),
+                    JobOutcome::Retry { error, run_after } => (JobState::Queued, error, *run_after),
+                    JobOutcome::Failed { error } => (JobState::Failed, error, at),
                 };
                 let sql = $sql(
                     "UPDATE jobs SET state = $1, error = $2, run_after_us = $3, finished_at_us = $4, lease_owner = NULL, \
                      lease_expires_us = NULL WHERE id = $5 AND lease_owner = $6 AND state = 'running'",
                 );
                 let done = sqlx::query(&sql)
-                    .bind(state)
+                    .bind(state.as_str())
                     .bind(error)
-                    .bind(run_after)
-                    .bind(now_us)
+                    .bind(us(&run_after))
+                    .bind(us(&at))
                     .bind(fence.job_id)
                     .bind(&fence.owner)
                     .execute(&self.pool)
@@ -809,38 +697,39 @@ macro_rules! impl_storage {
                 let sql = $sql(&format!(
                     "SELECT {JOB_COLS} FROM jobs WHERE ($1 IS NULL OR formation_id = $1) ORDER BY id DESC LIMIT $2"
                 ));
-                let rows = sqlx::query(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
-                Ok(rows.iter().map(Self::job).collect::<Result<_, _>>()?)
+                let rows: Vec<JobRow> = sqlx::query_as(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
+                convert(rows)
             }
 
             async fn set_drift(
                 &self,
                 formation_id: i64,
-                drift: Option<&str>,
+                drift: Option<&DriftFlag>,
                 audit: &NewAudit,
-                now_us: i64,
+                at: Epoch,
             ) -> Result<(), StoreError> {
+                let text = drift.map(|d| to_json("drift flag", d)).transpose()?;
                 let mut tx = self.pool.begin().await?;
                 sqlx::query(&$sql("UPDATE formations SET drift = $1 WHERE id = $2"))
-                    .bind(drift)
+                    .bind(text)
                     .bind(formation_id)
                     .execute(&mut *tx)
                     .await?;
-                Self::audit_in(&mut tx, audit, now_us).await?;
+                Self::audit_in(&mut tx, audit, &at).await?;
                 tx.commit().await?;
                 Ok(())
             }
 
-            async fn append_audit(&self, audit: &NewAudit, now_us: i64) -> Result<(), StoreError> {
+            async fn append_audit(&self, audit: &NewAudit, at: Epoch) -> Result<(), StoreError> {
                 let mut tx = self.pool.begin().await?;
-                Self::audit_in(&mut tx, audit, now_us).await?;
+                Self::audit_in(&mut tx, audit, &at).await?;
                 tx.commit().await?;
                 Ok(())
             }
 
             async fn list_audit(
                 &self,
-                subject_kind: Option<&str>,
+                subject_kind: Option<SubjectKind>,
                 subject_id: Option<i64>,
                 limit: i64,
             ) -> Result<Vec<AuditEntry>, StoreError> {
@@ -848,23 +737,23 @@ macro_rules! impl_storage {
                     "SELECT {AUDIT_COLS} FROM audit_log WHERE ($1 IS NULL OR subject_kind = $1) \
                      AND ($2 IS NULL OR subject_id = $2) ORDER BY id DESC LIMIT $3"
                 ));
-                let rows = sqlx::query(&sql)
-                    .bind(subject_kind)
+                let rows: Vec<AuditRow> = sqlx::query_as(&sql)
+                    .bind(subject_kind.map(|k| k.as_str()))
                     .bind(subject_id)
                     .bind(limit)
                     .fetch_all(&self.pool)
                     .await?;
-                Ok(rows.iter().map(Self::audit).collect::<Result<_, _>>()?)
+                Ok(rows.into_iter().map(Into::into).collect())
             }
         }
     };
 }
 
 /// Bind a satellite's fields as $1..$7 (name, norad_id, cospar_id, mass, C_d, areas).
-fn bind_satellite<'q, DB: sqlx::Database>(
-    q: sqlx::query::Query<'q, DB, <DB as sqlx::Database>::Arguments<'q>>,
+fn bind_satellite<'q, DB: sqlx::Database, O>(
+    q: sqlx::query::QueryAs<'q, DB, O, <DB as sqlx::Database>::Arguments<'q>>,
     s: &'q SatelliteFields,
-) -> sqlx::query::Query<'q, DB, <DB as sqlx::Database>::Arguments<'q>>
+) -> sqlx::query::QueryAs<'q, DB, O, <DB as sqlx::Database>::Arguments<'q>>
 where
     String: sqlx::Encode<'q, DB> + sqlx::Type<DB>,
     Option<String>: sqlx::Encode<'q, DB> + sqlx::Type<DB>,
@@ -880,15 +769,9 @@ where
         .bind(s.area_low_m2)
 }
 
-/// A satellite lookup key.
-enum SatKey<'a> {
-    Int(i64),
-    Text(&'a str),
-}
-
 impl_storage!(
     SqliteStore,
-    sqlx::sqlite::SqliteRow,
+    sqlx::Sqlite,
     sqlite_sql,
     "sqlite",
     "../migrations/sqlite",
@@ -897,7 +780,7 @@ impl_storage!(
 );
 impl_storage!(
     PostgresStore,
-    sqlx::postgres::PgRow,
+    sqlx::Postgres,
     pg_sql,
     "postgres",
     "../migrations/postgres",

@@ -1,30 +1,53 @@
-//! Test helpers: stores on both backends and a `oneshot` client that checks every response
-//! against openapi.yaml.
+//! Test fixtures: a store on each backend, a macro running one test on both, a seeded world
+//! (two CubeSats tracked at 440 km / 51.5° and a formation) on a manual clock, the `oneshot`
+//! client, and `dragfleet serve` as a real process.
+//!
+//! PostgreSQL tests are `#[ignore]`d unless `DRAGFLEET_TEST_POSTGRES_URL` is set at build time
+//! (see server/build.rs); each creates and drops its own database there.
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
-use std::sync::{Arc, OnceLock};
+pub mod client;
+pub mod process;
+pub mod world;
 
-use axum::Router;
-use axum::body::Body;
-use axum::http::{Request, StatusCode, header};
-use http_body_util::BodyExt;
-use serde_json::Value;
-use tower::ServiceExt;
+use std::sync::Arc;
 
-use dragfleet::api::{AppState, app};
 use dragfleet::storage::{PostgresStore, SqliteStore, Storage};
 
-pub mod process;
+#[allow(unused_imports)]
+pub use client::{BODY_LIMIT, Client};
 
-/// Body limit used by the test router.
-pub const BODY_LIMIT: usize = 256 * 1024;
+/// A store and what keeps it alive (its directory, or its PostgreSQL database).
+pub struct TestStore {
+    /// The store.
+    pub store: Arc<dyn Storage>,
+    _dir: Option<tempfile::TempDir>,
+    _pg: Option<PgGuard>,
+}
 
-pub async fn sqlite_store() -> (Arc<dyn Storage>, tempfile::TempDir) {
+/// A migrated SQLite store in a temporary directory.
+pub async fn sqlite() -> TestStore {
     let dir = tempfile::tempdir().unwrap();
     let url = format!("sqlite://{}", dir.path().join("t.db").display());
     let s = SqliteStore::connect(&url).await.unwrap();
     s.migrate().await.unwrap();
-    (Arc::new(s), dir)
+    TestStore {
+        store: Arc::new(s),
+        _dir: Some(dir),
+        _pg: None,
+    }
+}
+
+/// A migrated PostgreSQL store in a fresh database of `DRAGFLEET_TEST_POSTGRES_URL`.
+pub async fn postgres() -> TestStore {
+    let (url, guard) = postgres_database().await;
+    let s = PostgresStore::connect(&url).await.unwrap();
+    s.migrate().await.unwrap();
+    TestStore {
+        store: Arc::new(s),
+        _dir: None,
+        _pg: Some(guard),
+    }
 }
 
 /// Drops the per-test database when the test ends.
@@ -53,31 +76,22 @@ impl Drop for PgGuard {
     }
 }
 
-/// A fresh PostgreSQL database from `DRAGFLEET_TEST_POSTGRES_URL`, or `None` (with the reason
-/// printed) where it is unset.
-pub async fn postgres_store() -> Option<(Arc<dyn Storage>, PgGuard)> {
-    let (url, guard) = postgres_database().await?;
-    let s = PostgresStore::connect(&url).await.unwrap();
-    s.migrate().await.unwrap();
-    Some((Arc::new(s), guard))
-}
-
-/// A fresh, empty PostgreSQL database: its URL, dropped with the guard.
-pub async fn postgres_database() -> Option<(String, PgGuard)> {
-    let Ok(admin_url) = std::env::var("DRAGFLEET_TEST_POSTGRES_URL") else {
-        eprintln!(
-            "skipping: DRAGFLEET_TEST_POSTGRES_URL is unset (e.g. postgres://postgres@127.0.0.1:5432/test)"
-        );
-        return None;
-    };
+/// A fresh, empty PostgreSQL database: its URL, dropped with the guard. The test was asked for
+/// (it is ignored unless configured), so an unset or unreachable server fails it.
+pub async fn postgres_database() -> (String, PgGuard) {
+    let admin_url = std::env::var("DRAGFLEET_TEST_POSTGRES_URL").expect(
+        "this test needs PostgreSQL: set DRAGFLEET_TEST_POSTGRES_URL (e.g. postgres://postgres@127.0.0.1:5432/test)",
+    );
+    static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
     let name = format!(
-        "dragfleet_test_{}_{}",
+        "dragfleet_test_{}_{}_{}",
         std::process::id(),
         std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .unwrap()
             .as_nanos()
-            % 1_000_000_000
+            % 1_000_000_000,
+        NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
     );
     let admin = sqlx::PgPool::connect(&admin_url)
         .await
@@ -89,190 +103,32 @@ pub async fn postgres_database() -> Option<(String, PgGuard)> {
     admin.close().await;
     let base = admin_url.rsplit_once('/').map_or(admin_url.as_str(), |(b, _)| b);
     let url = format!("{base}/{name}");
-    Some((url, PgGuard { admin_url, name }))
+    (url, PgGuard { admin_url, name })
 }
 
-fn openapi() -> &'static Value {
-    static DOC: OnceLock<Value> = OnceLock::new();
-    DOC.get_or_init(|| {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../openapi.yaml");
-        serde_norway::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-    })
-}
+/// Run `async fn NAME(store: Arc<dyn Storage>)` as two tests, `NAME::on_sqlite` and
+/// `NAME::on_postgres` (ignored unless PostgreSQL is configured).
+#[macro_export]
+macro_rules! on_both_backends {
+    ($($name:ident),+ $(,)?) => {
+        $(
+            mod $name {
+                #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+                async fn on_sqlite() {
+                    let s = $crate::common::sqlite().await;
+                    super::$name(s.store.clone()).await;
+                }
 
-/// Which path template of openapi.yaml matches a concrete path.
-fn template_for(path: &str) -> Option<String> {
-    let path = path.split('?').next().unwrap_or(path);
-    let paths = openapi()["paths"].as_object().unwrap();
-    paths
-        .keys()
-        .find(|t| {
-            let (a, b): (Vec<&str>, Vec<&str>) = (t.split('/').collect(), path.split('/').collect());
-            a.len() == b.len() && a.iter().zip(&b).all(|(x, y)| x == y || x.starts_with('{'))
-        })
-        .cloned()
-}
-
-/// Validate a response against the schema openapi.yaml gives for it.
-pub fn check_against_openapi(method: &str, path: &str, status: StatusCode, content_type: &str, body: &Value) {
-    let Some(template) = template_for(path) else {
-        // Unknown routes answer a problem; the schema is the shared Problem.
-        check_schema(
-            &serde_json::json!({"$ref": "#/components/schemas/Problem"}),
-            body,
-            path,
-        );
-        return;
+                #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+                #[cfg_attr(
+                    not(dragfleet_postgres),
+                    ignore = "needs PostgreSQL: set DRAGFLEET_TEST_POSTGRES_URL when building the tests"
+                )]
+                async fn on_postgres() {
+                    let s = $crate::common::postgres().await;
+                    super::$name(s.store.clone()).await;
+                }
+            }
+        )+
     };
-    let op = &openapi()["paths"][&template][method.to_ascii_lowercase()];
-    if !op.is_object() && status == StatusCode::METHOD_NOT_ALLOWED {
-        // An undocumented method on a documented path: the shared problem answers it.
-        check_schema(
-            &serde_json::json!({"$ref": "#/components/schemas/Problem"}),
-            body,
-            path,
-        );
-        return;
-    }
-    assert!(op.is_object(), "openapi.yaml has no {method} {template}");
-    let code = status.as_u16().to_string();
-    let resp = if op["responses"][&code].is_object() {
-        &op["responses"][&code]
-    } else {
-        &op["responses"]["default"]
-    };
-    assert!(
-        resp.is_object(),
-        "openapi.yaml: {method} {template} does not document status {code}"
-    );
-    let resp = match resp["$ref"].as_str() {
-        Some(r) => {
-            let name = r.rsplit('/').next().unwrap();
-            &openapi()["components"]["responses"][name]
-        }
-        None => resp,
-    };
-    let ct = content_type.split(';').next().unwrap_or("").trim();
-    let schema = &resp["content"][ct]["schema"];
-    assert!(
-        schema.is_object(),
-        "openapi.yaml: {method} {template} {code} has no {ct} schema"
-    );
-    check_schema(schema, body, &format!("{method} {template} {code}"));
-}
-
-fn check_schema(schema: &Value, body: &Value, what: &str) {
-    let mut root = schema.clone();
-    root["components"] = openapi()["components"].clone();
-    let validator = jsonschema::draft202012::new(&root).unwrap_or_else(|e| panic!("schema for {what}: {e}"));
-    let errors: Vec<String> = validator
-        .iter_errors(body)
-        .map(|e| format!("{} at {}", e, e.instance_path))
-        .collect();
-    assert!(
-        errors.is_empty(),
-        "{what}: response does not match openapi.yaml: {errors:?}\n{body}"
-    );
-}
-
-/// A client that sends requests through the router with `oneshot`.
-#[derive(Clone)]
-pub struct Client {
-    router: Router,
-}
-
-impl Client {
-    pub fn new(store: Arc<dyn Storage>) -> Self {
-        Self::with_state(AppState::new(store))
-    }
-
-    pub fn with_state(state: AppState) -> Self {
-        Self {
-            router: app(state, BODY_LIMIT),
-        }
-    }
-
-    /// Send with headers; (status, content type, body text).
-    pub async fn request(
-        &self,
-        method: &str,
-        path: &str,
-        headers: &[(&str, &str)],
-        body: Option<&Value>,
-    ) -> (StatusCode, String, String) {
-        let mut b = Request::builder().method(method).uri(path);
-        for (k, v) in headers {
-            b = b.header(*k, *v);
-        }
-        let req = match body {
-            Some(v) => b
-                .header(header::CONTENT_TYPE, "application/json")
-                .body(Body::from(v.to_string()))
-                .unwrap(),
-            None => b.body(Body::empty()).unwrap(),
-        };
-        self.send(req).await
-    }
-
-    /// POST as an operator; (status, JSON).
-    pub async fn post_as(&self, user: &str, path: &str, body: &Value) -> (StatusCode, Value) {
-        let (s, _, t) = self
-            .request("POST", path, &[("x-dragfleet-user", user)], Some(body))
-            .await;
-        (s, serde_json::from_str(&t).unwrap_or(Value::Null))
-    }
-
-    async fn send(&self, req: Request<Body>) -> (StatusCode, String, String) {
-        let (method, path) = (req.method().to_string(), req.uri().to_string());
-        let resp = self.router.clone().oneshot(req).await.unwrap();
-        let status = resp.status();
-        let ct = resp
-            .headers()
-            .get(header::CONTENT_TYPE)
-            .and_then(|v| v.to_str().ok())
-            .unwrap_or("")
-            .to_owned();
-        let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-        let text = String::from_utf8(bytes.to_vec()).unwrap();
-        if ct.contains("json") {
-            let v: Value = serde_json::from_str(&text).unwrap();
-            check_against_openapi(&method, &path, status, &ct, &v);
-        }
-        assert!(
-            status != StatusCode::INTERNAL_SERVER_ERROR,
-            "{method} {path} answered 500: {text}"
-        );
-        (status, ct, text)
-    }
-
-    pub async fn get(&self, path: &str) -> (StatusCode, Value) {
-        let (s, _, t) = self.send(Request::get(path).body(Body::empty()).unwrap()).await;
-        (s, serde_json::from_str(&t).unwrap_or(Value::Null))
-    }
-
-    pub async fn get_text(&self, path: &str) -> String {
-        self.send(Request::get(path).body(Body::empty()).unwrap()).await.2
-    }
-
-    pub async fn post_json(&self, path: &str, body: &Value) -> (StatusCode, Value) {
-        self.post_text(path, "application/json", &body.to_string()).await
-    }
-
-    pub async fn put_json(&self, path: &str, body: &Value) -> (StatusCode, Value) {
-        let req = Request::put(path)
-            .header(header::CONTENT_TYPE, "application/json")
-            .body(Body::from(body.to_string()))
-            .unwrap();
-        let (s, _, t) = self.send(req).await;
-        (s, serde_json::from_str(&t).unwrap_or(Value::Null))
-    }
-
-    pub async fn post_text(&self, path: &str, content_type: &str, body: &str) -> (StatusCode, Value) {
-        let req = Request::post(path)
-            .header(header::CONTENT_TYPE, content_type)
-            .body(Body::from(body.to_owned()))
-            .unwrap();
-        let (s, _, t) = self.send(req).await;
-        (s, serde_json::from_str(&t).unwrap_or(Value::Null))
-    }
 }

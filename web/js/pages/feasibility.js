@@ -6,7 +6,7 @@ import { chart, joinSeries } from '../charts.js';
 import { busy, errorBox, facts, field, h, replace, section } from '../dom.js';
 import { duration, num, sci } from '../format.js';
 import { achievableLines } from '../physics.js';
-import { setParams } from '../main.js';
+import { setParams } from '../routes.js';
 
 const INPUTS = [
   // name, label, unit, default, attrs
@@ -87,8 +87,8 @@ export async function render(root, params) {
             ['k4 = ΔΩ / Δθ', sci(f.k4, 4)],
             ['Orbital period', `${num(f.period_s, 1, 's')} (${num(f.period_s / 60, 2, 'min')})`],
             ['Model density (Vallado)', sci(f.density_kg_m3, 3, 'kg/m³')],
-            ['Decay per orbit, full drag', num(f.decay_per_orbit_full_drag_m, 2, 'm')],
-            ['Differential decay per orbit', num(f.differential_decay_per_orbit_m, 2, 'm')],
+            ['Model decay per orbit at full drag (altitude lost at u = u_max)', num(f.decay_per_orbit_full_drag_m, 2, 'm/orbit')],
+            ['Model differential decay per orbit (altitude lost at u_max minus at u_min)', num(f.differential_decay_per_orbit_m, 2, 'm/orbit')],
             ['k1', sci(f.k1_rad_per_m_s, 4, 'rad/(m·s)')],
             ['k2', sci(f.k2_rad_per_m_s, 4, 'rad/(m·s)')],
             ['k3', sci(f.k3_m_per_s, 4, 'm/s')],

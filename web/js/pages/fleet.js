@@ -1,60 +1,25 @@
 // Fleet: every satellite, its latest tracking and age (stale past 24 h), mean altitude, decay
 // rate, and the attitude mode commanded by the latest exported command plan.
 
-import { api, optional } from '../api.js';
+import { api } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
-import { badge, errorBox, h, missingApi, section, table } from '../dom.js';
-import { duration, mode, num, relative, signed, toSeconds, utc } from '../format.js';
-import { slope } from '../physics.js';
-import { href } from '../main.js';
+import { badge, errorBox, h, section, table } from '../dom.js';
+import { DECAY_RATE, decayRate, duration, mode, num, relative, toSeconds, utc } from '../format.js';
+import { href } from '../routes.js';
+import { STALE_TEXT, isStale } from '../thresholds.js';
 
-export const STALE_S = 24 * 3600;
 const HISTORY_DAYS = 30;
 const MAX_CHARTED = 24;
-
-/** Fleet rows from /api/v1/fleet, or built from satellites + states on a server without it. */
-async function fleetRows() {
-  const fleet = await optional('/api/v1/fleet');
-  if (fleet) return { rows: fleet, native: true };
-  const sats = await api('/api/v1/satellites');
-  const now = Date.now() / 1000;
-  const rows = await Promise.all(
-    sats.map(async (s) => {
-      const states = await api(`/api/v1/satellites/${s.id}/states`);
-      const last = states[states.length - 1];
-      let decay = null;
-      if (last) {
-        const t1 = toSeconds(last.epoch);
-        const recent = states.filter((x) => toSeconds(x.epoch) >= t1 - 7 * 86400);
-        const k = slope(recent.map((x) => toSeconds(x.epoch) / 86400), recent.map((x) => x.mean_elements.altitude_km * 1e3));
-        decay = Number.isFinite(k) ? k : null;
-      }
-      return {
-        satellite_id: s.id,
-        name: s.name,
-        norad_id: s.norad_id,
-        latest_tracking_epoch: last ? last.epoch : null,
-        tracking_age_s: last ? now - toSeconds(last.epoch) : null,
-        mean_altitude_km: last ? last.mean_elements.altitude_km : null,
-        decay_rate_m_per_day: decay,
-        attitude: undefined,
-      };
-    })
-  );
-  return { rows, native: false };
-}
 
 export async function render(root) {
   const summary = h('div', { class: 'summary', role: 'status' });
   const tableBox = h('div');
-  const note = h('div');
   root.append(
     section(
       'Satellites',
-      h('p', { class: 'hint' }, `Tracking older than 24 h is marked stale. Decay rate: the change of mean altitude per day (negative: decaying). Attitude: the mode commanded now by the latest exported command plan.`),
+      h('p', { class: 'hint' }, `Tracking older than ${STALE_TEXT} is marked stale. ${DECAY_RATE.label}: ${DECAY_RATE.definition}, as the server computes it. Attitude: the mode commanded now by the latest exported command plan.`),
       summary,
-      tableBox,
-      note
+      tableBox
     )
   );
   const chartBox = h('div', { class: 'chart-box' });
@@ -62,10 +27,9 @@ export async function render(root) {
   root.append(chartSection);
 
   let rows;
-  let native;
   let formations = [];
   try {
-    [{ rows, native }, formations] = await Promise.all([fleetRows(), api('/api/v1/formations').catch(() => [])]);
+    [rows, formations] = await Promise.all([api('/api/v1/fleet'), api('/api/v1/formations').catch(() => [])]);
   } catch (e) {
     tableBox.append(errorBox(e, 'The fleet could not be loaded'));
     chartSection.remove();
@@ -80,7 +44,7 @@ export async function render(root) {
     add(f.chief_id, 'chief');
     for (const m of f.members) add(m.satellite_id, 'member');
   }
-  const stale = rows.filter((r) => r.tracking_age_s === null || r.tracking_age_s === undefined || r.tracking_age_s > STALE_S);
+  const stale = rows.filter((r) => isStale(r.tracking_age_s));
   summary.textContent = `${rows.length} satellite${rows.length === 1 ? '' : 's'}; ${stale.length} with stale or no tracking.`;
   const columns = [
     { label: 'Satellite', cell: (r) => h('span', {}, h('strong', {}, r.name), r.norad_id ? h('span', { class: 'muted' }, ` · NORAD ${r.norad_id}`) : null) },
@@ -99,17 +63,16 @@ export async function render(root) {
       cell: (r) => {
         if (r.tracking_age_s === null || r.tracking_age_s === undefined) return badge('no tracking', 'bad');
         const text = duration(r.tracking_age_s);
-        return r.tracking_age_s > STALE_S
-          ? h('span', {}, text, ' ', badge('stale', 'warn', `older than ${duration(STALE_S)}`))
+        return isStale(r.tracking_age_s)
+          ? h('span', {}, text, ' ', badge('stale', 'warn', `older than ${STALE_TEXT}`))
           : h('span', {}, text, ' ', badge('fresh', 'ok'));
       },
     },
     { label: 'Mean altitude', num: true, cell: (r) => num(r.mean_altitude_km, 2, 'km') },
-    { label: 'Decay rate', num: true, cell: (r) => signed(r.decay_rate_m_per_day, 1, 'm/day') },
+    { label: DECAY_RATE.label, num: true, cell: (r) => decayRate(r.decay_rate_m_per_day) },
     {
       label: 'Attitude now',
       cell: (r) => {
-        if (r.attitude === undefined) return h('span', { class: 'muted' }, 'not reported');
         if (r.attitude === null) return h('span', { class: 'muted' }, 'no exported command plan');
         const a = r.attitude;
         return h(
@@ -124,7 +87,6 @@ export async function render(root) {
   ];
   columns.rowClass = (r) => (stale.includes(r) ? 'row-stale' : null);
   tableBox.append(table(columns, rows, { caption: 'Satellites and their latest tracking', empty: 'No satellites yet: create them through POST /api/v1/satellites.' }));
-  if (!native) note.append(missingApi('The attitude column', 'GET /api/v1/fleet'));
 
   // Altitude history of the satellites with tracking.
   const tracked = rows.filter((r) => r.latest_tracking_epoch).slice(0, MAX_CHARTED);

@@ -2,43 +2,14 @@
 // spherical distances, the predicted completion date, the drift flag, and the achievable set
 // ΔΩ = k4 (Δθ_f + 2πℓ) with the targets on it.
 
-import { api, optional } from '../api.js';
+import { api } from '../api.js';
 import { PALETTE, chart, joinSeries } from '../charts.js';
-import { badge, errorBox, facts, field, h, missingApi, replace, section, table } from '../dom.js';
+import { badge, errorBox, facts, h, section, table } from '../dom.js';
 import { duration, num, relative, signed, toSeconds, utc } from '../format.js';
+import { formationPicker, nodeTimes } from '../formations.js';
 import { achievableLines, wrapDeg } from '../physics.js';
-import { href, setParams } from '../main.js';
-import { STALE_S } from './fleet.js';
-
-/** Pick a formation: a labelled select that navigates; resolves the chosen id. */
-export async function formationPicker(root, params, page, key = 'id') {
-  const formations = await api('/api/v1/formations');
-  if (!formations.length) {
-    root.append(
-      h('p', { class: 'empty' }, 'No formations yet. Create one through POST /api/v1/formations (see the README’s tour), then come back.')
-    );
-    return null;
-  }
-  const wanted = Number(params[key]);
-  const chosen = formations.find((f) => f.id === wanted) || formations[0];
-  const select = h(
-    'select',
-    { id: `${page}-formation`, name: 'formation' },
-    formations.map((f) => h('option', { value: String(f.id), selected: f.id === chosen.id }, `${f.name} (#${f.id})`))
-  );
-  select.addEventListener('change', () => {
-    location.hash = href(page, { [key]: select.value });
-  });
-  root.append(h('div', { class: 'row picker' }, field('Formation', select)));
-  return { formations, formation: chosen };
-}
-
-/** Times [s] of a plan's nodes. */
-export function nodeTimes(plan) {
-  const t0 = toSeconds(plan.epoch);
-  const T = plan.result.period_s;
-  return plan.result.node_orbits.map((k) => t0 + k * T);
-}
+import { href, setParams } from '../routes.js';
+import { STALE_TEXT, isStale } from '../thresholds.js';
 
 export async function render(root, params) {
   const picked = await formationPicker(root, params, 'formation');
@@ -50,7 +21,7 @@ export async function render(root, params) {
     api(`/api/v1/formations/${id}`),
     api(`/api/v1/formations/${id}/state`).then((v) => ({ v }), (e) => ({ e })),
     api(`/api/v1/formations/${id}/plans`, { query: { limit: 1 } }).catch((e) => ({ error: e })),
-    optional(`/api/v1/formations/${id}/history`).catch((e) => ({ error: e })),
+    api(`/api/v1/formations/${id}/history`).catch((e) => ({ error: e })),
   ]);
   const name = new Map(sats.map((s) => [s.id, s.name]));
   const satName = (sid) => name.get(sid) || `satellite #${sid}`;
@@ -74,7 +45,7 @@ export async function render(root, params) {
         [
           'Oldest tracking used',
           state
-            ? h('span', {}, duration(state.oldest_tracking_age_s), ' old ', state.oldest_tracking_age_s > STALE_S ? badge('stale', 'warn') : badge('fresh', 'ok'))
+            ? h('span', {}, duration(state.oldest_tracking_age_s), ' old ', isStale(state.oldest_tracking_age_s) ? badge('stale', 'warn', `older than ${STALE_TEXT}`) : badge('fresh', 'ok'))
             : '—',
         ],
         ['Chief mean altitude', state ? num(state.chief_altitude_km, 2, 'km') : '—'],
@@ -127,21 +98,8 @@ export async function render(root, params) {
   // Histories against the plan.
   const plots = section('Relative state: measured against the latest plan');
   root.append(plots);
-  let measured;
-  if (history && history.error) {
-    plots.append(errorBox(history.error, 'The measured history could not be loaded'));
-  }
-  if (history && history.members) {
-    measured = new Map(history.members.map((m) => [m.satellite_id, m.points]));
-  } else {
-    if (!history) plots.append(missingApi('The measured history', 'GET /api/v1/formations/{id}/history'), h('p', { class: 'hint' }, 'Only the current state is drawn.'));
-    measured = new Map(
-      (state ? state.members : []).map((m) => [
-        m.satellite_id,
-        [{ epoch: state.epoch, dtheta_deg: m.dtheta_deg, draan_deg: m.draan_deg, da_m: m.da_m, distance_km: m.spherical_distance_km }],
-      ])
-    );
-  }
+  if (history.error) plots.append(errorBox(history.error, 'The measured history could not be loaded'));
+  const measured = new Map((history.members || []).map((m) => [m.satellite_id, m.points]));
   plots.append(
     h('p', { class: 'hint' }, 'Points: measured (tracking). Dashed: the latest plan’s prediction from its epoch. Dotted: the target. The four charts zoom together.')
   );
@@ -265,10 +223,7 @@ export async function render(root, params) {
 }
 
 function driftFlag(formation, satName) {
-  if (!('drift' in formation)) {
-    return h('p', { class: 'note' }, 'Drift monitoring is not reported by this server.');
-  }
-  const limits = formation.drift_dtheta_deg !== undefined ? ` (limits: Δθ ${num(formation.drift_dtheta_deg, 3, 'deg')}, Δa ${num(formation.drift_da_m, 0, 'm')} from the plan)` : '';
+  const limits = ` (limits: Δθ ${num(formation.drift_dtheta_deg, 3, 'deg')}, Δa ${num(formation.drift_da_m, 0, 'm')} from the plan)`;
   if (!formation.drift) {
     return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the latest plan${limits}.`);
   }

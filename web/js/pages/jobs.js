@@ -1,9 +1,9 @@
 // Jobs: recent runs (re-plans, command plans) and their outcomes, and the next scheduled runs.
 
-import { api, optional, requireOperator } from '../api.js';
-import { badge, busy, errorBox, field, h, missingApi, replace, section, table } from '../dom.js';
+import { api, requireOperator } from '../api.js';
+import { badge, busy, errorBox, field, h, replace, section, table } from '../dom.js';
 import { duration, relative, toSeconds, utc } from '../format.js';
-import { href, setParams } from '../main.js';
+import { href, setParams } from '../routes.js';
 
 const STATE_KIND = { queued: 'neutral', running: 'warn', succeeded: 'ok', failed: 'bad' };
 
@@ -58,20 +58,8 @@ export async function render(root, params) {
   );
 
   // The schedule comes with each formation.
-  const scheduled = formations.filter((f) => f.schedule);
   if (!formations.length) {
     next.append(h('p', { class: 'empty' }, 'No formations, so nothing is scheduled.'));
-  } else if (!scheduled.length) {
-    next.append(
-      missingApi('The schedule', 'schedule in GET /api/v1/formations'),
-      table(
-        [
-          { label: 'Formation', cell: (f) => h('a', { href: href('formation', { id: f.id }) }, f.name) },
-          { label: 'Re-plan cadence', cell: (f) => `every ${f.replan_every_hours} h at ${f.replan_at_utc} UTC` },
-        ],
-        formations
-      )
-    );
   } else {
     next.append(
       table(
@@ -82,10 +70,10 @@ export async function render(root, params) {
           { label: 'Next command plan (UTC)', cell: (f) => (f.schedule.next_command_plan ? `${utc(f.schedule.next_command_plan)} (${relative(f.schedule.next_command_plan)})` : '—') },
           {
             label: 'Command plan cadence',
-            cell: (f) => (f.command_plan_weekday !== undefined ? `${weekday(f.command_plan_weekday)} at ${f.command_plan_at_utc} UTC, ${f.command_plan_days} days` : '—'),
+            cell: (f) => `${weekday(f.command_plan_weekday)} at ${f.command_plan_at_utc} UTC, ${f.command_plan_days} days`,
           },
         ],
-        scheduled,
+        formations,
         { caption: 'When the scheduler runs next' }
       )
     );
@@ -97,13 +85,9 @@ export async function render(root, params) {
     setParams({ formation_id: select.value, limit: limit.value });
     let jobs;
     try {
-      jobs = await optional('/api/v1/jobs', { query: { formation_id: select.value, limit: limit.value } });
+      jobs = await api('/api/v1/jobs', { query: { formation_id: select.value, limit: limit.value } });
     } catch (e) {
       replace(recent, errorBox(e, 'The jobs could not be loaded'));
-      return;
-    }
-    if (!jobs) {
-      replace(recent, missingApi('The job history', 'GET /api/v1/jobs'));
       return;
     }
     const failed = jobs.filter((j) => j.state === 'failed').length;

@@ -1,12 +1,12 @@
 // Plan: u per satellite per orbit and the solver's figures; the weekly command plans (HIGH/LOW
 // drag per satellite, eclipses shaded) with their approve and export buttons and audit trail.
 
-import { ApiError, api, operator, optional, requireOperator } from '../api.js';
+import { ApiError, api, operator, requireOperator } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
-import { badge, busy, errorBox, facts, h, missingApi, replace, section, table } from '../dom.js';
+import { badge, busy, errorBox, facts, h, replace, section, table } from '../dom.js';
 import { duration, mode, num, relative, sci, toSeconds, utc } from '../format.js';
-import { href, setParams } from '../main.js';
-import { formationPicker, nodeTimes } from './formation.js';
+import { formationPicker, nodeTimes } from '../formations.js';
+import { href, setParams } from '../routes.js';
 
 const STATE_KIND = { draft: 'warn', approved: 'ok', exported: 'high', superseded: 'neutral' };
 const EXPORTS = [
@@ -158,14 +158,9 @@ export async function render(root, params) {
   let commandPlans = null;
   const showCommandPlans = async () => {
     try {
-      commandPlans = await optional(`/api/v1/formations/${fid}/command-plans`);
+      commandPlans = await api(`/api/v1/formations/${fid}/command-plans`);
     } catch (e) {
       replace(cpList, errorBox(e, 'The command plans could not be loaded'));
-      return;
-    }
-    if (!commandPlans) {
-      createButton.disabled = true;
-      replace(cpList, missingApi('Command plans', 'GET /api/v1/formations/{id}/command-plans'));
       return;
     }
     replace(
@@ -195,13 +190,9 @@ export async function render(root, params) {
     const cpid = selectedCommandPlanId();
     let rows;
     try {
-      rows = await optional('/api/v1/audit', { query: cpid ? { subject_kind: 'command_plan', subject_id: cpid, limit: 100 } : { limit: 50 } });
+      rows = await api('/api/v1/audit', { query: cpid ? { subject_kind: 'command_plan', subject_id: cpid, limit: 100 } : { limit: 50 } });
     } catch (e) {
       replace(auditBox, errorBox(e, 'The audit trail could not be loaded'));
-      return;
-    }
-    if (!rows) {
-      replace(auditBox, missingApi('The audit trail', 'GET /api/v1/audit'));
       return;
     }
     replace(

@@ -4,7 +4,7 @@
 import { api } from '../api.js';
 import { badge, busy, errorBox, field, h, replace, section, table } from '../dom.js';
 import { utc } from '../format.js';
-import { href } from '../main.js';
+import { href } from '../routes.js';
 
 const FORMATS = [
   ['', 'Detect from the text'],

@@ -16,7 +16,8 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use sha2::{Digest, Sha256};
 
-use crate::api::{ApiError, AppState};
+use super::ApiError;
+use crate::ops::{Context, OpsError};
 
 /// One embedded file of `web/`.
 #[derive(Debug)]
@@ -52,11 +53,14 @@ const ASSETS: &[Asset] = &[
     asset!("app.css", CSS),
     asset!("favicon.svg", SVG),
     asset!("js/main.js", JS),
+    asset!("js/routes.js", JS),
     asset!("js/api.js", JS),
     asset!("js/dom.js", JS),
     asset!("js/format.js", JS),
+    asset!("js/thresholds.js", JS),
     asset!("js/charts.js", JS),
     asset!("js/physics.js", JS),
+    asset!("js/formations.js", JS),
     asset!("js/pages/fleet.js", JS),
     asset!("js/pages/formation.js", JS),
     asset!("js/pages/plan.js", JS),
@@ -103,7 +107,8 @@ fn not_modified(headers: &HeaderMap, etag: &str) -> bool {
 /// The response for an embedded file, or a problem+json 404.
 fn serve(path: &str, headers: &HeaderMap) -> Response {
     let Some((index, asset)) = ASSETS.iter().enumerate().find(|(_, a)| a.path == path) else {
-        return ApiError::NotFound(format!("the dashboard has no file {path:?}")).into_response();
+        return ApiError::Ops(OpsError::NotFound(format!("the dashboard has no file {path:?}")))
+            .into_response();
     };
     let etag = &etags()[index];
     let cache = if asset.path.starts_with(IMMUTABLE_PREFIX) {
@@ -144,7 +149,7 @@ async fn file(Path(path): Path<String>, headers: HeaderMap) -> Response {
 }
 
 /// Routes of the dashboard (outside `/api`).
-pub fn routes() -> Router<AppState> {
+pub fn routes() -> Router<Context> {
     Router::new()
         .route("/", get(index))
         .route("/ui/{*path}", get(file))

@@ -12,9 +12,9 @@ use flight_dynamics::simulation::{
     SimulationResult, StopReason, simulate as run_closed_loop, spherical_distance_m,
 };
 
-use crate::cli::{CliError, read_scenario, write_file};
-use crate::plots::{Series, line_chart};
-use crate::scenario::ValidScenario;
+use super::plots::{Series, line_chart};
+use super::scenario::ValidScenario;
+use super::{CliError, read_scenario, write_file};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {

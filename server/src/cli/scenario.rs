@@ -12,7 +12,7 @@ use flight_dynamics::integrator::IntegratorSettings;
 use flight_dynamics::planner::{PlanRequest, RelativeState, Target, TimeGrid};
 use flight_dynamics::propagator::DensityScale;
 use flight_dynamics::simulation::{MeasurementNoise, SettleCriteria, SimulationConfig, deployment};
-use flight_dynamics::sun::parse_utc_mjd;
+use flight_dynamics::time::Epoch;
 use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 
 /// A scenario as written in TOML (km and degrees, as analysts write them).
@@ -377,8 +377,8 @@ impl Scenario {
                 ));
             }
         };
-        let epoch_mjd_utc = parse_utc_mjd(sim.start_utc.as_deref().unwrap_or("2025-01-01T00:00:00Z"))
-            .map_err(|e| field("simulation.start_utc", e))?;
+        let epoch = Epoch::parse(sim.start_utc.as_deref().unwrap_or("2025-01-01T00:00:00Z"))
+            .map_err(|e| field("simulation.start_utc", e.to_string()))?;
         let nonneg = |name: &'static str, v: Option<f64>| -> Result<f64, ScenarioError> {
             let v = v.unwrap_or(0.0);
             if v.is_finite() && v >= 0.0 {
@@ -434,7 +434,7 @@ impl Scenario {
             replan_every_orbits: sim.replan_every_orbits as usize,
             time_grid,
             atmosphere,
-            epoch_mjd_utc,
+            epoch,
             density_scale,
             noise,
             dispersion: (dispersion > 0.0).then_some((dispersion, sim.seed.unwrap_or(1))),

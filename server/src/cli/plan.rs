@@ -1,0 +1,232 @@
+//! `dragfleet plan SCENARIO.toml`: solve the formation LP of a scenario file and report it.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use serde::Serialize;
+
+use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
+use flight_dynamics::minimum_maneuver;
+use flight_dynamics::planner::{FormationProblem, Plan, PlannerSettings};
+
+use super::scenario::{Scenario, ValidScenario};
+use super::{CliError, write_file};
+
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// Scenario TOML file.
+    scenario: PathBuf,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the planned trajectory as CSV (one row per node and satellite).
+    #[arg(long, value_name = "FILE")]
+    trajectory_csv: Option<PathBuf>,
+    /// Write the canonical LP in free MPS.
+    #[arg(long, value_name = "FILE")]
+    mps: Option<PathBuf>,
+    /// Print clarabel's iteration log to stderr.
+    #[arg(long)]
+    verbose: bool,
+}
+
+fn load_scenario(path: &Path) -> Result<ValidScenario, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CliError::new(
+            "io_error",
+            format!("cannot read scenario {}: {e}", path.display()),
+        )
+    })?;
+    Scenario::from_toml(&text)
+        .and_then(|s| s.validate())
+        .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", path.display())))
+}
+
+/// `plan --json` output; field names are a contract for tools.
+#[derive(Debug, Serialize)]
+struct PlanReport {
+    scenario: String,
+    status: String,
+    objective: f64,
+    iterations: u32,
+    solve_time_ms: f64,
+    horizon_orbits: usize,
+    n_satellites: usize,
+    period_s: f64,
+    maneuver_orbits: Option<usize>,
+    maneuver_days: Option<f64>,
+    maneuver_months: Option<f64>,
+    minimum_maneuver_orbits: f64,
+    pairs: Vec<PairReport>,
+    max_dynamics_residual_rad: f64,
+    max_dynamics_residual_m: f64,
+    max_bound_violation: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct PairReport {
+    satellite: String,
+    index: usize,
+    target_dtheta_deg: f64,
+    final_dtheta_deg: f64,
+    final_draan_deg: f64,
+    target_draan_deg: f64,
+    final_da_m: f64,
+    max_abs_da_m: f64,
+    spherical_distance_km: f64,
+    settled_orbit: Option<usize>,
+    minimum_maneuver_orbits: f64,
+}
+
+pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
+    let sc = load_scenario(&args.scenario)?;
+    let problem = FormationProblem::new(sc.request.clone())?;
+    if let Some(path) = &args.mps {
+        write_file(path, &problem.to_free_mps(&mps_name(&sc.name)))?;
+    }
+    let settings = PlannerSettings {
+        verbose: args.verbose,
+        ..PlannerSettings::default()
+    };
+    let plan = problem.solve(&settings)?;
+    if let Some(path) = &args.trajectory_csv {
+        write_file(path, &trajectory_csv(&sc, &plan))?;
+    }
+    let report = report(&sc, &plan);
+    if args.json {
+        let mut s =
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
+        s.push('\n');
+        Ok(s)
+    } else {
+        Ok(plan_table(&report))
+    }
+}
+
+fn mps_name(name: &str) -> String {
+    let n: String = name.chars().filter(|c| c.is_ascii_graphic()).collect();
+    if n.is_empty() { "dragfleet".to_owned() } else { n }
+}
+
+fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
+    let r = &sc.request;
+    let c = &r.coefficients;
+    let days = |orbits: usize| orbits as f64 * plan.period_s / SECONDS_PER_DAY;
+    let pairs: Vec<PairReport> = plan
+        .pairs
+        .iter()
+        .map(|p| {
+            let m = minimum_maneuver(c, r.u_min, r.u_max, r.da_min_m, r.da_max_m, p.target_dtheta_rad);
+            PairReport {
+                satellite: sc.names[p.satellite - 1].clone(),
+                index: p.satellite,
+                target_dtheta_deg: p.target_dtheta_rad.to_degrees(),
+                final_dtheta_deg: p.final_dtheta_rad.to_degrees(),
+                final_draan_deg: p.final_draan_rad.to_degrees(),
+                target_draan_deg: (c.k4 * p.target_dtheta_rad).to_degrees(),
+                final_da_m: p.final_da_m,
+                max_abs_da_m: p.max_abs_da_m,
+                spherical_distance_km: p.spherical_distance_m / 1e3,
+                settled_orbit: p.settled_orbit,
+                minimum_maneuver_orbits: m.orbits,
+            }
+        })
+        .collect();
+    PlanReport {
+        scenario: sc.name.clone(),
+        status: plan.status.clone(),
+        objective: plan.objective,
+        iterations: plan.iterations,
+        solve_time_ms: plan.solve_time_s * 1e3,
+        horizon_orbits: plan.horizon_orbits,
+        n_satellites: r.n_satellites,
+        period_s: plan.period_s,
+        maneuver_orbits: plan.maneuver_orbits,
+        maneuver_days: plan.maneuver_orbits.map(days),
+        maneuver_months: plan.maneuver_orbits.map(|o| days(o) / DAYS_PER_MONTH),
+        minimum_maneuver_orbits: pairs
+            .iter()
+            .map(|p| p.minimum_maneuver_orbits)
+            .fold(0.0, f64::max),
+        pairs,
+        max_dynamics_residual_rad: plan.residuals.max_dynamics_residual_rad,
+        max_dynamics_residual_m: plan.residuals.max_dynamics_residual_m,
+        max_bound_violation: plan.residuals.max_bound_violation,
+    }
+}
+
+fn opt<T: std::fmt::Display>(v: Option<T>) -> String {
+    v.map_or_else(|| "never".to_owned(), |v| v.to_string())
+}
+
+fn plan_table(r: &PlanReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "scenario        {}", r.scenario);
+    let _ = writeln!(
+        s,
+        "status          {} ({} iterations, {:.1} ms)",
+        r.status, r.iterations, r.solve_time_ms
+    );
+    let _ = writeln!(s, "objective       {:.9e}", r.objective);
+    let _ = writeln!(
+        s,
+        "satellites      {}   horizon {} orbits   period {:.1} s",
+        r.n_satellites, r.horizon_orbits, r.period_s
+    );
+    let _ = writeln!(
+        s,
+        "maneuver        {} orbits = {} days (analytic minimum {:.1} orbits)",
+        opt(r.maneuver_orbits),
+        r.maneuver_days
+            .map_or_else(|| "—".to_owned(), |d| format!("{d:.1}")),
+        r.minimum_maneuver_orbits
+    );
+    let _ = writeln!(
+        s,
+        "residuals       {:.2e} rad  {:.2e} m  bound {:.2e}",
+        r.max_dynamics_residual_rad, r.max_dynamics_residual_m, r.max_bound_violation
+    );
+    let _ = writeln!(
+        s,
+        "\n{:<14} {:>12} {:>12} {:>11} {:>10} {:>11} {:>9} {:>8}",
+        "satellite", "Δθ* [deg]", "Δθ_N [deg]", "ΔΩ_N [deg]", "Δa_N [m]", "max|Δa| km", "dist km", "settled"
+    );
+    for p in &r.pairs {
+        let _ = writeln!(
+            s,
+            "{:<14} {:>12.4} {:>12.4} {:>11.4} {:>10.2e} {:>11.3} {:>9.1} {:>8}",
+            p.satellite,
+            p.target_dtheta_deg,
+            p.final_dtheta_deg,
+            p.final_draan_deg,
+            p.final_da_m,
+            p.max_abs_da_m / 1e3,
+            p.spherical_distance_km,
+            opt(p.settled_orbit)
+        );
+    }
+    s
+}
+
+fn trajectory_csv(sc: &ValidScenario, plan: &Plan) -> String {
+    let k4 = sc.request.coefficients.k4;
+    let mut s = String::from("orbit,time_s,satellite,u,dtheta_rad,da_m,draan_rad\n");
+    for k in 0..plan.node_orbits.len() {
+        let t = plan.node_orbits[k] * plan.period_s;
+        for (p, name) in sc.names.iter().enumerate() {
+            let u = plan.u[p].get(k).map_or_else(String::new, |v| format!("{v:.9}"));
+            let (th, a, om) = if p == 0 {
+                (0.0, 0.0, 0.0)
+            } else {
+                let j = p - 1;
+                let th = plan.dtheta_rad[j][k];
+                let om = sc.request.initial[j].draan_rad + k4 * (th - plan.dtheta_rad[j][0]);
+                (th, plan.da_m[j][k], om)
+            };
+            let orbit = plan.node_orbits[k];
+            let _ = writeln!(s, "{orbit},{t:.3},{name},{u},{th:.12e},{a:.6},{om:.12e}");
+        }
+    }
+    s
+}

@@ -1,0 +1,88 @@
+//! Who made a change: an operator, by the name the request carried, or the service itself.
+
+use super::Invalid;
+
+/// The names the service writes as itself; no operator may use them (in any letter case).
+pub const RESERVED_NAMES: [&str; 4] = ["scheduler", "drift-watch", "anonymous", "cli"];
+
+/// An operator's name: 1 to 64 letters, digits or `.`, `_`, `-`, `@`, not a reserved name.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OperatorName(String);
+
+impl OperatorName {
+    /// Validate a name as given (surrounding spaces dropped). `field` names where it came from.
+    pub fn parse(field: &str, raw: &str) -> Result<Self, Invalid> {
+        let name = raw.trim();
+        if name.is_empty()
+            || name.len() > 64
+            || !name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-' | '@'))
+        {
+            return Err(Invalid::new(
+                field,
+                "must be 1 to 64 characters of letters, digits, '.', '_', '-' or '@'",
+            ));
+        }
+        if RESERVED_NAMES.contains(&name.to_ascii_lowercase().as_str()) {
+            return Err(Invalid::new(field, "is reserved for the service itself"));
+        }
+        Ok(Self(name.to_owned()))
+    }
+
+    /// The name.
+    #[must_use]
+    pub fn as_str(&self) -> &str {
+        &self.0
+    }
+}
+
+/// Who is doing something, as written in the audit log and on stored rows.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Actor {
+    /// A person, by name.
+    Operator(OperatorName),
+    /// The scheduled jobs.
+    Scheduler,
+    /// The drift watch (after an ingest).
+    DriftWatch,
+    /// `dragfleet` commands run by hand or from cron.
+    Cli,
+    /// A request that named no operator where naming one is optional.
+    Anonymous,
+}
+
+impl Actor {
+    /// The name recorded.
+    #[must_use]
+    pub fn as_str(&self) -> &str {
+        match self {
+            Self::Operator(n) => n.as_str(),
+            Self::Scheduler => "scheduler",
+            Self::DriftWatch => "drift-watch",
+            Self::Cli => "cli",
+            Self::Anonymous => "anonymous",
+        }
+    }
+}
+
+impl std::fmt::Display for Actor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn operator_names_are_checked_and_reserved_names_refused_in_any_case() {
+        assert_eq!(OperatorName::parse("h", " alice ").unwrap().as_str(), "alice");
+        assert!(OperatorName::parse("h", "bob@example.org").is_ok());
+        for bad in ["", "a b", "ä", &"x".repeat(65), "Scheduler", "CLI", "drift-watch"] {
+            let e = OperatorName::parse("X-Dragfleet-User", bad).unwrap_err();
+            assert_eq!(e.field, "X-Dragfleet-User", "{bad:?}");
+        }
+    }
+}

@@ -1,0 +1,152 @@
+//! The audit log: who did what to which subject, when, with details.
+
+use serde::Serialize;
+
+use super::Epoch;
+use super::command_plan::ExportFormat;
+use super::drift::DriftFlag;
+use super::job::JobKind;
+
+/// What an audit entry is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SubjectKind {
+    /// A command plan.
+    CommandPlan,
+    /// A plan.
+    Plan,
+    /// A formation.
+    Formation,
+}
+
+super::named_enum!(SubjectKind {
+    CommandPlan => "command_plan",
+    Plan => "plan",
+    Formation => "formation",
+});
+
+/// What was done.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AuditAction {
+    /// A plan was stored.
+    PlanCreate,
+    /// A command plan draft was stored.
+    CommandPlanCreate,
+    /// A command plan was approved.
+    CommandPlanApprove,
+    /// A command plan was exported (uplinked).
+    CommandPlanExport,
+    /// A command plan was superseded by another approved one.
+    CommandPlanSupersede,
+    /// The drift watch flagged a formation.
+    FormationDrift,
+    /// A job was queued by hand.
+    JobQueue,
+}
+
+super::named_enum!(AuditAction {
+    PlanCreate => "plan.create",
+    CommandPlanCreate => "command_plan.create",
+    CommandPlanApprove => "command_plan.approve",
+    CommandPlanExport => "command_plan.export",
+    CommandPlanSupersede => "command_plan.supersede",
+    FormationDrift => "formation.drift",
+    JobQueue => "job.queue",
+});
+
+/// What was done, with its details as stored (each kind its own fields).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum AuditDetail {
+    /// A plan was stored (by a job, when `job_id` is set).
+    PlanCreated {
+        /// Formation.
+        formation_id: i64,
+        /// The solver's status.
+        status: String,
+        /// The job that made it.
+        job_id: Option<i64>,
+    },
+    /// A command plan draft was stored.
+    CommandPlanCreated {
+        /// Formation.
+        formation_id: i64,
+        /// The plan it quantizes.
+        plan_id: i64,
+        /// The job that made it.
+        job_id: Option<i64>,
+    },
+    /// A command plan was approved.
+    CommandPlanApproved {
+        /// Formation.
+        formation_id: i64,
+        /// The plan it quantizes.
+        plan_id: i64,
+    },
+    /// A command plan was superseded.
+    CommandPlanSuperseded {
+        /// The approved plan that replaced it.
+        superseded_by: i64,
+    },
+    /// A command plan was exported.
+    CommandPlanExported {
+        /// The file format.
+        format: ExportFormat,
+    },
+    /// The drift watch flagged the formation.
+    FormationDrift(DriftFlag),
+    /// A job was queued by hand.
+    JobQueued {
+        /// The job.
+        job_id: i64,
+        /// Its kind.
+        kind: JobKind,
+    },
+}
+
+impl AuditDetail {
+    /// The action it records.
+    #[must_use]
+    pub fn action(&self) -> AuditAction {
+        match self {
+            Self::PlanCreated { .. } => AuditAction::PlanCreate,
+            Self::CommandPlanCreated { .. } => AuditAction::CommandPlanCreate,
+            Self::CommandPlanApproved { .. } => AuditAction::CommandPlanApprove,
+            Self::CommandPlanSuperseded { .. } => AuditAction::CommandPlanSupersede,
+            Self::CommandPlanExported { .. } => AuditAction::CommandPlanExport,
+            Self::FormationDrift(_) => AuditAction::FormationDrift,
+            Self::JobQueued { .. } => AuditAction::JobQueue,
+        }
+    }
+}
+
+/// An audit entry to append.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NewAudit {
+    /// Who (the name recorded for the actor).
+    pub actor: String,
+    /// The subject's kind.
+    pub subject_kind: SubjectKind,
+    /// The subject's id.
+    pub subject_id: i64,
+    /// What was done, with its details.
+    pub detail: AuditDetail,
+}
+
+/// A stored audit entry.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AuditEntry {
+    /// Id.
+    pub id: i64,
+    /// When.
+    pub at: Epoch,
+    /// Who.
+    pub actor: String,
+    /// What (stored text; entries written by older versions keep their words).
+    pub action: String,
+    /// The subject's kind.
+    pub subject_kind: String,
+    /// The subject's id.
+    pub subject_id: i64,
+    /// Details.
+    pub detail: serde_json::Value,
+}

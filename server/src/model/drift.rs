@@ -1,0 +1,30 @@
+//! The drift flag: new tracking departed from the latest plan's prediction by more than the
+//! formation's thresholds.
+
+use serde::{Deserialize, Serialize};
+
+use super::Epoch;
+
+/// The worst departure seen, and the re-plan it queued.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DriftFlag {
+    /// When the drift watch saw it (service clock).
+    pub detected_at: Epoch,
+    /// The member that departed most (in units of the thresholds).
+    pub satellite_id: i64,
+    /// Its tracking epoch.
+    pub tracking_epoch: Epoch,
+    /// Measured − predicted Δθ [deg].
+    pub dtheta_departure_deg: f64,
+    /// Measured − predicted Δa [m].
+    pub da_departure_m: f64,
+    /// The formation's Δθ threshold [deg].
+    pub drift_dtheta_deg: f64,
+    /// The formation's Δa threshold [m].
+    pub drift_da_m: f64,
+    /// The plan departed from.
+    pub plan_id: i64,
+    /// The re-plan queued (none when one was already pending).
+    #[serde(default)]
+    pub replan_job_id: Option<i64>,
+}

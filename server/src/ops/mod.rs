@@ -1,0 +1,91 @@
+//! The operations: everything dragfleet does, each in one place, as plain async functions over a
+//! [`Context`] (the storage, the service clock, the planner slot and the counters). The HTTP API,
+//! the scheduler and the CLI all call these; none of them holds an operation of its own.
+//!
+//! An operation returns a domain value (from `model`, or a view type defined next to it) or an
+//! [`OpsError`], which `api` turns into an RFC 9457 problem in one place, the scheduler into a job
+//! error, and the CLI into a message. CPU-heavy work (LP solves, ingest parsing, a week of mean
+//! orbits) runs off the async runtime with `spawn_blocking`. Every "now" is [`Context::now`].
+//!
+//! A new operation goes in the module of the resource it acts on (or a new one), takes
+//! `&Context`, and is tested directly against both backends in `server/tests/ops_*.rs`.
+
+pub mod audit;
+pub mod clock;
+pub mod command_plans;
+pub mod drift;
+pub mod error;
+pub mod feasibility;
+pub mod formations;
+pub mod jobs;
+pub mod plans;
+pub mod satellites;
+pub mod snapshot;
+pub mod tracking;
+pub mod views;
+
+use std::sync::Arc;
+
+pub use clock::{Clock, ManualClock, OffsetClock, SystemClock};
+pub use error::OpsError;
+
+use crate::metrics::Metrics;
+use crate::model::Epoch;
+use crate::model::formation::Formation;
+use crate::storage::Storage;
+
+/// What operations run against.
+#[derive(Debug, Clone)]
+pub struct Context {
+    /// The database.
+    pub store: Arc<dyn Storage>,
+    /// The service clock: the one source of "now".
+    pub clock: Arc<dyn Clock>,
+    /// Planner slots: LP solves are CPU-bound, so at most this many run at once.
+    pub planner: Arc<tokio::sync::Semaphore>,
+    /// Counters behind `/metrics`.
+    pub metrics: Arc<Metrics>,
+}
+
+impl Context {
+    /// Operations over a store, on the system clock, one planner slot.
+    #[must_use]
+    pub fn new(store: Arc<dyn Storage>) -> Self {
+        Self {
+            store,
+            clock: Arc::new(SystemClock),
+            planner: Arc::new(tokio::sync::Semaphore::new(1)),
+            metrics: Arc::new(Metrics::default()),
+        }
+    }
+
+    /// The same, reading another clock.
+    #[must_use]
+    pub fn with_clock(mut self, clock: Arc<dyn Clock>) -> Self {
+        self.clock = clock;
+        self
+    }
+
+    /// Now, on the service clock.
+    #[must_use]
+    pub fn now(&self) -> Epoch {
+        self.clock.now()
+    }
+
+    /// A stored formation, or `NotFound`.
+    pub async fn formation(&self, id: i64) -> Result<Formation, OpsError> {
+        self.store
+            .get_formation(id)
+            .await?
+            .ok_or_else(|| OpsError::NotFound(format!("formation {id} does not exist")))
+    }
+}
+
+/// A page size: `default` when not given, otherwise 1..=`max` or an error naming `limit`.
+pub fn page_limit(limit: Option<i64>, default: i64, max: i64) -> Result<i64, OpsError> {
+    match limit {
+        None => Ok(default),
+        Some(v) if (1..=max).contains(&v) => Ok(v),
+        Some(_) => Err(OpsError::invalid("limit", format!("must be in 1..{max}"))),
+    }
+}

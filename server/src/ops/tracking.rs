@@ -1,0 +1,305 @@
+//! Tracking ingest: parse an upload in one of the formats, derive each record's mean elements,
+//! match records to satellites (catalog number, then name), store them in one transaction with
+//! duplicates reported, and let the drift watch compare the new states with the plans. One bad
+//! record never sinks the batch: each gets its own line in the report.
+
+use std::collections::{BTreeSet, HashMap};
+use std::sync::atomic::Ordering;
+
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+use flight_dynamics::constants::R_EARTH_M;
+use flight_dynamics::mean_elements::MeanElements;
+
+use super::{Context, OpsError, drift, satellites};
+use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of};
+use crate::model::Epoch;
+use crate::model::tracking::{InsertOutcome, NewTrackingRecord};
+
+/// What became of one record.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RecordStatus {
+    /// Stored.
+    Accepted,
+    /// Already stored (the same verbatim record).
+    Duplicate,
+    /// Not stored; see the error.
+    Rejected,
+}
+
+/// One record's line in the report.
+#[derive(Debug, Clone, Serialize)]
+pub struct RecordReport {
+    /// Position in the upload (0-based).
+    pub index: usize,
+    /// Line of its start in the upload (1-based).
+    pub line: usize,
+    /// What became of it.
+    pub status: RecordStatus,
+    /// The satellite it was matched to.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub satellite_id: Option<i64>,
+    /// The stored record.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub record_id: Option<i64>,
+    /// Its epoch.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epoch: Option<Epoch>,
+    /// Why it was rejected.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<RecordError>,
+}
+
+/// The report of an upload.
+#[derive(Debug, Clone, Serialize)]
+pub struct IngestReport {
+    /// The format it was read as.
+    pub format: BodyFormat,
+    /// Records stored.
+    pub accepted: usize,
+    /// Records already stored.
+    pub duplicate: usize,
+    /// Records refused.
+    pub rejected: usize,
+    /// Every record.
+    pub records: Vec<RecordReport>,
+}
+
+fn rejected(index: usize, epoch: Option<Epoch>, error: RecordError) -> RecordReport {
+    RecordReport {
+        index,
+        line: error.line,
+        status: RecordStatus::Rejected,
+        satellite_id: None,
+        record_id: None,
+        epoch,
+        error: Some(error),
+    }
+}
+
+/// Ingest an upload read as `format`, labelled with `source`.
+pub async fn ingest(
+    ctx: &Context,
+    text: String,
+    format: BodyFormat,
+    source: Option<String>,
+) -> Result<IngestReport, OpsError> {
+    let source = source.filter(|s| !s.trim().is_empty());
+    // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime.
+    let parsed = tokio::task::spawn_blocking(move || {
+        format
+            .parse(&text)
+            .into_iter()
+            .map(|r| r.and_then(|p| mean_of(&p).map(|m| (p, m))))
+            .collect::<Vec<Result<(ParsedRecord, MeanElements), RecordError>>>()
+    })
+    .await
+    .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?;
+    if parsed.is_empty() {
+        return Err(OpsError::invalid("body", format!("no {format} records found")));
+    }
+
+    // Match records to satellites by catalog number, then by name.
+    let mut by_norad: HashMap<i64, Option<i64>> = HashMap::new();
+    let mut by_name: HashMap<String, Option<i64>> = HashMap::new();
+    let mut reports = Vec::with_capacity(parsed.len());
+    let mut to_insert = Vec::new();
+    let mut slots = Vec::new();
+    for (index, r) in parsed.into_iter().enumerate() {
+        let (p, mean) = match r {
+            Ok(v) => v,
+            Err(error) => {
+                reports.push(rejected(index, None, error));
+                continue;
+            }
+        };
+        let mut sat = None;
+        if let Some(c) = p.catalog {
+            sat = match by_norad.get(&c) {
+                Some(v) => *v,
+                None => {
+                    let v = ctx.store.satellite_by_norad(c).await?.map(|s| s.id);
+                    by_norad.insert(c, v);
+                    v
+                }
+            };
+        }
+        if sat.is_none()
+            && let Some(n) = &p.name
+        {
+            sat = match by_name.get(n) {
+                Some(v) => *v,
+                None => {
+                    let v = ctx.store.satellite_by_name(n).await?.map(|s| s.id);
+                    by_name.insert(n.clone(), v);
+                    v
+                }
+            };
+        }
+        let Some(satellite_id) = sat else {
+            let what = match (p.catalog, &p.name) {
+                (Some(c), Some(n)) => format!("catalog number {c} or name {n:?}"),
+                (Some(c), None) => format!("catalog number {c}"),
+                (None, Some(n)) => format!("name {n:?}"),
+                (None, None) => "no identity".into(),
+            };
+            reports.push(rejected(
+                index,
+                Some(p.epoch),
+                RecordError {
+                    line: p.line,
+                    column: None,
+                    field: Some("satellite".into()),
+                    message: format!("no satellite with {what}; create it first"),
+                },
+            ));
+            continue;
+        };
+        let raw_sha256 = format!(
+            "{:x}",
+            Sha256::digest(format!("{}\n{}", p.format, p.raw).as_bytes())
+        );
+        slots.push(reports.len());
+        reports.push(RecordReport {
+            index,
+            line: p.line,
+            status: RecordStatus::Accepted,
+            satellite_id: Some(satellite_id),
+            record_id: None,
+            epoch: Some(p.epoch),
+            error: None,
+        });
+        to_insert.push(NewTrackingRecord {
+            satellite_id,
+            format: p.format,
+            source: source.clone(),
+            raw: p.raw,
+            raw_sha256,
+            epoch: p.epoch,
+            frame: p.frame,
+            mean,
+        });
+    }
+    let outcomes = if to_insert.is_empty() {
+        Vec::new()
+    } else {
+        ctx.store.insert_tracking(&to_insert, ctx.now()).await?
+    };
+    for (slot, outcome) in slots.into_iter().zip(outcomes) {
+        let rep = &mut reports[slot];
+        match outcome {
+            InsertOutcome::Inserted(id) => rep.record_id = Some(id),
+            InsertOutcome::Duplicate(id) => {
+                rep.record_id = Some(id);
+                rep.status = RecordStatus::Duplicate;
+            }
+        }
+    }
+    // New tracking may depart from a plan's prediction.
+    let touched: BTreeSet<i64> = reports
+        .iter()
+        .filter(|r| r.status == RecordStatus::Accepted)
+        .filter_map(|r| r.satellite_id)
+        .collect();
+    if !touched.is_empty() {
+        drift::check_after_ingest(ctx, &touched).await;
+    }
+    let count = |s: RecordStatus| reports.iter().filter(|r| r.status == s).count();
+    let (accepted, duplicate, rejected) = (
+        count(RecordStatus::Accepted),
+        count(RecordStatus::Duplicate),
+        count(RecordStatus::Rejected),
+    );
+    ctx.metrics
+        .ingested_records
+        .fetch_add(accepted as u64, Ordering::Relaxed);
+    ctx.metrics
+        .rejected_records
+        .fetch_add(rejected as u64, Ordering::Relaxed);
+    Ok(IngestReport {
+        format,
+        accepted,
+        duplicate,
+        rejected,
+        records: reports,
+    })
+}
+
+/// Mean elements as shown, degrees and km at the edge.
+#[derive(Debug, Clone, Serialize)]
+pub struct MeanElementsView {
+    /// Mean a [m].
+    pub a_m: f64,
+    /// a − R_E [km].
+    pub altitude_km: f64,
+    /// Mean e.
+    pub e: f64,
+    /// Mean i [deg].
+    pub inclination_deg: f64,
+    /// Mean Ω [deg].
+    pub raan_deg: f64,
+    /// Mean argument of latitude [deg].
+    pub arg_latitude_deg: f64,
+}
+
+impl From<MeanElements> for MeanElementsView {
+    fn from(m: MeanElements) -> Self {
+        Self {
+            a_m: m.a_m,
+            altitude_km: (m.a_m - R_EARTH_M) / 1e3,
+            e: m.e,
+            inclination_deg: m.i_rad.to_degrees(),
+            raan_deg: m.raan_rad.to_degrees(),
+            arg_latitude_deg: m.theta_rad.to_degrees(),
+        }
+    }
+}
+
+/// A stored state as shown.
+#[derive(Debug, Clone, Serialize)]
+pub struct StateView {
+    /// The tracking record.
+    pub record_id: i64,
+    /// Its epoch.
+    pub epoch: Epoch,
+    /// What it is.
+    pub format: crate::model::tracking::RecordFormat,
+    /// The frame of the original data.
+    pub frame: String,
+    /// Where it came from.
+    pub source: Option<String>,
+    /// When it was received.
+    pub received_at: Epoch,
+    /// Its mean elements.
+    pub mean_elements: MeanElementsView,
+}
+
+/// A satellite's tracked states with from ≤ epoch ≤ to.
+pub async fn states(
+    ctx: &Context,
+    satellite_id: i64,
+    from: Option<Epoch>,
+    to: Option<Epoch>,
+) -> Result<Vec<StateView>, OpsError> {
+    satellites::get(ctx, satellite_id).await?;
+    if let (Some(f), Some(t)) = (&from, &to)
+        && f > t
+    {
+        return Err(OpsError::invalid("from", "must not be after to"));
+    }
+    let rows = ctx.store.tracking_between(satellite_id, from, to).await?;
+    Ok(rows
+        .into_iter()
+        .map(|r| StateView {
+            record_id: r.id,
+            epoch: r.record.epoch,
+            format: r.record.format,
+            frame: r.record.frame,
+            source: r.record.source,
+            received_at: r.received_at,
+            mean_elements: r.record.mean.into(),
+        })
+        .collect())
+}

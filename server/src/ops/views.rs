@@ -1,0 +1,199 @@
+//! Read-only views across resources: the fleet at a glance, and a formation's measured history.
+
+use serde::Serialize;
+
+use flight_dynamics::constants::R_EARTH_M;
+use flight_dynamics::propagator::AttitudeMode;
+use flight_dynamics::relative::RelativeMeanState;
+
+use super::snapshot::linearize;
+use super::{Context, OpsError};
+use crate::model::Epoch;
+
+/// The attitude commanded now.
+#[derive(Debug, Clone, Serialize)]
+pub struct Attitude {
+    /// HIGH_DRAG or LOW_DRAG.
+    pub mode: AttitudeMode,
+    /// Since the command's time.
+    pub since: Epoch,
+    /// The exported command plan it comes from.
+    pub command_plan_id: i64,
+}
+
+/// A satellite at a glance.
+#[derive(Debug, Clone, Serialize)]
+pub struct FleetEntry {
+    /// Satellite.
+    pub satellite_id: i64,
+    /// Name.
+    pub name: String,
+    /// Catalog number.
+    pub norad_id: Option<i64>,
+    /// Its latest tracking epoch.
+    pub latest_tracking_epoch: Option<Epoch>,
+    /// Age of that tracking on the service clock [s].
+    pub tracking_age_s: Option<f64>,
+    /// Mean altitude a − R_E [km].
+    pub mean_altitude_km: Option<f64>,
+    /// d(mean a)/dt over the last three days of tracking [m/day] (negative: decaying).
+    pub decay_rate_m_per_day: Option<f64>,
+    /// The attitude commanded now by the latest exported command plan.
+    pub attitude: Option<Attitude>,
+}
+
+/// Every satellite with its latest tracking, decay and current attitude.
+pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
+    let now = ctx.now();
+    let exported = ctx.store.latest_exported_command_plans().await?;
+    let mut out = Vec::new();
+    for sat in ctx.store.list_satellites().await? {
+        let latest = ctx.store.latest_tracking(sat.id).await?;
+        let decay = match &latest {
+            Some(t) => {
+                // The oldest record of the three days before, at least six hours back.
+                let e = t.record.epoch;
+                let older = ctx
+                    .store
+                    .tracking_between(sat.id, Some(e.plus_utc_days(-3)), Some(e.plus_seconds(-21_600.0)))
+                    .await?;
+                older.first().map(|o| {
+                    (t.record.mean.a_m - o.record.mean.a_m)
+                        / (t.record.epoch.seconds_since(&o.record.epoch) / 86_400.0)
+                })
+            }
+            None => None,
+        };
+        let attitude = exported.iter().rev().find_map(|cp| {
+            cp.attitude_at(sat.id, &now).map(|c| Attitude {
+                mode: c.command,
+                since: c.time,
+                command_plan_id: cp.id,
+            })
+        });
+        out.push(FleetEntry {
+            satellite_id: sat.id,
+            name: sat.fields.name.clone(),
+            norad_id: sat.fields.norad_id,
+            latest_tracking_epoch: latest.as_ref().map(|t| t.record.epoch),
+            tracking_age_s: latest.as_ref().map(|t| now.seconds_since(&t.record.epoch)),
+            mean_altitude_km: latest.as_ref().map(|t| (t.record.mean.a_m - R_EARTH_M) / 1e3),
+            decay_rate_m_per_day: decay,
+            attitude,
+        });
+    }
+    Ok(out)
+}
+
+/// A member's measured state at one of its tracking epochs.
+#[derive(Debug, Clone, Serialize)]
+pub struct HistoryPoint {
+    /// The epoch.
+    pub epoch: Epoch,
+    /// Δθ unwrapped [deg].
+    pub dtheta_deg: f64,
+    /// ΔΩ [deg].
+    pub draan_deg: f64,
+    /// Δa [m].
+    pub da_m: f64,
+    /// Spherical distance [km].
+    pub distance_km: f64,
+}
+
+/// A member's history.
+#[derive(Debug, Clone, Serialize)]
+pub struct MemberHistory {
+    /// The member satellite.
+    pub satellite_id: i64,
+    /// Its points, by epoch.
+    pub points: Vec<HistoryPoint>,
+}
+
+/// A formation's measured history.
+#[derive(Debug, Clone, Serialize)]
+pub struct History {
+    /// Formation.
+    pub formation_id: i64,
+    /// From.
+    pub from: Epoch,
+    /// To.
+    pub to: Epoch,
+    /// Each member.
+    pub members: Vec<MemberHistory>,
+}
+
+/// Points per member at most; more are thinned evenly.
+const MAX_POINTS: usize = 2000;
+
+/// Each member's measured relative state at each of its tracking epochs in [from, to] (default:
+/// the 30 days to now), against the chief's latest earlier tracking carried to that epoch.
+pub async fn history(
+    ctx: &Context,
+    formation_id: i64,
+    from: Option<Epoch>,
+    to: Option<Epoch>,
+) -> Result<History, OpsError> {
+    let f = ctx.formation(formation_id).await?;
+    let to = to.unwrap_or_else(|| ctx.now());
+    let from = from.unwrap_or_else(|| to.plus_utc_days(-30));
+    if from >= to {
+        return Err(OpsError::invalid("from", "must be before to"));
+    }
+    let spec = &f.spec;
+    let chief = ctx
+        .store
+        .get_satellite(spec.chief_id)
+        .await?
+        .ok_or_else(|| OpsError::Internal(format!("formation {formation_id}: chief vanished")))?;
+    let chief_t = ctx
+        .store
+        .tracking_between(chief.id, Some(from.plus_utc_days(-2)), Some(to))
+        .await?;
+    let coeffs = match chief_t.last() {
+        Some(c) => Some(linearize(&chief, &c.record.mean, spec.u_min, spec.u_max)?),
+        None => None,
+    };
+    let mut members = Vec::new();
+    for sid in spec.member_ids() {
+        let mut points = Vec::new();
+        if let Some(c) = coeffs {
+            let decay = c.k3_m_per_s.abs() * spec.u_min;
+            for t in ctx.store.tracking_between(sid, Some(from), Some(to)).await? {
+                let e = t.record.epoch;
+                let Some(ref_c) = chief_t
+                    .iter()
+                    .rev()
+                    .find(|c| c.record.epoch <= e)
+                    .or_else(|| chief_t.first())
+                else {
+                    continue;
+                };
+                let cm = ref_c.mean_state().carried(&e, decay);
+                let r = RelativeMeanState::between(&cm.elements, &t.record.mean, c.k4);
+                points.push(HistoryPoint {
+                    epoch: e,
+                    dtheta_deg: r.dtheta_rad.to_degrees(),
+                    draan_deg: r.draan_rad.to_degrees(),
+                    da_m: r.da_m,
+                    distance_km: r.distance_m / 1e3,
+                });
+            }
+        }
+        if points.len() > MAX_POINTS {
+            let step = points.len() as f64 / MAX_POINTS as f64;
+            points = (0..MAX_POINTS)
+                .filter_map(|k| points.get((k as f64 * step) as usize).cloned())
+                .collect();
+        }
+        members.push(MemberHistory {
+            satellite_id: sid,
+            points,
+        });
+    }
+    Ok(History {
+        formation_id,
+        from,
+        to,
+        members,
+    })
+}

@@ -1,0 +1,379 @@
+//! Rows as the database holds them (integers for instants, text for enums and documents), read
+//! with `sqlx::FromRow`, and their conversion to the domain types. Conversions refuse what does
+//! not decode (`StoreError::Corrupt`) rather than guess.
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use flight_dynamics::mean_elements::MeanElements;
+
+use super::StoreError;
+use crate::model::Epoch;
+use crate::model::audit::AuditEntry;
+use crate::model::command_plan::{CommandDocument, CommandPlan};
+use crate::model::drift::DriftFlag;
+use crate::model::formation::{Formation, FormationSpec, MemberTarget};
+use crate::model::job::Job;
+use crate::model::plan::{Plan, PlanInput, PlanResult};
+use crate::model::satellite::{Satellite, SatelliteFields};
+use crate::model::tracking::{NewTrackingRecord, TrackingRecord};
+
+/// A document as stored (JSON text).
+pub(super) fn to_json<T: Serialize>(what: &str, v: &T) -> Result<String, StoreError> {
+    serde_json::to_string(v).map_err(|e| StoreError::Corrupt(format!("{what}: {e}")))
+}
+
+fn from_json<T: DeserializeOwned>(what: &str, text: &str) -> Result<T, StoreError> {
+    serde_json::from_str(text).map_err(|e| StoreError::Corrupt(format!("{what}: {e}")))
+}
+
+fn parsed<T: std::str::FromStr>(what: &str, text: &str) -> Result<T, StoreError>
+where
+    T::Err: std::fmt::Display,
+{
+    text.parse()
+        .map_err(|e| StoreError::Corrupt(format!("{what}: {e}")))
+}
+
+fn at(us: i64) -> Epoch {
+    Epoch::from_unix_us(us)
+}
+
+/// `satellites`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct SatelliteRow {
+    id: i64,
+    name: String,
+    norad_id: Option<i64>,
+    cospar_id: Option<String>,
+    mass_kg: f64,
+    drag_coefficient: f64,
+    area_high_m2: f64,
+    area_low_m2: f64,
+    created_at_us: i64,
+    updated_at_us: i64,
+}
+
+impl From<SatelliteRow> for Satellite {
+    fn from(r: SatelliteRow) -> Self {
+        Self {
+            id: r.id,
+            fields: SatelliteFields {
+                name: r.name,
+                norad_id: r.norad_id,
+                cospar_id: r.cospar_id,
+                mass_kg: r.mass_kg,
+                drag_coefficient: r.drag_coefficient,
+                area_high_m2: r.area_high_m2,
+                area_low_m2: r.area_low_m2,
+            },
+            created_at: at(r.created_at_us),
+            updated_at: at(r.updated_at_us),
+        }
+    }
+}
+
+/// `tracking_records`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct TrackingRow {
+    id: i64,
+    satellite_id: i64,
+    format: String,
+    source: Option<String>,
+    raw: String,
+    raw_sha256: String,
+    epoch_us: i64,
+    frame: String,
+    mean_a_m: f64,
+    mean_e: f64,
+    mean_i_rad: f64,
+    mean_raan_rad: f64,
+    mean_theta_rad: f64,
+    received_at_us: i64,
+}
+
+impl TryFrom<TrackingRow> for TrackingRecord {
+    type Error = StoreError;
+    fn try_from(r: TrackingRow) -> Result<Self, StoreError> {
+        Ok(Self {
+            id: r.id,
+            record: NewTrackingRecord {
+                satellite_id: r.satellite_id,
+                format: parsed("tracking record format", &r.format)?,
+                source: r.source,
+                raw: r.raw,
+                raw_sha256: r.raw_sha256,
+                epoch: at(r.epoch_us),
+                frame: r.frame,
+                mean: MeanElements {
+                    a_m: r.mean_a_m,
+                    e: r.mean_e,
+                    i_rad: r.mean_i_rad,
+                    raan_rad: r.mean_raan_rad,
+                    theta_rad: r.mean_theta_rad,
+                },
+            },
+            received_at: at(r.received_at_us),
+        })
+    }
+}
+
+/// `formations`: the name and chief are columns (a unique index, a foreign key); the other fields
+/// are the JSON document `spec`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct FormationRow {
+    id: i64,
+    name: String,
+    chief_id: i64,
+    spec: String,
+    created_at_us: i64,
+    updated_at_us: i64,
+    drift: Option<String>,
+}
+
+/// The JSON document of a formation's fields: all but the name and the chief, which are columns.
+pub(super) fn formation_document(spec: &FormationSpec<MemberTarget>) -> Result<String, StoreError> {
+    let mut v =
+        serde_json::to_value(spec).map_err(|e| StoreError::Corrupt(format!("formation spec: {e}")))?;
+    if let Some(o) = v.as_object_mut() {
+        o.remove("name");
+        o.remove("chief_id");
+    }
+    Ok(v.to_string())
+}
+
+impl TryFrom<FormationRow> for Formation {
+    type Error = StoreError;
+    fn try_from(r: FormationRow) -> Result<Self, StoreError> {
+        let what = format!("formation {} spec", r.id);
+        let mut doc: serde_json::Value = from_json(&what, &r.spec)?;
+        let o = doc
+            .as_object_mut()
+            .ok_or_else(|| StoreError::Corrupt(format!("{what}: not an object")))?;
+        o.insert("name".into(), r.name.into());
+        o.insert("chief_id".into(), r.chief_id.into());
+        let spec = serde_json::from_value(doc).map_err(|e| StoreError::Corrupt(format!("{what}: {e}")))?;
+        Ok(Self {
+            id: r.id,
+            spec,
+            drift: r
+                .drift
+                .as_deref()
+                .map(|d| from_json::<DriftFlag>(&format!("formation {} drift", r.id), d))
+                .transpose()?,
+            created_at: at(r.created_at_us),
+            updated_at: at(r.updated_at_us),
+        })
+    }
+}
+
+/// `plans`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct PlanRow {
+    id: i64,
+    formation_id: i64,
+    created_at_us: i64,
+    epoch_us: i64,
+    status: String,
+    input: String,
+    result: String,
+}
+
+impl TryFrom<PlanRow> for Plan {
+    type Error = StoreError;
+    fn try_from(r: PlanRow) -> Result<Self, StoreError> {
+        Ok(Self {
+            input: from_json::<PlanInput>(&format!("plan {} input", r.id), &r.input)?,
+            result: from_json::<PlanResult>(&format!("plan {} result", r.id), &r.result)?,
+            id: r.id,
+            formation_id: r.formation_id,
+            created_at: at(r.created_at_us),
+            epoch: at(r.epoch_us),
+            status: r.status,
+        })
+    }
+}
+
+/// `command_plans`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct CommandPlanRow {
+    id: i64,
+    formation_id: i64,
+    plan_id: i64,
+    state: String,
+    start_us: i64,
+    end_us: i64,
+    document: String,
+    created_at_us: i64,
+    created_by: String,
+    approved_by: Option<String>,
+    approved_at_us: Option<i64>,
+    exported_by: Option<String>,
+    exported_at_us: Option<i64>,
+    superseded_by: Option<i64>,
+    superseded_at_us: Option<i64>,
+}
+
+impl TryFrom<CommandPlanRow> for CommandPlan {
+    type Error = StoreError;
+    fn try_from(r: CommandPlanRow) -> Result<Self, StoreError> {
+        Ok(Self {
+            document: from_json::<CommandDocument>(&format!("command plan {} document", r.id), &r.document)?,
+            state: parsed("command plan state", &r.state)?,
+            id: r.id,
+            formation_id: r.formation_id,
+            plan_id: r.plan_id,
+            start: at(r.start_us),
+            end: at(r.end_us),
+            created_at: at(r.created_at_us),
+            created_by: r.created_by,
+            approved_by: r.approved_by,
+            approved_at: r.approved_at_us.map(at),
+            exported_by: r.exported_by,
+            exported_at: r.exported_at_us.map(at),
+            superseded_by: r.superseded_by,
+            superseded_at: r.superseded_at_us.map(at),
+        })
+    }
+}
+
+/// `jobs`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct JobRow {
+    id: i64,
+    formation_id: i64,
+    kind: String,
+    slot_us: i64,
+    reason: String,
+    state: String,
+    attempts: i64,
+    max_attempts: i64,
+    run_after_us: i64,
+    lease_owner: Option<String>,
+    lease_expires_us: Option<i64>,
+    error: Option<String>,
+    plan_id: Option<i64>,
+    command_plan_id: Option<i64>,
+    created_at_us: i64,
+    started_at_us: Option<i64>,
+    finished_at_us: Option<i64>,
+}
+
+impl TryFrom<JobRow> for Job {
+    type Error = StoreError;
+    fn try_from(r: JobRow) -> Result<Self, StoreError> {
+        Ok(Self {
+            id: r.id,
+            formation_id: r.formation_id,
+            kind: parsed("job kind", &r.kind)?,
+            slot: at(r.slot_us),
+            reason: parsed("job reason", &r.reason)?,
+            state: parsed("job state", &r.state)?,
+            attempts: r.attempts,
+            max_attempts: r.max_attempts,
+            run_after: at(r.run_after_us),
+            error: r.error,
+            plan_id: r.plan_id,
+            command_plan_id: r.command_plan_id,
+            created_at: at(r.created_at_us),
+            started_at: r.started_at_us.map(at),
+            finished_at: r.finished_at_us.map(at),
+            lease_owner: r.lease_owner,
+            lease_expires_at: r.lease_expires_us.map(at),
+        })
+    }
+}
+
+/// `audit_log`.
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct AuditRow {
+    id: i64,
+    at_us: i64,
+    actor: String,
+    action: String,
+    subject_kind: String,
+    subject_id: i64,
+    detail: String,
+}
+
+impl From<AuditRow> for AuditEntry {
+    fn from(r: AuditRow) -> Self {
+        Self {
+            id: r.id,
+            at: at(r.at_us),
+            actor: r.actor,
+            action: r.action,
+            subject_kind: r.subject_kind,
+            subject_id: r.subject_id,
+            // Details are informative: an entry whose detail no longer parses is still shown.
+            detail: serde_json::from_str(&r.detail).unwrap_or(serde_json::Value::Null),
+        }
+    }
+}
+
+/// A list of rows converted, the first failure reported.
+pub(super) fn convert<R, T: TryFrom<R, Error = StoreError>>(rows: Vec<R>) -> Result<Vec<T>, StoreError> {
+    rows.into_iter().map(T::try_from).collect()
+}
+
+/// A list of rows converted, those that do not decode left out and logged: for the lists the
+/// scheduler, the drift watch and the fleet walk, where one unreadable row must not stop the rest.
+pub(super) fn convert_readable<R, T: TryFrom<R, Error = StoreError>>(rows: Vec<R>, what: &str) -> Vec<T> {
+    rows.into_iter()
+        .filter_map(|r| {
+            T::try_from(r)
+                .map_err(|e| tracing::error!(error = %e, "unreadable {what} left out"))
+                .ok()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_formation_stored_by_the_first_release_still_reads() {
+        // The spec document as b2d41ad wrote it: ten fields, no placement, cadence or drift ones.
+        let row = FormationRow {
+            id: 1,
+            name: "pair".into(),
+            chief_id: 1,
+            spec: r#"{"members":[{"satellite_id":2,"dtheta_f_deg":0.0,"l":1}],"da_min_km":-10.0,"da_max_km":10.0,"u_min":0.2,"u_max":1.0,"horizon_orbits":1000,"w_theta":1.0,"replan_every_hours":24.0,"replan_at_utc":"02:00","altitude_floor_km":250.0}"#.into(),
+            created_at_us: 0,
+            updated_at_us: 0,
+            drift: None,
+        };
+        let f = Formation::try_from(row).unwrap();
+        assert_eq!(
+            (f.spec.name.as_str(), f.spec.chief_id, f.spec.members[0].l),
+            ("pair", 1, 1)
+        );
+        assert_eq!(f.spec.command_plan_weekday.as_str(), "monday");
+        assert!((f.spec.placement_center_deg - 180.0).abs() < 1e-12);
+        // Written back, the columns stay out of the document.
+        let doc: serde_json::Value = serde_json::from_str(&formation_document(&f.spec).unwrap()).unwrap();
+        assert!(doc.get("name").is_none() && doc.get("chief_id").is_none());
+    }
+
+    #[test]
+    fn a_plan_stored_before_eclipse_caps_and_raan_predictions_still_reads() {
+        // The documents as 0a0d483 wrote them: no u_caps, no draan_deg.
+        let row = PlanRow {
+            id: 7,
+            formation_id: 1,
+            created_at_us: 1_790_000_000_000_000,
+            epoch_us: 1_789_000_000_000_000,
+            status: "solved".into(),
+            input: r#"{"epoch":"2026-09-09T00:26:40.000000Z","chief_tracking_record_id":1,"tracking_record_ids":[2],"reference_altitude_km":440.0,"reference_inclination_deg":51.5,"density_kg_m3":2.5e-12,"initial":[{"satellite_id":2,"dtheta_deg":0.0,"da_m":-100.0,"draan_deg":0.0,"target_dtheta_deg":360.0}]}"#.into(),
+            result: r#"{"status":"solved","objective":1.0,"iterations":10,"solve_time_ms":5.0,"period_s":5600.0,"maneuver_orbits":700,"predicted_completion":"2026-10-24T00:00:00.000000Z","satellite_ids":[1,2],"u":[[0.2],[1.0]],"node_orbits":[0.0,1.0],"dtheta_deg":[[0.0,0.1]],"da_m":[[-100.0,-90.0]],"max_dynamics_residual_rad":1e-12,"max_dynamics_residual_m":1e-9}"#.into(),
+        };
+        let p = Plan::try_from(row).unwrap();
+        assert_eq!(p.input.u_caps, crate::model::plan::UCaps::Uncapped);
+        assert!(p.result.draan_deg.is_empty());
+        // Shown as it was: no draan_deg key.
+        let shown = serde_json::to_value(&p).unwrap();
+        assert!(shown["result"].get("draan_deg").is_none());
+        assert_eq!(shown["input"]["u_caps"], "none");
+    }
+}

@@ -1,0 +1,133 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! Plans over HTTP on both backends: `POST /api/v1/formations/{id}/plans` answers 201 with a
+//! solved plan from the measured state; plans are listed, read back, never changed; an
+//! eclipse-only formation's plan says its u was capped.
+
+mod common;
+
+use std::sync::Arc;
+
+use axum::http::StatusCode;
+use serde_json::{Value, json};
+
+use common::Client;
+use common::world::{R0, World, world};
+use dragfleet::storage::Storage;
+
+/// The world (member 100 m below the chief) and a plan made over HTTP.
+async fn planned(store: Arc<dyn Storage>, extra: Value) -> (World, Client, Value) {
+    let w = world(store, extra).await;
+    let c = Client::new(&w.ctx);
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    (w, c, p)
+}
+
+async fn a_plan_is_created_solved(store: Arc<dyn Storage>) {
+    let (_, _, p) = planned(store, json!({"name": "plan"})).await;
+    assert_eq!(p["result"]["status"], "solved", "{}", p["result"]["status"]);
+}
+
+async fn a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite(store: Arc<dyn Storage>) {
+    let (_, _, p) = planned(store, json!({"name": "plan"})).await;
+    // Rows of u: chief and member; N − 1 = 999 one-orbit controls each, within [u_min, u_max].
+    let u = p["result"]["u"].as_array().unwrap();
+    assert_eq!(u.len(), 2);
+    assert_eq!(u[0].as_array().unwrap().len(), 999);
+    assert!(
+        u.iter()
+            .flat_map(|r| r.as_array().unwrap())
+            .all(|x| (0.2 - 1e-6..=1.0 + 1e-6).contains(&x.as_f64().unwrap()))
+    );
+}
+
+async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_on(store: Arc<dyn Storage>) {
+    let (_, _, p) = planned(store, json!({"name": "plan"})).await;
+    // The plan starts from the measured Δa (−100 m) and ends at rest, one revolution on (ℓ = 1).
+    let da = p["result"]["da_m"][0].as_array().unwrap();
+    assert!(
+        (da[0].as_f64().unwrap() + 100.0).abs() < 30.0 && da.last().unwrap().as_f64().unwrap().abs() < 1e-3,
+        "{} .. {}",
+        da[0],
+        da.last().unwrap()
+    );
+    let dth = p["result"]["dtheta_deg"][0].as_array().unwrap();
+    assert!(
+        (dth.last().unwrap().as_f64().unwrap() - 360.0).abs() < 1e-3,
+        "{}",
+        dth.last().unwrap()
+    );
+}
+
+async fn a_plan_predicts_its_completion_in_utc(store: Arc<dyn Storage>) {
+    let (_, _, p) = planned(store, json!({"name": "plan"})).await;
+    assert!(
+        p["result"]["predicted_completion"]
+            .as_str()
+            .unwrap()
+            .ends_with('Z'),
+        "{}",
+        p["result"]["predicted_completion"]
+    );
+}
+
+async fn the_plans_of_a_formation_are_listed(store: Arc<dyn Storage>) {
+    let (w, c, _) = planned(store, json!({"name": "plan"})).await;
+    let (s, list) = c.get(&format!("/api/v1/formations/{}/plans", w.formation)).await;
+    assert_eq!((s, list.as_array().unwrap().len()), (StatusCode::OK, 1), "{list}");
+}
+
+async fn a_stored_plan_is_read_back_by_its_id(store: Arc<dyn Storage>) {
+    let (_, c, p) = planned(store, json!({"name": "plan"})).await;
+    let (s, one) = c.get(&format!("/api/v1/plans/{}", p["id"])).await;
+    assert_eq!(
+        (s, &one["result"]["objective"]),
+        (StatusCode::OK, &p["result"]["objective"])
+    );
+}
+
+async fn planning_an_unknown_formation_is_not_found(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "plan"})).await;
+    let c = Client::new(&w.ctx);
+    let (s, v) = c.post_json("/api/v1/formations/424242/plans", &json!({})).await;
+    assert_eq!(s, StatusCode::NOT_FOUND, "{v}");
+}
+
+async fn plans_are_immutable(store: Arc<dyn Storage>) {
+    let (_, c, p) = planned(store, json!({"name": "plan"})).await;
+    let (s, v) = c
+        .put_json(&format!("/api/v1/plans/{}", p["id"]), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::METHOD_NOT_ALLOWED, "plans are immutable: {v}");
+}
+
+async fn an_eclipse_only_plan_says_its_u_was_capped_by_eclipse(store: Arc<dyn Storage>) {
+    let (_, _, plan) = planned(
+        store,
+        json!({"name": "eclipse", "placement": "eclipse_only", "horizon_orbits": 2400}),
+    )
+    .await;
+    assert_eq!(plan["input"]["u_caps"], "eclipse_only");
+    // No orbit asks for more than the longest possible eclipse (β = 0: 2 asin(R/r)/2π of the
+    // orbit, 38.2% at 440 km, cylindrical shadow) allows: u ≤ 0.2 + 0.8 · 0.382.
+    let cap = 0.2 + 0.8 * (6_378_137.0_f64 / R0).asin() / std::f64::consts::PI;
+    for row in plan["result"]["u"].as_array().unwrap() {
+        for u in row.as_array().unwrap() {
+            assert!(u.as_f64().unwrap() <= cap + 1e-6, "{u} > {cap}");
+        }
+    }
+}
+
+on_both_backends!(
+    a_plan_is_created_solved,
+    a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
+    a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_on,
+    a_plan_predicts_its_completion_in_utc,
+    the_plans_of_a_formation_are_listed,
+    a_stored_plan_is_read_back_by_its_id,
+    planning_an_unknown_formation_is_not_found,
+    plans_are_immutable,
+    an_eclipse_only_plan_says_its_u_was_capped_by_eclipse,
+);

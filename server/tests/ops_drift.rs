@@ -1,0 +1,122 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! The drift watch through the operations, on both backends: tracking on the plan's prediction
+//! raises nothing; 600 m off flags the formation, queues one re-plan, and the re-plan clears it.
+
+mod common;
+
+use std::sync::Arc;
+
+use serde_json::json;
+
+use common::world::{R0, World, gps, post_gps, world};
+use dragfleet::model::actor::{Actor, OperatorName};
+use dragfleet::model::audit::SubjectKind;
+use dragfleet::model::job::{JobKind, JobReason, JobState};
+use dragfleet::model::plan::Plan;
+use dragfleet::ops::drift::{DriftCheck, check};
+use dragfleet::ops::{audit, formations, jobs, plans};
+use dragfleet::scheduler::{Scheduler, SchedulerSettings};
+use dragfleet::storage::Storage;
+
+/// The world planned, and where the plan puts the member a day on: (epoch, Δa [m], Δθ [rad]).
+async fn planned(store: Arc<dyn Storage>) -> (World, Plan, dragfleet::model::Epoch, f64, f64) {
+    let w = world(store, json!({"name": "drift"})).await;
+    let alice = Actor::Operator(OperatorName::parse("user", "alice").unwrap());
+    let plan = plans::plan_formation(&w.ctx, w.formation, &alice).await.unwrap();
+    let period = plan.result.period_s;
+    let k = (86_400.0 / period).round() as usize;
+    let e1 = plan.epoch.plus_seconds(k as f64 * period).round_to_us();
+    let da = plan.result.da_m[0][k];
+    let dth = plan.result.dtheta_deg[0][k].to_radians();
+    (w, plan, e1, da, dth)
+}
+
+async fn tracking_on_the_prediction_raises_nothing(store: Arc<dyn Storage>) {
+    let (w, _, e1, da, dth) = planned(store).await;
+    let e1s = e1.to_string();
+    // The chief decays too (the plan's u); the relative prediction is what counts.
+    post_gps(
+        &w.ctx,
+        vec![gps(70001, &e1s, R0, 0.0), gps(70002, &e1s, R0 + da, dth)],
+    )
+    .await;
+    assert_eq!(check(&w.ctx, w.formation).await.unwrap(), DriftCheck::OnPlan);
+    assert!(
+        formations::get(&w.ctx, w.formation)
+            .await
+            .unwrap()
+            .drift
+            .is_none()
+    );
+}
+
+async fn a_departure_past_the_threshold_flags_drift_and_queues_one_replan(store: Arc<dyn Storage>) {
+    let (w, plan, e1, da, dth) = planned(store).await;
+    let e1s = e1.to_string();
+    post_gps(
+        &w.ctx,
+        vec![gps(70001, &e1s, R0, 0.0), gps(70002, &e1s, R0 + da, dth)],
+    )
+    .await;
+    // 600 m below the prediction departs by more than drift_da_m (200 m).
+    let later = e1.plus_seconds(60.0).to_string();
+    post_gps(&w.ctx, vec![gps(70002, &later, R0 + da - 600.0, dth)]).await;
+    let f = formations::get(&w.ctx, w.formation).await.unwrap();
+    let flag = f.drift.unwrap();
+    // Osculating 600 m at one phase is mean Δa −600 m within the short-period terms.
+    assert!((flag.da_departure_m + 600.0).abs() < 100.0, "{flag:?}");
+    assert_eq!(flag.plan_id, plan.id);
+    let queued: Vec<_> = jobs::list(&w.ctx, Some(w.formation), None)
+        .await
+        .unwrap()
+        .into_iter()
+        .filter(|j| j.reason == JobReason::Drift)
+        .collect();
+    assert_eq!(queued.len(), 1);
+    assert_eq!(
+        (queued[0].kind, queued[0].state),
+        (JobKind::Replan, JobState::Queued)
+    );
+    assert_eq!(flag.replan_job_id, Some(queued[0].id));
+    // A second look queues no second re-plan.
+    assert!(matches!(
+        check(&w.ctx, w.formation).await.unwrap(),
+        DriftCheck::Drifted(_)
+    ));
+    let n = jobs::list(&w.ctx, Some(w.formation), None).await.unwrap().len();
+    assert_eq!(n, 1);
+    let log = audit::list(&w.ctx, Some(SubjectKind::Formation), Some(w.formation), None)
+        .await
+        .unwrap();
+    assert!(
+        log.iter()
+            .any(|e| e.action == "formation.drift" && e.actor == "drift-watch")
+    );
+    // The re-plan runs and clears the flag.
+    Scheduler::new(w.ctx.clone(), "w", SchedulerSettings::default())
+        .run_next()
+        .await
+        .unwrap()
+        .unwrap();
+    assert!(
+        formations::get(&w.ctx, w.formation)
+            .await
+            .unwrap()
+            .drift
+            .is_none()
+    );
+}
+
+async fn without_a_plan_there_is_nothing_to_compare(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "drift"})).await;
+    assert_eq!(
+        check(&w.ctx, w.formation).await.unwrap(),
+        DriftCheck::NothingToCompare
+    );
+}
+
+on_both_backends!(
+    tracking_on_the_prediction_raises_nothing,
+    a_departure_past_the_threshold_flags_drift_and_queues_one_replan,
+    without_a_plan_there_is_nothing_to_compare,
+);

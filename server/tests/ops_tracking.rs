@@ -1,0 +1,158 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! Tracking ingest through the operations, on both backends: one report line per record (bad
+//! ones located, the rest stored), duplicates recognised, the stored states and their mean
+//! elements against Kepler and the element set itself.
+
+mod common;
+
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
+
+use serde_json::json;
+
+use common::world::{MU, R0, cubesat, gps};
+use dragfleet::ingest::BodyFormat;
+use dragfleet::model::satellite::SatelliteInput;
+use dragfleet::model::tracking::RecordFormat;
+use dragfleet::ops::tracking::RecordStatus;
+use dragfleet::ops::{Context, OpsError, satellites, tracking};
+use dragfleet::storage::Storage;
+
+/// Vallado's SGP4 verification ISS element set (Vallado et al., "Revisiting Spacetrack Report #3",
+/// AIAA 2006-6753, test case 25544), checksums as published.
+const ISS_3LE: &str = "ISS (ZARYA)\n1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927\n2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537\n";
+
+async fn with_satellites(store: Arc<dyn Storage>) -> (Context, i64) {
+    let ctx = Context::new(store);
+    let sat = |v| serde_json::from_value::<SatelliteInput>(v).unwrap();
+    let iss = satellites::create(&ctx, sat(cubesat("ISS (ZARYA)", 25544)))
+        .await
+        .unwrap();
+    for (n, norad) in [("cube-a", 70001), ("cube-b", 70002)] {
+        satellites::create(&ctx, sat(cubesat(n, norad))).await.unwrap();
+    }
+    (ctx, iss.id)
+}
+
+async fn a_batch_reports_every_record_and_stores_the_good_ones(store: Arc<dyn Storage>) {
+    let (ctx, _) = with_satellites(store).await;
+    let bad_checksum = ISS_3LE.replace("0  2927", "0  2928");
+    let unknown = "1 99999U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2922\n2 99999  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563532\n";
+    let batch = format!("{ISS_3LE}{bad_checksum}{unknown}");
+    let r = tracking::ingest(&ctx, batch, BodyFormat::Tle, None)
+        .await
+        .unwrap();
+    assert_eq!((r.accepted, r.duplicate, r.rejected), (1, 0, 2), "{r:?}");
+    let rejected: Vec<_> = r
+        .records
+        .iter()
+        .filter(|x| x.status == RecordStatus::Rejected)
+        .collect();
+    let e0 = rejected[0].error.as_ref().unwrap();
+    assert_eq!((e0.field.as_deref(), e0.column), (Some("checksum"), Some(69)));
+    assert_eq!(e0.line, 5, "line 2 of the second set is line 5 of the body");
+    assert_eq!(
+        rejected[1].error.as_ref().unwrap().field.as_deref(),
+        Some("satellite")
+    );
+    assert_eq!(ctx.metrics.ingested_records.load(Ordering::Relaxed), 1);
+    assert_eq!(ctx.metrics.rejected_records.load(Ordering::Relaxed), 2);
+    // Re-posting creates nothing.
+    let again = tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None)
+        .await
+        .unwrap();
+    assert_eq!((again.accepted, again.duplicate), (0, 1));
+    assert_eq!(again.records[0].record_id, r.records[0].record_id);
+}
+
+async fn the_stored_state_has_the_element_sets_epoch_and_mean_elements(store: Arc<dyn Storage>) {
+    let (ctx, iss) = with_satellites(store).await;
+    tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None)
+        .await
+        .unwrap();
+    let at = |s: &str| dragfleet::model::Epoch::parse(s).unwrap();
+    let st = tracking::states(
+        &ctx,
+        iss,
+        Some(at("2008-09-01T00:00:00Z")),
+        Some(at("2008-10-01T00:00:00Z")),
+    )
+    .await
+    .unwrap();
+    assert_eq!(st.len(), 1);
+    // Epoch 08264.51782528 = 2008-09-20 12:25:40.104 UTC (day 264 of 2008 is 20 September).
+    assert!(
+        st[0].epoch.to_string().starts_with("2008-09-20T12:25:40.10"),
+        "{}",
+        st[0].epoch
+    );
+    assert_eq!(st[0].format, RecordFormat::Tle);
+    // Mean motion 15.72125391 rev/day → a ≈ 6730.9 km (Kepler's third law with SGP4's Kozai
+    // mean motion); dragfleet's mean a agrees within 2 km.
+    let n = 15.721_253_91 * std::f64::consts::TAU / 86_400.0;
+    let kepler_m = (MU / (n * n)).cbrt();
+    assert!((st[0].mean_elements.a_m - kepler_m).abs() < 2e3, "{:?}", st[0]);
+    // Mean i in TEME of the epoch: the TLE's 51.6416° (Kozai mean) within 0.01° (our one-orbit
+    // mean differs from SGP4's by O(J2) terms far smaller than that).
+    assert!((st[0].mean_elements.inclination_deg - 51.6416).abs() < 0.01);
+    // Outside the window, nothing; a window ending before it starts is refused.
+    let none = tracking::states(&ctx, iss, Some(at("2009-01-01T00:00:00Z")), None)
+        .await
+        .unwrap();
+    assert!(none.is_empty());
+    let e = tracking::states(
+        &ctx,
+        iss,
+        Some(at("2009-01-01T00:00:00Z")),
+        Some(at("2008-01-01T00:00:00Z")),
+    )
+    .await
+    .unwrap_err();
+    assert!(
+        matches!(&e, OpsError::Invalid { field, .. } if field == "from"),
+        "{e:?}"
+    );
+}
+
+async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
+    let (ctx, _) = with_satellites(store).await;
+    let body = json!({"states": [gps(70001, "2026-12-01T00:00:00Z", R0, 0.0), gps(70002, "2026-12-01T00:00:00Z", R0 - 100.0, 0.0)]});
+    let r = tracking::ingest(&ctx, body.to_string(), BodyFormat::Gps, Some("test".into()))
+        .await
+        .unwrap();
+    assert_eq!(r.accepted, 2, "{r:?}");
+    let a = satellites::list(&ctx)
+        .await
+        .unwrap()
+        .into_iter()
+        .find(|s| s.fields.name == "cube-a")
+        .unwrap();
+    let st = tracking::states(&ctx, a.id, None, None).await.unwrap();
+    assert_eq!(
+        (st[0].source.as_deref(), st[0].frame.as_str()),
+        (Some("test"), "GCRF")
+    );
+    assert_eq!(st[0].format, RecordFormat::Gps);
+}
+
+async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid(store: Arc<dyn Storage>) {
+    let (ctx, _) = with_satellites(store).await;
+    let r = tracking::ingest(&ctx, "{\"epoch\": 3}".into(), BodyFormat::Gps, None)
+        .await
+        .unwrap();
+    assert_eq!(r.rejected, 1, "{r:?}");
+    let e = tracking::ingest(&ctx, "\n\n".into(), BodyFormat::Tle, None)
+        .await
+        .unwrap_err();
+    assert!(
+        matches!(&e, OpsError::Invalid { field, .. } if field == "body"),
+        "{e:?}"
+    );
+}
+
+on_both_backends!(
+    a_batch_reports_every_record_and_stores_the_good_ones,
+    the_stored_state_has_the_element_sets_epoch_and_mean_elements,
+    gps_states_keep_their_source_and_frame,
+    a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid,
+);

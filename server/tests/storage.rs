@@ -1,0 +1,231 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! The storage trait, one suite on both backends: uniqueness, documents and instants round trip
+//! exactly, ranges of tracking, jobs unique per slot and fenced by their lease, the audit log.
+
+mod common;
+
+use std::sync::Arc;
+
+use serde_json::json;
+
+use common::world::at;
+use dragfleet::model::audit::{AuditDetail, NewAudit, SubjectKind};
+use dragfleet::model::formation::{FormationSpec, MemberTarget};
+use dragfleet::model::job::{JobFence, JobKind, JobOutcome, JobReason, JobState, NewJob};
+use dragfleet::model::satellite::{SatelliteFields, SatelliteInput};
+use dragfleet::model::tracking::{InsertOutcome, NewTrackingRecord, RecordFormat};
+use dragfleet::storage::{Storage, StoreError};
+use flight_dynamics::mean_elements::MeanElements;
+
+fn fields(name: &str, norad: i64) -> SatelliteFields {
+    serde_json::from_value::<SatelliteInput>(common::world::cubesat(name, norad))
+        .unwrap()
+        .validate()
+        .unwrap()
+}
+
+fn record(satellite_id: i64, epoch: &str, raw: &str) -> NewTrackingRecord {
+    NewTrackingRecord {
+        satellite_id,
+        format: RecordFormat::Gps,
+        source: None,
+        raw: raw.into(),
+        raw_sha256: format!("sha-{raw}"),
+        epoch: at(epoch),
+        frame: "GCRF".into(),
+        mean: MeanElements {
+            a_m: 6.8e6,
+            e: 1e-3,
+            i_rad: 0.9,
+            raan_rad: 1.0,
+            theta_rad: 2.0,
+        },
+    }
+}
+
+async fn names_and_catalog_numbers_are_unique(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let a = store.create_satellite(&fields("a", 1), t).await.unwrap();
+    for dup in [fields("a", 2), fields("b", 1)] {
+        let e = store.create_satellite(&dup, t).await.unwrap_err();
+        assert!(matches!(e, StoreError::Conflict(_)), "{e:?}");
+    }
+    assert_eq!(store.get_satellite(a.id).await.unwrap().unwrap(), a);
+    assert_eq!(store.satellite_by_norad(1).await.unwrap().unwrap().id, a.id);
+    assert_eq!(store.satellite_by_name("a").await.unwrap().unwrap().id, a.id);
+    let e = store
+        .update_satellite(4242, &fields("c", 3), t)
+        .await
+        .unwrap_err();
+    assert!(matches!(e, StoreError::NotFound(_)));
+}
+
+async fn tracking_is_deduplicated_and_read_by_epoch_range(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let s = store.create_satellite(&fields("a", 1), t).await.unwrap();
+    let recs = [
+        record(s.id, "2027-01-02T00:00:00Z", "x"),
+        record(s.id, "2027-01-03T00:00:00.123456Z", "y"),
+        record(s.id, "2027-01-02T00:00:00Z", "x"),
+    ];
+    let out = store.insert_tracking(&recs, t).await.unwrap();
+    let InsertOutcome::Inserted(x) = out[0] else {
+        panic!("{out:?}")
+    };
+    assert!(matches!(out[1], InsertOutcome::Inserted(_)));
+    assert_eq!(out[2], InsertOutcome::Duplicate(x));
+    let all = store.tracking_between(s.id, None, None).await.unwrap();
+    assert_eq!(all.len(), 2);
+    assert_eq!(
+        all[1].record, recs[1],
+        "stored and read back exactly, epoch to the microsecond"
+    );
+    assert_eq!(all[1].received_at, t);
+    // Both ends are inclusive.
+    let one = store
+        .tracking_between(
+            s.id,
+            Some(at("2027-01-03T00:00:00.123456Z")),
+            Some(at("2027-01-03T00:00:00.123456Z")),
+        )
+        .await
+        .unwrap();
+    assert_eq!(one.len(), 1);
+    assert_eq!(
+        store.latest_tracking(s.id).await.unwrap().unwrap().record.raw,
+        "y"
+    );
+}
+
+async fn a_formation_round_trips_with_its_name_and_chief_as_columns(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let a = store.create_satellite(&fields("a", 1), t).await.unwrap();
+    let b = store.create_satellite(&fields("b", 2), t).await.unwrap();
+    let spec: FormationSpec<MemberTarget> = serde_json::from_value(json!({
+        "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 10.5, "l": 2}],
+        "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200, "placement": "eclipse_only",
+        "command_plan_weekday": "friday", "replan_at_utc": "03:15"
+    }))
+    .unwrap();
+    let f = store.create_formation(&spec, t).await.unwrap();
+    assert_eq!(f.spec, spec);
+    assert_eq!(store.get_formation(f.id).await.unwrap().unwrap(), f);
+    let e = store.create_formation(&spec, t).await.unwrap_err();
+    assert!(matches!(e, StoreError::Conflict(_)), "the name is unique: {e:?}");
+    let mut renamed = spec.clone();
+    renamed.name = "renamed".into();
+    let later = at("2027-01-02T00:00:00Z");
+    let g = store.update_formation(f.id, &renamed, later).await.unwrap();
+    assert_eq!(
+        (g.spec.name.as_str(), g.created_at, g.updated_at),
+        ("renamed", t, later)
+    );
+}
+
+async fn jobs_are_unique_per_slot_and_fenced_by_their_lease(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let a = store.create_satellite(&fields("a", 1), t).await.unwrap();
+    let b = store.create_satellite(&fields("b", 2), t).await.unwrap();
+    let spec: FormationSpec<MemberTarget> = serde_json::from_value(json!({
+        "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 0.0, "l": 1}],
+        "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200}))
+    .unwrap();
+    let f = store.create_formation(&spec, t).await.unwrap();
+    let job = NewJob {
+        formation_id: f.id,
+        kind: JobKind::Replan,
+        slot: at("2027-01-01T02:00:00Z"),
+        reason: JobReason::Schedule,
+        max_attempts: 2,
+    };
+    let j = store.enqueue_job(&job, t).await.unwrap().unwrap();
+    assert!(
+        store.enqueue_job(&job, t).await.unwrap().is_none(),
+        "one row per slot"
+    );
+    assert!(store.has_pending_job(f.id, JobKind::Replan).await.unwrap());
+    assert!(!store.has_pending_job(f.id, JobKind::CommandPlan).await.unwrap());
+    let now = at("2027-01-01T02:00:01Z");
+    let claimed = store
+        .claim_job("w1", now, now.plus_seconds(60.0))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(
+        (claimed.id, claimed.state, claimed.attempts),
+        (j.id, JobState::Running, 1)
+    );
+    assert_eq!(claimed.lease_expires_at, Some(now.plus_seconds(60.0)));
+    assert!(
+        store
+            .claim_job("w2", now, now.plus_seconds(60.0))
+            .await
+            .unwrap()
+            .is_none()
+    );
+    let wrong = JobFence {
+        job_id: j.id,
+        owner: "w2".into(),
+    };
+    let outcome = JobOutcome::Failed { error: "x".into() };
+    assert!(
+        !store.fail_job(&wrong, &outcome, now).await.unwrap(),
+        "not w2's lease"
+    );
+    assert!(!store.renew_lease(&wrong, now).await.unwrap());
+    // After the lease, another worker takes it (attempts left), then it expires for good.
+    let late = now.plus_seconds(61.0);
+    let again = store
+        .claim_job("w2", late, late.plus_seconds(60.0))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!((again.id, again.attempts), (j.id, 2));
+    let end = late.plus_seconds(120.0);
+    assert_eq!(store.expire_jobs(end).await.unwrap(), 1);
+    let listed = store.list_jobs(Some(f.id), 10).await.unwrap();
+    assert_eq!(listed[0].state, JobState::Failed);
+    assert!(listed[0].error.as_deref().unwrap().contains("lease"));
+}
+
+async fn the_audit_log_lists_a_subject_newest_first(store: Arc<dyn Storage>) {
+    for (k, id) in [(1, 7), (2, 8), (3, 7)] {
+        let a = NewAudit {
+            actor: format!("op{k}"),
+            subject_kind: SubjectKind::Formation,
+            subject_id: id,
+            detail: AuditDetail::JobQueued {
+                job_id: k,
+                kind: JobKind::Replan,
+            },
+        };
+        store
+            .append_audit(&a, at("2027-01-01T00:00:00Z").plus_seconds(k as f64))
+            .await
+            .unwrap();
+    }
+    let seven = store
+        .list_audit(Some(SubjectKind::Formation), Some(7), 10)
+        .await
+        .unwrap();
+    let actors: Vec<_> = seven.iter().map(|e| e.actor.as_str()).collect();
+    assert_eq!(actors, ["op3", "op1"]);
+    assert_eq!(seven[0].detail, json!({"job_id": 3, "kind": "replan"}));
+    assert_eq!(seven[0].action, "job.queue");
+    assert!(
+        store
+            .list_audit(Some(SubjectKind::Plan), None, 10)
+            .await
+            .unwrap()
+            .is_empty()
+    );
+    assert_eq!(store.list_audit(None, None, 2).await.unwrap().len(), 2);
+}
+
+on_both_backends!(
+    names_and_catalog_numbers_are_unique,
+    tracking_is_deduplicated_and_read_by_epoch_range,
+    a_formation_round_trips_with_its_name_and_chief_as_columns,
+    jobs_are_unique_per_slot_and_fenced_by_their_lease,
+    the_audit_log_lists_a_subject_newest_first,
+);

@@ -1,0 +1,12 @@
+// Thresholds the pages share, so that every page draws the same line.
+
+/** Tracking older than this is stale [s]. */
+export const STALE_S = 24 * 3600;
+
+/** STALE_S in words, for hints and tooltips: "24 h". */
+export const STALE_TEXT = `${STALE_S / 3600} h`;
+
+/** Whether tracking of this age [s] is stale (no tracking at all counts as stale). */
+export function isStale(ageS) {
+  return ageS === null || ageS === undefined || !(ageS <= STALE_S);
+}
