@@ -14,6 +14,7 @@
 
 pub mod atmosphere;
 pub mod constants;
+pub mod decay;
 pub mod eclipse;
 pub mod elements;
 pub mod feasibility;

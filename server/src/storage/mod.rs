@@ -187,11 +187,21 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything
-/// else (`sqlite://path`, a plain path) SQLite, created if missing.
+/// else (`sqlite://path`, a plain path) SQLite, created if missing. Either answers within 5 s or
+/// fails.
 pub async fn open(url: &str) -> Result<std::sync::Arc<dyn Storage>, StoreError> {
+    open_with(url, true).await
+}
+
+/// Open an existing store: a SQLite file that does not exist is an error, not a new database.
+pub async fn open_existing(url: &str) -> Result<std::sync::Arc<dyn Storage>, StoreError> {
+    open_with(url, false).await
+}
+
+async fn open_with(url: &str, create: bool) -> Result<std::sync::Arc<dyn Storage>, StoreError> {
     if url.starts_with("postgres://") || url.starts_with("postgresql://") {
         Ok(std::sync::Arc::new(PostgresStore::connect(url).await?))
     } else {
-        Ok(std::sync::Arc::new(SqliteStore::connect(url).await?))
+        Ok(std::sync::Arc::new(SqliteStore::open(url, create).await?))
     }
 }

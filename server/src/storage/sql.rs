@@ -37,17 +37,26 @@ pub struct PostgresStore {
     pool: PgPool,
 }
 
+/// How long opening a database may wait for it (a server that does not answer says so).
+const CONNECT_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(5);
+
 impl SqliteStore {
     /// Open (creating the file if missing) a SQLite database: `sqlite://path`, `sqlite::memory:`
     /// or a plain path.
     pub async fn connect(url: &str) -> Result<Self, StoreError> {
+        Self::open(url, true).await
+    }
+
+    /// Open a SQLite database, creating the file only when `create` is set (`serve` and `migrate`
+    /// create; commands that read and plan do not).
+    pub async fn open(url: &str, create: bool) -> Result<Self, StoreError> {
         let url = if url.starts_with("sqlite:") {
             url.to_owned()
         } else {
             format!("sqlite://{url}")
         };
         let opts = SqliteConnectOptions::from_str(&url)?
-            .create_if_missing(true)
+            .create_if_missing(create)
             .foreign_keys(true)
             .journal_mode(SqliteJournalMode::Wal)
             .synchronous(SqliteSynchronous::Normal)
@@ -56,6 +65,7 @@ impl SqliteStore {
         let max = if url.contains(":memory:") { 1 } else { 8 };
         let pool = SqlitePoolOptions::new()
             .max_connections(max)
+            .acquire_timeout(CONNECT_TIMEOUT)
             .connect_with(opts)
             .await?;
         Ok(Self { pool })
@@ -65,7 +75,11 @@ impl SqliteStore {
 impl PostgresStore {
     /// Connect to PostgreSQL.
     pub async fn connect(url: &str) -> Result<Self, StoreError> {
-        let pool = PgPoolOptions::new().max_connections(10).connect(url).await?;
+        let pool = PgPoolOptions::new()
+            .max_connections(10)
+            .acquire_timeout(CONNECT_TIMEOUT)
+            .connect(url)
+            .await?;
         Ok(Self { pool })
     }
 
