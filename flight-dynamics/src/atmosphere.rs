@@ -3,6 +3,26 @@
 use nalgebra::Vector3;
 use thiserror::Error;
 
+/// The mean altitudes dragfleet plans and carries orbits at [m]: Vallado's table ends at 1000 km;
+/// below 150 km an orbit decays in about a day, so one-orbit planning steps and a week of commands
+/// mean nothing there.
+pub const PLANNING_ALTITUDE_RANGE_M: (f64, f64) = (150e3, 1000e3);
+
+/// Why an altitude is outside [`PLANNING_ALTITUDE_RANGE_M`], or `None` when it is inside.
+#[must_use]
+pub fn outside_planning_range(altitude_m: f64) -> Option<String> {
+    let (lo, hi) = PLANNING_ALTITUDE_RANGE_M;
+    (!(lo..=hi).contains(&altitude_m)).then(|| {
+        format!(
+            "{:.1} km is outside the range dragfleet plans at, {:.0}–{:.0} km (the atmosphere model's range; below {:.0} km an orbit decays within a day)",
+            altitude_m / 1e3,
+            lo / 1e3,
+            hi / 1e3,
+            lo / 1e3
+        )
+    })
+}
+
 /// An atmospheric density model, as a function of altitude above the reference ellipsoid or sphere.
 pub trait Atmosphere: Send + Sync + std::fmt::Debug {
     /// Mass density ρ [kg/m³] at `altitude_m` [m]: the model's static (or globally averaged)

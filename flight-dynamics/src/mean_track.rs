@@ -6,13 +6,77 @@
 //! formation to one epoch; [`MeanTrack`] follows a plan's drag schedule over a command window.
 
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::atmosphere::Atmosphere;
+use crate::constants::R_EARTH_M;
 use crate::mean_dynamics::j2_secular_rates;
 use crate::mean_elements::MeanElements;
+use crate::propagator::AttitudeMode;
 use crate::time::Epoch;
+
+/// The drag ratio u flown at each instant (u = 1 the high-drag area, the low-drag attitude its
+/// area ratio).
+pub trait DragRatio {
+    /// u at `t`.
+    fn u_at(&self, t: &Epoch) -> f64;
+
+    /// Mean u over [a, b] (u at the middle unless the implementation knows better; the carry
+    /// integrates with it, so an exact mean makes ∫u dt exact whatever the step).
+    fn mean_u(&self, a: &Epoch, b: &Epoch) -> f64 {
+        self.u_at(&a.plus_seconds(0.5 * b.seconds_since(a)))
+    }
+}
+
+/// The decay of mean a, ȧ = k3(a) u: k3 at a reference mean a (the effective density there, see
+/// `decay::effective_density_kg_m3`), scaled with altitude by the static density profile,
+/// k3(a) = k3_ref ρ(a − R_E)/ρ(a_ref − R_E) √(a/a_ref). The scaling matters: a satellite that flies
+/// HIGH_DRAG for a week at 440 km descends 5 km into air ~9% denser.
+#[derive(Debug, Clone)]
+pub struct Decay {
+    k3_ref_m_s: f64,
+    a_ref_m: f64,
+    profile: Option<(Arc<dyn Atmosphere>, f64)>,
+}
+
+impl Decay {
+    /// A decay that does not change with altitude (k3 everywhere).
+    #[must_use]
+    pub fn constant(k3_m_per_s: f64) -> Self {
+        Self {
+            k3_ref_m_s: k3_m_per_s,
+            a_ref_m: 1.0,
+            profile: None,
+        }
+    }
+
+    /// k3 at `a_ref_m`, following `atmosphere`'s static profile elsewhere; falls back to the
+    /// constant k3 where the profile is undefined.
+    #[must_use]
+    pub fn following(k3_ref_m_s: f64, a_ref_m: f64, atmosphere: Arc<dyn Atmosphere>) -> Self {
+        let rho_ref = atmosphere.density_kg_m3(a_ref_m - R_EARTH_M).ok();
+        Self {
+            k3_ref_m_s,
+            a_ref_m,
+            profile: rho_ref.filter(|r| *r > 0.0).map(|r| (atmosphere, r)),
+        }
+    }
+
+    /// k3 at mean a [m/s] (ȧ at u = 1; negative).
+    #[must_use]
+    pub fn k3_at(&self, a_m: f64) -> f64 {
+        match &self.profile {
+            Some((atm, rho_ref)) => match atm.density_kg_m3(a_m - R_EARTH_M) {
+                Ok(rho) => self.k3_ref_m_s * rho / rho_ref * (a_m / self.a_ref_m).sqrt(),
+                Err(_) => self.k3_ref_m_s,
+            },
+            None => self.k3_ref_m_s,
+        }
+    }
+}
 
 /// Mean elements at an instant.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -59,24 +123,22 @@ pub struct DragSchedule {
     pub hold_u: f64,
 }
 
-impl DragSchedule {
-    /// u at an instant.
-    #[must_use]
-    pub fn u_at(&self, t: &Epoch) -> f64 {
+impl DragRatio for DragSchedule {
+    fn u_at(&self, t: &Epoch) -> f64 {
         self.local(&self.start).u_at(t.seconds_since(&self.start))
     }
 
+    fn mean_u(&self, a: &Epoch, b: &Epoch) -> f64 {
+        self.local(&self.start)
+            .mean_u(a.seconds_since(&self.start), b.seconds_since(&self.start))
+    }
+}
+
+impl DragSchedule {
     /// The plan's orbit number at an instant (1 = the first planned orbit; ≤ 0 before the plan).
     #[must_use]
     pub fn orbit_at(&self, t: &Epoch) -> i64 {
         self.local(&self.start).orbit_at(t.seconds_since(&self.start))
-    }
-
-    /// Mean u over [a, b].
-    #[must_use]
-    pub fn mean_u(&self, a: &Epoch, b: &Epoch) -> f64 {
-        self.local(&self.start)
-            .mean_u(a.seconds_since(&self.start), b.seconds_since(&self.start))
     }
 
     /// The schedule on a time axis of seconds since `reference` (the numerics below work on one).
@@ -142,39 +204,100 @@ pub struct MeanTrack {
     samples: Vec<[f64; 4]>,
 }
 
+/// One step of the carry: (a, Ω, θ) over h seconds from `t0` with the mean u of each half step
+/// (midpoint rule in a; the J2 rates at the mid-step a).
+fn carry_step(
+    state: [f64; 3],
+    e: f64,
+    i_rad: f64,
+    decay: &Decay,
+    u: &dyn DragRatio,
+    t0: &Epoch,
+    h: f64,
+) -> [f64; 3] {
+    let [a, raan, theta] = state;
+    let mid = t0.plus_seconds(0.5 * h);
+    let a_mid = a + 0.5 * h * decay.k3_at(a) * u.mean_u(t0, &mid);
+    let (raan_dot, theta_dot) = j2_secular_rates(a_mid, e, i_rad);
+    [
+        a + h * decay.k3_at(a_mid) * u.mean_u(t0, &t0.plus_seconds(h)),
+        raan + h * raan_dot,
+        theta + h * theta_dot,
+    ]
+}
+
+/// A mean state carried forward to each of `times` (sorted, none before the state's epoch) in
+/// steps of at most `max_step_s` that end on every time: a, and Ω and θ unwrapped (continuing the
+/// initial angles), per time. Nothing is kept between the times, so years of orbits cost no memory.
+#[must_use]
+pub fn carry_through(
+    initial: &MeanState,
+    decay: &Decay,
+    u: &dyn DragRatio,
+    times: &[Epoch],
+    max_step_s: f64,
+) -> Vec<[f64; 3]> {
+    let max_step_s = max_step_s.max(1.0);
+    let el = &initial.elements;
+    let mut state = [el.a_m, el.raan_rad, el.theta_rad];
+    let mut at = initial.epoch;
+    let mut out = Vec::with_capacity(times.len());
+    for target in times {
+        let span = target.seconds_since(&at);
+        if span > 0.0 {
+            let steps = (span / max_step_s).ceil().max(1.0);
+            let h = span / steps;
+            for k in 0..steps as usize {
+                let t0 = at.plus_seconds(k as f64 * h);
+                state = carry_step(state, el.e, el.i_rad, decay, u, &t0, h);
+            }
+            at = *target;
+        }
+        out.push(state);
+    }
+    out
+}
+
 impl MeanTrack {
     /// Carry `initial` to `end` in steps of `step_s` (midpoint rule), decaying at
-    /// `k3_m_per_s` × u(t) (k3 < 0: ȧ at u = 1).
+    /// `decay.k3_at(a)` × u(t).
     #[must_use]
-    pub fn propagate(
-        initial: &MeanState,
-        k3_m_per_s: f64,
-        schedule: &DragSchedule,
-        end: &Epoch,
-        step_s: f64,
-    ) -> Self {
+    pub fn propagate(initial: &MeanState, decay: &Decay, u: &dyn DragRatio, end: &Epoch, step_s: f64) -> Self {
         let step_s = step_s.max(1.0);
         let el = &initial.elements;
-        let u = schedule.local(&initial.epoch);
         let t_end_s = end.seconds_since(&initial.epoch);
         let mut samples = Vec::new();
-        let (mut t, mut a, mut raan, mut theta) = (0.0, el.a_m, el.raan_rad, el.theta_rad);
-        samples.push([t, a, raan, theta]);
+        let mut t = 0.0;
+        let mut state = [el.a_m, el.raan_rad, el.theta_rad];
+        samples.push([t, state[0], state[1], state[2]]);
         while t < t_end_s {
             let h = step_s.min(t_end_s - t).max(1e-6);
-            let a_mid = a + 0.5 * h * k3_m_per_s * u.u_at(t + 0.25 * h);
-            let (raan_dot, theta_dot) = j2_secular_rates(a_mid, el.e, el.i_rad);
-            a += h * k3_m_per_s * u.u_at(t + 0.5 * h);
-            raan += h * raan_dot;
-            theta += h * theta_dot;
+            state = carry_step(state, el.e, el.i_rad, decay, u, &initial.epoch.plus_seconds(t), h);
             t += h;
-            samples.push([t, a, raan, theta]);
+            samples.push([t, state[0], state[1], state[2]]);
         }
         Self {
             epoch: initial.epoch,
             i_rad: el.i_rad,
             step_s,
             samples,
+        }
+    }
+
+    /// The mean state at an instant (clamped to the span): a, Ω and θ from the track, e and i as
+    /// they started.
+    #[must_use]
+    pub fn mean_state_at(&self, t: &Epoch, e: f64) -> MeanState {
+        let (a, raan, theta) = self.state_at(t);
+        MeanState {
+            epoch: *t,
+            elements: MeanElements {
+                a_m: a,
+                e,
+                i_rad: self.i_rad,
+                raan_rad: raan.rem_euclid(TAU),
+                theta_rad: theta.rem_euclid(TAU),
+            },
         }
     }
 
@@ -280,6 +403,95 @@ impl MeanTrack {
     }
 }
 
+/// The attitude a satellite flew (or will fly): windows of time-tagged switches, and a default
+/// attitude outside them. u is 1 in HIGH_DRAG and the satellite's area ratio in LOW_DRAG.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AttitudeHistory {
+    windows: Vec<(Epoch, Epoch, Vec<(Epoch, AttitudeMode)>)>,
+    default_mode: AttitudeMode,
+    u_low: f64,
+}
+
+impl AttitudeHistory {
+    /// Nothing commanded: `default_mode` throughout; `u_low` the LOW_DRAG area ratio.
+    #[must_use]
+    pub fn new(default_mode: AttitudeMode, u_low: f64) -> Self {
+        Self {
+            windows: Vec::new(),
+            default_mode,
+            u_low,
+        }
+    }
+
+    /// Over [from, to), the attitude set by these switches (sorted; before the first one, the
+    /// default). A later window overrides an earlier one where they overlap.
+    pub fn add_window(&mut self, from: Epoch, to: Epoch, switches: Vec<(Epoch, AttitudeMode)>) {
+        if to > from {
+            self.windows.push((from, to, switches));
+        }
+    }
+
+    /// The attitude at `t`.
+    #[must_use]
+    pub fn mode_at(&self, t: &Epoch) -> AttitudeMode {
+        self.piece_at(t).0
+    }
+
+    /// The attitude at `t` and the instant it next may change (`None`: never).
+    fn piece_at(&self, t: &Epoch) -> (AttitudeMode, Option<Epoch>) {
+        // Where no window covers t, the default holds until the next window opens (or one that
+        // overrides this one does).
+        let mut until: Option<Epoch> = None;
+        let mut tighten = |e: Epoch| {
+            if e > *t && until.is_none_or(|u| e < u) {
+                until = Some(e);
+            }
+        };
+        for (from, to, switches) in self.windows.iter().rev() {
+            if from <= t && t < to {
+                let k = switches.partition_point(|(at, _)| at <= t);
+                let mode = k.checked_sub(1).map_or(self.default_mode, |j| switches[j].1);
+                tighten(*to);
+                if let Some((next, _)) = switches.get(k) {
+                    tighten(*next);
+                }
+                return (mode, until);
+            }
+            // A later window (overriding this one) or any window starting after t bounds the piece.
+            tighten(*from);
+        }
+        (self.default_mode, until)
+    }
+
+    fn u_of(&self, mode: AttitudeMode) -> f64 {
+        match mode {
+            AttitudeMode::HighDrag => 1.0,
+            AttitudeMode::LowDrag => self.u_low,
+        }
+    }
+}
+
+impl DragRatio for AttitudeHistory {
+    fn u_at(&self, t: &Epoch) -> f64 {
+        self.u_of(self.mode_at(t))
+    }
+
+    fn mean_u(&self, a: &Epoch, b: &Epoch) -> f64 {
+        let span = b.seconds_since(a);
+        if span <= 0.0 {
+            return self.u_at(a);
+        }
+        let (mut t, mut sum) = (*a, 0.0);
+        while t < *b {
+            let (mode, until) = self.piece_at(&t);
+            let end = until.map_or(*b, |u| u.min(*b));
+            sum += self.u_of(mode) * end.seconds_since(&t);
+            t = end;
+        }
+        sum / span
+    }
+}
+
 /// Position on a circular orbit of radius a at argument of latitude θ.
 #[must_use]
 pub fn circular_position_m(a_m: f64, i_rad: f64, raan_rad: f64, theta_rad: f64) -> Vector3<f64> {
@@ -323,7 +535,7 @@ mod tests {
             hold_u: 0.2,
         };
         let end = start().plus_seconds(86_400.0);
-        let track = MeanTrack::propagate(&initial, 0.0, &sched, &end, 30.0);
+        let track = MeanTrack::propagate(&initial, &Decay::constant(0.0), &sched, &end, 30.0);
         let rate = 1e-5; // rad/s, through π at t = 4000 s
         let wrapped = |t: &Epoch| {
             let x = PI - 0.04 + rate * t.seconds_since(&start());
@@ -341,6 +553,31 @@ mod tests {
             let gap = w[1].seconds_since(&w[0]);
             assert!(gap > 0.9 * period, "centres {gap} s apart");
         }
+    }
+
+    #[test]
+    fn the_decay_follows_the_density_profile_and_the_attitude_history_its_windows() {
+        // Vallado's table: ρ(440 km)/ρ(435 km) = exp(−5 km/H) with H the band's scale height;
+        // k3 scales with it and √a (k3 = −ρ B √(μ a)).
+        let atm: Arc<dyn Atmosphere> = Arc::new(crate::ExponentialAtmosphere::vallado());
+        let a0 = R_EARTH_M + 440e3;
+        let d = Decay::following(-1e-2, a0, atm.clone());
+        let ratio = atm.density_kg_m3(435e3).unwrap() / atm.density_kg_m3(440e3).unwrap();
+        assert!((d.k3_at(a0 - 5e3) / -1e-2 - ratio * ((a0 - 5e3) / a0).sqrt()).abs() < 1e-12);
+        assert!(ratio > 1.05 && ratio < 1.15, "{ratio}");
+        assert!((Decay::constant(-1e-2).k3_at(a0 - 5e3) + 1e-2).abs() < 1e-15);
+        let t = |s: f64| start().plus_seconds(s);
+        let mut h = AttitudeHistory::new(AttitudeMode::LowDrag, 0.2);
+        h.add_window(t(100.0), t(200.0), vec![(t(100.0), AttitudeMode::HighDrag), (t(150.0), AttitudeMode::LowDrag)]);
+        h.add_window(t(180.0), t(300.0), vec![(t(180.0), AttitudeMode::HighDrag)]);
+        use AttitudeMode::{HighDrag as H, LowDrag as L};
+        let modes: Vec<_> = [50.0, 120.0, 160.0, 190.0, 299.0, 300.0].map(|s| h.mode_at(&t(s))).to_vec();
+        assert_eq!(modes, [L, H, L, H, H, L]);
+        assert!((h.u_at(&t(50.0)) - 0.2).abs() < 1e-15 && (h.u_at(&t(120.0)) - 1.0).abs() < 1e-15);
+        // [100, 150) HIGH, [150, 180) LOW, [180, 200) HIGH (the later window): (50 + 6 + 20) / 100.
+        assert!((h.mean_u(&t(100.0), &t(200.0)) - 0.76).abs() < 1e-12);
+        // [0, 100) LOW by default, [100, 150) HIGH: (20 + 50) / 150.
+        assert!((h.mean_u(&t(0.0), &t(150.0)) - 70.0 / 150.0).abs() < 1e-12);
     }
 
     #[test]

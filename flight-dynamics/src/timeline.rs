@@ -257,7 +257,27 @@ pub fn build_timeline(
             if len >= dwell.max(1e-6) {
                 let on = (p.center_s - 0.5 * len).clamp(lo, (hi - len).max(lo));
                 let off = on + len;
+                // The window's start is a switch too (its first command sets the attitude): a
+                // first window within the dwell of it starts with it, or later.
+                let near_start = windows.is_empty() && on > start_s + 1e-6 && on - start_s < dwell;
                 match windows.last_mut() {
+                    _ if near_start => match settings.placement {
+                        Placement::ArgumentOfLatitude { .. } => {
+                            windows.push((start_s, off, j));
+                            flown = off - start_s;
+                        }
+                        Placement::EclipseOnly if lo <= start_s + 1e-6 => {
+                            windows.push((start_s, off, j));
+                            flown = off - start_s;
+                        }
+                        Placement::EclipseOnly => {
+                            let later = start_s + dwell;
+                            if off - later >= dwell {
+                                windows.push((later, off, j));
+                                flown = off - later;
+                            }
+                        }
+                    },
                     Some(prev) if on - prev.1 < dwell.max(1e-6) => match settings.placement {
                         // Fill a LOW gap shorter than the dwell; its HIGH time is taken off
                         // later passes through the carry. The window now ends in this pass.
@@ -320,22 +340,23 @@ pub fn build_timeline(
         orbit: orbit_at(start_s),
         duty: duty_at(pass_of(start_s)),
     });
-    for &(on, off, j) in &windows {
-        let p = Some(passes[j]);
+    // Each command is labelled with the pass it is issued in (a window merged across passes
+    // switches on in one and off in another).
+    for &(on, off, _) in &windows {
         if on > start_s + 1e-6 {
             commands.push(RawCommand {
                 t_s: on,
                 mode: AttitudeMode::HighDrag,
-                orbit: passes[j].orbit,
-                duty: duty_at(p),
+                orbit: orbit_at(on),
+                duty: duty_at(pass_of(on)),
             });
         }
         if off < end_s - 1e-6 {
             commands.push(RawCommand {
                 t_s: off,
                 mode: AttitudeMode::LowDrag,
-                orbit: passes[j].orbit,
-                duty: duty_at(p),
+                orbit: orbit_at(off),
+                duty: duty_at(pass_of(off)),
             });
         }
     }
@@ -383,7 +404,7 @@ mod tests {
     use crate::eclipse::eclipse_duty_cap;
     use crate::mean_dynamics::j2_secular_rates;
     use crate::mean_elements::MeanElements;
-    use crate::mean_track::MeanState;
+    use crate::mean_track::{Decay, MeanState};
 
     /// t = 0 of these tests.
     fn t0() -> Epoch {
@@ -454,7 +475,7 @@ mod tests {
             u,
             hold_u: 0.2,
         };
-        let track = MeanTrack::propagate(&st, -0.01, &sched, &at(7.0 * 86_400.0), 30.0);
+        let track = MeanTrack::propagate(&st, &Decay::constant(-0.01), &sched, &at(7.0 * 86_400.0), 30.0);
         let sun = |_: &Epoch| Vector3::x();
         let set = settings(Placement::ArgumentOfLatitude { center_rad: PI });
         let end = 6.0 * 86_400.0;
@@ -476,13 +497,46 @@ mod tests {
         assert!((flown - tl.high_drag_s).abs() < 1e-6);
         assert!((tl.planned_high_drag_s - flown - tl.owed_high_drag_s).abs() < 1e-6);
         assert!(tl.owed_high_drag_s.abs() < set.min_dwell_s + 1e-6);
-        // Every switch is at least the dwell after the previous one.
-        for w in tl.commands.windows(2).skip(1) {
+        // Every switch is at least the dwell after the previous one, the window's start included.
+        for w in tl.commands.windows(2) {
             assert!(w[1].at.seconds_since(&w[0].at) >= set.min_dwell_s - 1e-6, "{w:?}");
+        }
+        // Each command is labelled with the pass it is issued in.
+        for c in &tl.commands {
+            let p = tl.passes.iter().find(|p| p.start <= c.at && c.at <= p.end).unwrap();
+            assert_eq!(c.orbit, p.orbit, "{c:?}");
         }
         // Windows are centred on θ = π where they fit: the satellite is at the descending node.
         let (_, _, th) = track.state_at(&tl.passes[3].center);
         assert!((th.rem_euclid(TAU) - PI).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_window_starting_inside_an_eclipse_holds_the_dwell_from_its_start() {
+        // β = 0, Sun along +x: the circular equatorial orbit starting at θ = 0 is in shadow around
+        // t = T/2 for 2 asin(R/r)/n ≈ 36 min. A window starting 200 s into that shadow would put
+        // the first HIGH_DRAG 30 s (the margin) after the start; the dwell (120 s) holds it off.
+        let (mut st, period) = circular(440e3, 0.0);
+        st.elements.raan_rad = 0.0;
+        let sched = DragSchedule {
+            start: t0(),
+            period_s: period,
+            u: vec![1.0; 200],
+            hold_u: 0.2,
+        };
+        let track = MeanTrack::propagate(&st, &Decay::constant(0.0), &sched, &at(2.0 * 86_400.0), 30.0);
+        let sun = |_: &Epoch| Vector3::x();
+        let set = settings(Placement::EclipseOnly);
+        let half = (R_EARTH_M / st.elements.a_m).asin() / TAU * period;
+        let start = at(period / 2.0 - half + 200.0);
+        let tl = build_timeline(&track, &sched, &sun, &start, &at(86_400.0), &set).unwrap();
+        assert_eq!(tl.commands[0].mode, AttitudeMode::LowDrag);
+        assert_eq!(tl.commands[1].mode, AttitudeMode::HighDrag);
+        let first = tl.commands[1].at.seconds_since(&start);
+        assert!((first - set.min_dwell_s).abs() < 1e-6, "first switch {first} s after the start");
+        for w in tl.commands.windows(2) {
+            assert!(w[1].at.seconds_since(&w[0].at) >= set.min_dwell_s - 1e-6, "{w:?}");
+        }
     }
 
     #[test]
@@ -496,7 +550,7 @@ mod tests {
             u: vec![1.0; 200],
             hold_u: 0.2,
         };
-        let track = MeanTrack::propagate(&st, 0.0, &sched, &at(3.0 * 86_400.0), 30.0);
+        let track = MeanTrack::propagate(&st, &Decay::constant(0.0), &sched, &at(3.0 * 86_400.0), 30.0);
         let sun = |_: &Epoch| Vector3::x();
         let set = settings(Placement::EclipseOnly);
         let tl = build_timeline(&track, &sched, &sun, &t0(), &at(2.0 * 86_400.0), &set).unwrap();

@@ -25,6 +25,8 @@ pub struct Config {
     /// Start the service clock at this instant and run it from there (drills and end-to-end
     /// tests); the system clock when unset.
     pub clock_start: Option<Epoch>,
+    /// Plans and command plans refuse tracking older than this [h] unless the request accepts it.
+    pub max_tracking_age_h: f64,
 }
 
 impl Default for Config {
@@ -37,6 +39,7 @@ impl Default for Config {
             scheduler_tick_ms: 15_000,
             job_lease_s: 300,
             clock_start: None,
+            max_tracking_age_h: 72.0,
         }
     }
 }
@@ -51,11 +54,12 @@ struct FileConfig {
     scheduler_tick_ms: Option<u64>,
     job_lease_s: Option<u64>,
     clock_start: Option<String>,
+    max_tracking_age_h: Option<f64>,
 }
 
 impl Config {
     /// Defaults ← `file` ← environment (`DRAGFLEET_BIND`, `DRAGFLEET_DATABASE_URL`,
-    /// `DRAGFLEET_MAX_BODY_BYTES`) ← the given overrides.
+    /// `DRAGFLEET_MAX_BODY_BYTES`, `DRAGFLEET_MAX_TRACKING_AGE_H`, …) ← the given overrides.
     pub fn load(
         file: Option<&Path>,
         env: &dyn Fn(&str) -> Option<String>,
@@ -89,6 +93,9 @@ impl Config {
             if let Some(v) = f.clock_start {
                 c.clock_start = Some(Epoch::parse(&v).map_err(|e| format!("clock_start: {e}"))?);
             }
+            if let Some(v) = f.max_tracking_age_h {
+                c.max_tracking_age_h = v;
+            }
         }
         if let Some(b) = env("DRAGFLEET_BIND") {
             c.bind = parse_bind("DRAGFLEET_BIND", &b)?;
@@ -121,6 +128,14 @@ impl Config {
         if let Some(v) = env("DRAGFLEET_CLOCK_START") {
             c.clock_start = Some(Epoch::parse(&v).map_err(|e| format!("DRAGFLEET_CLOCK_START: {e}"))?);
         }
+        if let Some(v) = env("DRAGFLEET_MAX_TRACKING_AGE_H") {
+            c.max_tracking_age_h = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_MAX_TRACKING_AGE_H: not a number of hours: {v:?}"))?;
+        }
+        if !(c.max_tracking_age_h.is_finite() && c.max_tracking_age_h > 0.0) {
+            return Err("max_tracking_age_h must be a positive number of hours".into());
+        }
         if c.scheduler_tick_ms == 0 || c.job_lease_s == 0 {
             return Err("scheduler_tick_ms and job_lease_s must be positive".into());
         }
@@ -134,6 +149,16 @@ impl Config {
             return Err("max_body_bytes must be positive".into());
         }
         Ok(c)
+    }
+}
+
+impl Config {
+    /// The operations' limits.
+    #[must_use]
+    pub fn limits(&self) -> crate::ops::Limits {
+        crate::ops::Limits {
+            max_tracking_age_s: self.max_tracking_age_h * 3600.0,
+        }
     }
 }
 

@@ -142,7 +142,7 @@ impl Scheduler {
         tracing::info!(job = job.id, kind = %job.kind, formation = job.formation_id, attempt = job.attempts, "job started");
         let heartbeat = AbortOnDrop(self.heartbeat(fence.clone()));
         let result = match job.kind {
-            JobKind::Replan => plans::plan_for_job(&self.ctx, job.formation_id, &fence)
+            JobKind::Replan => plans::plan_for_job(&self.ctx, job.formation_id, now, Some(&fence))
                 .await
                 .map(|p| p.is_some()),
             JobKind::CommandPlan => command_plans::for_job(&self.ctx, job.formation_id, job.slot, &fence)

@@ -55,7 +55,7 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
         store.backend()
     );
     tracing::info!(%addr, backend = store.backend(), "serving");
-    let mut ctx = Context::new(store);
+    let mut ctx = Context::new(store).with_limits(config.limits());
     if let Some(start) = config.clock_start {
         tracing::warn!(%start, "service clock offset from the system clock");
         ctx = ctx.with_clock(Arc::new(OffsetClock::starting_at(&start)));

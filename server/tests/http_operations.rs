@@ -196,7 +196,7 @@ async fn the_fleet_shows_each_satellites_mean_altitude(store: Arc<dyn Storage>) 
 async fn the_fleet_shows_the_attitude_the_exported_command_plan_commands(store: Arc<dyn Storage>) {
     let (w, c) = served(store, "fleet").await;
     let ctx = &w.ctx;
-    plans::plan_formation(ctx, w.formation, &operator("alice"))
+    plans::plan_formation(ctx, w.formation, plans::MakePlan::default(), &operator("alice"))
         .await
         .unwrap();
     let request = CommandPlanRequest {

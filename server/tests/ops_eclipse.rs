@@ -39,7 +39,8 @@ async fn a_horizon_too_short_for_eclipse_only_drag_is_refused(store: Arc<dyn Sto
     short["members"] = json!([{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "l": 1}]);
     short["horizon_orbits"] = json!(700);
     let input: FormationInput = serde_json::from_value(short).unwrap();
-    let e = formations::update(&w.ctx, w.formation, input).await.unwrap_err();
+    let e = formations::update(&w.ctx, w.formation, input, &common::world::seeder())
+        .await.unwrap_err();
     assert!(
         matches!(&e, OpsError::Unprocessable { field, .. } if field == "horizon_orbits"),
         "{e:?}"
@@ -52,7 +53,7 @@ async fn an_eclipse_only_plan_never_asks_more_than_the_longest_eclipse(store: Ar
         json!({"name": "eclipse", "placement": "eclipse_only", "horizon_orbits": 2400}),
     )
     .await;
-    let plan = plans::plan_formation(&w.ctx, w.formation, &alice())
+    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice())
         .await
         .unwrap();
     assert_eq!(plan.input.u_caps, UCaps::EclipseOnly);
@@ -73,7 +74,7 @@ async fn eclipse_only_commands_stay_in_shadow_clear_of_its_edges(store: Arc<dyn 
         json!({"name": "eclipse", "placement": "eclipse_only", "horizon_orbits": 2400}),
     )
     .await;
-    let plan = plans::plan_formation(&w.ctx, w.formation, &alice())
+    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice())
         .await
         .unwrap();
     let req = CommandPlanRequest {

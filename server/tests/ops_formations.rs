@@ -35,7 +35,7 @@ fn field_of(e: &OpsError) -> &str {
 async fn a_horizon_shorter_than_the_minimum_maneuver_names_the_nearest_feasible_one(store: Arc<dyn Storage>) {
     // One revolution at ±10 km needs ≈ 661 orbits (analytic bang-bang, see the planner tests).
     let w = world(store, json!({})).await;
-    let e = formations::create(&w.ctx, input(&w, json!({"horizon_orbits": 300})))
+    let e = formations::create(&w.ctx, input(&w, json!({"horizon_orbits": 300})), &common::world::seeder())
         .await
         .unwrap_err();
     assert!(matches!(e, OpsError::Unprocessable { .. }), "{e:?}");
@@ -47,7 +47,8 @@ async fn a_raan_target_off_the_fundamental_limit_names_the_nearest_feasible_one(
     // ΔΩ = −1° is not on the fundamental limit for Δθ_f = 0 (k4·2π = −0.743° per revolution).
     let w = world(store, json!({})).await;
     let off = json!({"members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "draan_f_deg": -1.0}]});
-    let e = formations::create(&w.ctx, input(&w, off)).await.unwrap_err();
+    let e = formations::create(&w.ctx, input(&w, off), &common::world::seeder())
+        .await.unwrap_err();
     assert_eq!(field_of(&e), "members[0].draan_f_deg");
     assert!(e.to_string().contains("nearest feasible target"), "{e}");
 }
@@ -57,7 +58,8 @@ async fn a_raan_target_on_the_limit_chooses_its_revolutions(store: Arc<dyn Stora
     let w = world(store, json!({})).await;
     let on = json!({"members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "draan_f_deg": -1.486}],
                     "horizon_orbits": 2000});
-    let f = formations::create(&w.ctx, input(&w, on)).await.unwrap();
+    let f = formations::create(&w.ctx, input(&w, on), &common::world::seeder())
+        .await.unwrap();
     assert_eq!(f.spec.members[0].l, 2);
 }
 
@@ -65,19 +67,17 @@ async fn the_chief_cannot_be_a_member_and_members_must_exist(store: Arc<dyn Stor
     let w = world(store, json!({})).await;
     let e = formations::create(
         &w.ctx,
-        input(&w, json!({"members": [{"satellite_id": w.ids.0, "l": 1}]})),
-    )
-    .await
+        input(&w, json!({"members": [{"satellite_id": w.ids.0, "l": 1}]})), &common::world::seeder())
+        .await
     .unwrap_err();
     assert_eq!(field_of(&e), "members[0].satellite_id");
     let e = formations::create(
         &w.ctx,
-        input(&w, json!({"members": [{"satellite_id": 4242, "l": 1}]})),
-    )
-    .await
+        input(&w, json!({"members": [{"satellite_id": 4242, "l": 1}]})), &common::world::seeder())
+        .await
     .unwrap_err();
     assert_eq!(field_of(&e), "members[0].satellite_id");
-    let e = formations::create(&w.ctx, input(&w, json!({"chief_id": 4242})))
+    let e = formations::create(&w.ctx, input(&w, json!({"chief_id": 4242})), &common::world::seeder())
         .await
         .unwrap_err();
     assert_eq!(field_of(&e), "chief_id");
@@ -109,15 +109,14 @@ async fn an_update_changes_the_fields_and_a_refused_one_changes_nothing(store: A
     let f = formations::update(
         &w.ctx,
         w.formation,
-        input(&w, json!({"name": "renamed", "replan_at_utc": "03:30"})),
-    )
-    .await
+        input(&w, json!({"name": "renamed", "replan_at_utc": "03:30"})), &common::world::seeder())
+        .await
     .unwrap();
     assert_eq!(
         (f.spec.name.as_str(), f.spec.replan_at_utc.to_string().as_str()),
         ("renamed", "03:30")
     );
-    let e = formations::update(&w.ctx, w.formation, input(&w, json!({"w_theta": -1.0})))
+    let e = formations::update(&w.ctx, w.formation, input(&w, json!({"w_theta": -1.0})), &common::world::seeder())
         .await
         .unwrap_err();
     assert_eq!(field_of(&e), "w_theta");
@@ -129,7 +128,7 @@ async fn an_update_changes_the_fields_and_a_refused_one_changes_nothing(store: A
 
 async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_on(store: Arc<dyn Storage>) {
     let w = world(store, json!({})).await;
-    let p = plans::plan_formation(&w.ctx, w.formation, &Actor::Cli)
+    let p = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &Actor::Cli)
         .await
         .unwrap();
     assert_eq!(p.result.status, "solved");
@@ -153,7 +152,7 @@ async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_o
     assert!((done.seconds_since(&p.epoch) - orbits * p.result.period_s).abs() < 1e-3);
     assert_eq!(plans::list(&w.ctx, w.formation, None).await.unwrap().len(), 1);
     assert_eq!(plans::get(&w.ctx, p.id).await.unwrap(), p);
-    let e = plans::plan_formation(&w.ctx, 424_242, &Actor::Cli)
+    let e = plans::plan_formation(&w.ctx, 424_242, plans::MakePlan::default(), &Actor::Cli)
         .await
         .unwrap_err();
     assert!(matches!(e, OpsError::NotFound(_)), "{e:?}");
@@ -162,7 +161,7 @@ async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_o
 async fn a_plan_is_refused_while_the_planner_is_busy(store: Arc<dyn Storage>) {
     let w = world(store, json!({})).await;
     let _held = w.ctx.planner.clone().try_acquire_owned().unwrap();
-    let e = plans::plan_formation(&w.ctx, w.formation, &Actor::Cli)
+    let e = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &Actor::Cli)
         .await
         .unwrap_err();
     assert!(matches!(e, OpsError::Busy(_)), "{e:?}");

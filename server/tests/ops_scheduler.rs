@@ -148,13 +148,14 @@ async fn a_failing_job_is_retried_with_backoff_then_fails_with_its_error(store: 
     let w = world(store, json!({"name": "retry"})).await;
     let sched = scheduler(&w.ctx, "worker-a");
     let sat = |v| serde_json::from_value::<SatelliteInput>(v).unwrap();
-    let lone = satellites::create(&w.ctx, sat(cubesat("cube-untracked", 70009)))
+    let lone = satellites::create(&w.ctx, sat(cubesat("cube-untracked", 70009)), &common::world::seeder())
         .await
         .unwrap();
     let input = serde_json::from_value(json!({"name": "no-tracking", "chief_id": w.ids.0,
         "members": [{"satellite_id": lone.id, "l": 1}], "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000}))
     .unwrap();
-    let f2 = formations::create(&w.ctx, input).await.unwrap().id;
+    let f2 = formations::create(&w.ctx, input, &common::world::seeder())
+        .await.unwrap().id;
     let job = jobs::queue(&w.ctx, f2, JobKind::Replan, &ops_actor())
         .await
         .unwrap();

@@ -25,11 +25,12 @@ const ISS_3LE: &str = "ISS (ZARYA)\n1 25544U 98067A   08264.51782528 -.00002182 
 async fn with_satellites(store: Arc<dyn Storage>) -> (Context, i64) {
     let ctx = Context::new(store);
     let sat = |v| serde_json::from_value::<SatelliteInput>(v).unwrap();
-    let iss = satellites::create(&ctx, sat(cubesat("ISS (ZARYA)", 25544)))
+    let iss = satellites::create(&ctx, sat(cubesat("ISS (ZARYA)", 25544)), &common::world::seeder())
         .await
         .unwrap();
     for (n, norad) in [("cube-a", 70001), ("cube-b", 70002)] {
-        satellites::create(&ctx, sat(cubesat(n, norad))).await.unwrap();
+        satellites::create(&ctx, sat(cubesat(n, norad)), &common::world::seeder())
+        .await.unwrap();
     }
     (ctx, iss.id)
 }
@@ -39,7 +40,7 @@ async fn a_batch_reports_every_record_and_stores_the_good_ones(store: Arc<dyn St
     let bad_checksum = ISS_3LE.replace("0  2927", "0  2928");
     let unknown = "1 99999U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2922\n2 99999  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563532\n";
     let batch = format!("{ISS_3LE}{bad_checksum}{unknown}");
-    let r = tracking::ingest(&ctx, batch, BodyFormat::Tle, None)
+    let r = tracking::ingest(&ctx, batch, BodyFormat::Tle, None, &common::world::seeder())
         .await
         .unwrap();
     assert_eq!((r.accepted, r.duplicate, r.rejected), (1, 0, 2), "{r:?}");
@@ -58,7 +59,7 @@ async fn a_batch_reports_every_record_and_stores_the_good_ones(store: Arc<dyn St
     assert_eq!(ctx.metrics.ingested_records.load(Ordering::Relaxed), 1);
     assert_eq!(ctx.metrics.rejected_records.load(Ordering::Relaxed), 2);
     // Re-posting creates nothing.
-    let again = tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None)
+    let again = tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None, &common::world::seeder())
         .await
         .unwrap();
     assert_eq!((again.accepted, again.duplicate), (0, 1));
@@ -67,7 +68,7 @@ async fn a_batch_reports_every_record_and_stores_the_good_ones(store: Arc<dyn St
 
 async fn the_stored_state_has_the_element_sets_epoch_and_mean_elements(store: Arc<dyn Storage>) {
     let (ctx, iss) = with_satellites(store).await;
-    tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None)
+    tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None, &common::world::seeder())
         .await
         .unwrap();
     let at = |s: &str| dragfleet::model::Epoch::parse(s).unwrap();
@@ -117,7 +118,7 @@ async fn the_stored_state_has_the_element_sets_epoch_and_mean_elements(store: Ar
 async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
     let (ctx, _) = with_satellites(store).await;
     let body = json!({"states": [gps(70001, "2026-12-01T00:00:00Z", R0, 0.0), gps(70002, "2026-12-01T00:00:00Z", R0 - 100.0, 0.0)]});
-    let r = tracking::ingest(&ctx, body.to_string(), BodyFormat::Gps, Some("test".into()))
+    let r = tracking::ingest(&ctx, body.to_string(), BodyFormat::Gps, Some("test".into()), &common::world::seeder())
         .await
         .unwrap();
     assert_eq!(r.accepted, 2, "{r:?}");
@@ -137,11 +138,11 @@ async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
 
 async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid(store: Arc<dyn Storage>) {
     let (ctx, _) = with_satellites(store).await;
-    let r = tracking::ingest(&ctx, "{\"epoch\": 3}".into(), BodyFormat::Gps, None)
+    let r = tracking::ingest(&ctx, "{\"epoch\": 3}".into(), BodyFormat::Gps, None, &common::world::seeder())
         .await
         .unwrap();
     assert_eq!(r.rejected, 1, "{r:?}");
-    let e = tracking::ingest(&ctx, "\n\n".into(), BodyFormat::Tle, None)
+    let e = tracking::ingest(&ctx, "\n\n".into(), BodyFormat::Tle, None, &common::world::seeder())
         .await
         .unwrap_err();
     assert!(

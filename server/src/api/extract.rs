@@ -15,7 +15,8 @@ use crate::model::actor::{Actor, OperatorName};
 pub const USER_HEADER: &str = "x-dragfleet-user";
 
 /// The operator named in the `X-Dragfleet-User` header, if any: plain names until
-/// authentication lands (the names the service uses for itself are refused).
+/// authentication lands (the names the service uses for itself are refused). Every write needs
+/// one ([`Operator::required`]).
 #[derive(Debug, Clone)]
 pub struct Operator(Option<OperatorName>);
 
@@ -42,12 +43,6 @@ impl Operator {
                 "this action is recorded against an operator: send the X-Dragfleet-User header",
             )
         })
-    }
-
-    /// The operator, or `anonymous`.
-    #[must_use]
-    pub fn or_anonymous(&self) -> Actor {
-        self.0.clone().map_or(Actor::Anonymous, Actor::Operator)
     }
 }
 

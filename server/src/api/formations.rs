@@ -5,16 +5,18 @@ use axum::extract::{Path, State};
 use axum::http::StatusCode;
 
 use super::ApiError;
-use super::extract::{JsonBody, parse_id};
+use super::extract::{JsonBody, Operator, parse_id};
 use crate::model::formation::FormationInput;
 use crate::ops::formations::{FormationState, FormationView};
 use crate::ops::{Context, formations};
 
 pub async fn create(
     State(ctx): State<Context>,
+    operator: Operator,
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<(StatusCode, Json<FormationView>), ApiError> {
-    Ok((StatusCode::CREATED, Json(formations::create(&ctx, input).await?)))
+    let actor = operator.required()?;
+    Ok((StatusCode::CREATED, Json(formations::create(&ctx, input, &actor).await?)))
 }
 
 pub async fn list(State(ctx): State<Context>) -> Result<Json<Vec<FormationView>>, ApiError> {
@@ -31,11 +33,13 @@ pub async fn get_one(
 
 pub async fn update(
     State(ctx): State<Context>,
+    operator: Operator,
     Path(id): Path<String>,
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<Json<FormationView>, ApiError> {
+    let actor = operator.required()?;
     let id = parse_id(&id, "formation")?;
-    Ok(Json(formations::update(&ctx, id, input).await?))
+    Ok(Json(formations::update(&ctx, id, input, &actor).await?))
 }
 
 pub async fn state(

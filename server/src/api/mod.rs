@@ -96,6 +96,7 @@ pub fn routes() -> Vec<(&'static str, &'static [&'static str], MethodRouter<Cont
         ),
         ("/api/v1/audit", &["GET"], get(audit::list)),
         ("/api/v1/fleet", &["GET"], get(views::fleet)),
+        ("/api/v1/fleet/commands", &["GET"], get(views::fleet_commands)),
         ("/api/v1/feasibility", &["GET"], get(feasibility::feasibility)),
     ]
 }

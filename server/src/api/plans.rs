@@ -8,20 +8,27 @@ use axum::http::StatusCode;
 use serde::Deserialize;
 
 use super::ApiError;
-use super::extract::{Operator, QueryParams, parse_id};
+use super::extract::{Operator, QueryParams, parse_id, parse_json};
 use crate::model::plan::Plan;
+use crate::ops::plans::MakePlan;
 use crate::ops::{Context, plans};
 
-/// The body, if any, is read (and ignored) before the answer, so a client that sends one is
-/// not reset mid-send.
+/// The body, if any, is a JSON object: `start` ("now", "next_command_window" or an instant) and
+/// `accept_stale_tracking`; an empty body plans from now.
 pub async fn create(
     State(ctx): State<Context>,
     operator: Operator,
     Path(id): Path<String>,
-    _body: Bytes,
+    body: Bytes,
 ) -> Result<(StatusCode, Json<Plan>), ApiError> {
+    let actor = operator.required()?;
     let id = parse_id(&id, "formation")?;
-    let plan = plans::plan_formation(&ctx, id, &operator.or_anonymous()).await?;
+    let request: MakePlan = if body.iter().all(u8::is_ascii_whitespace) {
+        MakePlan::default()
+    } else {
+        parse_json(&body)?
+    };
+    let plan = plans::plan_formation(&ctx, id, request, &actor).await?;
     Ok((StatusCode::CREATED, Json(plan)))
 }
 

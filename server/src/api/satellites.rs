@@ -5,15 +5,17 @@ use axum::extract::{Path, State};
 use axum::http::StatusCode;
 
 use super::ApiError;
-use super::extract::{JsonBody, parse_id};
+use super::extract::{JsonBody, Operator, parse_id};
 use crate::model::satellite::{Satellite, SatelliteInput};
 use crate::ops::{Context, satellites};
 
 pub async fn create(
     State(ctx): State<Context>,
+    operator: Operator,
     JsonBody(input): JsonBody<SatelliteInput>,
 ) -> Result<(StatusCode, Json<Satellite>), ApiError> {
-    Ok((StatusCode::CREATED, Json(satellites::create(&ctx, input).await?)))
+    let actor = operator.required()?;
+    Ok((StatusCode::CREATED, Json(satellites::create(&ctx, input, &actor).await?)))
 }
 
 pub async fn list(State(ctx): State<Context>) -> Result<Json<Vec<Satellite>>, ApiError> {
@@ -30,9 +32,11 @@ pub async fn get_one(
 
 pub async fn update(
     State(ctx): State<Context>,
+    operator: Operator,
     Path(id): Path<String>,
     JsonBody(input): JsonBody<SatelliteInput>,
 ) -> Result<Json<Satellite>, ApiError> {
+    let actor = operator.required()?;
     let id = parse_id(&id, "satellite")?;
-    Ok(Json(satellites::update(&ctx, id, input).await?))
+    Ok(Json(satellites::update(&ctx, id, input, &actor).await?))
 }

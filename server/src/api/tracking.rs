@@ -8,7 +8,7 @@ use axum::http::{HeaderMap, header};
 use serde::Deserialize;
 
 use super::ApiError;
-use super::extract::{QueryParams, instant, parse_id};
+use super::extract::{Operator, QueryParams, instant, parse_id};
 use crate::ingest::BodyFormat;
 use crate::ops::tracking::{IngestReport, StateView};
 use crate::ops::{Context, tracking};
@@ -59,14 +59,16 @@ fn detect_format(params: &IngestParams, headers: &HeaderMap, body: &str) -> Resu
 
 pub async fn ingest(
     State(ctx): State<Context>,
+    operator: Operator,
     QueryParams(params): QueryParams<IngestParams>,
     headers: HeaderMap,
     body: Bytes,
 ) -> Result<Json<IngestReport>, ApiError> {
+    let actor = operator.required()?;
     let text = String::from_utf8(body.to_vec())
         .map_err(|_| ApiError::BadRequest("the body must be UTF-8 text".into()))?;
     let format = detect_format(&params, &headers, &text)?;
-    Ok(Json(tracking::ingest(&ctx, text, format, params.source).await?))
+    Ok(Json(tracking::ingest(&ctx, text, format, params.source, &actor).await?))
 }
 
 #[derive(Debug, Deserialize)]

@@ -207,6 +207,9 @@ impl Scenario {
     /// exponential atmosphere).
     pub fn validate(&self) -> Result<ValidScenario, ScenarioError> {
         let o = &self.orbit;
+        if let Some(why) = flight_dynamics::atmosphere::outside_planning_range(o.altitude_km * 1e3) {
+            return Err(field("orbit.altitude_km", why));
+        }
         let orbit = ReferenceOrbit::from_altitude(o.altitude_km * 1e3, o.inclination_deg.to_radians())
             .map_err(|e| field("orbit", e.to_string()))?;
         let s = &self.spacecraft;

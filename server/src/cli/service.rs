@@ -85,12 +85,12 @@ pub fn migrate(a: &ServiceArgs) -> Result<String, CliError> {
 pub fn replan(a: &ReplanArgs) -> Result<String, CliError> {
     let (config, rt) = a.service.setup()?;
     rt.block_on(async move {
-        let mut ctx = Context::new(open_store(&config.database_url).await?);
+        let mut ctx = Context::new(open_store(&config.database_url).await?).with_limits(config.limits());
         if let Some(start) = config.clock_start {
             ctx = ctx.with_clock(Arc::new(OffsetClock::starting_at(&start)));
         }
         // Cron matches on the kind: a busy planner is worth a retry, anything else is not.
-        let plan = plans::plan_formation(&ctx, a.formation, &Actor::Cli)
+        let plan = plans::plan_formation(&ctx, a.formation, plans::MakePlan::default(), &Actor::Cli)
             .await
             .map_err(|e| {
                 let kind = if matches!(e, OpsError::Busy(_)) {

@@ -48,8 +48,6 @@ pub enum Actor {
     DriftWatch,
     /// `dragfleet` commands run by hand or from cron.
     Cli,
-    /// A request that named no operator where naming one is optional.
-    Anonymous,
 }
 
 impl Actor {
@@ -61,7 +59,6 @@ impl Actor {
             Self::Scheduler => "scheduler",
             Self::DriftWatch => "drift-watch",
             Self::Cli => "cli",
-            Self::Anonymous => "anonymous",
         }
     }
 }

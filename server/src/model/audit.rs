@@ -16,12 +16,15 @@ pub enum SubjectKind {
     Plan,
     /// A formation.
     Formation,
+    /// A satellite (its fields, or tracking received for it).
+    Satellite,
 }
 
 super::named_enum!(SubjectKind {
     CommandPlan => "command_plan",
     Plan => "plan",
     Formation => "formation",
+    Satellite => "satellite",
 });
 
 /// What was done.
@@ -35,12 +38,23 @@ pub enum AuditAction {
     CommandPlanApprove,
     /// A command plan was exported (uplinked).
     CommandPlanExport,
-    /// A command plan was superseded by another approved one.
-    CommandPlanSupersede,
+    /// A command plan was replaced: another was exported while it was on board, or approved
+    /// while it was approved.
+    CommandPlanReplace,
     /// The drift watch flagged a formation.
     FormationDrift,
     /// A job was queued by hand.
     JobQueue,
+    /// A satellite was registered.
+    SatelliteCreate,
+    /// A satellite's fields changed.
+    SatelliteUpdate,
+    /// A formation was created.
+    FormationCreate,
+    /// A formation's fields changed.
+    FormationUpdate,
+    /// Tracking records were stored for a satellite.
+    TrackingIngest,
 }
 
 super::named_enum!(AuditAction {
@@ -48,9 +62,14 @@ super::named_enum!(AuditAction {
     CommandPlanCreate => "command_plan.create",
     CommandPlanApprove => "command_plan.approve",
     CommandPlanExport => "command_plan.export",
-    CommandPlanSupersede => "command_plan.supersede",
+    CommandPlanReplace => "command_plan.replace",
     FormationDrift => "formation.drift",
     JobQueue => "job.queue",
+    SatelliteCreate => "satellite.create",
+    SatelliteUpdate => "satellite.update",
+    FormationCreate => "formation.create",
+    FormationUpdate => "formation.update",
+    TrackingIngest => "tracking.ingest",
 });
 
 /// What was done, with its details as stored (each kind its own fields).
@@ -82,10 +101,12 @@ pub enum AuditDetail {
         /// The plan it quantizes.
         plan_id: i64,
     },
-    /// A command plan was superseded.
-    CommandPlanSuperseded {
-        /// The approved plan that replaced it.
-        superseded_by: i64,
+    /// A command plan was replaced.
+    CommandPlanReplaced {
+        /// The plan that replaced it.
+        replaced_by: i64,
+        /// Its state before (on board, or approved).
+        before: String,
     },
     /// A command plan was exported.
     CommandPlanExported {
@@ -101,6 +122,30 @@ pub enum AuditDetail {
         /// Its kind.
         kind: JobKind,
     },
+    /// A satellite or formation was created or changed: its fields before (none when created)
+    /// and after.
+    Changed {
+        /// What it was.
+        before: Option<serde_json::Value>,
+        /// What it is.
+        after: serde_json::Value,
+        /// Create or update.
+        #[serde(skip)]
+        action: AuditAction,
+    },
+    /// Tracking records were stored for a satellite: the new records and the duplicates.
+    TrackingStored {
+        /// The new records.
+        record_ids: Vec<i64>,
+        /// Records already stored (same verbatim record).
+        duplicate_ids: Vec<i64>,
+        /// Their epochs' range.
+        first_epoch: Epoch,
+        /// ..
+        last_epoch: Epoch,
+        /// The upload's source label.
+        source: Option<String>,
+    },
 }
 
 impl AuditDetail {
@@ -111,10 +156,12 @@ impl AuditDetail {
             Self::PlanCreated { .. } => AuditAction::PlanCreate,
             Self::CommandPlanCreated { .. } => AuditAction::CommandPlanCreate,
             Self::CommandPlanApproved { .. } => AuditAction::CommandPlanApprove,
-            Self::CommandPlanSuperseded { .. } => AuditAction::CommandPlanSupersede,
+            Self::CommandPlanReplaced { .. } => AuditAction::CommandPlanReplace,
             Self::CommandPlanExported { .. } => AuditAction::CommandPlanExport,
             Self::FormationDrift(_) => AuditAction::FormationDrift,
             Self::JobQueued { .. } => AuditAction::JobQueue,
+            Self::Changed { action, .. } => *action,
+            Self::TrackingStored { .. } => AuditAction::TrackingIngest,
         }
     }
 }

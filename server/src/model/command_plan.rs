@@ -1,5 +1,8 @@
 //! Command plans: a plan's drag ratios as time-tagged HIGH_DRAG / LOW_DRAG commands per
-//! satellite over a window, and their lifecycle draft → approved → exported → superseded.
+//! satellite over a window, and their lifecycle draft → approved → on_board (exported, that is
+//! uplinked) → replaced (when another is exported). What is on board changes only by an export;
+//! a draft or an approved plan whose plan is no longer the formation's latest, or whose formation
+//! changed after it was made, is outdated and can be neither approved nor exported.
 
 use serde::{Deserialize, Serialize};
 
@@ -12,20 +15,49 @@ use super::Epoch;
 pub enum CommandPlanState {
     /// Made, not yet approved.
     Draft,
-    /// Approved by a second operator.
+    /// Approved by a second operator, not yet uplinked.
     Approved,
-    /// Exported (uplinked).
-    Exported,
-    /// Replaced by a later approved plan.
-    Superseded,
+    /// Exported (uplinked): what the satellites fly.
+    OnBoard,
+    /// Was on board (or approved) until another was exported (or approved).
+    Replaced,
+    /// A draft or approved plan made from a plan that is no longer the formation's latest, or
+    /// before the formation last changed (never stored: read off the plan and the formation).
+    Outdated,
 }
 
 super::named_enum!(CommandPlanState {
     Draft => "draft",
     Approved => "approved",
-    Exported => "exported",
-    Superseded => "superseded",
+    OnBoard => "on_board",
+    Replaced => "replaced",
+    Outdated => "outdated",
 });
+
+impl CommandPlanState {
+    /// The word storage keeps (the first release wrote "exported" and "superseded").
+    #[must_use]
+    pub fn stored(&self) -> &'static str {
+        match self {
+            Self::Draft | Self::Outdated => "draft",
+            Self::Approved => "approved",
+            Self::OnBoard => "exported",
+            Self::Replaced => "superseded",
+        }
+    }
+
+    /// The state of a stored word.
+    #[must_use]
+    pub fn from_stored(word: &str) -> Option<Self> {
+        match word {
+            "draft" => Some(Self::Draft),
+            "approved" => Some(Self::Approved),
+            "exported" => Some(Self::OnBoard),
+            "superseded" => Some(Self::Replaced),
+            _ => None,
+        }
+    }
+}
 
 /// The file formats a command plan is exported in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,6 +126,15 @@ pub struct SatelliteCommands {
     pub norad_id: Option<i64>,
     /// The tracking record its mean track starts from.
     pub tracking_record_id: i64,
+    /// That record's epoch (absent in command plans made before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracking_epoch: Option<Epoch>,
+    /// Its age when the command plan was made [s].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracking_age_s: Option<f64>,
+    /// The LOW_DRAG drag ratio A_low/A_high the duty was computed with (HIGH_DRAG: 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub low_drag_ratio: Option<f64>,
     /// The commands, the first at the window's start.
     pub commands: Vec<CommandEntry>,
     /// How many.
@@ -171,10 +212,13 @@ pub struct CommandPlan {
     pub exported_by: Option<String>,
     /// When.
     pub exported_at: Option<Epoch>,
-    /// The approved plan that replaced it.
-    pub superseded_by: Option<i64>,
+    /// The plan that replaced it (exported after it was on board, or approved after it was).
+    pub replaced_by: Option<i64>,
     /// When.
-    pub superseded_at: Option<Epoch>,
+    pub replaced_at: Option<Epoch>,
+    /// Why it is outdated, when it is.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub outdated_because: Option<String>,
     /// The commands.
     #[serde(flatten)]
     pub document: CommandDocument,
@@ -192,6 +236,86 @@ impl CommandPlan {
             .iter()
             .rfind(|c| c.time <= *t)
             .copied()
+    }
+}
+
+/// What decides whether a command plan still fits its formation, read from the store.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Freshness {
+    /// The formation's newest plan.
+    pub latest_plan_id: Option<i64>,
+    /// The newest plan a drift re-plan made (tracking had departed from the plan before it).
+    pub latest_drift_plan_id: Option<i64>,
+    /// The plan the formation's raised drift flag departs from, if one is raised.
+    pub drift_plan_id: Option<i64>,
+    /// When the formation's fields last changed.
+    pub formation_changed_at: Option<Epoch>,
+    /// (id, name, last change) of every satellite.
+    pub satellites_changed_at: Vec<(i64, String, Epoch)>,
+}
+
+impl CommandPlan {
+    /// Why the plan no longer fits what it was made from, or `None`.
+    #[must_use]
+    pub fn outdated_reason(&self, f: &Freshness) -> Option<String> {
+        if let Some(at) = f.formation_changed_at.filter(|at| *at > self.created_at) {
+            return Some(format!(
+                "formation {} changed at {at}, after this command plan was made",
+                self.formation_id
+            ));
+        }
+        let mine = |id: &i64| self.document.satellites.iter().any(|s| s.satellite_id == *id);
+        if let Some((id, name, at)) = f
+            .satellites_changed_at
+            .iter()
+            .find(|(id, _, at)| mine(id) && *at > self.created_at)
+        {
+            return Some(format!(
+                "satellite {name} (id {id}) changed at {at}, after this command plan was made"
+            ));
+        }
+        match self.state {
+            CommandPlanState::Draft | CommandPlanState::Approved => f
+                .latest_plan_id
+                .filter(|latest| *latest != self.plan_id)
+                .map(|latest| {
+                    format!(
+                        "plan {} is no longer the formation's latest (plan {latest} is); make a command plan from it",
+                        self.plan_id
+                    )
+                }),
+            CommandPlanState::OnBoard => {
+                if f.drift_plan_id == Some(self.plan_id) {
+                    Some(format!(
+                        "tracking departs from plan {}, which these commands fly; a re-plan is due",
+                        self.plan_id
+                    ))
+                } else {
+                    f.latest_drift_plan_id.filter(|p| *p > self.plan_id).map(|p| {
+                        format!(
+                            "tracking departed from plan {} and drift re-plan {p} replaced it; make and uplink a command plan from the latest plan",
+                            self.plan_id
+                        )
+                    })
+                }
+            }
+            CommandPlanState::Replaced | CommandPlanState::Outdated => None,
+        }
+    }
+
+    /// Mark the plan against `f`: a draft or approved plan that no longer fits is `outdated`
+    /// (and says why); the plan on board stays on board and says why it no longer fits.
+    pub fn judge(&mut self, f: &Freshness) {
+        if !matches!(
+            self.state,
+            CommandPlanState::Draft | CommandPlanState::Approved | CommandPlanState::OnBoard
+        ) {
+            return;
+        }
+        self.outdated_because = self.outdated_reason(f);
+        if self.outdated_because.is_some() && self.state != CommandPlanState::OnBoard {
+            self.state = CommandPlanState::Outdated;
+        }
     }
 }
 

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use flight_dynamics::propagator::AttitudeMode;
 use flight_dynamics::timeline::Placement;
 
 use super::Invalid;
@@ -85,6 +86,10 @@ pub struct FormationSpec<M> {
     /// Departure of measured Δa from the plan's prediction that flags drift [m].
     #[serde(default = "defaults::drift_a")]
     pub drift_da_m: f64,
+    /// The attitude the satellites hold where no exported command plan covers them: what a
+    /// plan assumes they flew between their tracking and its start.
+    #[serde(default = "defaults::low_drag")]
+    pub default_attitude: AttitudeMode,
 }
 
 fn weekday_any_case<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Weekday, D::Error> {
@@ -93,7 +98,7 @@ fn weekday_any_case<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Weekday, D
 }
 
 mod defaults {
-    use super::{PlacementMode, TimeOfDay, Weekday};
+    use super::{AttitudeMode, PlacementMode, TimeOfDay, Weekday};
 
     pub fn u_min() -> f64 {
         0.2
@@ -139,6 +144,9 @@ mod defaults {
     }
     pub fn drift_a() -> f64 {
         200.0
+    }
+    pub fn low_drag() -> AttitudeMode {
+        AttitudeMode::LowDrag
     }
 }
 
@@ -353,6 +361,7 @@ impl<M> FormationSpec<M> {
             command_plan_days,
             drift_dtheta_deg,
             drift_da_m,
+            default_attitude,
         } = self;
         FormationSpec {
             name: name.trim().to_owned(),
@@ -376,6 +385,7 @@ impl<M> FormationSpec<M> {
             command_plan_days,
             drift_dtheta_deg,
             drift_da_m,
+            default_attitude,
         }
     }
 

@@ -35,11 +35,55 @@ pub struct InitialState {
     pub target_dtheta_deg: f64,
 }
 
+/// A satellite's state at the plan's start: its latest tracking carried forward with the attitude
+/// it flew since.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CarriedState {
+    /// The satellite.
+    pub satellite_id: i64,
+    /// The tracking record carried.
+    pub tracking_record_id: i64,
+    /// Its epoch.
+    pub tracking_epoch: Epoch,
+    /// Its age when the plan was made (service clock) [s].
+    pub tracking_age_s: f64,
+    /// Mean a at the plan's start [m].
+    pub a_m: f64,
+    /// Mean e.
+    pub e: f64,
+    /// Mean i [deg].
+    pub inclination_deg: f64,
+    /// Mean Ω [deg].
+    pub raan_deg: f64,
+    /// Mean argument of latitude [deg].
+    pub arg_latitude_deg: f64,
+    /// What it was carried with: the exported command plans whose commands covered the interval,
+    /// the rest at the formation's default attitude.
+    pub flown_command_plan_ids: Vec<i64>,
+    /// The effective density at the start [kg/m³]: the density with which the paper's k3 is the
+    /// decay the high-fidelity propagator flies.
+    pub effective_density_kg_m3: f64,
+    /// ȧ at u = 1 there [m/s] (negative); the command plan's week carries from it.
+    pub k3_m_per_s: f64,
+}
+
 /// What the plan was computed from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanInput {
-    /// The epoch every member was carried to (the latest tracking epoch among them).
+    /// The plan's start: every satellite was carried to it (plans made before plans started
+    /// "now" start at their latest tracking epoch).
     pub epoch: Epoch,
+    /// Each satellite's tracking and its state carried to the start (empty in plans made before
+    /// the carry existed).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub carried: Vec<CarriedState>,
+    /// How the start was asked for: `now`, `next_command_window` or the instant given (absent
+    /// in plans made before plans started now).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub requested_start: Option<String>,
+    /// The plan was made although some tracking was older than the limit.
+    #[serde(default)]
+    pub accepted_stale_tracking: bool,
     /// The chief's tracking record.
     pub chief_tracking_record_id: i64,
     /// The members' tracking records, in member order.
@@ -48,7 +92,8 @@ pub struct PlanInput {
     pub reference_altitude_km: f64,
     /// Its mean inclination [deg].
     pub reference_inclination_deg: f64,
-    /// The model density there [kg/m³].
+    /// The density of the linear model there [kg/m³]: the effective density (the propagator's
+    /// decay on the paper's k3) in plans that carry states, Vallado's table in older ones.
     pub density_kg_m3: f64,
     /// Each member's relative state.
     pub initial: Vec<InitialState>,
@@ -83,10 +128,18 @@ pub struct PlanResult {
     pub u: Vec<Vec<f64>>,
     /// Node times [orbits].
     pub node_orbits: Vec<f64>,
-    /// Predicted Δθ [deg] per member per node.
+    /// Predicted Δθ [deg] per member per node: the planned u flown by the mean-element model
+    /// (J2 secular rates, the decay of the propagator's drag following altitude), which the drift
+    /// watch holds tracking against.
     pub dtheta_deg: Vec<Vec<f64>>,
     /// Predicted Δa [m] per member per node.
     pub da_m: Vec<Vec<f64>>,
+    /// The LP's own Δθ [deg] (its linear dynamics, constant coefficients), per member per node.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lp_dtheta_deg: Vec<Vec<f64>>,
+    /// The LP's own Δa [m].
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lp_da_m: Vec<Vec<f64>>,
     /// Predicted ΔΩ [deg] per member per node (plans stored before ΔΩ was predicted have none).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub draan_deg: Vec<Vec<f64>>,

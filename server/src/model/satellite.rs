@@ -90,6 +90,21 @@ pub struct SatelliteFields {
     pub area_low_m2: f64,
 }
 
+impl SatelliteFields {
+    /// The LOW_DRAG drag ratio u = A_low / A_high (HIGH_DRAG is u = 1): the least drag the
+    /// satellite can fly, and the lowest `u_min` a formation of it may plan with.
+    #[must_use]
+    pub fn area_ratio(&self) -> f64 {
+        self.area_low_m2 / self.area_high_m2
+    }
+
+    /// C_d A_high / m [m²/kg].
+    #[must_use]
+    pub fn ballistic_m2_kg(&self) -> f64 {
+        self.drag_coefficient * self.area_high_m2 / self.mass_kg
+    }
+}
+
 impl SatelliteInput {
     /// Check every field; the first that fails is named.
     pub fn validate(self) -> Result<SatelliteFields, Invalid> {
@@ -152,6 +167,32 @@ impl SatelliteInput {
             return Err(Invalid::new(
                 "area_low_m2",
                 "must be smaller than area_high_m2 (the low-drag attitude)",
+            ));
+        }
+        // Plausibility, so a units slip (cm² for m², g for kg) is caught here and not in orbit:
+        // free-molecular C_d lies near 2–2.5 (Vallado §8.6); satellites fly A/m from ~0.001 m²/kg
+        // (dense spacecraft; the ISS 0.005) to ~0.2 (a CubeSat with a drag sail).
+        let (mass_range, cd_range, am_range) = ((0.1, 1e6), (1.0, 4.0), (1e-4, 0.3));
+        if !(mass_range.0..=mass_range.1).contains(&mass_kg) {
+            return Err(Invalid::new(
+                "mass_kg",
+                format!("{mass_kg} kg is not a satellite's mass (0.1 kg to 1000 t); check the units"),
+            ));
+        }
+        if !(cd_range.0..=cd_range.1).contains(&drag_coefficient) {
+            return Err(Invalid::new(
+                "drag_coefficient",
+                format!("{drag_coefficient} is not a drag coefficient in free-molecular flow (expected 1–4, typically 2.2)"),
+            ));
+        }
+        let am = area_high_m2 / mass_kg;
+        if !(am_range.0..=am_range.1).contains(&am) {
+            return Err(Invalid::new(
+                "area_high_m2",
+                format!(
+                    "area/mass = {am:.3} m²/kg is implausible for a satellite (expected {}–{} m²/kg); check the units (m², kg)",
+                    am_range.0, am_range.1
+                ),
             ));
         }
         Ok(SatelliteFields {

@@ -1,16 +1,26 @@
 //! Command plans: a stored plan's drag ratios turned into time-tagged HIGH_DRAG / LOW_DRAG
-//! commands per satellite over a window, their lifecycle (draft → approved by a second operator →
-//! exported → superseded) and their exports (JSON, CSV, an Open MCT plan).
+//! commands per satellite over a window that starts in the plan's first orbit, their lifecycle
+//! (draft → approved by a second operator → on board once exported → replaced when another is
+//! exported; outdated when the plan or the formation moved on) and their exports (JSON, CSV, an
+//! Open MCT plan).
+//!
+//! Each pass's HIGH_DRAG duty is the plan's u on the satellite's own physical scale, LOW_DRAG
+//! being u = A_low/A_high and HIGH_DRAG u = 1; the week's mean orbit is carried from the plan's
+//! start state with the propagator's decay, so that the passes and eclipses are where the
+//! satellite will be.
+
+use std::sync::Arc;
 
 use serde::Serialize;
 
-use flight_dynamics::mean_track::{DragSchedule, MeanState, MeanTrack};
+use flight_dynamics::ExponentialAtmosphere;
+use flight_dynamics::mean_elements::MeanElements;
+use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, MeanTrack};
 use flight_dynamics::propagator::AttitudeMode;
 use flight_dynamics::sun::sun_direction;
 use flight_dynamics::timeline::{Placement, Timeline, TimelineSettings, build_timeline};
 
-use super::plans::latest;
-use super::snapshot::linearize;
+use super::plans::{check_tracking_age, check_u_bounds, latest, plan_for_job};
 use super::{Context, OpsError};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
@@ -29,10 +39,14 @@ use crate::model::plan::Plan;
 pub struct CommandPlanRequest {
     /// The plan to quantize (default: the formation's latest).
     pub plan_id: Option<i64>,
-    /// Start of the window (default: the next whole minute).
+    /// Start of the window (default: the next whole minute at or after both now and the plan's
+    /// start). It must lie in the plan's first orbit and not in the past.
     pub start: Option<Epoch>,
     /// Days covered (default: the formation's `command_plan_days`).
     pub days: Option<i64>,
+    /// Make it even from tracking older than the limit.
+    #[serde(default)]
+    pub accept_stale_tracking: bool,
 }
 
 /// What one satellite's timeline needs, gathered before the CPU work.
@@ -41,9 +55,51 @@ struct SatelliteInput {
     name: String,
     norad_id: Option<i64>,
     tracking_record_id: i64,
+    tracking_epoch: Epoch,
+    tracking_age_s: f64,
+    low_drag_ratio: f64,
     initial: MeanState,
-    k3_m_per_s: f64,
+    decay: Decay,
     schedule: DragSchedule,
+}
+
+/// The first whole minute at or after `t`.
+fn next_minute(t: &Epoch) -> Epoch {
+    Epoch::from_unix_us((t.unix_us() + 59_999_999).div_euclid(60_000_000) * 60_000_000)
+}
+
+/// The window's start: in the plan's first orbit, not in the past.
+fn window_start(ctx: &Context, plan: &Plan, asked: Option<Epoch>) -> Result<Epoch, OpsError> {
+    let now = ctx.now();
+    let first_orbit_end = plan.epoch.plus_seconds(plan.result.period_s);
+    let start = match asked {
+        Some(t) if t < now.plus_seconds(-1.0) => {
+            return Err(OpsError::invalid(
+                "start",
+                format!("{t} is in the past (now is {now}); commands cannot be uplinked for it"),
+            ));
+        }
+        Some(t) if t < plan.epoch => {
+            return Err(OpsError::invalid(
+                "start",
+                format!("{t} is before plan {}'s start {}", plan.id, plan.epoch),
+            ));
+        }
+        Some(t) => t,
+        None => next_minute(&now.max(plan.epoch)),
+    };
+    if start >= first_orbit_end {
+        return Err(OpsError::unprocessable(
+            "plan_id",
+            format!(
+                "plan {} starts at {} and its first orbit ended at {first_orbit_end}: commands from it would assume drag that was never commanded; make a plan from now (POST /api/v1/formations/{}/plans) and command from that",
+                plan.id,
+                plan.epoch,
+                plan.formation_id
+            ),
+        ));
+    }
+    Ok(start)
 }
 
 /// Quantize a stored plan into a command plan over [start, end) (not stored yet).
@@ -53,6 +109,7 @@ async fn compute(
     plan: &Plan,
     start: Epoch,
     end: Epoch,
+    accept_stale: bool,
     created_by: &Actor,
 ) -> Result<NewCommandPlan, OpsError> {
     let spec = &formation.spec;
@@ -62,41 +119,51 @@ async fn compute(
             format!("plan {} belongs to formation {}", plan.id, plan.formation_id),
         ));
     }
-    if start < plan.epoch {
-        return Err(OpsError::invalid(
-            "start",
+    let input = &plan.input;
+    if input.carried.is_empty() {
+        return Err(OpsError::unprocessable(
+            "plan_id",
             format!(
-                "the window starts before the plan's epoch {}; plan again or start later",
-                plan.epoch
+                "plan {} was made before plans carried each satellite's state to their start; make a new plan",
+                plan.id
             ),
         ));
     }
     let result = &plan.result;
+    let now = ctx.now();
+    let mut sats = Vec::new();
     let mut inputs = Vec::new();
     for (row, &sid) in result.satellite_ids.iter().enumerate() {
         let sat = ctx.store.get_satellite(sid).await?.ok_or_else(|| {
             OpsError::unprocessable("plan_id", format!("satellite {sid} of the plan no longer exists"))
         })?;
-        // The latest tracking at or before the start: the track runs forward from it.
-        let t = ctx
-            .store
-            .tracking_between(sid, Some(start.plus_utc_days(-30)), Some(start))
-            .await?
-            .pop()
-            .ok_or_else(|| {
-                OpsError::unprocessable(
-                    "start",
-                    format!("satellite {sid} has no tracking in the 30 days before the window's start"),
-                )
-            })?;
-        let c = linearize(&sat, &t.record.mean, spec.u_min, spec.u_max)?;
+        let carried = input.carried.iter().find(|c| c.satellite_id == sid).ok_or_else(|| {
+            OpsError::Internal(format!("plan {}: no carried state of satellite {sid}", plan.id))
+        })?;
+        let initial = MeanState {
+            epoch: plan.epoch,
+            elements: MeanElements {
+                a_m: carried.a_m,
+                e: carried.e,
+                i_rad: carried.inclination_deg.to_radians(),
+                raan_rad: carried.raan_deg.to_radians(),
+                theta_rad: carried.arg_latitude_deg.to_radians(),
+            },
+        };
         inputs.push(SatelliteInput {
             satellite_id: sid,
             name: sat.fields.name.clone(),
             norad_id: sat.fields.norad_id,
-            tracking_record_id: t.id,
-            initial: t.mean_state(),
-            k3_m_per_s: c.k3_m_per_s,
+            tracking_record_id: carried.tracking_record_id,
+            tracking_epoch: carried.tracking_epoch,
+            tracking_age_s: now.seconds_since(&carried.tracking_epoch),
+            low_drag_ratio: sat.fields.area_ratio(),
+            initial,
+            decay: Decay::following(
+                carried.k3_m_per_s,
+                carried.a_m,
+                Arc::new(ExponentialAtmosphere::vallado()),
+            ),
             schedule: DragSchedule {
                 start: plan.epoch,
                 period_s: result.period_s,
@@ -104,23 +171,32 @@ async fn compute(
                 hold_u: spec.u_min,
             },
         });
+        sats.push(sat);
     }
+    check_tracking_age(
+        ctx,
+        inputs.iter().map(|s| (s.name.clone(), s.tracking_epoch)),
+        accept_stale,
+    )?;
+    check_u_bounds(spec.u_min, spec.u_max, &sats)?;
     let placement = spec.timeline_placement();
-    let settings = TimelineSettings {
-        placement,
-        eclipse_margin_s: spec.eclipse_margin_s,
-        min_dwell_s: spec.min_dwell_s,
-        u_min: spec.u_min,
-        u_max: spec.u_max,
-        step_s: 30.0,
-    };
+    let (margin_s, dwell_s) = (spec.eclipse_margin_s, spec.min_dwell_s);
     let track_end = end.plus_seconds(2.0 * result.period_s);
     // A week of mean-orbit propagation and shadow search per satellite: CPU work, off the runtime.
     let satellites = tokio::task::spawn_blocking(move || {
         inputs
             .into_iter()
             .map(|s| {
-                let track = MeanTrack::propagate(&s.initial, s.k3_m_per_s, &s.schedule, &track_end, 30.0);
+                // Duty on the satellite's physical scale: LOW_DRAG flies u = A_low/A_high.
+                let settings = TimelineSettings {
+                    placement,
+                    eclipse_margin_s: margin_s,
+                    min_dwell_s: dwell_s,
+                    u_min: s.low_drag_ratio,
+                    u_max: 1.0,
+                    step_s: 30.0,
+                };
+                let track = MeanTrack::propagate(&s.initial, &s.decay, &s.schedule, &track_end, 30.0);
                 let tl = build_timeline(&track, &s.schedule, &sun_direction, &start, &end, &settings)
                     .map_err(|e| OpsError::invalid("formation", e.to_string()))?;
                 Ok(satellite_commands(&s, &tl))
@@ -147,7 +223,7 @@ async fn compute(
             sun_model: "Astronomical Almanac low-precision Sun (0.01°)".into(),
             satellites,
         },
-        created_at: ctx.now(),
+        created_at: now,
         created_by: created_by.as_str().to_owned(),
     })
 }
@@ -165,6 +241,9 @@ fn satellite_commands(s: &SatelliteInput, tl: &Timeline) -> SatelliteCommands {
         name: s.name.clone(),
         norad_id: s.norad_id,
         tracking_record_id: s.tracking_record_id,
+        tracking_epoch: Some(s.tracking_epoch),
+        tracking_age_s: Some(s.tracking_age_s),
+        low_drag_ratio: Some(s.low_drag_ratio),
         commands: tl
             .commands
             .iter()
@@ -212,6 +291,10 @@ pub async fn create(
     actor: &Actor,
 ) -> Result<CommandPlan, OpsError> {
     let f = ctx.formation(formation_id).await?;
+    let days = request.days.unwrap_or(f.spec.command_plan_days);
+    if !(1..=14).contains(&days) {
+        return Err(OpsError::invalid("days", "must be an integer in 1..14"));
+    }
     let plan = match request.plan_id {
         Some(pid) => ctx
             .store
@@ -220,24 +303,18 @@ pub async fn create(
             .ok_or_else(|| OpsError::invalid("plan_id", format!("plan {pid} does not exist")))?,
         None => latest(ctx, formation_id).await?,
     };
-    // Default: the next whole minute.
-    let start = request
-        .start
-        .unwrap_or_else(|| Epoch::from_unix_us((ctx.now().unix_us() / 60_000_000 + 1) * 60_000_000));
-    let days = request.days.unwrap_or(f.spec.command_plan_days);
-    if !(1..=14).contains(&days) {
-        return Err(OpsError::invalid("days", "must be an integer in 1..14"));
-    }
+    let start = window_start(ctx, &plan, request.start)?;
     let end = start.plus_utc_days(days);
-    let cp = compute(ctx, &f, &plan, start, end, actor).await?;
+    let cp = compute(ctx, &f, &plan, start, end, request.accept_stale_tracking, actor).await?;
     ctx.store
         .create_command_plan(&cp, None)
         .await?
         .ok_or_else(|| OpsError::Internal("command plan insert returned nothing".into()))
 }
 
-/// The scheduler's weekly command plan for the slot `slot`: from the formation's latest plan,
-/// stored only while the job's lease is held (`None` when it was lost).
+/// The scheduler's weekly command plan for the slot `slot`: a plan from the window's start (the
+/// slot, or the next whole minute when the job runs late), then its commands to the slot's week's
+/// end, stored only while the job's lease is held (`None` when it was lost).
 pub async fn for_job(
     ctx: &Context,
     formation_id: i64,
@@ -245,19 +322,18 @@ pub async fn for_job(
     fence: &JobFence,
 ) -> Result<Option<CommandPlan>, OpsError> {
     let f = ctx.formation(formation_id).await?;
-    let plan = latest(ctx, formation_id).await?;
-    // The week is the slot's; a plan made from tracking newer than the slot (after downtime, or
-    // a drift re-plan just after it) starts the commands at its epoch, on the next whole minute.
     let end = slot.plus_utc_days(f.spec.command_plan_days);
-    let plan_minute = Epoch::from_unix_us((plan.epoch.unix_us() + 59_999_999) / 60_000_000 * 60_000_000);
-    let start = slot.max(plan_minute);
+    let start = slot.max(next_minute(&ctx.now()));
     if start >= end {
         return Err(OpsError::invalid(
             "start",
-            "the latest plan's epoch is after the window's end",
+            "the command window of this slot has already ended",
         ));
     }
-    let cp = compute(ctx, &f, &plan, start, end, &Actor::Scheduler).await?;
+    let plan = plan_for_job(ctx, formation_id, start, None)
+        .await?
+        .ok_or_else(|| OpsError::Internal("plan insert returned nothing".into()))?;
+    let cp = compute(ctx, &f, &plan, start, end, false, &Actor::Scheduler).await?;
     Ok(ctx.store.create_command_plan(&cp, Some(fence)).await?)
 }
 

@@ -62,7 +62,7 @@ pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsEr
     let Some(plan) = ctx.store.list_plans(formation_id, 1).await?.into_iter().next() else {
         return Ok(DriftCheck::NothingToCompare);
     };
-    let snap = match snapshot_if_tracked(ctx, formation_id).await? {
+    let snap = match snapshot_if_tracked(ctx, formation_id, None).await? {
         Snapshotted::Ready(s) => s,
         Snapshotted::Untracked(_) => return Ok(DriftCheck::NothingToCompare),
     };

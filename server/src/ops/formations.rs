@@ -10,9 +10,11 @@ use flight_dynamics::eclipse::eclipse_only_u_max;
 use flight_dynamics::feasibility::{longest_horizon_above, lowest_end_altitude_m};
 use flight_dynamics::{minimum_maneuver, nearest_l};
 
+use super::plans::check_u_bounds;
 use super::snapshot::{linearize, snapshot};
 use super::{Context, OpsError};
 use crate::model::Epoch;
+use crate::model::actor::Actor;
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{
     CheckedMember, Formation, FormationInput, FormationSpec, MemberTarget, PlacementMode, Revolutions,
@@ -72,21 +74,25 @@ async fn validate(ctx: &Context, input: FormationInput) -> Result<FormationSpec<
     let chief = ctx.store.get_satellite(input.chief_id).await?.ok_or_else(|| {
         OpsError::invalid("chief_id", format!("satellite {} does not exist", input.chief_id))
     })?;
+    // The drag ratios the satellites can fly bound the planner's.
+    check_u_bounds(input.u_min, input.u_max, std::iter::once(&chief))?;
     // The chief's latest mean orbit gives k4 and the decay, when it has tracking.
     let chief_mean = ctx.store.latest_tracking(chief.id).await?.map(|t| t.record.mean);
     let coeffs = chief_mean
         .as_ref()
         .map(|m| linearize(&chief, m, input.u_min, input.u_max))
         .transpose()?;
+    let mut satellites = vec![chief.clone()];
     let mut targets = Vec::with_capacity(members.len());
     for (i, m) in members.iter().enumerate() {
         let at = |f: &str| format!("members[{i}].{f}");
-        if ctx.store.get_satellite(m.satellite_id).await?.is_none() {
+        let Some(sat) = ctx.store.get_satellite(m.satellite_id).await? else {
             return Err(OpsError::invalid(
                 at("satellite_id"),
                 format!("satellite {} does not exist", m.satellite_id),
             ));
-        }
+        };
+        satellites.push(sat);
         let CheckedMember {
             satellite_id,
             dtheta_f_deg,
@@ -127,6 +133,7 @@ async fn validate(ctx: &Context, input: FormationInput) -> Result<FormationSpec<
             l,
         });
     }
+    check_u_bounds(input.u_min, input.u_max, &satellites)?;
     if let (Some(c), Some(mean)) = (coeffs, chief_mean) {
         // Horizon against the analytic minimum, and the altitude the formation ends at. In
         // eclipse only, the highest drag an orbit can fly is bounded by its eclipse.
@@ -224,18 +231,19 @@ pub async fn view(ctx: &Context, f: Formation) -> Result<FormationView, OpsError
     })
 }
 
-/// Create a formation.
-pub async fn create(ctx: &Context, input: FormationInput) -> Result<FormationView, OpsError> {
+/// Create a formation, as `actor`.
+pub async fn create(ctx: &Context, input: FormationInput, actor: &Actor) -> Result<FormationView, OpsError> {
     let spec = validate(ctx, input).await?;
-    let f = ctx.store.create_formation(&spec, ctx.now()).await?;
+    let f = ctx.store.create_formation(&spec, ctx.now(), actor.as_str()).await?;
     view(ctx, f).await
 }
 
-/// Replace a formation's fields.
-pub async fn update(ctx: &Context, id: i64, input: FormationInput) -> Result<FormationView, OpsError> {
+/// Replace a formation's fields, as `actor`. Command plans made before are outdated from then on
+/// (a draft or approved one can no longer be approved or exported).
+pub async fn update(ctx: &Context, id: i64, input: FormationInput, actor: &Actor) -> Result<FormationView, OpsError> {
     ctx.formation(id).await?;
     let spec = validate(ctx, input).await?;
-    let f = ctx.store.update_formation(id, &spec, ctx.now()).await?;
+    let f = ctx.store.update_formation(id, &spec, ctx.now(), actor.as_str()).await?;
     view(ctx, f).await
 }
 
@@ -292,7 +300,7 @@ pub struct FormationState {
 
 /// The formation's relative state from each member's latest tracking.
 pub async fn state(ctx: &Context, id: i64) -> Result<FormationState, OpsError> {
-    let snap = snapshot(ctx, id).await?;
+    let snap = snapshot(ctx, id, None).await?;
     Ok(FormationState {
         formation_id: id,
         epoch: snap.epoch,

@@ -45,6 +45,24 @@ pub struct Context {
     pub planner: Arc<tokio::sync::Semaphore>,
     /// Counters behind `/metrics`.
     pub metrics: Arc<Metrics>,
+    /// What the operations refuse past.
+    pub limits: Limits,
+}
+
+/// Limits of the data operations accept.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Tracking older than this (on the service clock) is refused by plans and command plans
+    /// unless the request accepts it [s].
+    pub max_tracking_age_s: f64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            max_tracking_age_s: 72.0 * 3600.0,
+        }
+    }
 }
 
 impl Context {
@@ -56,7 +74,15 @@ impl Context {
             clock: Arc::new(SystemClock),
             planner: Arc::new(tokio::sync::Semaphore::new(1)),
             metrics: Arc::new(Metrics::default()),
+            limits: Limits::default(),
         }
+    }
+
+    /// The same, with these limits.
+    #[must_use]
+    pub fn with_limits(mut self, limits: Limits) -> Self {
+        self.limits = limits;
+        self
     }
 
     /// The same, reading another clock.
@@ -78,6 +104,22 @@ impl Context {
             .get_formation(id)
             .await?
             .ok_or_else(|| OpsError::NotFound(format!("formation {id} does not exist")))
+    }
+}
+
+/// An age in words: "8 d 17 h", "5 h 20 min", "40 s".
+#[must_use]
+pub fn age_text(seconds: f64) -> String {
+    let s = seconds.abs().round() as i64;
+    let sign = if seconds < 0.0 { "-" } else { "" };
+    if s >= 86_400 {
+        format!("{sign}{} d {} h", s / 86_400, s % 86_400 / 3600)
+    } else if s >= 3600 {
+        format!("{sign}{} h {} min", s / 3600, s % 3600 / 60)
+    } else if s >= 60 {
+        format!("{sign}{} min", s / 60)
+    } else {
+        format!("{sign}{s} s")
     }
 }
 

@@ -1,43 +1,114 @@
-//! Plans: the canonical LP from a formation's measured state, re-linearized about the chief's mean
-//! a and the model density there, solved off the async runtime one at a time, and stored once.
+//! Plans: the canonical LP from a formation's state at the plan's start — each satellite's latest
+//! tracking carried there with the attitude it flew — linearized about the chief's mean a with the
+//! propagator's decay, solved off the async runtime one at a time, and stored once. Tracking older
+//! than the limit is refused unless the request accepts it.
 
 use std::sync::atomic::Ordering;
 
+use serde::{Deserialize, Deserializer};
 use tokio::sync::OwnedSemaphorePermit;
 
 use flight_dynamics::eclipse::{CappedOrbit, EclipseCapSettings, eclipse_u_caps};
+use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, carry_through};
 use flight_dynamics::planner::{
     FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Target, TimeGrid,
 };
 use flight_dynamics::{ReferenceOrbit, constants::R_EARTH_M};
 
 use super::snapshot::{Snapshot, snapshot};
-use super::{Context, OpsError, page_limit};
+use super::{Context, OpsError, age_text, page_limit};
+use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::formation::PlacementMode;
+use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode};
 use crate::model::job::JobFence;
 use crate::model::plan::{InitialState, NewPlan, Plan, PlanInput, PlanResult, UCaps};
+use crate::model::satellite::Satellite;
 
-/// Plan a formation now and store the plan, if the planner is free (`Busy` otherwise).
-pub async fn plan_formation(ctx: &Context, formation_id: i64, actor: &Actor) -> Result<Plan, OpsError> {
+/// Where a plan starts.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum PlanStart {
+    /// Now, on the service clock.
+    #[default]
+    Now,
+    /// The start of the formation's next command window (its next weekly command plan).
+    NextCommandWindow,
+    /// A given instant, now or later.
+    At(Epoch),
+}
+
+impl<'de> Deserialize<'de> for PlanStart {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = <std::borrow::Cow<'de, str>>::deserialize(d)?;
+        match text.as_ref() {
+            "now" => Ok(Self::Now),
+            "next_command_window" => Ok(Self::NextCommandWindow),
+            other => Epoch::parse(other).map(Self::At).map_err(|e| {
+                serde::de::Error::custom(format!(
+                    "must be \"now\", \"next_command_window\" or an ISO 8601 UTC instant: {e}"
+                ))
+            }),
+        }
+    }
+}
+
+/// What a client asks of a new plan; every field optional.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MakePlan {
+    /// Where it starts (default: now).
+    #[serde(default)]
+    pub start: PlanStart,
+    /// Plan even from tracking older than the limit (recorded in the plan).
+    #[serde(default)]
+    pub accept_stale_tracking: bool,
+}
+
+/// The instant a plan asked to start at `start` begins, checked against now.
+fn resolve_start(ctx: &Context, spec: &FormationSpec<MemberTarget>, start: PlanStart) -> Result<(Epoch, String), OpsError> {
+    let now = ctx.now().round_to_us();
+    match start {
+        PlanStart::Now => Ok((now, "now".into())),
+        PlanStart::NextCommandWindow => Ok((spec.command_cadence().next(&now), "next_command_window".into())),
+        PlanStart::At(t) if t < now => Err(OpsError::invalid(
+            "start",
+            format!("{t} is in the past (now is {now}); a plan starts now or later"),
+        )),
+        PlanStart::At(t) if t > now.plus_utc_days(14) => Err(OpsError::invalid(
+            "start",
+            format!("{t} is more than 14 days ahead; plan nearer the time"),
+        )),
+        PlanStart::At(t) => Ok((t, t.to_string())),
+    }
+}
+
+/// Plan a formation and store the plan, if the planner is free (`Busy` otherwise).
+pub async fn plan_formation(
+    ctx: &Context,
+    formation_id: i64,
+    request: MakePlan,
+    actor: &Actor,
+) -> Result<Plan, OpsError> {
+    let f = ctx.formation(formation_id).await?;
+    let (start, requested) = resolve_start(ctx, &f.spec, request.start)?;
     let Ok(permit) = ctx.planner.clone().try_acquire_owned() else {
         return Err(OpsError::Busy(
             "the planner is busy with another formation; retry shortly".into(),
         ));
     };
-    let plan = compute(ctx, formation_id, permit).await?;
+    let plan = compute(ctx, formation_id, start, requested, request.accept_stale_tracking, permit).await?;
     ctx.store
         .create_plan(&plan, actor.as_str(), None)
         .await?
         .ok_or_else(|| OpsError::Internal("plan insert returned nothing".into()))
 }
 
-/// The scheduler's re-plan: wait for the planner, and store the plan only while the job's lease
-/// is held (`None` when it was lost).
+/// A plan starting at `start` for the scheduler, waiting for the planner: stored only while the
+/// job's lease is held when a fence is given (`None` when it was lost), and then the job's result.
 pub async fn plan_for_job(
     ctx: &Context,
     formation_id: i64,
-    fence: &JobFence,
+    start: Epoch,
+    fence: Option<&JobFence>,
 ) -> Result<Option<Plan>, OpsError> {
     let permit = ctx
         .planner
@@ -45,48 +116,162 @@ pub async fn plan_for_job(
         .acquire_owned()
         .await
         .map_err(|e| OpsError::Internal(format!("planner slots closed: {e}")))?;
-    let plan = compute(ctx, formation_id, permit).await?;
+    let requested = if start <= ctx.now() { "now".to_owned() } else { start.to_string() };
+    let plan = compute(ctx, formation_id, start, requested, false, permit).await?;
     Ok(ctx
         .store
-        .create_plan(&plan, Actor::Scheduler.as_str(), Some(fence))
+        .create_plan(&plan, Actor::Scheduler.as_str(), fence)
         .await?)
 }
 
-/// Per-satellite, per-orbit caps of u when HIGH_DRAG is flown in eclipse only.
-fn eclipse_caps(snap: &Snapshot, period_s: f64, steps: usize) -> Vec<Vec<f64>> {
-    let cm = &snap.chief.elements;
-    let orbits: Vec<CappedOrbit> = std::iter::once(CappedOrbit {
-        a_m: cm.a_m,
-        raan_rad: cm.raan_rad,
-    })
-    .chain(snap.members.iter().map(|m| CappedOrbit {
-        a_m: cm.a_m + m.relative.da_m,
-        raan_rad: cm.raan_rad + m.relative.draan_rad,
-    }))
-    .collect();
-    let settings = EclipseCapSettings {
-        e: cm.e,
-        i_rad: cm.i_rad,
-        period_s,
-        margin_s: snap.spec.eclipse_margin_s,
-        min_dwell_s: snap.spec.min_dwell_s,
-        u_min: snap.spec.u_min,
-        u_max: snap.spec.u_max,
-    };
-    eclipse_u_caps(&orbits, &snap.epoch, steps, &settings)
+/// Refuse tracking older than the limit, naming each satellite and its age.
+pub fn check_tracking_age(
+    ctx: &Context,
+    tracked: impl IntoIterator<Item = (String, Epoch)>,
+    accept_stale: bool,
+) -> Result<(), OpsError> {
+    if accept_stale {
+        return Ok(());
+    }
+    let now = ctx.now();
+    let limit = ctx.limits.max_tracking_age_s;
+    let stale: Vec<String> = tracked
+        .into_iter()
+        .filter(|(_, epoch)| now.seconds_since(epoch) > limit)
+        .map(|(name, epoch)| format!("{name}'s latest tracking ({epoch}) is {} old", age_text(now.seconds_since(&epoch))))
+        .collect();
+    if stale.is_empty() {
+        return Ok(());
+    }
+    Err(OpsError::unprocessable(
+        "tracking",
+        format!(
+            "{}, older than the {} limit; post newer tracking, or set accept_stale_tracking to plan from it",
+            stale.join("; "),
+            age_text(limit)
+        ),
+    ))
 }
 
-/// Plan a formation from its current state (not stored yet), holding a planner slot.
+/// The formation's u bounds must lie inside every satellite's physical drag ratios: LOW_DRAG is
+/// u = A_low/A_high, HIGH_DRAG u = 1, and nothing else can be flown.
+pub fn check_u_bounds<'a>(
+    u_min: f64,
+    u_max: f64,
+    satellites: impl IntoIterator<Item = &'a Satellite>,
+) -> Result<(), OpsError> {
+    if u_max > 1.0 + 1e-12 {
+        return Err(OpsError::invalid(
+            "u_max",
+            format!("{u_max} is above 1: HIGH_DRAG (u = 1, the high-drag area) is the most drag a satellite can fly"),
+        ));
+    }
+    for s in satellites {
+        let r = s.fields.area_ratio();
+        if u_min < r - 1e-12 {
+            return Err(OpsError::invalid(
+                "u_min",
+                format!(
+                    "{u_min} is below satellite {} (id {})'s LOW_DRAG ratio A_low/A_high = {r:.4}: it cannot fly less drag than that; use u_min ≥ {r:.4}",
+                    s.fields.name, s.id
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Per-satellite, per-orbit caps of u when HIGH_DRAG is flown in eclipse only: each satellite's
+/// LOW_DRAG ratio plus (1 − it) times the share of the orbit its eclipse allows, within the
+/// formation's bounds.
+fn eclipse_caps(snap: &Snapshot, period_s: f64, steps: usize) -> Vec<Vec<f64>> {
+    let cm = &snap.chief.elements;
+    let spec = &snap.spec;
+    snap.satellites()
+        .map(|c| {
+            let settings = EclipseCapSettings {
+                e: cm.e,
+                i_rad: cm.i_rad,
+                period_s,
+                margin_s: spec.eclipse_margin_s,
+                min_dwell_s: spec.min_dwell_s,
+                u_min: c.satellite.fields.area_ratio(),
+                u_max: 1.0,
+            };
+            let orbit = CappedOrbit {
+                a_m: c.state.elements.a_m,
+                raan_rad: c.state.elements.raan_rad,
+            };
+            eclipse_u_caps(&[orbit], &snap.epoch, steps, &settings)
+                .pop()
+                .unwrap_or_default()
+                .into_iter()
+                .map(|u| u.clamp(spec.u_min, spec.u_max))
+                .collect()
+        })
+        .collect()
+}
+
+/// The planned u flown by the mean-element model: (Δθ [rad], Δa [m], ΔΩ [rad]) of each member
+/// per node, from the carried states with each satellite's own decay.
+fn predict(
+    states: &[(MeanState, Decay)],
+    u: &[Vec<f64>],
+    hold_u: f64,
+    period_s: f64,
+    nodes: &[f64],
+    initial: &[RelativeState],
+) -> [Vec<Vec<f64>>; 3] {
+    let Some((chief0, _)) = states.first() else {
+        return [Vec::new(), Vec::new(), Vec::new()];
+    };
+    let start = chief0.epoch;
+    let times: Vec<Epoch> = nodes.iter().map(|k| start.plus_seconds(k * period_s)).collect();
+    let paths: Vec<Vec<[f64; 3]>> = states
+        .iter()
+        .zip(u)
+        .map(|((s, decay), row)| {
+            let schedule = DragSchedule {
+                start,
+                period_s,
+                u: row.clone(),
+                hold_u,
+            };
+            // Eight steps an orbit, ending on each node (the schedule's mean u is exact).
+            carry_through(s, decay, &schedule, &times, period_s / 8.0)
+        })
+        .collect();
+    let chief = &paths[0];
+    let (mut th, mut da, mut dr) = (Vec::new(), Vec::new(), Vec::new());
+    for (m, init) in paths.iter().skip(1).zip(initial) {
+        th.push(m.iter().zip(chief).map(|(p, c)| init.dtheta_rad + (p[2] - m[0][2]) - (c[2] - chief[0][2])).collect());
+        da.push(m.iter().zip(chief).map(|(p, c)| p[0] - c[0]).collect());
+        dr.push(m.iter().zip(chief).map(|(p, c)| init.draan_rad + (p[1] - m[0][1]) - (c[1] - chief[0][1])).collect());
+    }
+    [th, da, dr]
+}
+
+/// Plan a formation from its state at `start` (not stored yet), holding a planner slot.
 async fn compute(
     ctx: &Context,
     formation_id: i64,
+    start: Epoch,
+    requested_start: String,
+    accept_stale: bool,
     permit: OwnedSemaphorePermit,
 ) -> Result<NewPlan, OpsError> {
-    let snap = snapshot(ctx, formation_id).await?;
+    let snap = snapshot(ctx, formation_id, Some(start)).await?;
+    check_tracking_age(
+        ctx,
+        snap.satellites()
+            .map(|c| (c.satellite.fields.name.clone(), c.tracking.record.epoch)),
+        accept_stale,
+    )?;
     let spec = &snap.spec;
+    check_u_bounds(spec.u_min, spec.u_max, snap.satellites().map(|c| &c.satellite))?;
     let c = snap.coefficients;
     let orbit = ReferenceOrbit::from_altitude(snap.chief.elements.a_m - R_EARTH_M, snap.chief.elements.i_rad)
-        .map_err(|e| OpsError::unprocessable("chief", e.to_string()))?;
+        .map_err(|e| OpsError::unprocessable("tracking", format!("the chief's orbit: {e}")))?;
     let targets: Vec<Target> = snap
         .members
         .iter()
@@ -120,8 +305,12 @@ async fn compute(
         targets,
         initial: initial.clone(),
     };
+    let now = ctx.now();
     let input = PlanInput {
         epoch: snap.epoch,
+        carried: snap.satellites().map(|s| s.record(&now)).collect(),
+        requested_start: Some(requested_start),
+        accepted_stale_tracking: accept_stale,
         chief_tracking_record_id: snap.chief_tracking_id,
         tracking_record_ids: snap.members.iter().map(|m| m.tracking_id).collect(),
         reference_altitude_km: orbit.altitude_m() / 1e3,
@@ -148,9 +337,9 @@ async fn compute(
             .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min)),
     };
     // The chief first, then the members in order: the rows of `u`.
-    let satellite_ids: Vec<i64> = std::iter::once(spec.chief_id)
-        .chain(snap.members.iter().map(|m| m.target.satellite_id))
-        .collect();
+    let satellite_ids: Vec<i64> = snap.satellites().map(|c| c.satellite.id).collect();
+    let states: Vec<(MeanState, Decay)> = snap.satellites().map(|c| (c.state, c.decay.clone())).collect();
+    let hold_u = spec.u_min;
     // CPU work off the async runtime; the permit is held until the solve ends.
     let solved = tokio::task::spawn_blocking(move || {
         let _permit = permit;
@@ -163,11 +352,13 @@ async fn compute(
             Some(caps) => problem.with_u_caps(caps)?,
             None => problem,
         };
-        problem.solve(&PlannerSettings::default())
+        let plan = problem.solve(&PlannerSettings::default())?;
+        let predicted = predict(&states, &plan.u, hold_u, plan.period_s, &plan.node_orbits, &initial);
+        Ok::<_, flight_dynamics::planner::PlanError>((plan, predicted))
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
-    let plan = match solved {
+    let (plan, [p_theta, p_da, p_raan]) = match solved {
         Ok(Ok(p)) => p,
         Ok(Err(e)) => {
             return Err(OpsError::unprocessable(
@@ -180,15 +371,17 @@ async fn compute(
     let predicted_completion = plan
         .maneuver_orbits
         .map(|o| snap.epoch.plus_seconds(o as f64 * plan.period_s).round_to_us());
-    let initial_draan: Vec<f64> = initial.iter().map(|r| r.draan_rad).collect();
     let to_deg = |rows: Vec<Vec<f64>>| -> Vec<Vec<f64>> {
         rows.into_iter()
             .map(|v| v.into_iter().map(f64::to_degrees).collect())
             .collect()
     };
     let result = PlanResult {
-        draan_deg: to_deg(plan.predicted_draan_rad(&c, &initial_draan)),
-        dtheta_deg: to_deg(plan.dtheta_rad.clone()),
+        draan_deg: to_deg(p_raan),
+        dtheta_deg: to_deg(p_theta),
+        da_m: p_da,
+        lp_dtheta_deg: to_deg(plan.dtheta_rad.clone()),
+        lp_da_m: plan.da_m.clone(),
         status: plan.status,
         objective: plan.objective,
         iterations: plan.iterations,
@@ -199,13 +392,12 @@ async fn compute(
         satellite_ids,
         u: plan.u,
         node_orbits: plan.node_orbits,
-        da_m: plan.da_m,
         max_dynamics_residual_rad: plan.residuals.max_dynamics_residual_rad,
         max_dynamics_residual_m: plan.residuals.max_dynamics_residual_m,
     };
     Ok(NewPlan {
         formation_id,
-        created_at: ctx.now(),
+        created_at: now,
         input,
         result,
     })

@@ -1,40 +1,126 @@
-//! A formation's snapshot: every member's latest tracked mean state carried to one epoch (the
-//! latest tracking epoch among them), its state relative to the chief, and the linear dynamics
-//! about the chief's orbit there. Plans start from it; the formation's state and the drift watch
-//! read it.
+//! A formation's snapshot at an instant: every satellite's latest tracked mean state carried
+//! forward to it with the attitude it actually flew (the exported command plans' commands; the
+//! formation's default attitude where none covered it), its state relative to the chief, and the
+//! linear dynamics about the chief's orbit there.
+//!
+//! The decay of the carry and of the linear model is the high-fidelity propagator's: the density
+//! that puts k3 = −ρ (C_d A/m) √(μ a) on the decay the propagator flies (co-rotating atmosphere,
+//! geodetic altitude, J2..J6; `flight_dynamics::decay`), following Vallado's profile as a falls.
+//! Plans start from a snapshot; the formation's state and the drift watch read one.
 
-use flight_dynamics::constants::R_EARTH_M;
+use std::sync::Arc;
+
+use flight_dynamics::atmosphere::outside_planning_range;
+use flight_dynamics::constants::{MU_EARTH_M3_S2, R_EARTH_M};
+use flight_dynamics::decay::effective_density_kg_m3;
 use flight_dynamics::mean_elements::MeanElements;
-use flight_dynamics::mean_track::MeanState;
+use flight_dynamics::mean_track::{AttitudeHistory, Decay, MeanState, carry_through};
+use flight_dynamics::propagator::AttitudeMode;
 use flight_dynamics::relative::RelativeMeanState;
-use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
+use flight_dynamics::{Atmosphere, ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 
 use super::{Context, OpsError};
 use crate::model::Epoch;
+use crate::model::command_plan::CommandPlan;
 use crate::model::formation::{FormationSpec, MemberTarget};
+use crate::model::plan::CarriedState;
 use crate::model::satellite::Satellite;
 use crate::model::tracking::TrackingRecord;
 
-/// The linear dynamics (k1..k4, the decay) about a satellite's mean orbit, with the Vallado
-/// atmosphere and the satellite's drag, for drag ratios in [u_min, u_max].
+/// Longest step of the carry [s]: the attitude's mean over each step is exact, so the step only
+/// bounds the error of the J2 rates and the density following a (centimetres over a week).
+const CARRY_STEP_S: f64 = 60.0;
+
+/// The atmosphere the service plans with (Vallado's exponential table).
+fn atmosphere() -> Arc<dyn Atmosphere> {
+    Arc::new(ExponentialAtmosphere::vallado())
+}
+
+/// The linear dynamics (k1..k4, Vallado's density) about a satellite's mean orbit, for drag ratios
+/// in [u_min, u_max]: what views need for k4 and feasibility checks. Plans use the calibrated
+/// [`Snapshot::coefficients`].
 pub fn linearize(
     sat: &Satellite,
     mean: &MeanElements,
     u_min: f64,
     u_max: f64,
 ) -> Result<LinearCoefficients, OpsError> {
-    let orbit = ReferenceOrbit::from_altitude(mean.a_m - R_EARTH_M, mean.i_rad)
-        .map_err(|e| OpsError::unprocessable("chief_id", format!("the chief's orbit: {e}")))?;
-    let sc = Spacecraft::new(
+    let orbit = reference_orbit(sat, mean)?;
+    LinearCoefficients::new(&orbit, &spacecraft(sat, u_min, u_max)?, &ExponentialAtmosphere::vallado())
+        .map_err(|e| OpsError::unprocessable("tracking", format!("satellite {}'s orbit: {e}", sat.fields.name)))
+}
+
+fn reference_orbit(sat: &Satellite, mean: &MeanElements) -> Result<ReferenceOrbit, OpsError> {
+    let altitude_m = mean.a_m - R_EARTH_M;
+    if let Some(why) = outside_planning_range(altitude_m) {
+        return Err(OpsError::unprocessable(
+            "tracking",
+            format!("satellite {} (id {}) has a mean altitude of {why}", sat.fields.name, sat.id),
+        ));
+    }
+    ReferenceOrbit::from_altitude(altitude_m, mean.i_rad)
+        .map_err(|e| OpsError::unprocessable("tracking", format!("satellite {}'s orbit: {e}", sat.fields.name)))
+}
+
+fn spacecraft(sat: &Satellite, u_min: f64, u_max: f64) -> Result<Spacecraft, OpsError> {
+    Spacecraft::new(
         sat.fields.mass_kg,
         sat.fields.drag_coefficient,
         sat.fields.area_high_m2,
         u_min,
         u_max,
     )
-    .map_err(|e| OpsError::invalid("u_min", e.to_string()))?;
-    LinearCoefficients::new(&orbit, &sc, &ExponentialAtmosphere::vallado())
-        .map_err(|e| OpsError::unprocessable("chief_id", format!("the chief's orbit: {e}")))
+    .map_err(|e| OpsError::invalid("u_min", e.to_string()))
+}
+
+/// A satellite's latest tracking carried to the snapshot epoch.
+#[derive(Debug, Clone)]
+pub struct Carried {
+    /// The satellite.
+    pub satellite: Satellite,
+    /// Its latest tracking record.
+    pub tracking: TrackingRecord,
+    /// Its decay (the propagator's drag, following altitude).
+    pub decay: Decay,
+    /// Its mean state at the snapshot epoch.
+    pub state: MeanState,
+    /// The exported command plans whose commands it flew on the way.
+    pub flown_command_plan_ids: Vec<i64>,
+}
+
+impl Carried {
+    /// k3 at the carried a [m/s] (ȧ at u = 1).
+    #[must_use]
+    pub fn k3_m_per_s(&self) -> f64 {
+        self.decay.k3_at(self.state.elements.a_m)
+    }
+
+    /// The effective density at the carried a [kg/m³].
+    #[must_use]
+    pub fn effective_density_kg_m3(&self) -> f64 {
+        let a = self.state.elements.a_m;
+        -self.k3_m_per_s() / (self.satellite.fields.ballistic_m2_kg() * (MU_EARTH_M3_S2 * a).sqrt())
+    }
+
+    /// What a plan records of it, with the age of its tracking at `now`.
+    #[must_use]
+    pub fn record(&self, now: &Epoch) -> CarriedState {
+        let el = &self.state.elements;
+        CarriedState {
+            satellite_id: self.satellite.id,
+            tracking_record_id: self.tracking.id,
+            tracking_epoch: self.tracking.record.epoch,
+            tracking_age_s: now.seconds_since(&self.tracking.record.epoch),
+            a_m: el.a_m,
+            e: el.e,
+            inclination_deg: el.i_rad.to_degrees(),
+            raan_deg: el.raan_rad.to_degrees(),
+            arg_latitude_deg: el.theta_rad.to_degrees(),
+            flown_command_plan_ids: self.flown_command_plan_ids.clone(),
+            effective_density_kg_m3: self.effective_density_kg_m3(),
+            k3_m_per_s: self.k3_m_per_s(),
+        }
+    }
 }
 
 /// A member at the snapshot epoch.
@@ -48,9 +134,11 @@ pub struct MemberSnapshot {
     pub tracking_epoch: Epoch,
     /// Its state relative to the chief at the snapshot epoch.
     pub relative: RelativeMeanState,
+    /// Its carried state.
+    pub carried: Carried,
 }
 
-/// A formation's members carried to one epoch, and the linearization about the chief there.
+/// A formation's satellites carried to one epoch, and the linearization about the chief there.
 #[derive(Debug, Clone)]
 pub struct Snapshot {
     /// The formation's fields.
@@ -63,10 +151,19 @@ pub struct Snapshot {
     pub oldest: Epoch,
     /// The chief's mean state at the epoch.
     pub chief: MeanState,
-    /// The linear dynamics about it.
+    /// The chief carried.
+    pub chief_carried: Carried,
+    /// The linear dynamics about it, with the calibrated density.
     pub coefficients: LinearCoefficients,
     /// The members, in order.
     pub members: Vec<MemberSnapshot>,
+}
+
+impl Snapshot {
+    /// The chief and the members, in the planner's row order.
+    pub fn satellites(&self) -> impl Iterator<Item = &Carried> {
+        std::iter::once(&self.chief_carried).chain(self.members.iter().map(|m| &m.carried))
+    }
 }
 
 /// A snapshot, or why there is none yet.
@@ -79,62 +176,156 @@ pub enum Snapshotted {
     Untracked(i64),
 }
 
-/// The formation's snapshot, when every satellite has tracking.
-pub async fn snapshot_if_tracked(ctx: &Context, id: i64) -> Result<Snapshotted, OpsError> {
-    let f = ctx.formation(id).await?;
-    let spec = f.spec;
-    let chief = ctx
-        .store
-        .get_satellite(spec.chief_id)
-        .await?
-        .ok_or_else(|| OpsError::Internal(format!("formation {id}: chief {} vanished", spec.chief_id)))?;
-    let Some(chief_t) = ctx.store.latest_tracking(chief.id).await? else {
-        return Ok(Snapshotted::Untracked(chief.id));
-    };
-    let mut member_t: Vec<(MemberTarget, TrackingRecord)> = Vec::with_capacity(spec.members.len());
-    for m in &spec.members {
-        match ctx.store.latest_tracking(m.satellite_id).await? {
-            Some(t) => member_t.push((*m, t)),
-            None => return Ok(Snapshotted::Untracked(m.satellite_id)),
+/// The attitude a satellite flew, from the formation's exported command plans (by export time:
+/// a later export takes over from its window's start) and the default attitude elsewhere.
+fn flown_attitude(
+    satellite_id: i64,
+    flown: &[CommandPlan],
+    default_mode: AttitudeMode,
+    u_low: f64,
+) -> (AttitudeHistory, Vec<i64>) {
+    let mut history = AttitudeHistory::new(default_mode, u_low);
+    let mut ids = Vec::new();
+    // Commands take effect once uplinked, from the window's start.
+    let opens = |cp: &CommandPlan| cp.exported_at.map(|x| x.max(cp.start));
+    for cp in flown {
+        let (Some(from), Some(sat)) = (
+            opens(cp),
+            cp.document.satellites.iter().find(|s| s.satellite_id == satellite_id),
+        ) else {
+            continue;
+        };
+        // Replaced: its commands run until its successor's take over (the successor's window
+        // start, once uplinked), or until it was replaced when the successor is not known here.
+        let successor = cp.replaced_by.and_then(|id| flown.iter().find(|c| c.id == id));
+        let to = match (successor.and_then(opens), cp.replaced_at) {
+            (Some(next), _) => cp.end.min(next),
+            (None, Some(at)) => cp.end.min(at),
+            (None, None) => cp.end,
+        };
+        if to > from {
+            ids.push(cp.id);
+            history.add_window(from, to, sat.commands.iter().map(|c| (c.time, c.command)).collect());
         }
     }
-    let epochs = member_t
+    (history, ids)
+}
+
+/// The formation's snapshot at `at` (default: the latest tracking epoch among its satellites),
+/// when every satellite has tracking.
+pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> Result<Snapshotted, OpsError> {
+    let f = ctx.formation(id).await?;
+    let spec = f.spec;
+    let ids: Vec<i64> = std::iter::once(spec.chief_id).chain(spec.member_ids()).collect();
+    let mut tracked: Vec<(Satellite, TrackingRecord)> = Vec::with_capacity(ids.len());
+    for sid in ids {
+        let sat = ctx
+            .store
+            .get_satellite(sid)
+            .await?
+            .ok_or_else(|| OpsError::Internal(format!("formation {id}: satellite {sid} vanished")))?;
+        match ctx.store.latest_tracking(sid).await? {
+            Some(t) => tracked.push((sat, t)),
+            None => return Ok(Snapshotted::Untracked(sid)),
+        }
+    }
+    for (sat, t) in &tracked {
+        reference_orbit(sat, &t.record.mean)?;
+    }
+    let epochs = tracked.iter().map(|(_, t)| t.record.epoch);
+    let latest = epochs.clone().max().ok_or_else(|| OpsError::Internal("empty formation".into()))?;
+    let oldest = epochs.min().unwrap_or(latest);
+    let epoch = at.unwrap_or(latest);
+    let flown = if epoch > oldest {
+        ctx.store.flown_command_plans(id, oldest, epoch).await?
+    } else {
+        Vec::new()
+    };
+    let default_mode = spec.default_attitude;
+    let chief_mean = tracked[0].1.record.mean;
+    let chief_epoch = tracked[0].1.record.epoch;
+    // The effective density (a few orbits of the J2..J6 propagator) and the carries: CPU work.
+    let carried = tokio::task::spawn_blocking(move || -> Result<Vec<Carried>, OpsError> {
+        let atm = atmosphere();
+        let a_ref = chief_mean.a_m;
+        let rho_ref = effective_density_kg_m3(&chief_mean, atm.as_ref(), &chief_epoch)
+            .map_err(|e| OpsError::unprocessable("tracking", format!("the chief's decay: {e}")))?;
+        tracked
+            .into_iter()
+            .map(|(satellite, tracking)| {
+                let f = &satellite.fields;
+                let k3_ref = -rho_ref * f.ballistic_m2_kg() * (MU_EARTH_M3_S2 * a_ref).sqrt();
+                let decay = Decay::following(k3_ref, a_ref, atm.clone());
+                let (history, ids) = flown_attitude(satellite.id, &flown, default_mode, f.area_ratio());
+                let initial = tracking.mean_state();
+                let state = if epoch >= initial.epoch {
+                    let [a_m, raan, theta] = carry_through(&initial, &decay, &history, &[epoch], CARRY_STEP_S)[0];
+                    MeanState {
+                        epoch,
+                        elements: MeanElements {
+                            a_m,
+                            raan_rad: raan.rem_euclid(std::f64::consts::TAU),
+                            theta_rad: theta.rem_euclid(std::f64::consts::TAU),
+                            ..initial.elements
+                        },
+                    }
+                } else {
+                    // Tracking dated after the epoch (minutes, usually): back along the default
+                    // attitude's decay.
+                    let u = match default_mode {
+                        AttitudeMode::HighDrag => 1.0,
+                        AttitudeMode::LowDrag => f.area_ratio(),
+                    };
+                    initial.carried(&epoch, -decay.k3_at(initial.elements.a_m) * u)
+                };
+                Ok(Carried {
+                    satellite,
+                    tracking,
+                    decay,
+                    state,
+                    flown_command_plan_ids: ids,
+                })
+            })
+            .collect()
+    })
+    .await
+    .map_err(|e| OpsError::Internal(format!("snapshot worker: {e}")))??;
+    let mut carried = carried.into_iter();
+    let chief = carried.next().ok_or_else(|| OpsError::Internal("empty formation".into()))?;
+    let orbit = reference_orbit(&chief.satellite, &chief.state.elements)?;
+    let coefficients = LinearCoefficients::with_density(
+        &orbit,
+        &spacecraft(&chief.satellite, spec.u_min, spec.u_max)?,
+        chief.effective_density_kg_m3(),
+    );
+    let members = spec
+        .members
         .iter()
-        .map(|(_, t)| t.record.epoch)
-        .chain([chief_t.record.epoch]);
-    let epoch = epochs.clone().max().unwrap_or(chief_t.record.epoch);
-    let oldest = epochs.min().unwrap_or(chief_t.record.epoch);
-    let c = linearize(&chief, &chief_t.record.mean, spec.u_min, spec.u_max)?;
-    // The attitude flown since each record is not known here: carry at the low-drag decay.
-    let decay = c.k3_m_per_s.abs() * spec.u_min;
-    let chief_now = chief_t.mean_state().carried(&epoch, decay);
-    let members = member_t
-        .into_iter()
-        .map(|(target, t)| MemberSnapshot {
-            target,
-            tracking_id: t.id,
-            tracking_epoch: t.record.epoch,
-            relative: RelativeMeanState::between(
-                &chief_now.elements,
-                &t.mean_state().carried(&epoch, decay).elements,
-                c.k4,
-            ),
+        .zip(carried)
+        .map(|(target, c)| MemberSnapshot {
+            target: *target,
+            tracking_id: c.tracking.id,
+            tracking_epoch: c.tracking.record.epoch,
+            relative: RelativeMeanState::between(&chief.state.elements, &c.state.elements, coefficients.k4),
+            carried: c,
         })
         .collect();
     Ok(Snapshotted::Ready(Box::new(Snapshot {
+        chief_tracking_id: chief.tracking.id,
+        chief: chief.state,
+        chief_carried: chief,
         spec,
-        chief_tracking_id: chief_t.id,
         epoch,
         oldest,
-        chief: chief_now,
-        coefficients: c,
+        coefficients,
         members,
     })))
 }
 
-/// The formation's snapshot; a satellite without tracking is `Unprocessable`.
-pub async fn snapshot(ctx: &Context, id: i64) -> Result<Snapshot, OpsError> {
-    match snapshot_if_tracked(ctx, id).await? {
+/// The formation's snapshot at `at` (default: its latest tracking epoch); a satellite without
+/// tracking is `Unprocessable`.
+pub async fn snapshot(ctx: &Context, id: i64, at: Option<Epoch>) -> Result<Snapshot, OpsError> {
+    match snapshot_if_tracked(ctx, id, at).await? {
         Snapshotted::Ready(s) => Ok(*s),
         Snapshotted::Untracked(sid) => Err(OpsError::unprocessable(
             "tracking",

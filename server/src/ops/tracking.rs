@@ -15,6 +15,7 @@ use flight_dynamics::mean_elements::MeanElements;
 use super::{Context, OpsError, drift, satellites};
 use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of};
 use crate::model::Epoch;
+use crate::model::actor::Actor;
 use crate::model::tracking::{InsertOutcome, NewTrackingRecord};
 
 /// What became of one record.
@@ -79,12 +80,13 @@ fn rejected(index: usize, epoch: Option<Epoch>, error: RecordError) -> RecordRep
     }
 }
 
-/// Ingest an upload read as `format`, labelled with `source`.
+/// Ingest an upload read as `format`, labelled with `source`, as `actor` (audited per satellite).
 pub async fn ingest(
     ctx: &Context,
     text: String,
     format: BodyFormat,
     source: Option<String>,
+    actor: &Actor,
 ) -> Result<IngestReport, OpsError> {
     let source = source.filter(|s| !s.trim().is_empty());
     // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime.
@@ -185,7 +187,7 @@ pub async fn ingest(
     let outcomes = if to_insert.is_empty() {
         Vec::new()
     } else {
-        ctx.store.insert_tracking(&to_insert, ctx.now()).await?
+        ctx.store.insert_tracking(&to_insert, ctx.now(), actor.as_str()).await?
     };
     for (slot, outcome) in slots.into_iter().zip(outcomes) {
         let rep = &mut reports[slot];

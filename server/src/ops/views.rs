@@ -9,6 +9,7 @@ use flight_dynamics::relative::RelativeMeanState;
 use super::snapshot::linearize;
 use super::{Context, OpsError};
 use crate::model::Epoch;
+use crate::model::command_plan::CommandPlanState;
 
 /// The attitude commanded now.
 #[derive(Debug, Clone, Serialize)]
@@ -17,7 +18,7 @@ pub struct Attitude {
     pub mode: AttitudeMode,
     /// Since the command's time.
     pub since: Epoch,
-    /// The exported command plan it comes from.
+    /// The command plan on board it comes from.
     pub command_plan_id: i64,
 }
 
@@ -38,14 +39,14 @@ pub struct FleetEntry {
     pub mean_altitude_km: Option<f64>,
     /// d(mean a)/dt over the last three days of tracking [m/day] (negative: decaying).
     pub decay_rate_m_per_day: Option<f64>,
-    /// The attitude commanded now by the latest exported command plan.
+    /// The attitude commanded now by the command plan on board (none outside its window).
     pub attitude: Option<Attitude>,
 }
 
 /// Every satellite with its latest tracking, decay and current attitude.
 pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
     let now = ctx.now();
-    let exported = ctx.store.latest_exported_command_plans().await?;
+    let exported = ctx.store.on_board_command_plans().await?;
     let mut out = Vec::new();
     for sat in ctx.store.list_satellites().await? {
         let latest = ctx.store.latest_tracking(sat.id).await?;
@@ -64,7 +65,7 @@ pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
             }
             None => None,
         };
-        let attitude = exported.iter().rev().find_map(|cp| {
+        let attitude = exported.iter().filter(|cp| cp.start <= now && now < cp.end).find_map(|cp| {
             cp.attitude_at(sat.id, &now).map(|c| Attitude {
                 mode: c.command,
                 since: c.time,
@@ -83,6 +84,175 @@ pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
         });
     }
     Ok(out)
+}
+
+/// A span of one attitude in the week view.
+#[derive(Debug, Clone, Serialize)]
+pub struct AttitudeSpan {
+    /// Start (clipped to the view).
+    pub start: Epoch,
+    /// End (clipped to the view).
+    pub end: Epoch,
+    /// HIGH_DRAG or LOW_DRAG.
+    pub mode: AttitudeMode,
+    /// The command plan it comes from.
+    pub command_plan_id: i64,
+}
+
+/// A command plan's window in the week view.
+#[derive(Debug, Clone, Serialize)]
+pub struct CommandWindow {
+    /// The command plan.
+    pub command_plan_id: i64,
+    /// `on_board` or `approved` (waiting for uplink; `outdated` when it no longer fits).
+    pub state: CommandPlanState,
+    /// Its window.
+    pub start: Epoch,
+    /// End.
+    pub end: Epoch,
+    /// Why it no longer fits its formation, when it does not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub outdated_because: Option<String>,
+    /// Its attitude spans for this satellite, clipped to the view.
+    pub spans: Vec<AttitudeSpan>,
+}
+
+/// The next attitude switch.
+#[derive(Debug, Clone, Serialize)]
+pub struct NextSwitch {
+    /// When.
+    pub time: Epoch,
+    /// To what.
+    pub mode: AttitudeMode,
+    /// The command plan it comes from.
+    pub command_plan_id: i64,
+}
+
+/// A satellite's commands in the week view.
+#[derive(Debug, Clone, Serialize)]
+pub struct SatelliteWeek {
+    /// Satellite.
+    pub satellite_id: i64,
+    /// Name.
+    pub name: String,
+    /// Catalog number.
+    pub norad_id: Option<i64>,
+    /// The formation it flies in, if any.
+    pub formation_id: Option<i64>,
+    /// Its name.
+    pub formation: Option<String>,
+    /// What it holds where no command plan on board covers it.
+    pub default_attitude: Option<AttitudeMode>,
+    /// The on-board command plan's window, then the approved one's (waiting for uplink).
+    pub windows: Vec<CommandWindow>,
+    /// The attitude commanded now by the plan on board.
+    pub attitude_now: Option<Attitude>,
+    /// The next switch the plan on board commands.
+    pub next_switch: Option<NextSwitch>,
+    /// When the commands on board run out (the end of the on-board window), if within the view.
+    pub on_board_until: Option<Epoch>,
+}
+
+/// Every satellite's commanded attitude over a span.
+#[derive(Debug, Clone, Serialize)]
+pub struct FleetWeek {
+    /// Now, on the service clock.
+    pub now: Epoch,
+    /// From.
+    pub from: Epoch,
+    /// To.
+    pub to: Epoch,
+    /// Each satellite, by id.
+    pub satellites: Vec<SatelliteWeek>,
+}
+
+/// Every satellite's commanded attitude over [from, to] (default: now to 14 days on, the current
+/// and the next command window): the command plan on board and the approved one waiting for
+/// uplink, with the attitude now and the next switch.
+pub async fn fleet_week(ctx: &Context, from: Option<Epoch>, to: Option<Epoch>) -> Result<FleetWeek, OpsError> {
+    let now = ctx.now();
+    let from = from.unwrap_or(now);
+    let to = to.unwrap_or_else(|| from.plus_utc_days(14));
+    if from >= to {
+        return Err(OpsError::invalid("from", "must be before to"));
+    }
+    if to.seconds_since(&from) > 31.0 * 86_400.0 {
+        return Err(OpsError::invalid("to", "the span may be at most 31 days"));
+    }
+    let formations = ctx.store.list_formations().await?;
+    let on_board = ctx.store.on_board_command_plans().await?;
+    let approved = ctx.store.approved_command_plans().await?;
+    let mut out = Vec::new();
+    for sat in ctx.store.list_satellites().await? {
+        let formation = formations.iter().find(|f| f.spec.involves(sat.id));
+        let mut windows = Vec::new();
+        let (mut attitude_now, mut next_switch, mut on_board_until) = (None, None, None);
+        let plans = on_board.iter().chain(approved.iter());
+        for cp in plans.filter(|cp| formation.is_some_and(|f| f.id == cp.formation_id)) {
+            let Some(cmds) = cp.document.satellites.iter().find(|s| s.satellite_id == sat.id) else {
+                continue;
+            };
+            if cp.end <= from || cp.start >= to {
+                continue;
+            }
+            let spans = cmds
+                .commands
+                .iter()
+                .enumerate()
+                .filter_map(|(k, c)| {
+                    let end = cmds.commands.get(k + 1).map_or(cp.end, |n| n.time);
+                    let (s, e) = (c.time.max(from), end.min(to));
+                    (s < e).then_some(AttitudeSpan {
+                        start: s,
+                        end: e,
+                        mode: c.command,
+                        command_plan_id: cp.id,
+                    })
+                })
+                .collect();
+            if cp.state == CommandPlanState::OnBoard {
+                if cp.start <= now && now < cp.end {
+                    attitude_now = cp.attitude_at(sat.id, &now).map(|c| Attitude {
+                        mode: c.command,
+                        since: c.time,
+                        command_plan_id: cp.id,
+                    });
+                }
+                next_switch = cmds.commands.iter().find(|c| c.time > now).map(|c| NextSwitch {
+                    time: c.time,
+                    mode: c.command,
+                    command_plan_id: cp.id,
+                });
+                on_board_until = (cp.end <= to).then_some(cp.end);
+            }
+            windows.push(CommandWindow {
+                command_plan_id: cp.id,
+                state: cp.state,
+                start: cp.start,
+                end: cp.end,
+                outdated_because: cp.outdated_because.clone(),
+                spans,
+            });
+        }
+        out.push(SatelliteWeek {
+            satellite_id: sat.id,
+            name: sat.fields.name.clone(),
+            norad_id: sat.fields.norad_id,
+            formation_id: formation.map(|f| f.id),
+            formation: formation.map(|f| f.spec.name.clone()),
+            default_attitude: formation.map(|f| f.spec.default_attitude),
+            windows,
+            attitude_now,
+            next_switch,
+            on_board_until,
+        });
+    }
+    Ok(FleetWeek {
+        now,
+        from,
+        to,
+        satellites: out,
+    })
 }
 
 /// A member's measured state at one of its tracking epochs.

@@ -58,18 +58,20 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
     /// Apply pending migrations.
     async fn migrate(&self) -> Result<(), StoreError>;
 
-    /// Create a satellite.
-    async fn create_satellite(&self, s: &SatelliteFields, at: Epoch) -> Result<Satellite, StoreError>;
+    /// Create a satellite, audited as `actor`'s.
+    async fn create_satellite(&self, s: &SatelliteFields, at: Epoch, actor: &str) -> Result<Satellite, StoreError>;
     /// All satellites, by id.
     async fn list_satellites(&self) -> Result<Vec<Satellite>, StoreError>;
     /// One satellite.
     async fn get_satellite(&self, id: i64) -> Result<Option<Satellite>, StoreError>;
-    /// Replace a satellite's fields.
+    /// Replace a satellite's fields, audited as `actor`'s with the fields before and after (the
+    /// same fields again change nothing and are not audited).
     async fn update_satellite(
         &self,
         id: i64,
         s: &SatelliteFields,
         at: Epoch,
+        actor: &str,
     ) -> Result<Satellite, StoreError>;
     /// Look up by catalog number.
     async fn satellite_by_norad(&self, norad_id: i64) -> Result<Option<Satellite>, StoreError>;
@@ -77,11 +79,12 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
     async fn satellite_by_name(&self, name: &str) -> Result<Option<Satellite>, StoreError>;
 
     /// Insert tracking records in one transaction; duplicates (same verbatim record) are reported,
-    /// not inserted.
+    /// not inserted. Audited per satellite as `actor`'s.
     async fn insert_tracking(
         &self,
         records: &[NewTrackingRecord],
         at: Epoch,
+        actor: &str,
     ) -> Result<Vec<InsertOutcome>, StoreError>;
     /// Records of a satellite with from ≤ epoch ≤ to (either end open), by epoch.
     async fn tracking_between(
@@ -93,22 +96,25 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
     /// The record with the latest epoch.
     async fn latest_tracking(&self, satellite_id: i64) -> Result<Option<TrackingRecord>, StoreError>;
 
-    /// Create a formation.
+    /// Create a formation, audited as `actor`'s.
     async fn create_formation(
         &self,
         spec: &FormationSpec<MemberTarget>,
         at: Epoch,
+        actor: &str,
     ) -> Result<Formation, StoreError>;
     /// All formations, by id (a row that no longer decodes is left out and logged).
     async fn list_formations(&self) -> Result<Vec<Formation>, StoreError>;
     /// One formation.
     async fn get_formation(&self, id: i64) -> Result<Option<Formation>, StoreError>;
-    /// Replace a formation's fields.
+    /// Replace a formation's fields, audited as `actor`'s with the fields before and after (the
+    /// same fields again change nothing and are not audited).
     async fn update_formation(
         &self,
         id: i64,
         spec: &FormationSpec<MemberTarget>,
         at: Epoch,
+        actor: &str,
     ) -> Result<Formation, StoreError>;
 
     /// Store a plan (plans are never updated), clear the formation's drift flag and audit it, in
@@ -133,15 +139,31 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
     ) -> Result<Option<CommandPlan>, StoreError>;
     /// Command plans of a formation, newest first.
     async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<CommandPlan>, StoreError>;
-    /// One command plan.
+    /// One command plan. Command plans are read judged against their formation: a draft or
+    /// approved one that no longer fits it is `outdated`, and the one on board says why it no
+    /// longer fits (`CommandPlan::judge`).
     async fn get_command_plan(&self, id: i64) -> Result<Option<CommandPlan>, StoreError>;
-    /// The latest command plan of every formation that was exported (what is on board); a row
-    /// that no longer decodes is left out and logged.
-    async fn latest_exported_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError>;
-    /// Approve a draft (by someone other than its creator); the formation's approved and
-    /// exported plans become superseded by it. Audited, one transaction.
+    /// The command plan on board of every formation; a row that no longer decodes is left out
+    /// and logged.
+    async fn on_board_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError>;
+    /// The approved command plans (waiting for uplink) of every formation; a row that no longer
+    /// decodes is left out and logged.
+    async fn approved_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError>;
+    /// The formation's command plans that were ever on board (exported) and whose windows overlap
+    /// [from, to]: what its satellites flew.
+    async fn flown_command_plans(
+        &self,
+        formation_id: i64,
+        from: Epoch,
+        to: Epoch,
+    ) -> Result<Vec<CommandPlan>, StoreError>;
+    /// Approve a draft (by someone other than its creator). What is on board does not change; an
+    /// earlier approved plan of the formation, not yet exported, is replaced by it. Audited, one
+    /// transaction.
     async fn approve_command_plan(&self, id: i64, actor: &str, at: Epoch) -> Result<CommandPlan, StoreError>;
-    /// Mark an approved (or already exported) plan exported, audited with the format.
+    /// Export (uplink) an approved plan: it is on board, and the plan on board before it is
+    /// replaced. Exporting the plan on board again only records the export. Audited with the
+    /// format.
     async fn export_command_plan(
         &self,
         id: i64,

@@ -219,7 +219,8 @@ impl TryFrom<CommandPlanRow> for CommandPlan {
     fn try_from(r: CommandPlanRow) -> Result<Self, StoreError> {
         Ok(Self {
             document: from_json::<CommandDocument>(&format!("command plan {} document", r.id), &r.document)?,
-            state: parsed("command plan state", &r.state)?,
+            state: crate::model::command_plan::CommandPlanState::from_stored(&r.state)
+                .ok_or_else(|| StoreError::Corrupt(format!("command plan {} state {:?}", r.id, r.state)))?,
             id: r.id,
             formation_id: r.formation_id,
             plan_id: r.plan_id,
@@ -231,8 +232,9 @@ impl TryFrom<CommandPlanRow> for CommandPlan {
             approved_at: r.approved_at_us.map(at),
             exported_by: r.exported_by,
             exported_at: r.exported_at_us.map(at),
-            superseded_by: r.superseded_by,
-            superseded_at: r.superseded_at_us.map(at),
+            replaced_by: r.superseded_by,
+            replaced_at: r.superseded_at_us.map(at),
+            outdated_because: None,
         })
     }
 }

@@ -16,8 +16,8 @@ use super::rows::{
 };
 use super::{Storage, StoreError};
 use crate::model::Epoch;
-use crate::model::audit::{AuditDetail, AuditEntry, NewAudit, SubjectKind};
-use crate::model::command_plan::{CommandPlan, ExportFormat, NewCommandPlan};
+use crate::model::audit::{AuditAction, AuditDetail, AuditEntry, NewAudit, SubjectKind};
+use crate::model::command_plan::{CommandPlan, CommandPlanState, ExportFormat, Freshness, NewCommandPlan};
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, NewJob};
@@ -165,6 +165,90 @@ macro_rules! impl_storage {
                 Ok(())
             }
 
+            /// What decides whether the formation's command plans still fit it.
+            async fn freshness_in(
+                conn: &mut <$db as sqlx::Database>::Connection,
+                formation_id: i64,
+            ) -> Result<Freshness, StoreError> {
+                let latest_plan_id: Option<i64> = sqlx::query(&$sql("SELECT MAX(id) AS v FROM plans WHERE formation_id = $1"))
+                    .bind(formation_id)
+                    .fetch_one(&mut *conn)
+                    .await?
+                    .try_get("v")?;
+                let latest_drift_plan_id: Option<i64> = sqlx::query(&$sql(
+                    "SELECT MAX(plan_id) AS v FROM jobs WHERE formation_id = $1 AND reason = 'drift' AND state = 'succeeded'",
+                ))
+                .bind(formation_id)
+                .fetch_one(&mut *conn)
+                .await?
+                .try_get("v")?;
+                let f = sqlx::query(&$sql("SELECT updated_at_us, drift FROM formations WHERE id = $1"))
+                    .bind(formation_id)
+                    .fetch_optional(&mut *conn)
+                    .await?;
+                let (formation_changed_at, drift_plan_id) = match f {
+                    Some(row) => {
+                        let drift: Option<String> = row.try_get("drift")?;
+                        let flag = drift
+                            .as_deref()
+                            .and_then(|d| serde_json::from_str::<DriftFlag>(d).ok());
+                        (
+                            Some(Epoch::from_unix_us(row.try_get("updated_at_us")?)),
+                            flag.map(|f| f.plan_id),
+                        )
+                    }
+                    None => (None, None),
+                };
+                let sats = sqlx::query("SELECT id, name, updated_at_us FROM satellites")
+                    .fetch_all(&mut *conn)
+                    .await?;
+                let mut satellites_changed_at = Vec::with_capacity(sats.len());
+                for r in sats {
+                    satellites_changed_at.push((
+                        r.try_get("id")?,
+                        r.try_get("name")?,
+                        Epoch::from_unix_us(r.try_get("updated_at_us")?),
+                    ));
+                }
+                Ok(Freshness {
+                    latest_plan_id,
+                    latest_drift_plan_id,
+                    drift_plan_id,
+                    formation_changed_at,
+                    satellites_changed_at,
+                })
+            }
+
+            /// Judge command plans (all of one formation) against what they were made from.
+            async fn judged(&self, mut plans: Vec<CommandPlan>) -> Result<Vec<CommandPlan>, StoreError> {
+                let mut conn = self.pool.acquire().await?;
+                let mut cache: Option<(i64, Freshness)> = None;
+                for cp in &mut plans {
+                    if cache.as_ref().is_none_or(|(fid, _)| *fid != cp.formation_id) {
+                        cache = Some((cp.formation_id, Self::freshness_in(&mut *conn, cp.formation_id).await?));
+                    }
+                    if let Some((_, f)) = &cache {
+                        cp.judge(f);
+                    }
+                }
+                Ok(plans)
+            }
+
+            /// The command plan, read and judged inside `tx`.
+            async fn command_plan_in(
+                tx: &mut sqlx::Transaction<'_, $db>,
+                id: i64,
+            ) -> Result<CommandPlan, StoreError> {
+                let row: CommandPlanRow = sqlx::query_as(&$sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE id = $1")))
+                    .bind(id)
+                    .fetch_one(&mut **tx)
+                    .await?;
+                let mut cp = CommandPlan::try_from(row)?;
+                let f = Self::freshness_in(&mut **tx, cp.formation_id).await?;
+                cp.judge(&f);
+                Ok(cp)
+            }
+
             async fn satellite_where<T>(&self, clause: &str, key: T) -> Result<Option<Satellite>, StoreError>
             where
                 T: 'static + Send + for<'q> sqlx::Encode<'q, $db> + sqlx::Type<$db>,
@@ -191,17 +275,22 @@ macro_rules! impl_storage {
                 Ok(())
             }
 
-            async fn create_satellite(&self, s: &SatelliteFields, at: Epoch) -> Result<Satellite, StoreError> {
+            async fn create_satellite(&self, s: &SatelliteFields, at: Epoch, actor: &str) -> Result<Satellite, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO satellites (name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us) \
                      VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $8) RETURNING {SAT_COLS}"
                 ));
+                let mut tx = self.pool.begin().await?;
                 let row: SatelliteRow = bind_satellite(sqlx::query_as(&sql), s)
                     .bind(us(&at))
-                    .fetch_one(&self.pool)
+                    .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a satellite with this name or catalog number"))?;
-                Ok(row.into())
+                let sat = Satellite::from(row);
+                let audit = changed(actor, SubjectKind::Satellite, sat.id, AuditAction::SatelliteCreate, None, &sat.fields)?;
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(sat)
             }
 
             async fn list_satellites(&self) -> Result<Vec<Satellite>, StoreError> {
@@ -214,19 +303,42 @@ macro_rules! impl_storage {
                 self.satellite_where("id = $1", id).await
             }
 
-            async fn update_satellite(&self, id: i64, s: &SatelliteFields, at: Epoch) -> Result<Satellite, StoreError> {
+            async fn update_satellite(
+                &self,
+                id: i64,
+                s: &SatelliteFields,
+                at: Epoch,
+                actor: &str,
+            ) -> Result<Satellite, StoreError> {
+                let mut tx = self.pool.begin_with($begin_write).await?;
+                let before: Option<SatelliteRow> = sqlx::query_as(&$sql(&format!("SELECT {SAT_COLS} FROM satellites WHERE id = $1")))
+                    .bind(id)
+                    .fetch_optional(&mut *tx)
+                    .await?;
+                let before = Satellite::from(
+                    before.ok_or_else(|| StoreError::NotFound(format!("satellite {id} does not exist")))?,
+                );
+                if before.fields == *s {
+                    // Nothing changes: nothing is written or audited, and nothing made from it
+                    // goes out of date.
+                    tx.rollback().await?;
+                    return Ok(before);
+                }
                 let sql = $sql(&format!(
                     "UPDATE satellites SET name = $1, norad_id = $2, cospar_id = $3, mass_kg = $4, drag_coefficient = $5, \
                      area_high_m2 = $6, area_low_m2 = $7, updated_at_us = $8 WHERE id = $9 RETURNING {SAT_COLS}"
                 ));
-                let row: Option<SatelliteRow> = bind_satellite(sqlx::query_as(&sql), s)
+                let row: SatelliteRow = bind_satellite(sqlx::query_as(&sql), s)
                     .bind(us(&at))
                     .bind(id)
-                    .fetch_optional(&self.pool)
+                    .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a satellite with this name or catalog number"))?;
-                row.map(Into::into)
-                    .ok_or_else(|| StoreError::NotFound(format!("satellite {id} does not exist")))
+                let sat = Satellite::from(row);
+                let audit = changed(actor, SubjectKind::Satellite, id, AuditAction::SatelliteUpdate, Some(&before.fields), &sat.fields)?;
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(sat)
             }
 
             async fn satellite_by_norad(&self, norad_id: i64) -> Result<Option<Satellite>, StoreError> {
@@ -241,6 +353,7 @@ macro_rules! impl_storage {
                 &self,
                 records: &[NewTrackingRecord],
                 at: Epoch,
+                actor: &str,
             ) -> Result<Vec<InsertOutcome>, StoreError> {
                 let insert = $sql(
                     "INSERT INTO tracking_records (satellite_id, format, source, raw, raw_sha256, epoch_us, frame, \
@@ -277,6 +390,9 @@ macro_rules! impl_storage {
                         }
                     });
                 }
+                for audit in tracking_audits(records, &out, actor) {
+                    Self::audit_in(&mut tx, &audit, &at).await?;
+                }
                 tx.commit().await?;
                 Ok(out)
             }
@@ -312,20 +428,26 @@ macro_rules! impl_storage {
                 &self,
                 spec: &FormationSpec<MemberTarget>,
                 at: Epoch,
+                actor: &str,
             ) -> Result<Formation, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO formations (name, chief_id, spec, created_at_us, updated_at_us) VALUES ($1, $2, $3, $4, $4) \
                      RETURNING {FRM_COLS}"
                 ));
+                let mut tx = self.pool.begin().await?;
                 let row: FormationRow = sqlx::query_as(&sql)
                     .bind(&spec.name)
                     .bind(spec.chief_id)
                     .bind(formation_document(spec)?)
                     .bind(us(&at))
-                    .fetch_one(&self.pool)
+                    .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a formation with this name"))?;
-                row.try_into()
+                let f = Formation::try_from(row)?;
+                let audit = changed(actor, SubjectKind::Formation, f.id, AuditAction::FormationCreate, None, &f.spec)?;
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(f)
             }
 
             async fn list_formations(&self) -> Result<Vec<Formation>, StoreError> {
@@ -345,21 +467,37 @@ macro_rules! impl_storage {
                 id: i64,
                 spec: &FormationSpec<MemberTarget>,
                 at: Epoch,
+                actor: &str,
             ) -> Result<Formation, StoreError> {
+                let mut tx = self.pool.begin_with($begin_write).await?;
+                let before: Option<FormationRow> = sqlx::query_as(&$sql(&format!("SELECT {FRM_COLS} FROM formations WHERE id = $1")))
+                    .bind(id)
+                    .fetch_optional(&mut *tx)
+                    .await?;
+                let before = Formation::try_from(
+                    before.ok_or_else(|| StoreError::NotFound(format!("formation {id} does not exist")))?,
+                )?;
+                if before.spec == *spec {
+                    tx.rollback().await?;
+                    return Ok(before);
+                }
                 let sql = $sql(&format!(
                     "UPDATE formations SET name = $1, chief_id = $2, spec = $3, updated_at_us = $4 WHERE id = $5 RETURNING {FRM_COLS}"
                 ));
-                let row: Option<FormationRow> = sqlx::query_as(&sql)
+                let row: FormationRow = sqlx::query_as(&sql)
                     .bind(&spec.name)
                     .bind(spec.chief_id)
                     .bind(formation_document(spec)?)
                     .bind(us(&at))
                     .bind(id)
-                    .fetch_optional(&self.pool)
+                    .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a formation with this name"))?;
-                row.ok_or_else(|| StoreError::NotFound(format!("formation {id} does not exist")))?
-                    .try_into()
+                let f = Formation::try_from(row)?;
+                let audit = changed(actor, SubjectKind::Formation, id, AuditAction::FormationUpdate, Some(&before.spec), &f.spec)?;
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(f)
             }
 
             async fn create_plan(
@@ -469,22 +607,47 @@ macro_rules! impl_storage {
             async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<CommandPlan>, StoreError> {
                 let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE formation_id = $1 ORDER BY id DESC"));
                 let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).bind(formation_id).fetch_all(&self.pool).await?;
-                convert(rows)
+                self.judged(convert(rows)?).await
             }
 
             async fn get_command_plan(&self, id: i64) -> Result<Option<CommandPlan>, StoreError> {
                 let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE id = $1"));
                 let row: Option<CommandPlanRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&self.pool).await?;
-                row.map(TryInto::try_into).transpose()
+                let Some(cp) = row.map(CommandPlan::try_from).transpose()? else {
+                    return Ok(None);
+                };
+                Ok(self.judged(vec![cp]).await?.pop())
             }
 
-            async fn latest_exported_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError> {
-                let sql = format!(
-                    "SELECT {CP_COLS} FROM command_plans WHERE id IN \
-                     (SELECT MAX(id) FROM command_plans WHERE exported_at_us IS NOT NULL GROUP BY formation_id) ORDER BY id"
-                );
+            async fn on_board_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError> {
+                let sql = format!("SELECT {CP_COLS} FROM command_plans WHERE state = 'exported' ORDER BY formation_id, id");
                 let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).fetch_all(&self.pool).await?;
-                Ok(convert_readable(rows, "command plan"))
+                self.judged(convert_readable(rows, "command plan")).await
+            }
+
+            async fn approved_command_plans(&self) -> Result<Vec<CommandPlan>, StoreError> {
+                let sql = format!("SELECT {CP_COLS} FROM command_plans WHERE state = 'approved' ORDER BY formation_id, id");
+                let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).fetch_all(&self.pool).await?;
+                self.judged(convert_readable(rows, "command plan")).await
+            }
+
+            async fn flown_command_plans(
+                &self,
+                formation_id: i64,
+                from: Epoch,
+                to: Epoch,
+            ) -> Result<Vec<CommandPlan>, StoreError> {
+                let sql = $sql(&format!(
+                    "SELECT {CP_COLS} FROM command_plans WHERE formation_id = $1 AND exported_at_us IS NOT NULL \
+                     AND end_us > $2 AND start_us < $3 ORDER BY exported_at_us, id"
+                ));
+                let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql)
+                    .bind(formation_id)
+                    .bind(us(&from))
+                    .bind(us(&to))
+                    .fetch_all(&self.pool)
+                    .await?;
+                convert(rows)
             }
 
             async fn approve_command_plan(&self, id: i64, actor: &str, at: Epoch) -> Result<CommandPlan, StoreError> {
@@ -501,26 +664,26 @@ macro_rules! impl_storage {
                     .bind(current.formation_id)
                     .execute(&mut *tx)
                     .await?;
-                let draft = sqlx::query(&$sql("SELECT state, created_by FROM command_plans WHERE id = $1"))
-                    .bind(id)
-                    .fetch_one(&mut *tx)
-                    .await?;
-                let (state, created_by): (String, String) = (draft.try_get("state")?, draft.try_get("created_by")?);
-                if state != crate::model::command_plan::CommandPlanState::Draft.as_str() {
+                let draft = Self::command_plan_in(&mut tx, id).await?;
+                if draft.state != CommandPlanState::Draft {
                     tx.rollback().await?;
+                    let why = draft.outdated_because.map(|r| format!(" ({r})")).unwrap_or_default();
                     return Err(StoreError::Rejected(format!(
-                        "command plan {id} is {state}; only a draft can be approved"
+                        "command plan {id} is {}{why}; only a draft that fits the formation's latest plan can be approved",
+                        draft.state
                     )));
                 }
-                if created_by == actor {
+                if draft.created_by == actor {
                     tx.rollback().await?;
                     return Err(StoreError::Rejected(format!(
-                        "command plan {id} was created by {created_by}; another operator must approve it"
+                        "command plan {id} was created by {}; another operator must approve it",
+                        draft.created_by
                     )));
                 }
+                // An earlier approved plan, not yet uplinked, gives way; what is on board stays.
                 let sup = $sql(
                     "UPDATE command_plans SET state = 'superseded', superseded_by = $1, superseded_at_us = $2 \
-                     WHERE formation_id = $3 AND id <> $1 AND state IN ('approved', 'exported') RETURNING id",
+                     WHERE formation_id = $3 AND id <> $1 AND state = 'approved' RETURNING id",
                 );
                 let old = sqlx::query(&sup)
                     .bind(id)
@@ -562,7 +725,10 @@ macro_rules! impl_storage {
                             actor: actor.to_owned(),
                             subject_kind: SubjectKind::CommandPlan,
                             subject_id: old_id,
-                            detail: AuditDetail::CommandPlanSuperseded { superseded_by: id },
+                            detail: AuditDetail::CommandPlanReplaced {
+                                replaced_by: id,
+                                before: CommandPlanState::Approved.as_str().to_owned(),
+                            },
                         },
                         &at,
                     )
@@ -579,25 +745,53 @@ macro_rules! impl_storage {
                 format: ExportFormat,
                 at: Epoch,
             ) -> Result<CommandPlan, StoreError> {
-                let mut tx = self.pool.begin().await?;
+                let current = self
+                    .get_command_plan(id)
+                    .await?
+                    .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
+                let mut tx = self.pool.begin_with($begin_write).await?;
+                // Exports of one formation queue behind each other (as approvals do).
+                sqlx::query(&$sql("UPDATE formations SET updated_at_us = updated_at_us WHERE id = $1"))
+                    .bind(current.formation_id)
+                    .execute(&mut *tx)
+                    .await?;
+                let plan = Self::command_plan_in(&mut tx, id).await?;
+                let mut replaced = Vec::new();
+                match plan.state {
+                    CommandPlanState::Approved => {
+                        // The plan on board gives way to this one.
+                        let sup = $sql(
+                            "UPDATE command_plans SET state = 'superseded', superseded_by = $1, superseded_at_us = $2 \
+                             WHERE formation_id = $3 AND id <> $1 AND state = 'exported' RETURNING id",
+                        );
+                        replaced = sqlx::query(&sup)
+                            .bind(id)
+                            .bind(us(&at))
+                            .bind(current.formation_id)
+                            .fetch_all(&mut *tx)
+                            .await?;
+                    }
+                    // Exported again: the same file, the export recorded.
+                    CommandPlanState::OnBoard => {}
+                    other => {
+                        tx.rollback().await?;
+                        let why = plan.outdated_because.map(|r| format!(" ({r})")).unwrap_or_default();
+                        return Err(StoreError::Rejected(format!(
+                            "command plan {id} is {other}{why}; only an approved plan can be exported"
+                        )));
+                    }
+                }
                 let sql = $sql(&format!(
                     "UPDATE command_plans SET state = 'exported', exported_by = COALESCE(exported_by, $1), \
-                     exported_at_us = COALESCE(exported_at_us, $2) \
-                     WHERE id = $3 AND state IN ('approved', 'exported') RETURNING {CP_COLS}"
+                     exported_at_us = COALESCE(exported_at_us, $2) WHERE id = $3 RETURNING {CP_COLS}"
                 ));
-                let row: Option<CommandPlanRow> =
-                    sqlx::query_as(&sql).bind(actor).bind(us(&at)).bind(id).fetch_optional(&mut *tx).await?;
-                let Some(row) = row else {
-                    tx.rollback().await?;
-                    let current = self
-                        .get_command_plan(id)
-                        .await?
-                        .ok_or_else(|| StoreError::NotFound(format!("command plan {id} does not exist")))?;
-                    return Err(StoreError::Rejected(format!(
-                        "command plan {id} is {}; only an approved plan can be exported",
-                        current.state
-                    )));
-                };
+                let row: CommandPlanRow = sqlx::query_as(&sql)
+                    .bind(actor)
+                    .bind(us(&at))
+                    .bind(id)
+                    .fetch_one(&mut *tx)
+                    .await
+                    .map_err(|e| map_write(e, "a command plan on board of this formation"))?;
                 Self::audit_in(
                     &mut tx,
                     &NewAudit {
@@ -609,6 +803,23 @@ macro_rules! impl_storage {
                     &at,
                 )
                 .await?;
+                for r in &replaced {
+                    let old_id: i64 = r.try_get("id")?;
+                    Self::audit_in(
+                        &mut tx,
+                        &NewAudit {
+                            actor: actor.to_owned(),
+                            subject_kind: SubjectKind::CommandPlan,
+                            subject_id: old_id,
+                            detail: AuditDetail::CommandPlanReplaced {
+                                replaced_by: id,
+                                before: CommandPlanState::OnBoard.as_str().to_owned(),
+                            },
+                        },
+                        &at,
+                    )
+                    .await?;
+                }
                 tx.commit().await?;
                 CommandPlan::try_from(row)
             }
@@ -761,6 +972,60 @@ macro_rules! impl_storage {
             }
         }
     };
+}
+
+/// The audit entry of a create (no `before`) or an update: the fields before and after.
+fn changed<T: serde::Serialize>(
+    actor: &str,
+    subject_kind: SubjectKind,
+    subject_id: i64,
+    action: AuditAction,
+    before: Option<&T>,
+    after: &T,
+) -> Result<NewAudit, StoreError> {
+    let value = |v: &T| serde_json::to_value(v).map_err(|e| StoreError::Corrupt(format!("audit detail: {e}")));
+    Ok(NewAudit {
+        actor: actor.to_owned(),
+        subject_kind,
+        subject_id,
+        detail: AuditDetail::Changed {
+            before: before.map(value).transpose()?,
+            after: value(after)?,
+            action,
+        },
+    })
+}
+
+/// One audit entry per satellite an upload stored records for (new and duplicate record ids).
+fn tracking_audits(records: &[NewTrackingRecord], outcomes: &[InsertOutcome], actor: &str) -> Vec<NewAudit> {
+    let mut by_sat: std::collections::BTreeMap<i64, (Vec<i64>, Vec<i64>, Epoch, Epoch, Option<String>)> =
+        std::collections::BTreeMap::new();
+    for (r, o) in records.iter().zip(outcomes) {
+        let e = by_sat
+            .entry(r.satellite_id)
+            .or_insert_with(|| (Vec::new(), Vec::new(), r.epoch, r.epoch, r.source.clone()));
+        match o {
+            InsertOutcome::Inserted(id) => e.0.push(*id),
+            InsertOutcome::Duplicate(id) => e.1.push(*id),
+        }
+        e.2 = e.2.min(r.epoch);
+        e.3 = e.3.max(r.epoch);
+    }
+    by_sat
+        .into_iter()
+        .map(|(sid, (record_ids, duplicate_ids, first_epoch, last_epoch, source))| NewAudit {
+            actor: actor.to_owned(),
+            subject_kind: SubjectKind::Satellite,
+            subject_id: sid,
+            detail: AuditDetail::TrackingStored {
+                record_ids,
+                duplicate_ids,
+                first_epoch,
+                last_epoch,
+                source,
+            },
+        })
+        .collect()
 }
 
 /// Bind a satellite's fields as $1..$7 (name, norad_id, cospar_id, mass, C_d, areas).

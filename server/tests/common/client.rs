@@ -100,10 +100,15 @@ fn check_schema(schema: &Value, body: &Value, what: &str) {
     );
 }
 
-/// A client that sends requests through the router with `oneshot`.
+/// The operator a [`Client`] names on its writes unless told otherwise.
+pub const TEST_OPERATOR: &str = "tester";
+
+/// A client that sends requests through the router with `oneshot`; its POSTs and PUTs name
+/// [`TEST_OPERATOR`] in `X-Dragfleet-User` (every write must name one).
 #[derive(Clone)]
 pub struct Client {
     router: Router,
+    user: Option<String>,
 }
 
 impl Client {
@@ -111,6 +116,23 @@ impl Client {
     pub fn new(ctx: &Context) -> Self {
         Self {
             router: app(ctx.clone(), BODY_LIMIT),
+            user: Some(TEST_OPERATOR.to_owned()),
+        }
+    }
+
+    /// The same router, naming no operator.
+    pub fn anonymous(&self) -> Self {
+        Self {
+            router: self.router.clone(),
+            user: None,
+        }
+    }
+
+    /// The same router, naming `user` on writes.
+    pub fn as_user(&self, user: &str) -> Self {
+        Self {
+            router: self.router.clone(),
+            user: Some(user.to_owned()),
         }
     }
 
@@ -181,7 +203,8 @@ impl Client {
     }
 
     pub async fn put_json(&self, path: &str, body: &Value) -> (StatusCode, Value) {
-        let req = Request::put(path)
+        let req = self
+            .named(Request::put(path))
             .header(header::CONTENT_TYPE, "application/json")
             .body(Body::from(body.to_string()))
             .unwrap();
@@ -194,8 +217,17 @@ impl Client {
         self.router.clone().oneshot(req).await.unwrap()
     }
 
+    /// The request naming this client's operator, if it has one.
+    fn named(&self, b: axum::http::request::Builder) -> axum::http::request::Builder {
+        match &self.user {
+            Some(u) => b.header("x-dragfleet-user", u.as_str()),
+            None => b,
+        }
+    }
+
     pub async fn post_text(&self, path: &str, content_type: &str, body: &str) -> (StatusCode, Value) {
-        let req = Request::post(path)
+        let req = self
+            .named(Request::post(path))
             .header(header::CONTENT_TYPE, content_type)
             .body(Body::from(body.to_owned()))
             .unwrap();

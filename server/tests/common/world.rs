@@ -10,6 +10,7 @@ use serde_json::{Value, json};
 
 use dragfleet::ingest::BodyFormat;
 use dragfleet::model::Epoch;
+use dragfleet::model::actor::{Actor, OperatorName};
 use dragfleet::model::command_plan::CommandDocument;
 use dragfleet::model::formation::FormationInput;
 use dragfleet::model::plan::PlanResult;
@@ -24,6 +25,16 @@ pub const MU: f64 = 3.986_004_418e14;
 pub const R0: f64 = 6_378_137.0 + 440e3;
 /// The tracking epoch and the clock's start: a Sunday noon.
 pub const E0: &str = "2027-01-03T12:00:00Z";
+
+/// An operator by name.
+pub fn operator(name: &str) -> Actor {
+    Actor::Operator(OperatorName::parse("operator", name).unwrap())
+}
+
+/// The operator the world's writes are made by.
+pub fn seeder() -> Actor {
+    operator("seeder")
+}
 
 /// An instant.
 pub fn at(s: &str) -> Epoch {
@@ -64,6 +75,7 @@ pub async fn post_gps(ctx: &Context, states: Vec<Value>) -> tracking::IngestRepo
         json!({ "states": states }).to_string(),
         BodyFormat::Gps,
         None,
+        &seeder(),
     )
     .await
     .unwrap()
@@ -79,10 +91,10 @@ pub async fn world_at(store: Arc<dyn Storage>, extra: Value, clock: &str) -> Wor
     let clock = Arc::new(ManualClock::new(&at(clock)));
     let ctx = Context::new(store).with_clock(clock.clone());
     let sat = |v: Value| serde_json::from_value::<SatelliteInput>(v).unwrap();
-    let a = satellites::create(&ctx, sat(cubesat("cube-a", 70001)))
+    let a = satellites::create(&ctx, sat(cubesat("cube-a", 70001)), &seeder())
         .await
         .unwrap();
-    let b = satellites::create(&ctx, sat(cubesat("cube-b", 70002)))
+    let b = satellites::create(&ctx, sat(cubesat("cube-b", 70002)), &seeder())
         .await
         .unwrap();
     let r = post_gps(
@@ -100,7 +112,7 @@ pub async fn world_at(store: Arc<dyn Storage>, extra: Value, clock: &str) -> Wor
         }
     }
     let input: FormationInput = serde_json::from_value(f).unwrap();
-    let fv = formations::create(&ctx, input).await.unwrap();
+    let fv = formations::create(&ctx, input, &seeder()).await.unwrap();
     World {
         ctx,
         clock,
