@@ -82,7 +82,8 @@ pub fn effective_density_kg_m3(
             let tk = (k as f64 + 0.5) * period / SAMPLES as f64;
             s = prop.propagate_constant(&s, t, tk, AttitudeMode::LowDrag)?;
             t = tk;
-            let rho = atmosphere.density_at_kg_m3(&s.r_m, geodetic_altitude_m(&s.r_m), mjd_tt + tk / 86_400.0)?;
+            let rho =
+                atmosphere.density_at_kg_m3(&s.r_m, geodetic_altitude_m(&s.r_m), mjd_tt + tk / 86_400.0)?;
             let vr = velocity_relative_to_atmosphere(&s.r_m, &s.v_m_s);
             // ȧ per unit C_d A/m: (2 a²/μ) v · (−½ ρ |v_rel| v_rel).
             sum += -(mean.a_m * mean.a_m / MU_EARTH_M3_S2) * rho * vr.norm() * s.v_m_s.dot(&vr);

@@ -40,9 +40,14 @@ fn flown_day(alt_km: f64, inc_deg: f64, e: f64, argp_deg: f64) -> (MeanElements,
     }
     .to_cartesian();
     let t1 = 86_400.0;
-    let s1 = prop.propagate_constant(&s0, 0.0, t1, AttitudeMode::HighDrag).unwrap();
+    let s1 = prop
+        .propagate_constant(&s0, 0.0, t1, AttitudeMode::HighDrag)
+        .unwrap();
     let avg = AveragingSettings::default();
-    let (m0, m1) = (mean_elements(&s0, &avg).unwrap(), mean_elements(&s1, &avg).unwrap());
+    let (m0, m1) = (
+        mean_elements(&s0, &avg).unwrap(),
+        mean_elements(&s1, &avg).unwrap(),
+    );
     let measured = (m1.a_m - m0.a_m) / t1;
     // k3 = −ρ_eff (C_d A/m) √(μ a) at both ends of the day (the density rises as the orbit decays).
     let k3 = |m: &MeanElements, at: &Epoch| {
@@ -68,7 +73,10 @@ fn val_the_effective_density_puts_the_linear_decay_on_the_propagator_within_one_
             "{alt} km / {inc}° / e {e}: decay {:.1} m/day, measured / model {calibrated:.4}, measured / paper {paper:.4}",
             m1.a_m - m0.a_m
         );
-        assert!((calibrated - 1.0).abs() < 0.01, "{alt} km / {inc}°, e {e}: {calibrated}");
+        assert!(
+            (calibrated - 1.0).abs() < 0.01,
+            "{alt} km / {inc}°, e {e}: {calibrated}"
+        );
         // What the paper's formula leaves out is worth several per cent here.
         assert!((paper - 1.0).abs() > 0.02, "{alt} km / {inc}°, e {e}: {paper}");
     }
