@@ -222,8 +222,37 @@ fn wrap_pi(x: f64) -> f64 {
     if y > PI { y - TAU } else { y }
 }
 
+/// Where a closed-loop run is, reported at every measurement (once per re-plan, and once more
+/// at the measurement that ends the run).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimProgress {
+    /// Orbits flown so far.
+    pub orbit: usize,
+    /// End of the maneuver window [orbits].
+    pub horizon_orbits: usize,
+    /// The last orbit the run may reach: the window plus the overrun.
+    pub last_orbit: usize,
+    /// Time since deployment [s].
+    pub t_s: f64,
+    /// LP solves so far.
+    pub replans: usize,
+    /// Orbits every pair has held its target, if it holds it now.
+    pub settled_orbits: Option<usize>,
+    /// Orbits the target must be held to count as established.
+    pub settle_window_orbits: usize,
+}
+
 /// Run the closed loop.
 pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationError> {
+    simulate_with_progress(cfg, &mut |_| {})
+}
+
+/// Run the closed loop, telling `progress` where it is at every measurement (the caller shows
+/// it; this crate does no I/O). The result is the same as [`simulate`]'s.
+pub fn simulate_with_progress(
+    cfg: &SimulationConfig,
+    progress: &mut dyn FnMut(SimProgress),
+) -> Result<SimulationResult, SimulationError> {
     let wall = Instant::now();
     let n = cfg.targets.len() + 1;
     if n < 2 {
@@ -339,6 +368,15 @@ pub fn simulate(cfg: &SimulationConfig) -> Result<SimulationResult, SimulationEr
         } else {
             None
         };
+        progress(SimProgress {
+            orbit,
+            horizon_orbits: cfg.horizon_orbits,
+            last_orbit,
+            t_s: t,
+            replans,
+            settled_orbits: settled_since.map(|(o, _)| orbit - o),
+            settle_window_orbits: settle.window_orbits,
+        });
         if let Some((o, ts)) = settled_since
             && orbit - o >= settle.window_orbits
         {

@@ -10,7 +10,7 @@ use crate::api::app;
 use crate::config::Config;
 use crate::ops::{Context, OffsetClock};
 use crate::scheduler::{Scheduler, SchedulerSettings};
-use crate::storage::Storage;
+use crate::storage::{Storage, StoreError};
 
 /// Why the service could not start or stopped with an error.
 #[derive(Debug, Error)]
@@ -27,11 +27,11 @@ pub enum ServeError {
 pub async fn open_store(url: &str) -> Result<Arc<dyn Storage>, ServeError> {
     let store = crate::storage::open(url)
         .await
-        .map_err(|e| ServeError::Database(format!("{}: {e}", redact(url))))?;
+        .map_err(|e| ServeError::Database(open_failure(url, &e)))?;
     store
         .migrate()
         .await
-        .map_err(|e| ServeError::Database(e.to_string()))?;
+        .map_err(|e| ServeError::Database(format!("cannot migrate the database {}: {e}", redact(url))))?;
     Ok(store)
 }
 
@@ -86,6 +86,22 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
     }
     tracing::info!("stopped");
     Ok(())
+}
+
+/// Why a database could not be opened, as a sentence an operator can act on: the URL (password
+/// redacted), what happened, and what to check.
+#[must_use]
+pub fn open_failure(url: &str, e: &StoreError) -> String {
+    let shown = redact(url);
+    match e {
+        // Storage gives a server that does not answer (or refuses while it starts up) 5 s.
+        StoreError::Backend(sqlx::Error::PoolTimedOut) => format!(
+            "cannot reach the database {shown}: it did not answer within 5 s; check that the \
+             server is running and that the URL is right (--database-url or DRAGFLEET_DATABASE_URL)"
+        ),
+        StoreError::Backend(inner) => format!("cannot open the database {shown}: {inner}"),
+        other => format!("cannot open the database {shown}: {other}"),
+    }
 }
 
 /// A database URL with its password replaced by ***, for messages.

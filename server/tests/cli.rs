@@ -1,10 +1,17 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
-//! End-to-end tests of the `dragfleet` binary's `plan` and `feasibility` commands.
+//! End-to-end tests of the `dragfleet` binary: `plan` and `feasibility`, `replan`'s one line,
+//! its refusal to create a database, an unreachable database, the exit codes and progress.
+//! Every test's stdout and stderr are pipes, as cron's are.
+
+mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::time::{Duration, Instant};
 
-use serde_json::Value;
+use serde_json::{Value, json};
+
+use common::process::ServeProcess;
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_dragfleet"))
@@ -247,4 +254,284 @@ fn a_missing_scenario_file_is_named() {
     let out = run(bin().args(["plan", "no/such/file.toml"]));
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/file.toml"));
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// A SQLite database with a formation of two CubeSats tracked a minute ago (fresh, so a plan
+/// from it is never refused as stale), seeded through a real `dragfleet serve`, then stopped.
+fn seeded_database(dir: &Path) -> String {
+    let url = format!("sqlite://{}", dir.join("fleet.db").display());
+    let server = ServeProcess::start(&url, &[]);
+    let mut ids = Vec::new();
+    for (name, norad) in [("a", 70001), ("b", 70002)] {
+        let sat = json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2,
+            "area_high_m2": 0.075, "area_low_m2": 0.015});
+        let v = server.json("POST", "/api/v1/satellites", Some("alice"), &sat, 201);
+        ids.push(v["id"].as_i64().unwrap());
+    }
+    // Two states 100 m apart radially at 440 km / 51.5°, a minute old.
+    let epoch = (chrono::Utc::now() - chrono::Duration::seconds(60))
+        .format("%Y-%m-%dT%H:%M:%SZ")
+        .to_string();
+    let (r, v) = (
+        6_378_137.0_f64 + 440e3,
+        (3.986_004_418e14_f64 / (6_378_137.0 + 440e3)).sqrt(),
+    );
+    let i = 51.5_f64.to_radians();
+    let states: Vec<Value> = [(70001, 0.0), (70002, 100.0)]
+        .iter()
+        .map(|(norad, dr)| {
+            json!({"norad_id": norad, "epoch": epoch, "frame": "GCRF", "position_m": [r - dr, 0, 0],
+                "velocity_m_s": [0, v * i.cos(), v * i.sin()]})
+        })
+        .collect();
+    let report = server.json(
+        "POST",
+        "/api/v1/tracking?format=gps",
+        Some("alice"),
+        &json!(states),
+        200,
+    );
+    assert_eq!(report["accepted"], 2, "{report}");
+    let f = json!({"name": "pair", "chief_id": ids[0], "members": [{"satellite_id": ids[1], "l": 1}],
+        "da_min_km": -10, "da_max_km": 10, "horizon_orbits": 1000});
+    server.json("POST", "/api/v1/formations", Some("alice"), &f, 201);
+    assert!(server.stop().success());
+    url
+}
+
+#[test]
+fn replan_prints_one_line_with_the_plan_its_status_maneuver_time_and_completion() {
+    let dir = tempfile::tempdir().unwrap();
+    let url = seeded_database(dir.path());
+    let out = run(bin().args(["replan", "--formation", "1", "--database-url", &url]));
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert_eq!(text.lines().count(), 1, "{text}");
+    // plan 1 for formation 1 (pair): solved, maneuver 737 orbits (47.8 days), completes 2027-…Z
+    let line = text.trim_end();
+    let rest = line
+        .strip_prefix("plan 1 for formation 1 (pair): solved, maneuver ")
+        .unwrap_or_else(|| panic!("{line}"));
+    let (orbits, rest) = rest.split_once(" orbits (").unwrap_or_else(|| panic!("{line}"));
+    let (days, completes) = rest
+        .split_once(" days), completes ")
+        .unwrap_or_else(|| panic!("{line}"));
+    let (orbits, days): (f64, f64) = (orbits.parse().unwrap(), days.parse().unwrap());
+    assert!(orbits > 0.0 && orbits < 1000.0, "{line}");
+    // One orbit at 440 km is 5602.9 s.
+    assert!((days / (orbits * 5602.9 / 86_400.0) - 1.0).abs() < 0.01, "{line}");
+    assert!(chrono::DateTime::parse_from_rfc3339(completes).is_ok(), "{line}");
+    assert!(completes.ends_with('Z') && !completes.contains('.'), "{line}");
+    assert_eq!(stderr(&out), "", "nothing on stderr when it is not a terminal");
+
+    // --json: the stored plan, as before.
+    let out = run(bin().args(["replan", "--formation", "1", "--json", "--database-url", &url]));
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let plan = json(&out);
+    assert_eq!(
+        (plan["id"].as_i64(), plan["formation_id"].as_i64()),
+        (Some(2), Some(1)),
+        "{plan}"
+    );
+    assert_eq!(plan["result"]["status"], "solved");
+}
+
+#[test]
+fn replan_in_an_empty_directory_creates_no_database_and_says_what_to_do() {
+    let dir = tempfile::tempdir().unwrap();
+    for json_flag in [false, true] {
+        let mut cmd = bin();
+        cmd.args(["replan", "--formation", "1"])
+            .current_dir(dir.path())
+            .env_remove("DRAGFLEET_DATABASE_URL");
+        if json_flag {
+            cmd.arg("--json");
+        }
+        let out = run(&mut cmd);
+        assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+        let e = stderr(&out);
+        let path = dir.path().canonicalize().unwrap().join("dragfleet.db");
+        assert!(
+            e.starts_with(&format!("error: there is no database at {}: ", path.display())),
+            "{e}"
+        );
+        assert!(
+            e.contains("run `dragfleet migrate`") && e.contains("--database-url"),
+            "{e}"
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+        if json_flag {
+            let v = json(&out);
+            assert_eq!(v["status"], "replan_failed", "{v}");
+            assert!(
+                v["error"]
+                    .as_str()
+                    .unwrap()
+                    .starts_with("there is no database at "),
+                "{v}"
+            );
+        } else {
+            assert_eq!(stdout(&out), "");
+        }
+        let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert!(left.is_empty(), "replan created {left:?}");
+    }
+}
+
+#[test]
+fn an_unreachable_postgresql_url_fails_after_the_5_s_connect_timeout_with_a_sentence() {
+    // Port 9 (discard) refuses; the password must never reach a message. `replan` and `migrate`
+    // run at once, each on its own clock.
+    let url = "postgres://nobody:s3cret@127.0.0.1:9/x";
+    let runs: Vec<_> = [vec!["replan", "--formation", "1"], vec!["migrate"]]
+        .into_iter()
+        .map(|args| {
+            std::thread::spawn(move || {
+                let started = Instant::now();
+                let out = run(bin().args(&args).args(["--database-url", url]));
+                (args[0], started.elapsed(), out)
+            })
+        })
+        .collect();
+    for handle in runs {
+        let (command, took, out) = handle.join().unwrap();
+        let e = stderr(&out);
+        // Storage gives the server 5 s; the process around it adds milliseconds (a second of
+        // margin for a loaded machine).
+        assert!(took < Duration::from_secs(6), "{command} took {took:?}: {e}");
+        assert_eq!(out.status.code(), Some(3), "{command}: {e}");
+        assert_eq!(
+            e,
+            "error: cannot reach the database postgres://nobody:***@127.0.0.1:9/x: it did not answer \
+             within 5 s; check that the server is running and that the URL is right (--database-url \
+             or DRAGFLEET_DATABASE_URL)\n",
+            "{command}"
+        );
+    }
+}
+
+/// The exit codes as `dragfleet --help` lists them.
+const EXIT_CODES: [(i32, &str); 5] = [
+    (0, "success"),
+    (1, "the work failed"),
+    (2, "usage"),
+    (3, "the database cannot be reached"),
+    (4, "the planner is busy"),
+];
+
+#[test]
+fn exit_codes_are_the_documented_ones_in_help_and_the_readme() {
+    // 0: success.
+    let out = run(bin().args(["feasibility", "--altitude-km", "440", "--inclination-deg", "51.5"]));
+    assert_eq!(out.status.code(), Some(0));
+    // 1: the work failed (an invalid scenario; a formation that does not exist).
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, paper_toml().replace("u_min = 0.2", "u_min = 1.0")).unwrap();
+    let out = run(bin().arg("plan").arg(&bad));
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let url = format!("sqlite://{}", dir.path().join("empty.db").display());
+    let out = run(bin().args(["migrate", "--database-url", &url]));
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let out = run(bin().args(["replan", "--formation", "7", "--json", "--database-url", &url]));
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(
+        json(&out),
+        json!({"status": "replan_failed", "error": "formation 7 does not exist"})
+    );
+    assert_eq!(stderr(&out), "error: formation 7 does not exist\n");
+    // 2: usage — clap's (an unknown flag: `replan` does not listen, so it takes no --bind) and a
+    // bad configuration value.
+    let out = run(bin().args(["replan", "--formation", "1", "--bind", "127.0.0.1:1"]));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("--bind"));
+    let out = run(bin().args(["serve", "--bind", "not-an-address"]));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    // 3: the database cannot be opened (a directory where the SQLite file should be).
+    let out = run(bin().args(["migrate", "--database-url"]).arg(dir.path()));
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    assert!(
+        stderr(&out).starts_with("error: cannot open the database "),
+        "{}",
+        stderr(&out)
+    );
+    // 4 cannot be provoked from outside (a `replan` process has its own planner); the table
+    // holds it to the documentation.
+    let help = stdout(&run(bin().arg("--help")));
+    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    for (code, meaning) in EXIT_CODES {
+        assert!(
+            help.contains(&format!("\n  {code}  {meaning}")),
+            "--help lacks exit code {code}:\n{help}"
+        );
+        assert!(
+            readme.contains(&format!("| {code} | {meaning}")),
+            "README lacks exit code {code} ({meaning})"
+        );
+    }
+    let replan_help = stdout(&run(bin().args(["replan", "--help"])));
+    assert!(replan_help.contains("Exit codes:"), "{replan_help}");
+}
+
+/// A short closed loop (a 20° phasing, ℓ = 0, a few hundred orbits) in `dir`.
+fn short_simulation(dir: &Path) -> PathBuf {
+    let path = dir.join("short.toml");
+    let toml = paper_toml()
+        .replace("horizon_orbits = 1500", "horizon_orbits = 400")
+        .replace("l = 2", "l = 0")
+        .replace("dtheta_f_deg = 0.0", "dtheta_f_deg = 20.0")
+        + "\n[simulation]\nreplan_every_orbits = 10\n";
+    // [simulation] must follow the top-level keys: the paper file ends with its satellites.
+    std::fs::write(&path, toml).unwrap();
+    path
+}
+
+#[test]
+fn progress_is_absent_when_stderr_is_not_a_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    let short = short_simulation(dir.path());
+    for args in [vec!["simulate"], vec!["simulate", "--json"]] {
+        let out = run(bin().args(&args).arg(&short));
+        assert!(out.status.success(), "{}", stderr(&out));
+        assert_eq!(stderr(&out), "", "{args:?}");
+        assert!(!stdout(&out).contains('\r') && !stdout(&out).contains('\u{1b}'));
+    }
+    let out = run(bin().arg("plan").arg(scenario("paper-lp-2sat.toml")));
+    assert!(out.status.success());
+    assert_eq!(stderr(&out), "");
+}
+
+#[test]
+fn progress_is_drawn_on_a_terminal_and_cleared_before_the_result() {
+    // `script` (util-linux) runs the command on a pseudo-terminal and copies what it draws.
+    let dir = tempfile::tempdir().unwrap();
+    let short = short_simulation(dir.path());
+    let cmd = format!(
+        "{} simulate --no-open-loop {}",
+        env!("CARGO_BIN_EXE_dragfleet"),
+        short.display()
+    );
+    let out = run(Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .env("TERM", "xterm"));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let screen = stdout(&out);
+    assert!(
+        screen.contains("orbit ") && screen.contains("re-plans"),
+        "{screen}"
+    );
+    // The table comes after the last drawing of the bar.
+    let bar = screen.rfind("re-plans").unwrap();
+    let table = screen
+        .find("scenario      paper-lp-2sat")
+        .unwrap_or_else(|| panic!("{screen}"));
+    assert!(bar < table, "{screen}");
 }

@@ -69,7 +69,7 @@ fn a_real_server_on_port_0_serves_ingests_and_stops_gracefully_on_sigterm() {
     let status = server.stop();
     assert!(status.success(), "graceful shutdown exits 0, got {status:?}");
     let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
-        .args(["replan", "--formation", "1", "--database-url", &url])
+        .args(["replan", "--formation", "1", "--json", "--database-url", &url])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -82,7 +82,7 @@ fn a_real_server_on_port_0_serves_ingests_and_stops_gracefully_on_sigterm() {
 
     // A formation that does not exist: a sentence, the kind cron matches on, a non-zero exit.
     let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
-        .args(["replan", "--formation", "99", "--database-url", &url])
+        .args(["replan", "--formation", "99", "--json", "--database-url", &url])
         .output()
         .unwrap();
     assert!(!out.status.success());

@@ -7,6 +7,7 @@
 mod feasibility;
 mod plan;
 mod plots;
+mod progress;
 mod scenario;
 mod service;
 mod simulate;
@@ -20,11 +21,21 @@ use flight_dynamics::planner::PlanError;
 
 pub use scenario::{Scenario, ScenarioError, ValidScenario};
 
+/// The exit codes, as `--help` and the README's "Commands" give them.
+const EXIT_CODES: &str = "\
+Exit codes:
+  0  success
+  1  the work failed: invalid input, an infeasible target, the solver, a missing formation
+  2  usage: unknown flags or bad values (clap's), a bad configuration file or DRAGFLEET_* variable
+  3  the database cannot be reached, opened or migrated (replan: none at that path)
+  4  the planner is busy with another formation; retry shortly (replan)";
+
 #[derive(Debug, Parser)]
 #[command(
     name = "dragfleet",
     version,
-    about = "Propulsion-free formation control by differential drag"
+    about = "Propulsion-free formation control by differential drag",
+    after_help = EXIT_CODES
 )]
 struct Cli {
     #[command(subcommand)]
@@ -34,20 +45,41 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Solve the formation LP of a scenario file.
+    #[command(after_help = EXIT_CODES)]
     Plan(plan::PlanArgs),
     /// Linear coefficients and reachable cross-track separation at an orbit.
+    #[command(after_help = EXIT_CODES)]
     Feasibility(feasibility::FeasibilityArgs),
     /// Fly a scenario closed-loop through the high-fidelity simulator (its `[simulation]` table).
+    #[command(after_help = EXIT_CODES)]
     Simulate(simulate::SimulateArgs),
     /// Run the HTTP service (creates and migrates ./dragfleet.db by default).
-    Serve(service::ServiceArgs),
-    /// Apply database migrations and exit.
-    Migrate(service::ServiceArgs),
-    /// Run the planner for a formation from its current state and store the plan (for cron).
+    #[command(after_help = EXIT_CODES)]
+    Serve(service::ServeArgs),
+    /// Create the database if missing, apply its migrations and exit.
+    #[command(after_help = EXIT_CODES)]
+    Migrate(service::DatabaseArgs),
+    /// Plan a formation from its current state and store the plan (for cron); prints one line,
+    /// or the plan as JSON with --json. Never creates a database.
+    #[command(after_help = EXIT_CODES)]
     Replan(service::ReplanArgs),
 }
 
-/// Run the CLI; errors are printed (as JSON with `--json`) and give a non-zero exit code.
+/// How `dragfleet` exits; the numbers are a contract for cron and scripts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exit {
+    /// 1: the work failed (bad input, infeasible, the solver, a missing formation).
+    Failed = 1,
+    /// 2: the command line or the configuration is wrong (clap exits 2 for its own errors).
+    Usage = 2,
+    /// 3: the database cannot be reached, opened or migrated.
+    Database = 3,
+    /// 4: the planner is busy; retry shortly.
+    Busy = 4,
+}
+
+/// Run the CLI; errors are printed (as JSON too with `--json`) and give the exit code of their
+/// [`Exit`] class.
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let (json, result) = match cli.command {
@@ -56,7 +88,7 @@ pub fn run() -> ExitCode {
         Command::Simulate(a) => (a.json, simulate::simulate(&a)),
         Command::Serve(a) => (false, service::serve(&a)),
         Command::Migrate(a) => (false, service::migrate(&a)),
-        Command::Replan(a) => (true, service::replan(&a)),
+        Command::Replan(a) => (a.json, service::replan(&a)),
     };
     match result {
         Ok(out) => {
@@ -69,25 +101,34 @@ pub fn run() -> ExitCode {
                 println!("{body}");
             }
             eprintln!("error: {}", e.message);
-            ExitCode::FAILURE
+            ExitCode::from(e.exit as u8)
         }
     }
 }
 
-/// A CLI failure: a stable kind and a message naming the field or file.
+/// A CLI failure: a stable kind (the `status` of `--json` errors), a sentence naming the field,
+/// file or database, and the exit code's class.
 #[derive(Debug)]
 pub struct CliError {
     kind: &'static str,
     message: String,
+    exit: Exit,
 }
 
 impl CliError {
-    /// A failure of a kind, with its message.
+    /// A failure of the work, of a kind, with its message (exit code 1).
     pub fn new(kind: &'static str, message: impl Into<String>) -> Self {
         Self {
             kind,
             message: message.into(),
+            exit: Exit::Failed,
         }
+    }
+
+    /// The same failure in another exit class.
+    #[must_use]
+    pub fn exit(self, exit: Exit) -> Self {
+        Self { exit, ..self }
     }
 }
 

@@ -10,6 +10,7 @@ use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::minimum_maneuver;
 use flight_dynamics::planner::{FormationProblem, Plan, PlannerSettings};
 
+use super::progress::{self, Progress};
 use super::scenario::{Scenario, ValidScenario};
 use super::{CliError, write_file};
 
@@ -89,7 +90,16 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
         verbose: args.verbose,
         ..PlannerSettings::default()
     };
+    // clarabel's own log (--verbose) is the progress then.
+    let spinner = Progress::spinner(
+        progress::wanted(args.json) && !args.verbose,
+        format!(
+            "solving the LP: {} satellites × {} orbits",
+            sc.request.n_satellites, sc.request.horizon_orbits
+        ),
+    );
     let plan = problem.solve(&settings)?;
+    drop(spinner);
     if let Some(path) = &args.trajectory_csv {
         write_file(path, &trajectory_csv(&sc, &plan))?;
     }

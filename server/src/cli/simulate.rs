@@ -9,10 +9,12 @@ use std::path::{Path, PathBuf};
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::planner::{FormationProblem, PlannerSettings};
 use flight_dynamics::simulation::{
-    SimulationResult, StopReason, simulate as run_closed_loop, spherical_distance_m,
+    SimProgress, SimulationResult, StopReason, simulate_with_progress as run_closed_loop,
+    spherical_distance_m,
 };
 
 use super::plots::{Series, line_chart};
+use super::progress::{self, Progress};
 use super::scenario::ValidScenario;
 use super::{CliError, read_scenario, write_file};
 
@@ -70,16 +72,21 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
     let (valid, cfg) = scenario
         .simulation_config()
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", args.scenario.display())))?;
+    let show = progress::wanted(args.json);
     let open_loop = if args.no_open_loop {
         None
     } else {
+        let _spinner = Progress::spinner(show, "solving the open-loop LP for comparison");
         let plan = FormationProblem::new(valid.request.clone())
             .and_then(|p| p.solve(&PlannerSettings::default()))
             .map_err(|e| CliError::new(e.kind(), format!("open-loop plan: {e}")))?;
         plan.maneuver_orbits
             .map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
     };
-    let result = run_closed_loop(&cfg).map_err(|e| CliError::new("simulation_failed", e.to_string()))?;
+    let bar = Progress::bar(show, cfg.horizon_orbits as u64, "orbit");
+    let result = run_closed_loop(&cfg, &mut |p| show_progress(&bar, &p))
+        .map_err(|e| CliError::new("simulation_failed", format!("the closed loop failed: {e}")))?;
+    drop(bar);
     let report = report(&valid, &result, open_loop);
     if let Some(dir) = &args.out {
         write_outputs(dir, &valid, &result)?;
@@ -91,6 +98,24 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         return Ok(s);
     }
     Ok(table(&report))
+}
+
+/// The closed loop's position: orbits of the window (of the overrun once past it), the day, the
+/// re-plans, and how long the target has been held.
+fn show_progress(bar: &Progress, p: &SimProgress) {
+    let len = if p.orbit > p.horizon_orbits {
+        p.last_orbit
+    } else {
+        p.horizon_orbits
+    };
+    let held = p.settled_orbits.map_or_else(String::new, |o| {
+        format!(", on target {o}/{} orbits", p.settle_window_orbits)
+    });
+    bar.update(
+        p.orbit as u64,
+        len as u64,
+        format!("day {:.1}, {} re-plans{held}", p.t_s / SECONDS_PER_DAY, p.replans),
+    );
 }
 
 fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f64>) -> SimulateReport {
