@@ -7,6 +7,8 @@ info:
     Satellites, tracking data (TLE/3LE, CCSDS OMM JSON, CCSDS OEM KVN, GPS state vectors),
     formations and their relative state. Every timestamp is ISO 8601 UTC with `Z`. Errors are
     RFC 9457 `application/problem+json` with a stable `type` and, for validation, the `field`.
+    Every write (POST, PUT) names its operator in `X-Dragfleet-User` (400 without it) and is in the
+    audit log, with the fields before and after for satellites and formations.
   license:
     name: Apache-2.0
 servers:
@@ -60,6 +62,8 @@ paths:
     post:
       summary: Create a satellite.
       operationId: createSatellite
+      parameters:
+        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -88,6 +92,8 @@ paths:
     put:
       summary: Replace a satellite's fields.
       operationId: updateSatellite
+      parameters:
+        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -126,6 +132,7 @@ paths:
         Re-posting the same record creates nothing (`duplicate`).
       operationId: ingestTracking
       parameters:
+        - $ref: "#/components/parameters/Operator"
         - { name: format, in: query, schema: { type: string, enum: [tle, 3le, omm, omm-json, omm-kvn, omm-xml, oem, oem-kvn, gps, gps-json] } }
         - { name: source, in: query, schema: { type: string } }
       requestBody:
@@ -165,6 +172,8 @@ paths:
     post:
       summary: Create a formation; targets are checked against the fundamental limit, the minimum maneuver time and the altitude floor.
       operationId: createFormation
+      parameters:
+        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -193,6 +202,8 @@ paths:
     put:
       summary: Replace a formation.
       operationId: updateFormation
+      parameters:
+        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -209,7 +220,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
-      summary: The relative state now, members carried to one epoch (J2 secular rates, low-drag decay).
+      summary: The relative state at the latest tracking epoch, members carried there with the attitude they flew (J2 secular rates, the propagator's decay).
       operationId: formationState
       responses:
         "200":
@@ -234,12 +245,32 @@ paths:
               schema: { type: array, items: { $ref: "#/components/schemas/Plan" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
-      summary: Run the planner from the formation's current state and store the (immutable) plan.
+      summary: Plan the formation from a stated start (default now) and store the (immutable) plan.
       description: |
-        Re-linearized about the chief's current mean a and the model density there; the canonical LP
-        over the formation's horizon from the measured relative state. One solve at a time: a busy
+        Each satellite's latest tracked mean state is carried to the start with the attitude it
+        actually flew (the exported command plans' commands; the formation's `default_attitude`
+        where none covered it) and the propagator's decay (co-rotating atmosphere, geodetic
+        altitude, J2..J6), then the canonical LP is solved about the chief's mean a there. The plan
+        records both epochs and the carried states (`input.carried`). Tracking older than the
+        service's limit (`max_tracking_age_h`, default 72 h) is refused with 422 naming the
+        satellite and its age unless `accept_stale_tracking` is set. One solve at a time: a busy
         planner answers 503 with Retry-After.
       operationId: createPlan
+      parameters:
+        - $ref: "#/components/parameters/Operator"
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                start:
+                  type: string
+                  default: now
+                  description: '"now", "next_command_window" (the formation''s next weekly command plan) or an ISO 8601 UTC instant, now or later and within 14 days.'
+                accept_stale_tracking: { type: boolean, default: false, description: Plan even from tracking older than the limit (recorded in the plan). }
       responses:
         "201":
           description: The stored plan.
@@ -298,9 +329,14 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
     post:
       summary: "A draft command plan from the latest (or a named) plan: HIGH_DRAG / LOW_DRAG commands per satellite over [start, start + days)."
+      description: |
+        The window starts in the plan's first orbit and never in the past (422 naming `plan_id`
+        when the plan's first orbit is over: plan again from now). Each pass's HIGH_DRAG duty is
+        the plan's u on the satellite's physical scale, LOW_DRAG being u = area_low/area_high.
+        Tracking older than the limit is refused as for plans unless `accept_stale_tracking`.
       operationId: createCommandPlan
       parameters:
-      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: false
         content:
@@ -310,8 +346,9 @@ paths:
               additionalProperties: false
               properties:
                 plan_id: { type: integer }
-                start: { type: string, format: date-time, description: "Default: the next whole minute." }
+                start: { type: string, format: date-time, description: "Default: the next whole minute at or after now and the plan's start; must lie in the plan's first orbit." }
                 days: { type: integer, minimum: 1, maximum: 14, description: "Default: the formation's command_plan_days." }
+                accept_stale_tracking: { type: boolean, default: false }
       responses:
         "201":
           description: The draft.
@@ -336,10 +373,10 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     post:
-      summary: "Approve a draft (403 for its creator, 409 unless a draft); the formation's approved and exported plans become superseded."
+      summary: "Approve a draft (403 for its creator; 409 unless a draft that fits the formation's latest plan). What is on board does not change; an earlier approved plan is replaced."
       operationId: approveCommandPlan
       parameters:
-      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+        - $ref: "#/components/parameters/Operator"
       responses:
         "200":
           description: The approved plan.
@@ -352,10 +389,10 @@ paths:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
       - { name: format, in: query, schema: { type: string, enum: [json, csv, openmct], default: json } }
     post:
-      summary: "Export (uplink) an approved plan: records the export and returns the file (409 unless approved or exported)."
+      summary: "Export (uplink) an approved plan: it is on board from now, the plan on board before it is replaced; records the export and returns the file (409 unless approved, or on board for a re-export; 409 when outdated)."
       operationId: exportCommandPlan
       parameters:
-      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+        - $ref: "#/components/parameters/Operator"
       responses:
         "200":
           description: "The file: JSON, CSV (satellite,norad_id,time_utc,command,orbit,duty) or an Open MCT plan (activities per satellite)."
@@ -395,7 +432,7 @@ paths:
       summary: Queue a re-plan or a command plan now (reason manual).
       operationId: queueJob
       parameters:
-      - { name: X-Dragfleet-User, in: header, required: true, schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }, description: "The operator (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved)." }
+        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -419,7 +456,7 @@ paths:
       summary: Who did what and when, newest first.
       operationId: listAudit
       parameters:
-        - { name: subject_kind, in: query, schema: { type: string, enum: [command_plan, plan, formation] } }
+        - { name: subject_kind, in: query, schema: { type: string, enum: [command_plan, plan, formation, satellite] } }
         - { name: subject_id, in: query, schema: { type: integer } }
         - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 1000, default: 100 } }
       responses:
@@ -431,7 +468,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/fleet:
     get:
-      summary: Every satellite with its latest tracking, mean altitude, decay rate and attitude on board (from the latest exported command plan).
+      summary: Every satellite with its latest tracking, mean altitude, decay rate and attitude on board (from the command plan on board).
       operationId: fleet
       responses:
         "200":
@@ -439,6 +476,20 @@ paths:
           content:
             application/json:
               schema: { type: array, items: { $ref: "#/components/schemas/FleetEntry" } }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/fleet/commands:
+    get:
+      summary: "The week view: every satellite's commanded attitude over [from, to] (default now to 14 days on): the plan on board and the approved one waiting for uplink, the attitude now and the next switch."
+      operationId: fleetCommands
+      parameters:
+        - { name: from, in: query, schema: { type: string, format: date-time } }
+        - { name: to, in: query, schema: { type: string, format: date-time }, description: "At most 31 days after from." }
+      responses:
+        "200":
+          description: The fleet's commands.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/FleetWeek" }
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/feasibility:
     get:
@@ -464,6 +515,13 @@ paths:
               schema: { $ref: "#/components/schemas/Feasibility" }
         default: { $ref: "#/components/responses/Problem" }
 components:
+  parameters:
+    Operator:
+      name: X-Dragfleet-User
+      in: header
+      required: true
+      schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }
+      description: "The operator the write is recorded against (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved). Missing: 400 naming the header."
   responses:
     Problem:
       description: An RFC 9457 problem.
@@ -501,10 +559,10 @@ components:
           description: Catalog number as an integer, digits, or TLE Alpha-5 (A0000 = 100000).
           oneOf: [{ type: integer }, { type: string }, { type: "null" }]
         cospar_id: { type: [string, "null"], examples: ["1998-067A"] }
-        mass_kg: { type: number, exclusiveMinimum: 0 }
-        drag_coefficient: { type: number, exclusiveMinimum: 0 }
-        area_high_m2: { type: number, exclusiveMinimum: 0 }
-        area_low_m2: { type: number, exclusiveMinimum: 0 }
+        mass_kg: { type: number, minimum: 0.1, maximum: 1000000 }
+        drag_coefficient: { type: number, minimum: 1, maximum: 4 }
+        area_high_m2: { type: number, exclusiveMinimum: 0, description: "area_high_m2 / mass_kg must lie in 0.0001–0.3 m²/kg (a units slip is refused)." }
+        area_low_m2: { type: number, exclusiveMinimum: 0, description: "Smaller than area_high_m2: LOW_DRAG flies u = area_low/area_high, the lowest u_min of any formation it is in." }
     Satellite:
       type: object
       required: [id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at, updated_at]
@@ -602,8 +660,8 @@ components:
         members: { type: array, minItems: 1, items: { $ref: "#/components/schemas/MemberInput" } }
         da_min_km: { type: number, maximum: 0 }
         da_max_km: { type: number, minimum: 0 }
-        u_min: { type: number, default: 0.2 }
-        u_max: { type: number, default: 1.0 }
+        u_min: { type: number, default: 0.2, description: "At least every satellite's area_low/area_high (what LOW_DRAG flies)." }
+        u_max: { type: number, default: 1.0, maximum: 1, description: "At most 1 (HIGH_DRAG)." }
         horizon_orbits: { type: integer, minimum: 2 }
         w_theta: { type: number, default: 1.0 }
         replan_every_hours: { type: number, default: 24 }
@@ -618,9 +676,10 @@ components:
         command_plan_days: { type: integer, minimum: 1, maximum: 14, default: 7 }
         drift_dtheta_deg: { type: number, exclusiveMinimum: 0, default: 0.5 }
         drift_da_m: { type: number, exclusiveMinimum: 0, default: 200 }
+        default_attitude: { type: string, enum: [HIGH_DRAG, LOW_DRAG], default: LOW_DRAG, description: "What the satellites hold where no exported command plan covers them; plans carry tracking forward with it there." }
     Formation:
       type: object
-      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, drift, schedule, created_at, updated_at]
+      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
       properties:
         id: { type: integer }
         name: { type: string }
@@ -654,6 +713,7 @@ components:
         command_plan_days: { type: integer }
         drift_dtheta_deg: { type: number }
         drift_da_m: { type: number }
+        default_attitude: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
         drift:
           description: "Set by the drift watch when tracking departed from the latest plan by more than a threshold; cleared by the next plan."
           oneOf:
@@ -710,9 +770,30 @@ components:
         status: { type: string }
         input:
           type: object
-          required: [epoch, chief_tracking_record_id, tracking_record_ids, reference_altitude_km, reference_inclination_deg, density_kg_m3, initial]
+          required: [epoch, accepted_stale_tracking, chief_tracking_record_id, tracking_record_ids, reference_altitude_km, reference_inclination_deg, density_kg_m3, initial]
           properties:
-            epoch: { $ref: "#/components/schemas/Instant" }
+            epoch: { $ref: "#/components/schemas/Instant", description: "The plan's start: every satellite was carried to it." }
+            requested_start: { type: string, description: '"now", "next_command_window" or the instant asked for.' }
+            accepted_stale_tracking: { type: boolean }
+            carried:
+              type: array
+              description: Each satellite's tracking and its mean state carried to the start, the chief first.
+              items:
+                type: object
+                required: [satellite_id, tracking_record_id, tracking_epoch, tracking_age_s, a_m, e, inclination_deg, raan_deg, arg_latitude_deg, flown_command_plan_ids, effective_density_kg_m3, k3_m_per_s]
+                properties:
+                  satellite_id: { type: integer }
+                  tracking_record_id: { type: integer }
+                  tracking_epoch: { $ref: "#/components/schemas/Instant" }
+                  tracking_age_s: { type: number, description: Age of the tracking when the plan was made. }
+                  a_m: { type: number }
+                  e: { type: number }
+                  inclination_deg: { type: number }
+                  raan_deg: { type: number }
+                  arg_latitude_deg: { type: number }
+                  flown_command_plan_ids: { type: array, items: { type: integer }, description: "The exported command plans whose commands it was carried with (elsewhere: the formation's default_attitude)." }
+                  effective_density_kg_m3: { type: number, description: "The density with which the paper's k3 is the propagator's decay, at the carried a." }
+                  k3_m_per_s: { type: number }
             chief_tracking_record_id: { type: integer }
             tracking_record_ids: { type: array, items: { type: integer } }
             reference_altitude_km: { type: number }
@@ -737,9 +818,11 @@ components:
             satellite_ids: { type: array, items: { type: integer }, description: Rows of u, the chief first. }
             u: { type: array, items: { type: array, items: { type: number } }, description: "u per satellite per orbit." }
             node_orbits: { type: array, items: { type: number } }
-            dtheta_deg: { type: array, items: { type: array, items: { type: number } } }
+            dtheta_deg: { type: array, items: { type: array, items: { type: number } }, description: "Predicted Δθ per member per node: the planned u flown by the mean-element model (J2 secular rates, each satellite's decay following altitude); the drift watch holds tracking against it." }
             da_m: { type: array, items: { type: array, items: { type: number } } }
             draan_deg: { type: array, items: { type: array, items: { type: number } } }
+            lp_dtheta_deg: { type: array, items: { type: array, items: { type: number } }, description: "The LP's own Δθ (its constant-coefficient linear dynamics)." }
+            lp_da_m: { type: array, items: { type: array, items: { type: number } } }
     CommandPlan:
       type: object
       required: [id, formation_id, plan_id, state, start, end, created_at, created_by, placement, min_dwell_s, eclipse_margin_s, shadow_model, sun_model, satellites]
@@ -747,7 +830,7 @@ components:
         id: { type: integer }
         formation_id: { type: integer }
         plan_id: { type: integer }
-        state: { type: string, enum: [draft, approved, exported, superseded] }
+        state: { type: string, enum: [draft, approved, on_board, replaced, outdated], description: "draft → approved (by a second operator) → on_board (exported) → replaced (when another is exported). A draft or approved plan whose plan is no longer the formation's latest, or whose formation or satellites changed after it was made, is outdated and can be neither approved nor exported." }
         start: { $ref: "#/components/schemas/Instant" }
         end: { $ref: "#/components/schemas/Instant" }
         created_at: { $ref: "#/components/schemas/Instant" }
@@ -756,8 +839,9 @@ components:
         approved_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
         exported_by: { type: [string, "null"] }
         exported_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
-        superseded_by: { type: [integer, "null"] }
-        superseded_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        replaced_by: { type: [integer, "null"], description: "The plan exported after it while it was on board (or approved after it while it was approved)." }
+        replaced_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        outdated_because: { type: string, description: "Why it no longer fits its formation (also on a plan on board, which stays on board)." }
         placement:
           type: object
           required: [mode]
@@ -778,6 +862,9 @@ components:
               name: { type: string }
               norad_id: { type: [integer, "null"] }
               tracking_record_id: { type: integer }
+              tracking_epoch: { $ref: "#/components/schemas/Instant" }
+              tracking_age_s: { type: number, description: Age of that tracking when the command plan was made. }
+              low_drag_ratio: { type: number, description: "area_low/area_high: the u LOW_DRAG flies (HIGH_DRAG: 1); duty = (u − it)/(1 − it)." }
               commands:
                 type: array
                 items:
@@ -786,7 +873,7 @@ components:
                   properties:
                     time: { $ref: "#/components/schemas/Instant" }
                     command: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
-                    orbit: { type: integer, description: "The plan's orbit number (1 = the first planned orbit)." }
+                    orbit: { type: integer, description: "The plan's orbit number of the pass the command is issued in (1 = the first planned orbit)." }
                     duty: { type: number, minimum: 0, maximum: 1, description: "HIGH_DRAG fraction of the pass." }
               commands_count: { type: integer, description: Commands this window (a week by default). }
               high_drag_s: { type: number }
@@ -841,8 +928,8 @@ components:
         id: { type: integer }
         at: { $ref: "#/components/schemas/Instant" }
         actor: { type: string }
-        action: { type: string, description: "plan.create, command_plan.create / approve / export / supersede, formation.drift, job.queue" }
-        subject_kind: { type: string, enum: [command_plan, plan, formation] }
+        action: { type: string, description: "satellite.create / update, tracking.ingest, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
+        subject_kind: { type: string, enum: [command_plan, plan, formation, satellite] }
         subject_id: { type: integer }
         detail: {}
     FleetEntry:
@@ -865,6 +952,65 @@ components:
                 mode: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
                 since: { $ref: "#/components/schemas/Instant" }
                 command_plan_id: { type: integer }
+    FleetWeek:
+      type: object
+      required: [now, from, to, satellites]
+      properties:
+        now: { $ref: "#/components/schemas/Instant" }
+        from: { $ref: "#/components/schemas/Instant" }
+        to: { $ref: "#/components/schemas/Instant" }
+        satellites:
+          type: array
+          items:
+            type: object
+            required: [satellite_id, name, norad_id, formation_id, formation, default_attitude, windows, attitude_now, next_switch, on_board_until]
+            properties:
+              satellite_id: { type: integer }
+              name: { type: string }
+              norad_id: { type: [integer, "null"] }
+              formation_id: { type: [integer, "null"] }
+              formation: { type: [string, "null"] }
+              default_attitude: { oneOf: [{ type: "null" }, { type: string, enum: [HIGH_DRAG, LOW_DRAG] }] }
+              windows:
+                type: array
+                items:
+                  type: object
+                  required: [command_plan_id, state, start, end, spans]
+                  properties:
+                    command_plan_id: { type: integer }
+                    state: { type: string, enum: [on_board, approved, outdated] }
+                    start: { $ref: "#/components/schemas/Instant" }
+                    end: { $ref: "#/components/schemas/Instant" }
+                    outdated_because: { type: string }
+                    spans:
+                      type: array
+                      items:
+                        type: object
+                        required: [start, end, mode, command_plan_id]
+                        properties:
+                          start: { $ref: "#/components/schemas/Instant" }
+                          end: { $ref: "#/components/schemas/Instant" }
+                          mode: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
+                          command_plan_id: { type: integer }
+              attitude_now:
+                oneOf:
+                  - type: "null"
+                  - type: object
+                    required: [mode, since, command_plan_id]
+                    properties:
+                      mode: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
+                      since: { $ref: "#/components/schemas/Instant" }
+                      command_plan_id: { type: integer }
+              next_switch:
+                oneOf:
+                  - type: "null"
+                  - type: object
+                    required: [time, mode, command_plan_id]
+                    properties:
+                      time: { $ref: "#/components/schemas/Instant" }
+                      mode: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
+                      command_plan_id: { type: integer }
+              on_board_until: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
     History:
       type: object
       required: [formation_id, from, to, members]

@@ -262,7 +262,13 @@ impl MeanTrack {
     /// Carry `initial` to `end` in steps of `step_s` (midpoint rule), decaying at
     /// `decay.k3_at(a)` × u(t).
     #[must_use]
-    pub fn propagate(initial: &MeanState, decay: &Decay, u: &dyn DragRatio, end: &Epoch, step_s: f64) -> Self {
+    pub fn propagate(
+        initial: &MeanState,
+        decay: &Decay,
+        u: &dyn DragRatio,
+        end: &Epoch,
+        step_s: f64,
+    ) -> Self {
         let step_s = step_s.max(1.0);
         let el = &initial.elements;
         let t_end_s = end.seconds_since(&initial.epoch);
@@ -403,11 +409,14 @@ impl MeanTrack {
     }
 }
 
+/// Time-tagged attitude switches, by time.
+pub type Switches = Vec<(Epoch, AttitudeMode)>;
+
 /// The attitude a satellite flew (or will fly): windows of time-tagged switches, and a default
 /// attitude outside them. u is 1 in HIGH_DRAG and the satellite's area ratio in LOW_DRAG.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AttitudeHistory {
-    windows: Vec<(Epoch, Epoch, Vec<(Epoch, AttitudeMode)>)>,
+    windows: Vec<(Epoch, Epoch, Switches)>,
     default_mode: AttitudeMode,
     u_low: f64,
 }
@@ -425,7 +434,7 @@ impl AttitudeHistory {
 
     /// Over [from, to), the attitude set by these switches (sorted; before the first one, the
     /// default). A later window overrides an earlier one where they overlap.
-    pub fn add_window(&mut self, from: Epoch, to: Epoch, switches: Vec<(Epoch, AttitudeMode)>) {
+    pub fn add_window(&mut self, from: Epoch, to: Epoch, switches: Switches) {
         if to > from {
             self.windows.push((from, to, switches));
         }
@@ -568,10 +577,19 @@ mod tests {
         assert!((Decay::constant(-1e-2).k3_at(a0 - 5e3) + 1e-2).abs() < 1e-15);
         let t = |s: f64| start().plus_seconds(s);
         let mut h = AttitudeHistory::new(AttitudeMode::LowDrag, 0.2);
-        h.add_window(t(100.0), t(200.0), vec![(t(100.0), AttitudeMode::HighDrag), (t(150.0), AttitudeMode::LowDrag)]);
+        h.add_window(
+            t(100.0),
+            t(200.0),
+            vec![
+                (t(100.0), AttitudeMode::HighDrag),
+                (t(150.0), AttitudeMode::LowDrag),
+            ],
+        );
         h.add_window(t(180.0), t(300.0), vec![(t(180.0), AttitudeMode::HighDrag)]);
         use AttitudeMode::{HighDrag as H, LowDrag as L};
-        let modes: Vec<_> = [50.0, 120.0, 160.0, 190.0, 299.0, 300.0].map(|s| h.mode_at(&t(s))).to_vec();
+        let modes: Vec<_> = [50.0, 120.0, 160.0, 190.0, 299.0, 300.0]
+            .map(|s| h.mode_at(&t(s)))
+            .to_vec();
         assert_eq!(modes, [L, H, L, H, H, L]);
         assert!((h.u_at(&t(50.0)) - 0.2).abs() < 1e-15 && (h.u_at(&t(120.0)) - 1.0).abs() < 1e-15);
         // [100, 150) HIGH, [150, 180) LOW, [180, 200) HIGH (the later window): (50 + 6 + 20) / 100.

@@ -503,7 +503,11 @@ mod tests {
         }
         // Each command is labelled with the pass it is issued in.
         for c in &tl.commands {
-            let p = tl.passes.iter().find(|p| p.start <= c.at && c.at <= p.end).unwrap();
+            let p = tl
+                .passes
+                .iter()
+                .find(|p| p.start <= c.at && c.at <= p.end)
+                .unwrap();
             assert_eq!(c.orbit, p.orbit, "{c:?}");
         }
         // Windows are centred on θ = π where they fit: the satellite is at the descending node.
@@ -533,7 +537,10 @@ mod tests {
         assert_eq!(tl.commands[0].mode, AttitudeMode::LowDrag);
         assert_eq!(tl.commands[1].mode, AttitudeMode::HighDrag);
         let first = tl.commands[1].at.seconds_since(&start);
-        assert!((first - set.min_dwell_s).abs() < 1e-6, "first switch {first} s after the start");
+        assert!(
+            (first - set.min_dwell_s).abs() < 1e-6,
+            "first switch {first} s after the start"
+        );
         for w in tl.commands.windows(2) {
             assert!(w[1].at.seconds_since(&w[0].at) >= set.min_dwell_s - 1e-6, "{w:?}");
         }

@@ -152,16 +152,6 @@ impl Config {
     }
 }
 
-impl Config {
-    /// The operations' limits.
-    #[must_use]
-    pub fn limits(&self) -> crate::ops::Limits {
-        crate::ops::Limits {
-            max_tracking_age_s: self.max_tracking_age_h * 3600.0,
-        }
-    }
-}
-
 fn parse_bind(field: &str, v: &str) -> Result<SocketAddr, String> {
     v.parse()
         .map_err(|_| format!("{field}: not an address like 127.0.0.1:8080: {v:?}"))

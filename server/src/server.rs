@@ -8,7 +8,7 @@ use thiserror::Error;
 
 use crate::api::app;
 use crate::config::Config;
-use crate::ops::{Context, OffsetClock};
+use crate::ops::{Context, Limits, OffsetClock};
 use crate::scheduler::{Scheduler, SchedulerSettings};
 use crate::storage::{Storage, StoreError};
 
@@ -55,7 +55,7 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
         store.backend()
     );
     tracing::info!(%addr, backend = store.backend(), "serving");
-    let mut ctx = Context::new(store).with_limits(config.limits());
+    let mut ctx = Context::new(store).with_limits(limits(&config));
     if let Some(start) = config.clock_start {
         tracing::warn!(%start, "service clock offset from the system clock");
         ctx = ctx.with_clock(Arc::new(OffsetClock::starting_at(&start)));
@@ -137,6 +137,14 @@ async fn shutdown() {
         () = term => {},
     }
     tracing::info!("shutdown signal received; finishing in-flight requests");
+}
+
+/// The operations' limits the configuration sets.
+#[must_use]
+pub fn limits(config: &Config) -> Limits {
+    Limits {
+        max_tracking_age_s: config.max_tracking_age_h * 3600.0,
+    }
 }
 
 #[cfg(test)]

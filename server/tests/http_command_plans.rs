@@ -1,7 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 //! Command plans over HTTP on both backends: the operator header and reserved names, drafting
 //! from a plan, approval by another operator (403 for the creator, 409 twice), exports in CSV,
-//! JSON and Open MCT and their re-download, supersession, and two approvals at once.
+//! JSON and Open MCT and their re-download, replacement on export, and two approvals at once.
 
 mod common;
 
@@ -17,8 +17,8 @@ use dragfleet::model::command_plan::CommandDocument;
 use dragfleet::model::plan::PlanResult;
 use dragfleet::storage::Storage;
 
-/// The Monday after the world's tracking epoch.
-const WEEK: &str = "2027-01-04T00:00:00Z";
+/// The plan's start (now on the world's clock, its tracking epoch): the command window's.
+const START: &str = "2027-01-03T12:00:00.000000Z";
 
 /// The world and a plan made over HTTP by alice.
 struct Planned {
@@ -88,7 +88,7 @@ impl Planned {
 /// The week's draft by alice, approved by bob.
 async fn approved(store: Arc<dyn Storage>) -> (Planned, Value) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK, "days": 7})).await;
+    let cp = p.draft("alice", json!({"days": 7})).await;
     let (s, v) = p.approve("bob", cp["id"].as_i64().unwrap()).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     (p, cp)
@@ -116,7 +116,7 @@ fn passes_flying_the_plan(cp: &Value, plan: &Value) -> usize {
 
 async fn a_command_plan_needs_the_operator_header(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let (s, v) = p.c.post_json(&p.path(), &json!({})).await;
+    let (s, v) = p.c.anonymous().post_json(&p.path(), &json!({})).await;
     assert_eq!(
         (s, v["field"].as_str()),
         (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
@@ -134,7 +134,7 @@ async fn a_reserved_name_cannot_draft_a_command_plan(store: Arc<dyn Storage>) {
     );
 }
 
-async fn a_command_plan_starting_before_its_plan_is_refused_naming_start(store: Arc<dyn Storage>) {
+async fn a_command_plan_starting_in_the_past_is_refused_naming_start(store: Arc<dyn Storage>) {
     let p = planned(store).await;
     let (s, v) =
         p.c.post_as("alice", &p.path(), &json!({"start": "2027-01-01T00:00:00Z"}))
@@ -142,20 +142,31 @@ async fn a_command_plan_starting_before_its_plan_is_refused_naming_start(store: 
     assert_eq!(
         (s, v["field"].as_str()),
         (StatusCode::BAD_REQUEST, Some("start")),
-        "before the plan: {v}"
+        "in the past: {v}"
     );
+}
+
+async fn a_command_plan_after_its_plans_first_orbit_is_refused_naming_the_plan(store: Arc<dyn Storage>) {
+    let p = planned(store).await;
+    // Three hours after the plan's start (its first orbit is ~93 min at 440 km).
+    let (s, v) =
+        p.c.post_as("alice", &p.path(), &json!({"start": "2027-01-03T15:00:00Z"}))
+            .await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::UNPROCESSABLE_ENTITY, Some("plan_id")),
+        "{v}"
+    );
+    assert!(v["detail"].as_str().unwrap().contains("first orbit"), "{v}");
 }
 
 async fn a_command_plan_is_drafted_flying_its_plan(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK, "days": 7})).await;
+    let cp = p.draft("alice", json!({"days": 7})).await;
     assert_eq!(cp["state"], "draft");
     assert_eq!(
         (cp["start"].as_str(), cp["end"].as_str()),
-        (
-            Some("2027-01-04T00:00:00.000000Z"),
-            Some("2027-01-11T00:00:00.000000Z")
-        )
+        (Some(START), Some("2027-01-10T12:00:00.000000Z"))
     );
     // ~110 passes a week per satellite, nearly all flown exactly as planned.
     let checked = passes_flying_the_plan(&cp, &p.plan);
@@ -164,7 +175,7 @@ async fn a_command_plan_is_drafted_flying_its_plan(store: Arc<dyn Storage>) {
 
 async fn a_command_plan_is_centred_on_the_descending_node_by_default(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK})).await;
+    let cp = p.draft("alice", json!({})).await;
     assert_eq!(
         cp["placement"]["mode"], "argument_of_latitude",
         "{}",
@@ -176,14 +187,14 @@ async fn a_command_plan_is_centred_on_the_descending_node_by_default(store: Arc<
 
 async fn only_an_approved_command_plan_is_exported(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK})).await;
+    let cp = p.draft("alice", json!({})).await;
     let (s, _, v) = p.export("bob", cp["id"].as_i64().unwrap(), "csv").await;
     assert_eq!(s, StatusCode::CONFLICT, "only an approved plan is exported: {v}");
 }
 
 async fn its_creator_cannot_approve_a_command_plan(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK})).await;
+    let cp = p.draft("alice", json!({})).await;
     let (s, v) = p.approve("alice", cp["id"].as_i64().unwrap()).await;
     assert_eq!(s, StatusCode::FORBIDDEN, "its creator cannot approve it: {v}");
     assert_eq!(v["type"], "urn:dragfleet:problem:forbidden", "{v}");
@@ -191,9 +202,10 @@ async fn its_creator_cannot_approve_a_command_plan(store: Arc<dyn Storage>) {
 
 async fn approving_a_command_plan_needs_the_operator_header(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK})).await;
+    let cp = p.draft("alice", json!({})).await;
     let (s, v) =
-        p.c.post_json(&format!("/api/v1/command-plans/{}/approve", cp["id"]), &json!({}))
+        p.c.anonymous()
+            .post_json(&format!("/api/v1/command-plans/{}/approve", cp["id"]), &json!({}))
             .await;
     assert_eq!(
         (s, v["field"].as_str()),
@@ -204,7 +216,7 @@ async fn approving_a_command_plan_needs_the_operator_header(store: Arc<dyn Stora
 
 async fn another_operator_approves_a_command_plan(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let cp = p.draft("alice", json!({"start": WEEK})).await;
+    let cp = p.draft("alice", json!({})).await;
     let (s, v) = p.approve("bob", cp["id"].as_i64().unwrap()).await;
     assert_eq!(
         (s, v["state"].as_str(), v["approved_by"].as_str()),
@@ -242,10 +254,7 @@ async fn a_csv_export_has_one_row_per_command(store: Arc<dyn Storage>) {
     assert_eq!(lines.len() as u64 - 1, total);
     // The chief's first command, at the window's start.
     let row: Vec<&str> = lines[1].split(',').collect();
-    assert_eq!(
-        (row[0], row[1], row[2]),
-        ("cube-a", "70001", "2027-01-04T00:00:00.000000Z")
-    );
+    assert_eq!((row[0], row[1], row[2]), ("cube-a", "70001", START));
 }
 
 async fn an_export_records_who_exported_it(store: Arc<dyn Storage>) {
@@ -253,7 +262,7 @@ async fn an_export_records_who_exported_it(store: Arc<dyn Storage>) {
     let (s, v) = p.c.get(&format!("/api/v1/command-plans/{}", cp["id"])).await;
     assert_eq!(
         (s, v["state"].as_str(), v["exported_by"].as_str()),
-        (StatusCode::OK, Some("exported"), Some("carol")),
+        (StatusCode::OK, Some("on_board"), Some("carol")),
         "{v}"
     );
 }
@@ -314,25 +323,62 @@ async fn an_unknown_export_format_is_refused_naming_it(store: Arc<dyn Storage>) 
     );
 }
 
-async fn the_next_approved_command_plan_supersedes_the_exported_one(store: Arc<dyn Storage>) {
+async fn the_next_command_plan_replaces_the_one_on_board_when_it_is_exported(store: Arc<dyn Storage>) {
     let (p, first) = exported(store).await;
-    let second = p.draft("dave", json!({"start": "2027-01-11T00:00:00Z"})).await;
+    // From a newer plan, half an hour on.
+    p.w.clock.set(&at("2027-01-03T12:30:00Z"));
+    let (s, v) =
+        p.c.post_as(
+            "dave",
+            &format!("/api/v1/formations/{}/plans", p.w.formation),
+            &json!({}),
+        )
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{v}");
+    let second = p.draft("dave", json!({})).await;
     let id2 = second["id"].as_i64().unwrap();
     let (s, v) = p.approve("erin", id2).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let (_, v) = p.c.get(&format!("/api/v1/command-plans/{}", first["id"])).await;
     assert_eq!(
-        (v["state"].as_str(), v["superseded_by"].as_i64()),
-        (Some("superseded"), Some(id2)),
+        (v["state"].as_str(), v["replaced_by"].as_i64()),
+        (Some("on_board"), None),
+        "approving does not displace what is on board: {v}"
+    );
+    let (s, _, text) = p.export("carol", id2, "json").await;
+    assert_eq!(s, StatusCode::OK, "{text}");
+    let (_, v) = p.c.get(&format!("/api/v1/command-plans/{}", first["id"])).await;
+    assert_eq!(
+        (v["state"].as_str(), v["replaced_by"].as_i64()),
+        (Some("replaced"), Some(id2)),
         "{v}"
     );
 }
 
+async fn a_draft_from_a_plan_that_is_no_longer_the_latest_is_outdated_and_refused(store: Arc<dyn Storage>) {
+    let p = planned(store).await;
+    let cp = p.draft("alice", json!({})).await;
+    let (s, v) =
+        p.c.post_as(
+            "dave",
+            &format!("/api/v1/formations/{}/plans", p.w.formation),
+            &json!({}),
+        )
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{v}");
+    let (_, v) = p.c.get(&format!("/api/v1/command-plans/{}", cp["id"])).await;
+    assert_eq!(v["state"], "outdated", "{v}");
+    assert!(v["outdated_because"].as_str().unwrap().contains("latest"), "{v}");
+    let (s, v) = p.approve("bob", cp["id"].as_i64().unwrap()).await;
+    assert_eq!(s, StatusCode::CONFLICT, "{v}");
+    assert!(v["detail"].as_str().unwrap().contains("outdated"), "{v}");
+}
+
 async fn two_drafts_approved_at_once_leave_one_plan_current(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    // Two drafts approved at once by two operators: one plan ends on board, the other superseded.
-    let d1 = p.draft("alice", json!({"start": "2027-01-18T00:00:00Z"})).await;
-    let d2 = p.draft("alice", json!({"start": "2027-01-18T00:00:00Z"})).await;
+    // Two drafts approved at once by two operators: one ends approved, the other replaced.
+    let d1 = p.draft("alice", json!({})).await;
+    let d2 = p.draft("alice", json!({})).await;
     let (id1, id2) = (d1["id"].as_i64().unwrap(), d2["id"].as_i64().unwrap());
     let (r1, r2) = tokio::join!(p.approve("bob", id1), p.approve("carol", id2));
     assert_eq!((r1.0, r2.0), (StatusCode::OK, StatusCode::OK), "{r1:?} {r2:?}");
@@ -341,7 +387,7 @@ async fn two_drafts_approved_at_once_leave_one_plan_current(store: Arc<dyn Stora
         .as_array()
         .unwrap()
         .iter()
-        .filter(|p| matches!(p["state"].as_str(), Some("approved" | "exported")))
+        .filter(|p| p["state"] == "approved")
         .collect();
     assert_eq!(current.len(), 1, "{all}");
 }
@@ -349,7 +395,8 @@ async fn two_drafts_approved_at_once_leave_one_plan_current(store: Arc<dyn Stora
 on_both_backends!(
     a_command_plan_needs_the_operator_header,
     a_reserved_name_cannot_draft_a_command_plan,
-    a_command_plan_starting_before_its_plan_is_refused_naming_start,
+    a_command_plan_starting_in_the_past_is_refused_naming_start,
+    a_command_plan_after_its_plans_first_orbit_is_refused_naming_the_plan,
     a_command_plan_is_drafted_flying_its_plan,
     a_command_plan_is_centred_on_the_descending_node_by_default,
     only_an_approved_command_plan_is_exported,
@@ -364,6 +411,7 @@ on_both_backends!(
     an_exported_command_plan_downloads_again_as_open_mct,
     an_exported_command_plan_downloads_again_as_json,
     an_unknown_export_format_is_refused_naming_it,
-    the_next_approved_command_plan_supersedes_the_exported_one,
+    the_next_command_plan_replaces_the_one_on_board_when_it_is_exported,
+    a_draft_from_a_plan_that_is_no_longer_the_latest_is_outdated_and_refused,
     two_drafts_approved_at_once_leave_one_plan_current,
 );

@@ -104,13 +104,73 @@ async fn a_method_a_route_does_not_answer_is_a_method_not_allowed_problem(store:
     assert_eq!(v["type"], "urn:dragfleet:problem:method-not-allowed", "{v}");
 }
 
+async fn every_write_that_names_no_operator_is_refused_naming_the_header_and_writes_nothing(
+    store: Arc<dyn Storage>,
+) {
+    let w = world(store, serde_json::json!({"name": "nobody"})).await;
+    let c = Client::new(&w.ctx).anonymous();
+    let f = w.formation;
+    let sat = cubesat("cube-z", 70099);
+    let formation = serde_json::json!({"name": "z", "chief_id": w.ids.0, "members": [{"satellite_id": w.ids.1}],
+                                       "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000});
+    let before = w.ctx.store.list_audit(None, None, 1000).await.unwrap().len();
+    let writes: Vec<(&str, String, Value)> = vec![
+        ("POST", "/api/v1/satellites".into(), sat.clone()),
+        ("PUT", format!("/api/v1/satellites/{}", w.ids.0), sat),
+        ("POST", "/api/v1/formations".into(), formation.clone()),
+        ("PUT", format!("/api/v1/formations/{f}"), formation),
+        (
+            "POST",
+            format!("/api/v1/formations/{f}/plans"),
+            serde_json::json!({}),
+        ),
+        (
+            "POST",
+            format!("/api/v1/formations/{f}/command-plans"),
+            serde_json::json!({}),
+        ),
+        (
+            "POST",
+            "/api/v1/jobs".into(),
+            serde_json::json!({"formation_id": f, "kind": "replan"}),
+        ),
+    ];
+    for (method, path, body) in writes {
+        let (s, _, text) = c.request(method, &path, &[], Some(&body)).await;
+        let v: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(
+            (s, v["field"].as_str()),
+            (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
+            "{method} {path}: {v}"
+        );
+    }
+    let (s, v) = c
+        .post_text("/api/v1/tracking?format=tle", "text/plain", "x")
+        .await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
+        "{v}"
+    );
+    assert_eq!(
+        w.ctx.store.list_audit(None, None, 1000).await.unwrap().len(),
+        before
+    );
+    assert_eq!(w.ctx.store.list_satellites().await.unwrap().len(), 2);
+}
+
 async fn a_busy_planner_answers_503_with_retry_after(store: Arc<dyn Storage>) {
     let w = world(store, serde_json::json!({"name": "busy"})).await;
     let _held = w.ctx.planner.clone().try_acquire_owned().unwrap();
     let router = dragfleet::api::app(w.ctx.clone(), common::BODY_LIMIT);
     let path = format!("/api/v1/formations/{}/plans", w.formation);
     let resp = router
-        .oneshot(Request::post(&path).body(Body::empty()).unwrap())
+        .oneshot(
+            Request::post(&path)
+                .header("x-dragfleet-user", "alice")
+                .body(Body::empty())
+                .unwrap(),
+        )
         .await
         .unwrap();
     assert_eq!(resp.status(), StatusCode::SERVICE_UNAVAILABLE);
@@ -139,4 +199,5 @@ on_both_backends!(
     a_body_over_the_limit_is_a_payload_too_large_problem,
     a_method_a_route_does_not_answer_is_a_method_not_allowed_problem,
     a_busy_planner_answers_503_with_retry_after,
+    every_write_that_names_no_operator_is_refused_naming_the_header_and_writes_nothing,
 );

@@ -11,16 +11,11 @@ use axum::http::StatusCode;
 use serde_json::{Value, json};
 
 use common::Client;
-use common::world::{World, at, world, world_at};
-use dragfleet::model::actor::{Actor, OperatorName};
+use common::world::{World, at, operator, world, world_at};
 use dragfleet::ops::command_plans::{CommandPlanRequest, ExportFormat};
 use dragfleet::ops::{command_plans, plans};
 use dragfleet::scheduler::{Scheduler, SchedulerSettings};
 use dragfleet::storage::Storage;
-
-fn operator(name: &str) -> Actor {
-    Actor::Operator(OperatorName::parse("user", name).unwrap())
-}
 
 /// The world and the router over it.
 async fn served(store: Arc<dyn Storage>, name: &str) -> (World, Client) {
@@ -57,6 +52,7 @@ async fn a_job_queued_over_http_is_accepted_for_later(store: Arc<dyn Storage>) {
 async fn queueing_a_job_needs_the_operator_header(store: Arc<dyn Storage>) {
     let (w, c) = served(store, "jobs").await;
     let (s, v) = c
+        .anonymous()
         .post_json(
             "/api/v1/jobs",
             &json!({"formation_id": w.formation, "kind": "replan"}),
@@ -116,9 +112,7 @@ async fn the_audit_trail_tells_who_did_what_to_a_command_plan_newest_first(store
         .await;
     assert_eq!(s, StatusCode::CREATED);
     let path = format!("/api/v1/formations/{fid}/command-plans");
-    let (s, first) = c
-        .post_as("alice", &path, &json!({"start": "2027-01-04T00:00:00Z"}))
-        .await;
+    let (s, first) = c.post_as("alice", &path, &json!({})).await;
     assert_eq!(s, StatusCode::CREATED, "{first}");
     let id1 = first["id"].as_i64().unwrap();
     let empty = json!({});
@@ -134,13 +128,25 @@ async fn the_audit_trail_tells_who_did_what_to_a_command_plan_newest_first(store
         )
         .await;
     assert_eq!(s, StatusCode::OK);
-    let (_, second) = c
-        .post_as("dave", &path, &json!({"start": "2027-01-11T00:00:00Z"}))
+    // Half an hour on, dave plans again and drafts; erin approves, carol uplinks it.
+    w.clock.set(&at("2027-01-03T12:30:00Z"));
+    let (s, _) = c
+        .post_as("dave", &format!("/api/v1/formations/{fid}/plans"), &json!({}))
         .await;
+    assert_eq!(s, StatusCode::CREATED);
+    let (_, second) = c.post_as("dave", &path, &json!({})).await;
     let (s, _) = c
         .post_as(
             "erin",
             &format!("/api/v1/command-plans/{}/approve", second["id"]),
+            &empty,
+        )
+        .await;
+    assert_eq!(s, StatusCode::OK);
+    let (s, _) = c
+        .post_as(
+            "carol",
+            &format!("/api/v1/command-plans/{}/export?format=json", second["id"]),
             &empty,
         )
         .await;
@@ -160,7 +166,7 @@ async fn the_audit_trail_tells_who_did_what_to_a_command_plan_newest_first(store
     assert_eq!(
         seen,
         [
-            ("command_plan.supersede", "erin"),
+            ("command_plan.replace", "carol"),
             ("command_plan.export", "carol"),
             ("command_plan.approve", "bob"),
             ("command_plan.create", "alice"),
@@ -199,13 +205,14 @@ async fn the_fleet_shows_the_attitude_the_exported_command_plan_commands(store: 
     plans::plan_formation(ctx, w.formation, plans::MakePlan::default(), &operator("alice"))
         .await
         .unwrap();
-    let request = CommandPlanRequest {
-        start: Some(at("2027-01-04T00:00:00Z")),
-        ..CommandPlanRequest::default()
-    };
-    let cp = command_plans::create(ctx, w.formation, request, &operator("alice"))
-        .await
-        .unwrap();
+    let cp = command_plans::create(
+        ctx,
+        w.formation,
+        CommandPlanRequest::default(),
+        &operator("alice"),
+    )
+    .await
+    .unwrap();
     command_plans::approve(ctx, cp.id, &operator("bob"))
         .await
         .unwrap();

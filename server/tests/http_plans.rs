@@ -45,19 +45,72 @@ async fn a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite(store: Arc
 
 async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_on(store: Arc<dyn Storage>) {
     let (_, _, p) = planned(store, json!({"name": "plan"})).await;
-    // The plan starts from the measured Δa (−100 m) and ends at rest, one revolution on (ℓ = 1).
-    let da = p["result"]["da_m"][0].as_array().unwrap();
+    // The LP starts from the measured Δa (−100 m) and ends at rest, one revolution on (ℓ = 1).
+    let da = p["result"]["lp_da_m"][0].as_array().unwrap();
     assert!(
         (da[0].as_f64().unwrap() + 100.0).abs() < 30.0 && da.last().unwrap().as_f64().unwrap().abs() < 1e-3,
         "{} .. {}",
         da[0],
         da.last().unwrap()
     );
-    let dth = p["result"]["dtheta_deg"][0].as_array().unwrap();
+    let dth = p["result"]["lp_dtheta_deg"][0].as_array().unwrap();
     assert!(
         (dth.last().unwrap().as_f64().unwrap() - 360.0).abs() < 1e-3,
         "{}",
         dth.last().unwrap()
+    );
+}
+
+async fn val_the_mean_model_prediction_ends_within_the_density_gradients_bound_of_the_target(
+    store: Arc<dyn Storage>,
+) {
+    let (_, _, p) = planned(store, json!({"name": "plan"})).await;
+    let (input, result) = (&p["input"], &p["result"]);
+    let f = |v: &Value| v.as_f64().unwrap();
+    let rows = |k: &str| -> Vec<Vec<f64>> {
+        result[k]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r.as_array().unwrap().iter().map(f).collect())
+            .collect()
+    };
+    let (u, da, dth) = (rows("u"), rows("da_m"), rows("dtheta_deg"));
+    // The prediction starts where the LP does: the same carried state.
+    assert!((da[0][0] - f(&result["lp_da_m"][0][0])).abs() < 1e-9);
+    // The LP holds k3 at its start value; the mean model lets it follow Vallado's density as the
+    // pair descends. With s(t) = k3(t)/k3(0), rest-to-rest in the LP (∫ k3 Δu dt = 0) leaves
+    //   |Δa_end| = |∫ k3 (s − 1) Δu dt| ≤ max|s − 1| · Σ_k |k3| T |u_m,k − u_c,k|,
+    // and Δθ̇ = −(3/2)(n/a) Δa (Kepler) bounds the Δθ error by (3/2)(n/a) N T times that.
+    let (k3, a0, period) = (
+        f(&input["carried"][0]["k3_m_per_s"]),
+        f(&input["carried"][0]["a_m"]),
+        f(&result["period_s"]),
+    );
+    let n_orbits = u[0].len() as f64;
+    // The deepest descent: the planned drag of the satellite that flies most, in air up to 30%
+    // denser than at the start.
+    let flown = |row: &Vec<f64>| row.iter().sum::<f64>();
+    let descent_m = k3.abs() * 1.3 * period * flown(&u[0]).max(flown(&u[1]));
+    let atm = flight_dynamics::ExponentialAtmosphere::vallado();
+    use flight_dynamics::Atmosphere;
+    let h0 = a0 - 6_378_137.0;
+    let s_max = atm.density_kg_m3(h0 - descent_m).unwrap() / atm.density_kg_m3(h0).unwrap() - 1.0;
+    assert!(s_max > 0.0 && s_max < 1.0, "{s_max}");
+    let swing: f64 = u[1]
+        .iter()
+        .zip(&u[0])
+        .map(|(m, c)| k3.abs() * period * (m - c).abs())
+        .sum();
+    let bound_a = s_max * swing;
+    let end_a = *da[0].last().unwrap();
+    assert!(end_a.abs() <= bound_a, "Δa_end = {end_a} m, bound {bound_a} m");
+    let n = (3.986_004_418e14 / a0.powi(3)).sqrt();
+    let bound_th = (1.5 * n / a0 * n_orbits * period * bound_a).to_degrees();
+    let end_th = *dth[0].last().unwrap() - 360.0;
+    assert!(
+        end_th.abs() <= bound_th,
+        "Δθ_end − 360° = {end_th}°, bound {bound_th}°"
     );
 }
 
@@ -124,6 +177,7 @@ on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
     a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_on,
+    val_the_mean_model_prediction_ends_within_the_density_gradients_bound_of_the_target,
     a_plan_predicts_its_completion_in_utc,
     the_plans_of_a_formation_are_listed,
     a_stored_plan_is_read_back_by_its_id,

@@ -44,18 +44,28 @@ async fn a_window_may_start_neither_in_the_past_nor_after_the_plans_first_orbit(
         start: Some(at(s)),
         ..CommandPlanRequest::default()
     };
-    let e = command_plans::create(&w.ctx, w.formation, with_start("2027-01-01T00:00:00Z"), &op("alice"))
-        .await
-        .unwrap_err();
+    let e = command_plans::create(
+        &w.ctx,
+        w.formation,
+        with_start("2027-01-01T00:00:00Z"),
+        &op("alice"),
+    )
+    .await
+    .unwrap_err();
     assert!(
         matches!(&e, OpsError::Invalid { field, reason } if field == "start" && reason.contains("past")),
         "{e:?}"
     );
     // The plan starts at E0 (now); its first orbit (~93 min at 440 km) ends before E0 + 2 h.
     assert_eq!(plan.epoch, at(E0));
-    let e = command_plans::create(&w.ctx, w.formation, with_start("2027-01-03T14:00:00Z"), &op("alice"))
-        .await
-        .unwrap_err();
+    let e = command_plans::create(
+        &w.ctx,
+        w.formation,
+        with_start("2027-01-03T14:00:00Z"),
+        &op("alice"),
+    )
+    .await
+    .unwrap_err();
     assert!(
         matches!(&e, OpsError::Unprocessable { field, reason } if field == "plan_id" && reason.contains("first orbit")),
         "{e:?}"
@@ -65,7 +75,10 @@ async fn a_window_may_start_neither_in_the_past_nor_after_the_plans_first_orbit(
     let e = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &op("alice"))
         .await
         .unwrap_err();
-    assert!(matches!(&e, OpsError::Unprocessable { field, .. } if field == "plan_id"), "{e:?}");
+    assert!(
+        matches!(&e, OpsError::Unprocessable { field, .. } if field == "plan_id"),
+        "{e:?}"
+    );
 }
 
 async fn a_draft_flies_the_plan_pass_by_pass_centred_on_the_descending_node(store: Arc<dyn Storage>) {
@@ -220,9 +233,16 @@ async fn approving_leaves_the_plan_on_board_and_exporting_replaces_it(store: Arc
         .unwrap();
     // Approving does not change what is on board.
     let on_board = command_plans::get(&w.ctx, first.id).await.unwrap();
-    assert_eq!((on_board.state, on_board.replaced_by), (CommandPlanState::OnBoard, None));
+    assert_eq!(
+        (on_board.state, on_board.replaced_by),
+        (CommandPlanState::OnBoard, None)
+    );
     let fleet = views::fleet(&w.ctx).await.unwrap();
-    assert!(fleet.iter().all(|s| s.attitude.as_ref().unwrap().command_plan_id == first.id));
+    assert!(
+        fleet
+            .iter()
+            .all(|s| s.attitude.as_ref().unwrap().command_plan_id == first.id)
+    );
     // Exporting does.
     command_plans::export(&w.ctx, second.id, &op("carol"), ExportFormat::Json)
         .await
@@ -230,7 +250,11 @@ async fn approving_leaves_the_plan_on_board_and_exporting_replaces_it(store: Arc
     let old = command_plans::get(&w.ctx, first.id).await.unwrap();
     assert_eq!(
         (old.state, old.replaced_by, old.replaced_at),
-        (CommandPlanState::Replaced, Some(second.id), Some(at("2027-01-03T13:00:00Z")))
+        (
+            CommandPlanState::Replaced,
+            Some(second.id),
+            Some(at("2027-01-03T13:00:00Z"))
+        )
     );
     assert_eq!(
         command_plans::get(&w.ctx, second.id).await.unwrap().state,
@@ -254,11 +278,17 @@ async fn approving_leaves_the_plan_on_board_and_exporting_replaces_it(store: Arc
     );
 }
 
-async fn a_draft_whose_plan_or_formation_moved_on_is_outdated_and_cannot_be_approved(store: Arc<dyn Storage>) {
+async fn a_draft_whose_plan_or_formation_moved_on_is_outdated_and_cannot_be_approved(
+    store: Arc<dyn Storage>,
+) {
     let (w, _) = planned(store).await;
     let on_board = draft(&w, "alice").await;
-    command_plans::approve(&w.ctx, on_board.id, &op("bob")).await.unwrap();
-    command_plans::export(&w.ctx, on_board.id, &op("bob"), ExportFormat::Csv).await.unwrap();
+    command_plans::approve(&w.ctx, on_board.id, &op("bob"))
+        .await
+        .unwrap();
+    command_plans::export(&w.ctx, on_board.id, &op("bob"), ExportFormat::Csv)
+        .await
+        .unwrap();
     let stale = draft(&w, "alice").await;
     // A newer plan: the draft from the older one is outdated, and says why.
     plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &op("alice"))
@@ -266,30 +296,58 @@ async fn a_draft_whose_plan_or_formation_moved_on_is_outdated_and_cannot_be_appr
         .unwrap();
     let got = command_plans::get(&w.ctx, stale.id).await.unwrap();
     assert_eq!(got.state, CommandPlanState::Outdated);
-    assert!(got.outdated_because.as_deref().unwrap().contains("no longer the formation's latest"), "{got:?}");
-    let e = command_plans::approve(&w.ctx, stale.id, &op("bob")).await.unwrap_err();
-    assert!(matches!(&e, OpsError::Conflict(m) if m.contains("outdated")), "{e:?}");
-    // A draft from the latest plan, approved; then the formation changes (ℓ = 1 → 2).
+    assert!(
+        got.outdated_because
+            .as_deref()
+            .unwrap()
+            .contains("no longer the formation's latest"),
+        "{got:?}"
+    );
+    let e = command_plans::approve(&w.ctx, stale.id, &op("bob"))
+        .await
+        .unwrap_err();
+    assert!(
+        matches!(&e, OpsError::Conflict(m) if m.contains("outdated")),
+        "{e:?}"
+    );
+    // A draft from the latest plan, approved; then the formation changes (Δθ_f 0° → 10°).
     let fresh = draft(&w, "alice").await;
-    command_plans::approve(&w.ctx, fresh.id, &op("bob")).await.unwrap();
+    command_plans::approve(&w.ctx, fresh.id, &op("bob"))
+        .await
+        .unwrap();
     w.clock.set(&at("2027-01-03T12:10:00Z"));
-    let f = dragfleet::ops::formations::get(&w.ctx, w.formation).await.unwrap();
+    let f = dragfleet::ops::formations::get(&w.ctx, w.formation)
+        .await
+        .unwrap();
     let mut input = serde_json::to_value(&f.spec).unwrap();
-    input["members"] = json!([{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "l": 2}]);
+    input["members"] = json!([{"satellite_id": w.ids.1, "dtheta_f_deg": 10.0, "l": 1}]);
     for k in ["schedule", "k4"] {
         input.as_object_mut().unwrap().remove(k);
     }
     let input = serde_json::from_value(input).unwrap();
-    dragfleet::ops::formations::update(&w.ctx, w.formation, input, &op("carol")).await.unwrap();
+    dragfleet::ops::formations::update(&w.ctx, w.formation, input, &op("carol"))
+        .await
+        .unwrap();
     let got = command_plans::get(&w.ctx, fresh.id).await.unwrap();
     assert_eq!(got.state, CommandPlanState::Outdated, "{got:?}");
-    assert!(got.outdated_because.as_deref().unwrap().contains("changed"), "{got:?}");
-    let e = command_plans::export(&w.ctx, fresh.id, &op("bob"), ExportFormat::Csv).await.unwrap_err();
-    assert!(matches!(&e, OpsError::Conflict(m) if m.contains("outdated")), "{e:?}");
+    assert!(
+        got.outdated_because.as_deref().unwrap().contains("changed"),
+        "{got:?}"
+    );
+    let e = command_plans::export(&w.ctx, fresh.id, &op("bob"), ExportFormat::Csv)
+        .await
+        .unwrap_err();
+    assert!(
+        matches!(&e, OpsError::Conflict(m) if m.contains("outdated")),
+        "{e:?}"
+    );
     // What is on board stays on board, marked.
     let got = command_plans::get(&w.ctx, on_board.id).await.unwrap();
     assert_eq!(got.state, CommandPlanState::OnBoard);
-    assert!(got.outdated_because.as_deref().unwrap().contains("changed"), "{got:?}");
+    assert!(
+        got.outdated_because.as_deref().unwrap().contains("changed"),
+        "{got:?}"
+    );
 }
 
 async fn of_two_drafts_approved_at_once_one_ends_approved(store: Arc<dyn Storage>) {

@@ -22,7 +22,9 @@ use dragfleet::storage::Storage;
 async fn planned(store: Arc<dyn Storage>) -> (World, Plan, dragfleet::model::Epoch, f64, f64) {
     let w = world(store, json!({"name": "drift"})).await;
     let alice = Actor::Operator(OperatorName::parse("user", "alice").unwrap());
-    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice).await.unwrap();
+    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
     let period = plan.result.period_s;
     let k = (86_400.0 / period).round() as usize;
     let e1 = plan.epoch.plus_seconds(k as f64 * period).round_to_us();

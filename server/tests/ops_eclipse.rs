@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use serde_json::json;
 
-use common::world::{R0, at, check_commands, world};
+use common::world::{R0, check_commands, world};
 use dragfleet::model::actor::{Actor, OperatorName};
 use dragfleet::model::command_plan::PlacementRecord;
 use dragfleet::model::formation::FormationInput;
@@ -40,7 +40,8 @@ async fn a_horizon_too_short_for_eclipse_only_drag_is_refused(store: Arc<dyn Sto
     short["horizon_orbits"] = json!(700);
     let input: FormationInput = serde_json::from_value(short).unwrap();
     let e = formations::update(&w.ctx, w.formation, input, &common::world::seeder())
-        .await.unwrap_err();
+        .await
+        .unwrap_err();
     assert!(
         matches!(&e, OpsError::Unprocessable { field, .. } if field == "horizon_orbits"),
         "{e:?}"
@@ -77,11 +78,7 @@ async fn eclipse_only_commands_stay_in_shadow_clear_of_its_edges(store: Arc<dyn 
     let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice())
         .await
         .unwrap();
-    let req = CommandPlanRequest {
-        start: Some(at("2027-01-04T00:00:00Z")),
-        ..CommandPlanRequest::default()
-    };
-    let cp = command_plans::create(&w.ctx, w.formation, req, &alice())
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice())
         .await
         .unwrap();
     assert_eq!(cp.document.placement, PlacementRecord::EclipseOnly);

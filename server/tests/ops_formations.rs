@@ -35,9 +35,13 @@ fn field_of(e: &OpsError) -> &str {
 async fn a_horizon_shorter_than_the_minimum_maneuver_names_the_nearest_feasible_one(store: Arc<dyn Storage>) {
     // One revolution at ±10 km needs ≈ 661 orbits (analytic bang-bang, see the planner tests).
     let w = world(store, json!({})).await;
-    let e = formations::create(&w.ctx, input(&w, json!({"horizon_orbits": 300})), &common::world::seeder())
-        .await
-        .unwrap_err();
+    let e = formations::create(
+        &w.ctx,
+        input(&w, json!({"horizon_orbits": 300})),
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap_err();
     assert!(matches!(e, OpsError::Unprocessable { .. }), "{e:?}");
     assert_eq!(field_of(&e), "horizon_orbits");
     assert!(e.to_string().contains("nearest feasible horizon"), "{e}");
@@ -48,7 +52,8 @@ async fn a_raan_target_off_the_fundamental_limit_names_the_nearest_feasible_one(
     let w = world(store, json!({})).await;
     let off = json!({"members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "draan_f_deg": -1.0}]});
     let e = formations::create(&w.ctx, input(&w, off), &common::world::seeder())
-        .await.unwrap_err();
+        .await
+        .unwrap_err();
     assert_eq!(field_of(&e), "members[0].draan_f_deg");
     assert!(e.to_string().contains("nearest feasible target"), "{e}");
 }
@@ -59,7 +64,8 @@ async fn a_raan_target_on_the_limit_chooses_its_revolutions(store: Arc<dyn Stora
     let on = json!({"members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "draan_f_deg": -1.486}],
                     "horizon_orbits": 2000});
     let f = formations::create(&w.ctx, input(&w, on), &common::world::seeder())
-        .await.unwrap();
+        .await
+        .unwrap();
     assert_eq!(f.spec.members[0].l, 2);
 }
 
@@ -67,19 +73,27 @@ async fn the_chief_cannot_be_a_member_and_members_must_exist(store: Arc<dyn Stor
     let w = world(store, json!({})).await;
     let e = formations::create(
         &w.ctx,
-        input(&w, json!({"members": [{"satellite_id": w.ids.0, "l": 1}]})), &common::world::seeder())
-        .await
+        input(&w, json!({"members": [{"satellite_id": w.ids.0, "l": 1}]})),
+        &common::world::seeder(),
+    )
+    .await
     .unwrap_err();
     assert_eq!(field_of(&e), "members[0].satellite_id");
     let e = formations::create(
         &w.ctx,
-        input(&w, json!({"members": [{"satellite_id": 4242, "l": 1}]})), &common::world::seeder())
-        .await
+        input(&w, json!({"members": [{"satellite_id": 4242, "l": 1}]})),
+        &common::world::seeder(),
+    )
+    .await
     .unwrap_err();
     assert_eq!(field_of(&e), "members[0].satellite_id");
-    let e = formations::create(&w.ctx, input(&w, json!({"chief_id": 4242})), &common::world::seeder())
-        .await
-        .unwrap_err();
+    let e = formations::create(
+        &w.ctx,
+        input(&w, json!({"chief_id": 4242})),
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap_err();
     assert_eq!(field_of(&e), "chief_id");
 }
 
@@ -109,16 +123,23 @@ async fn an_update_changes_the_fields_and_a_refused_one_changes_nothing(store: A
     let f = formations::update(
         &w.ctx,
         w.formation,
-        input(&w, json!({"name": "renamed", "replan_at_utc": "03:30"})), &common::world::seeder())
-        .await
+        input(&w, json!({"name": "renamed", "replan_at_utc": "03:30"})),
+        &common::world::seeder(),
+    )
+    .await
     .unwrap();
     assert_eq!(
         (f.spec.name.as_str(), f.spec.replan_at_utc.to_string().as_str()),
         ("renamed", "03:30")
     );
-    let e = formations::update(&w.ctx, w.formation, input(&w, json!({"w_theta": -1.0})), &common::world::seeder())
-        .await
-        .unwrap_err();
+    let e = formations::update(
+        &w.ctx,
+        w.formation,
+        input(&w, json!({"w_theta": -1.0})),
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap_err();
     assert_eq!(field_of(&e), "w_theta");
     assert_eq!(
         formations::get(&w.ctx, w.formation).await.unwrap().spec.name,
@@ -142,11 +163,19 @@ async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_o
             .flatten()
             .all(|u| (0.2 - 1e-6..=1.0 + 1e-6).contains(u))
     );
-    let da = &p.result.da_m[0];
+    // The LP's own trajectory: from the measured Δa to rest, one revolution on.
+    let da = &p.result.lp_da_m[0];
     assert!((da[0] + 100.0).abs() < 30.0 && da.last().unwrap().abs() < 1e-3);
-    assert!((p.result.dtheta_deg[0].last().unwrap() - 360.0).abs() < 1e-3);
-    // ΔΩ follows Δθ by k4 (the fundamental limit): −0.743° after the revolution.
-    assert!((p.result.draan_deg[0].last().unwrap() - p.result.draan_deg[0][0] + 0.743).abs() < 0.01);
+    assert!((p.result.lp_dtheta_deg[0].last().unwrap() - 360.0).abs() < 1e-3);
+    // The mean-model prediction obeys the fundamental limit whatever its path: ΔΩ and Δθ both
+    // integrate Δa, so their changes keep the ratio k4 (−0.743° of ΔΩ per revolution here, k4 of
+    // the paper's §V-A orbit; 1% for the J2 rates' dependence on a beyond the linearization).
+    let dr = p.result.draan_deg[0].last().unwrap() - p.result.draan_deg[0][0];
+    let dt = p.result.dtheta_deg[0].last().unwrap() - p.result.dtheta_deg[0][0];
+    assert!(
+        (dr - (-0.743 / 360.0) * dt).abs() < 0.01 * dr.abs(),
+        "ΔΩ {dr}°, Δθ {dt}°"
+    );
     let done = p.result.predicted_completion.unwrap();
     let orbits = p.result.maneuver_orbits.unwrap() as f64;
     assert!((done.seconds_since(&p.epoch) - orbits * p.result.period_s).abs() < 1e-3);

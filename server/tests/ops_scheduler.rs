@@ -67,16 +67,19 @@ async fn each_due_slot_runs_once_even_with_a_second_worker(store: Arc<dyn Storag
     assert_eq!((r.enqueued, r.ran.len()), (0, 0));
     let r = scheduler(&w.ctx, "worker-b").tick().await.unwrap();
     assert_eq!((r.enqueued, r.ran.len()), (0, 0));
+    // Two plans: the re-plan's, and the one the command plan starts from (at its window's start).
+    assert_eq!(plans::list(&w.ctx, w.formation, None).await.unwrap().len(), 2);
     // 02:00 Monday: the nightly re-plan.
     w.clock.set(&at("2027-01-04T02:00:00Z"));
     let r = sched.tick().await.unwrap();
     assert_eq!((r.enqueued, r.ran.len()), (1, 1));
-    assert_eq!(plans::list(&w.ctx, w.formation, None).await.unwrap().len(), 2);
+    assert_eq!(plans::list(&w.ctx, w.formation, None).await.unwrap().len(), 3);
 }
 
 async fn the_weekly_command_plan_is_a_scheduler_draft_covering_seven_days(store: Arc<dyn Storage>) {
     let w = sunday_world(store).await;
-    w.clock.set(&at("2027-01-04T01:59:59Z"));
+    // On time, Monday 00:00: the window is the slot's week, from a plan made for its start.
+    w.clock.set(&at("2027-01-04T00:00:00Z"));
     scheduler(&w.ctx, "worker-a").tick().await.unwrap();
     let cps = command_plans::list(&w.ctx, w.formation).await.unwrap();
     let cp = &cps[0];
@@ -87,9 +90,26 @@ async fn the_weekly_command_plan_is_a_scheduler_draft_covering_seven_days(store:
         (at("2027-01-04T00:00:00Z"), at("2027-01-11T00:00:00Z"))
     );
     let plan = plans::get(&w.ctx, cp.plan_id).await.unwrap();
+    // The command plan's first orbit is its plan's.
+    assert_eq!(plan.epoch, cp.start);
     // ~110 passes a week per satellite, nearly all flown exactly as planned.
     let checked = check_commands(&cp.document, cp.end, plan.epoch, &plan.result, 120.0);
     assert!(checked > 180, "{checked}");
+}
+
+async fn a_late_weekly_command_plan_starts_at_the_next_minute_and_ends_with_its_week(
+    store: Arc<dyn Storage>,
+) {
+    let w = sunday_world(store).await;
+    // Two hours late (the service was down): never a window in the past.
+    w.clock.set(&at("2027-01-04T01:59:30Z"));
+    scheduler(&w.ctx, "worker-a").tick().await.unwrap();
+    let cp = command_plans::list(&w.ctx, w.formation).await.unwrap().remove(0);
+    assert_eq!(
+        (cp.start, cp.end),
+        (at("2027-01-04T02:00:00Z"), at("2027-01-11T00:00:00Z"))
+    );
+    assert_eq!(plans::get(&w.ctx, cp.plan_id).await.unwrap().epoch, cp.start);
 }
 
 async fn a_dead_workers_job_runs_again_after_its_lease_and_its_late_write_is_refused(
@@ -148,14 +168,20 @@ async fn a_failing_job_is_retried_with_backoff_then_fails_with_its_error(store: 
     let w = world(store, json!({"name": "retry"})).await;
     let sched = scheduler(&w.ctx, "worker-a");
     let sat = |v| serde_json::from_value::<SatelliteInput>(v).unwrap();
-    let lone = satellites::create(&w.ctx, sat(cubesat("cube-untracked", 70009)), &common::world::seeder())
-        .await
-        .unwrap();
+    let lone = satellites::create(
+        &w.ctx,
+        sat(cubesat("cube-untracked", 70009)),
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
     let input = serde_json::from_value(json!({"name": "no-tracking", "chief_id": w.ids.0,
         "members": [{"satellite_id": lone.id, "l": 1}], "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000}))
     .unwrap();
     let f2 = formations::create(&w.ctx, input, &common::world::seeder())
-        .await.unwrap().id;
+        .await
+        .unwrap()
+        .id;
     let job = jobs::queue(&w.ctx, f2, JobKind::Replan, &ops_actor())
         .await
         .unwrap();
@@ -265,6 +291,7 @@ on_both_backends!(
     a_formation_shows_its_cadences_and_next_runs,
     each_due_slot_runs_once_even_with_a_second_worker,
     the_weekly_command_plan_is_a_scheduler_draft_covering_seven_days,
+    a_late_weekly_command_plan_starts_at_the_next_minute_and_ends_with_its_week,
     a_dead_workers_job_runs_again_after_its_lease_and_its_late_write_is_refused,
     a_failing_job_is_retried_with_backoff_then_fails_with_its_error,
     a_service_clock_started_in_the_past_schedules_on_itself,

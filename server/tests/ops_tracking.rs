@@ -30,7 +30,8 @@ async fn with_satellites(store: Arc<dyn Storage>) -> (Context, i64) {
         .unwrap();
     for (n, norad) in [("cube-a", 70001), ("cube-b", 70002)] {
         satellites::create(&ctx, sat(cubesat(n, norad)), &common::world::seeder())
-        .await.unwrap();
+            .await
+            .unwrap();
     }
     (ctx, iss.id)
 }
@@ -59,18 +60,30 @@ async fn a_batch_reports_every_record_and_stores_the_good_ones(store: Arc<dyn St
     assert_eq!(ctx.metrics.ingested_records.load(Ordering::Relaxed), 1);
     assert_eq!(ctx.metrics.rejected_records.load(Ordering::Relaxed), 2);
     // Re-posting creates nothing.
-    let again = tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None, &common::world::seeder())
-        .await
-        .unwrap();
+    let again = tracking::ingest(
+        &ctx,
+        ISS_3LE.into(),
+        BodyFormat::Tle,
+        None,
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
     assert_eq!((again.accepted, again.duplicate), (0, 1));
     assert_eq!(again.records[0].record_id, r.records[0].record_id);
 }
 
 async fn the_stored_state_has_the_element_sets_epoch_and_mean_elements(store: Arc<dyn Storage>) {
     let (ctx, iss) = with_satellites(store).await;
-    tracking::ingest(&ctx, ISS_3LE.into(), BodyFormat::Tle, None, &common::world::seeder())
-        .await
-        .unwrap();
+    tracking::ingest(
+        &ctx,
+        ISS_3LE.into(),
+        BodyFormat::Tle,
+        None,
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
     let at = |s: &str| dragfleet::model::Epoch::parse(s).unwrap();
     let st = tracking::states(
         &ctx,
@@ -118,9 +131,15 @@ async fn the_stored_state_has_the_element_sets_epoch_and_mean_elements(store: Ar
 async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
     let (ctx, _) = with_satellites(store).await;
     let body = json!({"states": [gps(70001, "2026-12-01T00:00:00Z", R0, 0.0), gps(70002, "2026-12-01T00:00:00Z", R0 - 100.0, 0.0)]});
-    let r = tracking::ingest(&ctx, body.to_string(), BodyFormat::Gps, Some("test".into()), &common::world::seeder())
-        .await
-        .unwrap();
+    let r = tracking::ingest(
+        &ctx,
+        body.to_string(),
+        BodyFormat::Gps,
+        Some("test".into()),
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
     assert_eq!(r.accepted, 2, "{r:?}");
     let a = satellites::list(&ctx)
         .await
@@ -138,13 +157,25 @@ async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
 
 async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid(store: Arc<dyn Storage>) {
     let (ctx, _) = with_satellites(store).await;
-    let r = tracking::ingest(&ctx, "{\"epoch\": 3}".into(), BodyFormat::Gps, None, &common::world::seeder())
-        .await
-        .unwrap();
+    let r = tracking::ingest(
+        &ctx,
+        "{\"epoch\": 3}".into(),
+        BodyFormat::Gps,
+        None,
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
     assert_eq!(r.rejected, 1, "{r:?}");
-    let e = tracking::ingest(&ctx, "\n\n".into(), BodyFormat::Tle, None, &common::world::seeder())
-        .await
-        .unwrap_err();
+    let e = tracking::ingest(
+        &ctx,
+        "\n\n".into(),
+        BodyFormat::Tle,
+        None,
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap_err();
     assert!(
         matches!(&e, OpsError::Invalid { field, .. } if field == "body"),
         "{e:?}"

@@ -109,8 +109,9 @@ async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once
     }
     for f in a.get_json("/api/v1/formations").as_array().unwrap() {
         let id = f["id"].as_i64().unwrap();
+        // The re-plan's, and the one the command plan starts from.
         let plans = a.get_json(&format!("/api/v1/formations/{id}/plans"));
-        assert_eq!(plans.as_array().unwrap().len(), 1, "formation {id}: one plan");
+        assert_eq!(plans.as_array().unwrap().len(), 2, "formation {id}: two plans");
         let cps = b.get_json(&format!("/api/v1/formations/{id}/command-plans"));
         assert_eq!(
             cps.as_array().unwrap().len(),

@@ -125,10 +125,10 @@ fn the_tour_blocks_work_from_any_directory_and_name_their_operator() {
                     "writes name their operator: {cmd}"
                 );
             }
-            if cmd.contains("/plans\"") && cmd.contains("-XPOST") {
+            if (cmd.contains("/plans\"") || cmd.contains("/command-plans\"")) && cmd.contains("-XPOST") {
                 // The tour's element sets are older than the 72 h a plan accepts by default.
                 assert!(
-                    cmd.contains(r#"-d '{"accept_stale_tracking": true}'"#)
+                    cmd.contains(r#""accept_stale_tracking": true}'"#)
                         && cmd.contains("content-type: application/json"),
                     "{cmd}"
                 );

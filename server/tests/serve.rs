@@ -17,8 +17,13 @@ impl Server {
     }
 
     fn request(&self, method: &str, path: &str, content_type: &str, body: &str) -> (u16, String) {
-        self.0
-            .request(method, path, &[("Content-Type", content_type)], body)
+        // Every write names its operator.
+        self.0.request(
+            method,
+            path,
+            &[("Content-Type", content_type), ("X-Dragfleet-User", "tester")],
+            body,
+        )
     }
 
     fn stop(self) -> std::process::ExitStatus {
@@ -68,8 +73,29 @@ fn a_real_server_on_port_0_serves_ingests_and_stops_gracefully_on_sigterm() {
     assert_eq!(s, 201, "{body}");
     let status = server.stop();
     assert!(status.success(), "graceful shutdown exits 0, got {status:?}");
+    // The tour's element sets are days old: refused, naming both satellites and their age...
     let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
         .args(["replan", "--formation", "1", "--json", "--database-url", &url])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let e: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let why = e["error"].as_str().unwrap();
+    assert!(
+        why.contains("CUBE-A") && why.contains("CUBE-B") && why.contains("72 h"),
+        "{e}"
+    );
+    // ...unless that is meant.
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args([
+            "replan",
+            "--formation",
+            "1",
+            "--json",
+            "--accept-stale-tracking",
+            "--database-url",
+            &url,
+        ])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -137,7 +163,10 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
         let (s, text) = server.request(
             "POST",
             "/api/v1/satellites",
-            &[("Content-Type", "application/json")],
+            &[
+                ("Content-Type", "application/json"),
+                ("X-Dragfleet-User", "tester"),
+            ],
             &body,
         );
         assert_eq!(s, 201, "{text}");
@@ -161,7 +190,10 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
     let (s, text) = server.request(
         "POST",
         "/api/v1/tracking?format=gps",
-        &[("Content-Type", "application/json")],
+        &[
+            ("Content-Type", "application/json"),
+            ("X-Dragfleet-User", "tester"),
+        ],
         &body,
     );
     assert_eq!(s, 200, "{text}");
@@ -172,7 +204,10 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
     let (s, text) = server.request(
         "POST",
         "/api/v1/formations",
-        &[("Content-Type", "application/json")],
+        &[
+            ("Content-Type", "application/json"),
+            ("X-Dragfleet-User", "tester"),
+        ],
         &f,
     );
     assert_eq!(s, 201, "{text}");

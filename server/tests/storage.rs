@@ -45,7 +45,10 @@ fn record(satellite_id: i64, epoch: &str, raw: &str) -> NewTrackingRecord {
 
 async fn names_and_catalog_numbers_are_unique(store: Arc<dyn Storage>) {
     let t = at("2027-01-01T00:00:00Z");
-    let a = store.create_satellite(&fields("a", 1), t, "tester").await.unwrap();
+    let a = store
+        .create_satellite(&fields("a", 1), t, "tester")
+        .await
+        .unwrap();
     for dup in [fields("a", 2), fields("b", 1)] {
         let e = store.create_satellite(&dup, t, "tester").await.unwrap_err();
         assert!(matches!(e, StoreError::Conflict(_)), "{e:?}");
@@ -62,7 +65,10 @@ async fn names_and_catalog_numbers_are_unique(store: Arc<dyn Storage>) {
 
 async fn tracking_is_deduplicated_and_read_by_epoch_range(store: Arc<dyn Storage>) {
     let t = at("2027-01-01T00:00:00Z");
-    let s = store.create_satellite(&fields("a", 1), t, "tester").await.unwrap();
+    let s = store
+        .create_satellite(&fields("a", 1), t, "tester")
+        .await
+        .unwrap();
     let recs = [
         record(s.id, "2027-01-02T00:00:00Z", "x"),
         record(s.id, "2027-01-03T00:00:00.123456Z", "y"),
@@ -99,8 +105,14 @@ async fn tracking_is_deduplicated_and_read_by_epoch_range(store: Arc<dyn Storage
 
 async fn a_formation_round_trips_with_its_name_and_chief_as_columns(store: Arc<dyn Storage>) {
     let t = at("2027-01-01T00:00:00Z");
-    let a = store.create_satellite(&fields("a", 1), t, "tester").await.unwrap();
-    let b = store.create_satellite(&fields("b", 2), t, "tester").await.unwrap();
+    let a = store
+        .create_satellite(&fields("a", 1), t, "tester")
+        .await
+        .unwrap();
+    let b = store
+        .create_satellite(&fields("b", 2), t, "tester")
+        .await
+        .unwrap();
     let spec: FormationSpec<MemberTarget> = serde_json::from_value(json!({
         "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 10.5, "l": 2}],
         "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200, "placement": "eclipse_only",
@@ -115,7 +127,10 @@ async fn a_formation_round_trips_with_its_name_and_chief_as_columns(store: Arc<d
     let mut renamed = spec.clone();
     renamed.name = "renamed".into();
     let later = at("2027-01-02T00:00:00Z");
-    let g = store.update_formation(f.id, &renamed, later, "tester").await.unwrap();
+    let g = store
+        .update_formation(f.id, &renamed, later, "tester")
+        .await
+        .unwrap();
     assert_eq!(
         (g.spec.name.as_str(), g.created_at, g.updated_at),
         ("renamed", t, later)
@@ -124,8 +139,14 @@ async fn a_formation_round_trips_with_its_name_and_chief_as_columns(store: Arc<d
 
 async fn jobs_are_unique_per_slot_and_fenced_by_their_lease(store: Arc<dyn Storage>) {
     let t = at("2027-01-01T00:00:00Z");
-    let a = store.create_satellite(&fields("a", 1), t, "tester").await.unwrap();
-    let b = store.create_satellite(&fields("b", 2), t, "tester").await.unwrap();
+    let a = store
+        .create_satellite(&fields("a", 1), t, "tester")
+        .await
+        .unwrap();
+    let b = store
+        .create_satellite(&fields("b", 2), t, "tester")
+        .await
+        .unwrap();
     let spec: FormationSpec<MemberTarget> = serde_json::from_value(json!({
         "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 0.0, "l": 1}],
         "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200}))

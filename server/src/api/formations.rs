@@ -16,7 +16,10 @@ pub async fn create(
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<(StatusCode, Json<FormationView>), ApiError> {
     let actor = operator.required()?;
-    Ok((StatusCode::CREATED, Json(formations::create(&ctx, input, &actor).await?)))
+    Ok((
+        StatusCode::CREATED,
+        Json(formations::create(&ctx, input, &actor).await?),
+    ))
 }
 
 pub async fn list(State(ctx): State<Context>) -> Result<Json<Vec<FormationView>>, ApiError> {

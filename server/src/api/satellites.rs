@@ -15,7 +15,10 @@ pub async fn create(
     JsonBody(input): JsonBody<SatelliteInput>,
 ) -> Result<(StatusCode, Json<Satellite>), ApiError> {
     let actor = operator.required()?;
-    Ok((StatusCode::CREATED, Json(satellites::create(&ctx, input, &actor).await?)))
+    Ok((
+        StatusCode::CREATED,
+        Json(satellites::create(&ctx, input, &actor).await?),
+    ))
 }
 
 pub async fn list(State(ctx): State<Context>) -> Result<Json<Vec<Satellite>>, ApiError> {

@@ -68,7 +68,9 @@ pub async fn ingest(
     let text = String::from_utf8(body.to_vec())
         .map_err(|_| ApiError::BadRequest("the body must be UTF-8 text".into()))?;
     let format = detect_format(&params, &headers, &text)?;
-    Ok(Json(tracking::ingest(&ctx, text, format, params.source, &actor).await?))
+    Ok(Json(
+        tracking::ingest(&ctx, text, format, params.source, &actor).await?,
+    ))
 }
 
 #[derive(Debug, Deserialize)]

@@ -187,7 +187,8 @@ pub fn replan(a: &ReplanArgs) -> Result<String, CliError> {
     let d = &a.database;
     let (config, rt) = setup(d.config.as_deref(), false, None, d.database_url.as_deref())?;
     let result = rt.block_on(async move {
-        let mut ctx = Context::new(open_existing_store(&config.database_url).await?).with_limits(config.limits());
+        let mut ctx = Context::new(open_existing_store(&config.database_url).await?)
+            .with_limits(crate::server::limits(&config));
         if let Some(start) = config.clock_start {
             ctx = ctx.with_clock(Arc::new(OffsetClock::starting_at(&start)));
         }

@@ -182,7 +182,9 @@ impl SatelliteInput {
         if !(cd_range.0..=cd_range.1).contains(&drag_coefficient) {
             return Err(Invalid::new(
                 "drag_coefficient",
-                format!("{drag_coefficient} is not a drag coefficient in free-molecular flow (expected 1–4, typically 2.2)"),
+                format!(
+                    "{drag_coefficient} is not a drag coefficient in free-molecular flow (expected 1–4, typically 2.2)"
+                ),
             ));
         }
         let am = area_high_m2 / mass_kg;

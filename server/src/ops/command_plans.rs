@@ -93,9 +93,7 @@ fn window_start(ctx: &Context, plan: &Plan, asked: Option<Epoch>) -> Result<Epoc
             "plan_id",
             format!(
                 "plan {} starts at {} and its first orbit ended at {first_orbit_end}: commands from it would assume drag that was never commanded; make a plan from now (POST /api/v1/formations/{}/plans) and command from that",
-                plan.id,
-                plan.epoch,
-                plan.formation_id
+                plan.id, plan.epoch, plan.formation_id
             ),
         ));
     }
@@ -137,9 +135,13 @@ async fn compute(
         let sat = ctx.store.get_satellite(sid).await?.ok_or_else(|| {
             OpsError::unprocessable("plan_id", format!("satellite {sid} of the plan no longer exists"))
         })?;
-        let carried = input.carried.iter().find(|c| c.satellite_id == sid).ok_or_else(|| {
-            OpsError::Internal(format!("plan {}: no carried state of satellite {sid}", plan.id))
-        })?;
+        let carried = input
+            .carried
+            .iter()
+            .find(|c| c.satellite_id == sid)
+            .ok_or_else(|| {
+                OpsError::Internal(format!("plan {}: no carried state of satellite {sid}", plan.id))
+            })?;
         let initial = MeanState {
             epoch: plan.epoch,
             elements: MeanElements {

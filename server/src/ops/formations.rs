@@ -234,16 +234,27 @@ pub async fn view(ctx: &Context, f: Formation) -> Result<FormationView, OpsError
 /// Create a formation, as `actor`.
 pub async fn create(ctx: &Context, input: FormationInput, actor: &Actor) -> Result<FormationView, OpsError> {
     let spec = validate(ctx, input).await?;
-    let f = ctx.store.create_formation(&spec, ctx.now(), actor.as_str()).await?;
+    let f = ctx
+        .store
+        .create_formation(&spec, ctx.now(), actor.as_str())
+        .await?;
     view(ctx, f).await
 }
 
 /// Replace a formation's fields, as `actor`. Command plans made before are outdated from then on
 /// (a draft or approved one can no longer be approved or exported).
-pub async fn update(ctx: &Context, id: i64, input: FormationInput, actor: &Actor) -> Result<FormationView, OpsError> {
+pub async fn update(
+    ctx: &Context,
+    id: i64,
+    input: FormationInput,
+    actor: &Actor,
+) -> Result<FormationView, OpsError> {
     ctx.formation(id).await?;
     let spec = validate(ctx, input).await?;
-    let f = ctx.store.update_formation(id, &spec, ctx.now(), actor.as_str()).await?;
+    let f = ctx
+        .store
+        .update_formation(id, &spec, ctx.now(), actor.as_str())
+        .await?;
     view(ctx, f).await
 }
 

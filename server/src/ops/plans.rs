@@ -64,7 +64,11 @@ pub struct MakePlan {
 }
 
 /// The instant a plan asked to start at `start` begins, checked against now.
-fn resolve_start(ctx: &Context, spec: &FormationSpec<MemberTarget>, start: PlanStart) -> Result<(Epoch, String), OpsError> {
+fn resolve_start(
+    ctx: &Context,
+    spec: &FormationSpec<MemberTarget>,
+    start: PlanStart,
+) -> Result<(Epoch, String), OpsError> {
     let now = ctx.now().round_to_us();
     match start {
         PlanStart::Now => Ok((now, "now".into())),
@@ -95,7 +99,15 @@ pub async fn plan_formation(
             "the planner is busy with another formation; retry shortly".into(),
         ));
     };
-    let plan = compute(ctx, formation_id, start, requested, request.accept_stale_tracking, permit).await?;
+    let plan = compute(
+        ctx,
+        formation_id,
+        start,
+        requested,
+        request.accept_stale_tracking,
+        permit,
+    )
+    .await?;
     ctx.store
         .create_plan(&plan, actor.as_str(), None)
         .await?
@@ -116,7 +128,11 @@ pub async fn plan_for_job(
         .acquire_owned()
         .await
         .map_err(|e| OpsError::Internal(format!("planner slots closed: {e}")))?;
-    let requested = if start <= ctx.now() { "now".to_owned() } else { start.to_string() };
+    let requested = if start <= ctx.now() {
+        "now".to_owned()
+    } else {
+        start.to_string()
+    };
     let plan = compute(ctx, formation_id, start, requested, false, permit).await?;
     Ok(ctx
         .store
@@ -138,7 +154,12 @@ pub fn check_tracking_age(
     let stale: Vec<String> = tracked
         .into_iter()
         .filter(|(_, epoch)| now.seconds_since(epoch) > limit)
-        .map(|(name, epoch)| format!("{name}'s latest tracking ({epoch}) is {} old", age_text(now.seconds_since(&epoch))))
+        .map(|(name, epoch)| {
+            format!(
+                "{name}'s latest tracking ({epoch}) is {} old",
+                age_text(now.seconds_since(&epoch))
+            )
+        })
         .collect();
     if stale.is_empty() {
         return Ok(());
@@ -146,9 +167,13 @@ pub fn check_tracking_age(
     Err(OpsError::unprocessable(
         "tracking",
         format!(
-            "{}, older than the {} limit; post newer tracking, or set accept_stale_tracking to plan from it",
+            "{}, older than the {} limit; post newer tracking, or accept it (accept_stale_tracking in the request, --accept-stale-tracking on the command line)",
             stale.join("; "),
-            age_text(limit)
+            if limit % 3600.0 == 0.0 {
+                format!("{} h", limit / 3600.0)
+            } else {
+                age_text(limit)
+            }
         ),
     ))
 }
@@ -163,7 +188,9 @@ pub fn check_u_bounds<'a>(
     if u_max > 1.0 + 1e-12 {
         return Err(OpsError::invalid(
             "u_max",
-            format!("{u_max} is above 1: HIGH_DRAG (u = 1, the high-drag area) is the most drag a satellite can fly"),
+            format!(
+                "{u_max} is above 1: HIGH_DRAG (u = 1, the high-drag area) is the most drag a satellite can fly"
+            ),
         ));
     }
     for s in satellites {
@@ -244,9 +271,19 @@ fn predict(
     let chief = &paths[0];
     let (mut th, mut da, mut dr) = (Vec::new(), Vec::new(), Vec::new());
     for (m, init) in paths.iter().skip(1).zip(initial) {
-        th.push(m.iter().zip(chief).map(|(p, c)| init.dtheta_rad + (p[2] - m[0][2]) - (c[2] - chief[0][2])).collect());
+        th.push(
+            m.iter()
+                .zip(chief)
+                .map(|(p, c)| init.dtheta_rad + (p[2] - m[0][2]) - (c[2] - chief[0][2]))
+                .collect(),
+        );
         da.push(m.iter().zip(chief).map(|(p, c)| p[0] - c[0]).collect());
-        dr.push(m.iter().zip(chief).map(|(p, c)| init.draan_rad + (p[1] - m[0][1]) - (c[1] - chief[0][1])).collect());
+        dr.push(
+            m.iter()
+                .zip(chief)
+                .map(|(p, c)| init.draan_rad + (p[1] - m[0][1]) - (c[1] - chief[0][1]))
+                .collect(),
+        );
     }
     [th, da, dr]
 }
@@ -353,7 +390,14 @@ async fn compute(
             None => problem,
         };
         let plan = problem.solve(&PlannerSettings::default())?;
-        let predicted = predict(&states, &plan.u, hold_u, plan.period_s, &plan.node_orbits, &initial);
+        let predicted = predict(
+            &states,
+            &plan.u,
+            hold_u,
+            plan.period_s,
+            &plan.node_orbits,
+            &initial,
+        );
         Ok::<_, flight_dynamics::planner::PlanError>((plan, predicted))
     })
     .await;

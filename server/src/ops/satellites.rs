@@ -8,7 +8,10 @@ use crate::model::satellite::{Satellite, SatelliteInput};
 /// Register a satellite, as `actor`.
 pub async fn create(ctx: &Context, input: SatelliteInput, actor: &Actor) -> Result<Satellite, OpsError> {
     let fields = input.validate()?;
-    Ok(ctx.store.create_satellite(&fields, ctx.now(), actor.as_str()).await?)
+    Ok(ctx
+        .store
+        .create_satellite(&fields, ctx.now(), actor.as_str())
+        .await?)
 }
 
 /// Every satellite, by id.
@@ -26,7 +29,12 @@ pub async fn get(ctx: &Context, id: i64) -> Result<Satellite, OpsError> {
 
 /// Replace a satellite's fields, as `actor`. Its new drag ratios must still contain the bounds of
 /// every formation it flies in.
-pub async fn update(ctx: &Context, id: i64, input: SatelliteInput, actor: &Actor) -> Result<Satellite, OpsError> {
+pub async fn update(
+    ctx: &Context,
+    id: i64,
+    input: SatelliteInput,
+    actor: &Actor,
+) -> Result<Satellite, OpsError> {
     let fields = input.validate()?;
     let current = get(ctx, id).await?;
     let changed = Satellite {
@@ -49,5 +57,8 @@ pub async fn update(ctx: &Context, id: i64, input: SatelliteInput, actor: &Actor
             })?;
         }
     }
-    Ok(ctx.store.update_satellite(id, &fields, ctx.now(), actor.as_str()).await?)
+    Ok(ctx
+        .store
+        .update_satellite(id, &fields, ctx.now(), actor.as_str())
+        .await?)
 }

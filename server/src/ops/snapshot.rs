@@ -46,8 +46,12 @@ pub fn linearize(
     u_max: f64,
 ) -> Result<LinearCoefficients, OpsError> {
     let orbit = reference_orbit(sat, mean)?;
-    LinearCoefficients::new(&orbit, &spacecraft(sat, u_min, u_max)?, &ExponentialAtmosphere::vallado())
-        .map_err(|e| OpsError::unprocessable("tracking", format!("satellite {}'s orbit: {e}", sat.fields.name)))
+    LinearCoefficients::new(
+        &orbit,
+        &spacecraft(sat, u_min, u_max)?,
+        &ExponentialAtmosphere::vallado(),
+    )
+    .map_err(|e| OpsError::unprocessable("tracking", format!("satellite {}'s orbit: {e}", sat.fields.name)))
 }
 
 fn reference_orbit(sat: &Satellite, mean: &MeanElements) -> Result<ReferenceOrbit, OpsError> {
@@ -55,11 +59,15 @@ fn reference_orbit(sat: &Satellite, mean: &MeanElements) -> Result<ReferenceOrbi
     if let Some(why) = outside_planning_range(altitude_m) {
         return Err(OpsError::unprocessable(
             "tracking",
-            format!("satellite {} (id {}) has a mean altitude of {why}", sat.fields.name, sat.id),
+            format!(
+                "satellite {} (id {}) has a mean altitude of {why}",
+                sat.fields.name, sat.id
+            ),
         ));
     }
-    ReferenceOrbit::from_altitude(altitude_m, mean.i_rad)
-        .map_err(|e| OpsError::unprocessable("tracking", format!("satellite {}'s orbit: {e}", sat.fields.name)))
+    ReferenceOrbit::from_altitude(altitude_m, mean.i_rad).map_err(|e| {
+        OpsError::unprocessable("tracking", format!("satellite {}'s orbit: {e}", sat.fields.name))
+    })
 }
 
 fn spacecraft(sat: &Satellite, u_min: f64, u_max: f64) -> Result<Spacecraft, OpsError> {
@@ -191,7 +199,10 @@ fn flown_attitude(
     for cp in flown {
         let (Some(from), Some(sat)) = (
             opens(cp),
-            cp.document.satellites.iter().find(|s| s.satellite_id == satellite_id),
+            cp.document
+                .satellites
+                .iter()
+                .find(|s| s.satellite_id == satellite_id),
         ) else {
             continue;
         };
@@ -205,7 +216,11 @@ fn flown_attitude(
         };
         if to > from {
             ids.push(cp.id);
-            history.add_window(from, to, sat.commands.iter().map(|c| (c.time, c.command)).collect());
+            history.add_window(
+                from,
+                to,
+                sat.commands.iter().map(|c| (c.time, c.command)).collect(),
+            );
         }
     }
     (history, ids)
@@ -233,7 +248,10 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
         reference_orbit(sat, &t.record.mean)?;
     }
     let epochs = tracked.iter().map(|(_, t)| t.record.epoch);
-    let latest = epochs.clone().max().ok_or_else(|| OpsError::Internal("empty formation".into()))?;
+    let latest = epochs
+        .clone()
+        .max()
+        .ok_or_else(|| OpsError::Internal("empty formation".into()))?;
     let oldest = epochs.min().unwrap_or(latest);
     let epoch = at.unwrap_or(latest);
     let flown = if epoch > oldest {
@@ -259,7 +277,8 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
                 let (history, ids) = flown_attitude(satellite.id, &flown, default_mode, f.area_ratio());
                 let initial = tracking.mean_state();
                 let state = if epoch >= initial.epoch {
-                    let [a_m, raan, theta] = carry_through(&initial, &decay, &history, &[epoch], CARRY_STEP_S)[0];
+                    let [a_m, raan, theta] =
+                        carry_through(&initial, &decay, &history, &[epoch], CARRY_STEP_S)[0];
                     MeanState {
                         epoch,
                         elements: MeanElements {
@@ -291,7 +310,9 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
     .await
     .map_err(|e| OpsError::Internal(format!("snapshot worker: {e}")))??;
     let mut carried = carried.into_iter();
-    let chief = carried.next().ok_or_else(|| OpsError::Internal("empty formation".into()))?;
+    let chief = carried
+        .next()
+        .ok_or_else(|| OpsError::Internal("empty formation".into()))?;
     let orbit = reference_orbit(&chief.satellite, &chief.state.elements)?;
     let coefficients = LinearCoefficients::with_density(
         &orbit,

@@ -187,7 +187,9 @@ pub async fn ingest(
     let outcomes = if to_insert.is_empty() {
         Vec::new()
     } else {
-        ctx.store.insert_tracking(&to_insert, ctx.now(), actor.as_str()).await?
+        ctx.store
+            .insert_tracking(&to_insert, ctx.now(), actor.as_str())
+            .await?
     };
     for (slot, outcome) in slots.into_iter().zip(outcomes) {
         let rep = &mut reports[slot];

@@ -65,13 +65,16 @@ pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
             }
             None => None,
         };
-        let attitude = exported.iter().filter(|cp| cp.start <= now && now < cp.end).find_map(|cp| {
-            cp.attitude_at(sat.id, &now).map(|c| Attitude {
-                mode: c.command,
-                since: c.time,
-                command_plan_id: cp.id,
-            })
-        });
+        let attitude = exported
+            .iter()
+            .filter(|cp| cp.start <= now && now < cp.end)
+            .find_map(|cp| {
+                cp.attitude_at(sat.id, &now).map(|c| Attitude {
+                    mode: c.command,
+                    since: c.time,
+                    command_plan_id: cp.id,
+                })
+            });
         out.push(FleetEntry {
             satellite_id: sat.id,
             name: sat.fields.name.clone(),
@@ -169,7 +172,11 @@ pub struct FleetWeek {
 /// Every satellite's commanded attitude over [from, to] (default: now to 14 days on, the current
 /// and the next command window): the command plan on board and the approved one waiting for
 /// uplink, with the attitude now and the next switch.
-pub async fn fleet_week(ctx: &Context, from: Option<Epoch>, to: Option<Epoch>) -> Result<FleetWeek, OpsError> {
+pub async fn fleet_week(
+    ctx: &Context,
+    from: Option<Epoch>,
+    to: Option<Epoch>,
+) -> Result<FleetWeek, OpsError> {
     let now = ctx.now();
     let from = from.unwrap_or(now);
     let to = to.unwrap_or_else(|| from.plus_utc_days(14));

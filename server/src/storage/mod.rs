@@ -59,7 +59,12 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
     async fn migrate(&self) -> Result<(), StoreError>;
 
     /// Create a satellite, audited as `actor`'s.
-    async fn create_satellite(&self, s: &SatelliteFields, at: Epoch, actor: &str) -> Result<Satellite, StoreError>;
+    async fn create_satellite(
+        &self,
+        s: &SatelliteFields,
+        at: Epoch,
+        actor: &str,
+    ) -> Result<Satellite, StoreError>;
     /// All satellites, by id.
     async fn list_satellites(&self) -> Result<Vec<Satellite>, StoreError>;
     /// One satellite.

@@ -983,7 +983,8 @@ fn changed<T: serde::Serialize>(
     before: Option<&T>,
     after: &T,
 ) -> Result<NewAudit, StoreError> {
-    let value = |v: &T| serde_json::to_value(v).map_err(|e| StoreError::Corrupt(format!("audit detail: {e}")));
+    let value =
+        |v: &T| serde_json::to_value(v).map_err(|e| StoreError::Corrupt(format!("audit detail: {e}")));
     Ok(NewAudit {
         actor: actor.to_owned(),
         subject_kind,
@@ -998,32 +999,40 @@ fn changed<T: serde::Serialize>(
 
 /// One audit entry per satellite an upload stored records for (new and duplicate record ids).
 fn tracking_audits(records: &[NewTrackingRecord], outcomes: &[InsertOutcome], actor: &str) -> Vec<NewAudit> {
-    let mut by_sat: std::collections::BTreeMap<i64, (Vec<i64>, Vec<i64>, Epoch, Epoch, Option<String>)> =
-        std::collections::BTreeMap::new();
+    let mut by_sat: std::collections::BTreeMap<i64, AuditDetail> = std::collections::BTreeMap::new();
     for (r, o) in records.iter().zip(outcomes) {
-        let e = by_sat
+        let entry = by_sat
             .entry(r.satellite_id)
-            .or_insert_with(|| (Vec::new(), Vec::new(), r.epoch, r.epoch, r.source.clone()));
-        match o {
-            InsertOutcome::Inserted(id) => e.0.push(*id),
-            InsertOutcome::Duplicate(id) => e.1.push(*id),
+            .or_insert_with(|| AuditDetail::TrackingStored {
+                record_ids: Vec::new(),
+                duplicate_ids: Vec::new(),
+                first_epoch: r.epoch,
+                last_epoch: r.epoch,
+                source: r.source.clone(),
+            });
+        if let AuditDetail::TrackingStored {
+            record_ids,
+            duplicate_ids,
+            first_epoch,
+            last_epoch,
+            ..
+        } = entry
+        {
+            match o {
+                InsertOutcome::Inserted(id) => record_ids.push(*id),
+                InsertOutcome::Duplicate(id) => duplicate_ids.push(*id),
+            }
+            *first_epoch = (*first_epoch).min(r.epoch);
+            *last_epoch = (*last_epoch).max(r.epoch);
         }
-        e.2 = e.2.min(r.epoch);
-        e.3 = e.3.max(r.epoch);
     }
     by_sat
         .into_iter()
-        .map(|(sid, (record_ids, duplicate_ids, first_epoch, last_epoch, source))| NewAudit {
+        .map(|(subject_id, detail)| NewAudit {
             actor: actor.to_owned(),
             subject_kind: SubjectKind::Satellite,
-            subject_id: sid,
-            detail: AuditDetail::TrackingStored {
-                record_ids,
-                duplicate_ids,
-                first_epoch,
-                last_epoch,
-                source,
-            },
+            subject_id,
+            detail,
         })
         .collect()
 }
