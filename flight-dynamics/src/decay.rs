@@ -18,8 +18,10 @@
 
 use std::f64::consts::{PI, TAU};
 
+use serde::Serialize;
+
 use crate::atmosphere::Atmosphere;
-use crate::constants::MU_EARTH_M3_S2;
+use crate::constants::{MU_EARTH_M3_S2, R_EARTH_M};
 use crate::elements::{CartesianState, KeplerianElements};
 use crate::forces::{ZonalGravity, geodetic_altitude_m, velocity_relative_to_atmosphere};
 use crate::integrator::IntegratorSettings;
@@ -57,6 +59,77 @@ fn state_with_mean_a(
     Ok(osculating(a))
 }
 
+/// Harmonics of the drag profile kept beyond the first (the ellipsoid's sin²φ term and its
+/// square, J2's 2θ and 4θ short-period radius); the first is the eccentricity's, kept apart.
+const HARMONICS: usize = 4;
+
+/// How the decay of mean a is spread around one orbit: the rate ȧ at argument of latitude θ over
+/// its orbit average. Over the equator a satellite 51.5° inclined flies ~13 km lower above the
+/// ellipsoid than at its highest latitude, so a HIGH_DRAG window centred on a node takes ~15%
+/// more drag than the same time spread over the orbit; an eccentricity of 0.001 moves the radius
+/// by ±7 km, ±12% of the density at 440 km, peaking at perigee as it precesses.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DragProfile {
+    /// (cos kθ, sin kθ) coefficients, k = 1..=HARMONICS, of the part that does not depend on
+    /// where the perigee is (averaged over perigees).
+    harmonics: [(f64, f64); HARMONICS],
+    /// The eccentricity's term, when the perigee is known.
+    eccentric: Option<Eccentric>,
+}
+
+/// The perigee's share of the profile, s (e_x(t) cos θ + e_y(t) sin θ), the eccentricity vector
+/// turning as [`MeanElements::e_vector_after`] says.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+struct Eccentric {
+    /// Relative ȧ per unit of e at perigee: a / H + 3.
+    scale: f64,
+    /// The mean elements the eccentricity vector is carried from.
+    mean: MeanElements,
+}
+
+impl DragProfile {
+    /// The same drag everywhere on the orbit.
+    #[must_use]
+    pub fn uniform() -> Self {
+        Self {
+            harmonics: [(0.0, 0.0); HARMONICS],
+            eccentric: None,
+        }
+    }
+
+    /// ȧ at argument of latitude `theta_rad`, `dt_s` after the mean state the profile was made
+    /// for, over its orbit average (mean 1 over θ).
+    #[must_use]
+    pub fn at(&self, theta_rad: f64, dt_s: f64) -> f64 {
+        let symmetric: f64 = self
+            .harmonics
+            .iter()
+            .enumerate()
+            .map(|(k, (c, s))| {
+                let (sk, ck) = ((k + 1) as f64 * theta_rad).sin_cos();
+                c * ck + s * sk
+            })
+            .sum();
+        let eccentric = self.eccentric.map_or(0.0, |ecc| {
+            ecc.mean.e_vector_after(dt_s).map_or(0.0, |(ex, ey)| {
+                let (s, c) = theta_rad.sin_cos();
+                ecc.scale * (ex * c + ey * s)
+            })
+        });
+        1.0 + symmetric + eccentric
+    }
+}
+
+/// What the high-fidelity model's decay is for a mean orbit: its orbit average as the density of
+/// the paper's k3, and how it is spread around the orbit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DecayModel {
+    /// The density with which k3 = −ρ (C_d A/m) √(μ a) is the orbit-averaged decay [kg/m³].
+    pub effective_density_kg_m3: f64,
+    /// The decay by argument of latitude.
+    pub profile: DragProfile,
+}
+
 /// The density [kg/m³] with which k3 = −ρ (C_d A/m) √(μ a) is the decay rate of mean a that the
 /// propagator flies (drag of a co-rotating `atmosphere` at the geodetic altitude, J2..J6) for an
 /// orbit of mean elements `mean` at `at`.
@@ -65,6 +138,17 @@ pub fn effective_density_kg_m3(
     atmosphere: &dyn Atmosphere,
     at: &Epoch,
 ) -> Result<f64, PropagationError> {
+    decay_model(mean, atmosphere, at).map(|d| d.effective_density_kg_m3)
+}
+
+/// The high-fidelity decay of a mean orbit: sampled along one orbit flown in the J2..J6 field
+/// from each of four perigees a quarter orbit apart, averaged (the effective density) and resolved
+/// by argument of latitude (the profile).
+pub fn decay_model(
+    mean: &MeanElements,
+    atmosphere: &dyn Atmosphere,
+    at: &Epoch,
+) -> Result<DecayModel, PropagationError> {
     let avg = AveragingSettings::default();
     let forces = ForceModel {
         gravity: ZonalGravity::j2_to_j6(),
@@ -73,8 +157,7 @@ pub fn effective_density_kg_m3(
     let mut prop = Propagator::new(forces, IntegratorSettings::default(), 0.0, 0.0)?;
     let period = TAU * (mean.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
     let mjd_tt = at.mjd_tt();
-    let mut sum = 0.0;
-    let mut count = 0.0;
+    let mut samples: Vec<(f64, f64)> = Vec::with_capacity(4 * SAMPLES);
     for quarter in 0..4 {
         let mut s = state_with_mean_a(mean, f64::from(quarter) * PI / 2.0, &avg)?;
         let mut t = 0.0;
@@ -86,9 +169,46 @@ pub fn effective_density_kg_m3(
                 atmosphere.density_at_kg_m3(&s.r_m, geodetic_altitude_m(&s.r_m), mjd_tt + tk / 86_400.0)?;
             let vr = velocity_relative_to_atmosphere(&s.r_m, &s.v_m_s);
             // ȧ per unit C_d A/m: (2 a²/μ) v · (−½ ρ |v_rel| v_rel).
-            sum += -(mean.a_m * mean.a_m / MU_EARTH_M3_S2) * rho * vr.norm() * s.v_m_s.dot(&vr);
-            count += 1.0;
+            let rate = -(mean.a_m * mean.a_m / MU_EARTH_M3_S2) * rho * vr.norm() * s.v_m_s.dot(&vr);
+            samples.push((
+                KeplerianElements::from_cartesian(&s).argument_of_latitude_rad(),
+                rate,
+            ));
         }
     }
-    Ok(-(sum / count) / (MU_EARTH_M3_S2 * mean.a_m).sqrt())
+    let n = samples.len() as f64;
+    let mean_rate = samples.iter().map(|(_, r)| r).sum::<f64>() / n;
+    // Samples are near-uniform in θ (e ≈ 0.005 at most), so the Fourier sums are the coefficients.
+    let mut harmonics = [(0.0, 0.0); HARMONICS];
+    for (k, h) in harmonics.iter_mut().enumerate() {
+        let m = (k + 1) as f64;
+        let (c, s) = samples.iter().fold((0.0, 0.0), |(c, s), (th, r)| {
+            let (sk, ck) = (m * th).sin_cos();
+            (c + r * ck, s + r * sk)
+        });
+        *h = (2.0 * c / n / mean_rate, 2.0 * s / n / mean_rate);
+    }
+    // The first harmonic is the eccentricity's alone (the ellipsoid and J2's short-period radius
+    // are even in θ): the four perigees leave in it only the mean eccentricity their starting
+    // states share (J2's short-period part of e), which the eccentric term below stands for.
+    harmonics[0] = (0.0, 0.0);
+    // The perigee's term, to first order in e: r = a (1 − e cos(θ − ω)) puts the density up by
+    // (a e / H) cos(θ − ω) (H the density scale height there), and ȧ ∝ ρ v³ with
+    // v ≈ n a (1 + e cos(θ − ω)) adds 3 e cos(θ − ω).
+    let h = mean.a_m - R_EARTH_M;
+    let eccentric = match (
+        mean.argp_rad,
+        atmosphere.density_kg_m3(h - 1e3),
+        atmosphere.density_kg_m3(h + 1e3),
+    ) {
+        (Some(_), Ok(lo), Ok(hi)) if hi > 0.0 && lo > hi => Some(Eccentric {
+            scale: mean.a_m / (2e3 / (lo / hi).ln()) + 3.0,
+            mean: *mean,
+        }),
+        _ => None,
+    };
+    Ok(DecayModel {
+        effective_density_kg_m3: -mean_rate / (MU_EARTH_M3_S2 * mean.a_m).sqrt(),
+        profile: DragProfile { harmonics, eccentric },
+    })
 }

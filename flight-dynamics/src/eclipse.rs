@@ -11,6 +11,7 @@ use std::f64::consts::{PI, TAU};
 use nalgebra::Vector3;
 
 use crate::constants::R_EARTH_M;
+use crate::decay::DragProfile;
 use crate::mean_dynamics::j2_secular_rates;
 use crate::sun::sun_direction;
 use crate::time::Epoch;
@@ -168,27 +169,42 @@ pub struct EclipseCapSettings {
 
 /// Per-satellite, per-orbit upper bounds of u when HIGH_DRAG is flown in eclipse only: each
 /// orbit's eclipse (closed form, cylindrical shadow, at the β of the orbit's middle with the node
-/// carried at its J2 rate) less the margins, as a share of the period, for `steps` orbits from
-/// `start`.
+/// carried at its J2 rate) less the margins, as a share of the orbit's decay (`profiles`, one per
+/// orbit: where on the orbit the drag is taken, the eclipse centred on the anti-solar point), for
+/// `steps` orbits from `start`.
 #[must_use]
 pub fn eclipse_u_caps(
-    orbits: &[CappedOrbit],
+    orbits: &[(CappedOrbit, DragProfile)],
     start: &Epoch,
     steps: usize,
     s: &EclipseCapSettings,
 ) -> Vec<Vec<f64>> {
+    const POINTS: usize = 32;
     orbits
         .iter()
-        .map(|o| {
+        .map(|(o, profile)| {
             let (raan_dot, theta_dot) = j2_secular_rates(o.a_m, s.e, s.i_rad);
             (0..steps)
                 .map(|k| {
                     let dt = (k as f64 + 0.5) * s.period_s;
                     let sun = sun_direction(&start.plus_seconds(dt));
-                    let beta = beta_angle_rad(o.raan_rad + raan_dot * dt, s.i_rad, &sun);
+                    let raan = o.raan_rad + raan_dot * dt;
+                    let beta = beta_angle_rad(raan, s.i_rad, &sun);
                     let duty =
                         eclipse_duty_cap(o.a_m, beta, theta_dot, s.period_s, s.margin_s, s.min_dwell_s);
-                    s.u_min + (s.u_max - s.u_min) * duty
+                    // The usable arc about the shadow's centre, weighted by the decay there
+                    // (midpoint rule; the profile's harmonics are of degree 4 at most).
+                    let centre = anti_solar_argument_of_latitude(raan, s.i_rad, &sun);
+                    let half = PI * duty;
+                    let weighted = (0..POINTS)
+                        .map(|j| {
+                            let th = centre - half + (j as f64 + 0.5) / POINTS as f64 * 2.0 * half;
+                            profile.at(th, dt)
+                        })
+                        .sum::<f64>()
+                        / POINTS as f64
+                        * duty;
+                    s.u_min + (s.u_max - s.u_min) * weighted.min(1.0)
                 })
                 .collect()
         })
@@ -276,10 +292,13 @@ mod tests {
         };
         let start = Epoch::parse("2027-01-04T00:00:00Z").unwrap();
         let caps = eclipse_u_caps(
-            &[CappedOrbit {
-                a_m: a,
-                raan_rad: 0.0,
-            }],
+            &[(
+                CappedOrbit {
+                    a_m: a,
+                    raan_rad: 0.0,
+                },
+                DragProfile::uniform(),
+            )],
             &start,
             2000,
             &s,

@@ -187,6 +187,16 @@ impl LinearCoefficients {
     }
 }
 
+/// J2 secular rate of the argument of perigee of a mean orbit (Vallado eq. 9-41):
+/// ω̇ = (3/4) n J2 (R/p)² (5 cos² i − 1) [rad/s].
+#[must_use]
+pub fn j2_argp_rate(a_m: f64, e: f64, i_rad: f64) -> f64 {
+    let n = (MU_EARTH_M3_S2 / a_m.powi(3)).sqrt();
+    let p = a_m * (1.0 - e * e);
+    let c = i_rad.cos();
+    0.75 * n * J2 * (R_EARTH_M / p).powi(2) * (5.0 * c * c - 1.0)
+}
+
 /// J2 secular rates of a mean orbit (Vallado eq. 9-41): (Ω̇, θ̇ = Ṁ + ω̇ + n) [rad/s].
 #[must_use]
 pub fn j2_secular_rates(a_m: f64, e: f64, i_rad: f64) -> (f64, f64) {

@@ -32,9 +32,42 @@ pub struct MeanElements {
     pub raan_rad: f64,
     /// Mean argument of latitude [rad], in [0, 2π).
     pub theta_rad: f64,
+    /// Mean argument of perigee [rad], in [0, 2π), the direction of the averaged eccentricity
+    /// vector (`None` where it was not recorded, as in tracking stored before it was).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub argp_rad: Option<f64>,
 }
 
 impl MeanElements {
+    /// J3's frozen eccentricity e_f = −(J3 / 2 J2)(R_E / a) sin i, at ω = 90°: the point the mean
+    /// eccentricity vector turns about (Chobotov, Orbital Mechanics, 3rd ed., §14.7: frozen orbits;
+    /// 0.00086 at 440 km / 51.5°, as large as a CubeSat's e).
+    #[must_use]
+    pub fn frozen_e(&self) -> f64 {
+        use crate::constants::{J2, J3, R_EARTH_M};
+        -(J3 / (2.0 * J2)) * (R_EARTH_M / self.a_m) * self.i_rad.sin()
+    }
+
+    /// The mean eccentricity vector (e cos ω, e sin ω) `dt_s` later: J2 turns it at ω̇ about J3's
+    /// frozen point (0, e_f). `None` when the perigee was not recorded.
+    #[must_use]
+    pub fn e_vector_after(&self, dt_s: f64) -> Option<(f64, f64)> {
+        let w = self.argp_rad?;
+        let ef = self.frozen_e();
+        let (x, y) = (self.e * w.cos(), self.e * w.sin() - ef);
+        let (s, c) = (crate::mean_dynamics::j2_argp_rate(self.a_m, self.e, self.i_rad) * dt_s).sin_cos();
+        Some((c * x - s * y, s * x + c * y + ef))
+    }
+
+    /// The mean e and argument of perigee `dt_s` later (e unchanged when the perigee is unknown).
+    #[must_use]
+    pub fn e_argp_after(&self, dt_s: f64) -> (f64, Option<f64>) {
+        match self.e_vector_after(dt_s) {
+            Some((x, y)) => (x.hypot(y), Some(y.atan2(x).rem_euclid(TAU))),
+            None => (self.e, None),
+        }
+    }
+
     /// Mean altitude a − R_E [m].
     #[must_use]
     pub fn altitude_m(&self) -> f64 {
@@ -158,6 +191,7 @@ fn average(
         i_rad: i / nf,
         raan_rad: (raan / nf).rem_euclid(TAU),
         theta_rad: (theta / nf).rem_euclid(TAU),
+        argp_rad: Some(ey.atan2(ex).rem_euclid(TAU)),
     };
     Ok((m, th_hi - th_lo))
 }

@@ -95,14 +95,16 @@ impl MeanState {
         let m = &self.elements;
         let dt_s = to.seconds_since(&self.epoch);
         let (raan_dot, theta_dot) = j2_secular_rates(m.a_m, m.e, m.i_rad);
+        let (e, argp_rad) = m.e_argp_after(dt_s);
         Self {
             epoch: *to,
             elements: MeanElements {
                 a_m: m.a_m - decay_rate_m_s * dt_s,
-                e: m.e,
+                e,
                 i_rad: m.i_rad,
                 raan_rad: (m.raan_rad + raan_dot * dt_s).rem_euclid(TAU),
                 theta_rad: (m.theta_rad + theta_dot * dt_s).rem_euclid(TAU),
+                argp_rad,
             },
         }
     }
@@ -287,23 +289,6 @@ impl MeanTrack {
             i_rad: el.i_rad,
             step_s,
             samples,
-        }
-    }
-
-    /// The mean state at an instant (clamped to the span): a, Ω and θ from the track, e and i as
-    /// they started.
-    #[must_use]
-    pub fn mean_state_at(&self, t: &Epoch, e: f64) -> MeanState {
-        let (a, raan, theta) = self.state_at(t);
-        MeanState {
-            epoch: *t,
-            elements: MeanElements {
-                a_m: a,
-                e,
-                i_rad: self.i_rad,
-                raan_rad: raan.rem_euclid(TAU),
-                theta_rad: theta.rem_euclid(TAU),
-            },
         }
     }
 
@@ -534,6 +519,7 @@ mod tests {
                 i_rad: 51.5_f64.to_radians(),
                 raan_rad: 0.3,
                 theta_rad: 0.0,
+                argp_rad: None,
             },
         };
         let period = TAU * (a.powi(3) / MU_EARTH_M3_S2).sqrt();
@@ -610,6 +596,7 @@ mod tests {
                 i_rad: 51.5_f64.to_radians(),
                 raan_rad: 1.0,
                 theta_rad: 2.0,
+                argp_rad: None,
             },
         };
         let day = start().plus_seconds(86_400.0);

@@ -66,6 +66,7 @@ mod tests {
             i_rad: 51.5_f64.to_radians(),
             raan_rad: raan_deg.to_radians().rem_euclid(TAU),
             theta_rad: theta_deg.to_radians().rem_euclid(TAU),
+            argp_rad: None,
         }
     }
 

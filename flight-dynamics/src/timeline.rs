@@ -2,8 +2,11 @@
 //! into HIGH_DRAG windows placed where the operator wants them, over the satellite's mean track.
 //!
 //! The satellite has two configurations, so a drag ratio u becomes a HIGH_DRAG fraction
-//! f = (u − u_min)/(u_max − u_min) of the time, LOW_DRAG the rest; the integrated drag area over a
-//! pass then equals the plan's u · A_high integrated over the same time.
+//! f = (u − u_min)/(u_max − u_min), LOW_DRAG the rest. The fraction is of the pass's drag, not
+//! of its time: the decay is not spread evenly around an orbit (the satellite flies lower above
+//! the ellipsoid over the equator, and J2 moves its radius), so a window takes the share of the
+//! pass's decay that the high-fidelity model gives it ([`crate::decay::DragProfile`]), and the
+//! pass's decay then equals the plan's u · k3 over the same time.
 //!
 //! Passes: one per revolution, centred on the placement point (the eclipse centre, or a chosen
 //! argument of latitude such as the descending node), bounded by the midpoints between successive
@@ -15,6 +18,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::decay::DragProfile;
 use crate::eclipse::{anti_solar_argument_of_latitude, in_cylindrical_shadow, shadow_intervals};
 use crate::mean_track::{DragSchedule, MeanTrack};
 use crate::propagator::AttitudeMode;
@@ -54,6 +58,8 @@ pub struct TimelineSettings {
     pub u_max: f64,
     /// Sampling step of eclipse and pass searches [s].
     pub step_s: f64,
+    /// How the decay is spread around the orbit ([`DragProfile::uniform`]: evenly).
+    pub drag_profile: DragProfile,
 }
 
 /// Why commands could not be made.
@@ -95,7 +101,7 @@ pub struct Pass {
     pub orbit: i64,
     /// The plan's mean u over the pass.
     pub planned_u: f64,
-    /// The commands' mean u over the pass.
+    /// The commands' u over the pass, weighted by where on the orbit the drag is taken.
     pub commanded_u: f64,
     /// The dwell rule or the eclipse moved more than 0.1% of the planned u into or out of this
     /// pass.
@@ -115,10 +121,10 @@ pub struct Timeline {
     pub passes: Vec<Pass>,
     /// HIGH_DRAG time [s].
     pub high_drag_s: f64,
-    /// HIGH_DRAG time the plan asked for [s].
+    /// HIGH_DRAG the plan asked for, as seconds at the orbit's mean drag [s].
     pub planned_high_drag_s: f64,
-    /// HIGH_DRAG time the plan asked for that could not be flown by the end [s] (negative:
-    /// flown in excess).
+    /// HIGH_DRAG the plan asked for that could not be flown by the end, as seconds at the orbit's
+    /// mean drag [s] (negative: flown in excess).
     pub owed_high_drag_s: f64,
 }
 
@@ -141,6 +147,50 @@ struct RawCommand {
     mode: AttitudeMode,
     orbit: i64,
     duty: f64,
+}
+
+/// The cumulative drag of a mean track, ∫ profile(θ(t)) dt on a grid: seconds of flight at the
+/// orbit's mean drag.
+struct DragClock {
+    t0: f64,
+    step: f64,
+    cumulative: Vec<f64>,
+}
+
+impl DragClock {
+    /// Grid step [s]: the profile's fourth harmonic has a period of a quarter orbit (~23 min).
+    const STEP_S: f64 = 5.0;
+
+    fn new(track: &MeanTrack, profile: &DragProfile, t0: f64, t1: f64) -> Self {
+        let n = ((t1 - t0) / Self::STEP_S).ceil().max(1.0) as usize;
+        let step = (t1 - t0) / n as f64;
+        // The profile's eccentric term counts from the track's epoch (its initial mean state).
+        let w = |t: f64| profile.at(track.state_at_s(t).2, t);
+        let mut cumulative = Vec::with_capacity(n + 1);
+        let mut total = 0.0;
+        let mut prev = w(t0);
+        cumulative.push(0.0);
+        for k in 1..=n {
+            let next = w(t0 + k as f64 * step);
+            total += 0.5 * (prev + next) * step;
+            cumulative.push(total);
+            prev = next;
+        }
+        Self { t0, step, cumulative }
+    }
+
+    fn at(&self, t: f64) -> f64 {
+        let x = ((t - self.t0) / self.step).clamp(0.0, (self.cumulative.len() - 1) as f64);
+        let k = (x.floor() as usize).min(self.cumulative.len().saturating_sub(2));
+        let f = x - k as f64;
+        self.cumulative[k]
+            + f * (self.cumulative.get(k + 1).copied().unwrap_or(self.cumulative[k]) - self.cumulative[k])
+    }
+
+    /// The drag clock's seconds in [a, b] (0 when b ≤ a).
+    fn between(&self, a: f64, b: f64) -> f64 {
+        if b <= a { 0.0 } else { self.at(b) - self.at(a) }
+    }
 }
 
 /// Turn a satellite's planned drag ratios over [start, end] into attitude commands. The numerics
@@ -209,6 +259,9 @@ pub fn build_timeline(
     };
     let span = settings.u_max - settings.u_min;
     let dwell = settings.min_dwell_s;
+    // The drag clock: ∫ profile(θ(t)) dt, the seconds of flight at the orbit's mean drag.
+    let clock = DragClock::new(track, &settings.drag_profile, c0, c1);
+    let drag = |a: f64, b: f64| clock.between(a, b);
     let mut passes = Vec::new();
     let mut allowed = Vec::new();
     for (j, &c) in centres.iter().enumerate() {
@@ -243,20 +296,41 @@ pub fn build_timeline(
         });
         allowed.push(room);
     }
-    // Windows: the pass's planned HIGH time, plus what earlier passes could not fly.
+    // Windows: the pass's planned HIGH drag, plus what earlier passes could not fly, in seconds of
+    // the drag clock.
     let mut windows: Vec<(f64, f64, usize)> = Vec::new();
     let mut carry = 0.0;
     let mut planned_high = 0.0;
     for (j, p) in passes.iter_mut().enumerate() {
-        let need = (p.end_s - p.start_s) * duty_of(p.planned_u, settings.u_min, settings.u_max);
+        let need = drag(p.start_s, p.end_s) * duty_of(p.planned_u, settings.u_min, settings.u_max);
         planned_high += need;
         let want = need + carry;
         let mut flown = 0.0;
         if let Some((lo, hi)) = allowed[j] {
-            let len = want.min(hi - lo).max(0.0);
-            if len >= dwell.max(1e-6) {
+            // Centred on the pass, inside the room, taking `want` of the drag clock.
+            let place = |len: f64| {
                 let on = (p.center_s - 0.5 * len).clamp(lo, (hi - len).max(lo));
-                let off = on + len;
+                (on, on + len)
+            };
+            let len = if want <= 0.0 {
+                0.0
+            } else if drag(lo, hi) <= want {
+                hi - lo
+            } else {
+                let (mut short, mut long) = (0.0, hi - lo);
+                for _ in 0..50 {
+                    let mid = 0.5 * (short + long);
+                    let (on, off) = place(mid);
+                    if drag(on, off) < want {
+                        short = mid;
+                    } else {
+                        long = mid;
+                    }
+                }
+                long
+            };
+            if len >= dwell.max(1e-6) {
+                let (on, off) = place(len);
                 // The window's start is a switch too (its first command sets the attitude): a
                 // first window within the dwell of it starts with it, or later.
                 let near_start = windows.is_empty() && on > start_s + 1e-6 && on - start_s < dwell;
@@ -264,25 +338,25 @@ pub fn build_timeline(
                     _ if near_start => match settings.placement {
                         Placement::ArgumentOfLatitude { .. } => {
                             windows.push((start_s, off, j));
-                            flown = off - start_s;
+                            flown = drag(start_s, off);
                         }
                         Placement::EclipseOnly if lo <= start_s + 1e-6 => {
                             windows.push((start_s, off, j));
-                            flown = off - start_s;
+                            flown = drag(start_s, off);
                         }
                         Placement::EclipseOnly => {
                             let later = start_s + dwell;
                             if off - later >= dwell {
                                 windows.push((later, off, j));
-                                flown = off - later;
+                                flown = drag(later, off);
                             }
                         }
                     },
                     Some(prev) if on - prev.1 < dwell.max(1e-6) => match settings.placement {
-                        // Fill a LOW gap shorter than the dwell; its HIGH time is taken off
+                        // Fill a LOW gap shorter than the dwell; its HIGH drag is taken off
                         // later passes through the carry. The window now ends in this pass.
                         Placement::ArgumentOfLatitude { .. } => {
-                            flown = off - prev.1;
+                            flown = drag(prev.1, off);
                             prev.1 = off;
                             prev.2 = j;
                         }
@@ -291,27 +365,29 @@ pub fn build_timeline(
                             let later = prev.1 + dwell;
                             if off - later >= dwell {
                                 windows.push((later, off, j));
-                                flown = off - later;
+                                flown = drag(later, off);
                             }
                         }
                     },
                     _ => {
                         windows.push((on, off, j));
-                        flown = len;
+                        flown = drag(on, off);
                     }
                 }
             }
         }
         carry = want - flown;
     }
-    // Commanded u per pass from the windows that overlap it.
+    // Commanded u per pass from the windows that overlap it, on the drag clock.
     let mut high_total = 0.0;
+    let mut flown_total = 0.0;
     for p in &mut passes {
         let high: f64 = windows
             .iter()
-            .map(|(a, b, _)| (b.min(p.end_s) - a.max(p.start_s)).max(0.0))
+            .map(|(a, b, _)| drag(a.max(p.start_s), b.min(p.end_s)).max(0.0))
             .sum();
-        p.commanded_u = settings.u_min + span * high / (p.end_s - p.start_s);
+        flown_total += high;
+        p.commanded_u = settings.u_min + span * high / drag(p.start_s, p.end_s);
         // Moved drag: the dwell rule or a short eclipse shifted more than 0.1% of the pass's u
         // into or out of it (it is carried to the next passes).
         p.adjusted = (p.commanded_u - p.planned_u).abs() > 1e-3 * p.planned_u;
@@ -321,10 +397,17 @@ pub fn build_timeline(
     }
     let mut commands = Vec::new();
     let first_high = windows.first().is_some_and(|w| w.0 <= start_s + 1e-6);
+    // Passes are half-open, [start, end): a command on a boundary is issued in the pass it
+    // starts. The window's own ends are matched within a microsecond.
     let pass_of = |t: f64| {
         passes
             .iter()
-            .find(|p| t >= p.start_s - 1e-6 && t < p.end_s + 1e-6)
+            .find(|p| t >= p.start_s && t < p.end_s)
+            .or_else(|| {
+                passes
+                    .iter()
+                    .find(|p| t >= p.start_s - 1e-6 && t < p.end_s + 1e-6)
+            })
             .copied()
     };
     let duty_at =
@@ -391,7 +474,7 @@ pub fn build_timeline(
             .collect(),
         high_drag_s: high_total,
         planned_high_drag_s: planned_high,
-        owed_high_drag_s: planned_high - high_total,
+        owed_high_drag_s: planned_high - flown_total,
     })
 }
 
@@ -425,6 +508,7 @@ mod tests {
                 i_rad: i_deg.to_radians(),
                 raan_rad: 0.3,
                 theta_rad: 0.0,
+                argp_rad: None,
             },
         };
         (st, TAU * (a.powi(3) / MU_EARTH_M3_S2).sqrt())
@@ -438,6 +522,7 @@ mod tests {
             u_min: 0.2,
             u_max: 1.0,
             step_s: 30.0,
+            drag_profile: DragProfile::uniform(),
         }
     }
 
@@ -506,7 +591,8 @@ mod tests {
             let p = tl
                 .passes
                 .iter()
-                .find(|p| p.start <= c.at && c.at <= p.end)
+                .find(|p| p.start <= c.at && c.at < p.end)
+                .or(tl.passes.last())
                 .unwrap();
             assert_eq!(c.orbit, p.orbit, "{c:?}");
         }

@@ -164,8 +164,11 @@ async fn an_eclipse_only_plan_says_its_u_was_capped_by_eclipse(store: Arc<dyn St
     .await;
     assert_eq!(plan["input"]["u_caps"], "eclipse_only");
     // No orbit asks for more than the longest possible eclipse (β = 0: 2 asin(R/r)/2π of the
-    // orbit, 38.2% at 440 km, cylindrical shadow) allows: u ≤ 0.2 + 0.8 · 0.382.
-    let cap = 0.2 + 0.8 * (6_378_137.0_f64 / R0).asin() / std::f64::consts::PI;
+    // orbit, 38.2% at 440 km, cylindrical shadow) allows. Caps are shares of the orbit's drag, and
+    // an arc can take up to 1.45 times its time share of it (the ellipsoid's 13 km at 51.5° and
+    // e ≤ 0.001: `common::world::check_commands`): u ≤ 0.2 + 0.8 · min(1, 0.382 · 1.45).
+    let longest = (6_378_137.0_f64 / R0).asin() / std::f64::consts::PI;
+    let cap = 0.2 + 0.8 * (longest * 1.45).min(1.0);
     for row in plan["result"]["u"].as_array().unwrap() {
         for u in row.as_array().unwrap() {
             assert!(u.as_f64().unwrap() <= cap + 1e-6, "{u} > {cap}");

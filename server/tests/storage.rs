@@ -39,6 +39,7 @@ fn record(satellite_id: i64, epoch: &str, raw: &str) -> NewTrackingRecord {
             i_rad: 0.9,
             raan_rad: 1.0,
             theta_rad: 2.0,
+            argp_rad: Some(1.0),
         },
     }
 }

@@ -57,6 +57,9 @@ pub struct CarriedState {
     pub raan_deg: f64,
     /// Mean argument of latitude [deg].
     pub arg_latitude_deg: f64,
+    /// Mean argument of perigee [deg], advanced at its J2 rate (when the tracking has it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub argp_deg: Option<f64>,
     /// What it was carried with: the exported command plans whose commands covered the interval,
     /// the rest at the formation's default attitude.
     pub flown_command_plan_ids: Vec<i64>,

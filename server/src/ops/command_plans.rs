@@ -14,6 +14,7 @@ use std::sync::Arc;
 use serde::Serialize;
 
 use flight_dynamics::ExponentialAtmosphere;
+use flight_dynamics::decay::decay_model;
 use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, MeanTrack};
 use flight_dynamics::propagator::AttitudeMode;
@@ -150,6 +151,7 @@ async fn compute(
                 i_rad: carried.inclination_deg.to_radians(),
                 raan_rad: carried.raan_deg.to_radians(),
                 theta_rad: carried.arg_latitude_deg.to_radians(),
+                argp_rad: carried.argp_deg.map(f64::to_radians),
             },
         };
         inputs.push(SatelliteInput {
@@ -189,6 +191,17 @@ async fn compute(
         inputs
             .into_iter()
             .map(|s| {
+                // Where on the orbit the high-fidelity model takes its decay: a window's share
+                // of a pass's drag, not of its time, is the duty.
+                let profile = decay_model(
+                    &s.initial.elements,
+                    &ExponentialAtmosphere::vallado(),
+                    &s.initial.epoch,
+                )
+                .map_err(|e| {
+                    OpsError::unprocessable("plan_id", format!("satellite {}'s decay: {e}", s.name))
+                })?
+                .profile;
                 // Duty on the satellite's physical scale: LOW_DRAG flies u = A_low/A_high.
                 let settings = TimelineSettings {
                     placement,
@@ -197,6 +210,7 @@ async fn compute(
                     u_min: s.low_drag_ratio,
                     u_max: 1.0,
                     step_s: 30.0,
+                    drag_profile: profile,
                 };
                 let track = MeanTrack::propagate(&s.initial, &s.decay, &s.schedule, &track_end, 30.0);
                 let tl = build_timeline(&track, &s.schedule, &sun_direction, &start, &end, &settings)

@@ -8,12 +8,14 @@ use std::sync::atomic::Ordering;
 use serde::{Deserialize, Deserializer};
 use tokio::sync::OwnedSemaphorePermit;
 
+use flight_dynamics::decay::decay_model;
 use flight_dynamics::eclipse::{CappedOrbit, EclipseCapSettings, eclipse_u_caps};
+use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, carry_through};
 use flight_dynamics::planner::{
     FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Target, TimeGrid,
 };
-use flight_dynamics::{ReferenceOrbit, constants::R_EARTH_M};
+use flight_dynamics::{ExponentialAtmosphere, ReferenceOrbit, constants::R_EARTH_M};
 
 use super::snapshot::{Snapshot, snapshot};
 use super::{Context, OpsError, age_text, page_limit};
@@ -208,15 +210,19 @@ pub fn check_u_bounds<'a>(
     Ok(())
 }
 
-/// Per-satellite, per-orbit caps of u when HIGH_DRAG is flown in eclipse only: each satellite's
-/// LOW_DRAG ratio plus (1 − it) times the share of the orbit its eclipse allows, within the
-/// formation's bounds.
-fn eclipse_caps(snap: &Snapshot, period_s: f64, steps: usize) -> Vec<Vec<f64>> {
+/// What the eclipse caps need of each satellite, taken from the snapshot before the solve.
+struct CapInput {
+    settings: EclipseCapSettings,
+    orbit: CappedOrbit,
+    mean: MeanElements,
+}
+
+fn cap_inputs(snap: &Snapshot, period_s: f64) -> Vec<CapInput> {
     let cm = &snap.chief.elements;
     let spec = &snap.spec;
     snap.satellites()
-        .map(|c| {
-            let settings = EclipseCapSettings {
+        .map(|c| CapInput {
+            settings: EclipseCapSettings {
                 e: cm.e,
                 i_rad: cm.i_rad,
                 period_s,
@@ -224,17 +230,39 @@ fn eclipse_caps(snap: &Snapshot, period_s: f64, steps: usize) -> Vec<Vec<f64>> {
                 min_dwell_s: spec.min_dwell_s,
                 u_min: c.satellite.fields.area_ratio(),
                 u_max: 1.0,
-            };
-            let orbit = CappedOrbit {
+            },
+            orbit: CappedOrbit {
                 a_m: c.state.elements.a_m,
                 raan_rad: c.state.elements.raan_rad,
-            };
-            eclipse_u_caps(&[orbit], &snap.epoch, steps, &settings)
+            },
+            mean: c.state.elements,
+        })
+        .collect()
+}
+
+/// Per-satellite, per-orbit caps of u when HIGH_DRAG is flown in eclipse only: each satellite's
+/// LOW_DRAG ratio plus (1 − it) times the share of the orbit's drag its eclipse allows (the
+/// propagator's decay by argument of latitude: the command timeline weighs windows the same way),
+/// within the formation's bounds. CPU work: a few orbits of the J2..J6 propagator per satellite.
+fn eclipse_caps(
+    inputs: &[CapInput],
+    start: &Epoch,
+    steps: usize,
+    (u_min, u_max): (f64, f64),
+) -> Result<Vec<Vec<f64>>, OpsError> {
+    let atm = ExponentialAtmosphere::vallado();
+    inputs
+        .iter()
+        .map(|c| {
+            let profile = decay_model(&c.mean, &atm, start)
+                .map_err(|e| OpsError::unprocessable("tracking", format!("a satellite's decay: {e}")))?
+                .profile;
+            Ok(eclipse_u_caps(&[(c.orbit, profile)], start, steps, &c.settings)
                 .pop()
                 .unwrap_or_default()
                 .into_iter()
-                .map(|u| u.clamp(spec.u_min, spec.u_max))
-                .collect()
+                .map(|u| u.clamp(u_min, u_max))
+                .collect())
         })
         .collect()
 }
@@ -327,8 +355,7 @@ async fn compute(
         })
         .collect();
     let horizon_orbits = spec.horizon_orbits.max(2) as usize;
-    let caps = (spec.placement == PlacementMode::EclipseOnly)
-        .then(|| eclipse_caps(&snap, c.period_s, horizon_orbits - 1));
+    let cap_inputs = (spec.placement == PlacementMode::EclipseOnly).then(|| cap_inputs(&snap, c.period_s));
     let request = PlanRequest {
         orbit,
         coefficients: c,
@@ -343,7 +370,7 @@ async fn compute(
         initial: initial.clone(),
     };
     let now = ctx.now();
-    let input = PlanInput {
+    let mut input = PlanInput {
         epoch: snap.epoch,
         carried: snap.satellites().map(|s| s.record(&now)).collect(),
         requested_start: Some(requested_start),
@@ -364,32 +391,40 @@ async fn compute(
                 target_dtheta_deg: m.target.target_dtheta_deg(),
             })
             .collect(),
-        u_caps: if caps.is_some() {
+        u_caps: if cap_inputs.is_some() {
             UCaps::EclipseOnly
         } else {
             UCaps::Uncapped
         },
-        lowest_u_cap: caps
-            .as_ref()
-            .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min)),
+        lowest_u_cap: None,
     };
     // The chief first, then the members in order: the rows of `u`.
     let satellite_ids: Vec<i64> = snap.satellites().map(|c| c.satellite.id).collect();
     let states: Vec<(MeanState, Decay)> = snap.satellites().map(|c| (c.state, c.decay.clone())).collect();
     let hold_u = spec.u_min;
     // CPU work off the async runtime; the permit is held until the solve ends.
+    let (epoch, bounds) = (snap.epoch, (spec.u_min, spec.u_max));
     let solved = tokio::task::spawn_blocking(move || {
         let _permit = permit;
+        let caps = cap_inputs
+            .map(|c| eclipse_caps(&c, &epoch, horizon_orbits - 1, bounds))
+            .transpose()?;
+        let lowest_cap = caps
+            .as_ref()
+            .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
         let options = PlanOptions {
             time_grid: TimeGrid::Uniform,
             enforce_minimum_horizon: false,
         };
-        let problem = FormationProblem::with_options(request, options)?;
+        let could_not = |e: flight_dynamics::planner::PlanError| {
+            OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
+        };
+        let problem = FormationProblem::with_options(request, options).map_err(could_not)?;
         let problem = match caps {
-            Some(caps) => problem.with_u_caps(caps)?,
+            Some(caps) => problem.with_u_caps(caps).map_err(could_not)?,
             None => problem,
         };
-        let plan = problem.solve(&PlannerSettings::default())?;
+        let plan = problem.solve(&PlannerSettings::default()).map_err(could_not)?;
         let predicted = predict(
             &states,
             &plan.u,
@@ -398,20 +433,13 @@ async fn compute(
             &plan.node_orbits,
             &initial,
         );
-        Ok::<_, flight_dynamics::planner::PlanError>((plan, predicted))
+        Ok::<_, OpsError>((plan, predicted, lowest_cap))
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
-    let (plan, [p_theta, p_da, p_raan]) = match solved {
-        Ok(Ok(p)) => p,
-        Ok(Err(e)) => {
-            return Err(OpsError::unprocessable(
-                "formation",
-                format!("the planner could not plan: {e}"),
-            ));
-        }
-        Err(e) => return Err(OpsError::Internal(format!("planner worker: {e}"))),
-    };
+    let (plan, [p_theta, p_da, p_raan], lowest_cap) =
+        solved.map_err(|e| OpsError::Internal(format!("planner worker: {e}")))??;
+    input.lowest_u_cap = lowest_cap;
     let predicted_completion = plan
         .maneuver_orbits
         .map(|o| snap.epoch.plus_seconds(o as f64 * plan.period_s).round_to_us());

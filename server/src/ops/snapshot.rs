@@ -124,6 +124,7 @@ impl Carried {
             inclination_deg: el.i_rad.to_degrees(),
             raan_deg: el.raan_rad.to_degrees(),
             arg_latitude_deg: el.theta_rad.to_degrees(),
+            argp_deg: el.argp_rad.map(f64::to_degrees),
             flown_command_plan_ids: self.flown_command_plan_ids.clone(),
             effective_density_kg_m3: self.effective_density_kg_m3(),
             k3_m_per_s: self.k3_m_per_s(),
@@ -279,12 +280,15 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
                 let state = if epoch >= initial.epoch {
                     let [a_m, raan, theta] =
                         carry_through(&initial, &decay, &history, &[epoch], CARRY_STEP_S)[0];
+                    let (e, argp_rad) = initial.elements.e_argp_after(epoch.seconds_since(&initial.epoch));
                     MeanState {
                         epoch,
                         elements: MeanElements {
                             a_m,
+                            e,
                             raan_rad: raan.rem_euclid(std::f64::consts::TAU),
                             theta_rad: theta.rem_euclid(std::f64::consts::TAU),
+                            argp_rad,
                             ..initial.elements
                         },
                     }

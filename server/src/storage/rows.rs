@@ -89,6 +89,7 @@ pub(super) struct TrackingRow {
     mean_i_rad: f64,
     mean_raan_rad: f64,
     mean_theta_rad: f64,
+    mean_argp_rad: Option<f64>,
     received_at_us: i64,
 }
 
@@ -111,6 +112,7 @@ impl TryFrom<TrackingRow> for TrackingRecord {
                     i_rad: r.mean_i_rad,
                     raan_rad: r.mean_raan_rad,
                     theta_rad: r.mean_theta_rad,
+                    argp_rad: r.mean_argp_rad,
                 },
             },
             received_at: at(r.received_at_us),

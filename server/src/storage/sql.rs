@@ -115,7 +115,7 @@ fn us(e: &Epoch) -> i64 {
 }
 
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
-const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, received_at_us";
+const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us";
 const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, drift";
 const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
 const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
@@ -357,8 +357,8 @@ macro_rules! impl_storage {
             ) -> Result<Vec<InsertOutcome>, StoreError> {
                 let insert = $sql(
                     "INSERT INTO tracking_records (satellite_id, format, source, raw, raw_sha256, epoch_us, frame, \
-                     mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, received_at_us) \
-                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13) \
+                     mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us) \
+                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14) \
                      ON CONFLICT (raw_sha256) DO NOTHING RETURNING id",
                 );
                 let existing = $sql("SELECT id FROM tracking_records WHERE raw_sha256 = $1");
@@ -378,6 +378,7 @@ macro_rules! impl_storage {
                         .bind(r.mean.i_rad)
                         .bind(r.mean.raan_rad)
                         .bind(r.mean.theta_rad)
+                        .bind(r.mean.argp_rad)
                         .bind(us(&at))
                         .fetch_optional(&mut *tx)
                         .await

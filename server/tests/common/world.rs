@@ -152,9 +152,14 @@ pub fn planned_u(epoch: Epoch, result: &PlanResult, row: usize, a: Epoch, b: Epo
     sum / n as f64
 }
 
-/// Commands fly the plan: each unadjusted pass's HIGH time reproduces the plan's mean u within
-/// 1% (area-weighted drag is linear in the HIGH fraction: mean area / A_high = u_min +
-/// (u_max − u_min) · HIGH fraction), and switches respect the dwell. The passes checked.
+/// Commands fly the plan: each unadjusted pass's commanded drag (the document's `commanded_u`,
+/// which weighs HIGH time by where on the orbit the drag is taken) reproduces the plan's mean u
+/// computed here within 1%; the HIGH time itself is that u within the spread of drag around the
+/// orbit (physics: over the equator the 51.5° orbit is 13 km lower above the WGS-84 ellipsoid
+/// than at its top, exp(13 km / H ≈ 58 km) ≈ 1.25, and a mean e ≤ 0.001 moves the radius a further
+/// ±7 km: a window can take 0.7–1.45 times its time share of the drag); switches respect the
+/// dwell. Whether that drag is right is flown in the propagator (tests/flown.rs). The passes
+/// checked.
 pub fn check_commands(
     doc: &CommandDocument,
     end: Epoch,
@@ -172,12 +177,22 @@ pub fn check_commands(
             );
         }
         for p in s.passes.iter().filter(|p| !p.adjusted) {
-            let u = 0.2 + 0.8 * high_s(&s.commands, p.start, p.end, end) / p.end.seconds_since(&p.start);
             let want = planned_u(plan_epoch, result, row, p.start, p.end);
             assert!(
-                (u - want).abs() <= 0.01 * want,
-                "pass {p:?}: commands {u} vs plan {want}"
+                (p.commanded_u - want).abs() <= 0.01 * want,
+                "pass {p:?}: commanded {} vs plan {want}",
+                p.commanded_u
             );
+            // The HIGH share of the pass's time against the share of its drag the plan asks.
+            let time_share = high_s(&s.commands, p.start, p.end, end) / p.end.seconds_since(&p.start);
+            let drag_share = (want - 0.2) / 0.8;
+            if drag_share > 0.01 {
+                let ratio = drag_share / time_share.max(1e-9);
+                assert!(
+                    (0.7..=1.45).contains(&ratio),
+                    "pass {p:?}: drag share {drag_share} over time share {time_share}"
+                );
+            }
             checked += 1;
         }
     }
