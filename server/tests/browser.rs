@@ -97,10 +97,21 @@ fn tle(name: &str, norad: u32, epoch: DateTime<Utc>, raan: f64, argp: f64, m: f6
     format!("0 {name}\n{l1}{}\n{l2}{}\n", checksum(&l1), checksum(&l2))
 }
 
+/// The seeded formation's CubeSats.
+const CUBES: [(&str, u32); 3] = [("CUBE-A", 90_001), ("CUBE-B", 90_002), ("CUBE-C", 90_003)];
+
+/// Two CubeSats the `forms` scenario creates in the browser; their tracking is five days old.
+const STALE_CUBES: [(&str, u32); 2] = [("CUBE-D", 90_004), ("CUBE-E", 90_005)];
+
 /// A week of daily element sets for three CubeSats at 440 km, the last one three hours old:
 /// CUBE-B 1 km and CUBE-C 2 km below CUBE-A (so they drift ahead in θ), all decaying ~190 m/day,
 /// ΔΩ following Δθ by k4 as the linear model has it.
 fn week_of_tracking(now: DateTime<Utc>) -> String {
+    week_of_tracking_of(now, &CUBES)
+}
+
+/// [`week_of_tracking`] for the given satellites, the last element set three hours before `now`.
+fn week_of_tracking_of(now: DateTime<Utc>, sats: &[(&str, u32)]) -> String {
     let n_a = 15.420_703_14;
     let dn = 0.003_393_20; // rev/day per km lower
     let ndot = 6.4e-4; // rev/day² from ~190 m/day decay
@@ -112,10 +123,7 @@ fn week_of_tracking(now: DateTime<Utc>) -> String {
         let t = 7.0 - days_back + 0.125; // days since the first epoch
         let argp = 90.0 + 3.69 * t;
         let raan_a = 120.0 - 4.91 * t;
-        for (i, (name, norad)) in [("CUBE-A", 90_001), ("CUBE-B", 90_002), ("CUBE-C", 90_003)]
-            .into_iter()
-            .enumerate()
-        {
+        for (i, &(name, norad)) in sats.iter().enumerate() {
             let n0 = n_a + dn * i as f64;
             let m0 = 10.0 + 0.05 * i as f64;
             let m = m0 + 360.0 * (n0 * t + 0.5 * ndot * t * t);
@@ -134,21 +142,27 @@ fn week_of_tracking(now: DateTime<Utc>) -> String {
     out
 }
 
-/// Seed the server: satellites, tracking, a formation, a plan, a draft command plan by alice.
+/// The operator the seeding writes as (every write names one).
+const SEEDER: &str = "seeder";
+
+/// Seed the server: satellites, tracking, a formation; plan #1 from now with command plan #1
+/// (drafted by alice, approved and exported by bob: on board); plan #2 from the next command
+/// window with command plan #2 (approved by bob, waiting for uplink) and command plan #3, a draft
+/// by alice.
 fn seed(server: &ServeProcess) {
     let cubesat = |name: &str, norad: u32| json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
     let mut ids = Vec::new();
-    for (name, norad) in [("CUBE-A", 90_001), ("CUBE-B", 90_002), ("CUBE-C", 90_003)] {
-        let s = server.json("POST", "/api/v1/satellites", None, &cubesat(name, norad), 201);
+    for (name, norad) in CUBES {
+        let s = server.json("POST", "/api/v1/satellites", Some(SEEDER), &cubesat(name, norad), 201);
         ids.push(s["id"].as_i64().unwrap());
     }
     // The ISS has no tracking yet: the upload test sends its element set through the form.
     let iss = json!({"name": "ISS (ZARYA)", "norad_id": 25544, "mass_kg": 420000, "drag_coefficient": 2.2, "area_high_m2": 2000, "area_low_m2": 1000});
-    server.json("POST", "/api/v1/satellites", None, &iss, 201);
+    server.json("POST", "/api/v1/satellites", Some(SEEDER), &iss, 201);
     let (s, body) = server.request(
         "POST",
         "/api/v1/tracking?source=browser-test",
-        &[("Content-Type", "text/plain")],
+        &[("Content-Type", "text/plain"), ("X-Dragfleet-User", SEEDER)],
         &week_of_tracking(Utc::now()),
     );
     assert_eq!(s, 200, "{body}");
@@ -168,29 +182,68 @@ fn seed(server: &ServeProcess) {
         "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1500,
         "replan_at_utc": replan_at, "command_plan_weekday": weekday, "command_plan_at_utc": "12:00"
     });
-    let f = server.json("POST", "/api/v1/formations", None, &formation, 201);
+    let f = server.json("POST", "/api/v1/formations", Some(SEEDER), &formation, 201);
     let fid = f["id"].as_i64().unwrap();
-    let (s, body) = server.request("POST", &format!("/api/v1/formations/{fid}/plans"), &[], "");
-    assert_eq!(s, 201, "{body}");
-    let plan: Value = serde_json::from_str(&body).unwrap();
-    assert_eq!(plan["result"]["status"], "solved", "{plan}");
-    // Two weeks: the plan's first switches (about ten days in) are on the timeline.
-    let cp = server.json(
-        "POST",
-        &format!("/api/v1/formations/{fid}/command-plans"),
-        Some("alice"),
-        &json!({"days": 14}),
-        201,
-    );
-    assert_eq!(cp["state"], "draft", "{cp}");
+    let plan = |start: &str| {
+        let p = server.json(
+            "POST",
+            &format!("/api/v1/formations/{fid}/plans"),
+            Some(SEEDER),
+            &json!({"start": start}),
+            201,
+        );
+        assert_eq!(p["result"]["status"], "solved", "{p}");
+        p["id"].as_i64().unwrap()
+    };
+    let command_plan = |plan_id: i64| {
+        let cp = server.json(
+            "POST",
+            &format!("/api/v1/formations/{fid}/command-plans"),
+            Some("alice"),
+            &json!({"plan_id": plan_id, "days": 7}),
+            201,
+        );
+        assert_eq!(cp["state"], "draft", "{cp}");
+        cp["id"].as_i64().unwrap()
+    };
+    let act = |path: String| {
+        let (s, body) = server.request("POST", &path, &[("X-Dragfleet-User", "bob")], "");
+        assert_eq!(s, 200, "POST {path}: {body}");
+    };
+    // On board: command plan #1, from now.
+    let p1 = plan("now");
+    let on_board = command_plan(p1);
+    act(format!("/api/v1/command-plans/{on_board}/approve"));
+    act(format!("/api/v1/command-plans/{on_board}/export?format=json"));
+    // Waiting for uplink: command plan #2, from the next command window; #3 a draft by alice.
+    let p2 = plan("next_command_window");
+    let waiting = command_plan(p2);
+    act(format!("/api/v1/command-plans/{waiting}/approve"));
+    command_plan(p2);
+}
+
+/// Element sets of the satellites the `forms` scenario creates, five days old (stale: the
+/// service's limit is 72 h), written for the browser to upload.
+fn stale_tracking_file(artifacts: &Path) -> PathBuf {
+    let path = artifacts.join("stale-cubes.tle");
+    let text = week_of_tracking_of(Utc::now() - chrono::Duration::days(5), &STALE_CUBES);
+    std::fs::write(&path, text).unwrap();
+    path
 }
 
 /// Start a seeded server and run one scenario of the browser script against it.
 fn run(scenario: &str) {
+    run_on(scenario, true);
+}
+
+/// Run one scenario against a fresh server, seeded or empty.
+fn run_on(scenario: &str, seeded: bool) {
     let b = browser();
     let started = Instant::now();
     let server = start_server();
-    seed(&server);
+    if seeded {
+        seed(&server);
+    }
     let artifacts = Path::new(ROOT).join("target/browser-artifacts");
     std::fs::create_dir_all(&artifacts).unwrap();
     let mut child = Command::new(&b.node)
@@ -199,6 +252,7 @@ fn run(scenario: &str) {
         .arg(&artifacts)
         .arg(scenario)
         .env("DRAGFLEET_CHROMIUM", &b.chromium)
+        .env("DRAGFLEET_STALE_TLE", stale_tracking_file(&artifacts))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -284,6 +338,44 @@ fn a_re_plan_queued_on_the_jobs_page_runs_and_its_outcome_is_listed() {
 )]
 fn api_errors_reach_the_operator_in_words() {
     run("errors");
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
+fn on_an_empty_fleet_satellites_and_a_formation_are_created_and_edited_in_the_browser_with_the_servers_field_errors_and_live_feasibility()
+ {
+    run_on("forms", false);
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
+fn a_plan_from_stale_tracking_is_refused_until_the_operator_accepts_it_and_no_green_badge_sits_beside_the_staleness()
+ {
+    run_on("stale", false);
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
+fn the_week_view_shows_every_satellites_commanded_attitude_the_plan_on_board_the_one_waiting_and_the_next_switch() {
+    run("week");
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
+fn chart_axes_stay_readable_at_every_zoom_and_the_hover_legend_shows_only_real_samples() {
+    run("charts");
 }
 
 /// A response's header value (case-insensitive name), from the raw head.

@@ -3,7 +3,8 @@
 //
 // playwright-core drives Debian's chromium (DRAGFLEET_CHROMIUM, default /usr/bin/chromium),
 // headless, at 1366×768 in a non-UTC time zone (the dashboard must still show UTC).
-// Scenarios: pages, upload, approve, errors. Exit status 0 when the scenario passed.
+// Scenarios: pages, upload, approve, jobs, errors (seeded server); forms, stale (empty server);
+// week, charts (seeded). Exit status 0 when the scenario passed.
 
 import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -12,7 +13,7 @@ import { chromium } from 'playwright-core';
 
 const [base, artifacts, scenario] = process.argv.slice(2);
 if (!base || !artifacts || !scenario) {
-  console.error('usage: node dashboard.mjs BASE_URL ARTIFACT_DIR pages|upload|approve|errors');
+  console.error('usage: node dashboard.mjs BASE_URL ARTIFACT_DIR pages|upload|approve|jobs|errors|forms|stale|week|charts');
   process.exit(2);
 }
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -91,6 +92,7 @@ async function newPage(browser) {
 
 const PAGES = [
   { name: 'fleet', link: 'Fleet', min: { 'table tbody tr': 4, canvas: 1 } },
+  { name: 'week', link: 'Week view', min: { 'table tbody tr': 4, canvas: 3 } },
   { name: 'formation', link: 'Formation', min: { 'table tbody tr': 2, canvas: 5 } },
   { name: 'plan', link: 'Plan', min: { 'table tbody tr': 1, canvas: 1 } },
   { name: 'tracking', link: 'Tracking upload', min: { textarea: 1 } },
@@ -127,7 +129,8 @@ const scenarios = {
     await page.goto(`${base}/#/formation`);
     await ready(page, 'formation');
     const text = await page.locator('main').textContent();
-    assert(/\d{4}-\d\d-\d\d \d\d:\d\d:\d\d UTC/.test(text), 'times are shown as UTC');
+    assert(/\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ/.test(text), 'times are shown as ISO 8601 UTC with Z');
+    assert(!/\d{4}-\d\d-\d\d \d\d:\d\d/.test(text), 'no time without its Z');
     // Hover: the legend shows values under the cursor.
     const plot = page.locator('main .uplot .u-over').first();
     await plot.scrollIntoViewIfNeeded();
@@ -155,6 +158,7 @@ const scenarios = {
     const { page, problems } = await newPage(browser);
     await page.goto(`${base}/#/tracking`);
     await ready(page, 'tracking');
+    await page.getByLabel('Operator').fill('dave');
     const iss = readFileSync(join(root, 'scenarios/data/iss.tle'), 'utf8');
     const textarea = page.getByLabel('Tracking data (TLE/3LE, OMM, OEM or GPS JSON)');
     await textarea.fill(iss);
@@ -190,7 +194,11 @@ const scenarios = {
     expectClean(problems);
   },
 
-  /** alice drafted the command plan (seeded); alice cannot approve it, bob approves and exports it. */
+  /**
+   * alice drafts a command plan; she cannot approve it (the button is disabled and says why), bob
+   * approves it (her success message is gone) and exports it: it is on board, the one before it
+   * replaced; the audit trail names both.
+   */
   async approve(browser) {
     const { page, problems } = await newPage(browser);
     await page.goto(`${base}/`);
@@ -202,14 +210,21 @@ const scenarios = {
     await operator.fill('alice');
     await page.getByRole('link', { name: 'Plan', exact: true }).click();
     await ready(page, 'plan');
+    // The seeded draft (#3) is alice's: Approve is disabled for her, and says why.
     await page.locator('#command-plan-state', { hasText: 'draft' }).waitFor();
-    await page.getByRole('button', { name: 'Approve' }).click();
-    await page.locator('#command-plan-status', { hasText: 'A second operator must approve' }).waitFor();
-    log('alice cannot approve her own draft');
+    await page.getByRole('button', { name: 'Create a draft command plan' }).click();
+    await page.locator('.flash', { hasText: /Draft command plan #4 created by alice/ }).waitFor();
+    await page.locator('#command-plan-state[data-state="draft"]').waitFor();
+    assert(await page.getByRole('button', { name: 'Approve' }).isDisabled(), 'alice cannot approve her own draft');
+    assert(/A second operator must approve/.test(await page.locator('#command-plan-why').textContent()), 'the page says why');
+    for (const b of await page.locator('button[data-format]').all()) assert(await b.isDisabled(), 'a draft cannot be exported');
+    log('alice cannot approve her own draft #4');
     await operator.fill('bob');
     await page.getByRole('button', { name: 'Approve' }).click();
     await page.locator('#command-plan-state', { hasText: 'approved' }).waitFor();
     await page.locator('#command-plan-status', { hasText: 'approved by bob' }).waitFor();
+    assert((await page.locator('.flash', { hasText: 'Draft command plan #4 created' }).count()) === 0, 'the earlier success message is cleared');
+    assert(await page.getByRole('button', { name: 'Approve' }).isDisabled(), 'an approved plan cannot be approved again');
     log('approved by bob');
     const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export JSON' }).click()]);
     const file = join(artifacts, `exported-${download.suggestedFilename()}`);
@@ -217,7 +232,12 @@ const scenarios = {
     const exported = JSON.parse(readFileSync(file, 'utf8'));
     assert(exported && typeof exported === 'object', 'the export is JSON');
     log('exported', file);
-    await page.locator('#command-plan-state', { hasText: 'exported' }).waitFor();
+    await page.locator('#command-plan-state', { hasText: 'on board' }).waitFor();
+    // The list: #4 on board, #1 (on board before) replaced, #2 (approved before) replaced.
+    const list = page.locator('section[aria-labelledby="s-command-plans"] tbody');
+    const stateOf = async (id) => (await list.locator('tr', { has: page.getByRole('link', { name: `#${id}`, exact: true }) }).locator('td').nth(1).textContent()).trim();
+    assert((await stateOf(4)) === 'on board', `#4 on board (${await stateOf(4)})`);
+    assert((await stateOf(1)) === 'replaced', `#1 replaced (${await stateOf(1)})`);
     // CSV after export re-downloads (GET).
     const [csv] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download CSV again' }).click()]);
     const csvFile = join(artifacts, `exported-${csv.suggestedFilename()}`);
@@ -246,12 +266,13 @@ const scenarios = {
     const row = page.locator('section[aria-labelledby="s-recent-runs"] tbody tr').first();
     await row.filter({ hasText: 'succeeded' }).waitFor({ timeout: 60000 });
     const text = await row.textContent();
-    assert(/Re-plan/.test(text) && /manual/.test(text) && /plan #2/.test(text), `the run shows its kind, reason and plan (${text})`);
+    const made = /plan #(\d+)/.exec(text);
+    assert(/Re-plan/.test(text) && /manual/.test(text) && made, `the run shows its kind, reason and plan (${text})`);
     log('job row:', text.trim().slice(0, 160));
     await shot(page, 'jobs-after-run');
-    await page.getByRole('link', { name: 'plan #2' }).click();
+    await page.getByRole('link', { name: `plan #${made[1]}`, exact: true }).click();
     await ready(page, 'plan');
-    await page.locator('section[aria-labelledby="s-plan-2"]').waitFor();
+    await page.locator(`section[aria-labelledby="s-plan-${made[1]}"]`).waitFor();
     expectClean(problems);
   },
 
@@ -296,6 +317,298 @@ const scenarios = {
       /ERR_CONNECTION_REFUSED|ERR_FAILED/,
       /status of 500/,
     ]);
+  },
+  /**
+   * An empty fleet offers the forms (no "curl"); a units slip is refused with the server's field
+   * shown next to its input; two CubeSats are created and one edited; their (stale) tracking is
+   * uploaded; a formation's targets show ΔΩ_f and the analytic minimum time live, compared with
+   * the paper (§V-A: Δθ* = 720° at 440 km / 51.5°, ΔΩ_f ≈ −1.486°, ≈ 1116 orbits), the horizon's
+   * refusal sits by the horizon input, and the formation is created and then edited.
+   */
+  async forms(browser) {
+    const { page, problems } = await newPage(browser);
+    await page.goto(`${base}/`);
+    await ready(page, 'fleet');
+    const main = await page.locator('main').textContent();
+    assert(!/curl/i.test(main), 'the empty fleet does not send the operator to curl');
+    assert(/No satellites yet/.test(main), 'the empty fleet says so');
+    await page.locator('#new-satellite[open] form').waitFor();
+    await shot(page, 'fleet-empty');
+    await page.getByLabel('Operator').fill('erin');
+    const form = page.locator('#sat-new-form');
+    const fill = async (values) => {
+      for (const [label, v] of Object.entries(values)) await form.getByLabel(label, { exact: true }).fill(String(v));
+    };
+    // A units slip: 750 m² on 1500 kg is 0.5 m²/kg; the hint warns, the server refuses naming the field.
+    await fill({ Name: 'CUBE-D', 'NORAD catalog number (optional)': 90004, 'Mass [kg]': 1500, 'Drag coefficient C_d': 2.2, 'High-drag area [m²]': 750, 'Low-drag area [m²]': 150 });
+    const live = await page.locator('#sat-new-area-high-live').textContent();
+    assert(/0\.500 m²\/kg/.test(live) && /refuse/.test(live), `the area/mass hint warns (${live})`);
+    await form.getByRole('button', { name: 'Create satellite' }).click();
+    const fieldErr = form.locator('#sat-new-area-high').locator('xpath=..').locator('.field-error');
+    await fieldErr.waitFor();
+    assert((await form.locator('#sat-new-area-high').getAttribute('aria-invalid')) === 'true', 'the area input is marked invalid');
+    log('units slip refused next to the area input:', (await fieldErr.textContent()).slice(0, 120));
+    await shot(page, 'satellite-field-error');
+    // The paper's CubeSat (1.5 kg, C_d 2.2, 0.075 / 0.015 m²): LOW_DRAG flies u = 0.2.
+    await fill({ 'Mass [kg]': 1.5, 'High-drag area [m²]': 0.075, 'Low-drag area [m²]': 0.015 });
+    assert(/u = area_low\/area_high = 0\.200/.test(await page.locator('#sat-new-area-low-live').textContent()), 'the low-drag ratio is shown');
+    await form.getByRole('button', { name: 'Create satellite' }).click();
+    await page.locator('.flash', { hasText: 'Satellite CUBE-D (#1) created' }).waitFor();
+    assert((await form.locator('.field-error').count()) === 0, 'the field error is gone once saved');
+    await fill({ Name: 'CUBE-X', 'NORAD catalog number (optional)': 90005, 'Mass [kg]': 1.5, 'Drag coefficient C_d': 2.2, 'High-drag area [m²]': 0.075, 'Low-drag area [m²]': 0.015 });
+    await form.getByRole('button', { name: 'Create satellite' }).click();
+    await page.locator('.flash', { hasText: 'Satellite CUBE-X (#2) created' }).waitFor();
+    assert((await page.locator('.flash', { hasText: 'CUBE-D (#1) created' }).count()) === 0, 'the earlier success message is cleared');
+    // Edit: CUBE-X becomes CUBE-E.
+    await page.getByRole('button', { name: 'Edit CUBE-X' }).click();
+    const edit = page.locator('#sat-2-form');
+    await edit.getByLabel('Name', { exact: true }).fill('CUBE-E');
+    await edit.getByRole('button', { name: 'Save CUBE-X' }).click();
+    await edit.locator('.flash', { hasText: 'Satellite CUBE-E (#2) saved' }).waitFor();
+    await page.locator('main table tbody tr', { hasText: 'CUBE-E' }).waitFor();
+    log('CUBE-D created, CUBE-X renamed CUBE-E');
+    // Their tracking, five days old, through the upload form.
+    await page.getByRole('link', { name: 'Tracking upload', exact: true }).click();
+    await ready(page, 'tracking');
+    await page.getByLabel('Or choose a file').setInputFiles(process.env.DRAGFLEET_STALE_TLE);
+    await page.locator('#tracking-report', { hasText: 'Loaded stale-cubes.tle' }).waitFor();
+    await page.getByRole('button', { name: 'Upload' }).click();
+    await page.locator('#tracking-summary', { hasText: '16 accepted' }).waitFor();
+    // The formation form, with the feasibility of each target as the operator types.
+    await page.getByRole('link', { name: 'Fleet', exact: true }).click();
+    await ready(page, 'fleet');
+    const ff = page.locator('#ff-new-form');
+    await page.locator('#new-formation[open]').waitFor();
+    await ff.getByLabel('Formation name').fill('pair-de');
+    await ff.getByLabel('Chief').selectOption({ label: 'CUBE-D (#1)' });
+    await ff.getByLabel('Member 1').selectOption({ label: 'CUBE-E (#2)' });
+    // The preview orbit comes from the chief's tracking (about 440 km); the paper's orbit exactly:
+    await page.waitForFunction(() => document.querySelector('#ff-new-preview-altitude').value !== '');
+    const tracked = Number(await ff.locator('#ff-new-preview-altitude').inputValue());
+    assert(Math.abs(tracked - 440) < 15, `the preview starts at the chief's tracked altitude (${tracked} km)`);
+    await ff.getByLabel('Preview altitude [km]').fill('440');
+    await ff.getByLabel('Preview inclination [deg]').fill('51.5');
+    await ff.getByLabel('Δθ_f [deg]').fill('0');
+    await ff.getByLabel('ℓ (whole relative revolutions)').fill('2');
+    const out = ff.locator('#ff-new-m0-feasibility');
+    const settled = async (l) => {
+      await page.waitForFunction(
+        ([sel, want]) => {
+          const el = document.querySelector(sel);
+          return el && el.dataset.draanFDeg && Math.abs(Number(el.dataset.draanFDeg) - want) < 0.05;
+        },
+        ['#ff-new-m0-feasibility', -0.743 * l]
+      );
+      return { draan: Number(await out.getAttribute('data-draan-f-deg')), orbits: Number(await out.getAttribute('data-min-orbits')), text: await out.textContent() };
+    };
+    const two = await settled(2);
+    // The paper: ΔΩ_f = 2 k4·360° ≈ −1.486°; analytic minimum ≈ 1116 orbits (design.md).
+    assert(Math.abs(two.draan + 1.486) < 0.01, `ℓ = 2: ΔΩ_f ≈ −1.486° (${two.draan})`);
+    assert(Math.abs(two.orbits - 1116) / 1116 < 0.02, `ℓ = 2: about 1116 orbits (${two.orbits})`);
+    assert(/ΔΩ_f = -1\.48\d\d deg/.test(two.text) && /orbits = \d+\.\d days/.test(two.text), `shown with units (${two.text})`);
+    log('ℓ = 2:', two.text);
+    // Typing ℓ = 1 updates it: one revolution of k4 (−0.743°, first-order J2: −3.5 J2 (R/a)² cos i · 360°).
+    await ff.getByLabel('ℓ (whole relative revolutions)').fill('1');
+    const one = await settled(1);
+    const J2 = 1.08262668e-3;
+    const k4 = -3.5 * J2 * (6378.137 / (6378.137 + 440)) ** 2 * Math.cos((51.5 * Math.PI) / 180);
+    assert(Math.abs(one.draan - k4 * 360) < 0.01, `ℓ = 1: ΔΩ_f = k4·360° = ${(k4 * 360).toFixed(4)}° (${one.draan})`);
+    assert(one.orbits < two.orbits, `one revolution takes less time (${one.orbits} < ${two.orbits})`);
+    // Too short a horizon: the hint says so, and the server's refusal sits by the horizon input.
+    await ff.getByLabel('Horizon [orbits]').fill('100');
+    await ff.locator('#ff-new-m0-feasibility', { hasText: 'the horizon must be at least' }).waitFor();
+    await shot(page, 'formation-form');
+    await ff.getByRole('button', { name: 'Create formation' }).click();
+    const horizonErr = ff.locator('#ff-new-horizon').locator('xpath=..').locator('.field-error');
+    await horizonErr.waitFor();
+    log('horizon refused next to its input:', (await horizonErr.textContent()).slice(0, 120));
+    await ff.getByLabel('Horizon [orbits]').fill('1500');
+    await ff.getByRole('button', { name: 'Create formation' }).click();
+    await ready(page, 'formation');
+    await page.locator('main h1', { hasText: 'Formation' }).waitFor();
+    await page.locator('#formation-formation option:checked', { hasText: 'pair-de' }).waitFor();
+    const members = await page.locator('section[aria-labelledby="s-members-now"]').textContent();
+    assert(/ℓ = 1/.test(members), `the target is ℓ = 1 (${members.slice(0, 200)})`);
+    // Edit: ℓ = 2.
+    await page.locator('#edit-formation > summary').click();
+    const ef = page.locator('#ff-1-form');
+    await ef.getByLabel('ℓ (whole relative revolutions)').fill('2');
+    await ef.getByRole('button', { name: 'Save pair-de' }).click();
+    await page.waitForFunction(() => /ℓ = 2/.test(document.querySelector('section[aria-labelledby="s-members-now"]')?.textContent || ''));
+    log('formation pair-de created with ℓ = 1 and edited to ℓ = 2');
+    await shot(page, 'formation-edited');
+    expectClean(problems, [/status of 4\d\d/, /api\/v1\/(satellites|formations)$/]);
+  },
+
+  /**
+   * Five-day-old tracking: the formation page warns and its drift badge is "unknown", never green;
+   * the planner is refused naming the satellites and their age, the checkbox appears, and with it
+   * ticked the plan is made and marked as made from stale tracking.
+   */
+  async stale(browser) {
+    const { page, problems } = await newPage(browser);
+    const post = async (path, data, contentType = 'application/json') => {
+      const r = await page.request.post(`${base}${path}`, { headers: { 'X-Dragfleet-User': 'seeder', 'Content-Type': contentType }, data });
+      assert(r.ok(), `POST ${path}: ${r.status()} ${await r.text()}`);
+      return r.json();
+    };
+    const ids = [];
+    for (const [name, norad] of [['CUBE-D', 90004], ['CUBE-E', 90005]]) {
+      ids.push((await post('/api/v1/satellites', { name, norad_id: norad, mass_kg: 1.5, drag_coefficient: 2.2, area_high_m2: 0.075, area_low_m2: 0.015 })).id);
+    }
+    const report = await post('/api/v1/tracking', readFileSync(process.env.DRAGFLEET_STALE_TLE, 'utf8'), 'text/plain');
+    assert(report.accepted === 16, `16 element sets accepted (${report.accepted})`);
+    await post('/api/v1/formations', { name: 'pair-de', chief_id: ids[0], members: [{ satellite_id: ids[1], dtheta_f_deg: 0, l: 1 }], da_min_km: -10, da_max_km: 10, horizon_orbits: 1500 });
+    await page.goto(`${base}/#/formation`);
+    await ready(page, 'formation');
+    const status = page.locator('section[aria-labelledby="s-status"]');
+    const flag = await page.locator('#drift-flag').textContent();
+    assert(/drift unknown/.test(flag) && /stale/.test(flag), `the drift badge says unknown (${flag})`);
+    assert((await status.locator('.badge-ok').count()) === 0, 'no green badge in the status beside stale tracking');
+    assert((await status.locator('.badge-warn', { hasText: 'stale' }).count()) >= 1, 'staleness is a warning');
+    await shot(page, 'formation-stale');
+    await page.getByLabel('Operator').fill('frank');
+    await page.getByRole('link', { name: 'Plan', exact: true }).click();
+    await ready(page, 'plan');
+    assert(await page.locator('.stale-accept').isHidden(), 'no checkbox before the server refuses');
+    await page.getByLabel('the start of the next command window', { exact: false }).check();
+    await page.getByRole('button', { name: 'Run the planner' }).click();
+    const warning = page.locator('section[aria-labelledby="s-plans"] .flag-warn');
+    await warning.waitFor();
+    const text = await warning.textContent();
+    assert(/CUBE-D/.test(text) && /\d+ d/.test(text) && /72 h/.test(text), `the refusal names the satellite, its age and the limit (${text})`);
+    assert((await page.locator('section[aria-labelledby="s-plans"] .error').count()) === 0, 'stale tracking is a warning, not an error');
+    const accept = page.getByLabel('Accept stale tracking', { exact: false }).first();
+    await accept.waitFor();
+    await shot(page, 'plan-stale-refused');
+    await accept.check();
+    await page.getByRole('button', { name: 'Run the planner' }).click();
+    await page.locator('.flash', { hasText: /Plan #1 stored/ }).waitFor({ timeout: 120000 });
+    const row = await page.locator('section[aria-labelledby="s-plans"] tbody tr').first().textContent();
+    assert(/stale tracking accepted/.test(row) && /next command window/.test(row), `the plan records the accepted staleness and its start (${row})`);
+    assert((await page.locator('section[aria-labelledby="s-plans"] .flag-warn').count()) === 0, 'the warning is gone once planned');
+    log('plan #1 from stale tracking, accepted:', row.trim().slice(0, 160));
+    await shot(page, 'plan-stale-accepted');
+    expectClean(problems, [/status of 422/, /formations\/1\/plans/]);
+  },
+
+  /**
+   * The week view: each satellite's attitude now and next switch (ISO UTC with Z and "in …"),
+   * command plan #1 on board and #2 approved, waiting; the next switch is the first command after
+   * now in command plan #1 itself.
+   */
+  async week(browser) {
+    const { page, problems } = await newPage(browser);
+    await page.goto(`${base}/#/week`);
+    await ready(page, 'week');
+    await noErrorBoxes(page);
+    const cp1 = await (await page.request.get(`${base}/api/v1/command-plans/1`)).json();
+    assert(cp1.state === 'on_board', `command plan #1 is on board (${cp1.state})`);
+    const rows = page.locator('section[aria-labelledby="s-attitude-now-and-the-next-switch"] tbody tr');
+    assert((await rows.count()) === 4, 'one row per satellite');
+    for (const sat of cp1.satellites) {
+      const row = rows.filter({ hasText: sat.name });
+      const text = await row.textContent();
+      assert(/#1\s*on board/.test(text), `${sat.name}: #1 on board (${text})`);
+      assert(/#2\s*approved, waiting for uplink/.test(text), `${sat.name}: #2 approved, waiting (${text})`);
+      assert(/HIGH drag|LOW drag/.test(await row.locator('.attitude-now').textContent()), `${sat.name}: attitude now`);
+      const next = row.locator('.next-switch');
+      const shown = await next.locator('time').textContent();
+      assert(/^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$/.test(shown), `${sat.name}: next switch in ISO UTC with Z (${shown})`);
+      const nowS = Date.now() / 1000;
+      const times = sat.commands.map((c) => Date.parse(c.time) / 1000);
+      const t = Date.parse(shown) / 1000;
+      assert(times.includes(t), `${sat.name}: the next switch is one of command plan #1's commands`);
+      assert(times.filter((x) => x > t - 0.5 && x < t).length === 0 && times.filter((x) => x < t).every((x) => x <= nowS), `${sat.name}: no command between now and the next switch`);
+      const rel = /\(in (?:(\d+) d )?(?:(\d+) h ?)?(?:(\d+) min)?(?:(\d+) s)?\)/.exec(await next.textContent());
+      assert(rel, `${sat.name}: relative time shown (${await next.textContent()})`);
+      const relS = (Number(rel[1] || 0) * 86400) + (Number(rel[2] || 0) * 3600) + (Number(rel[3] || 0) * 60) + Number(rel[4] || 0);
+      assert(Math.abs(relS - (t - nowS)) < 3600 + 120, `${sat.name}: "in …" matches the switch time (${relS} s vs ${t - nowS} s)`);
+      log(`${sat.name}: next switch ${(await next.textContent()).trim()}`);
+    }
+    const iss = await rows.filter({ hasText: 'ISS (ZARYA)' }).textContent();
+    assert(/not in a formation/.test(iss), `the ISS flies no formation (${iss})`);
+    assert((await page.locator('main .timeline canvas').count()) >= 3, 'a timeline per commanded satellite');
+    await shot(page, 'week');
+    expectClean(problems);
+  },
+
+  /**
+   * Charts: date labels never overlap and stay inside the canvas at any zoom, the y labels are
+   * whole ("Spherical distance [km]") and fit, the hover legend shows a measurement only where one
+   * was taken, and the words and numbers read right ("1 command", never "-0.0").
+   */
+  async charts(browser) {
+    const { page, problems } = await newPage(browser);
+    await page.goto(`${base}/#/formation`);
+    await ready(page, 'formation');
+    const check = async (label) => {
+      const all = await page.evaluate(() => [...document.querySelectorAll('main figure.chart')].map((f) => ({ title: f.getAttribute('aria-label'), g: f.dfChart.geometry() })));
+      for (const { title, g } of all) {
+        if (!g.xTime) continue;
+        const t = g.xTicks;
+        assert(t.length >= 2, `${label} ${title}: at least two date labels (${t.length})`);
+        for (let i = 0; i + 1 < t.length; i++) {
+          const gap = t[i + 1].x - t[i + 1].width / 2 - (t[i].x + t[i].width / 2);
+          assert(gap >= 4, `${label} ${title}: "${t[i].text}" and "${t[i + 1].text}" overlap (gap ${gap.toFixed(1)} px)`);
+        }
+        const last = t[t.length - 1];
+        assert(last.x + last.width / 2 <= g.canvasWidth && t[0].x - t[0].width / 2 >= 0, `${label} ${title}: the last label "${last.text}" is not clipped (${(last.x + last.width / 2).toFixed(1)} of ${g.canvasWidth} px)`);
+        for (const x of t) assert(/^(\d{4}-\d\d(-\d\d)?|\d\d:\d\d(:\d\d)?(\n\d{4}-\d\d-\d\d)?)$/.test(x.text), `${label} ${title}: ISO label "${x.text}"`);
+        assert(g.yAxisSize >= g.yWidestTick + 24, `${label} ${title}: y axis wide enough (${g.yAxisSize} px for ${g.yWidestTick.toFixed(0)} px labels)`);
+        assert(g.yLabelWidth <= g.plotHeight, `${label} ${title}: the y label "${g.yLabel}" fits the plot height`);
+      }
+      return all;
+    };
+    const at = await check('full range');
+    const labels = at.map((c) => c.g.yLabel);
+    assert(labels.includes('Spherical distance [km]'), `the y label is whole (${labels.join(', ')})`);
+    // Zoom in six times (to hours) and out again: readable at every step.
+    for (let k = 1; k <= 6; k++) {
+      await page.getByRole('button', { name: /^Zoom in: Δθ/ }).click();
+      const g = await check(`zoom in ×${2 ** k}`);
+      log(`zoom ×${2 ** k}: ${g[0].g.xTicks.map((x) => x.text.replace('\n', ' ')).join(' | ')}`);
+    }
+    await page.getByRole('button', { name: /^Reset zoom: Δθ/ }).click();
+    await page.getByRole('button', { name: /^Zoom out: Δθ/ }).click();
+    await check('zoom out');
+    await page.getByRole('button', { name: /^Reset zoom: Δθ/ }).click();
+    // Hover: on a measurement the legend shows it; half a day from any, "—" (not the last one carried).
+    const fig = page.locator('main figure.chart').first();
+    await fig.scrollIntoViewIfNeeded();
+    const probe = await page.evaluate(() => {
+      const f = document.querySelector('main figure.chart');
+      const u = f.dfChart.u;
+      const si = u.series.findIndex((s) => / measured$/.test(s.label || ''));
+      const xs = u.data[0].filter((_, i) => u.data[si][i] !== undefined && u.data[si][i] !== null);
+      const over = f.querySelector('.u-over').getBoundingClientRect();
+      const px = (x) => over.left + u.valToPos(x, 'x');
+      return { si, label: u.series[si].label, on: px(xs[3]), off: px((xs[3] + xs[4]) / 2), y: over.top + over.height / 2, value: u.data[si][u.data[0].indexOf(xs[3])] };
+    });
+    const legendValue = async () => (await fig.locator('.u-legend .u-series').nth(probe.si).locator('.u-value').textContent()).trim();
+    await page.mouse.move(probe.on, probe.y);
+    const onText = await legendValue();
+    assert(onText === `${probe.value.toFixed(3)} deg`, `on a measurement the legend shows it (${onText} vs ${probe.value.toFixed(3)} deg)`);
+    await page.mouse.move(probe.off, probe.y, { steps: 3 });
+    const offText = await legendValue();
+    assert(offText === '—', `half a day from any measurement the legend shows none (${offText})`);
+    log(`hover ${probe.label}: on a measurement "${onText}", between two "${offText}"`);
+    await page.screenshot({ path: join(artifacts, 'formation-charts-viewport.png') });
+    // Words and numbers.
+    const fmt = await page.evaluate(async () => {
+      const f = await import('/ui/js/format.js');
+      return { one: f.plural(1, 'command'), two: f.plural(2, 'command'), zero: f.num(-0.04, 1, 'min'), signedZero: f.signed(-0.004, 2, 'deg'), t: f.utc('2026-12-07T12:10:00.4Z') };
+    });
+    assert(fmt.one === '1 command' && fmt.two === '2 commands', `pluralisation (${fmt.one}, ${fmt.two})`);
+    assert(fmt.zero === '0.0 min' && fmt.signedZero === '0.00 deg', `no "-0.0" (${fmt.zero}, ${fmt.signedZero})`);
+    assert(fmt.t === '2026-12-07T12:10:00Z', `ISO UTC with Z (${fmt.t})`);
+    await page.goto(`${base}/#/plan`);
+    await ready(page, 'plan');
+    const planText = await page.locator('main').textContent();
+    assert(!/\b1 commands\b/.test(planText) && !/-0\.0+\b(?!\d)/.test(planText), 'no "1 commands" or "-0.0" on the plan page');
+    await check('plan page');
+    await shot(page, 'plan-charts');
+    expectClean(problems);
   },
 };
 

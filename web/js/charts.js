@@ -65,6 +65,7 @@ export function chart(container, spec) {
     yTicks,
     bands,
     bandColor = 'rgba(60, 60, 110, 0.16)',
+    markers = [],
     tableRows = 300,
     xRange,
   } = spec;
@@ -96,14 +97,42 @@ export function chart(container, spec) {
     }
     ctx.restore();
   };
+  // Vertical lines at instants (e.g. now), labelled at the top of the plot.
+  const markersHook = (u) => {
+    if (!markers.length) return;
+    const { ctx, bbox } = u;
+    ctx.save();
+    for (const m of markers) {
+      const x = u.valToPos(m.x, 'x', true);
+      if (x < bbox.left || x > bbox.left + bbox.width) continue;
+      ctx.strokeStyle = m.color || '#16324f';
+      ctx.lineWidth = 2 * (window.devicePixelRatio || 1);
+      ctx.setLineDash([6, 4]);
+      ctx.beginPath();
+      ctx.moveTo(x, bbox.top);
+      ctx.lineTo(x, bbox.top + bbox.height);
+      ctx.stroke();
+      if (m.label) {
+        ctx.setLineDash([]);
+        ctx.fillStyle = m.color || '#16324f';
+        ctx.font = `${Math.round(11 * (window.devicePixelRatio || 1))}px system-ui, sans-serif`;
+        ctx.fillText(m.label, x + 4, bbox.top + 12 * (window.devicePixelRatio || 1));
+      }
+    }
+    ctx.restore();
+  };
   let syncing = false;
   let built = false;
-  const stepped = series.map((s) => !!s.stepped);
+  // How each series answers the cursor: measurements only where one was taken, steps hold until
+  // their last value, lines show their nearest node while the cursor is inside their span.
+  const kinds = series.map((s) => (s.stepped ? 'step' : s.points ? 'sample' : 'line'));
   const opts = {
     title,
     width: Math.max(320, container.clientWidth || 600),
     height,
     tzDate: (ts) => uPlot.tzDate(new Date(ts * 1e3), 'Etc/UTC'),
+    // Room on the right for the last time label (centred on its tick, it would be clipped).
+    padding: [12, xTime ? 56 : 24, 0, 0],
     scales: {
       x: { time: xTime },
       y: yRange ? { range: yRange } : {},
@@ -129,12 +158,24 @@ export function chart(container, spec) {
       }),
     ],
     axes: [
-      clean({ label: xLabel, stroke: '#333', grid: { stroke: '#e3e3e3' }, ticks: { stroke: '#ccc' },
-        values: xTime ? timeTicks : (u, splits) => splits.map((v) => num(v, xDigits > 2 ? 2 : xDigits)) }),
+      clean({
+        label: xLabel,
+        stroke: '#333',
+        grid: { stroke: '#e3e3e3' },
+        ticks: { stroke: '#ccc' },
+        font: AXIS_FONT,
+        // At least a label's width between ticks at every zoom: "2026-12-07" never runs into the next.
+        space: xTime ? 104 : 64,
+        incrs: xTime ? TIME_INCRS : undefined,
+        size: xTime ? 58 : 44,
+        values: xTime ? timeTicks : (u, splits) => splits.map((v) => num(v, xDigits > 2 ? 2 : xDigits)),
+      }),
       clean({
         label: unit ? `${yLabel} [${unit}]` : yLabel,
         stroke: '#333',
-        size: 72,
+        font: AXIS_FONT,
+        // Wide enough for the widest tick label and the axis label beside it.
+        size: yAxisSize,
         grid: { stroke: '#e3e3e3' },
         ticks: { stroke: '#ccc' },
         splits: yTicks ? () => yTicks.map((t) => t[0]) : undefined,
@@ -149,11 +190,13 @@ export function chart(container, spec) {
       points: { size: 8 },
       // Sparse series (measurements among plan nodes): each shows its value nearest the cursor
       // (a stepped series: the last value at or before it).
-      dataIdx: (self, seriesIdx, hoveredIdx, cursorXVal) => nearestIndex(self.data, seriesIdx, hoveredIdx, cursorXVal, stepped[seriesIdx - 1]),
+      dataIdx: (self, seriesIdx, hoveredIdx, cursorXVal) =>
+        seriesIdx === 0 ? hoveredIdx : sampleIndex(self, seriesIdx, hoveredIdx, cursorXVal, kinds[seriesIdx - 1]),
     }),
     legend: { live: true },
     hooks: {
       drawClear: [bandsHook],
+      draw: [markersHook],
       setScale: [
         (u, key) => {
           if (key !== 'x' || !group || syncing || !built) return;
@@ -221,12 +264,30 @@ export function chart(container, spec) {
       u.destroy();
     },
   };
+  // For tests and for debugging in the console: the chart, and where its axis labels are.
+  handle.geometry = () => geometry(u, xTime);
+  figure.dfChart = handle;
   active.add(handle);
   return handle;
 }
 
-/** UTC tick labels, ISO style, 24 h: dates as YYYY-MM-DD, times as HH:MM (the date below when it changes). */
-function timeTicks(u, splits, axisIdx, space, incr) {
+const AXIS_FONT = '12px system-ui, -apple-system, "Segoe UI", Roboto, "Noto Sans", "DejaVu Sans", sans-serif';
+
+/** Tick spacings of a time axis [s]: seconds to a year, each a readable step. */
+const TIME_INCRS = [
+  1, 2, 5, 10, 15, 30,
+  60, 120, 300, 600, 900, 1800,
+  3600, 7200, 10800, 21600, 43200,
+  86400, 2 * 86400, 7 * 86400, 14 * 86400,
+  28 * 86400, 91 * 86400, 182 * 86400, 365 * 86400,
+];
+
+/**
+ * UTC tick labels, ISO style, 24 h. Steps of a day or more: the full date "2026-12-07" at every
+ * tick (months: "2026-12"); shorter steps: "HH:MM" with the date on a second line at the first
+ * tick and wherever the date changes.
+ */
+export function timeTicks(u, splits, axisIdx, space, incr) {
   let lastDate = null;
   return splits.map((v) => {
     if (v === null || v === undefined) return '';
@@ -234,7 +295,7 @@ function timeTicks(u, splits, axisIdx, space, incr) {
     const date = iso.slice(0, 10);
     let text;
     if (incr >= 28 * 86400) text = iso.slice(0, 7);
-    else if (incr >= 86400) text = lastDate && lastDate.slice(0, 4) === date.slice(0, 4) ? date.slice(5) : date;
+    else if (incr >= 86400) text = date;
     else {
       const time = incr >= 60 ? iso.slice(11, 16) : iso.slice(11, 19);
       text = lastDate === date ? time : `${time}\n${date}`;
@@ -244,28 +305,87 @@ function timeTicks(u, splits, axisIdx, space, incr) {
   });
 }
 
-/** Index of the value of series `si` nearest to the cursor (or at/before it, for steps). */
-function nearestIndex(data, si, idx, xVal, step) {
-  const ys = data[si];
-  const xs = data[0];
-  if (!ys || idx === null || idx === undefined) return idx;
-  if (step) {
-    for (let i = Math.min(idx, ys.length - 1); i >= 0; i--) {
-      if (xs[i] <= xVal && ys[i] !== undefined && ys[i] !== null) return i;
+/**
+ * Where the chart's labels are, in CSS px from the canvas's left edge: the x tick labels (centre,
+ * widest line's width, text), the canvas width, the y axis's width and label, and the widest y tick
+ * label.
+ */
+function geometry(u, xTime) {
+  const ctx = u.ctx;
+  ctx.save();
+  ctx.font = AXIS_FONT;
+  const width = (t) => Math.max(...String(t).split('\n').map((line) => ctx.measureText(line).width));
+  const xAxis = u.axes[0];
+  const yAxis = u.axes[1];
+  const left = u.bbox.left / (window.devicePixelRatio || 1);
+  const xTicks = (xAxis._splits || []).map((v, i) => ({
+    value: v,
+    x: left + u.valToPos(v, 'x'),
+    text: String((xAxis._values || [])[i] ?? ''),
+    width: width((xAxis._values || [])[i] ?? ''),
+  })).filter((t) => t.text !== '');
+  const yWidest = Math.max(0, ...(yAxis._values || []).map((t) => width(t ?? '')));
+  const out = {
+    xTime,
+    canvasWidth: u.width,
+    plotHeight: u.bbox.height / (window.devicePixelRatio || 1),
+    xTicks,
+    xIncr: xTicks.length > 1 ? xTicks[1].value - xTicks[0].value : null,
+    yAxisSize: yAxis._size,
+    yLabel: yAxis.label,
+    yLabelWidth: width(yAxis.label || ''),
+    yWidestTick: yWidest,
+  };
+  ctx.restore();
+  return out;
+}
+
+/** The y axis's width [CSS px]: its widest tick label, the ticks, the rotated axis label. */
+function yAxisSize(u, values) {
+  if (!values || !values.length) return 56;
+  const ctx = u.ctx;
+  ctx.save();
+  ctx.font = AXIS_FONT;
+  const widest = Math.max(...values.map((v) => ctx.measureText(String(v ?? '')).width));
+  ctx.restore();
+  return Math.ceil(widest + 10 + 8 + 24);
+}
+
+/** How near [px] the cursor must be to a measurement for the legend to show it. */
+const SNAP_PX = 8;
+
+/**
+ * The index of series `si` whose value the legend shows at the cursor, or null for none:
+ * a sample (measurement) only within SNAP_PX of the cursor, never carried into days without one;
+ * a step the last value at or before the cursor, inside the series' span; a line its nearest node
+ * while the cursor lies between two of its nodes (or within SNAP_PX of its ends).
+ */
+function sampleIndex(u, si, idx, xVal, kind) {
+  const ys = u.data[si];
+  const xs = u.data[0];
+  if (!ys || idx === null || idx === undefined || !Number.isFinite(xVal)) return null;
+  const has = (i) => ys[i] !== undefined && ys[i] !== null;
+  let before = null;
+  for (let i = Math.min(idx, ys.length - 1); i >= 0; i--) {
+    if (xs[i] <= xVal && has(i)) {
+      before = i;
+      break;
     }
-    return idx;
   }
-  if (ys[idx] !== undefined && ys[idx] !== null) return idx;
-  let best = null;
-  for (let d = 1; d < ys.length; d++) {
-    const l = idx - d;
-    const r = idx + d;
-    if (l < 0 && r >= ys.length) break;
-    if (l >= 0 && ys[l] !== undefined && ys[l] !== null) best = best === null || Math.abs(xs[l] - xVal) < Math.abs(xs[best] - xVal) ? l : best;
-    if (r < ys.length && ys[r] !== undefined && ys[r] !== null) best = best === null || Math.abs(xs[r] - xVal) < Math.abs(xs[best] - xVal) ? r : best;
-    if (best !== null) break;
+  let after = null;
+  for (let i = Math.max(0, idx - 1); i < ys.length; i++) {
+    if (xs[i] >= xVal && has(i)) {
+      after = i;
+      break;
+    }
   }
-  return best === null ? idx : best;
+  const px = (i) => Math.abs(u.valToPos(xs[i], 'x') - u.valToPos(xVal, 'x'));
+  const near = (i) => i !== null && px(i) <= SNAP_PX;
+  const nearer = (a, b) => (a === null ? b : b === null ? a : px(a) <= px(b) ? a : b);
+  if (kind === 'step') return before !== null && (after !== null || near(before)) ? before : null;
+  if (kind === 'line' && before !== null && after !== null) return nearer(before, after);
+  const best = nearer(before, after);
+  return near(best) ? best : null;
 }
 
 /** The object without its undefined values (uPlot's defaults are merged per key). */

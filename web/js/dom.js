@@ -107,9 +107,47 @@ export function errorBox(err, context) {
   );
 }
 
-/** A busy button: disables it while the promise runs. */
+/** A success message in `box` (role status); the next action anywhere on the page clears it. */
+export function flash(box, ...message) {
+  return replace(box, h('p', { role: 'status', class: 'ok-text flash' }, ...message));
+}
+
+/** Remove every success message (called when an action starts: old news must not linger). */
+export function clearFlashes() {
+  for (const el of document.querySelectorAll('.flash')) el.remove();
+}
+
+/**
+ * A form's server-side problems next to their inputs: `controls` maps a problem `field` (e.g.
+ * "area_high_m2", "members[0].l") to its input. Returns whether the field had an input.
+ */
+export function fieldError(controls, err) {
+  clearFieldErrors(controls);
+  const el = err && err.field ? controls[err.field] : null;
+  if (!el) return false;
+  el.setAttribute('aria-invalid', 'true');
+  el.closest('details')?.setAttribute('open', '');
+  const msg = h('span', { class: 'field-error', role: 'alert', id: `${el.id}-error` }, err.detail || err.title);
+  el.setAttribute('aria-errormessage', msg.id);
+  (el.closest('.field') || el.parentElement).append(msg);
+  el.focus();
+  return true;
+}
+
+/** Clear what fieldError showed. */
+export function clearFieldErrors(controls) {
+  for (const el of Object.values(controls)) {
+    if (!el) continue;
+    el.removeAttribute('aria-invalid');
+    el.removeAttribute('aria-errormessage');
+    (el.closest('.field') || el.parentElement)?.querySelectorAll('.field-error').forEach((e) => e.remove());
+  }
+}
+
+/** A busy button: disables it while the promise runs; earlier success messages are cleared. */
 export async function busy(button, fn) {
   const label = button.textContent;
+  clearFlashes();
   button.disabled = true;
   button.setAttribute('aria-busy', 'true');
   try {

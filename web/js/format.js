@@ -6,13 +6,13 @@ export function toSeconds(iso) {
   return Date.parse(iso) / 1000;
 }
 
-/** "2026-12-13 02:00:00 UTC" from ISO text or seconds. */
+/** ISO 8601 UTC with Z, "2026-12-13T02:00:00Z", from ISO text or seconds (minutes only: "2026-12-13T02:00Z"). */
 export function utc(value, { seconds = true } = {}) {
   if (value === null || value === undefined || value === '') return '—';
   const s = typeof value === 'number' ? value : toSeconds(value);
   if (!Number.isFinite(s)) return String(value);
-  const iso = new Date(s * 1000).toISOString();
-  return `${iso.slice(0, 10)} ${iso.slice(11, seconds ? 19 : 16)} UTC`;
+  const iso = new Date(Math.round(s) * 1000).toISOString();
+  return `${iso.slice(0, seconds ? 19 : 16)}Z`;
 }
 
 /** Just the date, "2026-12-13". */
@@ -22,14 +22,21 @@ export function utcDate(value) {
   return new Date(s * 1000).toISOString().slice(0, 10);
 }
 
-/** A number with fixed decimals and its unit: num(12.345, 2, 'km') → "12.35 km". */
+/** A number with fixed decimals and its unit: num(12.345, 2, 'km') → "12.35 km"; never "-0.0". */
 export function num(v, digits = 2, unit = '') {
   if (v === null || v === undefined || !Number.isFinite(v)) return '—';
-  const text = v.toLocaleString('en-US', {
+  let text = v.toLocaleString('en-US', {
     minimumFractionDigits: digits,
     maximumFractionDigits: digits,
   });
+  // A value that rounds to zero has no sign.
+  if (/^-0(\.0*)?$/.test(text)) text = text.slice(1);
   return unit ? `${text} ${unit}` : text;
+}
+
+/** "1 command", "3 commands", "0 satellites" (plural given for irregular words). */
+export function plural(n, word, many = `${word}s`) {
+  return `${n} ${n === 1 ? word : many}`;
 }
 
 /** Scientific notation for very small or large numbers. */
@@ -39,11 +46,11 @@ export function sci(v, digits = 4, unit = '') {
   return unit ? `${text} ${unit}` : text;
 }
 
-/** A signed number: "+1.20 deg". */
+/** A signed number: "+1.20 deg" (zero after rounding: no sign). */
 export function signed(v, digits = 2, unit = '') {
   if (v === null || v === undefined || !Number.isFinite(v)) return '—';
   const t = num(v, digits, unit);
-  return v > 0 ? `+${t}` : t;
+  return v > 0 && !/^0(\.0*)?( |$)/.test(t) ? `+${t}` : t;
 }
 
 /**
@@ -60,31 +67,29 @@ export function decayRate(mPerDay) {
   return signed(mPerDay, 1, 'm/day');
 }
 
-/** A duration in words: "3 d 4 h", "45 min", "12 s". */
+/** A duration in words: "3 d 4 h", "3 h 12 min", "45 min", "12 s" (rounded to the shown unit). */
 export function duration(seconds) {
   if (seconds === null || seconds === undefined || !Number.isFinite(seconds)) return '—';
-  const neg = seconds < 0;
-  let s = Math.abs(seconds);
-  let text;
-  if (s < 60) text = `${Math.round(s)} s`;
-  else if (s < 3600) text = `${Math.round(s / 60)} min`;
-  else if (s < 86400) {
-    const hh = Math.floor(s / 3600);
-    const mm = Math.round((s - hh * 3600) / 60);
-    text = mm ? `${hh} h ${mm} min` : `${hh} h`;
-  } else {
-    const d = Math.floor(s / 86400);
-    const hh = Math.round((s - d * 86400) / 3600);
-    text = hh ? `${d} d ${hh} h` : `${d} d`;
+  const s = Math.abs(seconds);
+  if (Math.round(s) < 60) return `${Math.round(s)} s`;
+  const minutes = Math.round(s / 60);
+  if (minutes < 60) return `${minutes} min`;
+  if (minutes < 24 * 60) {
+    const hh = Math.floor(minutes / 60);
+    const mm = minutes - hh * 60;
+    return mm ? `${hh} h ${mm} min` : `${hh} h`;
   }
-  return neg ? `in ${text}` : text;
+  const hours = Math.round(s / 3600);
+  const d = Math.floor(hours / 24);
+  const hh = hours - d * 24;
+  return hh ? `${d} d ${hh} h` : `${d} d`;
 }
 
-/** "in 5 h" / "5 h ago" relative to now, for an ISO instant. */
-export function relative(iso) {
-  const s = toSeconds(iso);
+/** "in 3 h 12 min" / "5 h ago" relative to now (or to `nowS` [s since the Unix epoch]). */
+export function relative(iso, nowS = Date.now() / 1000) {
+  const s = typeof iso === 'number' ? iso : toSeconds(iso);
   if (!Number.isFinite(s)) return '—';
-  const d = s - Date.now() / 1000;
+  const d = s - nowS;
   return d >= 0 ? `in ${duration(d)}` : `${duration(-d)} ago`;
 }
 

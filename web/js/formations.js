@@ -13,7 +13,7 @@ export async function formationPicker(root, params, page, key = 'id') {
   const formations = await api('/api/v1/formations');
   if (!formations.length) {
     root.append(
-      h('p', { class: 'empty' }, 'No formations yet. Create one through POST /api/v1/formations (see the README’s tour), then come back.')
+      h('p', { class: 'empty', id: 'no-formations' }, 'No formations yet: create one with the ', h('a', { href: href('fleet') }, 'New formation form on the Fleet page'), page === 'formation' ? ' or below.' : '.')
     );
     return null;
   }

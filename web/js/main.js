@@ -9,6 +9,7 @@ import { ROUTES, currentRoute } from './routes.js';
 /** Each page's module, loaded when first shown (the only place that imports pages). */
 const PAGES = {
   fleet: () => import('./pages/fleet.js'),
+  week: () => import('./pages/week.js'),
   formation: () => import('./pages/formation.js'),
   plan: () => import('./pages/plan.js'),
   tracking: () => import('./pages/tracking.js'),
@@ -68,6 +69,8 @@ function setupOperator() {
     if (problem) input.setAttribute('aria-invalid', 'true');
     else input.removeAttribute('aria-invalid');
     note.textContent = problem || (name ? `Write actions are recorded as “${name}”.` : 'Enter your name to approve and export.');
+    // Pages that enable buttons by who is acting (approve: not the creator) listen for this.
+    window.dispatchEvent(new CustomEvent('dragfleet:operator', { detail: { name } }));
   };
   input.addEventListener('input', save);
   input.addEventListener('change', save);

@@ -5,6 +5,7 @@
 /** Every page, by route name, with its title; an unknown route shows the first (the fleet). */
 export const ROUTES = {
   fleet: 'Fleet',
+  week: 'Week view',
   formation: 'Formation',
   plan: 'Plan',
   tracking: 'Tracking upload',

@@ -33,6 +33,13 @@ fn nice_ticks(lo: f64, hi: f64, count: usize) -> Vec<f64> {
     out
 }
 
+/// The legend of a relative quantity of `member` with respect to `chief`: the simulator's Δθ, ΔΩ
+/// and Δa are member − chief (`θ_member − θ_chief`, …), and the label says so in that order.
+#[must_use]
+pub fn member_minus_chief(member: &str, chief: &str) -> String {
+    format!("{member} − {chief}")
+}
+
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
@@ -182,5 +189,22 @@ mod tests {
         assert_eq!(svg.matches("<path").count(), 2);
         assert!(svg.contains("x [d]") && svg.contains("y [km]") && svg.contains("b&lt;"));
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    }
+
+    #[test]
+    fn a_relative_legend_names_the_member_first_because_the_values_are_member_minus_chief() {
+        // Δθ = θ_member − θ_chief: a member 1 km lower than its chief runs ahead, so its Δθ grows;
+        // the label must read "member − chief" for that sign to be read right.
+        assert_eq!(member_minus_chief("sat-2", "sat-1"), "sat-2 − sat-1");
+        let svg = line_chart(
+            "Δθ",
+            "time [days]",
+            "Δθ [deg]",
+            &[Series {
+                label: member_minus_chief("CUBE-B", "CUBE-A"),
+                points: vec![(0.0, 0.0), (1.0, 2.0)],
+            }],
+        );
+        assert!(svg.contains("CUBE-B − CUBE-A") && !svg.contains("CUBE-A − CUBE-B"));
     }
 }

@@ -13,7 +13,7 @@ use flight_dynamics::simulation::{
     spherical_distance_m,
 };
 
-use super::plots::{Series, line_chart};
+use super::plots::{Series, line_chart, member_minus_chief};
 use super::progress::{self, Progress};
 use super::scenario::ValidScenario;
 use super::{CliError, read_scenario, write_file};
@@ -250,7 +250,7 @@ fn write_outputs(dir: &Path, v: &ValidScenario, r: &SimulationResult) -> Result<
         };
     let members: Vec<String> = v.names[1..]
         .iter()
-        .map(|n| format!("{} − {}", v.names[0], n))
+        .map(|n| member_minus_chief(n, &v.names[0]))
         .collect();
     let n_pairs = members.len();
     let alt = series_of(

@@ -1,10 +1,12 @@
-// Fleet: every satellite, its latest tracking and age (stale past 24 h), mean altitude, decay
-// rate, and the attitude mode commanded by the latest exported command plan.
+// Fleet: every satellite, its latest tracking and age (stale past 72 h), mean altitude, decay
+// rate, the attitude commanded by the command plan on board; the forms that create and edit
+// satellites and create formations (also on an empty fleet).
 
 import { api } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
-import { badge, errorBox, h, section, table } from '../dom.js';
-import { DECAY_RATE, decayRate, duration, mode, num, relative, toSeconds, utc } from '../format.js';
+import { badge, errorBox, h, replace, section, table } from '../dom.js';
+import { formationForm, satelliteForm } from '../editors.js';
+import { DECAY_RATE, decayRate, duration, mode, num, plural, relative, toSeconds, utc } from '../format.js';
 import { href } from '../routes.js';
 import { STALE_TEXT, isStale } from '../thresholds.js';
 
@@ -14,13 +16,19 @@ const MAX_CHARTED = 24;
 export async function render(root) {
   const summary = h('div', { class: 'summary', role: 'status' });
   const tableBox = h('div');
+  const editBox = h('div', { id: 'satellite-editor' });
+  const newSatellite = h('details', { class: 'card', id: 'new-satellite' }, h('summary', {}, h('h2', { class: 'inline' }, 'New satellite')));
+  const newFormation = h('details', { class: 'card', id: 'new-formation' }, h('summary', {}, h('h2', { class: 'inline' }, 'New formation')));
   root.append(
     section(
       'Satellites',
-      h('p', { class: 'hint' }, `Tracking older than ${STALE_TEXT} is marked stale. ${DECAY_RATE.label}: ${DECAY_RATE.definition}, as the server computes it. Attitude: the mode commanded now by the latest exported command plan.`),
+      h('p', { class: 'hint' }, `Tracking older than ${STALE_TEXT} is marked stale (plans refuse it unless accepted). ${DECAY_RATE.label}: ${DECAY_RATE.definition}, as the server computes it. Attitude: the mode commanded now by the command plan on board; `, h('a', { href: href('week') }, 'the week view'), ' shows every satellite’s commands over the current and next command window.'),
       summary,
       tableBox
-    )
+    ),
+    editBox,
+    newSatellite,
+    newFormation
   );
   const chartBox = h('div', { class: 'chart-box' });
   const chartSection = section(`Mean altitude, last ${HISTORY_DAYS} days of tracking`, chartBox);
@@ -28,65 +36,116 @@ export async function render(root) {
 
   let rows;
   let formations = [];
+  let satellites = [];
+  const load = async () => {
+    [rows, formations, satellites] = await Promise.all([api('/api/v1/fleet'), api('/api/v1/formations').catch(() => []), api('/api/v1/satellites')]);
+  };
   try {
-    [rows, formations] = await Promise.all([api('/api/v1/fleet'), api('/api/v1/formations').catch(() => [])]);
+    await load();
   } catch (e) {
     tableBox.append(errorBox(e, 'The fleet could not be loaded'));
     chartSection.remove();
     return;
   }
-  const roles = new Map();
-  for (const f of formations) {
-    const add = (id, role) => {
-      if (!roles.has(id)) roles.set(id, []);
-      roles.get(id).push({ f, role });
-    };
-    add(f.chief_id, 'chief');
-    for (const m of f.members) add(m.satellite_id, 'member');
-  }
-  const stale = rows.filter((r) => isStale(r.tracking_age_s));
-  summary.textContent = `${rows.length} satellite${rows.length === 1 ? '' : 's'}; ${stale.length} with stale or no tracking.`;
-  const columns = [
-    { label: 'Satellite', cell: (r) => h('span', {}, h('strong', {}, r.name), r.norad_id ? h('span', { class: 'muted' }, ` · NORAD ${r.norad_id}`) : null) },
-    {
-      label: 'Formation',
-      cell: (r) =>
-        (roles.get(r.satellite_id) || []).map(({ f, role }, i) => [
-          i ? ', ' : '',
-          h('a', { href: href('formation', { id: f.id }) }, f.name),
-          ` (${role})`,
-        ]),
-    },
-    { label: 'Latest tracking (UTC)', cell: (r) => (r.latest_tracking_epoch ? utc(r.latest_tracking_epoch) : 'none') },
-    {
-      label: 'Tracking age',
-      cell: (r) => {
-        if (r.tracking_age_s === null || r.tracking_age_s === undefined) return badge('no tracking', 'bad');
-        const text = duration(r.tracking_age_s);
-        return isStale(r.tracking_age_s)
-          ? h('span', {}, text, ' ', badge('stale', 'warn', `older than ${STALE_TEXT}`))
-          : h('span', {}, text, ' ', badge('fresh', 'ok'));
+  newSatellite.append(satelliteForm({ onSaved: () => refresh() }));
+  const showFormationForm = () => {
+    newFormation.querySelector('form, .note')?.remove();
+    if (satellites.length < 2) {
+      newFormation.append(h('p', { class: 'note' }, `A formation needs a chief and at least one member: create ${plural(2 - satellites.length, 'more satellite')} first.`));
+      return;
+    }
+    newFormation.append(
+      formationForm({
+        satellites,
+        fleet: rows,
+        onSaved: (f) => {
+          location.hash = href('formation', { id: f.id });
+        },
+      })
+    );
+  };
+  const showTable = () => {
+    const roles = new Map();
+    for (const f of formations) {
+      const add = (id, role) => {
+        if (!roles.has(id)) roles.set(id, []);
+        roles.get(id).push({ f, role });
+      };
+      add(f.chief_id, 'chief');
+      for (const m of f.members) add(m.satellite_id, 'member');
+    }
+    const stale = rows.filter((r) => isStale(r.tracking_age_s));
+    summary.textContent = `${plural(rows.length, 'satellite')}; ${stale.length} with stale or no tracking; ${plural(formations.length, 'formation')}.`;
+    const columns = [
+      { label: 'Satellite', cell: (r) => h('span', {}, h('strong', {}, r.name), r.norad_id ? h('span', { class: 'muted' }, ` · NORAD ${r.norad_id}`) : null) },
+      {
+        label: 'Formation',
+        cell: (r) =>
+          (roles.get(r.satellite_id) || []).map(({ f, role }, i) => [
+            i ? ', ' : '',
+            h('a', { href: href('formation', { id: f.id }) }, f.name),
+            ` (${role})`,
+          ]),
       },
-    },
-    { label: 'Mean altitude', num: true, cell: (r) => num(r.mean_altitude_km, 2, 'km') },
-    { label: DECAY_RATE.label, num: true, cell: (r) => decayRate(r.decay_rate_m_per_day) },
-    {
-      label: 'Attitude now',
-      cell: (r) => {
-        if (r.attitude === null) return h('span', { class: 'muted' }, 'no exported command plan');
-        const a = r.attitude;
-        return h(
-          'span',
-          {},
-          badge(mode(a.mode), a.mode === 'HIGH_DRAG' ? 'high' : 'low'),
-          a.since ? h('span', { class: 'muted' }, ` since ${utc(a.since)}`) : null,
-          a.command_plan_id ? [' · ', h('a', { href: href('plan', { command_plan: a.command_plan_id }) }, `command plan #${a.command_plan_id}`)] : null
-        );
+      { label: 'Latest tracking (UTC)', cell: (r) => (r.latest_tracking_epoch ? utc(r.latest_tracking_epoch) : 'none') },
+      {
+        label: 'Tracking age',
+        cell: (r) => {
+          if (r.tracking_age_s === null || r.tracking_age_s === undefined) return badge('no tracking', 'bad');
+          const text = duration(r.tracking_age_s);
+          return isStale(r.tracking_age_s)
+            ? h('span', {}, text, ' ', badge('stale', 'warn', `older than ${STALE_TEXT}`))
+            : h('span', {}, text, ' ', badge('fresh', 'ok'));
+        },
       },
-    },
-  ];
-  columns.rowClass = (r) => (stale.includes(r) ? 'row-stale' : null);
-  tableBox.append(table(columns, rows, { caption: 'Satellites and their latest tracking', empty: 'No satellites yet: create them through POST /api/v1/satellites.' }));
+      { label: 'Mean altitude', num: true, cell: (r) => num(r.mean_altitude_km, 2, 'km') },
+      { label: DECAY_RATE.label, num: true, cell: (r) => decayRate(r.decay_rate_m_per_day) },
+      {
+        label: 'Attitude now',
+        cell: (r) => {
+          if (r.attitude === null) return h('span', { class: 'muted' }, 'no command plan on board');
+          const a = r.attitude;
+          return h(
+            'span',
+            {},
+            badge(mode(a.mode), a.mode === 'HIGH_DRAG' ? 'high' : 'low'),
+            a.since ? h('span', { class: 'muted' }, ` since ${utc(a.since)}`) : null,
+            a.command_plan_id ? [' · ', h('a', { href: href('plan', { command_plan: a.command_plan_id }) }, `command plan #${a.command_plan_id}`)] : null
+          );
+        },
+      },
+      {
+        label: 'Edit',
+        cell: (r) => {
+          const sat = satellites.find((x) => x.id === r.satellite_id);
+          if (!sat) return '';
+          const b = h('button', { type: 'button', 'aria-label': `Edit ${sat.name}` }, 'Edit');
+          b.addEventListener('click', () => {
+            replace(editBox, section(`Edit ${sat.name}`, satelliteForm({ satellite: sat, onSaved: () => refresh() })));
+            editBox.querySelector('input')?.focus();
+          });
+          return b;
+        },
+      },
+    ];
+    columns.rowClass = (r) => (stale.includes(r) ? 'row-stale' : null);
+    replace(
+      tableBox,
+      table(columns, rows, {
+        caption: 'Satellites and their latest tracking',
+        empty: 'No satellites yet: create the first with the New satellite form below, then upload its tracking on the Tracking upload page.',
+      })
+    );
+  };
+  const refresh = async () => {
+    await load();
+    showTable();
+    showFormationForm();
+  };
+  showTable();
+  showFormationForm();
+  if (!rows.length) newSatellite.open = true;
+  if (!formations.length && satellites.length >= 2) newFormation.open = true;
 
   // Altitude history of the satellites with tracking.
   const tracked = rows.filter((r) => r.latest_tracking_epoch).slice(0, MAX_CHARTED);
@@ -117,7 +176,7 @@ export async function render(root) {
       series: shown.map((s, i) => ({ label: s.r.name, y: joined.ys[i], points: true })),
     });
     const left = series.length - shown.length;
-    if (left) chartBox.append(h('p', { class: 'hint' }, `${left} satellite(s) whose latest tracking is more than ${HISTORY_DAYS} days older than the newest are not drawn (see their tracking age above).`));
+    if (left) chartBox.append(h('p', { class: 'hint' }, `${plural(left, 'satellite')} whose latest tracking is more than ${HISTORY_DAYS} days older than the newest are not drawn (see their tracking age above).`));
     chartBox.append(h('p', { class: 'hint' }, `Newest tracking ${relative(new Date(newest * 1000).toISOString())}.`));
   } catch (e) {
     chartBox.append(errorBox(e, 'The altitude history could not be loaded'));

@@ -5,6 +5,7 @@
 import { api } from '../api.js';
 import { PALETTE, chart, joinSeries } from '../charts.js';
 import { badge, errorBox, facts, h, section, table } from '../dom.js';
+import { formationForm } from '../editors.js';
 import { duration, num, relative, signed, toSeconds, utc } from '../format.js';
 import { formationPicker, nodeTimes } from '../formations.js';
 import { achievableLines, wrapDeg } from '../physics.js';
@@ -13,11 +14,16 @@ import { STALE_TEXT, isStale } from '../thresholds.js';
 
 export async function render(root, params) {
   const picked = await formationPicker(root, params, 'formation');
-  if (!picked) return;
+  const [sats, fleet] = await Promise.all([api('/api/v1/satellites').catch(() => []), api('/api/v1/fleet').catch(() => [])]);
+  if (!picked) {
+    if (sats.length >= 2) {
+      root.append(section('New formation', formationForm({ satellites: sats, fleet, onSaved: (f) => { location.hash = href('formation', { id: f.id }); } })));
+    }
+    return;
+  }
   const id = picked.formation.id;
   setParams({ id });
-  const [sats, formation, stateR, plans, history] = await Promise.all([
-    api('/api/v1/satellites').catch(() => []),
+  const [formation, stateR, plans, history] = await Promise.all([
     api(`/api/v1/formations/${id}`),
     api(`/api/v1/formations/${id}/state`).then((v) => ({ v }), (e) => ({ e })),
     api(`/api/v1/formations/${id}/plans`, { query: { limit: 1 } }).catch((e) => ({ error: e })),
@@ -31,7 +37,7 @@ export async function render(root, params) {
   // Summary and drift flag.
   const summary = section('Status');
   root.append(summary);
-  summary.append(driftFlag(formation, satName));
+  summary.append(driftFlag(formation, satName, state, plan));
   if (stateR.e) summary.append(errorBox(stateR.e, 'The relative state could not be computed'));
   const completion = plan && plan.result.predicted_completion;
   summary.append(
@@ -73,6 +79,19 @@ export async function render(root, params) {
   );
   if (plans && plans.error) summary.append(errorBox(plans.error, 'The plans could not be loaded'));
 
+  // Edit: a change outdates the command plans made before it (the server marks them).
+  const edit = h('details', { class: 'card', id: 'edit-formation' }, h('summary', {}, h('h2', { class: 'inline' }, `Edit ${formation.name}`)));
+  edit.append(
+    h('p', { class: 'hint' }, 'Saving a change marks the draft and approved command plans made before it outdated: plan again, then make a new command plan.'),
+    formationForm({
+      formation,
+      satellites: sats,
+      fleet,
+      onSaved: () => window.dispatchEvent(new HashChangeEvent('hashchange')),
+    })
+  );
+  root.append(edit);
+
   // Members now.
   const members = section('Members now');
   root.append(members);
@@ -111,10 +130,11 @@ export async function render(root, params) {
   const allTimes = [...[...measured.values()].flat().map((p) => toSeconds(p.epoch)), ...(times.length ? [times[0], times[times.length - 1]] : [])].filter(Number.isFinite);
   const xRange = allTimes.length ? [Math.min(...allTimes), Math.max(...allTimes)] : undefined;
   const quantities = [
-    { key: 'dtheta_deg', title: 'Δθ (along-track)', unit: 'deg', digits: 3, predicted: (r) => plan.result.dtheta_deg[r], target: (m) => m.target_dtheta_deg },
+    { key: 'dtheta_deg', title: 'Δθ (along-track)', axis: 'Δθ', unit: 'deg', digits: 3, predicted: (r) => plan.result.dtheta_deg[r], target: (m) => m.target_dtheta_deg },
     {
       key: 'draan_deg',
       title: 'ΔΩ (cross-track)',
+      axis: 'ΔΩ',
       unit: 'deg',
       digits: 4,
       predicted: (r, m) => {
@@ -128,8 +148,8 @@ export async function render(root, params) {
       },
       target: (m) => m.target_draan_deg,
     },
-    { key: 'da_m', title: 'Δa (semi-major axis)', unit: 'm', digits: 1, predicted: (r) => plan.result.da_m[r], target: () => 0 },
-    { key: 'distance_km', title: 'Spherical distance', unit: 'km', digits: 1, predicted: null, target: null },
+    { key: 'da_m', title: 'Δa (semi-major axis)', axis: 'Δa', unit: 'm', digits: 1, predicted: (r) => plan.result.da_m[r], target: () => 0 },
+    { key: 'distance_km', title: 'Spherical distance', axis: 'Spherical distance', unit: 'km', digits: 1, predicted: null, target: null },
   ];
   for (const q of quantities) {
     const parts = [];
@@ -167,7 +187,7 @@ export async function render(root, params) {
     chart(box, {
       title: `${q.title} [${q.unit}]`,
       x: j.x,
-      yLabel: q.title.split(' ')[0],
+      yLabel: q.axis,
       unit: q.unit,
       digits: q.digits,
       group: `formation-${id}`,
@@ -222,18 +242,32 @@ export async function render(root, params) {
   }
 }
 
-function driftFlag(formation, satName) {
+function driftFlag(formation, satName, state, plan) {
   const limits = ` (limits: Δθ ${num(formation.drift_dtheta_deg, 3, 'deg')}, Δa ${num(formation.drift_da_m, 0, 'm')} from the plan)`;
-  if (!formation.drift) {
-    return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the latest plan${limits}.`);
+  if (formation.drift) {
+    const d = formation.drift;
+    return h(
+      'div',
+      { class: 'flag flag-bad', role: 'alert', id: 'drift-flag' },
+      badge('DRIFT', 'bad'),
+      ` Detected ${utc(d.detected_at)}: ${satName(d.satellite_id)}${d.tracking_epoch ? ` (tracking of ${utc(d.tracking_epoch)})` : ''} departed from plan #${d.plan_id} by ${signed(d.dtheta_departure_deg, 3, 'deg')} in Δθ and ${signed(d.da_departure_m, 0, 'm')} in Δa${limits}. `,
+      d.replan_job_id ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Re-plan job #${d.replan_job_id} queued.`) : 'A re-plan is due.'
+    );
   }
-  const d = formation.drift;
-  return h(
-    'div',
-    { class: 'flag flag-bad', role: 'alert', id: 'drift-flag' },
-    badge('DRIFT', 'bad'),
-    ` Detected ${utc(d.detected_at)}: ${satName(d.satellite_id)}${d.tracking_epoch ? ` (tracking of ${utc(d.tracking_epoch)})` : ''} departed from plan #${d.plan_id} by ${signed(d.dtheta_departure_deg, 3, 'deg')} in Δθ and ${signed(d.da_departure_m, 0, 'm')} in Δa${limits}. `,
-    d.replan_job_id ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Re-plan job #${d.replan_job_id} queued.`) : 'A re-plan is due.'
-  );
+  // No drift flag only means something when the tracking it was checked with is recent: with
+  // stale (or no) tracking, whether the formation follows its plan is unknown — never green.
+  if (!state || isStale(state.oldest_tracking_age_s)) {
+    return h(
+      'div',
+      { class: 'flag flag-warn', role: 'alert', id: 'drift-flag' },
+      badge('drift unknown: tracking stale', 'warn'),
+      state
+        ? ` The oldest tracking of this formation is ${duration(state.oldest_tracking_age_s)} old, older than ${STALE_TEXT}: the drift watch has nothing recent to hold against the plan. Upload new tracking; plans from this tracking need “accept stale tracking”.`
+        : ' The formation has no usable tracking, so the drift watch cannot compare it with a plan.'
+    );
+  }
+  if (!plan) {
+    return h('p', { class: 'flag', id: 'drift-flag' }, badge('no plan yet', 'neutral'), ' The drift watch compares new tracking with the latest plan: run the planner on the Plan page.');
+  }
+  return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the latest plan${limits}.`);
 }
-

@@ -3,12 +3,56 @@
 
 import { ApiError, api, operator, requireOperator } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
-import { badge, busy, errorBox, facts, h, replace, section, table } from '../dom.js';
-import { duration, mode, num, relative, sci, toSeconds, utc } from '../format.js';
+import { badge, busy, errorBox, facts, flash, h, replace, section, table } from '../dom.js';
+import { duration, mode, num, plural, relative, sci, toSeconds, utc } from '../format.js';
 import { formationPicker, nodeTimes } from '../formations.js';
 import { href, setParams } from '../routes.js';
 
-const STATE_KIND = { draft: 'warn', approved: 'ok', exported: 'high', superseded: 'neutral' };
+/** Command plan states (openapi.yaml CommandPlan.state) in words, with their badge kind. */
+const STATES = {
+  draft: ['draft', 'neutral'],
+  approved: ['approved', 'ok'],
+  on_board: ['on board', 'high'],
+  replaced: ['replaced', 'neutral'],
+  outdated: ['outdated', 'warn'],
+};
+
+function stateBadge(cp) {
+  const [text, kind] = STATES[cp.state] || [cp.state, 'neutral'];
+  return badge(text, kind, cp.outdated_because || undefined);
+}
+
+/**
+ * A refusal because of stale tracking (422, field "tracking") shown as a warning with an explicit
+ * "accept stale tracking" checkbox; other errors as errors. Returns the checkbox's state reader.
+ */
+function staleTrackingGuard(id) {
+  const checkbox = h('input', { type: 'checkbox', id, name: id });
+  const wrap = h('div', { class: 'stale-accept', hidden: true }, h('label', { for: id }, checkbox, ' Accept stale tracking (recorded with what is made; plan from it anyway)'));
+  return {
+    element: wrap,
+    accepted: () => !wrap.hidden && checkbox.checked,
+    /** Show err in box; true when it was the stale-tracking refusal. */
+    show(box, err, context) {
+      if (err && err.field === 'tracking' && err.status === 422) {
+        wrap.hidden = false;
+        replace(
+          box,
+          h(
+            'div',
+            { class: 'flag flag-warn', role: 'alert' },
+            badge('tracking stale', 'warn'),
+            ` ${context}: ${err.detail || err.title}`,
+            h('p', {}, 'Upload newer tracking, or tick “Accept stale tracking” and try again.')
+          )
+        );
+        return true;
+      }
+      replace(box, errorBox(err, context));
+      return false;
+    },
+  };
+}
 const EXPORTS = [
   ['json', 'JSON', 'json'],
   ['csv', 'CSV', 'csv'],
@@ -39,12 +83,26 @@ export async function render(root, params) {
   const plansBox = h('div');
   const planDetail = h('div');
   const runStatus = h('div', { 'aria-live': 'polite' });
-  const runButton = h('button', { type: 'button', class: 'primary', id: 'run-planner' }, 'Run the planner now');
+  const runButton = h('button', { type: 'button', class: 'primary', id: 'run-planner' }, 'Run the planner');
+  const nextWindow = formation.schedule && formation.schedule.next_command_plan;
+  const startChoice = h(
+    'fieldset',
+    { class: 'start-choice' },
+    h('legend', {}, 'Plan from'),
+    h('label', {}, h('input', { type: 'radio', name: 'plan-start', value: 'now', checked: true, id: 'plan-start-now' }), ' now'),
+    h(
+      'label',
+      {},
+      h('input', { type: 'radio', name: 'plan-start', value: 'next_command_window', id: 'plan-start-next' }),
+      ` the start of the next command window${nextWindow ? ` (${utc(nextWindow)}, ${relative(nextWindow)})` : ''}`
+    )
+  );
+  const planStale = staleTrackingGuard('plan-accept-stale');
   root.append(
     section(
       'Plans',
-      h('p', { class: 'hint' }, 'Plans are computed from the formation’s measured state and stored unchanged. The nightly job runs the same planner.'),
-      h('div', { class: 'row' }, runButton),
+      h('p', { class: 'hint' }, 'A plan starts at the stated instant from each satellite’s latest tracking, carried forward with the attitude that was on board. Plans are stored unchanged; the nightly job runs the same planner.'),
+      h('div', { class: 'row' }, startChoice, planStale.element, runButton),
       runStatus,
       plansBox
     ),
@@ -64,7 +122,11 @@ export async function render(root, params) {
         [
           { label: 'Plan', cell: (p) => h('a', { href: href('plan', { formation: fid, plan: p.id }), 'aria-current': p.id === selectedPlan()?.id ? 'true' : null }, `#${p.id}`) },
           { label: 'Created (UTC)', cell: (p) => utc(p.created_at) },
-          { label: 'State epoch (UTC)', cell: (p) => utc(p.epoch) },
+          { label: 'Starts (UTC)', cell: (p) => h('span', {}, utc(p.epoch), p.input.requested_start === 'next_command_window' ? h('span', { class: 'muted' }, ' (next command window)') : null) },
+          {
+            label: 'Tracking',
+            cell: (p) => (p.input.accepted_stale_tracking ? badge('stale tracking accepted', 'warn', 'the operator accepted tracking older than the limit') : badge('within the limit', 'neutral')),
+          },
           { label: 'Solver', cell: (p) => badge(p.result.status, p.result.status === 'solved' ? 'ok' : 'warn') },
           { label: 'Maneuver', num: true, cell: (p) => (p.result.maneuver_orbits === null ? 'beyond horizon' : num(p.result.maneuver_orbits, 0, 'orbits')) },
           { label: 'Predicted completion (UTC)', cell: (p) => utc(p.result.predicted_completion) },
@@ -80,14 +142,21 @@ export async function render(root, params) {
       runButton.textContent = 'Planning…';
       replace(runStatus, h('p', { role: 'status' }, 'The planner is running; large formations take a while.'));
       try {
-        const p = await api(`/api/v1/formations/${fid}/plans`, { method: 'POST' });
+        requireOperator('run the planner');
+        const start = startChoice.querySelector('input:checked').value;
+        const p = await api(`/api/v1/formations/${fid}/plans`, { method: 'POST', json: { start, accept_stale_tracking: planStale.accepted() } });
         state.plan = p.id;
         remember();
-        replace(runStatus, h('p', { role: 'status', class: 'ok-text' }, `Plan #${p.id} stored (${p.result.status}, ${num(p.result.solve_time_ms, 0, 'ms')}).`));
+        flash(
+          runStatus,
+          `Plan #${p.id} stored (${p.result.status}, ${num(p.result.solve_time_ms, 0, 'ms')}), starting ${utc(p.epoch)}.`,
+          p.input.accepted_stale_tracking ? ' Made from stale tracking (accepted).' : ''
+        );
         await showPlans();
         showPlan();
+        await refresh();
       } catch (e) {
-        replace(runStatus, errorBox(e, 'The planner did not produce a plan'));
+        planStale.show(runStatus, e, 'The planner did not produce a plan');
       }
     })
   );
@@ -113,7 +182,8 @@ export async function render(root, params) {
           ['Predicted completion', r.predicted_completion ? `${utc(r.predicted_completion)} (${relative(r.predicted_completion)})` : '—'],
         ]),
         facts([
-          ['State epoch', utc(p.epoch)],
+          ['Starts', `${utc(p.epoch)}${p.input.requested_start ? ` (asked for: ${p.input.requested_start === 'next_command_window' ? 'the next command window' : p.input.requested_start})` : ''}`],
+          ['Tracking', p.input.accepted_stale_tracking ? badge('stale tracking accepted', 'warn') : 'within the age limit'],
           ['Created', utc(p.created_at)],
           ['Reference orbit', `${num(inp.reference_altitude_km, 2, 'km')}, ${num(inp.reference_inclination_deg, 3, 'deg')}`],
           ['Model density', sci(inp.density_kg_m3, 3, 'kg/m³')],
@@ -147,9 +217,10 @@ export async function render(root, params) {
   const cpStatus = h('div', { 'aria-live': 'polite' });
   const auditBox = h('div');
   const createButton = h('button', { type: 'button', id: 'create-command-plan' }, 'Create a draft command plan');
+  const cpStale = staleTrackingGuard('command-plan-accept-stale');
   cpSection.append(
-    h('p', { class: 'hint' }, 'A command plan turns a plan into timed HIGH/LOW drag commands for the next days. One operator creates the draft, a different operator approves it, then it is exported for uplink.'),
-    h('div', { class: 'row' }, createButton),
+    h('p', { class: 'hint' }, 'A command plan turns a plan into timed HIGH/LOW drag commands for the next days: draft → approved (by a second operator) → on board (exported for uplink) → replaced (when another is exported). A draft or approved plan whose plan or formation changed is outdated.'),
+    h('div', { class: 'row' }, cpStale.element, createButton),
     cpStatus,
     cpList
   );
@@ -168,7 +239,7 @@ export async function render(root, params) {
       table(
         [
           { label: 'Command plan', cell: (c) => h('a', { href: href('plan', { formation: fid, plan: state.plan, command_plan: c.id }) }, `#${c.id}`) },
-          { label: 'State', cell: (c) => badge(c.state, STATE_KIND[c.state] || 'neutral') },
+          { label: 'State', cell: (c) => h('span', {}, stateBadge(c), c.outdated_because ? h('div', { class: 'hint-warn' }, c.outdated_because) : null) },
           { label: 'From plan', cell: (c) => (c.plan_id ? `#${c.plan_id}` : '—') },
           { label: 'Start (UTC)', cell: (c) => utc(c.start) },
           { label: 'End (UTC)', cell: (c) => utc(c.end) },
@@ -226,7 +297,8 @@ export async function render(root, params) {
     const sec = section(`Command plan #${cp.id}`);
     cpDetail.append(sec);
     const actionStatus = h('div', { 'aria-live': 'polite', id: 'command-plan-status' });
-    const approve = h('button', { type: 'button', class: 'primary', disabled: cp.state !== 'draft', id: 'approve-command-plan' }, 'Approve');
+    const approve = h('button', { type: 'button', class: 'primary', id: 'approve-command-plan' }, 'Approve');
+    const why = h('p', { class: 'hint', id: 'command-plan-why' });
     approve.addEventListener('click', () =>
       busy(approve, async () => {
         try {
@@ -241,11 +313,13 @@ export async function render(root, params) {
         }
       })
     );
+    // The server exports an approved plan (POST) and re-sends the file of one exported (GET).
+    const again = cp.state === 'on_board' || (cp.state === 'replaced' && !!cp.exported_at);
+    const exportable = cp.state === 'approved' || again;
     const exportButtons = EXPORTS.map(([fmt, label, ext]) => {
-      const again = cp.state === 'exported';
       const b = h(
         'button',
-        { type: 'button', disabled: !(cp.state === 'approved' || cp.state === 'exported'), dataset: { format: fmt } },
+        { type: 'button', disabled: !exportable, dataset: { format: fmt } },
         again ? `Download ${label} again` : `Export ${label}`
       );
       b.addEventListener('click', () =>
@@ -269,7 +343,8 @@ export async function render(root, params) {
         'div',
         { class: 'grid2' },
         facts([
-          ['State', h('span', { id: 'command-plan-state' }, badge(cp.state, STATE_KIND[cp.state] || 'neutral'))],
+          ['State', h('span', { id: 'command-plan-state', dataset: { state: cp.state } }, stateBadge(cp))],
+          cp.outdated_because ? ['Outdated because', h('span', { id: 'command-plan-outdated', class: 'hint-warn' }, cp.outdated_because)] : null,
           ['From plan', cp.plan_id ? h('a', { href: href('plan', { formation: fid, plan: cp.plan_id, command_plan: cp.id }) }, `#${cp.plan_id}`) : '—'],
           ['Window', `${utc(cp.start)} → ${utc(cp.end)} (${duration(toSeconds(cp.end) - toSeconds(cp.start))})`],
           ['HIGH-drag placement', placementText(cp.placement)],
@@ -281,13 +356,41 @@ export async function render(root, params) {
           ['Created', `${utc(cp.created_at)} by ${cp.created_by || '—'}`],
           ['Approved', cp.approved_at ? `${utc(cp.approved_at)} by ${cp.approved_by}` : 'not yet'],
           ['Exported', cp.exported_at ? `${utc(cp.exported_at)} by ${cp.exported_by}` : 'not yet'],
-          cp.superseded_at ? ['Superseded', `${utc(cp.superseded_at)}${cp.superseded_by ? ` by command plan #${cp.superseded_by}` : ''}`] : null,
+          cp.replaced_at ? ['Replaced', `${utc(cp.replaced_at)}${cp.replaced_by ? ` by command plan #${cp.replaced_by}` : ''}`] : null,
         ])
       ),
       h('div', { class: 'row actions', role: 'group', 'aria-label': 'Command plan actions' }, approve, ...exportButtons),
-      h('p', { class: 'hint' }, operator() ? `Acting as ${operator()}.` : 'Enter your operator name at the top of the page to approve or export.'),
+      why,
       actionStatus
     );
+    // Approve only what the server would approve: a draft, by someone other than its creator.
+    const explain = () => {
+      const who = operator();
+      const reasons = [];
+      if (cp.state !== 'draft') {
+        reasons.push(
+          cp.state === 'outdated'
+            ? `Command plan #${cp.id} is outdated (${cp.outdated_because || 'its plan or formation changed'}): it can be neither approved nor exported; plan again and make a new one.`
+            : `Command plan #${cp.id} is ${STATES[cp.state]?.[0] || cp.state}: only a draft can be approved.`
+        );
+      } else if (who && who === cp.created_by) {
+        reasons.push(`A second operator must approve: ${cp.created_by} created command plan #${cp.id}; another operator has to approve it (the four-eyes rule).`);
+      } else if (!who) {
+        reasons.push('Enter your operator name at the top of the page to approve or export.');
+      }
+      if (cp.state === 'draft') reasons.push('Export needs an approved plan.');
+      approve.disabled = cp.state !== 'draft' || (!!who && who === cp.created_by);
+      why.textContent = reasons.length ? reasons.join(' ') : `Acting as ${who}.`;
+    };
+    explain();
+    const onOperator = () => {
+      if (!approve.isConnected) {
+        window.removeEventListener('dragfleet:operator', onOperator);
+        return;
+      }
+      explain();
+    };
+    window.addEventListener('dragfleet:operator', onOperator);
     // The weekly timeline: one chart per satellite, zoomed together.
     sec.append(h('h3', {}, 'Command timeline (shaded: eclipse)'));
     const end = toSeconds(cp.end);
@@ -302,7 +405,7 @@ export async function render(root, params) {
       y.push(y[y.length - 1]);
       const j = joinSeries([{ x, y }]);
       chart(box, {
-        title: `${s.name || satName(s.satellite_id)}${s.norad_id ? ` (NORAD ${s.norad_id})` : ''}: ${s.commands_count ?? s.commands.length} commands, HIGH drag ${num((s.high_drag_s || 0) / 3600, 1, 'h')}`,
+        title: `${s.name || satName(s.satellite_id)}${s.norad_id ? ` (NORAD ${s.norad_id})` : ''}: ${plural(s.commands_count ?? s.commands.length, 'command')}, HIGH drag ${num((s.high_drag_s || 0) / 3600, 1, 'h')}`,
         x: j.x,
         yLabel: 'Attitude',
         unit: '',
@@ -367,7 +470,7 @@ export async function render(root, params) {
     await showAudit();
     if (message) {
       const st = document.getElementById('command-plan-status');
-      if (st) replace(st, h('p', { role: 'status', class: 'ok-text' }, message));
+      if (st) flash(st, message);
     }
   };
 
@@ -376,13 +479,15 @@ export async function render(root, params) {
       try {
         requireOperator('create a command plan');
         const p = selectedPlan();
-        const cp = await api(`/api/v1/formations/${fid}/command-plans`, { method: 'POST', json: p ? { plan_id: p.id } : {} });
+        const body = { accept_stale_tracking: cpStale.accepted() };
+        if (p) body.plan_id = p.id;
+        const cp = await api(`/api/v1/formations/${fid}/command-plans`, { method: 'POST', json: body });
         state.command_plan = cp.id;
         remember();
-        replace(cpStatus, h('p', { role: 'status', class: 'ok-text' }, `Draft command plan #${cp.id} created by ${cp.created_by}.`));
         await refresh();
+        flash(cpStatus, `Draft command plan #${cp.id} created by ${cp.created_by}.`);
       } catch (e) {
-        replace(cpStatus, errorBox(e, 'No command plan was created'));
+        cpStale.show(cpStatus, e, 'No command plan was created');
       }
     })
   );

@@ -1,0 +1,444 @@
+// The forms that create and edit satellites and formations (Fleet and Formation pages). Hints are
+// computed as the operator types (area/mass, the drag ratio LOW_DRAG flies, each target's ΔΩ_f and
+// analytic minimum time from /api/v1/feasibility); the server decides, and its problem's `field`
+// is shown next to that input.
+
+import { api, requireOperator } from './api.js';
+import { busy, clearFieldErrors, errorBox, field, fieldError, flash, h, replace } from './dom.js';
+import { duration, num, utc } from './format.js';
+
+/** What the server accepts (openapi.yaml: SatelliteInput), for the hints. */
+export const SATELLITE_LIMITS = {
+  mass_kg: [0.1, 1e6],
+  drag_coefficient: [1, 4],
+  area_per_mass_m2_per_kg: [1e-4, 0.3],
+};
+
+/** The model's altitude range [km] (exponential atmosphere), for the formation's hints. */
+export const ALTITUDE_RANGE_KM = [150, 1000];
+
+const WEEKDAYS = ['monday', 'tuesday', 'wednesday', 'thursday', 'friday', 'saturday', 'sunday'];
+
+function numberInput(id, value, attrs = {}) {
+  return h('input', { id, name: id, type: 'number', step: 'any', inputmode: 'decimal', value: value === undefined || value === null ? '' : String(value), ...attrs });
+}
+
+/** The number in an input, or undefined when it is empty (the server's default then applies). */
+function numberOf(el) {
+  const t = el.value.trim();
+  return t === '' ? undefined : Number(t);
+}
+
+function textOf(el) {
+  const t = el.value.trim();
+  return t === '' ? undefined : t;
+}
+
+/** A live hint below a control: text and a kind (ok, warn). */
+function hintSetter(el) {
+  return (text, kind = '') => {
+    el.textContent = text;
+    el.className = `hint${kind ? ` hint-${kind}` : ''}`;
+  };
+}
+
+/**
+ * The satellite form: create (no `satellite`) or edit one. `onSaved(satellite)` after the server
+ * stored it.
+ */
+export function satelliteForm({ satellite = null, onSaved } = {}) {
+  const p = satellite ? `sat-${satellite.id}` : 'sat-new';
+  const c = {
+    name: h('input', { id: `${p}-name`, name: 'name', maxlength: 64, value: satellite?.name || '', autocomplete: 'off', spellcheck: 'false' }),
+    norad_id: h('input', { id: `${p}-norad`, name: 'norad_id', value: satellite?.norad_id ?? '', inputmode: 'numeric', autocomplete: 'off', placeholder: 'e.g. 25544 or A0000' }),
+    cospar_id: h('input', { id: `${p}-cospar`, name: 'cospar_id', value: satellite?.cospar_id ?? '', autocomplete: 'off', placeholder: 'e.g. 1998-067A' }),
+    mass_kg: numberInput(`${p}-mass`, satellite?.mass_kg, { min: 0.1, max: 1e6 }),
+    drag_coefficient: numberInput(`${p}-cd`, satellite?.drag_coefficient ?? (satellite ? '' : 2.2), { min: 1, max: 4 }),
+    area_high_m2: numberInput(`${p}-area-high`, satellite?.area_high_m2, { min: 0 }),
+    area_low_m2: numberInput(`${p}-area-low`, satellite?.area_low_m2, { min: 0 }),
+  };
+  const hints = {
+    mass_kg: h('span', { class: 'hint', id: `${p}-mass-live` }),
+    drag_coefficient: h('span', { class: 'hint', id: `${p}-cd-live` }),
+    area_high_m2: h('span', { class: 'hint', id: `${p}-area-high-live` }),
+    area_low_m2: h('span', { class: 'hint', id: `${p}-area-low-live` }),
+  };
+  const submit = h('button', { type: 'submit', class: 'primary' }, satellite ? `Save ${satellite.name}` : 'Create satellite');
+  const status = h('div', { 'aria-live': 'polite', class: 'form-status' });
+  const withHint = (label, el, live, hint) => {
+    const f = field(label, el, hint);
+    f.append(live);
+    return f;
+  };
+  const update = () => {
+    const m = numberOf(c.mass_kg);
+    const cd = numberOf(c.drag_coefficient);
+    const hi = numberOf(c.area_high_m2);
+    const lo = numberOf(c.area_low_m2);
+    const [mMin, mMax] = SATELLITE_LIMITS.mass_kg;
+    hintSetter(hints.mass_kg)(m === undefined ? '' : m >= mMin && m <= mMax ? '' : `outside ${mMin}–${mMax.toExponential(0)} kg: the server will refuse it`, m === undefined || (m >= mMin && m <= mMax) ? '' : 'warn');
+    const [cMin, cMax] = SATELLITE_LIMITS.drag_coefficient;
+    hintSetter(hints.drag_coefficient)(cd === undefined || (cd >= cMin && cd <= cMax) ? '' : `outside ${cMin}–${cMax}: the server will refuse it`, cd === undefined || (cd >= cMin && cd <= cMax) ? '' : 'warn');
+    if (hi !== undefined && m) {
+      const [rMin, rMax] = SATELLITE_LIMITS.area_per_mass_m2_per_kg;
+      const r = hi / m;
+      const ok = r >= rMin && r <= rMax;
+      hintSetter(hints.area_high_m2)(
+        `area/mass = ${num(r, r < 0.01 ? 5 : 3, 'm²/kg')}${ok ? '' : ` — outside ${rMin}–${rMax} m²/kg (a units slip?): the server will refuse it`}`,
+        ok ? '' : 'warn'
+      );
+    } else hintSetter(hints.area_high_m2)('');
+    if (hi && lo !== undefined) {
+      const ratio = lo / hi;
+      const ok = lo > 0 && lo < hi;
+      hintSetter(hints.area_low_m2)(
+        ok ? `LOW_DRAG flies u = area_low/area_high = ${num(ratio, 3)}: a formation's u_min must be at least this` : 'must be above 0 and below the high-drag area',
+        ok ? '' : 'warn'
+      );
+    } else hintSetter(hints.area_low_m2)('');
+  };
+  const form = h(
+    'form',
+    { class: 'stack editor', novalidate: true, id: `${p}-form`, 'aria-label': satellite ? `Edit satellite ${satellite.name}` : 'New satellite' },
+    h(
+      'div',
+      { class: 'row' },
+      field('Name', c.name),
+      field('NORAD catalog number (optional)', c.norad_id),
+      field('COSPAR id (optional)', c.cospar_id)
+    ),
+    h(
+      'div',
+      { class: 'row' },
+      withHint('Mass [kg]', c.mass_kg, hints.mass_kg, '0.1 to 1,000,000 kg'),
+      withHint('Drag coefficient C_d', c.drag_coefficient, hints.drag_coefficient, '1 to 4 (2.2 typical)'),
+      withHint('High-drag area [m²]', c.area_high_m2, hints.area_high_m2, 'area/mass 0.0001–0.3 m²/kg'),
+      withHint('Low-drag area [m²]', c.area_low_m2, hints.area_low_m2, 'below the high-drag area')
+    ),
+    h('div', { class: 'row' }, submit),
+    status
+  );
+  form.addEventListener('input', update);
+  update();
+  form.addEventListener('submit', (e) => {
+    e.preventDefault();
+    busy(submit, async () => {
+      replace(status);
+      clearFieldErrors(c);
+      try {
+        requireOperator(satellite ? 'change a satellite' : 'create a satellite');
+        const norad = textOf(c.norad_id);
+        const body = {
+          name: c.name.value.trim(),
+          norad_id: norad === undefined ? null : /^\d+$/.test(norad) ? Number(norad) : norad,
+          cospar_id: textOf(c.cospar_id) ?? null,
+          mass_kg: numberOf(c.mass_kg),
+          drag_coefficient: numberOf(c.drag_coefficient),
+          area_high_m2: numberOf(c.area_high_m2),
+          area_low_m2: numberOf(c.area_low_m2),
+        };
+        const saved = await api(satellite ? `/api/v1/satellites/${satellite.id}` : '/api/v1/satellites', { method: satellite ? 'PUT' : 'POST', json: body });
+        flash(status, satellite ? `Satellite ${saved.name} (#${saved.id}) saved.` : `Satellite ${saved.name} (#${saved.id}) created.`);
+        if (!satellite) {
+          form.reset();
+          update();
+        }
+        if (onSaved) await onSaved(saved);
+      } catch (err) {
+        fieldError(c, err);
+        replace(status, errorBox(err, satellite ? 'Not saved' : 'Not created'));
+      }
+    });
+  });
+  return form;
+}
+
+/** The chief's latest mean orbit {altitude_km, inclination_deg, epoch}, or null without tracking. */
+async function latestOrbit(satelliteId, fleet) {
+  const row = fleet.find((r) => r.satellite_id === satelliteId);
+  if (!row || !row.latest_tracking_epoch) return null;
+  const states = await api(`/api/v1/satellites/${satelliteId}/states`, { query: { from: row.latest_tracking_epoch } });
+  const s = states[states.length - 1];
+  return s ? { altitude_km: s.mean_elements.altitude_km, inclination_deg: s.mean_elements.inclination_deg, epoch: s.epoch } : null;
+}
+
+/**
+ * The formation form: create (no `formation`) or edit one. `satellites` from /api/v1/satellites,
+ * `fleet` from /api/v1/fleet (for the chief's latest tracking). `onSaved(formation)` after the
+ * server stored it. Each target's ΔΩ_f and analytic minimum time are shown as the operator types.
+ */
+export function formationForm({ formation = null, satellites, fleet = [], onSaved } = {}) {
+  const p = formation ? `ff-${formation.id}` : 'ff-new';
+  const f = formation || {};
+  const byId = new Map(satellites.map((s) => [s.id, s]));
+  const satOptions = (selected) => [
+    h('option', { value: '' }, '— choose —'),
+    satellites.map((s) => h('option', { value: String(s.id), selected: s.id === selected }, `${s.name} (#${s.id})`)),
+  ];
+  const ratio = (s) => s.area_low_m2 / s.area_high_m2;
+  const c = {
+    name: h('input', { id: `${p}-name`, name: 'name', maxlength: 64, value: f.name || '', autocomplete: 'off' }),
+    chief_id: h('select', { id: `${p}-chief`, name: 'chief_id' }, satOptions(f.chief_id ?? satellites[0]?.id)),
+    da_min_km: numberInput(`${p}-da-min`, f.da_min_km ?? -10, { max: 0 }),
+    da_max_km: numberInput(`${p}-da-max`, f.da_max_km ?? 10, { min: 0 }),
+    u_min: numberInput(`${p}-u-min`, f.u_min ?? (satellites[0] ? Math.round(ratio(satellites[0]) * 1000) / 1000 : 0.2), { min: 0, max: 1 }),
+    u_max: numberInput(`${p}-u-max`, f.u_max ?? 1, { min: 0, max: 1 }),
+    horizon_orbits: numberInput(`${p}-horizon`, f.horizon_orbits ?? 1500, { min: 2, step: 1 }),
+    altitude_floor_km: numberInput(`${p}-floor`, f.altitude_floor_km ?? 250, { min: 0 }),
+    placement: h(
+      'select',
+      { id: `${p}-placement`, name: 'placement' },
+      h('option', { value: 'argument_of_latitude', selected: (f.placement || 'argument_of_latitude') === 'argument_of_latitude' }, 'centred on an argument of latitude'),
+      h('option', { value: 'eclipse_only', selected: f.placement === 'eclipse_only' }, 'in eclipse only')
+    ),
+    placement_center_deg: numberInput(`${p}-center`, f.placement_center_deg ?? 180, { min: 0, max: 359.999 }),
+    default_attitude: h(
+      'select',
+      { id: `${p}-default-attitude`, name: 'default_attitude' },
+      h('option', { value: 'LOW_DRAG', selected: (f.default_attitude || 'LOW_DRAG') === 'LOW_DRAG' }, 'LOW drag'),
+      h('option', { value: 'HIGH_DRAG', selected: f.default_attitude === 'HIGH_DRAG' }, 'HIGH drag')
+    ),
+    replan_every_hours: numberInput(`${p}-replan-every`, f.replan_every_hours ?? 24, { min: 1, max: 336 }),
+    replan_at_utc: h('input', { id: `${p}-replan-at`, name: 'replan_at_utc', value: f.replan_at_utc || '02:00', pattern: '[0-2][0-9]:[0-5][0-9]', placeholder: 'HH:MM' }),
+    command_plan_weekday: h('select', { id: `${p}-weekday`, name: 'command_plan_weekday' }, WEEKDAYS.map((d) => h('option', { value: d, selected: d === (f.command_plan_weekday || 'monday') }, d[0].toUpperCase() + d.slice(1)))),
+    command_plan_at_utc: h('input', { id: `${p}-cp-at`, name: 'command_plan_at_utc', value: f.command_plan_at_utc || '00:00', pattern: '[0-2][0-9]:[0-5][0-9]', placeholder: 'HH:MM' }),
+    command_plan_days: numberInput(`${p}-cp-days`, f.command_plan_days ?? 7, { min: 1, max: 14, step: 1 }),
+    min_dwell_s: numberInput(`${p}-dwell`, f.min_dwell_s ?? 120, { min: 0, max: 3600 }),
+    eclipse_margin_s: numberInput(`${p}-margin`, f.eclipse_margin_s ?? 30, { min: 0, max: 600 }),
+    drift_dtheta_deg: numberInput(`${p}-drift-dtheta`, f.drift_dtheta_deg ?? 0.5, { min: 0 }),
+    drift_da_m: numberInput(`${p}-drift-da`, f.drift_da_m ?? 200, { min: 0 }),
+    w_theta: numberInput(`${p}-w-theta`, f.w_theta ?? 1, { min: 0 }),
+  };
+  // The orbit the feasibility preview is computed at: the chief's latest tracking when it has one.
+  const orbit = {
+    altitude_km: numberInput(`${p}-preview-altitude`, '', { min: ALTITUDE_RANGE_KM[0], max: ALTITUDE_RANGE_KM[1] }),
+    inclination_deg: numberInput(`${p}-preview-inclination`, '', { min: 0, max: 180 }),
+  };
+  const orbitNote = h('p', { class: 'hint', id: `${p}-orbit-note` });
+  const uHint = h('span', { class: 'hint', id: `${p}-u-live` });
+  const altitudeHint = h('span', { class: 'hint', id: `${p}-altitude-live` });
+
+  // Members: rows of satellite, Δθ_f, ℓ, and the live feasibility of that target.
+  const memberRows = [];
+  const membersBody = h('tbody');
+  const addMember = (m = {}) => {
+    const i = memberRows.length;
+    const row = {
+      satellite_id: h('select', { id: `${p}-m${i}-satellite`, name: `members[${i}].satellite_id` }, satOptions(m.satellite_id)),
+      dtheta_f_deg: numberInput(`${p}-m${i}-dtheta`, m.dtheta_f_deg ?? 0, { min: -180, max: 180 }),
+      l: numberInput(`${p}-m${i}-l`, m.l ?? 1, { step: 1, min: -1000, max: 1000 }),
+      out: h('td', { class: 'feasibility', id: `${p}-m${i}-feasibility`, 'aria-live': 'polite' }, '…'),
+      removed: false,
+    };
+    const remove = h('button', { type: 'button', 'aria-label': `Remove member ${i + 1}` }, 'Remove');
+    const tr = h(
+      'tr',
+      {},
+      h('td', {}, field(`Member ${i + 1}`, row.satellite_id)),
+      h('td', {}, field('Δθ_f [deg]', row.dtheta_f_deg)),
+      h('td', {}, field('ℓ (whole relative revolutions)', row.l)),
+      row.out,
+      h('td', {}, remove)
+    );
+    remove.addEventListener('click', () => {
+      row.removed = true;
+      tr.remove();
+      schedule();
+    });
+    memberRows.push(row);
+    membersBody.append(tr);
+  };
+  (f.members && f.members.length ? f.members : [{ satellite_id: satellites[1]?.id }]).forEach((m) => addMember(m));
+  const addButton = h('button', { type: 'button', id: `${p}-add-member` }, 'Add a member');
+  addButton.addEventListener('click', () => {
+    addMember({});
+    schedule();
+  });
+
+  const controls = () => {
+    const map = { ...c, members: addButton };
+    memberRows.forEach((r, i) => {
+      if (r.removed) return;
+      // The server numbers members as sent (removed rows are not sent).
+      const k = memberRows.filter((x, j) => j < i && !x.removed).length;
+      map[`members[${k}].satellite_id`] = r.satellite_id;
+      map[`members[${k}].dtheta_f_deg`] = r.dtheta_f_deg;
+      map[`members[${k}].l`] = r.l;
+    });
+    return map;
+  };
+
+  let generation = 0;
+  let chiefOrbitFor = null;
+  let timer = null;
+  const schedule = () => {
+    clearTimeout(timer);
+    timer = setTimeout(preview, 250);
+  };
+  const preview = async () => {
+    const gen = ++generation;
+    const chief = byId.get(Number(c.chief_id.value));
+    // Client-side hints on u and the altitude.
+    const chosen = [chief, ...memberRows.filter((r) => !r.removed).map((r) => byId.get(Number(r.satellite_id.value)))].filter(Boolean);
+    const uMin = numberOf(c.u_min);
+    const uMax = numberOf(c.u_max);
+    if (chosen.length) {
+      const need = Math.max(...chosen.map(ratio));
+      const bad = (uMin !== undefined && uMin < need - 1e-12) || (uMax !== undefined && uMax > 1);
+      hintSetter(uHint)(
+        `LOW_DRAG flies u = ${chosen.map((s) => `${num(ratio(s), 3)} (${s.name})`).join(', ')}: u_min ≥ ${num(need, 3)}, u_max ≤ 1 (HIGH_DRAG).${bad ? ' The server will refuse these bounds.' : ''}`,
+        bad ? 'warn' : ''
+      );
+    } else hintSetter(uHint)('');
+    if (chief && chiefOrbitFor !== chief.id) {
+      chiefOrbitFor = chief.id;
+      try {
+        const o = await latestOrbit(chief.id, fleet);
+        if (gen !== generation && chiefOrbitFor !== chief.id) return;
+        if (o) {
+          orbit.altitude_km.value = o.altitude_km.toFixed(2);
+          orbit.inclination_deg.value = o.inclination_deg.toFixed(3);
+          orbitNote.textContent = `From ${chief.name}’s latest tracking (${utc(o.epoch)}). Change them to explore; the server checks the formation at the chief’s tracked orbit.`;
+        } else {
+          if (!orbit.altitude_km.value) orbit.altitude_km.value = '440';
+          if (!orbit.inclination_deg.value) orbit.inclination_deg.value = '51.5';
+          orbitNote.textContent = `${chief.name} has no tracking yet: the preview assumes this orbit; the server checks the targets once the chief is tracked.`;
+        }
+      } catch (e) {
+        orbitNote.textContent = `The chief’s tracking could not be read (${e.title || e.message}).`;
+      }
+    }
+    const alt = numberOf(orbit.altitude_km);
+    const inc = numberOf(orbit.inclination_deg);
+    const altOk = alt !== undefined && alt >= ALTITUDE_RANGE_KM[0] && alt <= ALTITUDE_RANGE_KM[1];
+    hintSetter(altitudeHint)(altOk ? '' : `the model covers ${ALTITUDE_RANGE_KM[0]}–${ALTITUDE_RANGE_KM[1]} km`, altOk ? '' : 'warn');
+    const horizon = numberOf(c.horizon_orbits);
+    await Promise.all(
+      memberRows
+        .filter((r) => !r.removed)
+        .map(async (r) => {
+          const query = {
+            altitude_km: alt,
+            inclination_deg: inc,
+            mass_kg: chief?.mass_kg,
+            drag_coefficient: chief?.drag_coefficient,
+            area_high_m2: chief?.area_high_m2,
+            u_min: uMin,
+            u_max: uMax,
+            dtheta_f_deg: numberOf(r.dtheta_f_deg) ?? 0,
+            l: numberOf(r.l) ?? 0,
+            da_min_km: numberOf(c.da_min_km),
+            da_max_km: numberOf(c.da_max_km),
+          };
+          if (alt === undefined || inc === undefined) {
+            replace(r.out, h('span', { class: 'muted' }, 'needs the orbit above'));
+            return;
+          }
+          try {
+            const v = await api('/api/v1/feasibility', { query });
+            if (gen !== generation) return;
+            const t = v.target;
+            delete r.out.dataset.minOrbits;
+            r.out.dataset.draanFDeg = String(t.draan_f_deg);
+            if (t.reachable) r.out.dataset.minOrbits = String(t.orbits);
+            const need = t.reachable ? Math.ceil(t.orbits) + 1 : null;
+            const short = need !== null && horizon !== undefined && horizon < need;
+            replace(
+              r.out,
+              h('span', { class: 'feasibility-draan' }, `ΔΩ_f = ${num(t.draan_f_deg, 4, 'deg')}`),
+              h('br'),
+              t.reachable
+                ? h('span', { class: 'feasibility-time' }, `minimum ${num(t.orbits, 1, 'orbits')} = ${num(t.days, 1, 'days')} (${duration(t.time_s)})`)
+                : h('span', { class: 'bad-text' }, 'not reachable within these Δa bounds'),
+              short ? [h('br'), h('span', { class: 'hint-warn' }, `the horizon must be at least ${need} orbits`)] : null
+            );
+          } catch (e) {
+            if (gen !== generation) return;
+            replace(r.out, h('span', { class: 'bad-text' }, `${e.title}${e.detail ? `: ${e.detail}` : ''}`));
+          }
+        })
+    );
+  };
+
+  const submit = h('button', { type: 'submit', class: 'primary' }, formation ? `Save ${formation.name}` : 'Create formation');
+  const status = h('div', { 'aria-live': 'polite', class: 'form-status' });
+  const withLive = (label, el, live, hint) => {
+    const x = field(label, el, hint);
+    x.append(live);
+    return x;
+  };
+  const form = h(
+    'form',
+    { class: 'stack editor', novalidate: true, id: `${p}-form`, 'aria-label': formation ? `Edit formation ${formation.name}` : 'New formation' },
+    h('div', { class: 'row' }, field('Formation name', c.name), field('Chief', c.chief_id, 'the reference satellite; targets are relative to it')),
+    h(
+      'fieldset',
+      {},
+      h('legend', {}, 'Members and their targets Δθ* = Δθ_f + 360°·ℓ'),
+      h('div', { class: 'row' }, withLive('Preview altitude [km]', orbit.altitude_km, altitudeHint), field('Preview inclination [deg]', orbit.inclination_deg)),
+      orbitNote,
+      h('div', { class: 'table-wrap' }, h('table', { class: 'members-table' }, h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'Satellite'), h('th', { scope: 'col' }, 'Δθ_f'), h('th', { scope: 'col' }, 'ℓ'), h('th', { scope: 'col' }, 'Feasibility (ΔΩ_f = k4 (Δθ_f + 2πℓ), analytic minimum time)'), h('th', { scope: 'col' }, h('span', { class: 'visually-hidden' }, 'Remove')))), membersBody)),
+      h('div', { class: 'row' }, addButton),
+      h('p', { class: 'hint' }, 'The minimum time is the analytic bang-bang bound (full differential drag, hold at the Δa bound): the horizon must exceed it. With HIGH drag in eclipse only, the server bounds u by the eclipse and may ask for more.')
+    ),
+    h(
+      'div',
+      { class: 'row' },
+      field('Δa lower bound [km]', c.da_min_km, '≤ 0'),
+      field('Δa upper bound [km]', c.da_max_km, '≥ 0'),
+      withLive('u_min', c.u_min, uHint),
+      field('u_max', c.u_max, '≤ 1'),
+      field('Horizon [orbits]', c.horizon_orbits),
+      field('Altitude floor [km]', c.altitude_floor_km)
+    ),
+    h('div', { class: 'row' }, field('HIGH-drag placement', c.placement), field('Centre argument of latitude [deg]', c.placement_center_deg, '180: descending node'), field('Attitude without commands', c.default_attitude)),
+    h(
+      'details',
+      { class: 'advanced' },
+      h('summary', {}, 'Schedule, command windows and drift limits'),
+      h('div', { class: 'row' }, field('Re-plan every [h]', c.replan_every_hours), field('Re-plan at (UTC, HH:MM)', c.replan_at_utc), field('Command plan weekday', c.command_plan_weekday), field('Command plan at (UTC, HH:MM)', c.command_plan_at_utc), field('Command plan length [days]', c.command_plan_days)),
+      h('div', { class: 'row' }, field('Minimum dwell [s]', c.min_dwell_s), field('Eclipse margin [s]', c.eclipse_margin_s), field('Drift limit Δθ [deg]', c.drift_dtheta_deg), field('Drift limit Δa [m]', c.drift_da_m), field('Weight w_θ', c.w_theta))
+    ),
+    h('div', { class: 'row' }, submit),
+    status
+  );
+  form.addEventListener('input', schedule);
+  form.addEventListener('change', (e) => {
+    if (e.target === c.chief_id) chiefOrbitFor = null;
+    schedule();
+  });
+  form.addEventListener('submit', (e) => {
+    e.preventDefault();
+    busy(submit, async () => {
+      replace(status);
+      const map = controls();
+      clearFieldErrors(map);
+      try {
+        requireOperator(formation ? 'change a formation' : 'create a formation');
+        const body = {
+          name: c.name.value.trim(),
+          chief_id: Number(c.chief_id.value) || undefined,
+          members: memberRows
+            .filter((r) => !r.removed)
+            .map((r) => ({ satellite_id: Number(r.satellite_id.value) || undefined, dtheta_f_deg: numberOf(r.dtheta_f_deg), l: numberOf(r.l) })),
+          placement: c.placement.value,
+          default_attitude: c.default_attitude.value,
+          replan_at_utc: textOf(c.replan_at_utc),
+          command_plan_weekday: c.command_plan_weekday.value,
+          command_plan_at_utc: textOf(c.command_plan_at_utc),
+        };
+        for (const k of ['da_min_km', 'da_max_km', 'u_min', 'u_max', 'horizon_orbits', 'altitude_floor_km', 'placement_center_deg', 'replan_every_hours', 'command_plan_days', 'min_dwell_s', 'eclipse_margin_s', 'drift_dtheta_deg', 'drift_da_m', 'w_theta']) {
+          body[k] = numberOf(c[k]);
+        }
+        const saved = await api(formation ? `/api/v1/formations/${formation.id}` : '/api/v1/formations', { method: formation ? 'PUT' : 'POST', json: body });
+        flash(status, formation ? `Formation ${saved.name} (#${saved.id}) saved; command plans made before it are now outdated.` : `Formation ${saved.name} (#${saved.id}) created.`);
+        if (onSaved) await onSaved(saved);
+      } catch (err) {
+        fieldError(map, err);
+        replace(status, errorBox(err, formation ? 'Not saved' : 'Not created'));
+      }
+    });
+  });
+  preview();
+  return form;
+}
