@@ -195,12 +195,12 @@ fn seed(server: &ServeProcess) {
         assert_eq!(p["result"]["status"], "solved", "{p}");
         p["id"].as_i64().unwrap()
     };
-    let command_plan = |plan_id: i64| {
+    let command_plan = |plan_id: i64, days: u32| {
         let cp = server.json(
             "POST",
             &format!("/api/v1/formations/{fid}/command-plans"),
             Some("alice"),
-            &json!({"plan_id": plan_id, "days": 7}),
+            &json!({"plan_id": plan_id, "days": days}),
             201,
         );
         assert_eq!(cp["state"], "draft", "{cp}");
@@ -210,16 +210,17 @@ fn seed(server: &ServeProcess) {
         let (s, body) = server.request("POST", &path, &[("X-Dragfleet-User", "bob")], "");
         assert_eq!(s, 200, "POST {path}: {body}");
     };
-    // On board: command plan #1, from now.
+    // On board: command plan #1, from now, two weeks (the plan's first switches, about ten days
+    // in, are on it).
     let p1 = plan("now");
-    let on_board = command_plan(p1);
+    let on_board = command_plan(p1, 14);
     act(format!("/api/v1/command-plans/{on_board}/approve"));
     act(format!("/api/v1/command-plans/{on_board}/export?format=json"));
     // Waiting for uplink: command plan #2, from the next command window; #3 a draft by alice.
     let p2 = plan("next_command_window");
-    let waiting = command_plan(p2);
+    let waiting = command_plan(p2, 7);
     act(format!("/api/v1/command-plans/{waiting}/approve"));
-    command_plan(p2);
+    command_plan(p2, 7);
 }
 
 /// Element sets of the satellites the `forms` scenario creates, five days old (stale: the

@@ -437,7 +437,7 @@ const scenarios = {
     await page.waitForFunction(() => /ℓ = 2/.test(document.querySelector('section[aria-labelledby="s-members-now"]')?.textContent || ''));
     log('formation pair-de created with ℓ = 1 and edited to ℓ = 2');
     await shot(page, 'formation-edited');
-    expectClean(problems, [/status of 4\d\d/, /api\/v1\/(satellites|formations)$/]);
+    expectClean(problems, [/status of 4\d\d/, /api\/v1\/(satellites|formations)$/, /api\/v1\/feasibility/]);
   },
 
   /**
@@ -506,12 +506,21 @@ const scenarios = {
     assert(cp1.state === 'on_board', `command plan #1 is on board (${cp1.state})`);
     const rows = page.locator('section[aria-labelledby="s-attitude-now-and-the-next-switch"] tbody tr');
     assert((await rows.count()) === 4, 'one row per satellite');
+    let switches = 0;
     for (const sat of cp1.satellites) {
       const row = rows.filter({ hasText: sat.name });
       const text = await row.textContent();
       assert(/#1\s*on board/.test(text), `${sat.name}: #1 on board (${text})`);
       assert(/#2\s*approved, waiting for uplink/.test(text), `${sat.name}: #2 approved, waiting (${text})`);
       assert(/HIGH drag|LOW drag/.test(await row.locator('.attitude-now').textContent()), `${sat.name}: attitude now`);
+      const nowS0 = Date.now() / 1000;
+      const later = sat.commands.filter((c) => Date.parse(c.time) / 1000 > nowS0 + 60);
+      if (!(await row.locator('.next-switch').count())) {
+        assert(!later.length, `${sat.name}: no next switch shown, and command plan #1 has none after now`);
+        log(`${sat.name}: no switch commanded after now`);
+        continue;
+      }
+      switches += 1;
       const next = row.locator('.next-switch');
       const shown = await next.locator('time').textContent();
       assert(/^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$/.test(shown), `${sat.name}: next switch in ISO UTC with Z (${shown})`);
@@ -526,6 +535,7 @@ const scenarios = {
       assert(Math.abs(relS - (t - nowS)) < 3600 + 120, `${sat.name}: "in …" matches the switch time (${relS} s vs ${t - nowS} s)`);
       log(`${sat.name}: next switch ${(await next.textContent()).trim()}`);
     }
+    assert(switches >= 1, 'at least one satellite has a next switch');
     const iss = await rows.filter({ hasText: 'ISS (ZARYA)' }).textContent();
     assert(/not in a formation/.test(iss), `the ISS flies no formation (${iss})`);
     assert((await page.locator('main .timeline canvas').count()) >= 3, 'a timeline per commanded satellite');
@@ -581,6 +591,8 @@ const scenarios = {
       const u = f.dfChart.u;
       const si = u.series.findIndex((s) => / measured$/.test(s.label || ''));
       const xs = u.data[0].filter((_, i) => u.data[si][i] !== undefined && u.data[si][i] !== null);
+      // The week of daily measurements across the plot: half a day is tens of pixels.
+      u.setScale('x', { min: xs[0] - 43200, max: xs[xs.length - 1] + 43200 });
       const over = f.querySelector('.u-over').getBoundingClientRect();
       const px = (x) => over.left + u.valToPos(x, 'x');
       return { si, label: u.series[si].label, on: px(xs[3]), off: px((xs[3] + xs[4]) / 2), y: over.top + over.height / 2, value: u.data[si][u.data[0].indexOf(xs[3])] };

@@ -403,10 +403,8 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     status
   );
   form.addEventListener('input', schedule);
-  form.addEventListener('change', (e) => {
-    if (e.target === c.chief_id) chiefOrbitFor = null;
-    schedule();
-  });
+  // A new chief brings its own tracked orbit into the preview (preview() compares the chief).
+  form.addEventListener('change', schedule);
   form.addEventListener('submit', (e) => {
     e.preventDefault();
     busy(submit, async () => {
