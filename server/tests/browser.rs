@@ -153,7 +153,13 @@ fn seed(server: &ServeProcess) {
     let cubesat = |name: &str, norad: u32| json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
     let mut ids = Vec::new();
     for (name, norad) in CUBES {
-        let s = server.json("POST", "/api/v1/satellites", Some(SEEDER), &cubesat(name, norad), 201);
+        let s = server.json(
+            "POST",
+            "/api/v1/satellites",
+            Some(SEEDER),
+            &cubesat(name, norad),
+            201,
+        );
         ids.push(s["id"].as_i64().unwrap());
     }
     // The ISS has no tracking yet: the upload test sends its element set through the form.
@@ -366,7 +372,8 @@ fn a_plan_from_stale_tracking_is_refused_until_the_operator_accepts_it_and_no_gr
     not(dragfleet_browser),
     ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
 )]
-fn the_week_view_shows_every_satellites_commanded_attitude_the_plan_on_board_the_one_waiting_and_the_next_switch() {
+fn the_week_view_shows_every_satellites_commanded_attitude_the_plan_on_board_the_one_waiting_and_the_next_switch()
+ {
     run("week");
 }
 

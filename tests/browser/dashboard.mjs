@@ -188,7 +188,7 @@ const scenarios = {
     // The fleet now shows the ISS tracking (from 2018: stale).
     await page.getByRole('link', { name: 'Fleet', exact: true }).click();
     await ready(page, 'fleet');
-    const row = page.locator('main table tbody tr', { hasText: 'ISS (ZARYA)' });
+    const row = page.locator('section[aria-labelledby="s-satellites"] tbody tr', { hasText: 'ISS (ZARYA)' });
     const rowText = await row.textContent();
     assert(/2018-05-15/.test(rowText) && /stale/.test(rowText), `the fleet shows the new, stale tracking (${rowText})`);
     expectClean(problems);
@@ -365,7 +365,7 @@ const scenarios = {
     await edit.getByLabel('Name', { exact: true }).fill('CUBE-E');
     await edit.getByRole('button', { name: 'Save CUBE-X' }).click();
     await edit.locator('.flash', { hasText: 'Satellite CUBE-E (#2) saved' }).waitFor();
-    await page.locator('main table tbody tr', { hasText: 'CUBE-E' }).waitFor();
+    await page.locator('section[aria-labelledby="s-satellites"] tbody tr', { hasText: 'CUBE-E' }).waitFor();
     log('CUBE-D created, CUBE-X renamed CUBE-E');
     // Their tracking, five days old, through the upload form.
     await page.getByRole('link', { name: 'Tracking upload', exact: true }).click();
@@ -381,7 +381,7 @@ const scenarios = {
     await page.locator('#new-formation[open]').waitFor();
     await ff.getByLabel('Formation name').fill('pair-de');
     await ff.getByLabel('Chief').selectOption({ label: 'CUBE-D (#1)' });
-    await ff.getByLabel('Member 1').selectOption({ label: 'CUBE-E (#2)' });
+    await ff.getByLabel('Member 1', { exact: true }).selectOption({ label: 'CUBE-E (#2)' });
     // The preview orbit comes from the chief's tracking (about 440 km); the paper's orbit exactly:
     await page.waitForFunction(() => document.querySelector('#ff-new-preview-altitude').value !== '');
     const tracked = Number(await ff.locator('#ff-new-preview-altitude').inputValue());
@@ -426,7 +426,7 @@ const scenarios = {
     await ff.getByRole('button', { name: 'Create formation' }).click();
     await ready(page, 'formation');
     await page.locator('main h1', { hasText: 'Formation' }).waitFor();
-    await page.locator('#formation-formation option:checked', { hasText: 'pair-de' }).waitFor();
+    await page.waitForFunction(() => /pair-de/.test(document.querySelector('#formation-formation')?.selectedOptions[0]?.textContent || ''));
     const members = await page.locator('section[aria-labelledby="s-members-now"]').textContent();
     assert(/ℓ = 1/.test(members), `the target is ℓ = 1 (${members.slice(0, 200)})`);
     // Edit: ℓ = 2.
@@ -470,7 +470,7 @@ const scenarios = {
     await page.getByLabel('Operator').fill('frank');
     await page.getByRole('link', { name: 'Plan', exact: true }).click();
     await ready(page, 'plan');
-    assert(await page.locator('.stale-accept').isHidden(), 'no checkbox before the server refuses');
+    assert(await page.locator('section[aria-labelledby="s-plans"] .stale-accept').isHidden(), 'no checkbox before the server refuses');
     await page.getByLabel('the start of the next command window', { exact: false }).check();
     await page.getByRole('button', { name: 'Run the planner' }).click();
     const warning = page.locator('section[aria-labelledby="s-plans"] .flag-warn');
@@ -586,19 +586,28 @@ const scenarios = {
     // Hover: on a measurement the legend shows it; half a day from any, "—" (not the last one carried).
     const fig = page.locator('main figure.chart').first();
     await fig.scrollIntoViewIfNeeded();
+    const measuredXs = () => {
+      const u = document.querySelector('main figure.chart').dfChart.u;
+      const si = u.series.findIndex((s) => / measured$/.test(s.label || ''));
+      return { si, xs: u.data[0].filter((_, i) => u.data[si][i] !== undefined && u.data[si][i] !== null) };
+    };
+    // The week of daily measurements across the plot: half a day is tens of pixels.
+    await page.evaluate(`(${measuredXs})()`).then((m) =>
+      page.evaluate(([a, b]) => document.querySelector('main figure.chart').dfChart.u.setScale('x', { min: a, max: b }), [m.xs[0] - 43200, m.xs[m.xs.length - 1] + 43200])
+    );
+    await page.waitForTimeout(100);
     const probe = await page.evaluate(() => {
       const f = document.querySelector('main figure.chart');
       const u = f.dfChart.u;
       const si = u.series.findIndex((s) => / measured$/.test(s.label || ''));
       const xs = u.data[0].filter((_, i) => u.data[si][i] !== undefined && u.data[si][i] !== null);
-      // The week of daily measurements across the plot: half a day is tens of pixels.
-      u.setScale('x', { min: xs[0] - 43200, max: xs[xs.length - 1] + 43200 });
       const over = f.querySelector('.u-over').getBoundingClientRect();
       const px = (x) => over.left + u.valToPos(x, 'x');
       return { si, label: u.series[si].label, on: px(xs[3]), off: px((xs[3] + xs[4]) / 2), y: over.top + over.height / 2, value: u.data[si][u.data[0].indexOf(xs[3])] };
     });
     const legendValue = async () => (await fig.locator('.u-legend .u-series').nth(probe.si).locator('.u-value').textContent()).trim();
-    await page.mouse.move(probe.on, probe.y);
+    await page.mouse.move(probe.on - 20, probe.y);
+    await page.mouse.move(probe.on, probe.y, { steps: 2 });
     const onText = await legendValue();
     assert(onText === `${probe.value.toFixed(3)} deg`, `on a measurement the legend shows it (${onText} vs ${probe.value.toFixed(3)} deg)`);
     await page.mouse.move(probe.off, probe.y, { steps: 3 });

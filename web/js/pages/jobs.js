@@ -1,7 +1,7 @@
 // Jobs: recent runs (re-plans, command plans) and their outcomes, and the next scheduled runs.
 
 import { api, requireOperator } from '../api.js';
-import { badge, busy, errorBox, field, h, replace, section, table } from '../dom.js';
+import { badge, busy, errorBox, field, flash, h, replace, section, table } from '../dom.js';
 import { duration, relative, toSeconds, utc } from '../format.js';
 import { href, setParams } from '../routes.js';
 
@@ -37,7 +37,7 @@ export async function render(root, params) {
         try {
           requireOperator('queue a job');
           const job = await api('/api/v1/jobs', { method: 'POST', json: { formation_id: Number(queueFormation.value), kind } });
-          replace(queueStatus, h('p', { role: 'status', class: 'ok-text' }, `Job #${job.id} (${kind === 'replan' ? 're-plan' : 'command plan'}) queued for ${fname.get(job.formation_id) || `formation #${job.formation_id}`}; the scheduler picks it up at its next tick.`));
+          flash(queueStatus, `Job #${job.id} (${kind === 'replan' ? 're-plan' : 'command plan'}) queued for ${fname.get(job.formation_id) || `formation #${job.formation_id}`}; the scheduler picks it up at its next tick.`);
           await load();
         } catch (e) {
           replace(queueStatus, errorBox(e, 'Nothing was queued'));
