@@ -15,6 +15,11 @@ export const WINDOW_STATE = {
   outdated: ['outdated', 'warn'],
 };
 
+/** The on-board window that starts after `nowS`, if any. */
+function onBoardLater(s, nowS) {
+  return s.windows.find((w) => w.state === 'on_board' && toSeconds(w.start) > nowS) || null;
+}
+
 export async function render(root) {
   let week;
   try {
@@ -68,7 +73,12 @@ export async function render(root) {
               s.attitude_now
                 ? h('span', { class: 'attitude-now' }, badge(mode(s.attitude_now.mode), s.attitude_now.mode === 'HIGH_DRAG' ? 'high' : 'low'), h('span', { class: 'muted' }, ` since ${utc(s.attitude_now.since)}`))
                 : s.default_attitude
-                  ? h('span', { class: 'attitude-now' }, badge(mode(s.default_attitude), 'neutral', 'no command plan on board covers now'), h('span', { class: 'muted' }, ' (formation default, nothing on board)'))
+                  ? h(
+                      'span',
+                      { class: 'attitude-now' },
+                      badge(mode(s.default_attitude), 'neutral', 'no command plan on board covers now'),
+                      h('span', { class: 'muted' }, onBoardLater(s, now) ? ` (formation default until #${onBoardLater(s, now).command_plan_id} starts ${utc(onBoardLater(s, now).start)})` : ' (formation default, nothing on board)')
+                    )
                   : h('span', { class: 'muted' }, 'not in a formation'),
           },
           {
