@@ -59,7 +59,10 @@ impl SqliteStore {
             .create_if_missing(create)
             .foreign_keys(true)
             .journal_mode(SqliteJournalMode::Wal)
-            .synchronous(SqliteSynchronous::Normal)
+            // FULL: the WAL is synced at every commit, so an acknowledged write (a tracking
+            // upload, an approval) survives an OS crash or power loss; NORMAL syncs only at
+            // checkpoints and can drop the last commits. One fsync per request's transaction.
+            .synchronous(SqliteSynchronous::Full)
             .busy_timeout(std::time::Duration::from_secs(5));
         // An in-memory database lives per connection: keep exactly one.
         let max = if url.contains(":memory:") { 1 } else { 8 };
@@ -1076,3 +1079,32 @@ impl_storage!(
     "FOR UPDATE SKIP LOCKED",
     "BEGIN"
 );
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::SqliteStore;
+
+    #[tokio::test]
+    async fn every_sqlite_connection_syncs_the_wal_at_each_commit() {
+        // SQLite's documented values: PRAGMA synchronous 0 OFF, 1 NORMAL, 2 FULL, 3 EXTRA; in WAL
+        // mode FULL is what makes a committed transaction durable across power loss.
+        let dir = tempfile::tempdir().unwrap();
+        let store = SqliteStore::connect(dir.path().join("d.db").to_str().unwrap())
+            .await
+            .unwrap();
+        for _ in 0..3 {
+            let mut conn = store.pool.acquire().await.unwrap();
+            let (level,): (i64,) = sqlx::query_as("PRAGMA synchronous")
+                .fetch_one(&mut *conn)
+                .await
+                .unwrap();
+            let (mode,): (String,) = sqlx::query_as("PRAGMA journal_mode")
+                .fetch_one(&mut *conn)
+                .await
+                .unwrap();
+            assert_eq!((level, mode.as_str()), (2, "wal"));
+        }
+    }
+}
