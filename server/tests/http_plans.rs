@@ -176,6 +176,33 @@ async fn an_eclipse_only_plan_says_its_u_was_capped_by_eclipse(store: Arc<dyn St
     }
 }
 
+async fn a_horizon_longer_than_the_orbit_lasts_is_refused_before_the_solve(store: Arc<dyn Storage>) {
+    // Physics: the paper's CubeSat at LOW drag (C_d A/m = 2.2 · 0.015 / 1.5) decays from 440 km
+    // to 150 km in ≈ 296 days ≈ 4,570 orbits (ȧ = −ρ C_d (A/m) √(μa) integrated hourly through
+    // Vallado's exponential table, Fundamentals of Astrodynamics Table 8-4). No plan can last
+    // 6,000 orbits; 10% either side for the propagator's density at the geodetic altitude.
+    let w = world(store, json!({"name": "long", "horizon_orbits": 6000})).await;
+    let c = Client::new(&w.ctx);
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+        .await;
+    assert_eq!(
+        (s, p["field"].as_str()),
+        (StatusCode::UNPROCESSABLE_ENTITY, Some("horizon_orbits")),
+        "{p}"
+    );
+    let detail = p["detail"].as_str().unwrap();
+    let orbit: f64 = detail
+        .split("by orbit ")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("{detail}"));
+    assert!((orbit - 4570.0).abs() < 457.0, "{detail}");
+    let (_, plans) = c.get(&format!("/api/v1/formations/{}/plans", w.formation)).await;
+    assert_eq!(plans.as_array().map(Vec::len), Some(0), "nothing stored: {plans}");
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -186,5 +213,6 @@ on_both_backends!(
     a_stored_plan_is_read_back_by_its_id,
     planning_an_unknown_formation_is_not_found,
     plans_are_immutable,
+    a_horizon_longer_than_the_orbit_lasts_is_refused_before_the_solve,
     an_eclipse_only_plan_says_its_u_was_capped_by_eclipse,
 );

@@ -267,6 +267,37 @@ fn eclipse_caps(
         .collect()
 }
 
+/// The first satellite (index, orbit) that decays below the model's floor within `horizon_orbits`
+/// even at the least drag a plan may give it (u_min), checked every 10 orbits.
+fn decays_within(
+    states: &[(MeanState, Decay)],
+    u_min: f64,
+    period_s: f64,
+    horizon_orbits: usize,
+) -> Option<(usize, usize)> {
+    const FLOOR_M: f64 = R_EARTH_M + 150e3;
+    states.iter().enumerate().find_map(|(k, (s, decay))| {
+        let schedule = DragSchedule {
+            start: s.epoch,
+            period_s,
+            u: Vec::new(),
+            hold_u: u_min,
+        };
+        let orbits: Vec<usize> = (1..=horizon_orbits.div_ceil(10))
+            .map(|j| (10 * j).min(horizon_orbits))
+            .collect();
+        let times: Vec<Epoch> = orbits
+            .iter()
+            .map(|&o| s.epoch.plus_seconds(o as f64 * period_s))
+            .collect();
+        carry_through(s, decay, &schedule, &times, period_s / 4.0)
+            .iter()
+            .zip(&orbits)
+            .find(|(p, _)| !(p[0].is_finite() && p[0] > FLOOR_M))
+            .map(|(_, &o)| (k, o))
+    })
+}
+
 /// The planned u flown by the mean-element model: (Δθ [rad], Δa [m], ΔΩ [rad]) of each member
 /// per node, from the carried states with each satellite's own decay.
 fn predict(
@@ -404,8 +435,22 @@ async fn compute(
     let hold_u = spec.u_min;
     // CPU work off the async runtime; the permit is held until the solve ends.
     let (epoch, bounds) = (snap.epoch, (spec.u_min, spec.u_max));
+    let names: Vec<String> = snap
+        .satellites()
+        .map(|c| c.satellite.fields.name.clone())
+        .collect();
+    let period_s = c.period_s;
     let solved = tokio::task::spawn_blocking(move || {
         let _permit = permit;
+        if let Some((who, orbit)) = decays_within(&states, hold_u, period_s, horizon_orbits) {
+            return Err(OpsError::unprocessable(
+                "horizon_orbits",
+                format!(
+                    "{} decays below 150 km (the atmosphere model's floor) by orbit {orbit} even at u_min = {hold_u}: no plan can last {horizon_orbits} orbits; use a shorter horizon_orbits",
+                    names.get(who).map_or("a satellite", String::as_str)
+                ),
+            ));
+        }
         let caps = cap_inputs
             .map(|c| eclipse_caps(&c, &epoch, horizon_orbits - 1, bounds))
             .transpose()?;
@@ -440,6 +485,26 @@ async fn compute(
     let (plan, [p_theta, p_da, p_raan], lowest_cap) =
         solved.map_err(|e| OpsError::Internal(format!("planner worker: {e}")))??;
     input.lowest_u_cap = lowest_cap;
+    // A horizon longer than an orbit lasts: the mean-element prediction leaves the atmosphere
+    // model (the satellite decays below its range) and turns non-finite. Never stored (JSON has
+    // no NaN): the operator is told which satellite and from which orbit.
+    let first_bad = p_theta
+        .iter()
+        .zip(&p_da)
+        .zip(&p_raan)
+        .filter_map(|((th, da), dr)| {
+            (0..th.len()).find(|&k| !(th[k].is_finite() && da[k].is_finite() && dr[k].is_finite()))
+        })
+        .min();
+    if let Some(k) = first_bad {
+        let orbit = plan.node_orbits.get(k).copied().unwrap_or(0.0);
+        return Err(OpsError::unprocessable(
+            "horizon_orbits",
+            format!(
+                "the formation decays out of the atmosphere model's range (a satellite below 150 km) by orbit {orbit:.0} of the {horizon_orbits} planned: use a shorter horizon_orbits"
+            ),
+        ));
+    }
     let predicted_completion = plan
         .maneuver_orbits
         .map(|o| snap.epoch.plus_seconds(o as f64 * plan.period_s).round_to_us());
