@@ -19,11 +19,8 @@ use serde_json::{Value, json};
 
 use common::postgres_database;
 use common::process::ServeProcess;
+use common::world::{R0, gps};
 
-/// WGS-84 μ [m³/s²] (NIMA TR8350.2), for the circular states below.
-const MU: f64 = 3.986_004_418e14;
-/// R_E (WGS-84) + 440 km.
-const R0: f64 = 6_378_137.0 + 440e3;
 /// The service clock's start; the tracking epochs lie in the two days before it.
 const CLOCK: &str = "2027-01-04T12:00:00Z";
 /// Records per upload.
@@ -49,16 +46,6 @@ fn iso(s: i64) -> String {
     t.with_timezone(&chrono::Utc)
         .format("%Y-%m-%dT%H:%M:%SZ")
         .to_string()
-}
-
-/// A GPS state on a circular 51.5° orbit (GCRF): radius r, argument of latitude u.
-fn gps(norad: i64, epoch: &str, r: f64, u_rad: f64) -> Value {
-    let v = (MU / r).sqrt();
-    let i = 51.5_f64.to_radians();
-    let (su, cu) = u_rad.sin_cos();
-    json!({"norad_id": norad, "epoch": epoch, "frame": "GCRF",
-           "position_m": [r * cu, r * su * i.cos(), r * su * i.sin()],
-           "velocity_m_s": [-v * su, v * cu * i.cos(), v * cu * i.sin()]})
 }
 
 fn satellite(s: &ServeProcess, name: &str, norad: i64) -> i64 {
