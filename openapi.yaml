@@ -129,7 +129,14 @@ paths:
         `application/json` (OMM JSON when it has MEAN_MOTION, else GPS states),
         `application/x-ccsds-omm` (OMM KVN), `application/xml` (OMM XML, `<omm>` or `<ndm>`),
         `application/x-ccsds-oem` (OEM KVN). Frames accepted: TEME, GCRF, EME2000, ICRF, ITRF.
-        Re-posting the same record creates nothing (`duplicate`).
+        Re-posting the same record creates nothing (`duplicate`). Records the physics forbids are
+        rejected with the field named: perigee below 100 km, mean apogee above 1000 km (the drag
+        model's range), unbound states (at or above escape speed, e ≥ 1), inclinations outside
+        0–180°, epochs before Sputnik 1 (1957-10-04) or more than 1 day after the service clock,
+        non-finite numbers, and control characters (NUL included) in names or records.
+        A batch with at least one accepted or duplicate record is 200 with the report; an upload of
+        which nothing could be read (not the format at all, no element set, every record rejected)
+        is 422, a problem with the same report inside (`report`).
       operationId: ingestTracking
       parameters:
         - $ref: "#/components/parameters/Operator"
@@ -158,6 +165,51 @@ paths:
           content:
             application/json:
               schema: { $ref: "#/components/schemas/IngestReport" }
+        "422":
+          description: Nothing in the upload could be read or stored; the per-record report is inside.
+          content:
+            application/problem+json:
+              schema: { $ref: "#/components/schemas/IngestProblem" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/tracking/{id}/quarantine:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    post:
+      summary: Hold a tracking record out of states, drift and planning (kept, audited, listed as quarantined) until released.
+      operationId: quarantineTracking
+      parameters:
+        - $ref: "#/components/parameters/Operator"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [reason]
+              additionalProperties: false
+              properties:
+                reason: { type: string, minLength: 1, maxLength: 500, description: Why; printable text, no control characters. }
+      responses:
+        "200":
+          description: The record, quarantined. 409 when it is quarantined already.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/State" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/tracking/{id}/release:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    post:
+      summary: Put a quarantined tracking record back in use (audited).
+      operationId: releaseTracking
+      parameters:
+        - $ref: "#/components/parameters/Operator"
+      responses:
+        "200":
+          description: The record, in use again. 409 when it is not quarantined.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/State" }
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/formations:
     get:
@@ -533,7 +585,7 @@ components:
       type: object
       required: [type, title, status, detail]
       properties:
-        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, forbidden, unsupported-media-type, infeasible, busy, payload-too-large, internal)" }
+        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, forbidden, unsupported-media-type, infeasible, no-records, busy, payload-too-large, internal)" }
         title: { type: string }
         status: { type: integer }
         detail: { type: string }
@@ -593,7 +645,7 @@ components:
         arg_latitude_deg: { type: number }
     State:
       type: object
-      required: [record_id, epoch, format, frame, source, received_at, mean_elements]
+      required: [record_id, epoch, format, frame, source, received_at, mean_elements, quarantine]
       properties:
         record_id: { type: integer }
         epoch: { $ref: "#/components/schemas/Instant" }
@@ -602,6 +654,16 @@ components:
         source: { type: [string, "null"] }
         received_at: { $ref: "#/components/schemas/Instant" }
         mean_elements: { $ref: "#/components/schemas/MeanElements" }
+        quarantine:
+          description: Set while an operator holds the record out of states, drift and planning; null when in use.
+          oneOf:
+            - { type: "null" }
+            - type: object
+              required: [by, reason, at]
+              properties:
+                by: { type: string }
+                reason: { type: string }
+                at: { $ref: "#/components/schemas/Instant" }
     GpsState:
       type: object
       required: [epoch, position_m, velocity_m_s]
@@ -640,6 +702,13 @@ components:
         duplicate: { type: integer }
         rejected: { type: integer }
         records: { type: array, items: { $ref: "#/components/schemas/RecordReport" } }
+    IngestProblem:
+      allOf:
+        - { $ref: "#/components/schemas/Problem" }
+        - type: object
+          required: [report]
+          properties:
+            report: { $ref: "#/components/schemas/IngestReport" }
     MemberInput:
       type: object
       required: [satellite_id]
@@ -928,7 +997,7 @@ components:
         id: { type: integer }
         at: { $ref: "#/components/schemas/Instant" }
         actor: { type: string }
-        action: { type: string, description: "satellite.create / update, tracking.ingest, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
+        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
         subject_kind: { type: string, enum: [command_plan, plan, formation, satellite] }
         subject_id: { type: integer }
         detail: {}

@@ -192,7 +192,7 @@ async fn an_unknown_format_is_refused_naming_the_parameter(store: Arc<dyn Storag
     );
 }
 
-async fn a_gps_body_that_is_not_a_state_is_rejected_in_the_report(store: Arc<dyn Storage>) {
+async fn a_gps_body_that_is_not_a_state_is_a_422_with_the_report_inside(store: Arc<dyn Storage>) {
     let (c, _) = with_iss(store).await;
     let (s, r) = c
         .post_text(
@@ -201,7 +201,12 @@ async fn a_gps_body_that_is_not_a_state_is_rejected_in_the_report(store: Arc<dyn
             "{\"epoch\": 3}",
         )
         .await;
-    assert_eq!((s, r["rejected"].as_i64()), (StatusCode::OK, Some(1)), "{r}");
+    // Nothing in the upload could be read: a problem carrying the per-record report.
+    assert_eq!(
+        (s, r["report"]["rejected"].as_i64()),
+        (StatusCode::UNPROCESSABLE_ENTITY, Some(1)),
+        "{r}"
+    );
 }
 
 on_both_backends!(
@@ -215,5 +220,5 @@ on_both_backends!(
     a_states_window_that_is_not_an_instant_is_refused_naming_the_parameter,
     gps_states_are_stored_with_their_source_and_frame,
     an_unknown_format_is_refused_naming_the_parameter,
-    a_gps_body_that_is_not_a_state_is_rejected_in_the_report,
+    a_gps_body_that_is_not_a_state_is_a_422_with_the_report_inside,
 );

@@ -155,7 +155,7 @@ async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
     assert_eq!(st[0].format, RecordFormat::Gps);
 }
 
-async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid(store: Arc<dyn Storage>) {
+async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_one_rejection_naming_the_body(store: Arc<dyn Storage>) {
     let (ctx, _) = with_satellites(store).await;
     let r = tracking::ingest(
         &ctx,
@@ -167,7 +167,8 @@ async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid(
     .await
     .unwrap();
     assert_eq!(r.rejected, 1, "{r:?}");
-    let e = tracking::ingest(
+    // Nothing to read: a report of one rejection naming the body (the API answers it 422).
+    let r = tracking::ingest(
         &ctx,
         "\n\n".into(),
         BodyFormat::Tle,
@@ -175,10 +176,12 @@ async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid(
         &common::world::seeder(),
     )
     .await
-    .unwrap_err();
-    assert!(
-        matches!(&e, OpsError::Invalid { field, .. } if field == "body"),
-        "{e:?}"
+    .unwrap();
+    assert!(r.nothing_read(), "{r:?}");
+    assert_eq!(
+        r.records[0].error.as_ref().and_then(|e| e.field.as_deref()),
+        Some("body"),
+        "{r:?}"
     );
 }
 
@@ -186,5 +189,5 @@ on_both_backends!(
     a_batch_reports_every_record_and_stores_the_good_ones,
     the_stored_state_has_the_element_sets_epoch_and_mean_elements,
     gps_states_keep_their_source_and_frame,
-    a_record_without_its_fields_is_rejected_and_an_empty_upload_is_invalid,
+    a_record_without_its_fields_is_rejected_and_an_empty_upload_is_one_rejection_naming_the_body,
 );

@@ -4,13 +4,15 @@
 use axum::Json;
 use axum::body::Bytes;
 use axum::extract::{Path, State};
-use axum::http::{HeaderMap, header};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 
 use super::ApiError;
-use super::extract::{Operator, QueryParams, instant, parse_id};
+use super::error::problem_type;
+use super::extract::{JsonBody, Operator, QueryParams, instant, parse_id};
 use crate::ingest::BodyFormat;
-use crate::ops::tracking::{IngestReport, StateView};
+use crate::ops::tracking::{IngestReport, QuarantineInput, StateView};
 use crate::ops::{Context, tracking};
 
 #[derive(Debug, Deserialize)]
@@ -63,14 +65,71 @@ pub async fn ingest(
     QueryParams(params): QueryParams<IngestParams>,
     headers: HeaderMap,
     body: Bytes,
-) -> Result<Json<IngestReport>, ApiError> {
+) -> Result<Response, ApiError> {
     let actor = operator.required()?;
     let text = String::from_utf8(body.to_vec())
         .map_err(|_| ApiError::BadRequest("the body must be UTF-8 text".into()))?;
     let format = detect_format(&params, &headers, &text)?;
-    Ok(Json(
-        tracking::ingest(&ctx, text, format, params.source, &actor).await?,
-    ))
+    let report = tracking::ingest(&ctx, text, format, params.source, &actor).await?;
+    if report.nothing_read() {
+        return Ok(nothing_read(report));
+    }
+    Ok(Json(report).into_response())
+}
+
+/// An upload of which nothing could be read or stored: 422, an RFC 9457 problem with the
+/// per-record report inside (`report`). A batch with some good records stays 200.
+fn nothing_read(report: IngestReport) -> Response {
+    #[derive(serde::Serialize)]
+    struct NothingRead {
+        #[serde(rename = "type")]
+        kind: String,
+        title: &'static str,
+        status: u16,
+        detail: String,
+        field: &'static str,
+        report: IngestReport,
+    }
+    let status = StatusCode::UNPROCESSABLE_ENTITY;
+    let body = NothingRead {
+        kind: problem_type("no-records"),
+        title: "Nothing could be read",
+        status: status.as_u16(),
+        detail: format!(
+            "none of the {} record(s) in the {} upload could be stored; each one's reason is in report.records",
+            report.records.len(),
+            report.format
+        ),
+        field: "body",
+        report,
+    };
+    let mut resp = (status, Json(body)).into_response();
+    resp.headers_mut().insert(
+        header::CONTENT_TYPE,
+        HeaderValue::from_static("application/problem+json"),
+    );
+    resp
+}
+
+pub async fn quarantine(
+    State(ctx): State<Context>,
+    operator: Operator,
+    Path(id): Path<String>,
+    JsonBody(input): JsonBody<QuarantineInput>,
+) -> Result<Json<StateView>, ApiError> {
+    let actor = operator.required()?;
+    let id = parse_id(&id, "tracking record")?;
+    Ok(Json(tracking::quarantine(&ctx, id, input, &actor).await?))
+}
+
+pub async fn release(
+    State(ctx): State<Context>,
+    operator: Operator,
+    Path(id): Path<String>,
+) -> Result<Json<StateView>, ApiError> {
+    let actor = operator.required()?;
+    let id = parse_id(&id, "tracking record")?;
+    Ok(Json(tracking::release(&ctx, id, &actor).await?))
 }
 
 #[derive(Debug, Deserialize)]

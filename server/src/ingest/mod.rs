@@ -10,6 +10,7 @@
 //! the simulator's definition (one-orbit averaging in the J2..J6 field), so every source agrees.
 
 pub mod oem;
+pub mod physics;
 pub mod tle;
 
 use serde::Serialize;
@@ -144,6 +145,7 @@ pub(crate) fn sgp4_state(
         field: Some("elements".into()),
         message: m,
     };
+    physics::check_sgp4_elements(e, format, line)?;
     let constants =
         // Element sets are fitted with SGP4's WGS-72 constants (and AFSPC's sidereal time): propagate
         // with them; the crate's default (WGS-84) puts the epoch state 15–40 m off.
@@ -504,12 +506,30 @@ pub fn parse_omm_kvn(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
 /// OMM in XML (CCSDS NDM/XML): every `<omm>` element (alone or inside `<ndm>`), its leaf
 /// elements read as key/value pairs. A small scanner: OMM leaves carry no attributes that matter
 /// here (units are implied by the standard).
+///
+/// One pass over the text: every byte is looked at a bounded number of times (the lowered copy,
+/// the search for each `<omm`/`</omm>`, one walk of each block's tags, and a running line count),
+/// so the work is linear in the input — `<omm></omm>` repeated n times costs O(n), not O(n²).
 pub fn parse_omm_xml(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
+    parse_omm_xml_counted(text, &mut 0)
+}
+
+/// [`parse_omm_xml`], adding to `work` the bytes the scanner stepped over (a count that shows the
+/// reader linear in its input without timing it).
+pub fn parse_omm_xml_counted(text: &str, work: &mut usize) -> Vec<Result<ParsedRecord, RecordError>> {
     let mut out = Vec::new();
     let lower = text.to_ascii_lowercase();
+    *work += text.len();
     let mut pos = 0;
+    // Lines counted up to `counted` so far: each record's line is found from the previous one's.
+    let (mut counted, mut line_no) = (0usize, 1usize);
     while let Some(s) = lower[pos..].find("<omm").map(|p| p + pos) {
-        let line = text[..s].lines().count().max(1);
+        *work += s - pos;
+        let newlines = text.as_bytes()[counted..s].iter().filter(|&&b| b == b'\n').count();
+        *work += s - counted;
+        line_no += newlines;
+        counted = s;
+        let line = line_no;
         let Some(e) = lower[s..].find("</omm>").map(|p| p + s) else {
             out.push(Err(RecordError {
                 line,
@@ -519,29 +539,9 @@ pub fn parse_omm_xml(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
             }));
             break;
         };
+        *work += e + 6 - s;
         let block = &text[s..e + 6];
-        let mut pairs = Vec::new();
-        let mut q = 0;
-        while let Some(open) = block[q..].find('<').map(|p| p + q) {
-            let Some(close) = block[open..].find('>').map(|p| p + open) else {
-                break;
-            };
-            let tag = &block[open + 1..close];
-            q = close + 1;
-            if tag.starts_with('/') || tag.starts_with('?') || tag.starts_with('!') || tag.ends_with('/') {
-                continue;
-            }
-            let name = tag.split_whitespace().next().unwrap_or("").to_owned();
-            let end_tag = format!("</{name}>");
-            if let Some(end) = block[q..].find(&end_tag).map(|p| p + q) {
-                let value = &block[q..end];
-                if !value.contains('<') {
-                    pairs.push((name.to_ascii_uppercase(), value.trim().to_owned()));
-                    q = end + end_tag.len();
-                }
-            }
-        }
-        out.push(omm_from_pairs(pairs, block.to_owned(), line));
+        out.push(omm_from_pairs(xml_leaves(block, work), block.to_owned(), line));
         pos = e + 6;
     }
     if out.is_empty() {
@@ -553,4 +553,38 @@ pub fn parse_omm_xml(text: &str) -> Vec<Result<ParsedRecord, RecordError>> {
         }));
     }
     out
+}
+
+/// The leaf elements `<NAME …>value</NAME>` of one block, in one forward walk: an element whose
+/// content holds another tag is a container and is entered, not searched past.
+fn xml_leaves(block: &str, work: &mut usize) -> Vec<(String, String)> {
+    let mut pairs = Vec::new();
+    let mut q = 0;
+    while let Some(open) = block[q..].find('<').map(|p| p + q) {
+        let Some(close) = block[open..].find('>').map(|p| p + open) else {
+            *work += block.len() - q;
+            break;
+        };
+        *work += close + 1 - q;
+        let tag = &block[open + 1..close];
+        q = close + 1;
+        if tag.starts_with('/') || tag.starts_with('?') || tag.starts_with('!') || tag.ends_with('/') {
+            continue;
+        }
+        let name = tag.split_whitespace().next().unwrap_or("");
+        // The content runs to the next '<': a leaf when that is its own end tag.
+        let next = block[q..].find('<').map_or(block.len(), |p| p + q);
+        *work += next - q;
+        let rest = &block[next..];
+        if rest.len() > name.len() + 2
+            && rest.as_bytes()[1] == b'/'
+            && rest[2..].starts_with(name)
+            && rest[2 + name.len()..].starts_with('>')
+        {
+            let value = &block[q..next];
+            pairs.push((name.to_ascii_uppercase(), value.trim().to_owned()));
+            q = next + name.len() + 3;
+        }
+    }
+    pairs
 }

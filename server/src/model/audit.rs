@@ -55,6 +55,10 @@ pub enum AuditAction {
     FormationUpdate,
     /// Tracking records were stored for a satellite.
     TrackingIngest,
+    /// A tracking record was quarantined.
+    TrackingQuarantine,
+    /// A quarantined tracking record was released.
+    TrackingRelease,
 }
 
 super::named_enum!(AuditAction {
@@ -70,6 +74,8 @@ super::named_enum!(AuditAction {
     FormationCreate => "formation.create",
     FormationUpdate => "formation.update",
     TrackingIngest => "tracking.ingest",
+    TrackingQuarantine => "tracking.quarantine",
+    TrackingRelease => "tracking.release",
 });
 
 /// What was done, with its details as stored (each kind its own fields).
@@ -146,6 +152,17 @@ pub enum AuditDetail {
         /// The upload's source label.
         source: Option<String>,
     },
+    /// A tracking record of the satellite was quarantined (`released: false`) or released.
+    TrackingQuarantined {
+        /// The record.
+        record_id: i64,
+        /// Its epoch.
+        epoch: Epoch,
+        /// The reason given when it was quarantined.
+        reason: String,
+        /// Released (true) or quarantined (false).
+        released: bool,
+    },
 }
 
 impl AuditDetail {
@@ -162,6 +179,8 @@ impl AuditDetail {
             Self::JobQueued { .. } => AuditAction::JobQueue,
             Self::Changed { action, .. } => *action,
             Self::TrackingStored { .. } => AuditAction::TrackingIngest,
+            Self::TrackingQuarantined { released: false, .. } => AuditAction::TrackingQuarantine,
+            Self::TrackingQuarantined { released: true, .. } => AuditAction::TrackingRelease,
         }
     }
 }

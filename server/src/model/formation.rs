@@ -11,6 +11,9 @@ use flight_dynamics::timeline::Placement;
 use super::Invalid;
 use super::cadence::{Cadence, TimeOfDay, Weekday};
 
+/// The widest Δa bound [km]: the planning altitude range, 150–1000 km, is 850 km wide.
+pub const DA_LIMIT_KM: f64 = 850.0;
+
 /// Where HIGH_DRAG windows go.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PlacementMode {
@@ -222,15 +225,22 @@ impl FormationSpec<MemberInput> {
         if name.is_empty() || name.chars().count() > 64 {
             return Err(Invalid::new("name", "must be 1 to 64 characters"));
         }
+        super::check_printable("name", name)?;
         if self.members.is_empty() {
             return Err(Invalid::new(
                 "members",
                 "a formation needs at least one member besides the chief",
             ));
         }
-        if !(self.u_min.is_finite() && self.u_max.is_finite() && self.u_min > 0.0 && self.u_min < self.u_max)
-        {
-            return Err(Invalid::new("u_min", "must satisfy 0 < u_min < u_max"));
+        // u is the drag ratio A/A_high: HIGH_DRAG (u = 1) is the most drag a satellite can fly.
+        if !(self.u_max.is_finite() && self.u_max > 0.0 && self.u_max <= 1.0) {
+            return Err(Invalid::new(
+                "u_max",
+                format!("must lie in (0, 1] (u = 1 is HIGH_DRAG, the most drag there is), got {}", self.u_max),
+            ));
+        }
+        if !(self.u_min.is_finite() && self.u_min > 0.0 && self.u_min < self.u_max) {
+            return Err(Invalid::new("u_min", "must satisfy 0 < u_min < u_max ≤ 1"));
         }
         if !(self.da_min_km.is_finite()
             && self.da_max_km.is_finite()
@@ -242,6 +252,16 @@ impl FormationSpec<MemberInput> {
                 "da_min_km",
                 "must satisfy da_min_km ≤ 0 ≤ da_max_km and da_min_km < da_max_km",
             ));
+        }
+        // The planning altitudes span 150–1000 km (the atmosphere model's range): a Δa bound wider
+        // than that range is a units slip, not a plan.
+        for (field, v) in [("da_min_km", self.da_min_km), ("da_max_km", self.da_max_km)] {
+            if v.abs() > DA_LIMIT_KM {
+                return Err(Invalid::new(
+                    field,
+                    format!("{v} km is wider than the planning altitude range (|Δa| ≤ {DA_LIMIT_KM} km)"),
+                ));
+            }
         }
         if !(2..=100_000).contains(&self.horizon_orbits) {
             return Err(Invalid::new("horizon_orbits", "must be an integer in 2..100000"));
@@ -277,8 +297,23 @@ impl FormationSpec<MemberInput> {
         }
         positive("drift_dtheta_deg", self.drift_dtheta_deg, " of degrees")?;
         positive("drift_da_m", self.drift_da_m, " of metres")?;
-        if !(self.altitude_floor_km.is_finite() && self.altitude_floor_km >= 0.0) {
-            return Err(Invalid::new("altitude_floor_km", "must be a non-negative number"));
+        if !(self.altitude_floor_km.is_finite() && (0.0..=1000.0).contains(&self.altitude_floor_km)) {
+            return Err(Invalid::new(
+                "altitude_floor_km",
+                "must be between 0 and 1000 km (the top of the atmosphere model's range)",
+            ));
+        }
+        if self.w_theta > 1e12 {
+            return Err(Invalid::new("w_theta", "must be at most 1e12 (a relative weight)"));
+        }
+        if self.drift_dtheta_deg > 360.0 {
+            return Err(Invalid::new("drift_dtheta_deg", "must be at most 360 degrees"));
+        }
+        if self.drift_da_m > DA_LIMIT_KM * 1e3 {
+            return Err(Invalid::new(
+                "drift_da_m",
+                format!("must be at most {} m (the planning altitude range)", DA_LIMIT_KM * 1e3),
+            ));
         }
         let mut seen = vec![self.chief_id];
         let mut out = Vec::with_capacity(self.members.len());
@@ -305,8 +340,12 @@ impl FormationSpec<MemberInput> {
                 (None, Some(r)) => r * 360.0,
                 (None, None) => 0.0,
             };
-            if !dtheta_f_deg.is_finite() {
-                return Err(Invalid::new(at("dtheta_f_deg"), "must be a finite number"));
+            // ℓ carries the whole revolutions (|ℓ| ≤ 1000): Δθ_f beyond as many turns is absurd.
+            if !(dtheta_f_deg.is_finite() && dtheta_f_deg.abs() <= 360_000.0) {
+                return Err(Invalid::new(
+                    at("dtheta_f_deg"),
+                    "must be a finite number of at most 1000 revolutions (360000°)",
+                ));
             }
             let revolutions = match (m.l, m.draan_f_deg) {
                 (Some(_), Some(_)) => return Err(Invalid::new(at("l"), "give l or draan_f_deg, not both")),

@@ -39,6 +39,19 @@ impl Invalid {
     }
 }
 
+/// Refuse text with control characters (NUL, the other C0 and C1 controls, DEL): names and
+/// labels are one line of printable text, and PostgreSQL cannot store NUL at all, so both backends
+/// refuse them here alike.
+pub fn check_printable(field: &str, text: &str) -> Result<(), Invalid> {
+    match text.chars().find(|c| c.is_control()) {
+        Some(c) => Err(Invalid::new(
+            field,
+            format!("must not contain control characters (found U+{:04X})", u32::from(c)),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// A value that is not one of an enumeration's names (a stored row that no longer parses, or a
 /// client's word): the word and the names accepted.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

@@ -117,6 +117,7 @@ impl SatelliteInput {
         if name.is_empty() || name.chars().count() > 64 {
             return Err(Invalid::new("name", "must be 1 to 64 characters"));
         }
+        super::check_printable("name", &name)?;
         let norad_id = self
             .norad_id
             .as_ref()
@@ -169,8 +170,34 @@ impl SatelliteInput {
                 "must be smaller than area_high_m2 (the low-drag attitude)",
             ));
         }
-        // Plausibility, so a units slip (cm² for m², g for kg) is caught here and not in orbit:
-        // free-molecular C_d lies near 2–2.5 (Vallado §8.6); satellites fly A/m from ~0.001 m²/kg
+        check_spacecraft(mass_kg, drag_coefficient, area_high_m2)?;
+        Ok(SatelliteFields {
+            name,
+            norad_id,
+            cospar_id,
+            mass_kg,
+            drag_coefficient,
+            area_high_m2,
+            area_low_m2,
+        })
+    }
+}
+
+/// A spacecraft's mass, drag coefficient and high-drag area that a satellite can have: finite,
+/// positive and plausible, so a units slip (cm² for m², g for kg) or an absurd number (5e-324 kg)
+/// is caught here and not in orbit.
+pub fn check_spacecraft(mass_kg: f64, drag_coefficient: f64, area_high_m2: f64) -> Result<(), Invalid> {
+    for (field, v) in [
+        ("mass_kg", mass_kg),
+        ("drag_coefficient", drag_coefficient),
+        ("area_high_m2", area_high_m2),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(Invalid::new(field, format!("must be a positive number, got {v}")));
+        }
+    }
+    {
+        // Free-molecular C_d lies near 2–2.5 (Vallado §8.6); satellites fly A/m from ~0.001 m²/kg
         // (dense spacecraft; the ISS 0.005) to ~0.2 (a CubeSat with a drag sail).
         let (mass_range, cd_range, am_range) = ((0.1, 1e6), (1.0, 4.0), (1e-4, 0.3));
         if !(mass_range.0..=mass_range.1).contains(&mass_kg) {
@@ -197,16 +224,8 @@ impl SatelliteInput {
                 ),
             ));
         }
-        Ok(SatelliteFields {
-            name,
-            norad_id,
-            cospar_id,
-            mass_kg,
-            drag_coefficient,
-            area_high_m2,
-            area_low_m2,
-        })
     }
+    Ok(())
 }
 
 /// A stored satellite.

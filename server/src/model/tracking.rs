@@ -6,7 +6,7 @@ use serde::Serialize;
 use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::MeanState;
 
-use super::Epoch;
+use super::{Epoch, Invalid};
 
 /// The kind of product a record is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -58,6 +58,41 @@ pub struct TrackingRecord {
     pub record: NewTrackingRecord,
     /// When it was received.
     pub received_at: Epoch,
+    /// Set while an operator holds it out of states, drift and planning.
+    pub quarantine: Option<Quarantine>,
+}
+
+/// A record held out of use by an operator: kept and shown, never flown from, until released.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Quarantine {
+    /// The operator who quarantined it.
+    pub by: String,
+    /// Why.
+    pub reason: String,
+    /// When.
+    pub at: Epoch,
+}
+
+/// Why a record is quarantined: 1 to 500 characters of printable text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct QuarantineReason(String);
+
+impl QuarantineReason {
+    /// Validate a reason as given (surrounding spaces dropped).
+    pub fn parse(raw: Option<&str>) -> Result<Self, Invalid> {
+        let reason = raw.ok_or_else(|| Invalid::new("reason", "is required"))?.trim();
+        if reason.is_empty() || reason.chars().count() > 500 {
+            return Err(Invalid::new("reason", "must be 1 to 500 characters"));
+        }
+        super::check_printable("reason", reason)?;
+        Ok(Self(reason.to_owned()))
+    }
+
+    /// The reason.
+    #[must_use]
+    pub fn as_str(&self) -> &str {
+        &self.0
+    }
 }
 
 impl TrackingRecord {

@@ -100,6 +100,21 @@ pub fn feasibility(q: &FeasibilityRequest) -> Result<Feasibility, OpsError> {
     let orbit = ReferenceOrbit::from_altitude(alt * 1e3, inc.to_radians())
         .map_err(|e| OpsError::invalid(e.field(), e.reason()))?;
     let d = Spacecraft::paper_cubesat();
+    crate::model::satellite::check_spacecraft(
+        q.mass_kg.unwrap_or(d.mass_kg()),
+        q.drag_coefficient.unwrap_or(d.drag_coefficient()),
+        q.area_high_m2.unwrap_or(d.area_high_m2()),
+    )?;
+    for (field, u) in [("u_min", q.u_min), ("u_max", q.u_max)] {
+        if let Some(u) = u
+            && !(u.is_finite() && u > 0.0 && u <= 1.0)
+        {
+            return Err(OpsError::invalid(
+                field,
+                format!("must lie in (0, 1] (u = 1 is HIGH_DRAG, the most drag there is), got {u}"),
+            ));
+        }
+    }
     let sc = Spacecraft::new(
         q.mass_kg.unwrap_or(d.mass_kg()),
         q.drag_coefficient.unwrap_or(d.drag_coefficient()),

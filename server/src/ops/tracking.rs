@@ -13,10 +13,10 @@ use flight_dynamics::constants::R_EARTH_M;
 use flight_dynamics::mean_elements::MeanElements;
 
 use super::{Context, OpsError, drift, satellites};
-use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of};
+use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of, physics};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::tracking::{InsertOutcome, NewTrackingRecord};
+use crate::model::tracking::{InsertOutcome, NewTrackingRecord, Quarantine, QuarantineReason, TrackingRecord};
 
 /// What became of one record.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -80,6 +80,15 @@ fn rejected(index: usize, epoch: Option<Epoch>, error: RecordError) -> RecordRep
     }
 }
 
+impl IngestReport {
+    /// Nothing in the upload could be read or stored (every record rejected): the client's
+    /// upload is unusable as a whole, and the API answers 422 with this report inside.
+    #[must_use]
+    pub fn nothing_read(&self) -> bool {
+        self.accepted == 0 && self.duplicate == 0
+    }
+}
+
 /// Ingest an upload read as `format`, labelled with `source`, as `actor` (audited per satellite).
 pub async fn ingest(
     ctx: &Context,
@@ -89,19 +98,45 @@ pub async fn ingest(
     actor: &Actor,
 ) -> Result<IngestReport, OpsError> {
     let source = source.filter(|s| !s.trim().is_empty());
-    // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime.
+    if let Some(s) = &source {
+        crate::model::check_printable("source", s)?;
+        if s.chars().count() > 256 {
+            return Err(OpsError::invalid("source", "must be at most 256 characters"));
+        }
+    }
+    // Epochs are judged on the service clock, never the wall clock.
+    let now = ctx.now();
+    // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime. What the
+    // physics forbids is refused record by record before the averaging (`ingest::physics`).
     let parsed = tokio::task::spawn_blocking(move || {
         format
             .parse(&text)
             .into_iter()
-            .map(|r| r.and_then(|p| mean_of(&p).map(|m| (p, m))))
+            .map(|r| {
+                r.and_then(|p| {
+                    physics::check_text(&p)?;
+                    physics::check_epoch(&p, now)?;
+                    physics::check_state(&p)?;
+                    let m = mean_of(&p)?;
+                    physics::check_mean(&p, &m)?;
+                    Ok((p, m))
+                })
+            })
             .collect::<Vec<Result<(ParsedRecord, MeanElements), RecordError>>>()
     })
     .await
     .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?;
-    if parsed.is_empty() {
-        return Err(OpsError::invalid("body", format!("no {format} records found")));
-    }
+    let parsed = if parsed.is_empty() {
+        // Nothing at all in the body: one rejection, so the report says why.
+        vec![Err(RecordError {
+            line: 1,
+            column: None,
+            field: Some("body".into()),
+            message: format!("no {format} records found"),
+        })]
+    } else {
+        parsed
+    };
 
     // Match records to satellites by catalog number, then by name.
     let mut by_norad: HashMap<i64, Option<i64>> = HashMap::new();
@@ -278,9 +313,61 @@ pub struct StateView {
     pub received_at: Epoch,
     /// Its mean elements.
     pub mean_elements: MeanElementsView,
+    /// Set while an operator holds it out of states, drift and planning (null when in use).
+    pub quarantine: Option<Quarantine>,
 }
 
-/// A satellite's tracked states with from ≤ epoch ≤ to.
+impl From<TrackingRecord> for StateView {
+    fn from(r: TrackingRecord) -> Self {
+        Self {
+            record_id: r.id,
+            epoch: r.record.epoch,
+            format: r.record.format,
+            frame: r.record.frame,
+            source: r.record.source,
+            received_at: r.received_at,
+            mean_elements: r.record.mean.into(),
+            quarantine: r.quarantine,
+        }
+    }
+}
+
+/// A quarantine request: why.
+#[derive(Debug, Clone, Default, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QuarantineInput {
+    /// Why the record is held out of use.
+    pub reason: Option<String>,
+}
+
+/// Hold a tracking record out of states, drift and planning, as `actor` with a reason (kept,
+/// audited, shown in the satellite's tracking list), until [`release`].
+pub async fn quarantine(
+    ctx: &Context,
+    record_id: i64,
+    input: QuarantineInput,
+    actor: &Actor,
+) -> Result<StateView, OpsError> {
+    let reason = QuarantineReason::parse(input.reason.as_deref())?;
+    let r = ctx
+        .store
+        .quarantine_tracking(record_id, reason.as_str(), actor.as_str(), ctx.now())
+        .await?;
+    drift::check_after_ingest(ctx, &BTreeSet::from([r.record.satellite_id])).await;
+    Ok(r.into())
+}
+
+/// Put a quarantined record back in use, as `actor`.
+pub async fn release(ctx: &Context, record_id: i64, actor: &Actor) -> Result<StateView, OpsError> {
+    let r = ctx
+        .store
+        .release_tracking(record_id, actor.as_str(), ctx.now())
+        .await?;
+    drift::check_after_ingest(ctx, &BTreeSet::from([r.record.satellite_id])).await;
+    Ok(r.into())
+}
+
+/// A satellite's tracked states with from ≤ epoch ≤ to, quarantined ones included (marked).
 pub async fn states(
     ctx: &Context,
     satellite_id: i64,
@@ -293,17 +380,6 @@ pub async fn states(
     {
         return Err(OpsError::invalid("from", "must not be after to"));
     }
-    let rows = ctx.store.tracking_between(satellite_id, from, to).await?;
-    Ok(rows
-        .into_iter()
-        .map(|r| StateView {
-            record_id: r.id,
-            epoch: r.record.epoch,
-            format: r.record.format,
-            frame: r.record.frame,
-            source: r.record.source,
-            received_at: r.received_at,
-            mean_elements: r.record.mean.into(),
-        })
-        .collect())
+    let rows = ctx.store.tracking_with_quarantined(satellite_id, from, to).await?;
+    Ok(rows.into_iter().map(StateView::from).collect())
 }

@@ -91,15 +91,39 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
         at: Epoch,
         actor: &str,
     ) -> Result<Vec<InsertOutcome>, StoreError>;
-    /// Records of a satellite with from ≤ epoch ≤ to (either end open), by epoch.
+    /// Records of a satellite in use (not quarantined) with from ≤ epoch ≤ to (either end open), by
+    /// epoch.
     async fn tracking_between(
         &self,
         satellite_id: i64,
         from: Option<Epoch>,
         to: Option<Epoch>,
     ) -> Result<Vec<TrackingRecord>, StoreError>;
-    /// The record with the latest epoch.
+    /// The record in use (not quarantined) with the latest epoch.
     async fn latest_tracking(&self, satellite_id: i64) -> Result<Option<TrackingRecord>, StoreError>;
+    /// Every record of a satellite with from ≤ epoch ≤ to, quarantined ones included (each says
+    /// so), by epoch: what the satellite's tracking list shows.
+    async fn tracking_with_quarantined(
+        &self,
+        satellite_id: i64,
+        from: Option<Epoch>,
+        to: Option<Epoch>,
+    ) -> Result<Vec<TrackingRecord>, StoreError>;
+    /// One record, quarantined or not.
+    async fn get_tracking(&self, id: i64) -> Result<Option<TrackingRecord>, StoreError>;
+    /// Hold a record in use out of states, drift and planning, audited (on its satellite) as
+    /// `actor`'s with the reason, in one transaction. `NotFound` without the record, `Rejected`
+    /// when it is quarantined already.
+    async fn quarantine_tracking(
+        &self,
+        id: i64,
+        reason: &str,
+        actor: &str,
+        at: Epoch,
+    ) -> Result<TrackingRecord, StoreError>;
+    /// Put a quarantined record back in use, audited as `actor`'s. `NotFound` without the record,
+    /// `Rejected` when it is not quarantined.
+    async fn release_tracking(&self, id: i64, actor: &str, at: Epoch) -> Result<TrackingRecord, StoreError>;
 
     /// Create a formation, audited as `actor`'s.
     async fn create_formation(

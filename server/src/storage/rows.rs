@@ -16,7 +16,7 @@ use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::Job;
 use crate::model::plan::{Plan, PlanInput, PlanResult};
 use crate::model::satellite::{Satellite, SatelliteFields};
-use crate::model::tracking::{NewTrackingRecord, TrackingRecord};
+use crate::model::tracking::{NewTrackingRecord, Quarantine, TrackingRecord};
 
 /// A document as stored (JSON text).
 pub(super) fn to_json<T: Serialize>(what: &str, v: &T) -> Result<String, StoreError> {
@@ -91,6 +91,9 @@ pub(super) struct TrackingRow {
     mean_theta_rad: f64,
     mean_argp_rad: Option<f64>,
     received_at_us: i64,
+    quarantined_at_us: Option<i64>,
+    quarantined_by: Option<String>,
+    quarantine_reason: Option<String>,
 }
 
 impl TryFrom<TrackingRow> for TrackingRecord {
@@ -116,6 +119,11 @@ impl TryFrom<TrackingRow> for TrackingRecord {
                 },
             },
             received_at: at(r.received_at_us),
+            quarantine: r.quarantined_at_us.map(|t| Quarantine {
+                by: r.quarantined_by.unwrap_or_default(),
+                reason: r.quarantine_reason.unwrap_or_default(),
+                at: at(t),
+            }),
         })
     }
 }

@@ -115,7 +115,7 @@ fn us(e: &Epoch) -> i64 {
 }
 
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
-const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us";
+const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us, quarantined_at_us, quarantined_by, quarantine_reason";
 const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, drift";
 const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
 const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
@@ -406,7 +406,7 @@ macro_rules! impl_storage {
             ) -> Result<Vec<TrackingRecord>, StoreError> {
                 let sql = $sql(&format!(
                     "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 AND epoch_us >= $2 AND epoch_us <= $3 \
-                     ORDER BY epoch_us, id"
+                     AND quarantined_at_us IS NULL ORDER BY epoch_us, id"
                 ));
                 let rows: Vec<TrackingRow> = sqlx::query_as(&sql)
                     .bind(satellite_id)
@@ -419,10 +419,113 @@ macro_rules! impl_storage {
 
             async fn latest_tracking(&self, satellite_id: i64) -> Result<Option<TrackingRecord>, StoreError> {
                 let sql = $sql(&format!(
-                    "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 ORDER BY epoch_us DESC, id DESC LIMIT 1"
+                    "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 AND quarantined_at_us IS NULL \
+                     ORDER BY epoch_us DESC, id DESC LIMIT 1"
                 ));
                 let row: Option<TrackingRow> = sqlx::query_as(&sql).bind(satellite_id).fetch_optional(&self.pool).await?;
                 row.map(TryInto::try_into).transpose()
+            }
+
+            async fn tracking_with_quarantined(
+                &self,
+                satellite_id: i64,
+                from: Option<Epoch>,
+                to: Option<Epoch>,
+            ) -> Result<Vec<TrackingRecord>, StoreError> {
+                let sql = $sql(&format!(
+                    "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 AND epoch_us >= $2 AND epoch_us <= $3 \
+                     ORDER BY epoch_us, id"
+                ));
+                let rows: Vec<TrackingRow> = sqlx::query_as(&sql)
+                    .bind(satellite_id)
+                    .bind(from.as_ref().map_or(i64::MIN, us))
+                    .bind(to.as_ref().map_or(i64::MAX, us))
+                    .fetch_all(&self.pool)
+                    .await?;
+                convert(rows)
+            }
+
+            async fn get_tracking(&self, id: i64) -> Result<Option<TrackingRecord>, StoreError> {
+                let sql = $sql(&format!("SELECT {TRK_COLS} FROM tracking_records WHERE id = $1"));
+                let row: Option<TrackingRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&self.pool).await?;
+                row.map(TryInto::try_into).transpose()
+            }
+
+            async fn quarantine_tracking(
+                &self,
+                id: i64,
+                reason: &str,
+                actor: &str,
+                at: Epoch,
+            ) -> Result<TrackingRecord, StoreError> {
+                let sql = $sql(&format!(
+                    "UPDATE tracking_records SET quarantined_at_us = $2, quarantined_by = $3, quarantine_reason = $4 \
+                     WHERE id = $1 AND quarantined_at_us IS NULL RETURNING {TRK_COLS}"
+                ));
+                let mut tx = self.pool.begin().await?;
+                let row: Option<TrackingRow> = sqlx::query_as(&sql)
+                    .bind(id)
+                    .bind(us(&at))
+                    .bind(actor)
+                    .bind(reason)
+                    .fetch_optional(&mut *tx)
+                    .await?;
+                let Some(row) = row else {
+                    let exists = $sql("SELECT id FROM tracking_records WHERE id = $1");
+                    return Err(match sqlx::query(&exists).bind(id).fetch_optional(&mut *tx).await? {
+                        Some(_) => StoreError::Rejected(format!("tracking record {id} is quarantined already")),
+                        None => StoreError::NotFound(format!("tracking record {id} does not exist")),
+                    });
+                };
+                let record: TrackingRecord = row.try_into()?;
+                let audit = NewAudit {
+                    actor: actor.to_owned(),
+                    subject_kind: SubjectKind::Satellite,
+                    subject_id: record.record.satellite_id,
+                    detail: AuditDetail::TrackingQuarantined {
+                        record_id: id,
+                        epoch: record.record.epoch,
+                        reason: reason.to_owned(),
+                        released: false,
+                    },
+                };
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(record)
+            }
+
+            async fn release_tracking(&self, id: i64, actor: &str, at: Epoch) -> Result<TrackingRecord, StoreError> {
+                let mut tx = self.pool.begin().await?;
+                let before = $sql(&format!("SELECT {TRK_COLS} FROM tracking_records WHERE id = $1"));
+                let row: Option<TrackingRow> = sqlx::query_as(&before).bind(id).fetch_optional(&mut *tx).await?;
+                let Some(row) = row else {
+                    return Err(StoreError::NotFound(format!("tracking record {id} does not exist")));
+                };
+                let before: TrackingRecord = row.try_into()?;
+                let reason = before.quarantine.as_ref().map(|q| q.reason.clone());
+                let sql = $sql(&format!(
+                    "UPDATE tracking_records SET quarantined_at_us = NULL, quarantined_by = NULL, quarantine_reason = NULL \
+                     WHERE id = $1 AND quarantined_at_us IS NOT NULL RETURNING {TRK_COLS}"
+                ));
+                let row: Option<TrackingRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&mut *tx).await?;
+                let (Some(row), Some(reason)) = (row, reason) else {
+                    return Err(StoreError::Rejected(format!("tracking record {id} is not quarantined")));
+                };
+                let record: TrackingRecord = row.try_into()?;
+                let audit = NewAudit {
+                    actor: actor.to_owned(),
+                    subject_kind: SubjectKind::Satellite,
+                    subject_id: record.record.satellite_id,
+                    detail: AuditDetail::TrackingQuarantined {
+                        record_id: id,
+                        epoch: record.record.epoch,
+                        reason,
+                        released: true,
+                    },
+                };
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(record)
             }
 
             async fn create_formation(
