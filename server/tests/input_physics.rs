@@ -109,6 +109,24 @@ async fn a_tle_with_its_epoch_in_2056_is_refused_naming_the_epoch(store: Arc<dyn
     assert_eq!(e["field"], "epoch", "{e}");
 }
 
+async fn vanguard_1_is_read_by_the_parser_but_refused_at_ingest_for_its_apogee(store: Arc<dyn Storage>) {
+    let (c, _) = client(store).await;
+    let (s, v) = c.post_json("/api/v1/satellites", &cubesat("VANGUARD 1", 5)).await;
+    assert_eq!(s, StatusCode::CREATED, "{v}");
+    // Vanguard 1 from Vallado's SGP4 verification set (AIAA 2006-6753, case 00005): n = 10.824
+    // rev/day gives a = (μ/n²)^(1/3) ≈ 8,620 km and, with e = 0.186, an apogee near 3,860 km
+    // altitude, far above the drag model's 1000 km.
+    let (l1, l2) = (
+        "1 00005U 58002B   00179.78495062  .00000023  00000-0  28098-4 0  4753",
+        "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667",
+    );
+    assert!(parse_tle_text(&format!("{l1}\n{l2}\n"))[0].is_ok());
+    let (s, p) = c.post_text("/api/v1/tracking", "text/plain", &format!("{l1}\n{l2}\n")).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{p}");
+    let e = &p["report"]["records"][0]["error"];
+    assert!(e["message"].as_str().unwrap().contains("apogee"), "{e}");
+}
+
 async fn a_gps_state_above_escape_speed_is_refused_on_both_backends(store: Arc<dyn Storage>) {
     let (c, ctx) = client(store).await;
     // Escape speed at r: sqrt(2μ/r) (vis-viva with a → ∞); 1 % above it is a hyperbola.
@@ -306,6 +324,7 @@ on_both_backends!(
     a_tle_with_e_0_9_and_its_perigee_inside_the_earth_is_refused,
     a_tle_with_its_epoch_in_2056_is_refused_naming_the_epoch,
     a_gps_state_above_escape_speed_is_refused_on_both_backends,
+    vanguard_1_is_read_by_the_parser_but_refused_at_ingest_for_its_apogee,
     a_gps_state_whose_perigee_is_below_100_km_is_refused,
     gps_epochs_in_the_years_1000_and_9999_are_refused_naming_the_epoch,
     an_epoch_up_to_a_day_after_the_service_clock_is_accepted,

@@ -62,7 +62,9 @@ fn element_field(format: RecordFormat, which: &str) -> String {
 
 /// SGP4 mean elements (TLE, OMM) that describe a possible orbit: finite, 0 ≤ e < 1,
 /// 0° ≤ i ≤ 180°, and a perigee (from the mean motion by Kepler's third law) above
-/// [`PERIGEE_MIN_ALTITUDE_M`] and an apogee below [`OSCULATING_APOGEE_MAX_ALTITUDE_M`].
+/// [`PERIGEE_MIN_ALTITUDE_M`]. The parsers apply it; the apogee limit is the service's (the drag
+/// model's range, [`check_state`], [`check_mean`]) and is applied at ingest, so the parsers still
+/// read element sets of higher orbits (Vanguard 1 in Vallado's verification set).
 pub fn check_sgp4_elements(e: &sgp4::Elements, format: RecordFormat, line: usize) -> Result<(), RecordError> {
     let f = |w: &str| element_field(format, w);
     for (which, v) in [
@@ -104,7 +106,7 @@ pub fn check_sgp4_elements(e: &sgp4::Elements, format: RecordFormat, line: usize
     // Kepler's third law: a = (μ / n²)^(1/3), n in rad/s.
     let n = e.mean_motion * std::f64::consts::TAU / 86_400.0;
     let a = (MU_EARTH_M3_S2 / (n * n)).cbrt();
-    let (perigee, apogee) = (a * (1.0 - e.eccentricity) - R_EARTH_M, a * (1.0 + e.eccentricity) - R_EARTH_M);
+    let perigee = a * (1.0 - e.eccentricity) - R_EARTH_M;
     if perigee < PERIGEE_MIN_ALTITUDE_M {
         return Err(error(
             line,
@@ -116,19 +118,6 @@ pub fn check_sgp4_elements(e: &sgp4::Elements, format: RecordFormat, line: usize
                 perigee / 1e3,
                 PERIGEE_MIN_ALTITUDE_M / 1e3,
                 if perigee < 0.0 { "inside the Earth" } else { "no orbit survives there" }
-            ),
-        ));
-    }
-    if apogee > OSCULATING_APOGEE_MAX_ALTITUDE_M {
-        return Err(error(
-            line,
-            &f(if e.eccentricity > 0.01 { "eccentricity" } else { "mean_motion" }),
-            format!(
-                "{} rev/day with e = {} puts the apogee at {:.0} km altitude, above {:.0} km: outside the drag model's range",
-                e.mean_motion,
-                e.eccentricity,
-                apogee / 1e3,
-                APOGEE_MAX_ALTITUDE_M / 1e3
             ),
         ));
     }
@@ -190,7 +179,7 @@ pub fn check_state(p: &ParsedRecord) -> Result<(), RecordError> {
                 "this state's orbit (a = {:.0} km, e = {e:.4}) has its apogee at {:.0} km altitude, above {:.0} km: outside the drag model's range",
                 a / 1e3,
                 apogee / 1e3,
-                APOGEE_MAX_ALTITUDE_M / 1e3
+                OSCULATING_APOGEE_MAX_ALTITUDE_M / 1e3
             ),
         ));
     }
