@@ -53,7 +53,11 @@ async fn client(store: Arc<dyn Storage>) -> (Client, Context) {
 /// POST a TLE whose only record must be refused: 422 with the report inside; the rejection.
 async fn refused_tle(c: &Client, l1: &str, l2: &str) -> Value {
     let (s, p) = c
-        .post_text("/api/v1/tracking", "text/plain", &format!("ISS (ZARYA)\n{l1}\n{l2}\n"))
+        .post_text(
+            "/api/v1/tracking",
+            "text/plain",
+            &format!("ISS (ZARYA)\n{l1}\n{l2}\n"),
+        )
         .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{p}");
     assert_eq!(p["type"], "urn:dragfleet:problem:no-records", "{p}");
@@ -121,7 +125,9 @@ async fn vanguard_1_is_read_by_the_parser_but_refused_at_ingest_for_its_apogee(s
         "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667",
     );
     assert!(parse_tle_text(&format!("{l1}\n{l2}\n"))[0].is_ok());
-    let (s, p) = c.post_text("/api/v1/tracking", "text/plain", &format!("{l1}\n{l2}\n")).await;
+    let (s, p) = c
+        .post_text("/api/v1/tracking", "text/plain", &format!("{l1}\n{l2}\n"))
+        .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{p}");
     let e = &p["report"]["records"][0]["error"];
     assert!(e["message"].as_str().unwrap().contains("apogee"), "{e}");
@@ -173,10 +179,18 @@ async fn a_nul_character_is_refused_in_every_text_field_on_both_backends(store: 
     let (c, _) = client(store).await;
     let mut sat = cubesat("bad\u{0}name", 70009);
     let (s, v) = c.post_json("/api/v1/satellites", &sat).await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("name")), "{v}");
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("name")),
+        "{v}"
+    );
     sat["name"] = json!("bell\u{7}");
     let (s, v) = c.post_json("/api/v1/satellites", &sat).await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("name")), "{v}");
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("name")),
+        "{v}"
+    );
     // A state naming its satellite with a NUL in the name.
     let mut state = gps(70001, E0, R0, 0.0);
     state.as_object_mut().unwrap().remove("norad_id");
@@ -191,7 +205,11 @@ async fn a_nul_character_is_refused_in_every_text_field_on_both_backends(store: 
             &gps(70001, E0, R0, 0.0).to_string(),
         )
         .await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("source")), "{v}");
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("source")),
+        "{v}"
+    );
 }
 
 async fn a_batch_with_one_good_record_stays_200_with_the_rest_rejected(store: Arc<dyn Storage>) {
@@ -200,7 +218,11 @@ async fn a_batch_with_one_good_record_stays_200_with_the_rest_rejected(store: Ar
     bad["epoch"] = json!("9999-01-01T00:00:00Z");
     let (s, r) = post_gps(&c, vec![gps(70001, E0, R0, 0.0), bad]).await;
     assert_eq!(s, StatusCode::OK, "{r}");
-    assert_eq!((r["accepted"].as_i64(), r["rejected"].as_i64()), (Some(1), Some(1)), "{r}");
+    assert_eq!(
+        (r["accepted"].as_i64(), r["rejected"].as_i64()),
+        (Some(1), Some(1)),
+        "{r}"
+    );
 }
 
 async fn a_body_that_is_not_json_or_has_no_element_set_is_a_422_with_the_report(store: Arc<dyn Storage>) {
@@ -222,7 +244,10 @@ async fn a_body_that_is_not_json_or_has_no_element_set_is_a_422_with_the_report(
 async fn two_states(c: &Client) -> (i64, i64) {
     let (s, r) = post_gps(
         c,
-        vec![gps(70001, E0, R0, 0.0), gps(70001, "2027-01-03T13:00:00Z", R0, 1.0)],
+        vec![
+            gps(70001, E0, R0, 0.0),
+            gps(70001, "2027-01-03T13:00:00Z", R0, 1.0),
+        ],
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{r}");
@@ -247,16 +272,25 @@ async fn a_quarantined_record_is_kept_and_listed_but_out_of_the_latest_state(sto
     // Out of what states and plans use: the latest record is the first again.
     let latest = ctx.store.latest_tracking(sat).await.unwrap().unwrap();
     assert_eq!(latest.id, first);
-    assert_eq!(ctx.store.tracking_between(sat, None, None).await.unwrap().len(), 1);
+    assert_eq!(
+        ctx.store.tracking_between(sat, None, None).await.unwrap().len(),
+        1
+    );
     // Kept and shown in the satellite's tracking list, marked.
     let (s, list) = c.get(&format!("/api/v1/satellites/{sat}/states")).await;
     assert_eq!(s, StatusCode::OK, "{list}");
     let list = list.as_array().unwrap();
     assert_eq!(list.len(), 2);
-    assert!(list[0]["quarantine"].is_null() && list[1]["quarantine"]["by"] == "alice", "{list:?}");
+    assert!(
+        list[0]["quarantine"].is_null() && list[1]["quarantine"]["by"] == "alice",
+        "{list:?}"
+    );
     // Twice is a conflict.
     let (s, v) = c
-        .post_json(&format!("/api/v1/tracking/{second}/quarantine"), &json!({"reason": "again"}))
+        .post_json(
+            &format!("/api/v1/tracking/{second}/quarantine"),
+            &json!({"reason": "again"}),
+        )
         .await;
     assert_eq!(s, StatusCode::CONFLICT, "{v}");
     // Released by another operator: in use again.
@@ -266,7 +300,9 @@ async fn a_quarantined_record_is_kept_and_listed_but_out_of_the_latest_state(sto
         .await;
     assert_eq!((s, v["quarantine"].is_null()), (StatusCode::OK, true), "{v}");
     assert_eq!(ctx.store.latest_tracking(sat).await.unwrap().unwrap().id, second);
-    let (s, v) = c.post_json(&format!("/api/v1/tracking/{second}/release"), &json!({})).await;
+    let (s, v) = c
+        .post_json(&format!("/api/v1/tracking/{second}/release"), &json!({}))
+        .await;
     assert_eq!(s, StatusCode::CONFLICT, "{v}");
     // Audited on the satellite with the operators' names and the reason.
     let audit = ctx.store.list_audit(None, None, 20).await.unwrap();
@@ -285,14 +321,25 @@ async fn quarantine_needs_an_operator_a_reason_and_an_existing_record(store: Arc
     let (s, v) = c.anonymous().post_json(&path, &json!({"reason": "x"})).await;
     assert_eq!(s, StatusCode::BAD_REQUEST, "{v}");
     let (s, v) = c.post_json(&path, &json!({})).await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("reason")), "{v}");
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("reason")),
+        "{v}"
+    );
     let (s, v) = c.post_json(&path, &json!({"reason": "nul\u{0}"})).await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("reason")), "{v}");
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("reason")),
+        "{v}"
+    );
     let (s, v) = c
         .post_json("/api/v1/tracking/999999/quarantine", &json!({"reason": "x"}))
         .await;
     assert_eq!(s, StatusCode::NOT_FOUND, "{v}");
-    let (s, v) = c.anonymous().post_json(&format!("/api/v1/tracking/{second}/release"), &json!({})).await;
+    let (s, v) = c
+        .anonymous()
+        .post_json(&format!("/api/v1/tracking/{second}/release"), &json!({}))
+        .await;
     assert_eq!(s, StatusCode::BAD_REQUEST, "{v}");
 }
 
@@ -302,7 +349,9 @@ async fn a_far_future_record_once_quarantined_no_longer_blocks_the_satellite(sto
     let (c, ctx) = client(store.clone()).await;
     let (first, _) = two_states(&c).await;
     let sat = ctx.store.satellite_by_norad(70001).await.unwrap().unwrap().id;
-    let mut r = ctx.store.tracking_between(sat, None, None).await.unwrap()[0].record.clone();
+    let mut r = ctx.store.tracking_between(sat, None, None).await.unwrap()[0]
+        .record
+        .clone();
     r.epoch = at("2056-01-01T00:00:00Z");
     r.raw_sha256 = "f".repeat(64);
     let far = match store.insert_tracking(&[r], at(E0), "seeder").await.unwrap()[0] {
@@ -311,7 +360,10 @@ async fn a_far_future_record_once_quarantined_no_longer_blocks_the_satellite(sto
     };
     assert_eq!(ctx.store.latest_tracking(sat).await.unwrap().unwrap().id, far);
     let (s, v) = c
-        .post_json(&format!("/api/v1/tracking/{far}/quarantine"), &json!({"reason": "epoch in 2056"}))
+        .post_json(
+            &format!("/api/v1/tracking/{far}/quarantine"),
+            &json!({"reason": "epoch in 2056"}),
+        )
         .await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_ne!(ctx.store.latest_tracking(sat).await.unwrap().unwrap().id, far);
@@ -368,11 +420,19 @@ async fn a_feasibility_query_with_a_mass_of_5e_324_kg_is_refused_naming_the_mass
     let (st, v) = c
         .get("/api/v1/feasibility?altitude_km=440&inclination_deg=51.5&mass_kg=5e-324")
         .await;
-    assert_eq!((st, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("mass_kg")), "{v}");
+    assert_eq!(
+        (st, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("mass_kg")),
+        "{v}"
+    );
     let (st, v) = c
         .get("/api/v1/feasibility?altitude_km=440&inclination_deg=51.5&u_max=1e300")
         .await;
-    assert_eq!((st, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("u_max")), "{v}");
+    assert_eq!(
+        (st, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("u_max")),
+        "{v}"
+    );
 }
 
 /// The scanner's work on `text`.
@@ -386,11 +446,22 @@ fn xml_work(text: &str) -> usize {
 fn the_omm_xml_reader_does_work_linear_in_its_input() {
     // The probe's body: `<omm></omm>` repeated. Four times the input is four times the work (a
     // quadratic reader would do sixteen times).
-    for unit in ["<omm></omm>", "<omm>\n<a><b><c>1</c></b></a>\n</omm>\n", "<omm><x>"] {
+    for unit in [
+        "<omm></omm>",
+        "<omm>\n<a><b><c>1</c></b></a>\n</omm>\n",
+        "<omm><x>",
+    ] {
         let (w10, w40) = (xml_work(&unit.repeat(10_000)), xml_work(&unit.repeat(40_000)));
         let ratio = w40 as f64 / w10 as f64;
-        assert!((3.9..4.1).contains(&ratio), "{unit:?}: {w10} → {w40} (×{ratio:.2})");
-        assert!(w40 <= 8 * unit.len() * 40_000, "{unit:?}: {w40} steps for {} bytes", unit.len() * 40_000);
+        assert!(
+            (3.9..4.1).contains(&ratio),
+            "{unit:?}: {w10} → {w40} (×{ratio:.2})"
+        );
+        assert!(
+            w40 <= 8 * unit.len() * 40_000,
+            "{unit:?}: {w40} steps for {} bytes",
+            unit.len() * 40_000
+        );
     }
 }
 

@@ -155,7 +155,9 @@ async fn gps_states_keep_their_source_and_frame(store: Arc<dyn Storage>) {
     assert_eq!(st[0].format, RecordFormat::Gps);
 }
 
-async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_one_rejection_naming_the_body(store: Arc<dyn Storage>) {
+async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_one_rejection_naming_the_body(
+    store: Arc<dyn Storage>,
+) {
     let (ctx, _) = with_satellites(store).await;
     let r = tracking::ingest(
         &ctx,

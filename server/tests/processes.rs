@@ -13,7 +13,8 @@ use serde_json::{Value, json};
 
 use common::process::ServeProcess;
 use common::{Client, postgres_database};
-use dragfleet::ops::Context;
+use dragfleet::model::Epoch;
+use dragfleet::ops::{Context, ManualClock};
 use dragfleet::storage::{PostgresStore, Storage};
 
 /// A serve process whose scheduling clock starts just after Monday 02:00 UTC, ticking fast.
@@ -44,8 +45,10 @@ async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once
     let store = PostgresStore::connect(&url).await.unwrap();
     store.migrate().await.unwrap();
     let store: Arc<dyn Storage> = Arc::new(store);
-    // Three pairs, seeded through the API before either process starts.
-    let c = Client::new(&Context::new(store.clone()));
+    // Three pairs, seeded through the API before either process starts, on the processes' clock
+    // (tracking more than a day ahead of the service clock is refused).
+    let clock = ManualClock::new(&Epoch::parse("2027-01-04T02:00:30Z").unwrap());
+    let c = Client::new(&Context::new(store.clone()).with_clock(Arc::new(clock)));
     let r0 = 6_378_137.0 + 440e3;
     let n_formations = 3;
     for k in 0..n_formations {

@@ -51,8 +51,16 @@ pub fn routes() -> Vec<(&'static str, &'static [&'static str], MethodRouter<Cont
         ),
         ("/api/v1/satellites/{id}/states", &["GET"], get(tracking::states)),
         ("/api/v1/tracking", &["POST"], post(tracking::ingest)),
-        ("/api/v1/tracking/{id}/quarantine", &["POST"], post(tracking::quarantine)),
-        ("/api/v1/tracking/{id}/release", &["POST"], post(tracking::release)),
+        (
+            "/api/v1/tracking/{id}/quarantine",
+            &["POST"],
+            post(tracking::quarantine),
+        ),
+        (
+            "/api/v1/tracking/{id}/release",
+            &["POST"],
+            post(tracking::release),
+        ),
         (
             "/api/v1/formations",
             &["GET", "POST"],

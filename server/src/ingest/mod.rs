@@ -525,7 +525,10 @@ pub fn parse_omm_xml_counted(text: &str, work: &mut usize) -> Vec<Result<ParsedR
     let (mut counted, mut line_no) = (0usize, 1usize);
     while let Some(s) = lower[pos..].find("<omm").map(|p| p + pos) {
         *work += s - pos;
-        let newlines = text.as_bytes()[counted..s].iter().filter(|&&b| b == b'\n').count();
+        let newlines = text.as_bytes()[counted..s]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
         *work += s - counted;
         line_no += newlines;
         counted = s;

@@ -79,7 +79,11 @@ pub fn check_sgp4_elements(e: &sgp4::Elements, format: RecordFormat, line: usize
         ("mean_motion_ddot", e.mean_motion_ddot),
     ] {
         if !v.is_finite() {
-            return Err(error(line, &f(which), format!("must be a finite number, got {v}")));
+            return Err(error(
+                line,
+                &f(which),
+                format!("must be a finite number, got {v}"),
+            ));
         }
     }
     if !(0.0..=180.0).contains(&e.inclination) {
@@ -93,14 +97,20 @@ pub fn check_sgp4_elements(e: &sgp4::Elements, format: RecordFormat, line: usize
         return Err(error(
             line,
             &f("eccentricity"),
-            format!("{} is not a closed orbit's eccentricity (0 ≤ e < 1)", e.eccentricity),
+            format!(
+                "{} is not a closed orbit's eccentricity (0 ≤ e < 1)",
+                e.eccentricity
+            ),
         ));
     }
     if e.mean_motion <= 0.0 {
         return Err(error(
             line,
             &f("mean_motion"),
-            format!("{} rev/day is not a mean motion (it must be positive)", e.mean_motion),
+            format!(
+                "{} rev/day is not a mean motion (it must be positive)",
+                e.mean_motion
+            ),
         ));
     }
     // Kepler's third law: a = (μ / n²)^(1/3), n in rad/s.
@@ -110,14 +120,22 @@ pub fn check_sgp4_elements(e: &sgp4::Elements, format: RecordFormat, line: usize
     if perigee < PERIGEE_MIN_ALTITUDE_M {
         return Err(error(
             line,
-            &f(if e.eccentricity > 0.01 { "eccentricity" } else { "mean_motion" }),
+            &f(if e.eccentricity > 0.01 {
+                "eccentricity"
+            } else {
+                "mean_motion"
+            }),
             format!(
                 "{} rev/day with e = {} puts the perigee at {:.0} km altitude, below {:.0} km: {}",
                 e.mean_motion,
                 e.eccentricity,
                 perigee / 1e3,
                 PERIGEE_MIN_ALTITUDE_M / 1e3,
-                if perigee < 0.0 { "inside the Earth" } else { "no orbit survives there" }
+                if perigee < 0.0 {
+                    "inside the Earth"
+                } else {
+                    "no orbit survives there"
+                }
             ),
         ));
     }
@@ -156,7 +174,9 @@ pub fn check_state(p: &ParsedRecord) -> Result<(), RecordError> {
     let a = -MU_EARTH_M3_S2 / (2.0 * energy);
     let h = r.cross(&v).norm();
     // e² = 1 + 2 ε h² / μ² (vis-viva and the angular momentum).
-    let e = (1.0 + 2.0 * energy * h * h / (MU_EARTH_M3_S2 * MU_EARTH_M3_S2)).max(0.0).sqrt();
+    let e = (1.0 + 2.0 * energy * h * h / (MU_EARTH_M3_S2 * MU_EARTH_M3_S2))
+        .max(0.0)
+        .sqrt();
     let (perigee, apogee) = (a * (1.0 - e) - R_EARTH_M, a * (1.0 + e) - R_EARTH_M);
     if perigee < PERIGEE_MIN_ALTITUDE_M {
         return Err(error(
@@ -190,7 +210,11 @@ pub fn check_state(p: &ParsedRecord) -> Result<(), RecordError> {
 pub fn check_mean(p: &ParsedRecord, m: &MeanElements) -> Result<(), RecordError> {
     let all = [m.a_m, m.e, m.i_rad, m.raan_rad, m.theta_rad];
     if !all.iter().all(|v| v.is_finite()) || m.argp_rad.is_some_and(|v| !v.is_finite()) {
-        return Err(error(p.line, "state", "its mean elements are not finite numbers".into()));
+        return Err(error(
+            p.line,
+            "state",
+            "its mean elements are not finite numbers".into(),
+        ));
     }
     let (perigee, apogee) = (m.a_m * (1.0 - m.e) - R_EARTH_M, m.a_m * (1.0 + m.e) - R_EARTH_M);
     if perigee < PERIGEE_MIN_ALTITUDE_M || apogee > APOGEE_MAX_ALTITUDE_M {
@@ -211,7 +235,11 @@ pub fn check_mean(p: &ParsedRecord, m: &MeanElements) -> Result<(), RecordError>
 
 /// An epoch after Sputnik and at most [`EPOCH_MAX_AHEAD_S`] after `now` (the service clock).
 pub fn check_epoch(p: &ParsedRecord, now: Epoch) -> Result<(), RecordError> {
-    let field = if p.format == RecordFormat::Omm { "EPOCH" } else { "epoch" };
+    let field = if p.format == RecordFormat::Omm {
+        "EPOCH"
+    } else {
+        "epoch"
+    };
     let first = first_satellite_epoch();
     if p.epoch < first {
         return Err(error(
@@ -249,7 +277,11 @@ pub fn check_text(p: &ParsedRecord) -> Result<(), RecordError> {
             format!("contains the control character U+{:04X}", u32::from(c)),
         ));
     }
-    if let Some(c) = p.raw.chars().find(|c| c.is_control() && !matches!(c, '\n' | '\r' | '\t')) {
+    if let Some(c) = p
+        .raw
+        .chars()
+        .find(|c| c.is_control() && !matches!(c, '\n' | '\r' | '\t'))
+    {
         return Err(error(
             p.line,
             "record",

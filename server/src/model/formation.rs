@@ -236,7 +236,10 @@ impl FormationSpec<MemberInput> {
         if !(self.u_max.is_finite() && self.u_max > 0.0 && self.u_max <= 1.0) {
             return Err(Invalid::new(
                 "u_max",
-                format!("must lie in (0, 1] (u = 1 is HIGH_DRAG, the most drag there is), got {}", self.u_max),
+                format!(
+                    "must lie in (0, 1] (u = 1 is HIGH_DRAG, the most drag there is), got {}",
+                    self.u_max
+                ),
             ));
         }
         if !(self.u_min.is_finite() && self.u_min > 0.0 && self.u_min < self.u_max) {
@@ -304,7 +307,10 @@ impl FormationSpec<MemberInput> {
             ));
         }
         if self.w_theta > 1e12 {
-            return Err(Invalid::new("w_theta", "must be at most 1e12 (a relative weight)"));
+            return Err(Invalid::new(
+                "w_theta",
+                "must be at most 1e12 (a relative weight)",
+            ));
         }
         if self.drift_dtheta_deg > 360.0 {
             return Err(Invalid::new("drift_dtheta_deg", "must be at most 360 degrees"));
@@ -312,7 +318,10 @@ impl FormationSpec<MemberInput> {
         if self.drift_da_m > DA_LIMIT_KM * 1e3 {
             return Err(Invalid::new(
                 "drift_da_m",
-                format!("must be at most {} m (the planning altitude range)", DA_LIMIT_KM * 1e3),
+                format!(
+                    "must be at most {} m (the planning altitude range)",
+                    DA_LIMIT_KM * 1e3
+                ),
             ));
         }
         let mut seen = vec![self.chief_id];

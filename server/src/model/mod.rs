@@ -46,7 +46,10 @@ pub fn check_printable(field: &str, text: &str) -> Result<(), Invalid> {
     match text.chars().find(|c| c.is_control()) {
         Some(c) => Err(Invalid::new(
             field,
-            format!("must not contain control characters (found U+{:04X})", u32::from(c)),
+            format!(
+                "must not contain control characters (found U+{:04X})",
+                u32::from(c)
+            ),
         )),
         None => Ok(()),
     }

@@ -16,7 +16,9 @@ use super::{Context, OpsError, drift, satellites};
 use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of, physics};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::tracking::{InsertOutcome, NewTrackingRecord, Quarantine, QuarantineReason, TrackingRecord};
+use crate::model::tracking::{
+    InsertOutcome, NewTrackingRecord, Quarantine, QuarantineReason, TrackingRecord,
+};
 
 /// What became of one record.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -380,6 +382,9 @@ pub async fn states(
     {
         return Err(OpsError::invalid("from", "must not be after to"));
     }
-    let rows = ctx.store.tracking_with_quarantined(satellite_id, from, to).await?;
+    let rows = ctx
+        .store
+        .tracking_with_quarantined(satellite_id, from, to)
+        .await?;
     Ok(rows.into_iter().map(StateView::from).collect())
 }
