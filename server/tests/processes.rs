@@ -45,9 +45,10 @@ async fn two_serve_processes_on_one_postgres_run_each_scheduled_job_exactly_once
     let store = PostgresStore::connect(&url).await.unwrap();
     store.migrate().await.unwrap();
     let store: Arc<dyn Storage> = Arc::new(store);
-    // Three pairs, seeded through the API before either process starts, on the processes' clock
-    // (tracking more than a day ahead of the service clock is refused).
-    let clock = ManualClock::new(&Epoch::parse("2027-01-04T02:00:30Z").unwrap());
+    // Three pairs, seeded through the API before either process starts, on a clock at the
+    // tracking epoch (tracking more than a day ahead of the service clock is refused), before
+    // Monday's slots the processes then find due.
+    let clock = ManualClock::new(&Epoch::parse("2027-01-03T12:00:00Z").unwrap());
     let c = Client::new(&Context::new(store.clone()).with_clock(Arc::new(clock)));
     let r0 = 6_378_137.0 + 440e3;
     let n_formations = 3;
