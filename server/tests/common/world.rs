@@ -97,12 +97,17 @@ pub async fn world_at(store: Arc<dyn Storage>, extra: Value, clock: &str) -> Wor
     let b = satellites::create(&ctx, sat(cubesat("cube-b", 70002)), &seeder())
         .await
         .unwrap();
+    // The tracking is received at its epoch (an epoch more than a day after the service clock
+    // is refused), then the clock goes back to where the world runs.
+    let start = ctx.now();
+    clock.set(&at(E0));
     let r = post_gps(
         &ctx,
         vec![gps(70001, E0, R0, 0.0), gps(70002, E0, R0 - 100.0, 0.0)],
     )
     .await;
     assert_eq!(r.accepted, 2, "{r:?}");
+    clock.set(&start);
     let mut f = json!({"name": format!("pair-{}", extra["name"].as_str().unwrap_or("x")), "chief_id": a.id,
                        "members": [{"satellite_id": b.id, "dtheta_f_deg": 0.0, "l": 1}],
                        "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000});
