@@ -13,6 +13,8 @@ export class ApiError extends Error {
     this.field = problem.field || null;
     this.type = problem.type || null;
     this.path = path;
+    /** The whole problem body (some carry more, such as an ingest report). */
+    this.problem = problem;
   }
 }
 

@@ -115,14 +115,20 @@ export async function render(root) {
         await loadSats();
         showReport(report, r, names());
       } catch (err) {
-        replace(report, errorBox(err, 'The upload was refused'));
+        if (err.problem && err.problem.report) {
+          // Nothing could be stored (422): the per-record report says why, record by record.
+          showReport(report, err.problem.report, names());
+          report.prepend(errorBox(err, 'Nothing in the upload was stored'));
+        } else {
+          replace(report, errorBox(err, 'The upload was refused'));
+        }
       }
     });
   });
 
   root.append(section('Upload tracking data', form), section('Report', report));
   if (!satellites.length) {
-    report.append(h('p', { class: 'note' }, 'No satellites exist yet: every record would be rejected. Create satellites through POST /api/v1/satellites first.'));
+    report.append(h('p', { class: 'note' }, 'No satellites exist yet: every record would be rejected. Create them on the Fleet page first.'));
   }
 }
 
