@@ -9,6 +9,14 @@ info:
     RFC 9457 `application/problem+json` with a stable `type` and, for validation, the `field`.
     Every write (POST, PUT) names its operator in `X-Dragfleet-User` (400 without it) and is in the
     audit log, with the fields before and after for satellites and formations.
+
+    Limits, each answered as a problem: a body over `max_body_bytes` is 413 on every route; a
+    client (its `X-Dragfleet-User`, else its address) past its rate limit (`rate_limit_per_s`,
+    `rate_limit_burst`; 50/s with bursts of 200 by default) is 429 with Retry-After; a request not
+    answered within `request_timeout_s` (120 s) is 503; a page size (`limit`) outside its range is
+    400 naming `limit`. A connection that does not send its headers within
+    `header_read_timeout_s` (10 s), or idles longer between requests, is closed. A formation
+    has at most 20 members besides its chief and a horizon of at most 10,000 orbits.
   license:
     name: Apache-2.0
 servers:
@@ -233,16 +241,16 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
-      summary: The formation's plans, newest first.
+      summary: The formation's plans, newest first, without their bodies (the full plan is GET /api/v1/plans/{id}).
       operationId: listPlans
       parameters:
-        - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 500, default: 20 } }
+        - { name: limit, in: query, description: "Page size; outside 1..500 is 400 naming limit.", schema: { type: integer, minimum: 1, maximum: 500, default: 20 } }
       responses:
         "200":
-          description: Plans.
+          description: Plan summaries.
           content:
             application/json:
-              schema: { type: array, items: { $ref: "#/components/schemas/Plan" } }
+              schema: { type: array, items: { $ref: "#/components/schemas/PlanSummary" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
       summary: Plan the formation from a stated start (default now) and store the (immutable) plan.
@@ -533,7 +541,7 @@ components:
       type: object
       required: [type, title, status, detail]
       properties:
-        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, forbidden, unsupported-media-type, infeasible, busy, payload-too-large, internal)" }
+        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, forbidden, unsupported-media-type, infeasible, busy, payload-too-large, rate-limited (429, with Retry-After), timeout (503), internal)" }
         title: { type: string }
         status: { type: integer }
         detail: { type: string }
@@ -657,12 +665,12 @@ components:
       properties:
         name: { type: string, minLength: 1, maxLength: 64 }
         chief_id: { type: integer }
-        members: { type: array, minItems: 1, items: { $ref: "#/components/schemas/MemberInput" } }
+        members: { type: array, minItems: 1, maxItems: 20, items: { $ref: "#/components/schemas/MemberInput" } }
         da_min_km: { type: number, maximum: 0 }
         da_max_km: { type: number, minimum: 0 }
         u_min: { type: number, default: 0.2, description: "At least every satellite's area_low/area_high (what LOW_DRAG flies)." }
         u_max: { type: number, default: 1.0, maximum: 1, description: "At most 1 (HIGH_DRAG)." }
-        horizon_orbits: { type: integer, minimum: 2 }
+        horizon_orbits: { type: integer, minimum: 2, maximum: 10000 }
         w_theta: { type: number, default: 1.0 }
         replan_every_hours: { type: number, default: 24 }
         replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
@@ -759,6 +767,22 @@ components:
               da_m: { type: number }
               spherical_distance_km: { type: number }
               target_dtheta_deg: { type: number }
+    PlanSummary:
+      type: object
+      additionalProperties: false
+      required: [id, formation_id, created_at, epoch, status, created_by, accepted_stale_tracking, maneuver_orbits, period_s, predicted_completion]
+      properties:
+        id: { type: integer }
+        formation_id: { type: integer }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        epoch: { $ref: "#/components/schemas/Instant" }
+        status: { type: string, description: The solver's status. }
+        created_by: { type: [string, "null"], description: The operator (or scheduler) who made it, from the audit log. }
+        requested_start: { type: [string, "null"], description: '"now", "next_command_window" or the instant asked for.' }
+        accepted_stale_tracking: { type: boolean }
+        maneuver_orbits: { type: [integer, "null"], description: Orbits until every member settles, null beyond the horizon. }
+        period_s: { type: number }
+        predicted_completion: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
     Plan:
       type: object
       required: [id, formation_id, created_at, epoch, status, input, result]

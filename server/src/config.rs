@@ -27,6 +27,16 @@ pub struct Config {
     pub clock_start: Option<Epoch>,
     /// Plans and command plans refuse tracking older than this [h] unless the request accepts it.
     pub max_tracking_age_h: f64,
+    /// A request not answered within this is cut off with 503 [s].
+    pub request_timeout_s: u64,
+    /// A connection that does not send a request's headers within this, or stays idle between
+    /// requests longer, is closed [s].
+    pub header_read_timeout_s: u64,
+    /// Requests per second each client (its `X-Dragfleet-User`, else its address) may sustain;
+    /// 0 turns rate limiting off.
+    pub rate_limit_per_s: f64,
+    /// Requests a client may send at once before the rate applies.
+    pub rate_limit_burst: u32,
 }
 
 impl Default for Config {
@@ -40,6 +50,10 @@ impl Default for Config {
             job_lease_s: 300,
             clock_start: None,
             max_tracking_age_h: 72.0,
+            request_timeout_s: 120,
+            header_read_timeout_s: 10,
+            rate_limit_per_s: 50.0,
+            rate_limit_burst: 200,
         }
     }
 }
@@ -55,6 +69,10 @@ struct FileConfig {
     job_lease_s: Option<u64>,
     clock_start: Option<String>,
     max_tracking_age_h: Option<f64>,
+    request_timeout_s: Option<u64>,
+    header_read_timeout_s: Option<u64>,
+    rate_limit_per_s: Option<f64>,
+    rate_limit_burst: Option<u32>,
 }
 
 impl Config {
@@ -96,6 +114,18 @@ impl Config {
             if let Some(v) = f.max_tracking_age_h {
                 c.max_tracking_age_h = v;
             }
+            if let Some(v) = f.request_timeout_s {
+                c.request_timeout_s = v;
+            }
+            if let Some(v) = f.header_read_timeout_s {
+                c.header_read_timeout_s = v;
+            }
+            if let Some(v) = f.rate_limit_per_s {
+                c.rate_limit_per_s = v;
+            }
+            if let Some(v) = f.rate_limit_burst {
+                c.rate_limit_burst = v;
+            }
         }
         if let Some(b) = env("DRAGFLEET_BIND") {
             c.bind = parse_bind("DRAGFLEET_BIND", &b)?;
@@ -132,6 +162,35 @@ impl Config {
             c.max_tracking_age_h = v
                 .parse()
                 .map_err(|_| format!("DRAGFLEET_MAX_TRACKING_AGE_H: not a number of hours: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_REQUEST_TIMEOUT_S") {
+            c.request_timeout_s = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_REQUEST_TIMEOUT_S: not a number of seconds: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_HEADER_READ_TIMEOUT_S") {
+            c.header_read_timeout_s = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_HEADER_READ_TIMEOUT_S: not a number of seconds: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_RATE_LIMIT_PER_S") {
+            c.rate_limit_per_s = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_RATE_LIMIT_PER_S: not a number of requests per second: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_RATE_LIMIT_BURST") {
+            c.rate_limit_burst = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_RATE_LIMIT_BURST: not a number of requests: {v:?}"))?;
+        }
+        if c.request_timeout_s == 0 || c.header_read_timeout_s == 0 {
+            return Err("request_timeout_s and header_read_timeout_s must be positive".into());
+        }
+        if !(c.rate_limit_per_s.is_finite() && c.rate_limit_per_s >= 0.0) {
+            return Err("rate_limit_per_s must be a number of requests per second, 0 for no limit".into());
+        }
+        if c.rate_limit_per_s > 0.0 && c.rate_limit_burst == 0 {
+            return Err("rate_limit_burst must be positive when rate_limit_per_s is".into());
         }
         if !(c.max_tracking_age_h.is_finite() && c.max_tracking_age_h > 0.0) {
             return Err("max_tracking_age_h must be a positive number of hours".into());
@@ -183,6 +242,36 @@ mod tests {
             Config::load(None, &none, Some("nope"), None)
                 .unwrap_err()
                 .contains("--bind")
+        );
+    }
+
+    #[test]
+    fn limits_come_from_the_file_and_the_environment() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("c.toml");
+        std::fs::write(
+            &f,
+            "request_timeout_s = 30\nheader_read_timeout_s = 5\nrate_limit_per_s = 5.0\nrate_limit_burst = 9\n",
+        )
+        .unwrap();
+        let none = |_: &str| None;
+        let c = Config::load(Some(&f), &none, None, None).unwrap();
+        assert_eq!(
+            (c.request_timeout_s, c.header_read_timeout_s, c.rate_limit_per_s, c.rate_limit_burst),
+            (30, 5, 5.0, 9)
+        );
+        let env = |k: &str| match k {
+            "DRAGFLEET_RATE_LIMIT_PER_S" => Some("0".to_owned()),
+            "DRAGFLEET_HEADER_READ_TIMEOUT_S" => Some("2".to_owned()),
+            _ => None,
+        };
+        let c = Config::load(Some(&f), &env, None, None).unwrap();
+        assert_eq!((c.rate_limit_per_s, c.header_read_timeout_s), (0.0, 2));
+        let bad = |k: &str| (k == "DRAGFLEET_REQUEST_TIMEOUT_S").then(|| "0".to_owned());
+        assert!(
+            Config::load(None, &bad, None, None)
+                .unwrap_err()
+                .contains("request_timeout_s")
         );
     }
 }

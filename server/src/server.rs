@@ -2,11 +2,18 @@
 //! the scheduler, stop gracefully on SIGTERM or Ctrl-C. The one place that wires `api`,
 //! `scheduler` and `ops` together (`cli` calls it for `serve`).
 
+use std::future::Future;
 use std::sync::Arc;
+use std::time::Duration;
 
+use axum::Router;
+use axum::extract::ConnectInfo;
+use hyper_util::rt::{TokioIo, TokioTimer};
 use thiserror::Error;
+use tokio::net::TcpListener;
+use tower::ServiceExt;
 
-use crate::api::app;
+use crate::api::{HttpLimits, app_with};
 use crate::config::Config;
 use crate::ops::{Context, Limits, OffsetClock};
 use crate::scheduler::{Scheduler, SchedulerSettings};
@@ -45,7 +52,7 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
         )
         .try_init();
     let store = open_store(&config.database_url).await?;
-    let listener = tokio::net::TcpListener::bind(config.bind)
+    let listener = TcpListener::bind(config.bind)
         .await
         .map_err(|e| ServeError::Io(format!("cannot listen on {}: {e}", config.bind)))?;
     let addr = listener.local_addr().map_err(|e| ServeError::Io(e.to_string()))?;
@@ -74,18 +81,79 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
         tracing::info!(owner = s.owner(), "scheduler running");
         tokio::spawn(s.run(stop_rx))
     });
-    let router = app(ctx, config.max_body_bytes);
-    axum::serve(listener, router)
-        .with_graceful_shutdown(shutdown())
-        .await
-        .map_err(|e| ServeError::Io(e.to_string()))?;
+    let router = app_with(ctx, http_limits(&config));
+    serve(
+        listener,
+        router,
+        Duration::from_secs(config.header_read_timeout_s),
+        shutdown(),
+    )
+    .await;
     let _ = stop_tx.send(true);
     if let Some(task) = scheduler {
         // A job in flight finishes (or its lease expires and another worker runs it).
-        let _ = tokio::time::timeout(std::time::Duration::from_secs(30), task).await;
+        let _ = tokio::time::timeout(Duration::from_secs(30), task).await;
     }
     tracing::info!("stopped");
     Ok(())
+}
+
+/// The HTTP limits the configuration sets.
+#[must_use]
+pub fn http_limits(config: &Config) -> HttpLimits {
+    HttpLimits {
+        max_body_bytes: config.max_body_bytes,
+        request_timeout: Duration::from_secs(config.request_timeout_s),
+        rate_limit_per_s: config.rate_limit_per_s,
+        rate_limit_burst: config.rate_limit_burst,
+    }
+}
+
+/// Serve `router` on `listener` over HTTP/1.1 until `stop` completes, then let the requests in
+/// flight finish (30 s at most). A connection that does not send a request's headers within
+/// `header_read_timeout`, or stays idle that long between requests, is closed: a slow client
+/// cannot hold one. Each request carries its peer address (`ConnectInfo<SocketAddr>`).
+pub async fn serve(listener: TcpListener, router: Router, header_read_timeout: Duration, stop: impl Future<Output = ()>) {
+    let graceful = hyper_util::server::graceful::GracefulShutdown::new();
+    let mut builder = hyper::server::conn::http1::Builder::new();
+    builder
+        .timer(TokioTimer::new())
+        .header_read_timeout(header_read_timeout)
+        .keep_alive(true);
+    tokio::pin!(stop);
+    loop {
+        let (stream, peer) = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok(v) => v,
+                Err(e) => {
+                    // Out of file descriptors and the like: wait rather than spin.
+                    tracing::warn!(error = %e, "cannot accept a connection");
+                    tokio::time::sleep(Duration::from_millis(100)).await;
+                    continue;
+                }
+            },
+            () = &mut stop => break,
+        };
+        let _ = stream.set_nodelay(true);
+        let router = router.clone();
+        let service = hyper::service::service_fn(move |mut req: hyper::Request<hyper::body::Incoming>| {
+            req.extensions_mut().insert(ConnectInfo(peer));
+            router.clone().oneshot(req.map(axum::body::Body::new))
+        });
+        let conn = graceful.watch(builder.serve_connection(TokioIo::new(stream), service));
+        tokio::spawn(async move {
+            if let Err(e) = conn.await {
+                tracing::debug!(%peer, error = %e, "connection closed");
+            }
+        });
+    }
+    drop(listener);
+    if tokio::time::timeout(Duration::from_secs(30), graceful.shutdown())
+        .await
+        .is_err()
+    {
+        tracing::warn!("requests still in flight after 30 s; stopping anyway");
+    }
 }
 
 /// Why a database could not be opened, as a sentence an operator can act on: the URL (password
@@ -104,20 +172,59 @@ pub fn open_failure(url: &str, e: &StoreError) -> String {
     }
 }
 
-/// A database URL with its password replaced by ***, for messages.
+/// A database URL with its password replaced by ***, for messages: the password of the
+/// authority (which may itself contain `@`, `:` or `/`) and any `password`-like query
+/// parameter. Text with credentials that is not a URL is shown only up to
+/// its first `:`.
 #[must_use]
 pub fn redact(url: &str) -> String {
-    // Keep credentials out of messages: postgres://user:secret@host → postgres://user:***@host.
-    match (url.find("://"), url.find('@')) {
-        (Some(s), Some(at)) if at > s => {
-            let creds = &url[s + 3..at];
-            match creds.split_once(':') {
-                Some((user, _)) => format!("{}{user}:***{}", &url[..s + 3], &url[at..]),
-                None => url.to_owned(),
+    // SQLite paths and `sqlite::memory:` hold no credentials.
+    if !url.contains('@') && !url.contains('?') && !url.contains("://") {
+        return url.to_owned();
+    }
+    // Not a URL: show at most what comes before the first `:`.
+    let Some(scheme_end) = url.find("://") else {
+        return match url.split_once(':') {
+            Some((scheme, _)) if !scheme.contains('@') => format!("{scheme}:***"),
+            _ => "***".to_owned(),
+        };
+    };
+    let rest = &url[scheme_end + 3..];
+    let (authority_and_path, query) = match rest.split_once('?') {
+        Some((a, q)) => (a, Some(q)),
+        None => (rest, None),
+    };
+    let (userinfo, host_and_path) = match authority_and_path.rfind('@') {
+        Some(at) => (Some(&authority_and_path[..at]), &authority_and_path[at + 1..]),
+        None => (None, authority_and_path),
+    };
+    let mut shown = url[..scheme_end + 3].to_owned();
+    if let Some(userinfo) = userinfo {
+        match userinfo.split_once(':') {
+            Some((user, _)) => {
+                shown.push_str(user);
+                shown.push_str(":***@");
+            }
+            None => {
+                shown.push_str(userinfo);
+                shown.push('@');
             }
         }
-        _ => url.to_owned(),
     }
+    shown.push_str(host_and_path);
+    if let Some(query) = query {
+        let pairs: Vec<String> = url::form_urlencoded::parse(query.as_bytes())
+            .map(|(k, v)| {
+                let secret = ["password", "passwd", "pwd", "pass", "secret", "token", "sslpassword", "key"]
+                    .iter()
+                    .any(|s| k.to_ascii_lowercase().contains(s));
+                if secret { format!("{k}=***") } else { format!("{k}={v}") }
+            })
+            .collect();
+        shown.push('?');
+        shown.push_str(&pairs.join("&"));
+    }
+    shown
 }
 
 async fn shutdown() {
@@ -159,5 +266,32 @@ mod tests {
         );
         assert_eq!(redact("postgres://user@db/x"), "postgres://user@db/x");
         assert_eq!(redact("sqlite://dragfleet.db"), "sqlite://dragfleet.db");
+        assert_eq!(redact("sqlite::memory:"), "sqlite::memory:");
+    }
+
+    #[test]
+    fn a_password_containing_at_signs_and_slashes_is_hidden_whole() {
+        let shown = redact("postgres://dragfleet:p@ssw0rd@LEAK/x@db:5432/fleet");
+        assert!(!shown.contains("ssw0rd") && !shown.contains("LEAK"), "{shown}");
+        assert_eq!(shown, "postgres://dragfleet:***@db:5432/fleet");
+        let escaped = redact("postgres://dragfleet:p%40ss%3Aw@db/fleet");
+        assert_eq!(escaped, "postgres://dragfleet:***@db/fleet");
+    }
+
+    #[test]
+    fn a_password_in_the_query_string_is_hidden() {
+        let shown = redact("postgres://db:5432/fleet?user=dragfleet&password=hunter2&sslmode=require");
+        assert!(!shown.contains("hunter2"), "{shown}");
+        assert_eq!(shown, "postgres://db:5432/fleet?user=dragfleet&password=***&sslmode=require");
+        let both = redact("postgresql://u:a@b@db/fleet?PassWord=x%40y&sslpassword=z");
+        assert!(!both.contains("a@b") && !both.contains("x@y") && !both.contains('z'), "{both}");
+    }
+
+    #[test]
+    fn text_that_is_not_a_url_shows_no_credentials() {
+        assert_eq!(redact("postgres:user:secret@db"), "postgres:***");
+        assert_eq!(redact("user:secret@db"), "user:***");
+        assert_eq!(redact("pw@db"), "***");
+        assert_eq!(redact("/var/lib/dragfleet.db"), "/var/lib/dragfleet.db");
     }
 }

@@ -132,6 +132,26 @@ async fn the_plans_of_a_formation_are_listed(store: Arc<dyn Storage>) {
     assert_eq!((s, list.as_array().unwrap().len()), (StatusCode::OK, 1), "{list}");
 }
 
+async fn a_page_of_plans_is_their_summaries_without_bodies(store: Arc<dyn Storage>) {
+    let (w, c, p) = planned(store, json!({"name": "plan"})).await;
+    let (s, list) = c
+        .get(&format!("/api/v1/formations/{}/plans?limit=500", w.formation))
+        .await;
+    assert_eq!(s, StatusCode::OK, "{list}");
+    let one = &list[0];
+    assert_eq!(one["id"], p["id"]);
+    assert!(one.get("input").is_none() && one.get("result").is_none(), "{one}");
+    assert_eq!(one["created_by"], common::client::TEST_OPERATOR, "{one}");
+    assert_eq!(one["status"], p["status"]);
+    assert_eq!(one["epoch"], p["epoch"]);
+    assert_eq!(one["maneuver_orbits"], p["result"]["maneuver_orbits"]);
+    assert_eq!(one["predicted_completion"], p["result"]["predicted_completion"]);
+    assert_eq!(one["requested_start"], p["input"]["requested_start"]);
+    // The full plan is read by its id.
+    let (s, full) = c.get(&format!("/api/v1/plans/{}", one["id"])).await;
+    assert_eq!((s, &full["result"]["u"]), (StatusCode::OK, &p["result"]["u"]));
+}
+
 async fn a_stored_plan_is_read_back_by_its_id(store: Arc<dyn Storage>) {
     let (_, c, p) = planned(store, json!({"name": "plan"})).await;
     let (s, one) = c.get(&format!("/api/v1/plans/{}", p["id"])).await;
@@ -183,6 +203,7 @@ on_both_backends!(
     val_the_mean_model_prediction_ends_within_the_density_gradients_bound_of_the_target,
     a_plan_predicts_its_completion_in_utc,
     the_plans_of_a_formation_are_listed,
+    a_page_of_plans_is_their_summaries_without_bodies,
     a_stored_plan_is_read_back_by_its_id,
     planning_an_unknown_formation_is_not_found,
     plans_are_immutable,

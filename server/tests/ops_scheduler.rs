@@ -140,7 +140,8 @@ async fn a_dead_workers_job_runs_again_after_its_lease_and_its_late_write_is_ref
     assert_eq!((again.state, again.attempts), (JobState::Succeeded, 2));
     // The dead worker wakes up and writes its plan: refused, nothing stored.
     let before = plans::list(&w.ctx, w.formation, None).await.unwrap().len();
-    let snapshot_plan = plans::list(&w.ctx, w.formation, Some(1)).await.unwrap().remove(0);
+    let newest = plans::list(&w.ctx, w.formation, Some(1)).await.unwrap()[0].id;
+    let snapshot_plan = plans::get(&w.ctx, newest).await.unwrap();
     let stale = dragfleet::model::plan::NewPlan {
         formation_id: w.formation,
         created_at: w.ctx.now(),

@@ -25,6 +25,13 @@ pub enum ApiError {
     UnsupportedMediaType(String),
     /// The body is larger than the server accepts.
     PayloadTooLarge,
+    /// The client sent more requests than its rate limit allows; retry after this many seconds.
+    TooManyRequests {
+        /// Seconds until the client's next request is accepted.
+        retry_after_s: u64,
+    },
+    /// The request was not answered within the server's deadline (`request_timeout_s`).
+    Timeout,
 }
 
 #[derive(Serialize)]
@@ -108,6 +115,20 @@ impl ApiError {
                 "the request body exceeds the server's limit (max_body_bytes)",
                 None,
             ),
+            Self::TooManyRequests { .. } => (
+                StatusCode::TOO_MANY_REQUESTS,
+                "rate-limited",
+                "Too many requests",
+                "this client sent more requests than the server's rate limit allows (rate_limit_per_s, rate_limit_burst); retry after the seconds in Retry-After",
+                None,
+            ),
+            Self::Timeout => (
+                StatusCode::SERVICE_UNAVAILABLE,
+                "timeout",
+                "Request timed out",
+                "the request was not answered within the server's deadline (request_timeout_s); retry later",
+                None,
+            ),
         }
     }
 }
@@ -117,6 +138,10 @@ impl IntoResponse for ApiError {
         if let Self::Ops(OpsError::Internal(cause)) = &self {
             tracing::error!(%cause, "internal error");
         }
+        let retry_after = match &self {
+            Self::TooManyRequests { retry_after_s } => Some(retry_after_s.to_string()),
+            _ => None,
+        };
         let (status, kind, title, detail, field) = self.parts();
         let body = Problem {
             kind: problem_type(kind),
@@ -133,6 +158,9 @@ impl IntoResponse for ApiError {
         );
         if status == StatusCode::SERVICE_UNAVAILABLE {
             h.insert(header::RETRY_AFTER, HeaderValue::from_static(RETRY_AFTER_S));
+        }
+        if let Some(v) = retry_after.and_then(|v| HeaderValue::from_str(&v).ok()) {
+            h.insert(header::RETRY_AFTER, v);
         }
         resp
     }

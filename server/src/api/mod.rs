@@ -13,6 +13,7 @@ mod feasibility;
 mod formations;
 mod health;
 mod jobs;
+mod limits;
 mod plans;
 mod satellites;
 mod tracking;
@@ -24,10 +25,11 @@ use std::time::Instant;
 use axum::Router;
 use axum::extract::{MatchedPath, Request, State};
 use axum::middleware::{self, Next};
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use axum::routing::{MethodRouter, get, post};
 
 pub use error::{ApiError, problem_type};
+pub use limits::{HttpLimits, RateLimiter};
 
 use crate::ops::{Context, OpsError};
 
@@ -101,8 +103,24 @@ pub fn routes() -> Vec<(&'static str, &'static [&'static str], MethodRouter<Cont
     ]
 }
 
-/// The service's router; `max_body_bytes` limits request bodies.
+/// The service's router in process (tests, benches): `max_body_bytes` limits request bodies,
+/// the deadline is [`HttpLimits`]'s default, and there is no rate limit (no peer to key by).
 pub fn app(ctx: Context, max_body_bytes: usize) -> Router {
+    app_with(
+        ctx,
+        HttpLimits {
+            max_body_bytes,
+            rate_limit_per_s: 0.0,
+            ..HttpLimits::default()
+        },
+    )
+}
+
+/// The service's router under these limits: bodies over `max_body_bytes` (declared or read)
+/// answer 413, a client past its rate limit 429 with Retry-After, a request past its deadline
+/// 503, each a problem.
+pub fn app_with(ctx: Context, limits: HttpLimits) -> Router {
+    let body_limit = limits.max_body_bytes;
     let mut router = Router::new();
     for (path, _, handler) in routes() {
         router = router.route(path, handler);
@@ -113,8 +131,10 @@ pub fn app(ctx: Context, max_body_bytes: usize) -> Router {
         .method_not_allowed_fallback(|| async {
             ApiError::MethodNotAllowed("this route does not answer that method".into())
         })
+        // Extractors read at most the configured limit (axum's own default is 2 MiB).
+        .layer(axum::extract::DefaultBodyLimit::max(body_limit))
+        .layer(middleware::from_fn_with_state(limits::Guard::new(limits), limits::guard))
         .layer(middleware::from_fn_with_state(ctx.clone(), track))
-        .layer(tower_http::limit::RequestBodyLimitLayer::new(max_body_bytes))
         .with_state(ctx)
 }
 
@@ -126,16 +146,7 @@ async fn track(State(ctx): State<Context>, req: Request, next: Next) -> Response
         .map_or_else(|| "unmatched".to_owned(), |m| m.as_str().to_owned());
     let method = req.method().to_string();
     let start = Instant::now();
-    let mut resp = next.run(req).await;
-    // The body limit answers 413 in plain text; make it a problem like every other error.
-    if resp.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE
-        && resp
-            .headers()
-            .get(axum::http::header::CONTENT_TYPE)
-            .is_none_or(|v| v != "application/problem+json")
-    {
-        resp = ApiError::PayloadTooLarge.into_response();
-    }
+    let resp = next.run(req).await;
     ctx.metrics.observe(
         &method,
         &route,

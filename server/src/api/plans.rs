@@ -10,7 +10,7 @@ use serde::Deserialize;
 use super::ApiError;
 use super::extract::{Operator, QueryParams, parse_id, parse_json};
 use crate::model::plan::Plan;
-use crate::ops::plans::MakePlan;
+use crate::ops::plans::{MakePlan, PlanSummary};
 use crate::ops::{Context, plans};
 
 /// The body, if any, is a JSON object: `start` ("now", "next_command_window" or an instant) and
@@ -42,7 +42,7 @@ pub async fn list(
     State(ctx): State<Context>,
     Path(id): Path<String>,
     QueryParams(q): QueryParams<ListQuery>,
-) -> Result<Json<Vec<Plan>>, ApiError> {
+) -> Result<Json<Vec<PlanSummary>>, ApiError> {
     let id = parse_id(&id, "formation")?;
     Ok(Json(plans::list(&ctx, id, q.limit).await?))
 }

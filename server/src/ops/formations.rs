@@ -20,6 +20,31 @@ use crate::model::formation::{
     CheckedMember, Formation, FormationInput, FormationSpec, MemberTarget, PlacementMode, Revolutions,
 };
 
+/// The most members a formation has besides its chief: the planner's LP grows with members ×
+/// horizon, and one plan holds a solve slot while it runs.
+pub const MAX_MEMBERS: usize = 20;
+
+/// The longest planning horizon [orbits]: the paper's examples need up to 2400 (eclipse-only)
+/// and about 1100 (ℓ = 2); 10,000 is about 1.8 years at 400 km.
+pub const MAX_HORIZON_ORBITS: i64 = 10_000;
+
+/// The service's caps on a formation's size, the field named.
+pub fn check_caps(members: usize, horizon_orbits: i64) -> Result<(), OpsError> {
+    if members > MAX_MEMBERS {
+        return Err(OpsError::invalid(
+            "members",
+            format!("at most {MAX_MEMBERS} members besides the chief, got {members}"),
+        ));
+    }
+    if horizon_orbits > MAX_HORIZON_ORBITS {
+        return Err(OpsError::invalid(
+            "horizon_orbits",
+            format!("at most {MAX_HORIZON_ORBITS} orbits, got {horizon_orbits}"),
+        ));
+    }
+    Ok(())
+}
+
 /// A member as views show it: its target spelt out.
 #[derive(Debug, Clone, Serialize)]
 pub struct MemberView {
@@ -70,6 +95,7 @@ pub struct FormationView {
 /// latest orbit (ΔΩ targets on the fundamental limit, the horizon at least the analytic minimum
 /// maneuver time, the end altitude above the floor), and resolve the members' ℓ.
 async fn validate(ctx: &Context, input: FormationInput) -> Result<FormationSpec<MemberTarget>, OpsError> {
+    check_caps(input.members.len(), input.horizon_orbits)?;
     let members = input.check()?;
     let chief = ctx.store.get_satellite(input.chief_id).await?.ok_or_else(|| {
         OpsError::invalid("chief_id", format!("satellite {} does not exist", input.chief_id))

@@ -26,7 +26,10 @@ export async function render(root, params) {
   const [formation, stateR, plans, history] = await Promise.all([
     api(`/api/v1/formations/${id}`),
     api(`/api/v1/formations/${id}/state`).then((v) => ({ v }), (e) => ({ e })),
-    api(`/api/v1/formations/${id}/plans`, { query: { limit: 1 } }).catch((e) => ({ error: e })),
+    // The list holds summaries: the latest plan's body is read by its id.
+    api(`/api/v1/formations/${id}/plans`, { query: { limit: 1 } })
+      .then((list) => (list.length ? api(`/api/v1/plans/${list[0].id}`).then((p) => [p]) : []))
+      .catch((e) => ({ error: e })),
     api(`/api/v1/formations/${id}/history`).catch((e) => ({ error: e })),
   ]);
   const name = new Map(sats.map((s) => [s.id, s.name]));

@@ -122,21 +122,27 @@ export async function render(root, params) {
         [
           { label: 'Plan', cell: (p) => h('a', { href: href('plan', { formation: fid, plan: p.id }), 'aria-current': p.id === selectedPlan()?.id ? 'true' : null }, `#${p.id}`) },
           { label: 'Created (UTC)', cell: (p) => utc(p.created_at) },
-          { label: 'Starts (UTC)', cell: (p) => h('span', {}, utc(p.epoch), p.input.requested_start === 'next_command_window' ? h('span', { class: 'muted' }, ' (next command window)') : null) },
+          { label: 'Starts (UTC)', cell: (p) => h('span', {}, utc(p.epoch), p.requested_start === 'next_command_window' ? h('span', { class: 'muted' }, ' (next command window)') : null) },
           {
             label: 'Tracking',
-            cell: (p) => (p.input.accepted_stale_tracking ? badge('stale tracking accepted', 'warn', 'the operator accepted tracking older than the limit') : badge('within the limit', 'neutral')),
+            cell: (p) => (p.accepted_stale_tracking ? badge('stale tracking accepted', 'warn', 'the operator accepted tracking older than the limit') : badge('within the limit', 'neutral')),
           },
-          { label: 'Solver', cell: (p) => badge(p.result.status, p.result.status === 'solved' ? 'ok' : 'warn') },
-          { label: 'Maneuver', num: true, cell: (p) => (p.result.maneuver_orbits === null ? 'beyond horizon' : num(p.result.maneuver_orbits, 0, 'orbits')) },
-          { label: 'Predicted completion (UTC)', cell: (p) => utc(p.result.predicted_completion) },
+          { label: 'Solver', cell: (p) => badge(p.status, p.status === 'solved' ? 'ok' : 'warn') },
+          { label: 'Maneuver', num: true, cell: (p) => (p.maneuver_orbits === null ? 'beyond horizon' : num(p.maneuver_orbits, 0, 'orbits')) },
+          { label: 'Predicted completion (UTC)', cell: (p) => utc(p.predicted_completion) },
         ],
         plans,
         { caption: 'Plans of this formation, newest first', empty: 'No plans yet: run the planner.' }
       )
     );
   };
+  // The list holds summaries; a plan's body is read by its id when it is shown.
   const selectedPlan = () => plans.find((p) => p.id === state.plan) || plans[0];
+  const fullPlans = new Map();
+  const loadPlan = async (id) => {
+    if (!fullPlans.has(id)) fullPlans.set(id, await api(`/api/v1/plans/${id}`));
+    return fullPlans.get(id);
+  };
   runButton.addEventListener('click', () =>
     busy(runButton, async () => {
       runButton.textContent = 'Planning…';
@@ -146,6 +152,7 @@ export async function render(root, params) {
         const start = startChoice.querySelector('input:checked').value;
         const p = await api(`/api/v1/formations/${fid}/plans`, { method: 'POST', json: { start, accept_stale_tracking: planStale.accepted() } });
         state.plan = p.id;
+        fullPlans.set(p.id, p);
         remember();
         flash(
           runStatus,
@@ -153,17 +160,27 @@ export async function render(root, params) {
           p.input.accepted_stale_tracking ? ' Made from stale tracking (accepted).' : ''
         );
         await showPlans();
-        showPlan();
+        await showPlan();
         await refresh();
       } catch (e) {
         planStale.show(runStatus, e, 'The planner did not produce a plan');
       }
     })
   );
-  const showPlan = () => {
-    const p = selectedPlan();
+  const showPlan = async () => {
+    const chosen = selectedPlan();
+    if (!chosen) {
+      replace(planDetail);
+      return;
+    }
+    let p;
+    try {
+      p = await loadPlan(chosen.id);
+    } catch (e) {
+      replace(planDetail, errorBox(e, `Plan #${chosen.id} could not be loaded`));
+      return;
+    }
     replace(planDetail);
-    if (!p) return;
     const r = p.result;
     const inp = p.input;
     const detail = section(`Plan #${p.id}`);
@@ -207,7 +224,7 @@ export async function render(root, params) {
     chart(box, { title: 'u per orbit', x, yLabel: 'u (drag ratio)', unit: '1', digits: 3, series, height: 260, yRange: [0, 1.05] });
   };
   await showPlans();
-  showPlan();
+  await showPlan();
 
   // Command plans.
   const cpSection = section('Command plans');
