@@ -32,6 +32,7 @@ paths:
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Health" }
+        default: { $ref: "#/components/responses/Problem" }
   /readyz:
     get:
       summary: Readiness (the database is reachable).
@@ -47,6 +48,7 @@ paths:
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Ready" }
+        default: { $ref: "#/components/responses/Problem" }
   /metrics:
     get:
       summary: Prometheus text exposition (requests, latencies, ingested records, planner runs).
@@ -57,6 +59,7 @@ paths:
           content:
             text/plain:
               schema: { type: string }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/satellites:
     get:
       summary: List satellites.
@@ -67,6 +70,7 @@ paths:
           content:
             application/json:
               schema: { type: array, items: { $ref: "#/components/schemas/Satellite" } }
+        default: { $ref: "#/components/responses/Problem" }
     post:
       summary: Create a satellite.
       operationId: createSatellite
@@ -177,6 +181,7 @@ paths:
           content:
             application/json:
               schema: { type: array, items: { $ref: "#/components/schemas/Formation" } }
+        default: { $ref: "#/components/responses/Problem" }
     post:
       summary: Create a formation; targets are checked against the fundamental limit, the minimum maneuver time and the altitude floor.
       operationId: createFormation

@@ -174,9 +174,9 @@ impl Config {
                 .map_err(|_| format!("DRAGFLEET_HEADER_READ_TIMEOUT_S: not a number of seconds: {v:?}"))?;
         }
         if let Some(v) = env("DRAGFLEET_RATE_LIMIT_PER_S") {
-            c.rate_limit_per_s = v
-                .parse()
-                .map_err(|_| format!("DRAGFLEET_RATE_LIMIT_PER_S: not a number of requests per second: {v:?}"))?;
+            c.rate_limit_per_s = v.parse().map_err(|_| {
+                format!("DRAGFLEET_RATE_LIMIT_PER_S: not a number of requests per second: {v:?}")
+            })?;
         }
         if let Some(v) = env("DRAGFLEET_RATE_LIMIT_BURST") {
             c.rate_limit_burst = v
@@ -257,7 +257,12 @@ mod tests {
         let none = |_: &str| None;
         let c = Config::load(Some(&f), &none, None, None).unwrap();
         assert_eq!(
-            (c.request_timeout_s, c.header_read_timeout_s, c.rate_limit_per_s, c.rate_limit_burst),
+            (
+                c.request_timeout_s,
+                c.header_read_timeout_s,
+                c.rate_limit_per_s,
+                c.rate_limit_burst
+            ),
             (30, 5, 5.0, 9)
         );
         let env = |k: &str| match k {

@@ -113,7 +113,12 @@ pub fn http_limits(config: &Config) -> HttpLimits {
 /// flight finish (30 s at most). A connection that does not send a request's headers within
 /// `header_read_timeout`, or stays idle that long between requests, is closed: a slow client
 /// cannot hold one. Each request carries its peer address (`ConnectInfo<SocketAddr>`).
-pub async fn serve(listener: TcpListener, router: Router, header_read_timeout: Duration, stop: impl Future<Output = ()>) {
+pub async fn serve(
+    listener: TcpListener,
+    router: Router,
+    header_read_timeout: Duration,
+    stop: impl Future<Output = ()>,
+) {
     let graceful = hyper_util::server::graceful::GracefulShutdown::new();
     let mut builder = hyper::server::conn::http1::Builder::new();
     builder
@@ -215,10 +220,23 @@ pub fn redact(url: &str) -> String {
     if let Some(query) = query {
         let pairs: Vec<String> = url::form_urlencoded::parse(query.as_bytes())
             .map(|(k, v)| {
-                let secret = ["password", "passwd", "pwd", "pass", "secret", "token", "sslpassword", "key"]
-                    .iter()
-                    .any(|s| k.to_ascii_lowercase().contains(s));
-                if secret { format!("{k}=***") } else { format!("{k}={v}") }
+                let secret = [
+                    "password",
+                    "passwd",
+                    "pwd",
+                    "pass",
+                    "secret",
+                    "token",
+                    "sslpassword",
+                    "key",
+                ]
+                .iter()
+                .any(|s| k.to_ascii_lowercase().contains(s));
+                if secret {
+                    format!("{k}=***")
+                } else {
+                    format!("{k}={v}")
+                }
             })
             .collect();
         shown.push('?');
@@ -282,9 +300,15 @@ mod tests {
     fn a_password_in_the_query_string_is_hidden() {
         let shown = redact("postgres://db:5432/fleet?user=dragfleet&password=hunter2&sslmode=require");
         assert!(!shown.contains("hunter2"), "{shown}");
-        assert_eq!(shown, "postgres://db:5432/fleet?user=dragfleet&password=***&sslmode=require");
+        assert_eq!(
+            shown,
+            "postgres://db:5432/fleet?user=dragfleet&password=***&sslmode=require"
+        );
         let both = redact("postgresql://u:a@b@db/fleet?PassWord=x%40y&sslpassword=z");
-        assert!(!both.contains("a@b") && !both.contains("x@y") && !both.contains('z'), "{both}");
+        assert!(
+            !both.contains("a@b") && !both.contains("x@y") && !both.contains('z'),
+            "{both}"
+        );
     }
 
     #[test]

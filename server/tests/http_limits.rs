@@ -37,7 +37,11 @@ async fn send(router: &axum::Router, req: Request<Body>) -> (StatusCode, header:
     let resp = router.clone().oneshot(req).await.unwrap();
     let (status, headers) = (resp.status(), resp.headers().clone());
     let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (status, headers, serde_json::from_slice(&bytes).unwrap_or(Value::Null))
+    (
+        status,
+        headers,
+        serde_json::from_slice(&bytes).unwrap_or(Value::Null),
+    )
 }
 
 fn assert_problem(status: StatusCode, headers: &header::HeaderMap, v: &Value, want: StatusCode, kind: &str) {
@@ -75,14 +79,26 @@ async fn a_body_over_the_configured_limit_is_a_problem_on_json_and_raw_routes(st
     // Under the limit: read (and refused by validation, not by size).
     let (s, _, v) = send(
         &router,
-        post("/api/v1/satellites", "application/json", Body::from(padded_satellite(limit - 1024))),
+        post(
+            "/api/v1/satellites",
+            "application/json",
+            Body::from(padded_satellite(limit - 1024)),
+        ),
     )
     .await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("name")), "{v}");
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("name")),
+        "{v}"
+    );
     // Over it, declared in Content-Length: a JSON route and the raw-body tracking route.
     let (s, h, v) = send(
         &router,
-        post("/api/v1/satellites", "application/json", Body::from(padded_satellite(limit + 1))),
+        post(
+            "/api/v1/satellites",
+            "application/json",
+            Body::from(padded_satellite(limit + 1)),
+        ),
     )
     .await;
     assert_problem(s, &h, &v, StatusCode::PAYLOAD_TOO_LARGE, "payload-too-large");
@@ -96,7 +112,11 @@ async fn a_streamed_body_over_the_limit_is_a_problem_on_json_and_raw_routes(stor
     for (path, ct, chunk) in [
         ("/api/v1/satellites", "application/json", b"[".repeat(4096)),
         ("/api/v1/tracking", "text/plain", b"x".repeat(4096)),
-        ("/api/v1/formations/1/plans", "application/json", b" ".repeat(4096)),
+        (
+            "/api/v1/formations/1/plans",
+            "application/json",
+            b" ".repeat(4096),
+        ),
     ] {
         let (s, h, v) = send(&router, post(path, ct, stream_of(chunk, 32))).await;
         assert_problem(s, &h, &v, StatusCode::PAYLOAD_TOO_LARGE, "payload-too-large");
@@ -199,10 +219,18 @@ async fn a_formation_over_the_caps_is_refused_naming_the_field(store: Arc<dyn St
     let many: Vec<Value> = (0..21)
         .map(|k| json!({"satellite_id": 1000 + k, "dtheta_f_deg": 0.0, "l": 1}))
         .collect();
-    let (s, v) = c.post_json("/api/v1/formations", &formation(json!(many), 1000)).await;
-    assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("members")), "{v}");
+    let (s, v) = c
+        .post_json("/api/v1/formations", &formation(json!(many), 1000))
+        .await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("members")),
+        "{v}"
+    );
     let one = json!([{"satellite_id": member, "dtheta_f_deg": 0.0, "l": 1}]);
-    let (s, v) = c.post_json("/api/v1/formations", &formation(one.clone(), 10_001)).await;
+    let (s, v) = c
+        .post_json("/api/v1/formations", &formation(one.clone(), 10_001))
+        .await;
     assert_eq!(
         (s, v["field"].as_str()),
         (StatusCode::BAD_REQUEST, Some("horizon_orbits")),
@@ -223,7 +251,11 @@ async fn a_page_size_over_its_maximum_is_refused_naming_limit(store: Arc<dyn Sto
         format!("/api/v1/formations/{}/plans?limit=0", w.formation),
     ] {
         let (s, v) = c.get(&path).await;
-        assert_eq!((s, v["field"].as_str()), (StatusCode::BAD_REQUEST, Some("limit")), "{path}: {v}");
+        assert_eq!(
+            (s, v["field"].as_str()),
+            (StatusCode::BAD_REQUEST, Some("limit")),
+            "{path}: {v}"
+        );
     }
 }
 

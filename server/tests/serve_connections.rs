@@ -20,7 +20,12 @@ use dragfleet::ops::Context;
 async fn start(
     limits: HttpLimits,
     header_read: Duration,
-) -> (SocketAddr, tokio::sync::oneshot::Sender<()>, tokio::task::JoinHandle<()>, common::TestStore) {
+) -> (
+    SocketAddr,
+    tokio::sync::oneshot::Sender<()>,
+    tokio::task::JoinHandle<()>,
+    common::TestStore,
+) {
     let store = common::sqlite().await;
     let router = app_with(Context::new(store.store.clone()), limits);
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();

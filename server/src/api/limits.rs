@@ -200,7 +200,11 @@ mod tests {
         }
         let later = t0 + Duration::from_secs(1);
         assert_eq!(limiter.check("new", later), Ok(()));
-        let n = limiter.buckets.lock().unwrap_or_else(PoisonError::into_inner).len();
+        let n = limiter
+            .buckets
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .len();
         assert_eq!(n, 1);
     }
 }

@@ -133,7 +133,10 @@ pub fn app_with(ctx: Context, limits: HttpLimits) -> Router {
         })
         // Extractors read at most the configured limit (axum's own default is 2 MiB).
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
-        .layer(middleware::from_fn_with_state(limits::Guard::new(limits), limits::guard))
+        .layer(middleware::from_fn_with_state(
+            limits::Guard::new(limits),
+            limits::guard,
+        ))
         .layer(middleware::from_fn_with_state(ctx.clone(), track))
         .with_state(ctx)
 }

@@ -534,7 +534,11 @@ pub const MAX_PLANS_PAGE: i64 = 500;
 
 /// The newest plans of a formation, newest first, without their bodies (`limit`: default 20,
 /// at most [`MAX_PLANS_PAGE`]).
-pub async fn list(ctx: &Context, formation_id: i64, limit: Option<i64>) -> Result<Vec<PlanSummary>, OpsError> {
+pub async fn list(
+    ctx: &Context,
+    formation_id: i64,
+    limit: Option<i64>,
+) -> Result<Vec<PlanSummary>, OpsError> {
     let limit = page_limit(limit, 20, MAX_PLANS_PAGE)?;
     ctx.formation(formation_id).await?;
     let plans = ctx.store.list_plans(formation_id, limit).await?;
