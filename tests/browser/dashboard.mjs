@@ -191,7 +191,8 @@ const scenarios = {
     const row = page.locator('section[aria-labelledby="s-satellites"] tbody tr', { hasText: 'ISS (ZARYA)' });
     const rowText = await row.textContent();
     assert(/2018-05-15/.test(rowText) && /stale/.test(rowText), `the fleet shows the new, stale tracking (${rowText})`);
-    expectClean(problems);
+    // The upload of only a bad record is refused as a whole (422, its report inside): expected.
+    expectClean(problems, [/status of 422/, /^http 422 POST \S*\/api\/v1\/tracking/]);
   },
 
   /**

@@ -10,7 +10,7 @@ use flight_dynamics::eclipse::eclipse_only_u_max;
 use flight_dynamics::feasibility::{longest_horizon_above, lowest_end_altitude_m};
 use flight_dynamics::{minimum_maneuver, nearest_l};
 
-use super::plans::check_u_bounds;
+use super::plans::{check_caps, check_u_bounds};
 use super::snapshot::{linearize, snapshot};
 use super::{Context, OpsError};
 use crate::model::Epoch;
@@ -19,31 +19,6 @@ use crate::model::drift::DriftFlag;
 use crate::model::formation::{
     CheckedMember, Formation, FormationInput, FormationSpec, MemberTarget, PlacementMode, Revolutions,
 };
-
-/// The most members a formation has besides its chief: the planner's LP grows with members ×
-/// horizon, and one plan holds a solve slot while it runs.
-pub const MAX_MEMBERS: usize = 20;
-
-/// The longest planning horizon [orbits]: the paper's examples need up to 2400 (eclipse-only)
-/// and about 1100 (ℓ = 2); 10,000 is about 1.8 years at 400 km.
-pub const MAX_HORIZON_ORBITS: i64 = 10_000;
-
-/// The service's caps on a formation's size, the field named.
-pub fn check_caps(members: usize, horizon_orbits: i64) -> Result<(), OpsError> {
-    if members > MAX_MEMBERS {
-        return Err(OpsError::invalid(
-            "members",
-            format!("at most {MAX_MEMBERS} members besides the chief, got {members}"),
-        ));
-    }
-    if horizon_orbits > MAX_HORIZON_ORBITS {
-        return Err(OpsError::invalid(
-            "horizon_orbits",
-            format!("at most {MAX_HORIZON_ORBITS} orbits, got {horizon_orbits}"),
-        ));
-    }
-    Ok(())
-}
 
 /// A member as views show it: its target spelt out.
 #[derive(Debug, Clone, Serialize)]

@@ -210,6 +210,31 @@ pub fn check_u_bounds<'a>(
     Ok(())
 }
 
+/// The most members a formation has besides its chief: the planner's LP grows with members ×
+/// horizon, and one plan holds a solve slot while it runs.
+pub const MAX_MEMBERS: usize = 20;
+
+/// The longest planning horizon [orbits]: the paper's examples need up to 2400 (eclipse-only)
+/// and about 1100 (ℓ = 2); 10,000 is about 1.8 years at 400 km.
+pub const MAX_HORIZON_ORBITS: i64 = 10_000;
+
+/// The service's caps on a formation's size, the field named.
+pub fn check_caps(members: usize, horizon_orbits: i64) -> Result<(), OpsError> {
+    if members > MAX_MEMBERS {
+        return Err(OpsError::invalid(
+            "members",
+            format!("at most {MAX_MEMBERS} members besides the chief, got {members}"),
+        ));
+    }
+    if horizon_orbits > MAX_HORIZON_ORBITS {
+        return Err(OpsError::invalid(
+            "horizon_orbits",
+            format!("at most {MAX_HORIZON_ORBITS} orbits, got {horizon_orbits}"),
+        ));
+    }
+    Ok(())
+}
+
 /// What the eclipse caps need of each satellite, taken from the snapshot before the solve.
 struct CapInput {
     settings: EclipseCapSettings,
@@ -365,7 +390,7 @@ async fn compute(
     )?;
     let spec = &snap.spec;
     // A formation stored before the caps plans only once it is edited within them.
-    super::formations::check_caps(snap.members.len(), spec.horizon_orbits).map_err(|e| match e {
+    check_caps(snap.members.len(), spec.horizon_orbits).map_err(|e| match e {
         OpsError::Invalid { field, reason } => OpsError::unprocessable(
             field,
             format!("the formation is over the service's caps ({reason}); edit the formation"),
