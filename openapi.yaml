@@ -385,6 +385,8 @@ paths:
     get:
       summary: Command plans of a formation, newest first.
       operationId: listCommandPlans
+      parameters:
+        - { name: limit, in: query, description: "Page size; outside 1..200 is 400 naming limit.", schema: { type: integer, minimum: 1, maximum: 200, default: 50 } }
       responses:
         "200":
           description: Command plans.

@@ -249,6 +249,7 @@ async fn a_page_size_over_its_maximum_is_refused_naming_limit(store: Arc<dyn Sto
         "/api/v1/jobs?limit=501".to_owned(),
         "/api/v1/audit?limit=1001".to_owned(),
         format!("/api/v1/formations/{}/plans?limit=0", w.formation),
+        format!("/api/v1/formations/{}/command-plans?limit=201", w.formation),
     ] {
         let (s, v) = c.get(&path).await;
         assert_eq!(

@@ -360,7 +360,7 @@ async fn of_two_drafts_approved_at_once_one_ends_approved(store: Arc<dyn Storage
         command_plans::approve(&w.ctx, d2.id, &carol)
     );
     assert!(r1.is_ok() && r2.is_ok(), "{r1:?} {r2:?}");
-    let all = command_plans::list(&w.ctx, w.formation).await.unwrap();
+    let all = command_plans::list(&w.ctx, w.formation, None).await.unwrap();
     let current = all
         .iter()
         .filter(|p| p.state == CommandPlanState::Approved)
@@ -368,7 +368,18 @@ async fn of_two_drafts_approved_at_once_one_ends_approved(store: Arc<dyn Storage
     assert_eq!(current, 1, "{all:?}");
 }
 
+async fn a_page_of_command_plans_is_the_newest_first(store: Arc<dyn Storage>) {
+    let (w, _) = planned(store).await;
+    let d1 = draft(&w, "alice").await;
+    let d2 = draft(&w, "alice").await;
+    let page = command_plans::list(&w.ctx, w.formation, Some(1)).await.unwrap();
+    assert_eq!(page.iter().map(|p| p.id).collect::<Vec<_>>(), vec![d2.id]);
+    let all = command_plans::list(&w.ctx, w.formation, None).await.unwrap();
+    assert_eq!(all.iter().map(|p| p.id).collect::<Vec<_>>(), vec![d2.id, d1.id]);
+}
+
 on_both_backends!(
+    a_page_of_command_plans_is_the_newest_first,
     a_window_may_start_neither_in_the_past_nor_after_the_plans_first_orbit,
     a_draft_flies_the_plan_pass_by_pass_centred_on_the_descending_node,
     a_draft_cannot_be_exported_and_its_creator_cannot_approve_it,

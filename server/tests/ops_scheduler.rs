@@ -81,7 +81,7 @@ async fn the_weekly_command_plan_is_a_scheduler_draft_covering_seven_days(store:
     // On time, Monday 00:00: the window is the slot's week, from a plan made for its start.
     w.clock.set(&at("2027-01-04T00:00:00Z"));
     scheduler(&w.ctx, "worker-a").tick().await.unwrap();
-    let cps = command_plans::list(&w.ctx, w.formation).await.unwrap();
+    let cps = command_plans::list(&w.ctx, w.formation, None).await.unwrap();
     let cp = &cps[0];
     assert_eq!(cp.state.as_str(), "draft");
     assert_eq!(cp.created_by, "scheduler");
@@ -104,7 +104,10 @@ async fn a_late_weekly_command_plan_starts_at_the_next_minute_and_ends_with_its_
     // Two hours late (the service was down): never a window in the past.
     w.clock.set(&at("2027-01-04T01:59:30Z"));
     scheduler(&w.ctx, "worker-a").tick().await.unwrap();
-    let cp = command_plans::list(&w.ctx, w.formation).await.unwrap().remove(0);
+    let cp = command_plans::list(&w.ctx, w.formation, None)
+        .await
+        .unwrap()
+        .remove(0);
     assert_eq!(
         (cp.start, cp.end),
         (at("2027-01-04T02:00:00Z"), at("2027-01-11T00:00:00Z"))

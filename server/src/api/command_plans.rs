@@ -32,12 +32,19 @@ pub async fn create(
     Ok((StatusCode::CREATED, Json(cp)))
 }
 
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ListQuery {
+    limit: Option<i64>,
+}
+
 pub async fn list(
     State(ctx): State<Context>,
     Path(id): Path<String>,
+    QueryParams(q): QueryParams<ListQuery>,
 ) -> Result<Json<Vec<CommandPlan>>, ApiError> {
     let id = parse_id(&id, "formation")?;
-    Ok(Json(command_plans::list(&ctx, id).await?))
+    Ok(Json(command_plans::list(&ctx, id, q.limit).await?))
 }
 
 pub async fn get_one(

@@ -22,7 +22,7 @@ use flight_dynamics::sun::sun_direction;
 use flight_dynamics::timeline::{Placement, Timeline, TimelineSettings, build_timeline};
 
 use super::plans::{check_tracking_age, check_u_bounds, latest, plan_for_job};
-use super::{Context, OpsError};
+use super::{Context, OpsError, page_limit};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
 pub use crate::model::command_plan::ExportFormat;
@@ -354,9 +354,14 @@ pub async fn for_job(
 }
 
 /// The command plans of a formation, newest first.
-pub async fn list(ctx: &Context, formation_id: i64) -> Result<Vec<CommandPlan>, OpsError> {
+pub async fn list(
+    ctx: &Context,
+    formation_id: i64,
+    limit: Option<i64>,
+) -> Result<Vec<CommandPlan>, OpsError> {
+    let limit = page_limit(limit, 50, 200)?;
     ctx.formation(formation_id).await?;
-    Ok(ctx.store.list_command_plans(formation_id).await?)
+    Ok(ctx.store.list_command_plans(formation_id, limit).await?)
 }
 
 /// One command plan.

@@ -167,7 +167,8 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
         fence: Option<&JobFence>,
     ) -> Result<Option<CommandPlan>, StoreError>;
     /// Command plans of a formation, newest first.
-    async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<CommandPlan>, StoreError>;
+    async fn list_command_plans(&self, formation_id: i64, limit: i64)
+    -> Result<Vec<CommandPlan>, StoreError>;
     /// One command plan. Command plans are read judged against their formation: a draft or
     /// approved one that no longer fits it is `outdated`, and the one on board says why it no
     /// longer fits (`CommandPlan::judge`).

@@ -711,9 +711,9 @@ macro_rules! impl_storage {
                 Ok(Some(stored))
             }
 
-            async fn list_command_plans(&self, formation_id: i64) -> Result<Vec<CommandPlan>, StoreError> {
-                let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE formation_id = $1 ORDER BY id DESC"));
-                let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).bind(formation_id).fetch_all(&self.pool).await?;
+            async fn list_command_plans(&self, formation_id: i64, limit: i64) -> Result<Vec<CommandPlan>, StoreError> {
+                let sql = $sql(&format!("SELECT {CP_COLS} FROM command_plans WHERE formation_id = $1 ORDER BY id DESC LIMIT $2"));
+                let rows: Vec<CommandPlanRow> = sqlx::query_as(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
                 self.judged(convert(rows)?).await
             }
 
