@@ -26,18 +26,16 @@ const CLOCK: &str = "2027-01-04T12:00:00Z";
 /// Records per upload.
 const BATCH: usize = 40;
 
-fn env(lease_s: &str) -> Vec<(&'static str, String)> {
-    vec![
-        ("DRAGFLEET_CLOCK_START", CLOCK.to_owned()),
-        ("DRAGFLEET_SCHEDULER_TICK_MS", "100".to_owned()),
-        ("DRAGFLEET_JOB_LEASE_S", lease_s.to_owned()),
-    ]
-}
-
+/// The real server on `url`, its clock at CLOCK, ticking fast, with jobs leased for `lease_s`.
 fn start(url: &str, lease_s: &str) -> ServeProcess {
-    let env = env(lease_s);
-    let pairs: Vec<(&str, &str)> = env.iter().map(|(k, v)| (*k, v.as_str())).collect();
-    ServeProcess::start(url, &pairs)
+    ServeProcess::start(
+        url,
+        &[
+            ("DRAGFLEET_CLOCK_START", CLOCK),
+            ("DRAGFLEET_SCHEDULER_TICK_MS", "100"),
+            ("DRAGFLEET_JOB_LEASE_S", lease_s),
+        ],
+    )
 }
 
 /// The instant `s` seconds after the clock's start, ISO 8601 UTC to the second.

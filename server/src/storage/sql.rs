@@ -168,6 +168,35 @@ macro_rules! impl_storage {
                 Ok(())
             }
 
+            /// Audit each command plan in `rows` (their `id`) as replaced by `replaced_by`.
+            async fn audit_replaced_in(
+                tx: &mut sqlx::Transaction<'_, $db>,
+                actor: &str,
+                rows: &[<$db as sqlx::Database>::Row],
+                replaced_by: i64,
+                before: CommandPlanState,
+                at: &Epoch,
+            ) -> Result<(), StoreError> {
+                for r in rows {
+                    let old_id: i64 = r.try_get("id")?;
+                    Self::audit_in(
+                        tx,
+                        &NewAudit {
+                            actor: actor.to_owned(),
+                            subject_kind: SubjectKind::CommandPlan,
+                            subject_id: old_id,
+                            detail: AuditDetail::CommandPlanReplaced {
+                                replaced_by,
+                                before: before.as_str().to_owned(),
+                            },
+                        },
+                        at,
+                    )
+                    .await?;
+                }
+                Ok(())
+            }
+
             /// What decides whether the formation's command plans still fit it.
             async fn freshness_in(
                 conn: &mut <$db as sqlx::Database>::Connection,
@@ -824,23 +853,7 @@ macro_rules! impl_storage {
                     &at,
                 )
                 .await?;
-                for r in &old {
-                    let old_id: i64 = r.try_get("id")?;
-                    Self::audit_in(
-                        &mut tx,
-                        &NewAudit {
-                            actor: actor.to_owned(),
-                            subject_kind: SubjectKind::CommandPlan,
-                            subject_id: old_id,
-                            detail: AuditDetail::CommandPlanReplaced {
-                                replaced_by: id,
-                                before: CommandPlanState::Approved.as_str().to_owned(),
-                            },
-                        },
-                        &at,
-                    )
-                    .await?;
-                }
+                Self::audit_replaced_in(&mut tx, actor, &old, id, CommandPlanState::Approved, &at).await?;
                 tx.commit().await?;
                 Ok(approved)
             }
@@ -910,23 +923,7 @@ macro_rules! impl_storage {
                     &at,
                 )
                 .await?;
-                for r in &replaced {
-                    let old_id: i64 = r.try_get("id")?;
-                    Self::audit_in(
-                        &mut tx,
-                        &NewAudit {
-                            actor: actor.to_owned(),
-                            subject_kind: SubjectKind::CommandPlan,
-                            subject_id: old_id,
-                            detail: AuditDetail::CommandPlanReplaced {
-                                replaced_by: id,
-                                before: CommandPlanState::OnBoard.as_str().to_owned(),
-                            },
-                        },
-                        &at,
-                    )
-                    .await?;
-                }
+                Self::audit_replaced_in(&mut tx, actor, &replaced, id, CommandPlanState::OnBoard, &at).await?;
                 tx.commit().await?;
                 CommandPlan::try_from(row)
             }
