@@ -7,11 +7,18 @@ info:
     Satellites, tracking data (TLE/3LE, CCSDS OMM JSON, CCSDS OEM KVN, GPS state vectors),
     formations and their relative state. Every timestamp is ISO 8601 UTC with `Z`. Errors are
     RFC 9457 `application/problem+json` with a stable `type` and, for validation, the `field`.
-    Every write (POST, PUT) names its operator in `X-Dragfleet-User` (400 without it) and is in the
-    audit log, with the fields before and after for satellites and formations.
+    Every request but the probes and signing in is authenticated: a bearer token
+    (`Authorization: Bearer dft_…`, from `dragfleet token create` or `POST /api/v1/tokens`), the
+    dashboard's session cookie (`POST /api/v1/session`; cookie-signed writes must come from the
+    dashboard's own origin), or, when configured, the identity header of a trusted reverse proxy.
+    Each operation's `x-dragfleet-role` is the least role it needs (viewer < operator < approver <
+    admin): 401 without a valid credential, 403 below that role. A command plan is approved and
+    exported by an account other than its author. Every write is in the audit log under the
+    account's name, with the fields before and after for satellites, formations and accounts. A
+    Host header naming a host the service does not serve (`allowed_hosts`) is 421.
 
     Limits, each answered as a problem: a body over `max_body_bytes` is 413 on every route; a
-    client (its `X-Dragfleet-User`, else its address) past its rate limit (`rate_limit_per_s`,
+    client (its account, else its address) past its rate limit (`rate_limit_per_s`,
     `rate_limit_burst`; 50/s with bursts of 200 by default) is 429 with Retry-After; a request not
     answered within `request_timeout_s` (120 s) is 503; a page size (`limit`) outside its range is
     400 naming `limit`. A connection that does not send its headers within
@@ -21,9 +28,14 @@ info:
     name: Apache-2.0
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - bearer: []
+  - session: []
 paths:
   /healthz:
     get:
+      x-dragfleet-role: public
+      security: []
       summary: Liveness.
       operationId: healthz
       responses:
@@ -35,6 +47,8 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /readyz:
     get:
+      x-dragfleet-role: public
+      security: []
       summary: Readiness (the database is reachable).
       operationId: readyz
       responses:
@@ -51,6 +65,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /metrics:
     get:
+      x-dragfleet-role: viewer
       summary: Prometheus text exposition (requests, latencies, ingested records, planner runs).
       operationId: metrics
       responses:
@@ -60,8 +75,200 @@ paths:
             text/plain:
               schema: { type: string }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/session:
+    get:
+      x-dragfleet-role: viewer
+      summary: Who the request is signed in as.
+      operationId: whoami
+      responses:
+        "200":
+          description: The account and how it signed in.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/WhoAmI" }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      x-dragfleet-role: public
+      security: []
+      summary: Sign in with a name and password; sets the HttpOnly, SameSite=Strict session cookie.
+      operationId: signIn
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [name, password]
+              properties:
+                name: { type: string }
+                password: { type: string }
+      responses:
+        "201":
+          description: Signed in (Set-Cookie dragfleet_session).
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Session" }
+        default: { $ref: "#/components/responses/Problem" }
+    delete:
+      x-dragfleet-role: viewer
+      summary: Sign out (the session ends on the server and the cookie is cleared).
+      operationId: signOut
+      responses:
+        "204": { description: Signed out. }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/session/password:
+    post:
+      x-dragfleet-role: viewer
+      summary: Change one's own password (the account's sessions end).
+      operationId: changePassword
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [current_password, new_password]
+              properties:
+                current_password: { type: string }
+                new_password: { type: string, minLength: 12, maxLength: 1024 }
+      responses:
+        "200":
+          description: Changed.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Account" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/accounts:
+    get:
+      x-dragfleet-role: admin
+      summary: List accounts.
+      operationId: listAccounts
+      responses:
+        "200":
+          description: Every account, by id.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/Account" } }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      x-dragfleet-role: admin
+      summary: Create an account (a person with a password, or a service account for tokens).
+      operationId: createAccount
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [name, role]
+              properties:
+                name: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$", description: "Unique whatever its letter case; the service's own names (scheduler, drift-watch, anonymous, cli) and their lookalikes are refused." }
+                role: { $ref: "#/components/schemas/Role" }
+                password: { type: string, minLength: 12, maxLength: 1024 }
+      responses:
+        "201":
+          description: Created.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Account" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/accounts/{id}:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer } }
+    get:
+      x-dragfleet-role: admin
+      summary: One account.
+      operationId: getAccount
+      responses:
+        "200":
+          description: The account.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Account" }
+        default: { $ref: "#/components/responses/Problem" }
+    patch:
+      x-dragfleet-role: admin
+      summary: Change an account's role or password, or disable / enable it (the last enabled admin stays).
+      operationId: updateAccount
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                role: { $ref: "#/components/schemas/Role" }
+                password: { type: string, minLength: 12, maxLength: 1024 }
+                disabled: { type: boolean }
+      responses:
+        "200":
+          description: Changed.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Account" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/tokens:
+    get:
+      x-dragfleet-role: admin
+      summary: List bearer tokens (never their secrets).
+      operationId: listTokens
+      responses:
+        "200":
+          description: Every token, by id.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/Token" } }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      x-dragfleet-role: admin
+      summary: Issue a bearer token for an account (a service account is created with `role` when there is none); the secret is in this answer only.
+      operationId: createToken
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [account]
+              properties:
+                account: { type: string }
+                role: { $ref: "#/components/schemas/Role" }
+                name: { type: string, description: "What the token is for (default: the account's name)." }
+                expires_in_days: { type: number, exclusiveMinimum: 0, maximum: 3650 }
+      responses:
+        "201":
+          description: Issued.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [token, secret]
+                properties:
+                  token: { $ref: "#/components/schemas/Token" }
+                  secret: { type: string, description: "Send as `Authorization: Bearer <secret>`; shown only here." }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/tokens/{id}/revoke:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer } }
+    post:
+      x-dragfleet-role: admin
+      summary: Revoke a token.
+      operationId: revokeToken
+      responses:
+        "200":
+          description: Revoked.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Token" }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/satellites:
     get:
+      x-dragfleet-role: viewer
       summary: List satellites.
       operationId: listSatellites
       responses:
@@ -72,10 +279,9 @@ paths:
               schema: { type: array, items: { $ref: "#/components/schemas/Satellite" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
+      x-dragfleet-role: operator
       summary: Create a satellite.
       operationId: createSatellite
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -92,6 +298,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: One satellite.
       operationId: getSatellite
       responses:
@@ -102,10 +309,9 @@ paths:
               schema: { $ref: "#/components/schemas/Satellite" }
         default: { $ref: "#/components/responses/Problem" }
     put:
+      x-dragfleet-role: operator
       summary: Replace a satellite's fields.
       operationId: updateSatellite
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -124,6 +330,7 @@ paths:
       - { name: from, in: query, schema: { type: string, format: date-time } }
       - { name: to, in: query, schema: { type: string, format: date-time } }
     get:
+      x-dragfleet-role: viewer
       summary: The satellite's mean-element history, by epoch.
       operationId: listStates
       responses:
@@ -135,6 +342,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/tracking:
     post:
+      x-dragfleet-role: operator
       summary: Ingest tracking data; one bad record never sinks the batch.
       description: |
         The format comes from `format` or the Content-Type: `text/plain` (TLE/3LE),
@@ -151,7 +359,6 @@ paths:
         is 422, a problem with the same report inside (`report`).
       operationId: ingestTracking
       parameters:
-        - $ref: "#/components/parameters/Operator"
         - { name: format, in: query, schema: { type: string, enum: [tle, 3le, omm, omm-json, omm-kvn, omm-xml, oem, oem-kvn, gps, gps-json] } }
         - { name: source, in: query, schema: { type: string } }
       requestBody:
@@ -187,10 +394,9 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     post:
+      x-dragfleet-role: operator
       summary: Hold a tracking record out of states, drift and planning (kept, audited, listed as quarantined) until released.
       operationId: quarantineTracking
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -212,10 +418,9 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     post:
+      x-dragfleet-role: operator
       summary: Put a quarantined tracking record back in use (audited).
       operationId: releaseTracking
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       responses:
         "200":
           description: The record, in use again. 409 when it is not quarantined.
@@ -225,6 +430,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/formations:
     get:
+      x-dragfleet-role: viewer
       summary: List formations.
       operationId: listFormations
       responses:
@@ -235,10 +441,9 @@ paths:
               schema: { type: array, items: { $ref: "#/components/schemas/Formation" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
+      x-dragfleet-role: operator
       summary: Create a formation; targets are checked against the fundamental limit, the minimum maneuver time and the altitude floor.
       operationId: createFormation
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -255,6 +460,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: One formation.
       operationId: getFormation
       responses:
@@ -265,10 +471,9 @@ paths:
               schema: { $ref: "#/components/schemas/Formation" }
         default: { $ref: "#/components/responses/Problem" }
     put:
+      x-dragfleet-role: operator
       summary: Replace a formation.
       operationId: updateFormation
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -285,6 +490,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: The relative state at the latest tracking epoch, members carried there with the attitude they flew (J2 secular rates, the propagator's decay).
       operationId: formationState
       responses:
@@ -298,6 +504,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: The formation's plans, newest first, without their bodies (the full plan is GET /api/v1/plans/{id}).
       operationId: listPlans
       parameters:
@@ -310,6 +517,7 @@ paths:
               schema: { type: array, items: { $ref: "#/components/schemas/PlanSummary" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
+      x-dragfleet-role: operator
       summary: Plan the formation from a stated start (default now) and store the (immutable) plan.
       description: |
         Each satellite's latest tracked mean state is carried to the start with the attitude it
@@ -321,8 +529,6 @@ paths:
         satellite and its age unless `accept_stale_tracking` is set. One solve at a time: a busy
         planner answers 503 with Retry-After.
       operationId: createPlan
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: false
         content:
@@ -354,6 +560,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: One plan.
       operationId: getPlan
       responses:
@@ -367,6 +574,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: Measured relative states of each member at its tracking epochs (default the last 30 days).
       operationId: formationHistory
       parameters:
@@ -383,6 +591,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: Command plans of a formation, newest first.
       operationId: listCommandPlans
       parameters:
@@ -395,6 +604,7 @@ paths:
               schema: { type: array, items: { $ref: "#/components/schemas/CommandPlan" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
+      x-dragfleet-role: operator
       summary: "A draft command plan from the latest (or a named) plan: HIGH_DRAG / LOW_DRAG commands per satellite over [start, start + days)."
       description: |
         The window starts in the plan's first orbit and never in the past (422 naming `plan_id`
@@ -402,8 +612,6 @@ paths:
         the plan's u on the satellite's physical scale, LOW_DRAG being u = area_low/area_high.
         Tracking older than the limit is refused as for plans unless `accept_stale_tracking`.
       operationId: createCommandPlan
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: false
         content:
@@ -427,6 +635,7 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     get:
+      x-dragfleet-role: viewer
       summary: One command plan.
       operationId: getCommandPlan
       responses:
@@ -440,10 +649,9 @@ paths:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
     post:
+      x-dragfleet-role: approver
       summary: "Approve a draft (403 for its creator; 409 unless a draft that fits the formation's latest plan). What is on board does not change; an earlier approved plan is replaced."
       operationId: approveCommandPlan
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       responses:
         "200":
           description: The approved plan.
@@ -456,10 +664,9 @@ paths:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
       - { name: format, in: query, schema: { type: string, enum: [json, csv, openmct], default: json } }
     post:
+      x-dragfleet-role: approver
       summary: "Export (uplink) an approved plan: it is on board from now, the plan on board before it is replaced; records the export and returns the file (409 unless approved, or on board for a re-export; 409 when outdated)."
       operationId: exportCommandPlan
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       responses:
         "200":
           description: "The file: JSON, CSV (satellite,norad_id,time_utc,command,orbit,duty) or an Open MCT plan (activities per satellite)."
@@ -470,6 +677,7 @@ paths:
               schema: { type: string }
         default: { $ref: "#/components/responses/Problem" }
     get:
+      x-dragfleet-role: viewer
       summary: The file of a plan already exported.
       operationId: downloadCommandPlan
       responses:
@@ -483,6 +691,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/jobs:
     get:
+      x-dragfleet-role: viewer
       summary: Scheduled and queued jobs, newest first.
       operationId: listJobs
       parameters:
@@ -496,10 +705,9 @@ paths:
               schema: { type: array, items: { $ref: "#/components/schemas/Job" } }
         default: { $ref: "#/components/responses/Problem" }
     post:
+      x-dragfleet-role: operator
       summary: Queue a re-plan or a command plan now (reason manual).
       operationId: queueJob
-      parameters:
-        - $ref: "#/components/parameters/Operator"
       requestBody:
         required: true
         content:
@@ -520,10 +728,11 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/audit:
     get:
+      x-dragfleet-role: viewer
       summary: Who did what and when, newest first.
       operationId: listAudit
       parameters:
-        - { name: subject_kind, in: query, schema: { type: string, enum: [command_plan, plan, formation, satellite] } }
+        - { name: subject_kind, in: query, schema: { type: string, enum: [command_plan, plan, formation, satellite, account] } }
         - { name: subject_id, in: query, schema: { type: integer } }
         - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 1000, default: 100 } }
       responses:
@@ -535,6 +744,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/fleet:
     get:
+      x-dragfleet-role: viewer
       summary: Every satellite with its latest tracking, mean altitude, decay rate and attitude on board (from the command plan on board).
       operationId: fleet
       responses:
@@ -546,6 +756,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/fleet/commands:
     get:
+      x-dragfleet-role: viewer
       summary: "The week view: every satellite's commanded attitude over [from, to] (default now to 14 days on): the plan on board and the approved one waiting for uplink, the attitude now and the next switch."
       operationId: fleetCommands
       parameters:
@@ -560,6 +771,7 @@ paths:
         default: { $ref: "#/components/responses/Problem" }
   /api/v1/feasibility:
     get:
+      x-dragfleet-role: viewer
       summary: Linear coefficients k1..k4 and ΔΩ per revolution of Δθ at an orbit.
       operationId: feasibility
       parameters:
@@ -582,13 +794,16 @@ paths:
               schema: { $ref: "#/components/schemas/Feasibility" }
         default: { $ref: "#/components/responses/Problem" }
 components:
-  parameters:
-    Operator:
-      name: X-Dragfleet-User
-      in: header
-      required: true
-      schema: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$" }
-      description: "The operator the write is recorded against (plain user names until authentication lands; scheduler, drift-watch, anonymous and cli are reserved). Missing: 400 naming the header."
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: "An API token (`dft_…`), from `dragfleet token create --name NAME --role ROLE` or `POST /api/v1/tokens`; it acts as its account."
+    session:
+      type: apiKey
+      in: cookie
+      name: dragfleet_session
+      description: "The dashboard's session (`POST /api/v1/session`): HttpOnly, SameSite=Strict, Secure behind TLS. Writes signed with it must carry the dashboard's own Origin."
   responses:
     Problem:
       description: An RFC 9457 problem.
@@ -596,11 +811,57 @@ components:
         application/problem+json:
           schema: { $ref: "#/components/schemas/Problem" }
   schemas:
+    Role:
+      type: string
+      enum: [viewer, operator, approver, admin]
+      description: "viewer reads; operator also writes, plans and drafts command plans; approver also approves and exports them; admin also manages accounts and tokens."
+    Account:
+      type: object
+      required: [id, name, role, has_password, created_at, created_by, updated_at, disabled_at]
+      properties:
+        id: { type: integer }
+        name: { type: string }
+        role: { $ref: "#/components/schemas/Role" }
+        has_password: { type: boolean, description: "Signs in with a password (a person); false: tokens only (a service)." }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        created_by: { type: string }
+        updated_at: { $ref: "#/components/schemas/Instant" }
+        disabled_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+    Token:
+      type: object
+      required: [id, account_id, account, role, name, prefix, created_at, created_by, expires_at, last_used_at, revoked_at, revoked_by]
+      properties:
+        id: { type: integer }
+        account_id: { type: integer }
+        account: { type: string }
+        role: { $ref: "#/components/schemas/Role" }
+        name: { type: string }
+        prefix: { type: string, description: The secret's first characters, to recognise it. }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        created_by: { type: string }
+        expires_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        last_used_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }], description: To the minute. }
+        revoked_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        revoked_by: { type: [string, "null"] }
+    Session:
+      type: object
+      required: [account, expires_at]
+      properties:
+        account: { $ref: "#/components/schemas/Account" }
+        expires_at: { $ref: "#/components/schemas/Instant" }
+    WhoAmI:
+      type: object
+      required: [id, name, role, via]
+      properties:
+        id: { type: integer }
+        name: { type: string }
+        role: { $ref: "#/components/schemas/Role" }
+        via: { type: string, enum: [token, session, proxy] }
     Problem:
       type: object
       required: [type, title, status, detail]
       properties:
-        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, not-found, conflict, forbidden, unsupported-media-type, infeasible, no-records, busy, payload-too-large, rate-limited (429, with Retry-After), timeout (503), internal)" }
+        type: { type: string, description: "urn:dragfleet:problem:<kind> (validation, bad-request, unauthenticated (401), forbidden (403: below the route's role, the two-person rule), cross-origin (403), misdirected-host (421), not-found, conflict, unsupported-media-type, infeasible, no-records, busy, payload-too-large, rate-limited (429, with Retry-After), timeout (503), internal)" }
         title: { type: string }
         status: { type: integer }
         detail: { type: string }
@@ -1028,8 +1289,8 @@ components:
         id: { type: integer }
         at: { $ref: "#/components/schemas/Instant" }
         actor: { type: string }
-        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
-        subject_kind: { type: string, enum: [command_plan, plan, formation, satellite] }
+        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
+        subject_kind: { type: string, enum: [command_plan, plan, formation, satellite, account] }
         subject_id: { type: integer }
         detail: {}
     FleetEntry:

@@ -32,11 +32,22 @@ pub struct Config {
     /// A connection that does not send a request's headers within this, or stays idle between
     /// requests longer, is closed [s].
     pub header_read_timeout_s: u64,
-    /// Requests per second each client (its `X-Dragfleet-User`, else its address) may sustain;
-    /// 0 turns rate limiting off.
+    /// Requests per second each client (its account, else its address) may sustain; 0 turns
+    /// rate limiting off.
     pub rate_limit_per_s: f64,
     /// Requests a client may send at once before the rate applies.
     pub rate_limit_burst: u32,
+    /// Host names the service answers to (DNS rebinding is refused); none given: the loopback
+    /// names and the address it is bound to; `*`: any.
+    pub allowed_hosts: Vec<String>,
+    /// Reverse proxies whose identity header is believed (single sign-on).
+    pub trusted_proxies: Vec<std::net::IpAddr>,
+    /// The header such a proxy names the signed-in user in (e.g. `X-Forwarded-User`).
+    pub proxy_user_header: Option<String>,
+    /// How long a dashboard session lasts [h].
+    pub session_ttl_h: f64,
+    /// Mark the session cookie Secure (the dashboard is reached over TLS).
+    pub secure_cookies: bool,
 }
 
 impl Default for Config {
@@ -54,6 +65,11 @@ impl Default for Config {
             header_read_timeout_s: 10,
             rate_limit_per_s: 50.0,
             rate_limit_burst: 200,
+            allowed_hosts: Vec::new(),
+            trusted_proxies: Vec::new(),
+            proxy_user_header: None,
+            session_ttl_h: 12.0,
+            secure_cookies: false,
         }
     }
 }
@@ -73,6 +89,11 @@ struct FileConfig {
     header_read_timeout_s: Option<u64>,
     rate_limit_per_s: Option<f64>,
     rate_limit_burst: Option<u32>,
+    allowed_hosts: Option<Vec<String>>,
+    trusted_proxies: Option<Vec<String>>,
+    proxy_user_header: Option<String>,
+    session_ttl_h: Option<f64>,
+    secure_cookies: Option<bool>,
 }
 
 impl Config {
@@ -125,6 +146,21 @@ impl Config {
             }
             if let Some(v) = f.rate_limit_burst {
                 c.rate_limit_burst = v;
+            }
+            if let Some(v) = f.allowed_hosts {
+                c.allowed_hosts = hosts("allowed_hosts", v.iter().map(String::as_str))?;
+            }
+            if let Some(v) = f.trusted_proxies {
+                c.trusted_proxies = proxies("trusted_proxies", v.iter().map(String::as_str))?;
+            }
+            if let Some(v) = f.proxy_user_header {
+                c.proxy_user_header = Some(v);
+            }
+            if let Some(v) = f.session_ttl_h {
+                c.session_ttl_h = v;
+            }
+            if let Some(v) = f.secure_cookies {
+                c.secure_cookies = v;
             }
         }
         if let Some(b) = env("DRAGFLEET_BIND") {
@@ -183,6 +219,40 @@ impl Config {
                 .parse()
                 .map_err(|_| format!("DRAGFLEET_RATE_LIMIT_BURST: not a number of requests: {v:?}"))?;
         }
+        if let Some(v) = env("DRAGFLEET_ALLOWED_HOSTS") {
+            c.allowed_hosts = hosts("DRAGFLEET_ALLOWED_HOSTS", v.split(','))?;
+        }
+        if let Some(v) = env("DRAGFLEET_TRUSTED_PROXIES") {
+            c.trusted_proxies = proxies("DRAGFLEET_TRUSTED_PROXIES", v.split(','))?;
+        }
+        if let Some(v) = env("DRAGFLEET_PROXY_USER_HEADER") {
+            c.proxy_user_header = Some(v).filter(|v| !v.trim().is_empty());
+        }
+        if let Some(v) = env("DRAGFLEET_SESSION_TTL_H") {
+            c.session_ttl_h = v
+                .parse()
+                .map_err(|_| format!("DRAGFLEET_SESSION_TTL_H: not a number of hours: {v:?}"))?;
+        }
+        if let Some(v) = env("DRAGFLEET_SECURE_COOKIES") {
+            c.secure_cookies = match v.as_str() {
+                "1" | "true" | "on" => true,
+                "0" | "false" | "off" => false,
+                _ => return Err(format!("DRAGFLEET_SECURE_COOKIES: on or off, got {v:?}")),
+            };
+        }
+        if let Some(h) = &c.proxy_user_header
+            && axum::http::HeaderName::from_bytes(h.trim().as_bytes()).is_err()
+        {
+            return Err(format!("proxy_user_header: {h:?} is not a header name"));
+        }
+        if c.proxy_user_header.is_some() && c.trusted_proxies.is_empty() {
+            return Err(
+                "proxy_user_header needs trusted_proxies: the addresses of the proxies that set it".into(),
+            );
+        }
+        if !(c.session_ttl_h.is_finite() && c.session_ttl_h > 0.0 && c.session_ttl_h <= 24.0 * 30.0) {
+            return Err("session_ttl_h must be a positive number of hours, at most 720".into());
+        }
         if c.request_timeout_s == 0 || c.header_read_timeout_s == 0 {
             return Err("request_timeout_s and header_read_timeout_s must be positive".into());
         }
@@ -209,6 +279,32 @@ impl Config {
         }
         Ok(c)
     }
+}
+
+/// Host names, lowercase, without ports.
+fn hosts<'a>(field: &str, items: impl Iterator<Item = &'a str>) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for h in items.map(str::trim).filter(|h| !h.is_empty()) {
+        if h.contains(['/', ' '])
+            || (h.contains(':') && !h.contains("::") && h.parse::<std::net::IpAddr>().is_err())
+        {
+            return Err(format!("{field}: {h:?} is not a host name (no scheme or port)"));
+        }
+        out.push(h.trim_matches(['[', ']']).to_ascii_lowercase());
+    }
+    Ok(out)
+}
+
+/// Proxy addresses.
+fn proxies<'a>(field: &str, items: impl Iterator<Item = &'a str>) -> Result<Vec<std::net::IpAddr>, String> {
+    items
+        .map(str::trim)
+        .filter(|h| !h.is_empty())
+        .map(|h| {
+            h.parse()
+                .map_err(|_| format!("{field}: {h:?} is not an IP address"))
+        })
+        .collect()
 }
 
 fn parse_bind(field: &str, v: &str) -> Result<SocketAddr, String> {

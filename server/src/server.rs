@@ -13,7 +13,7 @@ use thiserror::Error;
 use tokio::net::TcpListener;
 use tower::ServiceExt;
 
-use crate::api::{HttpLimits, app_with};
+use crate::api::{AuthSettings, HttpLimits, app_with};
 use crate::config::Config;
 use crate::ops::{Context, Limits, OffsetClock};
 use crate::scheduler::{Scheduler, SchedulerSettings};
@@ -81,7 +81,25 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
         tracing::info!(owner = s.owner(), "scheduler running");
         tokio::spawn(s.run(stop_rx))
     });
-    let router = app_with(ctx, http_limits(&config));
+    match crate::ops::accounts::needs_first_admin(&ctx).await {
+        Ok(true) => {
+            // Nothing is open by default: until an admin exists, only the probes answer.
+            println!(
+                "no admin account yet: every API request is refused until one exists. Create it with\n  dragfleet account create --name NAME --role admin --password-stdin{}",
+                config_hint(&config)
+            );
+            tracing::warn!("no admin account: create one with `dragfleet account create --role admin`");
+        }
+        Ok(false) => {}
+        Err(e) => tracing::error!(error = %e.operator_message(), "cannot count admin accounts"),
+    }
+    let auth = auth_settings(&config);
+    if config.bind.ip().is_unspecified() && config.allowed_hosts.is_empty() {
+        tracing::warn!(
+            "listening on all interfaces, but answering only requests for localhost and loopback addresses: set allowed_hosts (DRAGFLEET_ALLOWED_HOSTS) to the names clients use"
+        );
+    }
+    let router = app_with(ctx, http_limits(&config), auth);
     serve(
         listener,
         router,
@@ -106,6 +124,38 @@ pub fn http_limits(config: &Config) -> HttpLimits {
         request_timeout: Duration::from_secs(config.request_timeout_s),
         rate_limit_per_s: config.rate_limit_per_s,
         rate_limit_burst: config.rate_limit_burst,
+    }
+}
+
+/// How the account commands reach the same database as this service.
+fn config_hint(config: &Config) -> String {
+    if config.database_url == Config::default().database_url {
+        String::new()
+    } else {
+        format!(" --database-url {}", redact(&config.database_url))
+    }
+}
+
+/// Who the service believes, from the configuration.
+#[must_use]
+pub fn auth_settings(config: &Config) -> AuthSettings {
+    let mut allowed_hosts = config.allowed_hosts.clone();
+    if allowed_hosts.is_empty() {
+        allowed_hosts = AuthSettings::default().allowed_hosts;
+        let ip = config.bind.ip();
+        if !ip.is_unspecified() && !ip.is_loopback() {
+            allowed_hosts.push(ip.to_string());
+        }
+    }
+    AuthSettings {
+        allowed_hosts,
+        trusted_proxies: config.trusted_proxies.clone(),
+        proxy_user_header: config
+            .proxy_user_header
+            .as_deref()
+            .and_then(|h| axum::http::HeaderName::from_bytes(h.trim().as_bytes()).ok()),
+        session_ttl_s: config.session_ttl_h * 3600.0,
+        secure_cookies: config.secure_cookies,
     }
 }
 

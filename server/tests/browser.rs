@@ -168,7 +168,10 @@ fn seed(server: &ServeProcess) {
     let (s, body) = server.request(
         "POST",
         "/api/v1/tracking?source=browser-test",
-        &[("Content-Type", "text/plain"), ("X-Dragfleet-User", SEEDER)],
+        &[
+            ("Content-Type", "text/plain"),
+            ("Authorization", &server.bearer(SEEDER)),
+        ],
         &week_of_tracking(Utc::now()),
     );
     assert_eq!(s, 200, "{body}");
@@ -213,7 +216,7 @@ fn seed(server: &ServeProcess) {
         cp["id"].as_i64().unwrap()
     };
     let act = |path: String| {
-        let (s, body) = server.request("POST", &path, &[("X-Dragfleet-User", "bob")], "");
+        let (s, body) = server.request("POST", &path, &[("Authorization", &server.bearer("bob"))], "");
         assert_eq!(s, 200, "POST {path}: {body}");
     };
     // On board: command plan #1, from now, two weeks (the plan's first switches, about ten days

@@ -59,11 +59,11 @@ fn satellite(s: &ServeProcess, name: &str, norad: i64) -> i64 {
 }
 
 /// One upload over a fresh connection; None when the server went away before answering.
-fn upload(addr: &str, body: &str) -> Option<u16> {
+fn upload(addr: &str, bearer: &str, body: &str) -> Option<u16> {
     use std::io::{Read, Write};
     let mut s = std::net::TcpStream::connect(addr).ok()?;
     let head = format!(
-        "POST /api/v1/tracking?format=gps HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nX-Dragfleet-User: alice\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        "POST /api/v1/tracking?format=gps HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nAuthorization: {bearer}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
         body.len()
     );
     s.write_all(head.as_bytes()).ok()?;
@@ -84,13 +84,14 @@ fn acknowledged_uploads_survive_a_kill_whole(url: &str) {
     let writers: Vec<_> = (0..2)
         .map(|w| {
             let (addr, acked, stop) = (server.addr.clone(), acked.clone(), stop.clone());
+            let bearer = server.bearer("alice");
             std::thread::spawn(move || {
                 let mut k = w;
                 while !stop.load(Ordering::Relaxed) && k < 400 {
                     let states: Vec<Value> = (k * BATCH..(k + 1) * BATCH)
                         .map(|n| gps(71001, &epoch(n), R0, n as f64 * 0.01))
                         .collect();
-                    match upload(&addr, &json!({ "states": states }).to_string()) {
+                    match upload(&addr, &bearer, &json!({ "states": states }).to_string()) {
                         Some(200) => acked.lock().unwrap().push(k),
                         Some(other) => panic!("upload {k}: HTTP {other}"),
                         None => break,
@@ -157,7 +158,7 @@ fn a_planning_job_killed_mid_solve_leaves_no_plan_and_runs_again(url: &str) {
         "/api/v1/tracking?format=gps",
         &[
             ("Content-Type", "application/json"),
-            ("X-Dragfleet-User", "alice"),
+            ("Authorization", &server.bearer("alice")),
         ],
         &json!({ "states": states }).to_string(),
     );

@@ -1,6 +1,6 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
-//! Command plans over HTTP on both backends: the operator header and reserved names, drafting
-//! from a plan, approval by another operator (403 for the creator, 409 twice), exports in CSV,
+//! Command plans over HTTP on both backends: signed-in accounts and reserved names, drafting
+//! from a plan, approval by another account (403 for the creator, 409 twice), exports in CSV,
 //! JSON and Open MCT and their re-download, replacement on export, and two approvals at once.
 
 mod common;
@@ -63,10 +63,11 @@ impl Planned {
     /// POST …/export?format= as `user`: (status, content type, body).
     async fn export(&self, user: &str, id: i64, format: &str) -> (StatusCode, String, String) {
         self.c
+            .as_user(user)
             .request(
                 "POST",
                 &format!("/api/v1/command-plans/{id}/export?format={format}"),
-                &[("x-dragfleet-user", user)],
+                &[],
                 None,
             )
             .await
@@ -114,24 +115,43 @@ fn passes_flying_the_plan(cp: &Value, plan: &Value) -> usize {
     check_commands(&doc, end, epoch, &result, 120.0)
 }
 
-async fn a_command_plan_needs_the_operator_header(store: Arc<dyn Storage>) {
+async fn a_command_plan_needs_a_signed_in_account(store: Arc<dyn Storage>) {
     let p = planned(store).await;
     let (s, v) = p.c.anonymous().post_json(&p.path(), &json!({})).await;
-    assert_eq!(
-        (s, v["field"].as_str()),
-        (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
-        "{v}"
-    );
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
 }
 
-async fn a_reserved_name_cannot_draft_a_command_plan(store: Arc<dyn Storage>) {
+async fn no_account_may_take_a_name_the_service_writes_as_itself(store: Arc<dyn Storage>) {
     let p = planned(store).await;
-    let (s, v) = p.c.post_as("scheduler", &p.path(), &json!({})).await;
+    // The service's own names and their lookalikes would read as the service in the audit log.
+    for name in ["scheduler", "Scheduler.", "cli@", "anonymous_", "drift_watch"] {
+        let body = json!({"name": name, "role": "operator", "password": "a long enough password"});
+        let (s, v) = p.c.post_json("/api/v1/accounts", &body).await;
+        assert_eq!(
+            (s, v["field"].as_str()),
+            (StatusCode::BAD_REQUEST, Some("name")),
+            "{name}: {v}"
+        );
+    }
+}
+
+async fn its_author_in_other_letters_cannot_approve_or_export_a_command_plan(store: Arc<dyn Storage>) {
+    let p = planned(store).await;
+    let cp = p.draft("alice", json!({})).await;
+    let id = cp["id"].as_i64().unwrap();
+    // Account names are one account whatever their case: ALICE is alice.
+    let (s, v) = p.approve("ALICE", id).await;
+    assert_eq!(s, StatusCode::FORBIDDEN, "{v}");
+    let (s, v) = p.approve("bob", id).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (s, _, text) = p.export("Alice", id, "json").await;
     assert_eq!(
-        (s, v["field"].as_str()),
-        (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
-        "{v}"
+        s,
+        StatusCode::FORBIDDEN,
+        "the author cannot export either: {text}"
     );
+    let (s, _, text) = p.export("carol", id, "json").await;
+    assert_eq!(s, StatusCode::OK, "{text}");
 }
 
 async fn a_command_plan_starting_in_the_past_is_refused_naming_start(store: Arc<dyn Storage>) {
@@ -200,18 +220,14 @@ async fn its_creator_cannot_approve_a_command_plan(store: Arc<dyn Storage>) {
     assert_eq!(v["type"], "urn:dragfleet:problem:forbidden", "{v}");
 }
 
-async fn approving_a_command_plan_needs_the_operator_header(store: Arc<dyn Storage>) {
+async fn approving_a_command_plan_needs_a_signed_in_account(store: Arc<dyn Storage>) {
     let p = planned(store).await;
     let cp = p.draft("alice", json!({})).await;
     let (s, v) =
         p.c.anonymous()
             .post_json(&format!("/api/v1/command-plans/{}/approve", cp["id"]), &json!({}))
             .await;
-    assert_eq!(
-        (s, v["field"].as_str()),
-        (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
-        "{v}"
-    );
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
 }
 
 async fn another_operator_approves_a_command_plan(store: Arc<dyn Storage>) {
@@ -270,10 +286,9 @@ async fn an_export_records_who_exported_it(store: Arc<dyn Storage>) {
 async fn an_export_is_served_as_an_attachment(store: Arc<dyn Storage>) {
     let (p, cp) = approved(store).await;
     let req = Request::post(format!("/api/v1/command-plans/{}/export?format=csv", cp["id"]))
-        .header("x-dragfleet-user", "carol")
         .body(Body::empty())
         .unwrap();
-    let resp = p.c.raw(req).await;
+    let resp = p.c.as_user("carol").raw(req).await;
     assert_eq!(resp.status(), StatusCode::OK);
     let disposition = resp
         .headers()
@@ -393,15 +408,16 @@ async fn two_drafts_approved_at_once_leave_one_plan_current(store: Arc<dyn Stora
 }
 
 on_both_backends!(
-    a_command_plan_needs_the_operator_header,
-    a_reserved_name_cannot_draft_a_command_plan,
+    a_command_plan_needs_a_signed_in_account,
+    no_account_may_take_a_name_the_service_writes_as_itself,
+    its_author_in_other_letters_cannot_approve_or_export_a_command_plan,
     a_command_plan_starting_in_the_past_is_refused_naming_start,
     a_command_plan_after_its_plans_first_orbit_is_refused_naming_the_plan,
     a_command_plan_is_drafted_flying_its_plan,
     a_command_plan_is_centred_on_the_descending_node_by_default,
     only_an_approved_command_plan_is_exported,
     its_creator_cannot_approve_a_command_plan,
-    approving_a_command_plan_needs_the_operator_header,
+    approving_a_command_plan_needs_a_signed_in_account,
     another_operator_approves_a_command_plan,
     a_command_plan_is_approved_once,
     a_command_plan_not_yet_exported_cannot_be_downloaded,

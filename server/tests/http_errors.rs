@@ -11,7 +11,6 @@ use axum::body::Body;
 use axum::http::{Request, StatusCode, header};
 use http_body_util::BodyExt;
 use serde_json::Value;
-use tower::ServiceExt;
 
 use common::Client;
 use common::world::{E0, at, cubesat, world};
@@ -138,20 +137,12 @@ async fn every_write_that_names_no_operator_is_refused_naming_the_header_and_wri
     for (method, path, body) in writes {
         let (s, _, text) = c.request(method, &path, &[], Some(&body)).await;
         let v: Value = serde_json::from_str(&text).unwrap();
-        assert_eq!(
-            (s, v["field"].as_str()),
-            (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
-            "{method} {path}: {v}"
-        );
+        assert_eq!(s, StatusCode::UNAUTHORIZED, "{method} {path}: {v}");
     }
     let (s, v) = c
         .post_text("/api/v1/tracking?format=tle", "text/plain", "x")
         .await;
-    assert_eq!(
-        (s, v["field"].as_str()),
-        (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
-        "{v}"
-    );
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
     assert_eq!(
         w.ctx.store.list_audit(None, None, 1000).await.unwrap().len(),
         before
@@ -162,17 +153,11 @@ async fn every_write_that_names_no_operator_is_refused_naming_the_header_and_wri
 async fn a_busy_planner_answers_503_with_retry_after(store: Arc<dyn Storage>) {
     let w = world(store, serde_json::json!({"name": "busy"})).await;
     let _held = w.ctx.planner.clone().try_acquire_owned().unwrap();
-    let router = dragfleet::api::app(w.ctx.clone(), common::BODY_LIMIT);
     let path = format!("/api/v1/formations/{}/plans", w.formation);
-    let resp = router
-        .oneshot(
-            Request::post(&path)
-                .header("x-dragfleet-user", "alice")
-                .body(Body::empty())
-                .unwrap(),
-        )
-        .await
-        .unwrap();
+    let resp = Client::new(&w.ctx)
+        .as_user("alice")
+        .raw(Request::post(&path).body(Body::empty()).unwrap())
+        .await;
     assert_eq!(resp.status(), StatusCode::SERVICE_UNAVAILABLE);
     let value_of = |name: header::HeaderName| {
         resp.headers()

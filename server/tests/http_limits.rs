@@ -1,7 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 //! What one client may ask of the service, each refusal a problem: bodies over the configured
 //! limit (413 on JSON and raw-body routes, declared or streamed), a client past its rate limit
-//! (429 with Retry-After, keyed by operator or peer address), a request past its deadline (503),
+//! (429 with Retry-After, keyed by account or peer address), a request past its deadline (503),
 //! formations over the caps on members and horizon; and a real server that closes a connection
 //! stalled mid-request or idle, and stops when told.
 
@@ -20,7 +20,8 @@ use tower::ServiceExt;
 
 use common::Client;
 use common::world::{cubesat, world};
-use dragfleet::api::{HttpLimits, app_with};
+use dragfleet::api::{AuthSettings, HttpLimits, app_with};
+use dragfleet::model::account::Role;
 use dragfleet::ops::Context;
 use dragfleet::storage::Storage;
 
@@ -64,10 +65,21 @@ fn padded_satellite(size: usize) -> String {
     serde_json::to_string(&body).unwrap()
 }
 
+/// The bearer of alice's token ([`common::known_token`]).
+const ALICE: &str = "Bearer dft_test_alice";
+
+/// A router over `store` under `limits`, alice and bob having tokens (admins).
+async fn signed_app(store: Arc<dyn Storage>, limits: HttpLimits) -> axum::Router {
+    let ctx = Context::new(store);
+    common::known_token(&ctx, "alice", Role::Admin).await;
+    common::known_token(&ctx, "bob", Role::Admin).await;
+    app_with(ctx, limits, AuthSettings::default())
+}
+
 fn post(path: &str, content_type: &str, body: Body) -> Request<Body> {
     Request::post(path)
         .header(header::CONTENT_TYPE, content_type)
-        .header("x-dragfleet-user", "alice")
+        .header(header::AUTHORIZATION, ALICE)
         .body(body)
         .unwrap()
 }
@@ -75,7 +87,7 @@ fn post(path: &str, content_type: &str, body: Body) -> Request<Body> {
 async fn a_body_over_the_configured_limit_is_a_problem_on_json_and_raw_routes(store: Arc<dyn Storage>) {
     // Above axum's own 2 MiB default: the configured limit applies, not axum's.
     let limit = 3 * 1024 * 1024;
-    let router = app_with(Context::new(store), limits(limit));
+    let router = signed_app(store, limits(limit)).await;
     // Under the limit: read (and refused by validation, not by size).
     let (s, _, v) = send(
         &router,
@@ -108,7 +120,7 @@ async fn a_body_over_the_configured_limit_is_a_problem_on_json_and_raw_routes(st
 }
 
 async fn a_streamed_body_over_the_limit_is_a_problem_on_json_and_raw_routes(store: Arc<dyn Storage>) {
-    let router = app_with(Context::new(store), limits(64 * 1024));
+    let router = signed_app(store, limits(64 * 1024)).await;
     for (path, ct, chunk) in [
         ("/api/v1/satellites", "application/json", b"[".repeat(4096)),
         ("/api/v1/tracking", "text/plain", b"x".repeat(4096)),
@@ -154,17 +166,18 @@ fn stream_of(chunk: Vec<u8>, n: usize) -> Body {
 }
 
 async fn a_client_past_its_rate_limit_is_told_when_to_retry(store: Arc<dyn Storage>) {
-    let router = app_with(
-        Context::new(store),
+    let router = signed_app(
+        store,
         HttpLimits {
             rate_limit_per_s: 0.5,
             rate_limit_burst: 2,
             ..HttpLimits::default()
         },
-    );
+    )
+    .await;
     let get = |user: &str| {
         Request::get("/api/v1/satellites")
-            .header("x-dragfleet-user", user)
+            .header(header::AUTHORIZATION, format!("Bearer dft_test_{user}"))
             .body(Body::empty())
             .unwrap()
     };
@@ -186,18 +199,19 @@ async fn a_client_past_its_rate_limit_is_told_when_to_retry(store: Arc<dyn Stora
         "application/problem+json",
         &v,
     );
-    // Another operator has a bucket of their own.
+    // Another account has a bucket of its own.
     assert_eq!(send(&router, get("bob")).await.0, StatusCode::OK);
 }
 
 async fn a_request_past_its_deadline_is_a_timeout_problem(store: Arc<dyn Storage>) {
-    let router = app_with(
-        Context::new(store),
+    let router = signed_app(
+        store,
         HttpLimits {
             request_timeout: Duration::from_millis(100),
             ..limits(1024 * 1024)
         },
-    );
+    )
+    .await;
     // A body that never ends holds the handler until the deadline.
     let body = Body::new(Chunks {
         left: vec![axum::body::Bytes::from_static(b"{")],

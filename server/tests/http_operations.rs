@@ -49,7 +49,7 @@ async fn a_job_queued_over_http_is_accepted_for_later(store: Arc<dyn Storage>) {
     assert!(listed.iter().any(|x| x["id"] == j["id"]), "{listed:?}");
 }
 
-async fn queueing_a_job_needs_the_operator_header(store: Arc<dyn Storage>) {
+async fn queueing_a_job_needs_a_signed_in_account(store: Arc<dyn Storage>) {
     let (w, c) = served(store, "jobs").await;
     let (s, v) = c
         .anonymous()
@@ -58,11 +58,7 @@ async fn queueing_a_job_needs_the_operator_header(store: Arc<dyn Storage>) {
             &json!({"formation_id": w.formation, "kind": "replan"}),
         )
         .await;
-    assert_eq!(
-        (s, v["field"].as_str()),
-        (StatusCode::BAD_REQUEST, Some("X-Dragfleet-User")),
-        "{v}"
-    );
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
 }
 
 async fn a_job_of_an_unknown_kind_is_refused_naming_the_field(store: Arc<dyn Storage>) {
@@ -280,7 +276,7 @@ async fn a_history_window_ending_before_it_starts_is_refused_naming_from(store: 
 
 on_both_backends!(
     a_job_queued_over_http_is_accepted_for_later,
-    queueing_a_job_needs_the_operator_header,
+    queueing_a_job_needs_a_signed_in_account,
     a_job_of_an_unknown_kind_is_refused_naming_the_field,
     the_jobs_show_the_slots_the_scheduler_ran,
     the_audit_trail_tells_who_did_what_to_a_command_plan_newest_first,

@@ -14,17 +14,34 @@ fn every_route_the_router_serves_is_in_openapi_yaml_and_back() {
     )
     .unwrap();
     assert_eq!(doc["openapi"].as_str().map(|v| v.starts_with("3.1")), Some(true));
+    // Each (path, method) with the role it needs: the route table's and openapi.yaml's
+    // `x-dragfleet-role` must be the same, and only public operations drop the security.
     let mut served = BTreeSet::new();
     for (path, methods, _) in dragfleet::api::routes() {
-        for m in methods {
-            served.insert((path.to_owned(), m.to_ascii_lowercase()));
+        for (m, access) in methods {
+            served.insert((
+                path.to_owned(),
+                m.to_ascii_lowercase(),
+                access.as_str().to_owned(),
+            ));
         }
     }
+    assert!(
+        doc["security"].as_array().is_some_and(|s| !s.is_empty()),
+        "a global security requirement"
+    );
     let mut documented = BTreeSet::new();
     for (path, item) in doc["paths"].as_object().unwrap() {
         for m in ["get", "put", "post", "delete", "patch"] {
-            if item.get(m).is_some() {
-                documented.insert((path.clone(), m.to_owned()));
+            if let Some(op) = item.get(m) {
+                let role = op["x-dragfleet-role"].as_str().unwrap_or("(none)").to_owned();
+                let open = op["security"].as_array().is_some_and(Vec::is_empty);
+                assert_eq!(
+                    open,
+                    role == "public",
+                    "{m} {path}: security [] exactly when public"
+                );
+                documented.insert((path.clone(), m.to_owned(), role));
             }
         }
     }

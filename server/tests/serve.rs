@@ -17,13 +17,9 @@ impl Server {
     }
 
     fn request(&self, method: &str, path: &str, content_type: &str, body: &str) -> (u16, String) {
-        // Every write names its operator.
-        self.0.request(
-            method,
-            path,
-            &[("Content-Type", content_type), ("X-Dragfleet-User", "tester")],
-            body,
-        )
+        // Every request is signed (as the process's admin, `tester`).
+        self.0
+            .request(method, path, &[("Content-Type", content_type)], body)
     }
 
     fn stop(self) -> std::process::ExitStatus {
@@ -163,10 +159,7 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
         let (s, text) = server.request(
             "POST",
             "/api/v1/satellites",
-            &[
-                ("Content-Type", "application/json"),
-                ("X-Dragfleet-User", "tester"),
-            ],
+            &[("Content-Type", "application/json")],
             &body,
         );
         assert_eq!(s, 201, "{text}");
@@ -190,10 +183,7 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
     let (s, text) = server.request(
         "POST",
         "/api/v1/tracking?format=gps",
-        &[
-            ("Content-Type", "application/json"),
-            ("X-Dragfleet-User", "tester"),
-        ],
+        &[("Content-Type", "application/json")],
         &body,
     );
     assert_eq!(s, 200, "{text}");
@@ -204,10 +194,7 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
     let (s, text) = server.request(
         "POST",
         "/api/v1/formations",
-        &[
-            ("Content-Type", "application/json"),
-            ("X-Dragfleet-User", "tester"),
-        ],
+        &[("Content-Type", "application/json")],
         &f,
     );
     assert_eq!(s, 201, "{text}");

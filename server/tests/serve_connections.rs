@@ -12,7 +12,7 @@ use std::time::Duration;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::{TcpListener, TcpStream};
 
-use dragfleet::api::{HttpLimits, app_with};
+use dragfleet::api::{AuthSettings, HttpLimits, app_with};
 use dragfleet::ops::Context;
 
 /// A server on 127.0.0.1:0 with these limits and header-read timeout; its address and the
@@ -27,7 +27,7 @@ async fn start(
     common::TestStore,
 ) {
     let store = common::sqlite().await;
-    let router = app_with(Context::new(store.store.clone()), limits);
+    let router = app_with(Context::new(store.store.clone()), limits, AuthSettings::default());
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
     let addr = listener.local_addr().unwrap();
     let (tx, rx) = tokio::sync::oneshot::channel::<()>();
@@ -85,7 +85,7 @@ async fn an_idle_kept_alive_connection_is_closed_after_its_answer() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_client_without_an_operator_name_is_rate_limited_by_its_address() {
+async fn a_client_without_credentials_is_refused_and_rate_limited_by_its_address() {
     let limits = HttpLimits {
         rate_limit_per_s: 0.01,
         rate_limit_burst: 1,
@@ -107,7 +107,8 @@ async fn a_client_without_an_operator_name_is_rate_limited_by_its_address() {
             assert!(text.contains("application/problem+json"), "{text}");
         }
     }
-    assert_eq!(statuses, ["200", "429"]);
+    // Refused (no credential), and the refusals count against its address.
+    assert_eq!(statuses, ["401", "429"]);
     stop.send(()).unwrap();
     task.await.unwrap();
 }

@@ -8,7 +8,8 @@ use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 
 use super::ApiError;
-use super::extract::{Operator, QueryParams, parse_id, parse_json};
+use super::auth::Caller;
+use super::extract::{QueryParams, parse_id, parse_json};
 use crate::model::command_plan::CommandPlan;
 use crate::ops::command_plans::{CommandPlanRequest, ExportFile, ExportFormat};
 use crate::ops::{Context, command_plans};
@@ -17,11 +18,11 @@ use crate::ops::{Context, command_plans};
 /// body is optional.
 pub async fn create(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
     body: Bytes,
 ) -> Result<(StatusCode, Json<CommandPlan>), ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "formation")?;
     let request: CommandPlanRequest = if body.iter().all(u8::is_ascii_whitespace) {
         CommandPlanRequest::default()
@@ -58,10 +59,10 @@ pub async fn get_one(
 /// By an operator other than its creator.
 pub async fn approve(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
 ) -> Result<Json<CommandPlan>, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "command plan")?;
     Ok(Json(command_plans::approve(&ctx, id, &actor).await?))
 }
@@ -97,11 +98,11 @@ fn file(f: ExportFile) -> Response {
 /// `POST …/export?format=`: record the export (uplink) of an approved plan and return the file.
 pub async fn export(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
     QueryParams(q): QueryParams<ExportQuery>,
 ) -> Result<Response, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let format = format_of(&q)?;
     let id = parse_id(&id, "command plan")?;
     Ok(file(command_plans::export(&ctx, id, &actor, format).await?))

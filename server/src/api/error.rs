@@ -32,6 +32,11 @@ pub enum ApiError {
     },
     /// The request was not answered within the server's deadline (`request_timeout_s`).
     Timeout,
+    /// The Host header names a host this server does not serve (`allowed_hosts`): a DNS
+    /// rebinding attempt, or a missing entry in the configuration.
+    MisdirectedHost,
+    /// A browser request carrying the session cookie came from another origin (CSRF).
+    CrossOrigin,
 }
 
 #[derive(Serialize)]
@@ -78,6 +83,13 @@ impl ApiError {
                 OpsError::NotFound(d) => (StatusCode::NOT_FOUND, "not-found", "Not found", d, None),
                 OpsError::Conflict(d) => (StatusCode::CONFLICT, "conflict", "Conflict", d, None),
                 OpsError::Forbidden(d) => (StatusCode::FORBIDDEN, "forbidden", "Forbidden", d, None),
+                OpsError::Unauthenticated(d) => (
+                    StatusCode::UNAUTHORIZED,
+                    "unauthenticated",
+                    "Unauthenticated",
+                    d,
+                    None,
+                ),
                 OpsError::Busy(d) => (StatusCode::SERVICE_UNAVAILABLE, "busy", "Planner busy", d, None),
                 OpsError::Internal(_) => (
                     StatusCode::INTERNAL_SERVER_ERROR,
@@ -129,6 +141,20 @@ impl ApiError {
                 "the request was not answered within the server's deadline (request_timeout_s); retry later",
                 None,
             ),
+            Self::MisdirectedHost => (
+                StatusCode::MISDIRECTED_REQUEST,
+                "misdirected-host",
+                "Host not served",
+                "the Host header names a host this server does not serve (allowed_hosts)",
+                Some("Host"),
+            ),
+            Self::CrossOrigin => (
+                StatusCode::FORBIDDEN,
+                "cross-origin",
+                "Cross-origin request refused",
+                "a request signed in with the session cookie must come from the dashboard's own origin (Origin header)",
+                Some("Origin"),
+            ),
         }
     }
 }
@@ -156,6 +182,12 @@ impl IntoResponse for ApiError {
             header::CONTENT_TYPE,
             HeaderValue::from_static("application/problem+json"),
         );
+        if status == StatusCode::UNAUTHORIZED {
+            h.insert(
+                header::WWW_AUTHENTICATE,
+                HeaderValue::from_static("Bearer realm=\"dragfleet\""),
+            );
+        }
         if status == StatusCode::SERVICE_UNAVAILABLE {
             h.insert(header::RETRY_AFTER, HeaderValue::from_static(RETRY_AFTER_S));
         }

@@ -1,50 +1,13 @@
-//! Extractors: the operator named by the request, JSON bodies and query strings whose failures
-//! are problems naming the field, path ids, instants in query parameters.
+//! Extractors: JSON bodies and query strings whose failures are problems naming the field, path
+//! ids, instants in query parameters. (Who is calling: `auth::Caller`.)
 
 use axum::body::Bytes;
-use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::extract::{FromRequest, Request};
 use axum::http::header;
-use axum::http::request::Parts;
 use serde::de::DeserializeOwned;
 
 use super::ApiError;
 use crate::model::Epoch;
-use crate::model::actor::{Actor, OperatorName};
-
-/// The header naming the operator.
-pub const USER_HEADER: &str = "x-dragfleet-user";
-
-/// The operator named in the `X-Dragfleet-User` header, if any: plain names until
-/// authentication lands (the names the service uses for itself are refused). Every write needs
-/// one ([`Operator::required`]).
-#[derive(Debug, Clone)]
-pub struct Operator(Option<OperatorName>);
-
-impl<S: Send + Sync> FromRequestParts<S> for Operator {
-    type Rejection = ApiError;
-
-    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
-        let Some(v) = parts.headers.get(USER_HEADER) else {
-            return Ok(Self(None));
-        };
-        let text = v
-            .to_str()
-            .map_err(|_| ApiError::field("X-Dragfleet-User", "must be printable ASCII"))?;
-        Ok(Self(Some(OperatorName::parse("X-Dragfleet-User", text)?)))
-    }
-}
-
-impl Operator {
-    /// The operator, or a 400 naming the header.
-    pub fn required(&self) -> Result<Actor, ApiError> {
-        self.0.clone().map(Actor::Operator).ok_or_else(|| {
-            ApiError::field(
-                "X-Dragfleet-User",
-                "this action is recorded against an operator: send the X-Dragfleet-User header",
-            )
-        })
-    }
-}
 
 /// Query parameters whose rejections (unknown or mistyped parameters) become problem+json.
 #[derive(Debug, axum::extract::FromRequestParts)]

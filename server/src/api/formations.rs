@@ -5,17 +5,18 @@ use axum::extract::{Path, State};
 use axum::http::StatusCode;
 
 use super::ApiError;
-use super::extract::{JsonBody, Operator, parse_id};
+use super::auth::Caller;
+use super::extract::{JsonBody, parse_id};
 use crate::model::formation::FormationInput;
 use crate::ops::formations::{FormationState, FormationView};
 use crate::ops::{Context, formations};
 
 pub async fn create(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<(StatusCode, Json<FormationView>), ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     Ok((
         StatusCode::CREATED,
         Json(formations::create(&ctx, input, &actor).await?),
@@ -36,11 +37,11 @@ pub async fn get_one(
 
 pub async fn update(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<Json<FormationView>, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "formation")?;
     Ok(Json(formations::update(&ctx, id, input, &actor).await?))
 }

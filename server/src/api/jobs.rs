@@ -6,7 +6,8 @@ use axum::http::StatusCode;
 use serde::Deserialize;
 
 use super::ApiError;
-use super::extract::{JsonBody, Operator, QueryParams};
+use super::auth::Caller;
+use super::extract::{JsonBody, QueryParams};
 use crate::model::job::{Job, JobKind};
 use crate::ops::{Context, jobs};
 
@@ -34,10 +35,10 @@ pub struct QueueInput {
 /// Queue a re-plan or a command plan now (reason `manual`).
 pub async fn queue(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     JsonBody(input): JsonBody<QueueInput>,
 ) -> Result<(StatusCode, Json<Job>), ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let kind: JobKind = input
         .kind
         .parse()

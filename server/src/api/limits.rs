@@ -14,7 +14,7 @@ use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
 
 use super::ApiError;
-use super::extract::USER_HEADER;
+use crate::ops::accounts::Principal;
 
 /// The HTTP limits of a router.
 #[derive(Debug, Clone, PartialEq)]
@@ -98,16 +98,11 @@ impl Bucket {
     }
 }
 
-/// Who a request counts against: the operator it names (accounts do not exist yet), else the
-/// peer address, else (in-process routers without a peer) one shared bucket.
+/// Who a request counts against: its account (authenticated before this runs), else the peer
+/// address, else (in-process routers without a peer) one shared bucket.
 fn client_key(req: &Request) -> String {
-    if let Some(name) = req
-        .headers()
-        .get(USER_HEADER)
-        .and_then(|v| v.to_str().ok())
-        .filter(|v| !v.is_empty() && v.len() <= 128)
-    {
-        return format!("user:{name}");
+    if let Some(p) = req.extensions().get::<Principal>() {
+        return format!("account:{}", p.account_id);
     }
     match req.extensions().get::<ConnectInfo<SocketAddr>>() {
         Some(ConnectInfo(addr)) => format!("ip:{}", addr.ip()),

@@ -8,7 +8,8 @@ use axum::http::StatusCode;
 use serde::Deserialize;
 
 use super::ApiError;
-use super::extract::{Operator, QueryParams, parse_id, parse_json};
+use super::auth::Caller;
+use super::extract::{QueryParams, parse_id, parse_json};
 use crate::model::plan::Plan;
 use crate::ops::plans::{MakePlan, PlanSummary};
 use crate::ops::{Context, plans};
@@ -17,11 +18,11 @@ use crate::ops::{Context, plans};
 /// `accept_stale_tracking`; an empty body plans from now.
 pub async fn create(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
     body: Bytes,
 ) -> Result<(StatusCode, Json<Plan>), ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "formation")?;
     let request: MakePlan = if body.iter().all(u8::is_ascii_whitespace) {
         MakePlan::default()

@@ -5,16 +5,17 @@ use axum::extract::{Path, State};
 use axum::http::StatusCode;
 
 use super::ApiError;
-use super::extract::{JsonBody, Operator, parse_id};
+use super::auth::Caller;
+use super::extract::{JsonBody, parse_id};
 use crate::model::satellite::{Satellite, SatelliteInput};
 use crate::ops::{Context, satellites};
 
 pub async fn create(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     JsonBody(input): JsonBody<SatelliteInput>,
 ) -> Result<(StatusCode, Json<Satellite>), ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     Ok((
         StatusCode::CREATED,
         Json(satellites::create(&ctx, input, &actor).await?),
@@ -35,11 +36,11 @@ pub async fn get_one(
 
 pub async fn update(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
     JsonBody(input): JsonBody<SatelliteInput>,
 ) -> Result<Json<Satellite>, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "satellite")?;
     Ok(Json(satellites::update(&ctx, id, input, &actor).await?))
 }

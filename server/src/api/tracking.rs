@@ -9,8 +9,9 @@ use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 
 use super::ApiError;
+use super::auth::Caller;
 use super::error::problem_type;
-use super::extract::{JsonBody, Operator, QueryParams, instant, parse_id};
+use super::extract::{JsonBody, QueryParams, instant, parse_id};
 use crate::ingest::BodyFormat;
 use crate::ops::tracking::{IngestReport, QuarantineInput, StateView};
 use crate::ops::{Context, tracking};
@@ -61,12 +62,12 @@ fn detect_format(params: &IngestParams, headers: &HeaderMap, body: &str) -> Resu
 
 pub async fn ingest(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     QueryParams(params): QueryParams<IngestParams>,
     headers: HeaderMap,
     body: Bytes,
 ) -> Result<Response, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let text = String::from_utf8(body.to_vec())
         .map_err(|_| ApiError::BadRequest("the body must be UTF-8 text".into()))?;
     let format = detect_format(&params, &headers, &text)?;
@@ -113,21 +114,21 @@ fn nothing_read(report: IngestReport) -> Response {
 
 pub async fn quarantine(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
     JsonBody(input): JsonBody<QuarantineInput>,
 ) -> Result<Json<StateView>, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "tracking record")?;
     Ok(Json(tracking::quarantine(&ctx, id, input, &actor).await?))
 }
 
 pub async fn release(
     State(ctx): State<Context>,
-    operator: Operator,
+    caller: Caller,
     Path(id): Path<String>,
 ) -> Result<Json<StateView>, ApiError> {
-    let actor = operator.required()?;
+    let actor = caller.actor();
     let id = parse_id(&id, "tracking record")?;
     Ok(Json(tracking::release(&ctx, id, &actor).await?))
 }

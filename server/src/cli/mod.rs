@@ -1,9 +1,11 @@
 //! The command line: `plan`, `feasibility` and `simulate` for analysts (pure computation over
-//! scenario files), `serve` and `migrate` for the service, `replan` for cron. Commands that touch
+//! scenario files), `serve` and `migrate` for the service, `account` and `token` for who may
+//! use it, `replan` for cron. Commands that touch
 //! the service's data call `ops`, like the HTTP API does.
 //!
 //! A new command gets its arguments and function in a module here and a line in [`Command`].
 
+mod accounts;
 mod feasibility;
 mod plan;
 mod plots;
@@ -59,6 +61,12 @@ enum Command {
     /// Create the database if missing, apply its migrations and exit.
     #[command(after_help = EXIT_CODES)]
     Migrate(service::DatabaseArgs),
+    /// Accounts: create the first admin, people who sign in, service accounts; change roles.
+    #[command(after_help = EXIT_CODES)]
+    Account(accounts::AccountArgs),
+    /// Bearer tokens for tooling and cron: create (shown once), list, revoke.
+    #[command(after_help = EXIT_CODES)]
+    Token(accounts::TokenArgs),
     /// Plan a formation from its current state and store the plan (for cron); prints one line,
     /// or the plan as JSON with --json. Never creates a database.
     #[command(after_help = EXIT_CODES)]
@@ -89,6 +97,8 @@ pub fn run() -> ExitCode {
         Command::Serve(a) => (false, service::serve(&a)),
         Command::Migrate(a) => (false, service::migrate(&a)),
         Command::Replan(a) => (a.json, service::replan(&a)),
+        Command::Account(a) => (false, accounts::account(&a)),
+        Command::Token(a) => (false, accounts::token(&a)),
     };
     match result {
         Ok(out) => {

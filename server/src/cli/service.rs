@@ -35,11 +35,11 @@ pub struct ServeArgs {
 pub struct DatabaseArgs {
     /// TOML configuration file (database_url, clock_start, …).
     #[arg(long, value_name = "FILE")]
-    config: Option<PathBuf>,
+    pub(super) config: Option<PathBuf>,
     /// Database URL (DRAGFLEET_DATABASE_URL): postgres://… selects PostgreSQL, otherwise SQLite;
     /// default sqlite://dragfleet.db.
     #[arg(long, value_name = "URL")]
-    database_url: Option<String>,
+    pub(super) database_url: Option<String>,
 }
 
 #[derive(Debug, Args)]
@@ -60,7 +60,7 @@ pub struct ReplanArgs {
 
 /// The layered configuration (a bad file, variable or flag is a usage error) and a runtime.
 /// Only `serve` listens, so only `serve` reads `DRAGFLEET_BIND` (`listens`).
-fn setup(
+pub(super) fn setup(
     config: Option<&std::path::Path>,
     listens: bool,
     bind: Option<&str>,

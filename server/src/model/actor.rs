@@ -1,4 +1,4 @@
-//! Who made a change: an operator, by the name the request carried, or the service itself.
+//! Who made a change: an account, by its name, or the service itself.
 
 use super::Invalid;
 
@@ -24,7 +24,15 @@ impl OperatorName {
                 "must be 1 to 64 characters of letters, digits, '.', '_', '-' or '@'",
             ));
         }
-        if RESERVED_NAMES.contains(&name.to_ascii_lowercase().as_str()) {
+        // A lookalike (`Scheduler.`, `cli@`, `anonymous_`, `drift_watch`) would read as the
+        // service in the audit log: names are compared on their letters and digits alone.
+        let letters = |s: &str| -> String {
+            s.chars()
+                .filter(char::is_ascii_alphanumeric)
+                .map(|c| c.to_ascii_lowercase())
+                .collect()
+        };
+        if RESERVED_NAMES.iter().any(|r| letters(r) == letters(name)) {
             return Err(Invalid::new(field, "is reserved for the service itself"));
         }
         Ok(Self(name.to_owned()))
@@ -35,12 +43,18 @@ impl OperatorName {
     pub fn as_str(&self) -> &str {
         &self.0
     }
+
+    /// The name as accounts are told apart: in lowercase (`Alice` and `alice` are one account).
+    #[must_use]
+    pub fn key(&self) -> String {
+        self.0.to_ascii_lowercase()
+    }
 }
 
 /// Who is doing something, as written in the audit log and on stored rows.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Actor {
-    /// A person, by name.
+    /// An account (a person or a service's token), by its name.
     Operator(OperatorName),
     /// The scheduled jobs.
     Scheduler,
@@ -77,7 +91,19 @@ mod tests {
     fn operator_names_are_checked_and_reserved_names_refused_in_any_case() {
         assert_eq!(OperatorName::parse("h", " alice ").unwrap().as_str(), "alice");
         assert!(OperatorName::parse("h", "bob@example.org").is_ok());
-        for bad in ["", "a b", "ä", &"x".repeat(65), "Scheduler", "CLI", "drift-watch"] {
+        for bad in [
+            "",
+            "a b",
+            "ä",
+            &"x".repeat(65),
+            "Scheduler",
+            "CLI",
+            "drift-watch",
+            "scheduler.",
+            "cli@",
+            "anonymous_",
+            "Drift_Watch",
+        ] {
             let e = OperatorName::parse("X-Dragfleet-User", bad).unwrap_err();
             assert_eq!(e.field, "X-Dragfleet-User", "{bad:?}");
         }

@@ -18,6 +18,8 @@ pub enum SubjectKind {
     Formation,
     /// A satellite (its fields, or tracking received for it).
     Satellite,
+    /// An account (its role, password, whether it is disabled, its tokens).
+    Account,
 }
 
 super::named_enum!(SubjectKind {
@@ -25,6 +27,7 @@ super::named_enum!(SubjectKind {
     Plan => "plan",
     Formation => "formation",
     Satellite => "satellite",
+    Account => "account",
 });
 
 /// What was done.
@@ -59,6 +62,14 @@ pub enum AuditAction {
     TrackingQuarantine,
     /// A quarantined tracking record was released.
     TrackingRelease,
+    /// An account was created.
+    AccountCreate,
+    /// An account's role, password or state changed.
+    AccountUpdate,
+    /// A bearer token was issued for an account.
+    TokenCreate,
+    /// A bearer token was revoked.
+    TokenRevoke,
 }
 
 super::named_enum!(AuditAction {
@@ -76,6 +87,10 @@ super::named_enum!(AuditAction {
     TrackingIngest => "tracking.ingest",
     TrackingQuarantine => "tracking.quarantine",
     TrackingRelease => "tracking.release",
+    AccountCreate => "account.create",
+    AccountUpdate => "account.update",
+    TokenCreate => "token.create",
+    TokenRevoke => "token.revoke",
 });
 
 /// What was done, with its details as stored (each kind its own fields).
@@ -163,6 +178,17 @@ pub enum AuditDetail {
         /// Released (true) or quarantined (false).
         released: bool,
     },
+    /// A token of the account was issued (`revoked: false`) or revoked.
+    Token {
+        /// The token.
+        token_id: i64,
+        /// Its label.
+        name: String,
+        /// Its prefix.
+        prefix: String,
+        /// Revoked (true) or issued (false).
+        revoked: bool,
+    },
 }
 
 impl AuditDetail {
@@ -181,6 +207,8 @@ impl AuditDetail {
             Self::TrackingStored { .. } => AuditAction::TrackingIngest,
             Self::TrackingQuarantined { released: false, .. } => AuditAction::TrackingQuarantine,
             Self::TrackingQuarantined { released: true, .. } => AuditAction::TrackingRelease,
+            Self::Token { revoked: false, .. } => AuditAction::TokenCreate,
+            Self::Token { revoked: true, .. } => AuditAction::TokenRevoke,
         }
     }
 }

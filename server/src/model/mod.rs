@@ -6,6 +6,7 @@
 //! A new stored kind of thing gets its type here, its table in `migrations/` and its queries in
 //! `storage`.
 
+pub mod account;
 pub mod actor;
 pub mod audit;
 pub mod cadence;

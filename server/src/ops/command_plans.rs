@@ -372,15 +372,22 @@ pub async fn get(ctx: &Context, id: i64) -> Result<CommandPlan, OpsError> {
         .ok_or_else(|| OpsError::NotFound(format!("command plan {id} does not exist")))
 }
 
-/// Approve a draft: by an operator other than its creator.
-pub async fn approve(ctx: &Context, id: i64, actor: &Actor) -> Result<CommandPlan, OpsError> {
-    let cp = get(ctx, id).await?;
-    if cp.created_by == actor.as_str() {
+/// The two-person rule: the account that drafted a command plan neither approves nor exports
+/// it. Account names are unique whatever their letter case, so they are compared so.
+fn not_the_author(cp: &CommandPlan, actor: &Actor, doing: &str) -> Result<(), OpsError> {
+    if cp.created_by.eq_ignore_ascii_case(actor.as_str()) {
         return Err(OpsError::Forbidden(format!(
-            "command plan {} was created by {actor}; another operator must approve it",
-            cp.id
+            "command plan {} was drafted by {}; another account must {doing} it (two-person rule)",
+            cp.id, cp.created_by
         )));
     }
+    Ok(())
+}
+
+/// Approve a draft: by an account other than its author.
+pub async fn approve(ctx: &Context, id: i64, actor: &Actor) -> Result<CommandPlan, OpsError> {
+    let cp = get(ctx, id).await?;
+    not_the_author(&cp, actor, "approve")?;
     Ok(ctx
         .store
         .approve_command_plan(cp.id, actor.as_str(), ctx.now())
@@ -398,7 +405,8 @@ pub struct ExportFile {
     pub filename: String,
 }
 
-/// Record the export (uplink) of an approved plan and return the file.
+/// Record the export (uplink) of an approved plan and return the file: by an account other than
+/// its author.
 pub async fn export(
     ctx: &Context,
     id: i64,
@@ -406,6 +414,7 @@ pub async fn export(
     format: ExportFormat,
 ) -> Result<ExportFile, OpsError> {
     let cp = get(ctx, id).await?;
+    not_the_author(&cp, actor, "export")?;
     let exported = ctx
         .store
         .export_command_plan(cp.id, actor.as_str(), format, ctx.now())

@@ -32,7 +32,10 @@ pub enum OpsError {
     /// A unique value is taken, or the thing's state does not allow the change.
     #[error("{0}")]
     Conflict(String),
-    /// This actor may not do this (approving their own plan, say).
+    /// The request carries no valid credential (no token, an expired session, a wrong password).
+    #[error("{0}")]
+    Unauthenticated(String),
+    /// This actor may not do this (approving their own plan, say, or a role below the route's).
     #[error("{0}")]
     Forbidden(String),
     /// The planner is busy; retry shortly.

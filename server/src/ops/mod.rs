@@ -10,6 +10,7 @@
 //! A new operation goes in the module of the resource it acts on (or a new one), takes
 //! `&Context`, and is tested directly against both backends in `server/tests/ops_*.rs`.
 
+pub mod accounts;
 pub mod audit;
 pub mod clock;
 pub mod command_plans;

@@ -7,6 +7,7 @@
 //! methods on [`Storage`] (written once in `sql.rs` for both backends); the generic storage test
 //! suite (`server/tests/storage.rs`) runs on both.
 
+mod accounts;
 mod rows;
 mod sql;
 
@@ -23,6 +24,7 @@ use crate::model::plan::{NewPlan, Plan};
 use crate::model::satellite::{Satellite, SatelliteFields};
 use crate::model::tracking::{InsertOutcome, NewTrackingRecord, TrackingRecord};
 
+pub use accounts::AccountStore;
 pub use sql::{PostgresStore, SqliteStore};
 
 /// Storage failures. `Conflict`, `NotFound` and `Rejected` are the client's; the rest are ours.
@@ -50,7 +52,7 @@ pub enum StoreError {
 
 /// The storage interface the service uses; every write is one transaction.
 #[async_trait]
-pub trait Storage: Send + Sync + std::fmt::Debug {
+pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     /// Backend name ("sqlite" or "postgres").
     fn backend(&self) -> &'static str;
     /// Is the database reachable?

@@ -10,12 +10,19 @@ use sqlx::sqlite::{
     SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
 };
 
+use super::accounts::{
+    ACCOUNT_COLS, AccountRow, AccountStore, CredentialRow, TOKEN_COLS, TokenRow, account_fields,
+    impl_account_store,
+};
 use super::rows::{
     AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingRow, convert,
     convert_readable, formation_document, to_json,
 };
 use super::{Storage, StoreError};
 use crate::model::Epoch;
+use crate::model::account::{
+    Account, AccountChange, AccountSecret, ApiToken, Credential, NewAccount, NewToken, Role,
+};
 use crate::model::audit::{AuditAction, AuditDetail, AuditEntry, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, CommandPlanState, ExportFormat, Freshness, NewCommandPlan};
 use crate::model::drift::DriftFlag;
@@ -1179,6 +1186,8 @@ impl_storage!(
     "FOR UPDATE SKIP LOCKED",
     "BEGIN"
 );
+impl_account_store!(SqliteStore, sqlx::Sqlite, sqlite_sql, "BEGIN IMMEDIATE");
+impl_account_store!(PostgresStore, sqlx::Postgres, pg_sql, "BEGIN");
 
 #[cfg(test)]
 mod tests {

@@ -2,7 +2,8 @@
 //! response against the schema openapi.yaml gives for it.
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use axum::Router;
 use axum::body::Body;
@@ -12,7 +13,9 @@ use serde_json::Value;
 use tower::ServiceExt;
 
 use dragfleet::api::app;
-use dragfleet::ops::Context;
+use dragfleet::model::account::Role;
+use dragfleet::model::actor::Actor;
+use dragfleet::ops::{Context, accounts};
 
 /// Body limit used by the test router.
 pub const BODY_LIMIT: usize = 256 * 1024;
@@ -100,15 +103,18 @@ fn check_schema(schema: &Value, body: &Value, what: &str) {
     );
 }
 
-/// The operator a [`Client`] names on its writes unless told otherwise.
+/// The account a [`Client`] acts as unless told otherwise.
 pub const TEST_OPERATOR: &str = "tester";
 
-/// A client that sends requests through the router with `oneshot`; its POSTs and PUTs name
-/// [`TEST_OPERATOR`] in `X-Dragfleet-User` (every write must name one).
+/// A client that sends requests through the router with `oneshot`, signed with the bearer token
+/// of its account ([`TEST_OPERATOR`], an admin, unless told otherwise; made on first use).
 #[derive(Clone)]
 pub struct Client {
     router: Router,
+    ctx: Context,
     user: Option<String>,
+    role: Role,
+    tokens: Arc<Mutex<HashMap<String, String>>>,
 }
 
 impl Client {
@@ -116,24 +122,56 @@ impl Client {
     pub fn new(ctx: &Context) -> Self {
         Self {
             router: app(ctx.clone(), BODY_LIMIT),
+            ctx: ctx.clone(),
             user: Some(TEST_OPERATOR.to_owned()),
+            role: Role::Admin,
+            tokens: Arc::default(),
         }
     }
 
-    /// The same router, naming no operator.
+    /// The same router, with no credentials at all.
     pub fn anonymous(&self) -> Self {
         Self {
-            router: self.router.clone(),
             user: None,
+            ..self.clone()
         }
     }
 
-    /// The same router, naming `user` on writes.
+    /// The same router, as the admin account `user` (created on first use).
     pub fn as_user(&self, user: &str) -> Self {
+        self.as_role(user, Role::Admin)
+    }
+
+    /// The same router, as the account `user` with `role` (created on first use).
+    pub fn as_role(&self, user: &str, role: Role) -> Self {
         Self {
-            router: self.router.clone(),
             user: Some(user.to_owned()),
+            role,
+            ..self.clone()
         }
+    }
+
+    /// `Bearer <token>` of `user` (an account of this client's role, made on first use).
+    pub async fn bearer(&self, user: &str) -> String {
+        if let Some(t) = self.tokens.lock().unwrap().get(user) {
+            return format!("Bearer {t}");
+        }
+        let exists = self
+            .ctx
+            .store
+            .account_secret(&user.to_ascii_lowercase())
+            .await
+            .unwrap()
+            .is_some();
+        let role = (!exists).then_some(self.role);
+        let t = accounts::create_token(&self.ctx, &Actor::Cli, user, role, None, None)
+            .await
+            .unwrap_or_else(|e| panic!("token for {user}: {e}"));
+        self.tokens
+            .lock()
+            .unwrap()
+            .insert(user.to_owned(), t.secret.clone());
+        format!("Bearer {}", t.secret)
     }
 
     /// Send with headers; (status, content type, body text).
@@ -158,15 +196,20 @@ impl Client {
         self.send(req).await
     }
 
-    /// POST as an operator; (status, JSON).
+    /// POST as the admin account `user`; (status, JSON).
     pub async fn post_as(&self, user: &str, path: &str, body: &Value) -> (StatusCode, Value) {
-        let (s, _, t) = self
-            .request("POST", path, &[("x-dragfleet-user", user)], Some(body))
-            .await;
+        let (s, _, t) = self.as_user(user).request("POST", path, &[], Some(body)).await;
         (s, serde_json::from_str(&t).unwrap_or(Value::Null))
     }
 
-    async fn send(&self, req: Request<Body>) -> (StatusCode, String, String) {
+    async fn send(&self, mut req: Request<Body>) -> (StatusCode, String, String) {
+        if let Some(u) = &self.user
+            && !req.headers().contains_key(header::AUTHORIZATION)
+        {
+            let v = self.bearer(u).await;
+            req.headers_mut()
+                .insert(header::AUTHORIZATION, v.parse().unwrap());
+        }
         let (method, path) = (req.method().to_string(), req.uri().to_string());
         let resp = self.router.clone().oneshot(req).await.unwrap();
         let status = resp.status();
@@ -203,8 +246,7 @@ impl Client {
     }
 
     pub async fn put_json(&self, path: &str, body: &Value) -> (StatusCode, Value) {
-        let req = self
-            .named(Request::put(path))
+        let req = Request::put(path)
             .header(header::CONTENT_TYPE, "application/json")
             .body(Body::from(body.to_string()))
             .unwrap();
@@ -213,21 +255,19 @@ impl Client {
     }
 
     /// A raw request through the router (headers and all), for tests of the response itself.
-    pub async fn raw(&self, req: Request<Body>) -> axum::response::Response {
+    pub async fn raw(&self, mut req: Request<Body>) -> axum::response::Response {
+        if let Some(u) = &self.user
+            && !req.headers().contains_key(header::AUTHORIZATION)
+        {
+            let v = self.bearer(u).await;
+            req.headers_mut()
+                .insert(header::AUTHORIZATION, v.parse().unwrap());
+        }
         self.router.clone().oneshot(req).await.unwrap()
     }
 
-    /// The request naming this client's operator, if it has one.
-    fn named(&self, b: axum::http::request::Builder) -> axum::http::request::Builder {
-        match &self.user {
-            Some(u) => b.header("x-dragfleet-user", u.as_str()),
-            None => b,
-        }
-    }
-
     pub async fn post_text(&self, path: &str, content_type: &str, body: &str) -> (StatusCode, Value) {
-        let req = self
-            .named(Request::post(path))
+        let req = Request::post(path)
             .header(header::CONTENT_TYPE, content_type)
             .body(Body::from(body.to_owned()))
             .unwrap();

@@ -17,6 +17,41 @@ use dragfleet::storage::{PostgresStore, SqliteStore, Storage};
 #[allow(unused_imports)]
 pub use client::{BODY_LIMIT, Client};
 
+/// `Bearer <secret>` of a token for the account `name` with `role` (made if missing), its
+/// secret known in advance (`dft_test_<name>`) so synchronous request builders can carry it.
+pub async fn known_token(
+    ctx: &dragfleet::ops::Context,
+    name: &str,
+    role: dragfleet::model::account::Role,
+) -> String {
+    use dragfleet::model::account::{NewAccount, NewToken};
+    use dragfleet::model::actor::OperatorName;
+    let key = name.to_ascii_lowercase();
+    let now = ctx.now();
+    let account = match ctx.store.account_secret(&key).await.unwrap() {
+        Some(s) => s.account,
+        None => {
+            let new = NewAccount {
+                name: OperatorName::parse("name", name).unwrap(),
+                role,
+                password_hash: None,
+            };
+            ctx.store.create_account(&new, now, "cli").await.unwrap()
+        }
+    };
+    let secret = format!("dft_test_{key}");
+    let token = NewToken {
+        account_id: account.id,
+        name: "test".into(),
+        secret_sha256: dragfleet::ops::accounts::secret_digest(&secret),
+        prefix: secret.chars().take(12).collect(),
+        expires_at: None,
+    };
+    // A second call for the same name finds the token already there.
+    let _ = ctx.store.create_token(&token, now, "cli").await;
+    format!("Bearer {secret}")
+}
+
 /// A store and what keeps it alive (its directory, or its PostgreSQL database).
 pub struct TestStore {
     /// The store.

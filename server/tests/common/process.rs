@@ -1,5 +1,7 @@
 //! `dragfleet serve` as a real process on port 0, spoken to over plain TCP (HTTP/1.1).
 
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::process::{Child, Command, ExitStatus, Stdio};
@@ -11,7 +13,46 @@ pub struct ServeProcess {
     child: Option<Child>,
     /// `host:port` it listens on.
     pub addr: String,
+    /// The database it serves.
+    pub db_url: String,
+    tokens: RefCell<HashMap<String, String>>,
     _dir: Option<tempfile::TempDir>,
+}
+
+/// The account requests act as unless they carry their own Authorization.
+pub const PROCESS_USER: &str = "tester";
+
+/// A bearer token for `name` (an admin account made when there is none), from
+/// `dragfleet token create` against `db_url`, as an operator would get one.
+pub fn cli_token(db_url: &str, name: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args([
+            "token",
+            "create",
+            "--name",
+            name,
+            "--role",
+            "admin",
+            "--database-url",
+            db_url,
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).trim().to_owned();
+    if out.status.success() {
+        return text;
+    }
+    // The account exists with another role: a token for it as it is.
+    let out = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["token", "create", "--name", name, "--database-url", db_url])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "token create {name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).trim().to_owned()
 }
 
 impl ServeProcess {
@@ -40,6 +81,8 @@ impl ServeProcess {
         Self {
             child: Some(child),
             addr,
+            db_url: db_url.to_owned(),
+            tokens: RefCell::default(),
             _dir: None,
         }
     }
@@ -58,7 +101,17 @@ impl ServeProcess {
         format!("http://{}", self.addr)
     }
 
-    /// One request: (status, head, body), a chunked body decoded.
+    /// `Bearer <token>` of the admin account `user` (made on first use).
+    pub fn bearer(&self, user: &str) -> String {
+        let mut tokens = self.tokens.borrow_mut();
+        let t = tokens
+            .entry(user.to_owned())
+            .or_insert_with(|| cli_token(&self.db_url, user));
+        format!("Bearer {t}")
+    }
+
+    /// One request: (status, head, body), a chunked body decoded. Signed as [`PROCESS_USER`]
+    /// unless `headers` carry an Authorization (an empty one sends none).
     pub fn exchange(
         &self,
         method: &str,
@@ -72,8 +125,16 @@ impl ServeProcess {
             self.addr,
             body.len()
         );
+        let own_auth = headers
+            .iter()
+            .any(|(k, _)| k.eq_ignore_ascii_case("authorization"));
+        if !own_auth {
+            head.push_str(&format!("Authorization: {}\r\n", self.bearer(PROCESS_USER)));
+        }
         for (k, v) in headers {
-            head.push_str(&format!("{k}: {v}\r\n"));
+            if !(k.eq_ignore_ascii_case("authorization") && v.is_empty()) {
+                head.push_str(&format!("{k}: {v}\r\n"));
+            }
         }
         write!(s, "{head}\r\n{body}").unwrap();
         // A handler that ignores the body may answer before reading it; closing then can reset
@@ -105,12 +166,14 @@ impl ServeProcess {
         (s, b)
     }
 
-    /// A JSON request as `user` that must answer `want`; the parsed body.
+    /// A JSON request as the admin account `user` (none: [`PROCESS_USER`]) that must answer
+    /// `want`; the parsed body.
     pub fn json(&self, method: &str, path: &str, user: Option<&str>, body: &Value, want: u16) -> Value {
-        let mut headers = vec![("Content-Type", "application/json")];
-        if let Some(u) = user {
-            headers.push(("X-Dragfleet-User", u));
-        }
+        let auth = self.bearer(user.unwrap_or(PROCESS_USER));
+        let headers = [
+            ("Content-Type", "application/json"),
+            ("Authorization", auth.as_str()),
+        ];
         let (s, text) = self.request(method, path, &headers, &body.to_string());
         assert_eq!(s, want, "{method} {path}: {text}");
         serde_json::from_str(&text).unwrap_or_else(|e| panic!("{method} {path}: {e}: {text}"))
