@@ -57,10 +57,10 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
         .map_err(|e| ServeError::Io(format!("cannot listen on {}: {e}", config.bind)))?;
     let addr = listener.local_addr().map_err(|e| ServeError::Io(e.to_string()))?;
     // The first line a supervisor (or a test) reads: where to connect.
-    println!(
+    say(&format!(
         "dragfleet listening on http://{addr} ({} database)",
         store.backend()
-    );
+    ));
     tracing::info!(%addr, backend = store.backend(), "serving");
     let mut ctx = Context::new(store).with_limits(limits(&config));
     if let Some(start) = config.clock_start {
@@ -84,10 +84,10 @@ pub async fn run(config: Config) -> Result<(), ServeError> {
     match crate::ops::accounts::needs_first_admin(&ctx).await {
         Ok(true) => {
             // Nothing is open by default: until an admin exists, only the probes answer.
-            println!(
-                "no admin account yet: every API request is refused until one exists. Create it with\n  dragfleet account create --name NAME --role admin --password-stdin{}",
+            say(&format!(
+                "no admin account yet (nothing is open by default: every API request needs an account). Create the first admin with\n  dragfleet account create --name NAME --role admin --password-stdin{}",
                 config_hint(&config)
-            );
+            ));
             tracing::warn!("no admin account: create one with `dragfleet account create --role admin`");
         }
         Ok(false) => {}
@@ -125,6 +125,15 @@ pub fn http_limits(config: &Config) -> HttpLimits {
         rate_limit_per_s: config.rate_limit_per_s,
         rate_limit_burst: config.rate_limit_burst,
     }
+}
+
+/// A line for whoever reads the service's standard output (a supervisor, a test), which may have
+/// stopped reading: a closed pipe must not stop the service.
+fn say(line: &str) {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(out, "{line}");
+    let _ = out.flush();
 }
 
 /// How the account commands reach the same database as this service.

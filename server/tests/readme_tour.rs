@@ -2,7 +2,7 @@
 //! The README's tour, run as a reader would: the shell blocks marked `<!-- tour … -->` (the tour of
 //! "The service" and the operations walk-through), in order, with bash, from a fresh temporary
 //! directory (not the repository), against the real binary on a temporary SQLite file on port 0,
-//! with `API` and `DRAGFLEET` set as the README asks. Every command must exit 0: the tour's curl
+//! with `API`, `DRAGFLEET` and `DF` set as the README asks (and the database the tokens are made on). Every command must exit 0: the tour's curl
 //! calls use `-fsS`, so an HTTP error fails it.
 
 mod common;
@@ -78,14 +78,14 @@ fn commands(block: &str) -> Vec<String> {
 }
 
 #[test]
-fn the_tour_blocks_work_from_any_directory_and_name_their_operator() {
+fn the_tour_blocks_work_from_any_directory_and_sign_every_request() {
     let text = readme();
     let blocks = tour_blocks(&text);
     assert_eq!(blocks.len(), 2, "the tour and the walk-through are marked");
     // The variables are set once, before the tour, in a block of their own.
     let first = text.find("<!-- tour").unwrap();
     let before = &text[..first];
-    for var in ["DRAGFLEET=", "API="] {
+    for var in ["DRAGFLEET=", "API=", "DF="] {
         assert_eq!(
             before.lines().filter(|l| l.starts_with(var)).count(),
             1,
@@ -94,7 +94,20 @@ fn the_tour_blocks_work_from_any_directory_and_name_their_operator() {
     }
     for block in &blocks {
         for cmd in commands(block) {
+            if let Some((var, rest)) = cmd.split_once("=$(") {
+                // A token for the tour, from the binary on the server's database.
+                assert!(var.chars().all(|c| c.is_ascii_uppercase()), "{cmd}");
+                assert!(
+                    rest.starts_with(r#"cd "$DRAGFLEET" && "$DF" token create --name "#),
+                    "tokens come from `dragfleet token create` in the checkout: {cmd}"
+                );
+                continue;
+            }
             assert!(cmd.starts_with("curl -fsS "), "fail visibly: {cmd}");
+            assert!(
+                cmd.contains(r#"-H "authorization: Bearer $"#),
+                "every request carries a token: {cmd}"
+            );
             assert!(
                 !cmd.contains("localhost") && !cmd.contains("127.0.0.1"),
                 "use $API: {cmd}"
@@ -116,15 +129,10 @@ fn the_tour_blocks_work_from_any_directory_and_name_their_operator() {
                 })
                 .collect();
             assert!(
-                vars.iter().all(|v| *v == "API" || *v == "DRAGFLEET"),
-                "only $API and $DRAGFLEET: {cmd}"
+                vars.iter()
+                    .all(|v| ["API", "DRAGFLEET", "ALICE", "BOB"].contains(v)),
+                "only $API, $DRAGFLEET and the tour's tokens: {cmd}"
             );
-            if cmd.contains("-XPOST") || cmd.contains("-XPUT") {
-                assert!(
-                    cmd.contains("-H 'x-dragfleet-user: "),
-                    "writes name their operator: {cmd}"
-                );
-            }
             if (cmd.contains("/plans\"") || cmd.contains("/command-plans\"")) && cmd.contains("-XPOST") {
                 // The tour's element sets are older than the 72 h a plan accepts by default.
                 assert!(
@@ -140,7 +148,7 @@ fn the_tour_blocks_work_from_any_directory_and_name_their_operator() {
 /// bash running a README block: `-e` stops at the first failing command, `-x` shows which. curl's
 /// `-fsS` becomes `-sS --fail-with-body` (the same exit code 22 on an HTTP error) so a failure
 /// shows the problem the server answered.
-fn run_block(block: &str, dir: &Path, api: &str) -> std::process::Output {
+fn run_block(block: &str, dir: &Path, api: &str, db_url: &str) -> std::process::Output {
     let script = format!(
         "curl() {{ local a=(); for x in \"$@\"; do [[ $x == -fsS ]] && x=-sS; a+=(\"$x\"); done; \
          command curl --fail-with-body \"${{a[@]}}\"; }}\n{block}\n"
@@ -150,6 +158,9 @@ fn run_block(block: &str, dir: &Path, api: &str) -> std::process::Output {
         .current_dir(dir)
         .env("API", api)
         .env("DRAGFLEET", repo())
+        .env("DF", env!("CARGO_BIN_EXE_dragfleet"))
+        // The reader's server uses ./dragfleet.db of the checkout; this one a temporary file.
+        .env("DRAGFLEET_DATABASE_URL", db_url)
         .output()
         .expect("run bash")
 }
@@ -167,8 +178,19 @@ fn the_readme_tour_runs_from_a_fresh_directory_against_the_real_binary() {
     );
     let blocks = tour_blocks(&readme());
     assert_eq!(blocks.len(), 2);
+    // A reader runs the blocks in one shell: the tokens of the first are set in the second.
+    let mut assignments = String::new();
     for (n, block) in blocks.iter().enumerate() {
-        let out = run_block(block, work.path(), &server.base_url());
+        let out = run_block(
+            &format!("{assignments}{block}"),
+            work.path(),
+            &server.base_url(),
+            &url,
+        );
+        for cmd in commands(block).into_iter().filter(|c| c.contains("=$(")) {
+            assignments.push_str(&cmd);
+            assignments.push('\n');
+        }
         let trace = String::from_utf8_lossy(&out.stderr);
         let failed = trace
             .lines()

@@ -213,3 +213,99 @@ fn a_service_clock_started_in_the_past_stamps_and_ages_everything_on_itself() {
     // The next nightly re-plan is the service clock's: 2020-01-01T02:00Z.
     assert_eq!(f["schedule"]["next_replan"], "2020-01-01T02:00:00.000000Z", "{f}");
 }
+
+#[test]
+fn a_fresh_database_says_how_to_make_the_first_admin_and_refuses_everyone_until_then() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let dir = tempfile::tempdir().unwrap();
+    let url = format!("sqlite://{}", dir.path().join("fresh.db").display());
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args(["serve", "--bind", "127.0.0.1:0", "--database-url", &url])
+        .env("RUST_LOG", "warn")
+        .env("DRAGFLEET_SCHEDULER", "off")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut out = BufReader::new(child.stdout.take().unwrap());
+    let mut lines = Vec::new();
+    for _ in 0..3 {
+        let mut line = String::new();
+        out.read_line(&mut line).unwrap();
+        lines.push(line);
+    }
+    let text = lines.concat();
+    assert!(text.contains("no admin account yet"), "{text}");
+    assert!(
+        text.contains("dragfleet account create --name NAME --role admin --password-stdin"),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("--database-url {url}")),
+        "the command names this database: {text}"
+    );
+    let addr = lines[0]
+        .split("http://")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next())
+        .unwrap()
+        .to_owned();
+    // Nothing is open: without a credential every API route is refused (no account exists to
+    // hold one), the probes answer.
+    let raw = |path: &str| {
+        use std::io::{Read, Write};
+        let mut s = std::net::TcpStream::connect(&addr).unwrap();
+        write!(
+            s,
+            "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+        )
+        .unwrap();
+        let mut resp = String::new();
+        s.read_to_string(&mut resp).unwrap();
+        resp.split_whitespace().nth(1).unwrap().to_owned()
+    };
+    assert_eq!(raw("/api/v1/satellites"), "401");
+    assert_eq!(raw("/api/v1/accounts"), "401");
+    assert_eq!(raw("/healthz"), "200");
+    // The first admin, as the message says; then a token of that admin is accepted.
+    let mut create = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        .args([
+            "account",
+            "create",
+            "--name",
+            "root",
+            "--role",
+            "admin",
+            "--password-stdin",
+            "--database-url",
+            &url,
+        ])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        writeln!(create.stdin.take().unwrap(), "a long enough password").unwrap();
+    }
+    let done = create.wait_with_output().unwrap();
+    assert!(done.status.success(), "{done:?}");
+    assert!(String::from_utf8_lossy(&done.stdout).contains("created account root (admin)"));
+    let token = common::process::cli_token(&url, "root");
+    let mut s = std::net::TcpStream::connect(&addr).unwrap();
+    {
+        use std::io::{Read, Write};
+        write!(
+            s,
+            "GET /api/v1/accounts HTTP/1.1\r\nHost: {addr}\r\nAuthorization: Bearer {token}\r\nConnection: close\r\n\r\n"
+        )
+        .unwrap();
+        let mut resp = String::new();
+        s.read_to_string(&mut resp).unwrap();
+        assert!(resp.starts_with("HTTP/1.1 200"), "{resp}");
+        assert!(resp.contains("\"name\":\"root\""), "{resp}");
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+}

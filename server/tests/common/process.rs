@@ -68,9 +68,10 @@ impl ServeProcess {
         }
         let mut child = cmd.spawn().unwrap();
         let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
+        let mut out = BufReader::new(child.stdout.take().unwrap());
+        out.read_line(&mut line).unwrap();
+        // The rest of its output (the first-admin hint) is read and dropped, so the pipe stays open.
+        std::thread::spawn(move || std::io::copy(&mut out, &mut std::io::sink()));
         // "dragfleet listening on http://127.0.0.1:PORT (sqlite database)"
         let addr = line
             .split("http://")
