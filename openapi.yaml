@@ -167,7 +167,7 @@ paths:
               properties:
                 name: { type: string, pattern: "^[A-Za-z0-9._@-]{1,64}$", description: "Unique whatever its letter case; the service's own names (scheduler, drift-watch, anonymous, cli) and their lookalikes are refused." }
                 role: { $ref: "#/components/schemas/Role" }
-                password: { type: string, minLength: 12, maxLength: 1024 }
+                password: { type: [string, "null"], minLength: 12, maxLength: 1024, description: "None (or null): a service account, for tokens only." }
       responses:
         "201":
           description: Created.
@@ -201,9 +201,9 @@ paths:
               type: object
               additionalProperties: false
               properties:
-                role: { $ref: "#/components/schemas/Role" }
-                password: { type: string, minLength: 12, maxLength: 1024 }
-                disabled: { type: boolean }
+                role: { oneOf: [{ $ref: "#/components/schemas/Role" }, { type: "null" }] }
+                password: { type: [string, "null"], minLength: 12, maxLength: 1024 }
+                disabled: { type: [boolean, "null"] }
       responses:
         "200":
           description: Changed.
@@ -237,9 +237,9 @@ paths:
               required: [account]
               properties:
                 account: { type: string }
-                role: { $ref: "#/components/schemas/Role" }
-                name: { type: string, description: "What the token is for (default: the account's name)." }
-                expires_in_days: { type: number, exclusiveMinimum: 0, maximum: 3650 }
+                role: { oneOf: [{ $ref: "#/components/schemas/Role" }, { type: "null" }] }
+                name: { type: [string, "null"], description: "What the token is for (default: the account's name)." }
+                expires_in_days: { type: [number, "null"], exclusiveMinimum: 0, maximum: 3650 }
       responses:
         "201":
           description: Issued.
