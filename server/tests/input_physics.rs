@@ -319,7 +319,12 @@ async fn quarantine_needs_an_operator_a_reason_and_an_existing_record(store: Arc
     let (_, second) = two_states(&c).await;
     let path = format!("/api/v1/tracking/{second}/quarantine");
     let (s, v) = c.anonymous().post_json(&path, &json!({"reason": "x"})).await;
-    assert_eq!(s, StatusCode::BAD_REQUEST, "{v}");
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
+    let (s, v) = c
+        .as_role("vera", dragfleet::model::account::Role::Viewer)
+        .post_json(&path, &json!({"reason": "x"}))
+        .await;
+    assert_eq!(s, StatusCode::FORBIDDEN, "a viewer cannot quarantine: {v}");
     let (s, v) = c.post_json(&path, &json!({})).await;
     assert_eq!(
         (s, v["field"].as_str()),
