@@ -224,6 +224,32 @@ impl Scenario {
                 format!("must be an integer ≥ 2, got {}", p.horizon_orbits),
             ));
         }
+        // The planner's bounds (Δa around the chief, a positive weight), refused here with the
+        // field named rather than after the scenario was accepted.
+        if !((p.da_min_km * 1e3).is_finite() && p.da_min_km <= 0.0) {
+            return Err(field(
+                "planner.da_min_km",
+                format!("must be a finite number ≤ 0, got {}", p.da_min_km),
+            ));
+        }
+        if !((p.da_max_km * 1e3).is_finite() && p.da_max_km >= 0.0) {
+            return Err(field(
+                "planner.da_max_km",
+                format!("must be a finite number ≥ 0, got {}", p.da_max_km),
+            ));
+        }
+        if p.da_min_km >= p.da_max_km {
+            return Err(field(
+                "planner.da_max_km",
+                format!("must be above da_min_km ({}), got {}", p.da_min_km, p.da_max_km),
+            ));
+        }
+        if !(p.w_theta.is_finite() && p.w_theta > 0.0) {
+            return Err(field(
+                "planner.w_theta",
+                format!("must be a positive finite number, got {}", p.w_theta),
+            ));
+        }
         if self.satellites.len() < 2 {
             return Err(field(
                 "satellites",

@@ -80,6 +80,33 @@ impl BodyFormat {
     }
 }
 
+/// Every record of an upload `text` in `format`, parsed and held to the physics (text without
+/// control characters, an epoch the service clock at `now` can believe, a bound orbit in the drag
+/// model's range) with its mean elements: the whole of what tracking ingest reads from a body
+/// before storage, one result per record. The fuzz targets (`fuzz/`) drive this same function.
+#[must_use]
+pub fn read_checked(
+    format: BodyFormat,
+    text: &str,
+    now: Epoch,
+) -> Vec<Result<(ParsedRecord, MeanElements), RecordError>> {
+    format
+        .parse(text)
+        .into_iter()
+        .map(|r| r.and_then(|p| check_record(p, now)))
+        .collect()
+}
+
+/// One parsed record held to the physics ([`read_checked`]), with its mean elements.
+pub fn check_record(p: ParsedRecord, now: Epoch) -> Result<(ParsedRecord, MeanElements), RecordError> {
+    physics::check_text(&p)?;
+    physics::check_epoch(&p, now)?;
+    physics::check_state(&p)?;
+    let m = mean_of(&p)?;
+    physics::check_mean(&p, &m)?;
+    Ok((p, m))
+}
+
 /// Where and why a record was rejected.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct RecordError {

@@ -13,7 +13,7 @@ use flight_dynamics::constants::R_EARTH_M;
 use flight_dynamics::mean_elements::MeanElements;
 
 use super::{Context, OpsError, drift, satellites};
-use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of, physics};
+use crate::ingest::{BodyFormat, RecordError, read_checked};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
 use crate::model::tracking::{
@@ -110,24 +110,9 @@ pub async fn ingest(
     let now = ctx.now();
     // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime. What the
     // physics forbids is refused record by record before the averaging (`ingest::physics`).
-    let parsed = tokio::task::spawn_blocking(move || {
-        format
-            .parse(&text)
-            .into_iter()
-            .map(|r| {
-                r.and_then(|p| {
-                    physics::check_text(&p)?;
-                    physics::check_epoch(&p, now)?;
-                    physics::check_state(&p)?;
-                    let m = mean_of(&p)?;
-                    physics::check_mean(&p, &m)?;
-                    Ok((p, m))
-                })
-            })
-            .collect::<Vec<Result<(ParsedRecord, MeanElements), RecordError>>>()
-    })
-    .await
-    .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?;
+    let parsed = tokio::task::spawn_blocking(move || read_checked(format, &text, now))
+        .await
+        .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?;
     let parsed = if parsed.is_empty() {
         // Nothing at all in the body: one rejection, so the report says why.
         vec![Err(RecordError {

@@ -1,0 +1,7 @@
+//! AFL++ target `scenario`: see fuzz/README.md.
+
+fn main() {
+    afl::fuzz!(|data: &[u8]| {
+        dragfleet_fuzz::properties::check(dragfleet_fuzz::properties::Target::Scenario, data);
+    });
+}
