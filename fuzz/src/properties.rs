@@ -91,8 +91,9 @@ pub fn service_clock() -> Epoch {
     Epoch::from_unix_us(1_893_456_000_000_000)
 }
 
-/// Feed `data` to `target`'s entry point and assert the properties (module docs).
-pub fn check(target: Target, data: &[u8]) {
+/// Feed `data` to `target`'s entry point and assert the properties (module docs); the number of
+/// records (or scenarios) it accepted.
+pub fn check(target: Target, data: &[u8]) -> usize {
     let text = String::from_utf8_lossy(data);
     match target.format() {
         Some(format) => check_upload(format, &text),
@@ -100,16 +101,21 @@ pub fn check(target: Target, data: &[u8]) {
     }
 }
 
-fn check_upload(format: BodyFormat, text: &str) {
+fn check_upload(format: BodyFormat, text: &str) -> usize {
     let now = service_clock();
     let lines = text.bytes().filter(|&b| b == b'\n').count() + 1;
     let line_based = !matches!(format, BodyFormat::OmmJson | BodyFormat::Gps);
+    let mut n = 0;
     for result in read_checked(format, text, now) {
         match result {
-            Ok((p, m)) => accepted(&p, &m, now),
+            Ok((p, m)) => {
+                accepted(&p, &m, now);
+                n += 1;
+            }
             Err(e) => refused(&e, line_based.then_some(lines)),
         }
     }
+    n
 }
 
 fn accepted(p: &ParsedRecord, m: &MeanElements, now: Epoch) {
@@ -197,13 +203,20 @@ fn is_name(s: &str) -> bool {
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '.' | '[' | ']'))
 }
 
-fn check_scenario(text: &str) {
+fn check_scenario(text: &str) -> usize {
     let scenario = match Scenario::from_toml(text) {
         Ok(s) => s,
-        Err(e) => return scenario_refused(&e),
+        Err(e) => {
+            scenario_refused(&e);
+            return 0;
+        }
     };
+    let mut n = 0;
     match scenario.validate() {
-        Ok(v) => plannable(&v),
+        Ok(v) => {
+            plannable(&v);
+            n += 1;
+        }
         Err(e) => scenario_refused(&e),
     }
     match scenario.simulation_config() {
@@ -213,6 +226,7 @@ fn check_scenario(text: &str) {
         }
         Err(e) => scenario_refused(&e),
     }
+    n
 }
 
 fn scenario_refused(e: &ScenarioError) {

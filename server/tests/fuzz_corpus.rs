@@ -1,6 +1,7 @@
-//! A short fuzz run in plain `cargo test`: every input the fuzzers kept (`fuzz/corpus/<target>/`)
-//! and every crash they found and we fixed (`fuzz/regressions/<target>/`) is fed again to its
-//! upload format's entry point, then a few thousand inputs mutated from them by a seeded PRNG
+//! A short fuzz run in plain `cargo test`: every input the fuzzers kept (`fuzz/corpus/<target>/`),
+//! the seeds they started from (`fuzz/seeds/<target>/`) and every crash they found and we fixed
+//! (`fuzz/regressions/<target>/`) is fed again to its upload format's entry point, then a few
+//! thousand inputs mutated from them by a seeded PRNG
 //! (bit flips, byte inserts and deletions, splices of two corpus files, numbers swapped for
 //! extreme ones), each held to the properties in `fuzz/src/properties.rs` (included here, so the
 //! fuzzers and this test assert the same thing): no panic, every accepted record finite and
@@ -15,7 +16,7 @@ use std::path::{Path, PathBuf};
 use properties::Target;
 
 /// Mutated inputs per target: with the corpus replay, the whole file runs in a few seconds.
-const MUTATIONS: usize = 1500;
+const MUTATIONS: usize = 3000;
 
 fn dir(kind: &str, target: Target) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -42,8 +43,9 @@ fn files(kind: &str, target: Target) -> Vec<(String, Vec<u8>)> {
     out
 }
 
-/// Run one input, turning a failed property into a message that shows the input.
-fn run(target: Target, what: &str, data: &[u8]) -> Result<(), String> {
+/// Run one input, turning a failed property into a message that shows the input; the records
+/// it accepted.
+fn run(target: Target, what: &str, data: &[u8]) -> Result<usize, String> {
     catch_unwind(AssertUnwindSafe(|| properties::check(target, data))).map_err(|panic| {
         let why = panic
             .downcast_ref::<String>()
@@ -169,8 +171,13 @@ fn mutate(rng: &mut Rng, base: &[u8], pool: &[Vec<u8>]) -> Vec<u8> {
     d
 }
 
+/// The seeds (real samples), the corpus and the reproducers of `target`.
 fn corpus_and_regressions(target: Target) -> Vec<(String, Vec<u8>)> {
-    let mut all = files("corpus", target);
+    let mut all: Vec<(String, Vec<u8>)> = files("seeds", target)
+        .into_iter()
+        .map(|(n, b)| (format!("seed {n}"), b))
+        .collect();
+    all.extend(files("corpus", target));
     all.extend(
         files("regressions", target)
             .into_iter()
@@ -179,7 +186,8 @@ fn corpus_and_regressions(target: Target) -> Vec<(String, Vec<u8>)> {
     all
 }
 
-/// Replay every kept input of `target`, then `MUTATIONS` mutants of them.
+/// Replay every kept input of `target` (some of which it must accept), then `MUTATIONS`
+/// mutants of them.
 fn fuzz_briefly(target: Target) {
     let inputs = corpus_and_regressions(target);
     assert!(
@@ -188,10 +196,20 @@ fn fuzz_briefly(target: Target) {
         target.name(),
         dir("corpus", target).display()
     );
-    let mut failures: Vec<String> = inputs
-        .iter()
-        .filter_map(|(name, data)| run(target, name, data).err())
-        .collect();
+    let mut failures = Vec::new();
+    let mut accepted = 0;
+    for (name, data) in &inputs {
+        match run(target, name, data) {
+            Ok(n) => accepted += n,
+            Err(e) => failures.push(e),
+        }
+    }
+    // Else the accepted records' properties would be vacuous.
+    assert!(
+        accepted > 0,
+        "{}: no seed or corpus input is accepted",
+        target.name()
+    );
     let pool: Vec<Vec<u8>> = inputs.iter().map(|(_, d)| d.clone()).collect();
     // One seed per target, fixed: the same mutants in every run.
     let mut rng = Rng(0x00D2_A6F1_EE70_0000 ^ ((target as u64) << 32));
