@@ -28,6 +28,9 @@ pub struct Metrics {
     pub rejected_records: AtomicU64,
     /// Planner runs.
     pub planner_runs: AtomicU64,
+    /// Tracking uploads whose parsing and physics stopped part-way because the request was
+    /// abandoned (the client went away, or the deadline passed).
+    pub abandoned_ingests: AtomicU64,
 }
 
 impl Metrics {
@@ -111,6 +114,11 @@ impl Metrics {
                 "dragfleet_planner_runs_total",
                 "Planner runs.",
                 &self.planner_runs,
+            ),
+            (
+                "dragfleet_abandoned_ingests_total",
+                "Tracking uploads whose parsing stopped part-way: the client went away or the deadline passed.",
+                &self.abandoned_ingests,
             ),
         ] {
             let _ = writeln!(

@@ -194,3 +194,31 @@ pub struct Plan {
     /// What the planner answered.
     pub result: PlanResult,
 }
+
+/// A plan in a list: what it is and what it predicts, without its body (the full plan is
+/// `GET /api/v1/plans/{id}`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlanSummary {
+    /// Id.
+    pub id: i64,
+    /// Formation.
+    pub formation_id: i64,
+    /// When it was made.
+    pub created_at: Epoch,
+    /// The epoch it starts at.
+    pub epoch: Epoch,
+    /// The solver's status.
+    pub status: String,
+    /// Who made it (the operator, or `scheduler`), from the audit log.
+    pub created_by: Option<String>,
+    /// How the start was asked for (`input.requested_start`).
+    pub requested_start: Option<String>,
+    /// Made although some tracking was older than the limit.
+    pub accepted_stale_tracking: bool,
+    /// Orbits until every member settles on its target, if within the horizon.
+    pub maneuver_orbits: Option<usize>,
+    /// One orbit of the plan [s].
+    pub period_s: f64,
+    /// When the maneuver completes.
+    pub predicted_completion: Option<Epoch>,
+}

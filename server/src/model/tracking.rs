@@ -114,3 +114,29 @@ pub enum InsertOutcome {
     /// Already stored as this id.
     Duplicate(i64),
 }
+
+/// A tracking record's epoch and mean semi-major axis: what the fleet view reads of it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpochMeanA {
+    /// The record's epoch.
+    pub epoch: Epoch,
+    /// Its mean semi-major axis [m].
+    pub mean_a_m: f64,
+}
+
+/// A satellite with the two records in use the fleet view needs: its latest, and the oldest one in
+/// a window before it (for the decay rate).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FleetTracking {
+    /// Satellite.
+    pub satellite_id: i64,
+    /// Its name.
+    pub name: String,
+    /// Its catalog number.
+    pub norad_id: Option<i64>,
+    /// The record in use with the latest epoch (ties: the latest stored).
+    pub latest: Option<EpochMeanA>,
+    /// The oldest record in use (ties: the first stored) with epoch within the window the query
+    /// names before `latest`.
+    pub earlier: Option<EpochMeanA>,
+}

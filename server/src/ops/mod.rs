@@ -131,3 +131,23 @@ pub fn page_limit(limit: Option<i64>, default: i64, max: i64) -> Result<i64, Ops
         Some(_) => Err(OpsError::invalid("limit", format!("must be in 1..{max}"))),
     }
 }
+
+/// Set when the operation that holds it is dropped (its HTTP client went away, or its request's
+/// deadline passed and the handler was cut off): CPU work it started in `spawn_blocking`, which
+/// nothing can abort, reads [`Self::flag`] between records and stops.
+#[derive(Debug, Default)]
+pub struct Abandoned(Arc<std::sync::atomic::AtomicBool>);
+
+impl Abandoned {
+    /// The flag a blocking worker reads.
+    #[must_use]
+    pub fn flag(&self) -> Arc<std::sync::atomic::AtomicBool> {
+        self.0.clone()
+    }
+}
+
+impl Drop for Abandoned {
+    fn drop(&mut self) {
+        self.0.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+}

@@ -573,51 +573,7 @@ async fn compute(
     })
 }
 
-/// A plan in a list: what it is and what it predicts, without its body (the full plan is
-/// `GET /api/v1/plans/{id}`).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct PlanSummary {
-    /// Id.
-    pub id: i64,
-    /// Formation.
-    pub formation_id: i64,
-    /// When it was made.
-    pub created_at: Epoch,
-    /// The epoch it starts at.
-    pub epoch: Epoch,
-    /// The solver's status.
-    pub status: String,
-    /// Who made it (the operator, or `scheduler`), from the audit log.
-    pub created_by: Option<String>,
-    /// How the start was asked for (`input.requested_start`).
-    pub requested_start: Option<String>,
-    /// Made although some tracking was older than the limit.
-    pub accepted_stale_tracking: bool,
-    /// Orbits until every member settles on its target, if within the horizon.
-    pub maneuver_orbits: Option<usize>,
-    /// One orbit of the plan [s].
-    pub period_s: f64,
-    /// When the maneuver completes.
-    pub predicted_completion: Option<Epoch>,
-}
-
-impl PlanSummary {
-    fn of(p: Plan, created_by: Option<String>) -> Self {
-        Self {
-            id: p.id,
-            formation_id: p.formation_id,
-            created_at: p.created_at,
-            epoch: p.epoch,
-            status: p.status,
-            created_by,
-            requested_start: p.input.requested_start,
-            accepted_stale_tracking: p.input.accepted_stale_tracking,
-            maneuver_orbits: p.result.maneuver_orbits,
-            period_s: p.result.period_s,
-            predicted_completion: p.result.predicted_completion,
-        }
-    }
-}
+pub use crate::model::plan::PlanSummary;
 
 /// The largest page of plans.
 pub const MAX_PLANS_PAGE: i64 = 500;
@@ -631,19 +587,9 @@ pub async fn list(
 ) -> Result<Vec<PlanSummary>, OpsError> {
     let limit = page_limit(limit, 20, MAX_PLANS_PAGE)?;
     ctx.formation(formation_id).await?;
-    let plans = ctx.store.list_plans(formation_id, limit).await?;
-    let mut out = Vec::with_capacity(plans.len());
-    for p in plans {
-        let created_by = ctx
-            .store
-            .list_audit(Some(crate::model::audit::SubjectKind::Plan), Some(p.id), 1)
-            .await?
-            .into_iter()
-            .next()
-            .map(|e| e.actor);
-        out.push(PlanSummary::of(p, created_by));
-    }
-    Ok(out)
+    // One query: the summary fields read out of the stored documents, and who made each plan
+    // from the audit log.
+    Ok(ctx.store.list_plan_summaries(formation_id, limit).await?)
 }
 
 /// One plan.

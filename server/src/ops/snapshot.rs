@@ -267,7 +267,7 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
     let carried = tokio::task::spawn_blocking(move || -> Result<Vec<Carried>, OpsError> {
         let atm = atmosphere();
         let a_ref = chief_mean.a_m;
-        let rho_ref = effective_density_kg_m3(&chief_mean, atm.as_ref(), &chief_epoch)
+        let rho_ref = effective_density_memo(&chief_mean, atm.as_ref(), &chief_epoch)
             .map_err(|e| OpsError::unprocessable("tracking", format!("the chief's decay: {e}")))?;
         tracked
             .into_iter()
@@ -358,3 +358,39 @@ pub async fn snapshot(ctx: &Context, id: i64, at: Option<Epoch>) -> Result<Snaps
         )),
     }
 }
+
+/// Effective densities computed, by the chief's mean elements and epoch (bit for bit).
+type DensityKey = ([u64; 6], Option<u64>, i64);
+
+/// [`effective_density_kg_m3`] in the service's atmosphere, remembered: a pure function of the
+/// chief's latest tracking (four orbits of the J2..J6 propagator, milliseconds), which every read
+/// of the formation's state, every drift check and every plan until the next tracking would
+/// otherwise compute again. At most [`DENSITY_MEMO_ENTRIES`] are kept.
+fn effective_density_memo(
+    mean: &MeanElements,
+    atmosphere: &dyn Atmosphere,
+    at: &Epoch,
+) -> Result<f64, flight_dynamics::propagator::PropagationError> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock, PoisonError};
+    static MEMO: OnceLock<Mutex<HashMap<DensityKey, f64>>> = OnceLock::new();
+    let key: DensityKey = (
+        [mean.a_m, mean.e, mean.i_rad, mean.raan_rad, mean.theta_rad, at.mjd_tt()].map(f64::to_bits),
+        mean.argp_rad.map(f64::to_bits),
+        at.unix_us(),
+    );
+    let memo = MEMO.get_or_init(Mutex::default);
+    if let Some(rho) = memo.lock().unwrap_or_else(PoisonError::into_inner).get(&key) {
+        return Ok(*rho);
+    }
+    let rho = effective_density_kg_m3(mean, atmosphere, at)?;
+    let mut m = memo.lock().unwrap_or_else(PoisonError::into_inner);
+    if m.len() >= DENSITY_MEMO_ENTRIES {
+        m.clear();
+    }
+    m.insert(key, rho);
+    Ok(rho)
+}
+
+/// Densities remembered at once (some 300 kB at most).
+const DENSITY_MEMO_ENTRIES: usize = 4096;

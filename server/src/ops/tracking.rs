@@ -12,7 +12,7 @@ use sha2::{Digest, Sha256};
 use flight_dynamics::constants::R_EARTH_M;
 use flight_dynamics::mean_elements::MeanElements;
 
-use super::{Context, OpsError, drift, satellites};
+use super::{Abandoned, Context, OpsError, drift, satellites};
 use crate::ingest::{BodyFormat, ParsedRecord, RecordError, mean_of, physics};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
@@ -110,24 +110,32 @@ pub async fn ingest(
     let now = ctx.now();
     // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime. What the
     // physics forbids is refused record by record before the averaging (`ingest::physics`).
+    // Nothing can abort a blocking task: when this future is dropped (the client went away, the
+    // deadline passed), the worker sees the flag at its next record and stops.
+    let abandoned = Abandoned::default();
+    let (stop, metrics) = (abandoned.flag(), ctx.metrics.clone());
     let parsed = tokio::task::spawn_blocking(move || {
-        format
-            .parse(&text)
-            .into_iter()
-            .map(|r| {
-                r.and_then(|p| {
-                    physics::check_text(&p)?;
-                    physics::check_epoch(&p, now)?;
-                    physics::check_state(&p)?;
-                    let m = mean_of(&p)?;
-                    physics::check_mean(&p, &m)?;
-                    Ok((p, m))
-                })
-            })
-            .collect::<Vec<Result<(ParsedRecord, MeanElements), RecordError>>>()
+        let records = format.parse(&text);
+        let mut out: Vec<Result<(ParsedRecord, MeanElements), RecordError>> = Vec::with_capacity(records.len());
+        for r in records {
+            if stop.load(Ordering::Relaxed) {
+                metrics.abandoned_ingests.fetch_add(1, Ordering::Relaxed);
+                return None;
+            }
+            out.push(r.and_then(|p| {
+                physics::check_text(&p)?;
+                physics::check_epoch(&p, now)?;
+                physics::check_state(&p)?;
+                let m = mean_of(&p)?;
+                physics::check_mean(&p, &m)?;
+                Ok((p, m))
+            }));
+        }
+        Some(out)
     })
     .await
-    .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?;
+    .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?
+    .ok_or_else(|| OpsError::Internal("ingest abandoned".into()))?;
     let parsed = if parsed.is_empty() {
         // Nothing at all in the body: one rejection, so the report says why.
         vec![Err(RecordError {

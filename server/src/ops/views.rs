@@ -43,25 +43,37 @@ pub struct FleetEntry {
     pub attitude: Option<Attitude>,
 }
 
-/// Every satellite with its latest tracking, decay and current attitude.
+/// The window before a satellite's latest tracking whose oldest record the decay rate is taken
+/// from: three days (of the UTC clock face) back, at most six hours (SI) back.
+const DECAY_WINDOW_DAYS: i64 = 3;
+const DECAY_MIN_SPAN_S: f64 = 21_600.0;
+
+/// Every satellite with its latest tracking, decay and current attitude: one query for the
+/// satellites and their two records, whatever their number, and the command plans on board.
 pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
     let now = ctx.now();
     let exported = ctx.store.on_board_command_plans().await?;
+    let (window_us, span_us) = (DECAY_WINDOW_DAYS * 86_400_000_000, (DECAY_MIN_SPAN_S * 1e6) as i64);
     let mut out = Vec::new();
-    for sat in ctx.store.list_satellites().await? {
-        let latest = ctx.store.latest_tracking(sat.id).await?;
+    for sat in ctx.store.fleet_tracking(window_us, span_us).await? {
+        let latest = sat.latest;
         let decay = match &latest {
             Some(t) => {
                 // The oldest record of the three days before, at least six hours back.
-                let e = t.record.epoch;
-                let older = ctx
-                    .store
-                    .tracking_between(sat.id, Some(e.plus_utc_days(-3)), Some(e.plus_seconds(-21_600.0)))
-                    .await?;
-                older.first().map(|o| {
-                    (t.record.mean.a_m - o.record.mean.a_m)
-                        / (t.record.epoch.seconds_since(&o.record.epoch) / 86_400.0)
-                })
+                let e = t.epoch;
+                let (from, to) = (e.plus_utc_days(-DECAY_WINDOW_DAYS), e.plus_seconds(-DECAY_MIN_SPAN_S));
+                let older = if from.unix_us() == e.unix_us() - window_us && to.unix_us() == e.unix_us() - span_us {
+                    sat.earlier
+                } else {
+                    // A leap second within the six hours: the query's Unix-time window is a
+                    // second off, so read this satellite's window as before.
+                    let t = ctx.store.tracking_between(sat.satellite_id, Some(from), Some(to)).await?;
+                    t.first().map(|o| crate::model::tracking::EpochMeanA {
+                        epoch: o.record.epoch,
+                        mean_a_m: o.record.mean.a_m,
+                    })
+                };
+                older.map(|o| (t.mean_a_m - o.mean_a_m) / (t.epoch.seconds_since(&o.epoch) / 86_400.0))
             }
             None => None,
         };
@@ -69,19 +81,19 @@ pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
             .iter()
             .filter(|cp| cp.start <= now && now < cp.end)
             .find_map(|cp| {
-                cp.attitude_at(sat.id, &now).map(|c| Attitude {
+                cp.attitude_at(sat.satellite_id, &now).map(|c| Attitude {
                     mode: c.command,
                     since: c.time,
                     command_plan_id: cp.id,
                 })
             });
         out.push(FleetEntry {
-            satellite_id: sat.id,
-            name: sat.fields.name.clone(),
-            norad_id: sat.fields.norad_id,
-            latest_tracking_epoch: latest.as_ref().map(|t| t.record.epoch),
-            tracking_age_s: latest.as_ref().map(|t| now.seconds_since(&t.record.epoch)),
-            mean_altitude_km: latest.as_ref().map(|t| (t.record.mean.a_m - R_EARTH_M) / 1e3),
+            satellite_id: sat.satellite_id,
+            name: sat.name,
+            norad_id: sat.norad_id,
+            latest_tracking_epoch: latest.as_ref().map(|t| t.epoch),
+            tracking_age_s: latest.as_ref().map(|t| now.seconds_since(&t.epoch)),
+            mean_altitude_km: latest.as_ref().map(|t| (t.mean_a_m - R_EARTH_M) / 1e3),
             decay_rate_m_per_day: decay,
             attitude,
         });

@@ -19,9 +19,9 @@ use crate::model::command_plan::{CommandPlan, ExportFormat, NewCommandPlan};
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, NewJob};
-use crate::model::plan::{NewPlan, Plan};
+use crate::model::plan::{NewPlan, Plan, PlanSummary};
 use crate::model::satellite::{Satellite, SatelliteFields};
-use crate::model::tracking::{InsertOutcome, NewTrackingRecord, TrackingRecord};
+use crate::model::tracking::{FleetTracking, InsertOutcome, NewTrackingRecord, TrackingRecord};
 
 pub use sql::{PostgresStore, SqliteStore};
 
@@ -236,6 +236,19 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
         subject_id: Option<i64>,
         limit: i64,
     ) -> Result<Vec<AuditEntry>, StoreError>;
+
+    /// Every satellite, by id, with its latest record in use and the oldest record in use with
+    /// latest − `earliest_before_us` ≤ epoch ≤ latest − `latest_before_us` (Unix time [µs]): the
+    /// fleet view, in one query whatever the number of satellites.
+    async fn fleet_tracking(
+        &self,
+        earliest_before_us: i64,
+        latest_before_us: i64,
+    ) -> Result<Vec<FleetTracking>, StoreError>;
+    /// The newest `limit` plans of a formation, newest first, as summaries (read out of the stored
+    /// documents by the database, the bodies left there) with who made each (the actor of its
+    /// latest audit entry): one query.
+    async fn list_plan_summaries(&self, formation_id: i64, limit: i64) -> Result<Vec<PlanSummary>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

@@ -21,9 +21,9 @@ use crate::model::command_plan::{CommandPlan, CommandPlanState, ExportFormat, Fr
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, NewJob};
-use crate::model::plan::{NewPlan, Plan};
+use crate::model::plan::{NewPlan, Plan, PlanSummary};
 use crate::model::satellite::{Satellite, SatelliteFields};
-use crate::model::tracking::{InsertOutcome, NewTrackingRecord, TrackingRecord};
+use crate::model::tracking::{EpochMeanA, FleetTracking, InsertOutcome, NewTrackingRecord, TrackingRecord};
 
 /// SQLite, the embedded default.
 #[derive(Debug, Clone)]
@@ -63,6 +63,9 @@ impl SqliteStore {
             // upload, an approval) survives an OS crash or power loss; NORMAL syncs only at
             // checkpoints and can drop the last commits. One fsync per request's transaction.
             .synchronous(SqliteSynchronous::Full)
+            // Pages are read from a shared memory map, not copied by a read(2) per page into each
+            // connection's own 2 MB cache (which a year of a fleet's tracking outgrows).
+            .pragma("mmap_size", "1073741824")
             .busy_timeout(std::time::Duration::from_secs(5));
         // An in-memory database lives per connection: keep exactly one.
         let max = if url.contains(":memory:") { 1 } else { 8 };
@@ -1074,8 +1077,123 @@ macro_rules! impl_storage {
                     .await?;
                 Ok(rows.into_iter().map(Into::into).collect())
             }
+
+            async fn fleet_tracking(
+                &self,
+                earliest_before_us: i64,
+                latest_before_us: i64,
+            ) -> Result<Vec<FleetTracking>, StoreError> {
+                // Two index probes per satellite (`tracking_in_use`), two rows by key: nothing of
+                // the records but epoch and mean a leaves the database.
+                let sql = $sql(
+                    "SELECT s.id, s.name, s.norad_id, t.epoch_us AS latest_epoch_us, t.mean_a_m AS latest_a_m, \
+                     o.epoch_us AS earlier_epoch_us, o.mean_a_m AS earlier_a_m FROM satellites AS s \
+                     LEFT JOIN tracking_records AS t ON t.id = (SELECT l.id FROM tracking_records AS l \
+                     WHERE l.satellite_id = s.id AND l.quarantined_at_us IS NULL ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1) \
+                     LEFT JOIN tracking_records AS o ON o.id = (SELECT e.id FROM tracking_records AS e \
+                     WHERE e.satellite_id = s.id AND e.quarantined_at_us IS NULL \
+                     AND e.epoch_us >= t.epoch_us - $1 AND e.epoch_us <= t.epoch_us - $2 ORDER BY e.epoch_us, e.id LIMIT 1) \
+                     ORDER BY s.id",
+                );
+                let rows = sqlx::query(&sql)
+                    .bind(earliest_before_us)
+                    .bind(latest_before_us)
+                    .fetch_all(&self.pool)
+                    .await?;
+                let record = |r: &<$db as sqlx::Database>::Row, epoch: &str, a: &str| -> Result<Option<EpochMeanA>, StoreError> {
+                    let (epoch_us, mean_a_m): (Option<i64>, Option<f64>) = (r.try_get(epoch)?, r.try_get(a)?);
+                    Ok(epoch_us.zip(mean_a_m).map(|(us, mean_a_m)| EpochMeanA {
+                        epoch: Epoch::from_unix_us(us),
+                        mean_a_m,
+                    }))
+                };
+                rows.iter()
+                    .map(|r| {
+                        Ok(FleetTracking {
+                            satellite_id: r.try_get("id")?,
+                            name: r.try_get("name")?,
+                            norad_id: r.try_get("norad_id")?,
+                            latest: record(r, "latest_epoch_us", "latest_a_m")?,
+                            earlier: record(r, "earlier_epoch_us", "earlier_a_m")?,
+                        })
+                    })
+                    .collect()
+            }
+
+            async fn list_plan_summaries(&self, formation_id: i64, limit: i64) -> Result<Vec<PlanSummary>, StoreError> {
+                let field = |doc: &str, key: &str| json_field($backend, doc, key);
+                let sql = $sql(&format!(
+                    "SELECT p.id, p.formation_id, p.created_at_us, p.epoch_us, p.status, {} AS requested_start, \
+                     {} AS accepted_stale_tracking, {} AS maneuver_orbits, {} AS period_s, {} AS predicted_completion, \
+                     (SELECT a.actor FROM audit_log AS a WHERE a.subject_kind = 'plan' AND a.subject_id = p.id \
+                     ORDER BY a.id DESC LIMIT 1) AS created_by \
+                     FROM plans AS p WHERE p.formation_id = $1 ORDER BY p.id DESC LIMIT $2",
+                    field("input", "requested_start"),
+                    field("input", "accepted_stale_tracking"),
+                    field("result", "maneuver_orbits"),
+                    field("result", "period_s"),
+                    field("result", "predicted_completion"),
+                ));
+                let rows = sqlx::query(&sql).bind(formation_id).bind(limit).fetch_all(&self.pool).await?;
+                rows.iter()
+                    .map(|r| {
+                        let id: i64 = r.try_get("id")?;
+                        let value = |column: &str| -> Result<Option<serde_json::Value>, StoreError> {
+                            let text: Option<String> = r.try_get(column)?;
+                            text.map(|t| serde_json::from_str(&t))
+                                .transpose()
+                                .map_err(|e| StoreError::Corrupt(format!("plan {id} {column}: {e}")))
+                        };
+                        let typed = |column: &str| -> Result<Option<serde_json::Value>, StoreError> {
+                            Ok(value(column)?.filter(|v| !v.is_null()))
+                        };
+                        let decode = |column: &str, v: serde_json::Value| {
+                            StoreError::Corrupt(format!("plan {id} {column}: {v} is not what a plan stores"))
+                        };
+                        let period: serde_json::Value = typed("period_s")?.unwrap_or_default();
+                        Ok(PlanSummary {
+                            id,
+                            formation_id: r.try_get("formation_id")?,
+                            created_at: Epoch::from_unix_us(r.try_get("created_at_us")?),
+                            epoch: Epoch::from_unix_us(r.try_get("epoch_us")?),
+                            status: r.try_get("status")?,
+                            created_by: r.try_get("created_by")?,
+                            requested_start: match typed("requested_start")? {
+                                None => None,
+                                Some(serde_json::Value::String(s)) => Some(s),
+                                Some(v) => return Err(decode("requested_start", v)),
+                            },
+                            accepted_stale_tracking: match typed("accepted_stale_tracking")? {
+                                None => false,
+                                Some(v) => v.as_bool().ok_or_else(|| decode("accepted_stale_tracking", v.clone()))?,
+                            },
+                            maneuver_orbits: match typed("maneuver_orbits")? {
+                                None => None,
+                                Some(v) => Some(v.as_u64().ok_or_else(|| decode("maneuver_orbits", v.clone()))? as usize),
+                            },
+                            period_s: period.as_f64().ok_or_else(|| decode("period_s", period.clone()))?,
+                            predicted_completion: match typed("predicted_completion")? {
+                                None => None,
+                                Some(v) => Some(
+                                    serde_json::from_value::<Epoch>(v.clone()).map_err(|_| decode("predicted_completion", v))?,
+                                ),
+                            },
+                        })
+                    })
+                    .collect()
+            }
         }
     };
+}
+
+/// The JSON text of a document column's top-level field (NULL when absent), on `backend`:
+/// SQLite's `->` and PostgreSQL's `json ->` both give the field's text as it was stored.
+fn json_field(backend: &str, doc: &str, key: &str) -> String {
+    if backend == "sqlite" {
+        format!("({doc} -> '{key}')")
+    } else {
+        format!("(({doc})::json -> '{key}')::text")
+    }
 }
 
 /// The audit entry of a create (no `before`) or an update: the fields before and after.
