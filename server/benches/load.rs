@@ -62,7 +62,9 @@ impl Server {
             .spawn()
             .unwrap();
         let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap()).read_line(&mut line).unwrap();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
         let addr = line
             .split("http://")
             .nth(1)
@@ -87,8 +89,17 @@ impl Server {
     /// CPU time the server has used [s] (user + system, /proc/<pid>/stat).
     fn cpu_s(&self) -> f64 {
         let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.child.id())).unwrap_or_default();
-        let fields: Vec<&str> = stat.rsplit_once(')').map_or("", |(_, r)| r).split_whitespace().collect();
-        let ticks = |i: usize| fields.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(f64::NAN);
+        let fields: Vec<&str> = stat
+            .rsplit_once(')')
+            .map_or("", |(_, r)| r)
+            .split_whitespace()
+            .collect();
+        let ticks = |i: usize| {
+            fields
+                .get(i)
+                .and_then(|v| v.parse::<f64>().ok())
+                .unwrap_or(f64::NAN)
+        };
         let per_s = Command::new("getconf")
             .arg("CLK_TCK")
             .output()
@@ -116,7 +127,9 @@ impl Conn {
     async fn open(addr: &str) -> Self {
         let stream = TcpStream::connect(addr).await.unwrap();
         stream.set_nodelay(true).unwrap();
-        let (send, conn) = hyper::client::conn::http1::handshake(TokioIo::new(stream)).await.unwrap();
+        let (send, conn) = hyper::client::conn::http1::handshake(TokioIo::new(stream))
+            .await
+            .unwrap();
         tokio::spawn(conn);
         Self {
             send,
@@ -155,8 +168,14 @@ impl Conn {
     }
 
     async fn json(&mut self, method: &str, path: &str, body: &Value) -> Value {
-        let (status, bytes) = self.call(method, path, "application/json", body.to_string()).await;
-        assert!((200..300).contains(&status), "{method} {path}: {status} {}", String::from_utf8_lossy(&bytes));
+        let (status, bytes) = self
+            .call(method, path, "application/json", body.to_string())
+            .await;
+        assert!(
+            (200..300).contains(&status),
+            "{method} {path}: {status} {}",
+            String::from_utf8_lossy(&bytes)
+        );
         serde_json::from_slice(&bytes).unwrap()
     }
 }
@@ -225,8 +244,14 @@ async fn setup(conn: &mut Conn) -> World {
     for k in 0..SATELLITES {
         let sat = json!({"name": format!("load-{k:03}"), "norad_id": 80_000 + k, "mass_kg": 1.5,
                          "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
-        satellite_ids.push(conn.json("POST", "/api/v1/satellites", &sat).await["id"].as_i64().unwrap());
-        let body: String = (0..DAYS).map(|d| tle(k, end - (DAYS - 1 - d) as f64 * 86_400.0)).collect();
+        satellite_ids.push(
+            conn.json("POST", "/api/v1/satellites", &sat).await["id"]
+                .as_i64()
+                .unwrap(),
+        );
+        let body: String = (0..DAYS)
+            .map(|d| tle(k, end - (DAYS - 1 - d) as f64 * 86_400.0))
+            .collect();
         let (status, bytes) = conn
             .call("POST", "/api/v1/tracking?source=load", "text/plain", body)
             .await;
@@ -251,7 +276,9 @@ async fn setup(conn: &mut Conn) -> World {
         .collect();
     let f = json!({"name": "load-formation", "chief_id": satellite_ids[0], "members": members,
                    "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 2000});
-    let formation_id = conn.json("POST", "/api/v1/formations", &f).await["id"].as_i64().unwrap();
+    let formation_id = conn.json("POST", "/api/v1/formations", &f).await["id"]
+        .as_i64()
+        .unwrap();
     World {
         satellite_ids,
         formation_id,
@@ -272,7 +299,9 @@ async fn alone(conn: &mut Conn, path: &str, n: usize) -> ((f64, f64, f64), usize
 }
 
 async fn reads_alone(conn: &mut Conn, world: &World) {
-    let (_, body) = conn.call("GET", "/api/v1/fleet", "application/json", String::new()).await;
+    let (_, body) = conn
+        .call("GET", "/api/v1/fleet", "application/json", String::new())
+        .await;
     let v: Value = serde_json::from_slice(&body).unwrap();
     assert_eq!(v.as_array().map(Vec::len), Some(SATELLITES));
     let paths = [
@@ -284,7 +313,9 @@ async fn reads_alone(conn: &mut Conn, world: &World) {
     ];
     for path in paths {
         let ((p50, p99, max), errors) = alone(conn, &path, 200).await;
-        println!("  {path} alone (200 in sequence): p50 {p50:.2} ms, p99 {p99:.2} ms, max {max:.2} ms, errors {errors}");
+        println!(
+            "  {path} alone (200 in sequence): p50 {p50:.2} ms, p99 {p99:.2} ms, max {max:.2} ms, errors {errors}"
+        );
     }
 }
 
@@ -315,8 +346,18 @@ async fn open_loop(addr: &str, world: &World, rate: f64, seconds: f64) -> Vec<Sa
                 let Some((class, scheduled, n)) = job else { break };
                 let (ids, formation) = (&world.0, world.1);
                 let (method, path, ct, body) = match class {
-                    Class::Fleet => ("GET", "/api/v1/fleet".to_owned(), "application/json", String::new()),
-                    Class::Satellites => ("GET", "/api/v1/satellites".to_owned(), "application/json", String::new()),
+                    Class::Fleet => (
+                        "GET",
+                        "/api/v1/fleet".to_owned(),
+                        "application/json",
+                        String::new(),
+                    ),
+                    Class::Satellites => (
+                        "GET",
+                        "/api/v1/satellites".to_owned(),
+                        "application/json",
+                        String::new(),
+                    ),
                     Class::Tracking => (
                         "GET",
                         format!("/api/v1/satellites/{}/states", ids[n % ids.len()]),
@@ -337,7 +378,12 @@ async fn open_loop(addr: &str, world: &World, rate: f64, seconds: f64) -> Vec<Sa
                                 tle(m % SATELLITES, ingest_epoch(m))
                             })
                             .collect();
-                        ("POST", "/api/v1/tracking?source=load".to_owned(), "text/plain", body)
+                        (
+                            "POST",
+                            "/api/v1/tracking?source=load".to_owned(),
+                            "text/plain",
+                            body,
+                        )
                     }
                 };
                 let (status, _) = conn.call(method, &path, ct, body).await;
@@ -350,7 +396,10 @@ async fn open_loop(addr: &str, world: &World, rate: f64, seconds: f64) -> Vec<Sa
             }
         }));
     }
-    let cycle: Vec<Class> = MIX.iter().flat_map(|(c, w)| std::iter::repeat_n(*c, *w)).collect();
+    let cycle: Vec<Class> = MIX
+        .iter()
+        .flat_map(|(c, w)| std::iter::repeat_n(*c, *w))
+        .collect();
     let total = (rate * seconds).round() as usize;
     let period = Duration::from_secs_f64(1.0 / rate);
     let start = Instant::now();
@@ -364,12 +413,17 @@ async fn open_loop(addr: &str, world: &World, rate: f64, seconds: f64) -> Vec<Sa
         w.await.unwrap();
     }
     let sent_for = start.elapsed().as_secs_f64();
-    println!("  open loop: {total} requests scheduled over {seconds:.0} s, all answered after {sent_for:.1} s");
+    println!(
+        "  open loop: {total} requests scheduled over {seconds:.0} s, all answered after {sent_for:.1} s"
+    );
     Arc::try_unwrap(samples).ok().unwrap().into_inner().unwrap()
 }
 
 fn report(samples: &[Sample]) {
-    println!("  {:<16} {:>7} {:>7} {:>9} {:>9} {:>9}", "class", "count", "errors", "p50 ms", "p99 ms", "max ms");
+    println!(
+        "  {:<16} {:>7} {:>7} {:>9} {:>9} {:>9}",
+        "class", "count", "errors", "p50 ms", "p99 ms", "max ms"
+    );
     for (class, _) in MIX {
         let of: Vec<&Sample> = samples.iter().filter(|s| s.class == class).collect();
         let errors = of.iter().filter(|s| !(200..300).contains(&s.status)).count();
@@ -415,10 +469,15 @@ async fn ingest_overhead(conn: &mut Conn, batches: usize) {
         assert_eq!(BodyFormat::Tle.parse(&body).len(), n);
         parse.push(t.elapsed().as_secs_f64() / n as f64);
         let t = Instant::now();
-        let (status, bytes) = conn.call("POST", "/api/v1/tracking?source=load", "text/plain", body).await;
+        let (status, bytes) = conn
+            .call("POST", "/api/v1/tracking?source=load", "text/plain", body)
+            .await;
         http.push(t.elapsed().as_secs_f64() / n as f64);
         let v: Value = serde_json::from_slice(&bytes).unwrap_or_default();
-        assert!(status == 200 && v["accepted"].as_u64() == Some(n as u64), "{status}");
+        assert!(
+            status == 200 && v["accepted"].as_u64() == Some(n as u64),
+            "{status}"
+        );
     }
     let med = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
@@ -463,7 +522,11 @@ fn omm_xml_linearity() {
             let t = Instant::now();
             let out = BodyFormat::OmmXml.parse(&text);
             best = best.min(t.elapsed().as_secs_f64());
-            assert!(out.iter().all(Result::is_ok), "{:?}", out.iter().find(|r| r.is_err()));
+            assert!(
+                out.iter().all(Result::is_ok),
+                "{:?}",
+                out.iter().find(|r| r.is_err())
+            );
         }
         (best / n as f64 * 1e6, text.len())
     };
@@ -516,7 +579,10 @@ fn main() {
         rt.block_on(run("sqlite", &url, rate, seconds));
     }
     if backends.contains("postgres") {
-        match std::env::var("DRAGFLEET_TEST_POSTGRES_URL").ok().filter(|u| !u.trim().is_empty()) {
+        match std::env::var("DRAGFLEET_TEST_POSTGRES_URL")
+            .ok()
+            .filter(|u| !u.trim().is_empty())
+        {
             None => println!("postgres: skipped (DRAGFLEET_TEST_POSTGRES_URL is not set)"),
             Some(base) => rt.block_on(async {
                 let admin = sqlx::PgPool::connect(&base).await.unwrap();
@@ -524,7 +590,10 @@ fn main() {
                     .execute(&admin)
                     .await
                     .unwrap();
-                sqlx::query("CREATE DATABASE dragfleet_load").execute(&admin).await.unwrap();
+                sqlx::query("CREATE DATABASE dragfleet_load")
+                    .execute(&admin)
+                    .await
+                    .unwrap();
                 let mut url = url::Url::parse(&base).unwrap();
                 url.set_path("/dragfleet_load");
                 run("postgres", url.as_str(), rate, seconds).await;

@@ -33,7 +33,9 @@ fn tle_upload(n: usize) -> String {
         s.push_str(&line(&format!(
             "1 25544U 98067A   24{day:012.8} -.00002182  00000-0 -11606-4 0  292"
         )));
-        s.push_str(&line("2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.7212539156353"));
+        s.push_str(&line(
+            "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.7212539156353",
+        ));
     }
     s
 }
@@ -42,7 +44,12 @@ fn tle_upload(n: usize) -> String {
 /// sender that stops it, and the store.
 async fn start(
     limits: HttpLimits,
-) -> (SocketAddr, Arc<Metrics>, tokio::sync::oneshot::Sender<()>, common::TestStore) {
+) -> (
+    SocketAddr,
+    Arc<Metrics>,
+    tokio::sync::oneshot::Sender<()>,
+    common::TestStore,
+) {
     let store = common::sqlite().await;
     let ctx = Context::new(store.store.clone());
     let metrics = ctx.metrics.clone();
@@ -50,9 +57,14 @@ async fn start(
     let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
     let addr = listener.local_addr().unwrap();
     let (tx, rx) = tokio::sync::oneshot::channel::<()>();
-    tokio::spawn(dragfleet::server::serve(listener, router, Duration::from_secs(10), async {
-        let _ = rx.await;
-    }));
+    tokio::spawn(dragfleet::server::serve(
+        listener,
+        router,
+        Duration::from_secs(10),
+        async {
+            let _ = rx.await;
+        },
+    ));
     let sat = r#"{"name":"ISS","norad_id":25544,"mass_kg":420000,"drag_coefficient":2.2,"area_high_m2":2000,"area_low_m2":1000}"#;
     let (status, _) = exchange(addr, "POST", "/api/v1/satellites", "application/json", sat).await;
     assert_eq!(status, 201);
@@ -67,7 +79,13 @@ fn head(addr: SocketAddr, method: &str, path: &str, content_type: &str, len: usi
 }
 
 /// One request on its own connection: status and body.
-async fn exchange(addr: SocketAddr, method: &str, path: &str, content_type: &str, body: &str) -> (u16, String) {
+async fn exchange(
+    addr: SocketAddr,
+    method: &str,
+    path: &str,
+    content_type: &str,
+    body: &str,
+) -> (u16, String) {
     let mut s = TcpStream::connect(addr).await.unwrap();
     s.write_all(head(addr, method, path, content_type, body.len()).as_bytes())
         .await
@@ -113,7 +131,11 @@ async fn an_upload_whose_client_goes_away_stops_its_physics_and_stores_nothing()
     drop(s);
     assert_eq!(abandoned_ingests(&metrics).await, 1);
     assert_eq!(metrics.ingested_records.load(Ordering::Relaxed), 0);
-    let stored = store.store.tracking_with_quarantined(1, None, None).await.unwrap();
+    let stored = store
+        .store
+        .tracking_with_quarantined(1, None, None)
+        .await
+        .unwrap();
     assert!(stored.is_empty(), "{} records stored", stored.len());
     stop.send(()).unwrap();
 }
@@ -125,10 +147,21 @@ async fn an_upload_past_its_deadline_answers_503_and_stops_its_physics() {
         ..no_rate_limit()
     };
     let (addr, metrics, stop, store) = start(limits).await;
-    let (status, body) = exchange(addr, "POST", "/api/v1/tracking", "text/plain", &tle_upload(RECORDS)).await;
+    let (status, body) = exchange(
+        addr,
+        "POST",
+        "/api/v1/tracking",
+        "text/plain",
+        &tle_upload(RECORDS),
+    )
+    .await;
     assert_eq!(status, 503, "{body}");
     assert_eq!(abandoned_ingests(&metrics).await, 1);
-    let stored = store.store.tracking_with_quarantined(1, None, None).await.unwrap();
+    let stored = store
+        .store
+        .tracking_with_quarantined(1, None, None)
+        .await
+        .unwrap();
     assert!(stored.is_empty(), "{} records stored", stored.len());
     stop.send(()).unwrap();
 }

@@ -244,7 +244,83 @@ async fn the_audit_log_lists_a_subject_newest_first(store: Arc<dyn Storage>) {
     assert_eq!(store.list_audit(None, None, 2).await.unwrap().len(), 2);
 }
 
+async fn the_fleet_reads_each_satellites_latest_record_and_the_oldest_of_its_decay_window(
+    store: Arc<dyn Storage>,
+) {
+    let t = at("2027-01-06T00:00:00Z");
+    let a = store
+        .create_satellite(&fields("a", 1), t, "tester")
+        .await
+        .unwrap();
+    let b = store
+        .create_satellite(&fields("b", 2), t, "tester")
+        .await
+        .unwrap();
+    // (epoch, mean a): the window is [latest − 3 days, latest − 6 h], both ends included.
+    let records = [
+        ("2027-01-01T23:59:59Z", 6_800_400.0), // just before the window
+        ("2027-01-02T00:00:00Z", 6_800_300.0), // its first instant
+        ("2027-01-02T12:00:00Z", 6_800_250.0),
+        ("2027-01-04T18:00:01Z", 6_800_100.0), // just after it
+        ("2027-01-05T00:00:00Z", 6_800_000.0), // the latest in use
+        ("2027-01-05T06:00:00Z", 6_700_000.0), // later, but quarantined below
+    ];
+    let new: Vec<NewTrackingRecord> = records
+        .iter()
+        .enumerate()
+        .map(|(k, (epoch, a_m))| {
+            let mut r = record(a.id, epoch, &format!("r{k}"));
+            r.mean.a_m = *a_m;
+            r
+        })
+        .collect();
+    let ids: Vec<i64> = store
+        .insert_tracking(&new, t, "tester")
+        .await
+        .unwrap()
+        .into_iter()
+        .map(|o| match o {
+            InsertOutcome::Inserted(id) | InsertOutcome::Duplicate(id) => id,
+        })
+        .collect();
+    store
+        .quarantine_tracking(ids[5], "bad fit", "tester", t)
+        .await
+        .unwrap();
+    let (window_us, span_us) = (3 * 86_400_000_000, 21_600_000_000);
+    let fleet = store.fleet_tracking(window_us, span_us).await.unwrap();
+    assert_eq!(fleet.len(), 2);
+    let (fa, fb) = (&fleet[0], &fleet[1]);
+    assert_eq!(
+        (fa.satellite_id, fa.name.as_str(), fa.norad_id),
+        (a.id, "a", Some(1))
+    );
+    let latest = fa.latest.unwrap();
+    assert_eq!(
+        (latest.epoch, latest.mean_a_m),
+        (at("2027-01-05T00:00:00Z"), 6_800_000.0)
+    );
+    let earlier = fa.earlier.unwrap();
+    assert_eq!(
+        (earlier.epoch, earlier.mean_a_m),
+        (at("2027-01-02T00:00:00Z"), 6_800_300.0)
+    );
+    assert_eq!((fb.satellite_id, fb.latest, fb.earlier), (b.id, None, None));
+    // A quarantined record leaves the window too: the next one in it is the oldest.
+    store
+        .quarantine_tracking(ids[1], "bad fit", "tester", t)
+        .await
+        .unwrap();
+    let fleet = store.fleet_tracking(window_us, span_us).await.unwrap();
+    let earlier = fleet[0].earlier.unwrap();
+    assert_eq!(
+        (earlier.epoch, earlier.mean_a_m),
+        (at("2027-01-02T12:00:00Z"), 6_800_250.0)
+    );
+}
+
 on_both_backends!(
+    the_fleet_reads_each_satellites_latest_record_and_the_oldest_of_its_decay_window,
     names_and_catalog_numbers_are_unique,
     tracking_is_deduplicated_and_read_by_epoch_range,
     a_formation_round_trips_with_its_name_and_chief_as_columns,

@@ -375,7 +375,15 @@ fn effective_density_memo(
     use std::sync::{Mutex, OnceLock, PoisonError};
     static MEMO: OnceLock<Mutex<HashMap<DensityKey, f64>>> = OnceLock::new();
     let key: DensityKey = (
-        [mean.a_m, mean.e, mean.i_rad, mean.raan_rad, mean.theta_rad, at.mjd_tt()].map(f64::to_bits),
+        [
+            mean.a_m,
+            mean.e,
+            mean.i_rad,
+            mean.raan_rad,
+            mean.theta_rad,
+            at.mjd_tt(),
+        ]
+        .map(f64::to_bits),
         mean.argp_rad.map(f64::to_bits),
         at.unix_us(),
     );

@@ -116,7 +116,8 @@ pub async fn ingest(
     let (stop, metrics) = (abandoned.flag(), ctx.metrics.clone());
     let parsed = tokio::task::spawn_blocking(move || {
         let records = format.parse(&text);
-        let mut out: Vec<Result<(ParsedRecord, MeanElements), RecordError>> = Vec::with_capacity(records.len());
+        let mut out: Vec<Result<(ParsedRecord, MeanElements), RecordError>> =
+            Vec::with_capacity(records.len());
         for r in records {
             if stop.load(Ordering::Relaxed) {
                 metrics.abandoned_ingests.fetch_add(1, Ordering::Relaxed);

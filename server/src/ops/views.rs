@@ -53,7 +53,10 @@ const DECAY_MIN_SPAN_S: f64 = 21_600.0;
 pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
     let now = ctx.now();
     let exported = ctx.store.on_board_command_plans().await?;
-    let (window_us, span_us) = (DECAY_WINDOW_DAYS * 86_400_000_000, (DECAY_MIN_SPAN_S * 1e6) as i64);
+    let (window_us, span_us) = (
+        DECAY_WINDOW_DAYS * 86_400_000_000,
+        (DECAY_MIN_SPAN_S * 1e6) as i64,
+    );
     let mut out = Vec::new();
     for sat in ctx.store.fleet_tracking(window_us, span_us).await? {
         let latest = sat.latest;
@@ -61,18 +64,25 @@ pub async fn fleet(ctx: &Context) -> Result<Vec<FleetEntry>, OpsError> {
             Some(t) => {
                 // The oldest record of the three days before, at least six hours back.
                 let e = t.epoch;
-                let (from, to) = (e.plus_utc_days(-DECAY_WINDOW_DAYS), e.plus_seconds(-DECAY_MIN_SPAN_S));
-                let older = if from.unix_us() == e.unix_us() - window_us && to.unix_us() == e.unix_us() - span_us {
-                    sat.earlier
-                } else {
-                    // A leap second within the six hours: the query's Unix-time window is a
-                    // second off, so read this satellite's window as before.
-                    let t = ctx.store.tracking_between(sat.satellite_id, Some(from), Some(to)).await?;
-                    t.first().map(|o| crate::model::tracking::EpochMeanA {
-                        epoch: o.record.epoch,
-                        mean_a_m: o.record.mean.a_m,
-                    })
-                };
+                let (from, to) = (
+                    e.plus_utc_days(-DECAY_WINDOW_DAYS),
+                    e.plus_seconds(-DECAY_MIN_SPAN_S),
+                );
+                let older =
+                    if from.unix_us() == e.unix_us() - window_us && to.unix_us() == e.unix_us() - span_us {
+                        sat.earlier
+                    } else {
+                        // A leap second within the six hours: the query's Unix-time window is a
+                        // second off, so read this satellite's window as before.
+                        let t = ctx
+                            .store
+                            .tracking_between(sat.satellite_id, Some(from), Some(to))
+                            .await?;
+                        t.first().map(|o| crate::model::tracking::EpochMeanA {
+                            epoch: o.record.epoch,
+                            mean_a_m: o.record.mean.a_m,
+                        })
+                    };
                 older.map(|o| (t.mean_a_m - o.mean_a_m) / (t.epoch.seconds_since(&o.epoch) / 86_400.0))
             }
             None => None,

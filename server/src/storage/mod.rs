@@ -248,7 +248,11 @@ pub trait Storage: Send + Sync + std::fmt::Debug {
     /// The newest `limit` plans of a formation, newest first, as summaries (read out of the stored
     /// documents by the database, the bodies left there) with who made each (the actor of its
     /// latest audit entry): one query.
-    async fn list_plan_summaries(&self, formation_id: i64, limit: i64) -> Result<Vec<PlanSummary>, StoreError>;
+    async fn list_plan_summaries(
+        &self,
+        formation_id: i64,
+        limit: i64,
+    ) -> Result<Vec<PlanSummary>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

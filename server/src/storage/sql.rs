@@ -1083,18 +1083,31 @@ macro_rules! impl_storage {
                 earliest_before_us: i64,
                 latest_before_us: i64,
             ) -> Result<Vec<FleetTracking>, StoreError> {
-                // Two index probes per satellite (`tracking_in_use`), two rows by key: nothing of
-                // the records but epoch and mean a leaves the database.
-                let sql = $sql(
-                    "SELECT s.id, s.name, s.norad_id, t.epoch_us AS latest_epoch_us, t.mean_a_m AS latest_a_m, \
-                     o.epoch_us AS earlier_epoch_us, o.mean_a_m AS earlier_a_m FROM satellites AS s \
-                     LEFT JOIN tracking_records AS t ON t.id = (SELECT l.id FROM tracking_records AS l \
-                     WHERE l.satellite_id = s.id AND l.quarantined_at_us IS NULL ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1) \
-                     LEFT JOIN tracking_records AS o ON o.id = (SELECT e.id FROM tracking_records AS e \
-                     WHERE e.satellite_id = s.id AND e.quarantined_at_us IS NULL \
-                     AND e.epoch_us >= t.epoch_us - $1 AND e.epoch_us <= t.epoch_us - $2 ORDER BY e.epoch_us, e.id LIMIT 1) \
-                     ORDER BY s.id",
-                );
+                // Scalar subqueries only, each a probe of the covering index `tracking_in_use`
+                // (no join whose plan would depend on the table's statistics): nothing of the
+                // records but epoch and mean a leaves the database.
+                let latest = |col: &str| {
+                    format!(
+                        "(SELECT l.{col} FROM tracking_records AS l WHERE l.satellite_id = s.id AND l.quarantined_at_us IS NULL \
+                         ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1)"
+                    )
+                };
+                let earlier = |col: &str| {
+                    format!(
+                        "(SELECT e.{col} FROM tracking_records AS e WHERE e.satellite_id = f.id AND e.quarantined_at_us IS NULL \
+                         AND e.epoch_us >= f.latest_epoch_us - $1 AND e.epoch_us <= f.latest_epoch_us - $2 \
+                         ORDER BY e.epoch_us, e.id LIMIT 1)"
+                    )
+                };
+                let sql = $sql(&format!(
+                    "SELECT f.id, f.name, f.norad_id, f.latest_epoch_us, f.latest_a_m, {} AS earlier_epoch_us, {} AS earlier_a_m \
+                     FROM (SELECT s.id, s.name, s.norad_id, {} AS latest_epoch_us, {} AS latest_a_m FROM satellites AS s) AS f \
+                     ORDER BY f.id",
+                    earlier("epoch_us"),
+                    earlier("mean_a_m"),
+                    latest("epoch_us"),
+                    latest("mean_a_m"),
+                ));
                 let rows = sqlx::query(&sql)
                     .bind(earliest_before_us)
                     .bind(latest_before_us)
