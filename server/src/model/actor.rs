@@ -104,8 +104,8 @@ mod tests {
             "anonymous_",
             "Drift_Watch",
         ] {
-            let e = OperatorName::parse("X-Dragfleet-User", bad).unwrap_err();
-            assert_eq!(e.field, "X-Dragfleet-User", "{bad:?}");
+            let e = OperatorName::parse("name", bad).unwrap_err();
+            assert_eq!(e.field, "name", "{bad:?}");
         }
     }
 }

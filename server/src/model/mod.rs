@@ -24,7 +24,7 @@ pub use flight_dynamics::time::Epoch;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{field}: {reason}")]
 pub struct Invalid {
-    /// The field, as the client named it (`members[0].l`, `X-Dragfleet-User`, a query parameter).
+    /// The field, as the client named it (`members[0].l`, `name`, a query parameter).
     pub field: String,
     /// What is wrong, and what would be right.
     pub reason: String,

@@ -12,8 +12,8 @@ use sha2::{Digest, Sha256};
 use flight_dynamics::constants::R_EARTH_M;
 use flight_dynamics::mean_elements::MeanElements;
 
-use super::{Context, OpsError, drift, satellites};
-use crate::ingest::{BodyFormat, RecordError, read_checked};
+use super::{Abandoned, Context, OpsError, drift, satellites};
+use crate::ingest::{BodyFormat, RecordError, check_record};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
 use crate::model::tracking::{
@@ -110,9 +110,26 @@ pub async fn ingest(
     let now = ctx.now();
     // Parsing, SGP4 and the mean-element averaging are CPU work: off the async runtime. What the
     // physics forbids is refused record by record before the averaging (`ingest::physics`).
-    let parsed = tokio::task::spawn_blocking(move || read_checked(format, &text, now))
-        .await
-        .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?;
+    // Nothing can abort a blocking task: when this future is dropped (the client went away, the
+    // deadline passed), the worker sees the flag at its next record and stops. Each record goes
+    // through `ingest::check_record`, as `ingest::read_checked` (the fuzz targets') does.
+    let abandoned = Abandoned::default();
+    let (stop, metrics) = (abandoned.flag(), ctx.metrics.clone());
+    let parsed = tokio::task::spawn_blocking(move || {
+        let records = format.parse(&text);
+        let mut out = Vec::with_capacity(records.len());
+        for r in records {
+            if stop.load(Ordering::Relaxed) {
+                metrics.abandoned_ingests.fetch_add(1, Ordering::Relaxed);
+                return None;
+            }
+            out.push(r.and_then(|p| check_record(p, now)));
+        }
+        Some(out)
+    })
+    .await
+    .map_err(|e| OpsError::Internal(format!("ingest worker: {e}")))?
+    .ok_or_else(|| OpsError::Internal("ingest abandoned".into()))?;
     let parsed = if parsed.is_empty() {
         // Nothing at all in the body: one rejection, so the report says why.
         vec![Err(RecordError {
