@@ -345,7 +345,7 @@ async fn quarantine_needs_an_operator_a_reason_and_an_existing_record(store: Arc
         .anonymous()
         .post_json(&format!("/api/v1/tracking/{second}/release"), &json!({}))
         .await;
-    assert_eq!(s, StatusCode::BAD_REQUEST, "{v}");
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
 }
 
 async fn a_far_future_record_once_quarantined_no_longer_blocks_the_satellite(store: Arc<dyn Storage>) {
