@@ -10,7 +10,7 @@
 
 mod common;
 
-use std::io::Read;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -142,13 +142,61 @@ fn week_of_tracking_of(now: DateTime<Utc>, sats: &[(&str, u32)]) -> String {
     out
 }
 
-/// The operator the seeding writes as (every write names one).
+/// The service account the seeding writes as (every write names one).
 const SEEDER: &str = "seeder";
+
+/// The people who sign in through the dashboard's form (name, role), all with [`PASSWORD`]:
+/// alice drafts command plans, bob approves and exports them, dana only looks, ada administers.
+const PEOPLE: [(&str, &str); 4] = [
+    ("alice", "operator"),
+    ("bob", "approver"),
+    ("dana", "viewer"),
+    ("ada", "admin"),
+];
+
+/// Every person's password in the browser test.
+const PASSWORD: &str = "correct horse battery staple";
+
+/// Create [`PEOPLE`] with `dragfleet account create --password-stdin`, as an administrator
+/// would, before anything else names them (a bearer token for an unknown name makes an admin).
+fn create_people(server: &ServeProcess) {
+    for (name, role) in PEOPLE {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+            .args([
+                "account",
+                "create",
+                "--name",
+                name,
+                "--role",
+                role,
+                "--password-stdin",
+                "--database-url",
+                &server.db_url,
+            ])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(format!("{PASSWORD}\n").as_bytes())
+            .unwrap();
+        let out = child.wait_with_output().unwrap();
+        assert!(
+            out.status.success(),
+            "account create {name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
 
 /// Seed the server: satellites, tracking, a formation; plan #1 from now with command plan #1
 /// (drafted by alice, approved and exported by bob: on board); plan #2 from the next command
 /// window with command plan #2 (approved by bob, waiting for uplink) and command plan #3, a draft
-/// by alice.
+/// by alice. alice and bob act with tokens of their own accounts ([`create_people`] first).
 fn seed(server: &ServeProcess) {
     let cubesat = |name: &str, norad: u32| json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
     let mut ids = Vec::new();
@@ -251,6 +299,7 @@ fn run_on(scenario: &str, seeded: bool) {
     let b = browser();
     let started = Instant::now();
     let server = start_server();
+    create_people(&server);
     if seeded {
         seed(&server);
     }
@@ -263,6 +312,8 @@ fn run_on(scenario: &str, seeded: bool) {
         .arg(scenario)
         .env("DRAGFLEET_CHROMIUM", &b.chromium)
         .env("DRAGFLEET_STALE_TLE", stale_tracking_file(&artifacts))
+        .env("DRAGFLEET_TEST_PASSWORD", PASSWORD)
+        .env("DRAGFLEET_TEST_SEEDER_AUTH", server.bearer(SEEDER))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -328,7 +379,8 @@ fn a_tle_uploaded_through_the_form_is_counted_in_the_report() {
     not(dragfleet_browser),
     ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
 )]
-fn a_command_plan_is_approved_by_a_second_operator_and_exported_through_the_buttons() {
+fn a_command_plan_drafted_by_an_operator_is_approved_and_exported_by_an_approver_after_signing_in_through_the_form()
+ {
     run("approve");
 }
 
@@ -387,6 +439,15 @@ fn the_week_view_shows_every_satellites_commanded_attitude_the_plan_on_board_the
 )]
 fn chart_axes_stay_readable_at_every_zoom_and_the_hover_legend_shows_only_real_samples() {
     run("charts");
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
+fn an_admin_manages_accounts_and_tokens_on_the_accounts_page() {
+    run_on("accounts", false);
 }
 
 /// A response's header value (case-insensitive name), from the raw head.

@@ -3,8 +3,10 @@
 //
 // playwright-core drives Debian's chromium (DRAGFLEET_CHROMIUM, default /usr/bin/chromium),
 // headless, at 1366×768 in a non-UTC time zone (the dashboard must still show UTC).
-// Scenarios: pages, upload, approve, jobs, errors (seeded server); forms, stale (empty server);
-// week, charts (seeded). Exit status 0 when the scenario passed.
+// Scenarios: pages, upload, approve, jobs, errors (seeded server); forms, stale, accounts (empty
+// server); week, charts (seeded). Each signs in through the form first (browser.rs creates the
+// people, DRAGFLEET_TEST_PASSWORD); requests outside the page carry DRAGFLEET_TEST_SEEDER_AUTH.
+// Exit status 0 when the scenario passed.
 
 import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -13,7 +15,7 @@ import { chromium } from 'playwright-core';
 
 const [base, artifacts, scenario] = process.argv.slice(2);
 if (!base || !artifacts || !scenario) {
-  console.error('usage: node dashboard.mjs BASE_URL ARTIFACT_DIR pages|upload|approve|jobs|errors|forms|stale|week|charts');
+  console.error('usage: node dashboard.mjs BASE_URL ARTIFACT_DIR pages|upload|approve|jobs|errors|forms|stale|week|charts|accounts');
   process.exit(2);
 }
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -45,6 +47,34 @@ function watch(page) {
 function expectClean(problems, allow = []) {
   const bad = problems.filter((p) => !allow.some((re) => re.test(`${p.kind} ${p.text} ${p.url || ''}`)));
   assert(!bad.length, `unexpected browser errors:\n${bad.map((p) => `  ${p.kind}: ${p.text}`).join('\n')}`);
+}
+
+/** Every person's password (browser.rs creates alice, bob, dana and ada with it). */
+const PASSWORD = process.env.DRAGFLEET_TEST_PASSWORD;
+/** `Bearer …` of the seeding service account, for requests made outside the page. */
+const SEEDER_AUTH = process.env.DRAGFLEET_TEST_SEEDER_AUTH;
+/** Expected: the dashboard asks who is signed in before anyone is (401), and a wrong password (401). */
+const SIGNED_OUT = /\b401\b.*\/api\/v1\/session$/;
+
+/**
+ * Sign in through the form as `name` (path: where to open the dashboard first; null: the sign-in
+ * view is already shown). The page of the address is shown next.
+ */
+async function signIn(page, name, path = '/', password = PASSWORD) {
+  if (path !== null) await page.goto(`${base}${path}`);
+  await ready(page, 'sign-in');
+  await page.getByLabel('Name', { exact: true }).fill(name);
+  await page.getByLabel('Password', { exact: true }).fill(password);
+  await page.getByRole('button', { name: 'Sign in', exact: true }).click();
+  await page.locator('#session-who', { hasText: name }).waitFor();
+  log(`signed in as ${(await page.locator('#session-who').textContent()).trim()}`);
+}
+
+async function signOut(page) {
+  await page.getByRole('button', { name: 'Sign out', exact: true }).click();
+  await ready(page, 'sign-in');
+  assert(await page.locator('header nav').isHidden(), 'signed out: no navigation');
+  assert(await page.locator('#session').isHidden(), 'signed out: no session area');
 }
 
 async function ready(page, name) {
@@ -104,8 +134,44 @@ const scenarios = {
   /** Every page through the navigation, no console errors, labelled controls, a screenshot each. */
   async pages(browser) {
     const { page, problems } = await newPage(browser);
+    // Signed out: the sign-in view alone, labelled, with the password manager's hints.
     await page.goto(`${base}/`);
+    await ready(page, 'sign-in');
+    await checkLabels(page);
+    assert(await page.locator('header nav').isHidden(), 'signed out: no navigation');
+    assert((await page.locator('main > *').count()) === 1 && (await page.locator('main form#sign-in').count()) === 1, 'signed out: only the sign-in form in <main>');
+    assert((await page.getByLabel('Name', { exact: true }).getAttribute('autocomplete')) === 'username', 'autocomplete="username"');
+    assert((await page.getByLabel('Password', { exact: true }).getAttribute('autocomplete')) === 'current-password', 'autocomplete="current-password"');
+    await shot(page, 'sign-in');
+    // A wrong password: the error next to the form, still signed out.
+    await page.getByLabel('Name', { exact: true }).fill('alice');
+    await page.getByLabel('Password', { exact: true }).fill('not the password at all');
+    await page.getByRole('button', { name: 'Sign in', exact: true }).click();
+    const wrong = page.locator('form#sign-in #sign-in-error', { hasText: 'The name or the password is wrong.' });
+    await wrong.waitFor();
+    assert(await page.locator('#session').isHidden(), 'a wrong password signs nobody in');
+    const formBox = await page.locator('form#sign-in').boundingBox();
+    assert(formBox.x >= 0 && formBox.x + formBox.width <= 1366, `the sign-in form fits the width (${JSON.stringify(formBox)})`);
+    await shot(page, 'sign-in-wrong-password');
+    log('wrong password: the error is shown in the form');
+    await signIn(page, 'alice', null);
     await ready(page, 'fleet');
+    // The header: the name and role, Sign out, the navigation; nothing overlapping or clipped.
+    const who = (await page.locator('#session-who').textContent()).trim();
+    assert(who === 'alice · operator', `the header says who and which role (${who})`);
+    assert(await page.locator('nav a[data-page="accounts"]').isHidden(), 'Accounts is in the navigation for admins only');
+    const boxes = await page.evaluate(() => {
+      const r = (sel) => document.querySelector(sel).getBoundingClientRect().toJSON();
+      return { nav: r('header.top nav'), session: r('#session'), brand: r('header.top .brand'), header: r('header.top'), width: document.documentElement.clientWidth };
+    });
+    const apart = (a, b) => a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top;
+    assert(apart(boxes.nav, boxes.session) && apart(boxes.brand, boxes.nav), `header items do not overlap (${JSON.stringify(boxes)})`);
+    assert(boxes.session.right <= boxes.width && boxes.session.left >= 0, `the session area is not clipped (${JSON.stringify(boxes.session)})`);
+    await page.screenshot({ path: join(artifacts, 'header-signed-in.png'), clip: { x: 0, y: 0, width: 1366, height: Math.ceil(boxes.header.bottom) + 40 } });
+    // A reload keeps the session (the cookie); the first Tab then reaches the skip link.
+    await page.reload();
+    await ready(page, 'fleet');
+    assert(((await page.locator('#session-who').textContent()) || '').includes('alice'), 'still signed in after a reload');
     // Keyboard: the first Tab reaches the skip link, with a visible focus style.
     await page.keyboard.press('Tab');
     const focus = await page.evaluate(() => ({ cls: document.activeElement.className, outline: getComputedStyle(document.activeElement).outlineStyle }));
@@ -150,15 +216,42 @@ const scenarios = {
       await ready(page, p.name);
       await noErrorBoxes(page);
     }
-    expectClean(problems);
+    // A viewer: every write action's button is disabled and names the role it needs.
+    await signOut(page);
+    await signIn(page, 'dana', null);
+    await page.goto(`${base}/#/plan`);
+    await ready(page, 'plan');
+    assert(((await page.locator('#session-who').textContent()) || '').trim() === 'dana · viewer', 'dana is a viewer');
+    const needs = async (name, role) => {
+      const b = page.getByRole('button', { name, exact: true }).first();
+      assert(await b.isDisabled(), `a viewer cannot click "${name}"`);
+      const title = (await b.getAttribute('title')) || '';
+      assert(title.includes(`needs the ${role} role`) && title.includes('dana (viewer)'), `"${name}" says which role it needs (${title})`);
+    };
+    await needs('Run the planner', 'operator');
+    await needs('Create a draft command plan', 'operator');
+    await needs('Approve', 'approver');
+    assert(/dana \(viewer\): approving a command plan needs the approver role/.test(await page.locator('#command-plan-why').textContent()), 'the plan page says why Approve is disabled');
+    await shot(page, 'plan-viewer');
+    await page.goto(`${base}/#/fleet`);
+    await ready(page, 'fleet');
+    await page.locator('#new-satellite > summary').click();
+    await needs('Create satellite', 'operator');
+    await page.goto(`${base}/#/tracking`);
+    await ready(page, 'tracking');
+    await needs('Upload', 'operator');
+    await page.goto(`${base}/#/jobs`);
+    await ready(page, 'jobs');
+    await needs('Queue a re-plan now', 'operator');
+    log('a viewer sees the write buttons disabled, each naming its role');
+    expectClean(problems, [SIGNED_OUT]);
   },
 
   /** A TLE pasted into the form is counted; again it is a duplicate; a file upload reports each record. */
   async upload(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/#/tracking`);
+    await signIn(page, 'alice', '/#/tracking');
     await ready(page, 'tracking');
-    await page.getByLabel('Operator').fill('dave');
     const iss = readFileSync(join(root, 'scenarios/data/iss.tle'), 'utf8');
     const textarea = page.getByLabel('Tracking data (TLE/3LE, OMM, OEM or GPS JSON)');
     await textarea.fill(iss);
@@ -192,23 +285,19 @@ const scenarios = {
     const rowText = await row.textContent();
     assert(/2018-05-15/.test(rowText) && /stale/.test(rowText), `the fleet shows the new, stale tracking (${rowText})`);
     // The upload of only a bad record is refused as a whole (422, its report inside): expected.
-    expectClean(problems, [/status of 422/, /^http 422 POST \S*\/api\/v1\/tracking/]);
+    expectClean(problems, [SIGNED_OUT, /status of 422/, /^http 422 POST \S*\/api\/v1\/tracking/]);
   },
 
   /**
-   * alice drafts a command plan; she cannot approve it (the button is disabled and says why), bob
-   * approves it (her success message is gone) and exports it: it is on board, the one before it
-   * replaced; the audit trail names both.
+   * alice (operator) drafts a command plan; she cannot approve it (the button is disabled and the
+   * page says why: the two-person rule); she signs out, bob (approver) signs in, approves it (her
+   * success message is gone) and exports it: it is on board, the one before it replaced; the audit
+   * trail names both.
    */
   async approve(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/`);
+    await signIn(page, 'alice');
     await ready(page, 'fleet');
-    const operator = page.getByLabel('Operator');
-    // A name the server would refuse is explained before anything is sent.
-    await operator.fill('Jane Doe');
-    await page.locator('#operator-note', { hasText: 'no spaces' }).waitFor();
-    await operator.fill('alice');
     await page.getByRole('link', { name: 'Plan', exact: true }).click();
     await ready(page, 'plan');
     // The seeded draft (#3) is alice's: Approve is disabled for her, and says why.
@@ -216,16 +305,24 @@ const scenarios = {
     await page.getByRole('button', { name: 'Create a draft command plan' }).click();
     await page.locator('.flash', { hasText: /Draft command plan #4 created by alice/ }).waitFor();
     await page.locator('#command-plan-state[data-state="draft"]').waitFor();
-    assert(await page.getByRole('button', { name: 'Approve' }).isDisabled(), 'alice cannot approve her own draft');
-    assert(/A second operator must approve/.test(await page.locator('#command-plan-why').textContent()), 'the page says why');
+    const approveButton = page.getByRole('button', { name: 'Approve', exact: true });
+    assert(await approveButton.isDisabled(), 'alice cannot approve her own draft');
+    assert(/A second person must approve: alice created command plan #4/.test(await page.locator('#command-plan-why').textContent()), 'the page says why (the two-person rule)');
+    assert(/two-person rule/.test((await approveButton.getAttribute('title')) || ''), 'the disabled Approve says why in its title');
     for (const b of await page.locator('button[data-format]').all()) assert(await b.isDisabled(), 'a draft cannot be exported');
     log('alice cannot approve her own draft #4');
-    await operator.fill('bob');
-    await page.getByRole('button', { name: 'Approve' }).click();
+    await shot(page, 'plan-author-cannot-approve');
+    await signOut(page);
+    await signIn(page, 'bob', null);
+    // Signed in again: the same page, the same command plan.
+    await ready(page, 'plan');
+    await page.locator('section[aria-labelledby="s-command-plan-4"] #command-plan-state[data-state="draft"]').waitFor();
+    assert((await page.locator('#session-who').textContent()).trim() === 'bob · approver', 'bob is an approver');
+    await approveButton.click();
     await page.locator('#command-plan-state', { hasText: 'approved' }).waitFor();
     await page.locator('#command-plan-status', { hasText: 'approved by bob' }).waitFor();
     assert((await page.locator('.flash', { hasText: 'Draft command plan #4 created' }).count()) === 0, 'the earlier success message is cleared');
-    assert(await page.getByRole('button', { name: 'Approve' }).isDisabled(), 'an approved plan cannot be approved again');
+    assert(await approveButton.isDisabled(), 'an approved plan cannot be approved again');
     log('approved by bob');
     const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export JSON' }).click()]);
     const file = join(artifacts, `exported-${download.suggestedFilename()}`);
@@ -245,17 +342,16 @@ const scenarios = {
     await csv.saveAs(csvFile);
     assert(readFileSync(csvFile, 'utf8').split('\n').length > 2, 'the CSV has rows');
     const audit = await page.locator('section[aria-labelledby="s-audit-trail"]').textContent();
-    assert(/bob/.test(audit) && /alice/.test(audit), `the audit trail names both operators (${audit.slice(0, 300)})`);
+    assert(/bob/.test(audit) && /alice/.test(audit), `the audit trail names both people (${audit.slice(0, 300)})`);
     await shot(page, 'plan-exported');
-    expectClean(problems);
+    expectClean(problems, [SIGNED_OUT]);
   },
 
-  /** carol queues a re-plan on the Jobs page; the list follows it to its outcome, a new plan. */
+  /** alice (operator) queues a re-plan on the Jobs page; the list follows it to its outcome, a new plan. */
   async jobs(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/`);
+    await signIn(page, 'alice');
     await ready(page, 'fleet');
-    await page.getByLabel('Operator').fill('carol');
     await page.getByRole('link', { name: 'Jobs', exact: true }).click();
     await ready(page, 'jobs');
     const next = await page.locator('section[aria-labelledby="s-next-scheduled-runs"]').textContent();
@@ -274,13 +370,13 @@ const scenarios = {
     await page.getByRole('link', { name: `plan #${made[1]}`, exact: true }).click();
     await ready(page, 'plan');
     await page.locator(`section[aria-labelledby="s-plan-${made[1]}"]`).waitFor();
-    expectClean(problems);
+    expectClean(problems, [SIGNED_OUT]);
   },
 
   /** Problems (validation, not found, server down) are shown in words, never a blank page. */
   async errors(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/#/feasibility?altitude_km=-3&inclination_deg=51.5`);
+    await signIn(page, 'dana', '/#/feasibility?altitude_km=-3&inclination_deg=51.5');
     await ready(page, 'feasibility');
     const err = page.locator('main .error').first();
     await err.waitFor();
@@ -312,6 +408,7 @@ const scenarios = {
     await page.goto(`${base}/#/nowhere`);
     await ready(page, 'fleet');
     expectClean(problems, [
+      SIGNED_OUT,
       /feasibility\?altitude_km=-3/,
       /status of 400/,
       /api\/v1\/formations/,
@@ -328,14 +425,13 @@ const scenarios = {
    */
   async forms(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/`);
+    await signIn(page, 'alice');
     await ready(page, 'fleet');
     const main = await page.locator('main').textContent();
     assert(!/curl/i.test(main), 'the empty fleet does not send the operator to curl');
     assert(/No satellites yet/.test(main), 'the empty fleet says so');
     await page.locator('#new-satellite[open] form').waitFor();
     await shot(page, 'fleet-empty');
-    await page.getByLabel('Operator').fill('erin');
     const form = page.locator('#sat-new-form');
     const fill = async (values) => {
       for (const [label, v] of Object.entries(values)) await form.getByLabel(label, { exact: true }).fill(String(v));
@@ -438,7 +534,7 @@ const scenarios = {
     await page.waitForFunction(() => /ℓ = 2/.test(document.querySelector('section[aria-labelledby="s-members-now"]')?.textContent || ''));
     log('formation pair-de created with ℓ = 1 and edited to ℓ = 2');
     await shot(page, 'formation-edited');
-    expectClean(problems, [/status of 4\d\d/, /api\/v1\/(satellites|formations)$/, /api\/v1\/feasibility/]);
+    expectClean(problems, [SIGNED_OUT, /status of 4\d\d/, /api\/v1\/(satellites|formations)$/, /api\/v1\/feasibility/]);
   },
 
   /**
@@ -449,7 +545,7 @@ const scenarios = {
   async stale(browser) {
     const { page, problems } = await newPage(browser);
     const post = async (path, data, contentType = 'application/json') => {
-      const r = await page.request.post(`${base}${path}`, { headers: { 'X-Dragfleet-User': 'seeder', 'Content-Type': contentType }, data });
+      const r = await page.request.post(`${base}${path}`, { headers: { Authorization: SEEDER_AUTH, 'Content-Type': contentType }, data });
       assert(r.ok(), `POST ${path}: ${r.status()} ${await r.text()}`);
       return r.json();
     };
@@ -460,7 +556,7 @@ const scenarios = {
     const report = await post('/api/v1/tracking', readFileSync(process.env.DRAGFLEET_STALE_TLE, 'utf8'), 'text/plain');
     assert(report.accepted === 16, `16 element sets accepted (${report.accepted})`);
     await post('/api/v1/formations', { name: 'pair-de', chief_id: ids[0], members: [{ satellite_id: ids[1], dtheta_f_deg: 0, l: 1 }], da_min_km: -10, da_max_km: 10, horizon_orbits: 1500 });
-    await page.goto(`${base}/#/formation`);
+    await signIn(page, 'alice', '/#/formation');
     await ready(page, 'formation');
     const status = page.locator('section[aria-labelledby="s-status"]');
     const flag = await page.locator('#drift-flag').textContent();
@@ -468,7 +564,6 @@ const scenarios = {
     assert((await status.locator('.badge-ok').count()) === 0, 'no green badge in the status beside stale tracking');
     assert((await status.locator('.badge-warn', { hasText: 'stale' }).count()) >= 1, 'staleness is a warning');
     await shot(page, 'formation-stale');
-    await page.getByLabel('Operator').fill('frank');
     await page.getByRole('link', { name: 'Plan', exact: true }).click();
     await ready(page, 'plan');
     assert(await page.locator('section[aria-labelledby="s-plans"] .stale-accept').isHidden(), 'no checkbox before the server refuses');
@@ -490,7 +585,7 @@ const scenarios = {
     assert((await page.locator('section[aria-labelledby="s-plans"] .flag-warn').count()) === 0, 'the warning is gone once planned');
     log('plan #1 from stale tracking, accepted:', row.trim().slice(0, 160));
     await shot(page, 'plan-stale-accepted');
-    expectClean(problems, [/status of 422/, /formations\/1\/plans/]);
+    expectClean(problems, [SIGNED_OUT, /status of 422/, /formations\/1\/plans/]);
   },
 
   /**
@@ -500,10 +595,10 @@ const scenarios = {
    */
   async week(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/#/week`);
+    await signIn(page, 'dana', '/#/week');
     await ready(page, 'week');
     await noErrorBoxes(page);
-    const cp1 = await (await page.request.get(`${base}/api/v1/command-plans/1`)).json();
+    const cp1 = await (await page.request.get(`${base}/api/v1/command-plans/1`, { headers: { Authorization: SEEDER_AUTH } })).json();
     assert(cp1.state === 'on_board', `command plan #1 is on board (${cp1.state})`);
     const rows = page.locator('section[aria-labelledby="s-attitude-now-and-the-next-switch"] tbody tr');
     assert((await rows.count()) === 4, 'one row per satellite');
@@ -541,7 +636,7 @@ const scenarios = {
     assert(/not in a formation/.test(iss), `the ISS flies no formation (${iss})`);
     assert((await page.locator('main .timeline canvas').count()) >= 3, 'a timeline per commanded satellite');
     await shot(page, 'week');
-    expectClean(problems);
+    expectClean(problems, [SIGNED_OUT]);
   },
 
   /**
@@ -551,7 +646,7 @@ const scenarios = {
    */
   async charts(browser) {
     const { page, problems } = await newPage(browser);
-    await page.goto(`${base}/#/formation`);
+    await signIn(page, 'dana', '/#/formation');
     await ready(page, 'formation');
     const check = async (label) => {
       const all = await page.evaluate(() => [...document.querySelectorAll('main figure.chart')].map((f) => ({ title: f.getAttribute('aria-label'), g: f.dfChart.geometry() })));
@@ -630,8 +725,64 @@ const scenarios = {
     assert(!/\b1 commands\b/.test(planText) && !/-0\.0+\b(?!\d)/.test(planText), 'no "1 commands" or "-0.0" on the plan page');
     await check('plan page');
     await shot(page, 'plan-charts');
-    expectClean(problems);
+    expectClean(problems, [SIGNED_OUT]);
   },
+};
+
+/**
+ * ada (admin) manages accounts: the Accounts page is in her navigation; she creates erin with a
+ * password, makes her an approver, disables and enables her; she creates a token for a new
+ * service account, its secret shown once, which works until she revokes it.
+ */
+scenarios.accounts = async (browser) => {
+  const { page, problems } = await newPage(browser);
+  await signIn(page, 'ada');
+  await ready(page, 'fleet');
+  await page.getByRole('navigation', { name: 'Pages' }).getByRole('link', { name: 'Accounts', exact: true }).click();
+  await ready(page, 'accounts');
+  await noErrorBoxes(page);
+  await checkLabels(page);
+  const accounts = page.locator('section[aria-labelledby="s-accounts"] tbody');
+  for (const name of ['alice', 'bob', 'dana', 'ada']) await accounts.locator('tr', { hasText: name }).first().waitFor();
+  const alice = await accounts.locator('tr', { hasText: 'alice' }).textContent();
+  assert(/password/.test(alice) && /active/.test(alice), `alice signs in with a password and is active (${alice})`);
+  // A new person.
+  await page.getByLabel('Account name').fill('erin');
+  await page.getByLabel('Role', { exact: true }).selectOption('operator');
+  await page.getByLabel('Password (people; leave empty for a service account)').fill('erin has a long password');
+  await page.getByRole('button', { name: 'Create account' }).click();
+  await page.locator('#account-status .flash', { hasText: 'Account erin (operator, signs in with its password) created' }).waitFor();
+  const erin = accounts.locator('tr', { hasText: 'erin' });
+  await page.getByLabel('Role of erin').selectOption('approver');
+  await page.locator('#account-status .flash', { hasText: 'erin is now approver' }).waitFor();
+  await page.getByRole('button', { name: 'Disable erin' }).click();
+  await erin.locator('.badge-bad', { hasText: 'disabled' }).waitFor();
+  await page.getByRole('button', { name: 'Enable erin' }).click();
+  await erin.locator('.badge-ok', { hasText: 'active' }).waitFor();
+  log('erin created, made approver, disabled and enabled');
+  // A token for a new service account: the secret once, then it works until revoked.
+  await page.getByLabel('Account', { exact: true }).fill('ci-bot');
+  await page.getByLabel('Role of a new service account').selectOption('operator');
+  await page.getByLabel('What the token is for').fill('nightly export');
+  await page.getByRole('button', { name: 'Create token' }).click();
+  const secretInput = page.getByLabel('Secret', { exact: true });
+  await secretInput.waitFor();
+  const secret = await secretInput.inputValue();
+  assert(secret.length >= 20 && (await secretInput.getAttribute('readonly')) !== null, 'the secret is shown in a read-only field');
+  assert(/shown only this once/.test(await page.locator('#token-secret-box').textContent()), 'a warning says the secret is shown once');
+  await shot(page, 'accounts');
+  const whoami = async () => page.request.get(`${base}/api/v1/session`, { headers: { Authorization: `Bearer ${secret}` } });
+  const ok = await whoami();
+  const bot = await ok.json();
+  assert(ok.status() === 200 && bot.name === 'ci-bot' && bot.role === 'operator' && bot.via === 'token', `the token acts as ci-bot (${JSON.stringify(bot)})`);
+  assert(/tokens only/.test(await accounts.locator('tr', { hasText: 'ci-bot' }).textContent()), 'ci-bot is a service account');
+  const tokens = page.locator('section[aria-labelledby="s-tokens"] tbody');
+  const row = tokens.locator('tr', { hasText: 'nightly export' });
+  await row.getByRole('button', { name: /^Revoke token #\d+$/ }).click();
+  await row.locator('.badge-bad', { hasText: 'revoked by ada' }).waitFor();
+  assert((await whoami()).status() === 401, 'a revoked token no longer works');
+  log('token for ci-bot created, used and revoked');
+  expectClean(problems, [SIGNED_OUT]);
 };
 
 const run = scenarios[scenario];

@@ -1,7 +1,6 @@
 // The dragfleet HTTP API: fetch with RFC 9457 problems turned into ApiError (title, detail,
-// field), the operator's name sent as X-Dragfleet-User on write actions.
-
-const OPERATOR_KEY = 'dragfleet.operator';
+// field). The browser sends the session cookie itself (same origin); a 401 means the session is
+// gone: api() says so with a 'dragfleet:unauthenticated' event (session.js signs the page out).
 
 export class ApiError extends Error {
   constructor(status, problem, path) {
@@ -18,56 +17,12 @@ export class ApiError extends Error {
   }
 }
 
-/** What the server accepts in X-Dragfleet-User (names it uses itself are reserved). */
-export const OPERATOR_PATTERN = /^[A-Za-z0-9._@-]{1,64}$/;
-const RESERVED = ['scheduler', 'drift-watch', 'anonymous', 'cli'];
-
-/** Why a name cannot be used as the operator, or null when it can. */
-export function operatorProblem(name) {
-  const n = (name || '').trim();
-  if (!n) return null;
-  if (!OPERATOR_PATTERN.test(n)) return 'Use 1 to 64 letters, digits or the characters . _ - @ (no spaces).';
-  if (RESERVED.includes(n.toLowerCase())) return `“${n}” is reserved for the service itself; use your own name.`;
-  return null;
-}
-
-export function operator() {
-  try {
-    return (localStorage.getItem(OPERATOR_KEY) || '').trim();
-  } catch {
-    return '';
-  }
-}
-
-export function setOperator(name) {
-  try {
-    localStorage.setItem(OPERATOR_KEY, name.trim());
-  } catch {
-    // Private mode without storage: the name lives in the field only.
-  }
-}
-
-/** Thrown before a write action when no operator name is set. */
-export function requireOperator(action) {
-  const name = operator();
-  if (!name) {
-    throw new ApiError(0, {
-      title: 'Operator name needed',
-      detail: `Enter your name in the “Operator” field at the top of the page before you ${action}; it is recorded in the audit trail.`,
-      field: 'operator',
-    });
-  }
-  const problem = operatorProblem(name);
-  if (problem) throw new ApiError(0, { title: 'Operator name not accepted', detail: problem, field: 'operator' });
-  return name;
-}
-
 /**
  * Call the API. options: method, json (body as JSON), body + contentType (raw), query (object),
- * raw (return the Response), write (send X-Dragfleet-User).
+ * raw (return the Response), signingIn (a 401 is the sign-in's own answer, not a lost session).
  */
 export async function api(path, options = {}) {
-  const { method = 'GET', json, body, contentType, query, raw = false, write = method !== 'GET' } = options;
+  const { method = 'GET', json, body, contentType, query, raw = false, signingIn = false } = options;
   let url = path;
   if (query) {
     const q = new URLSearchParams();
@@ -83,11 +38,9 @@ export async function api(path, options = {}) {
   } else if (contentType) {
     headers['Content-Type'] = contentType;
   }
-  // An invalid name would make the server refuse the request: it is only sent when valid.
-  if (write && operator() && !operatorProblem(operator())) headers['X-Dragfleet-User'] = operator();
   let resp;
   try {
-    resp = await fetch(url, { method, headers, body: payload });
+    resp = await fetch(url, { method, headers, body: payload, credentials: 'same-origin' });
   } catch (e) {
     throw new ApiError(0, {
       title: 'Server unreachable',
@@ -105,6 +58,9 @@ export async function api(path, options = {}) {
     }
     if (resp.status === 503 && resp.headers.get('retry-after')) {
       problem.detail = `${problem.detail || 'The server is busy.'} Try again in ${resp.headers.get('retry-after')} s.`;
+    }
+    if (resp.status === 401 && !signingIn) {
+      window.dispatchEvent(new CustomEvent('dragfleet:unauthenticated', { detail: { path } }));
     }
     throw new ApiError(resp.status, problem, path);
   }

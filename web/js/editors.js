@@ -3,9 +3,10 @@
 // analytic minimum time from /api/v1/feasibility); the server decides, and its problem's `field`
 // is shown next to that input.
 
-import { api, requireOperator } from './api.js';
+import { api } from './api.js';
 import { busy, clearFieldErrors, errorBox, field, fieldError, flash, h, replace } from './dom.js';
 import { duration, num, utc } from './format.js';
+import { guard, requireRole } from './session.js';
 
 /** What the server accepts (openapi.yaml: SatelliteInput), for the hints. */
 export const SATELLITE_LIMITS = {
@@ -64,6 +65,7 @@ export function satelliteForm({ satellite = null, onSaved } = {}) {
     area_low_m2: h('span', { class: 'hint', id: `${p}-area-low-live` }),
   };
   const submit = h('button', { type: 'submit', class: 'primary' }, satellite ? `Save ${satellite.name}` : 'Create satellite');
+  guard(submit, satellite ? 'changing a satellite' : 'creating a satellite', 'operator');
   const status = h('div', { 'aria-live': 'polite', class: 'form-status' });
   const withHint = (label, el, live, hint) => {
     const f = field(label, el, hint);
@@ -126,7 +128,7 @@ export function satelliteForm({ satellite = null, onSaved } = {}) {
       replace(status);
       clearFieldErrors(c);
       try {
-        requireOperator(satellite ? 'change a satellite' : 'create a satellite');
+        requireRole(satellite ? 'changing a satellite' : 'creating a satellite', 'operator');
         const norad = textOf(c.norad_id);
         const body = {
           name: c.name.value.trim(),
@@ -361,6 +363,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
   };
 
   const submit = h('button', { type: 'submit', class: 'primary' }, formation ? `Save ${formation.name}` : 'Create formation');
+  guard(submit, formation ? 'changing a formation' : 'creating a formation', 'operator');
   const status = h('div', { 'aria-live': 'polite', class: 'form-status' });
   const withLive = (label, el, live, hint) => {
     const x = field(label, el, hint);
@@ -412,7 +415,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       const map = controls();
       clearFieldErrors(map);
       try {
-        requireOperator(formation ? 'change a formation' : 'create a formation');
+        requireRole(formation ? 'changing a formation' : 'creating a formation', 'operator');
         const body = {
           name: c.name.value.trim(),
           chief_id: Number(c.chief_id.value) || undefined,

@@ -1,10 +1,12 @@
-// The dashboard shell: shows the page of the hash route (routes.js), the operator's name, errors in
-// words instead of a blank page. It imports the pages; nothing imports it.
+// The dashboard shell: the sign-in view until the browser is signed in, then the page of the hash
+// route (routes.js) with who is signed in and a Sign out button in the header; errors in words
+// instead of a blank page. It imports the pages; nothing imports it.
 
-import { api, operator, operatorProblem, setOperator } from './api.js';
+import { api } from './api.js';
 import { disposeCharts } from './charts.js';
-import { errorBox, h, replace } from './dom.js';
+import { errorBox, field, h, replace } from './dom.js';
 import { ROUTES, currentRoute } from './routes.js';
+import { hasRole, loadSession, onSessionChange, session, signIn, signOut } from './session.js';
 
 /** Each page's module, loaded when first shown (the only place that imports pages). */
 const PAGES = {
@@ -15,6 +17,7 @@ const PAGES = {
   tracking: () => import('./pages/tracking.js'),
   jobs: () => import('./pages/jobs.js'),
   feasibility: () => import('./pages/feasibility.js'),
+  accounts: () => import('./pages/accounts.js'),
 };
 
 const main = document.getElementById('main');
@@ -26,7 +29,74 @@ function showBanner(err) {
   banner.hidden = false;
 }
 
+/** The sign-in view: the only thing in <main> while signed out. */
+function renderSignIn() {
+  ++generation;
+  disposeCharts();
+  document.title = 'Sign in · dragfleet';
+  const name = h('input', { id: 'sign-in-name', name: 'username', autocomplete: 'username', required: true, spellcheck: 'false', maxlength: '64', autocapitalize: 'none' });
+  const password = h('input', { id: 'sign-in-password', name: 'password', type: 'password', autocomplete: 'current-password', required: true });
+  const submit = h('button', { type: 'submit', class: 'primary' }, 'Sign in');
+  const error = h('div', { id: 'sign-in-error', class: 'sign-in-error', 'aria-live': 'assertive' });
+  const form = h(
+    'form',
+    { class: 'card sign-in', id: 'sign-in', 'aria-labelledby': 'sign-in-title', 'aria-describedby': 'sign-in-error', novalidate: true },
+    h('h1', { id: 'sign-in-title', tabindex: '-1' }, 'Sign in to dragfleet'),
+    h('p', { class: 'hint' }, 'Use the name and password an administrator gave you. What you do is recorded in the audit trail under that name.'),
+    field('Name', name),
+    field('Password', password),
+    h('div', { class: 'row' }, submit),
+    error
+  );
+  form.addEventListener('submit', async (e) => {
+    e.preventDefault();
+    replace(error);
+    if (!name.value.trim() || !password.value) {
+      replace(error, h('p', { class: 'error', role: 'alert' }, 'Enter your name and your password.'));
+      (name.value.trim() ? password : name).focus();
+      return;
+    }
+    submit.disabled = true;
+    submit.textContent = 'Signing in…';
+    try {
+      await signIn(name.value.trim(), password.value);
+    } catch (err) {
+      password.value = '';
+      replace(error, err.status === 401 ? h('p', { class: 'error', role: 'alert' }, 'The name or the password is wrong.') : errorBox(err, 'Not signed in'));
+      password.focus();
+    } finally {
+      submit.disabled = false;
+      submit.textContent = 'Sign in';
+    }
+  });
+  replace(main, form);
+  main.dataset.page = 'sign-in';
+  main.dataset.ready = 'true';
+  name.focus();
+}
+
+/** The header: who is signed in, with which role, and Sign out; the navigation only then. */
+function showSession(s) {
+  const area = document.getElementById('session');
+  const nav = document.querySelector('header.top nav');
+  document.body.dataset.signedIn = s ? 'true' : 'false';
+  if (!s) {
+    area.hidden = true;
+    nav.hidden = true;
+    return;
+  }
+  replace(document.getElementById('session-who'), h('strong', {}, s.name), ` · ${s.role}`);
+  // Pages for a role (Accounts: admins) are in the navigation only for it.
+  for (const li of nav.querySelectorAll('li[data-role]')) li.hidden = !hasRole(li.dataset.role);
+  area.hidden = false;
+  nav.hidden = false;
+}
+
 async function render() {
+  if (!session()) {
+    renderSignIn();
+    return;
+  }
   const gen = ++generation;
   const { page, params } = currentRoute();
   const title = ROUTES[page];
@@ -58,25 +128,6 @@ async function render() {
   }
 }
 
-function setupOperator() {
-  const input = document.getElementById('operator');
-  input.value = operator();
-  const save = () => {
-    setOperator(input.value);
-    const note = document.getElementById('operator-note');
-    const name = input.value.trim();
-    const problem = operatorProblem(name);
-    if (problem) input.setAttribute('aria-invalid', 'true');
-    else input.removeAttribute('aria-invalid');
-    note.textContent = problem || (name ? `Write actions are recorded as “${name}”.` : 'Enter your name to approve and export.');
-    // Pages that enable buttons by who is acting (approve: not the creator) listen for this.
-    window.dispatchEvent(new CustomEvent('dragfleet:operator', { detail: { name } }));
-  };
-  input.addEventListener('input', save);
-  input.addEventListener('change', save);
-  save();
-}
-
 async function serverStatus() {
   const el = document.getElementById('server-status');
   try {
@@ -90,7 +141,7 @@ async function serverStatus() {
 window.addEventListener('error', (e) => showBanner(e.error || { title: 'Script error', detail: e.message }));
 window.addEventListener('unhandledrejection', (e) => showBanner(e.reason || { title: 'Unhandled error' }));
 window.addEventListener('hashchange', () => {
-  if (location.hash.startsWith('#/') || location.hash === '') {
+  if (session() && (location.hash.startsWith('#/') || location.hash === '')) {
     render().then(() => main.querySelector('h1')?.focus());
   }
 });
@@ -99,6 +150,44 @@ document.querySelector('.skip')?.addEventListener('click', (e) => {
   main.focus();
 });
 
-setupOperator();
-serverStatus();
-render();
+// Signing in shows the page of the current address; signing out (or a 401) the sign-in view.
+let booted = false;
+onSessionChange((now, before) => {
+  showSession(now);
+  if (booted && (!!now !== !!before || (now && before && now.name !== before.name))) {
+    render().then(() => session() && main.querySelector('h1')?.focus());
+  }
+});
+document.getElementById('sign-out').addEventListener('click', async (e) => {
+  const b = e.currentTarget;
+  b.disabled = true;
+  try {
+    await signOut();
+  } catch (err) {
+    // Signed out here whatever the server answered; a failure is worth a word.
+    showBanner(err);
+  } finally {
+    b.disabled = false;
+  }
+});
+
+async function start() {
+  serverStatus();
+  try {
+    await loadSession();
+  } catch (e) {
+    replace(
+      main,
+      h('h1', {}, 'dragfleet'),
+      errorBox(e, 'Who is signed in could not be found out'),
+      h('button', { type: 'button', onclick: () => start() }, 'Try again')
+    );
+    main.dataset.ready = 'true';
+    return;
+  }
+  booted = true;
+  showSession(session());
+  render();
+}
+
+start();

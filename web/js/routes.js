@@ -11,6 +11,7 @@ export const ROUTES = {
   tracking: 'Tracking upload',
   jobs: 'Jobs',
   feasibility: 'Feasibility explorer',
+  accounts: 'Accounts',
 };
 
 const DEFAULT_PAGE = 'fleet';

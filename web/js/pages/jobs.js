@@ -1,9 +1,10 @@
 // Jobs: recent runs (re-plans, command plans) and their outcomes, and the next scheduled runs.
 
-import { api, requireOperator } from '../api.js';
+import { api } from '../api.js';
 import { badge, busy, errorBox, field, flash, h, replace, section, table } from '../dom.js';
 import { duration, relative, toSeconds, utc } from '../format.js';
 import { href, setParams } from '../routes.js';
+import { guard, requireRole } from '../session.js';
 
 const STATE_KIND = { queued: 'neutral', running: 'warn', succeeded: 'ok', failed: 'bad' };
 
@@ -31,11 +32,11 @@ export async function render(root, params) {
     formations.map((f) => h('option', { value: String(f.id), selected: String(f.id) === params.formation_id }, `${f.name} (#${f.id})`))
   );
   const queue = (kind, label) => {
-    const b = h('button', { type: 'button', disabled: !formations.length }, label);
+    const b = guard(h('button', { type: 'button', disabled: !formations.length }, label), 'queueing a job', 'operator');
     b.addEventListener('click', () =>
       busy(b, async () => {
         try {
-          requireOperator('queue a job');
+          requireRole('queueing a job', 'operator');
           const job = await api('/api/v1/jobs', { method: 'POST', json: { formation_id: Number(queueFormation.value), kind } });
           flash(queueStatus, `Job #${job.id} (${kind === 'replan' ? 're-plan' : 'command plan'}) queued for ${fname.get(job.formation_id) || `formation #${job.formation_id}`}; the scheduler picks it up at its next tick.`);
           await load();
@@ -50,7 +51,7 @@ export async function render(root, params) {
     section('Next scheduled runs', next),
     section(
       'Run now',
-      h('p', { class: 'hint' }, 'Queue a job outside the schedule (recorded as manual, with your operator name).'),
+      h('p', { class: 'hint' }, 'Queue a job outside the schedule (recorded as manual, with the name you signed in as).'),
       h('div', { class: 'row' }, field('Formation', queueFormation), queue('replan', 'Queue a re-plan now'), queue('command_plan', 'Queue a command plan now')),
       queueStatus
     ),

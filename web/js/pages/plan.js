@@ -1,12 +1,13 @@
 // Plan: u per satellite per orbit and the solver's figures; the weekly command plans (HIGH/LOW
 // drag per satellite, eclipses shaded) with their approve and export buttons and audit trail.
 
-import { ApiError, api, operator, requireOperator } from '../api.js';
+import { ApiError, api } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
 import { badge, busy, errorBox, facts, flash, h, replace, section, table } from '../dom.js';
 import { duration, mode, num, plural, relative, sci, toSeconds, utc } from '../format.js';
 import { formationPicker, nodeTimes } from '../formations.js';
 import { href, setParams } from '../routes.js';
+import { guard, isSignedInAs, requireRole, roleProblem, session } from '../session.js';
 
 /** Command plan states (openapi.yaml CommandPlan.state) in words, with their badge kind. */
 const STATES = {
@@ -83,7 +84,7 @@ export async function render(root, params) {
   const plansBox = h('div');
   const planDetail = h('div');
   const runStatus = h('div', { 'aria-live': 'polite' });
-  const runButton = h('button', { type: 'button', class: 'primary', id: 'run-planner' }, 'Run the planner');
+  const runButton = guard(h('button', { type: 'button', class: 'primary', id: 'run-planner' }, 'Run the planner'), 'running the planner', 'operator');
   const nextWindow = formation.schedule && formation.schedule.next_command_plan;
   const startChoice = h(
     'fieldset',
@@ -148,7 +149,7 @@ export async function render(root, params) {
       runButton.textContent = 'Planning…';
       replace(runStatus, h('p', { role: 'status' }, 'The planner is running; large formations take a while.'));
       try {
-        requireOperator('run the planner');
+        requireRole('running the planner', 'operator');
         const start = startChoice.querySelector('input:checked').value;
         const p = await api(`/api/v1/formations/${fid}/plans`, { method: 'POST', json: { start, accept_stale_tracking: planStale.accepted() } });
         state.plan = p.id;
@@ -233,10 +234,10 @@ export async function render(root, params) {
   const cpDetail = h('div');
   const cpStatus = h('div', { 'aria-live': 'polite' });
   const auditBox = h('div');
-  const createButton = h('button', { type: 'button', id: 'create-command-plan' }, 'Create a draft command plan');
+  const createButton = guard(h('button', { type: 'button', id: 'create-command-plan' }, 'Create a draft command plan'), 'creating a command plan', 'operator');
   const cpStale = staleTrackingGuard('command-plan-accept-stale');
   cpSection.append(
-    h('p', { class: 'hint' }, 'A command plan turns a plan into timed HIGH/LOW drag commands for the next days: draft → approved (by a second operator) → on board (exported for uplink) → replaced (when another is exported). A draft or approved plan whose plan or formation changed is outdated.'),
+    h('p', { class: 'hint' }, 'A command plan turns a plan into timed HIGH/LOW drag commands for the next days: draft → approved (by an approver other than its author) → on board (exported for uplink) → replaced (when another is exported). A draft or approved plan whose plan or formation changed is outdated.'),
     h('div', { class: 'row' }, cpStale.element, createButton),
     cpStatus,
     cpList
@@ -319,9 +320,9 @@ export async function render(root, params) {
     approve.addEventListener('click', () =>
       busy(approve, async () => {
         try {
-          const who = requireOperator('approve a command plan');
-          if (who === cp.created_by) {
-            throw new ApiError(0, { title: 'A second operator must approve', detail: `Command plan #${cp.id} was created by ${cp.created_by}; another operator has to approve it (the four-eyes rule).`, field: 'operator' });
+          const who = requireRole('approving a command plan', 'approver');
+          if (isSignedInAs(cp.created_by)) {
+            throw new ApiError(0, { title: 'A second person must approve', detail: `Command plan #${cp.id} was created by ${cp.created_by}; someone else has to approve it (the two-person rule).` });
           }
           await api(`/api/v1/command-plans/${cp.id}/approve`, { method: 'POST' });
           await refresh(`Command plan #${cp.id} approved by ${who}.`);
@@ -342,8 +343,11 @@ export async function render(root, params) {
       b.addEventListener('click', () =>
         busy(b, async () => {
           try {
-            const who = requireOperator('export a command plan');
-            const resp = await api(`/api/v1/command-plans/${cp.id}/export`, { method: again ? 'GET' : 'POST', query: { format: fmt }, raw: true, write: true });
+            const who = again ? session()?.name : requireRole('exporting a command plan', 'approver');
+            if (!again && isSignedInAs(cp.created_by)) {
+              throw new ApiError(0, { title: 'A second person must export', detail: `Command plan #${cp.id} was created by ${cp.created_by}; someone else has to export it (the two-person rule).` });
+            }
+            const resp = await api(`/api/v1/command-plans/${cp.id}/export`, { method: again ? 'GET' : 'POST', query: { format: fmt }, raw: true });
             const blob = await resp.blob();
             const name = fileName(resp.headers.get('content-disposition')) || `command-plan-${cp.id}-${fmt}.${ext}`;
             download(blob, name);
@@ -380,9 +384,12 @@ export async function render(root, params) {
       why,
       actionStatus
     );
-    // Approve only what the server would approve: a draft, by someone other than its creator.
+    // Approve only what the server would approve: a draft, by an approver other than its creator;
+    // export likewise (an approved plan; downloading an exported one again is for everyone).
     const explain = () => {
-      const who = operator();
+      const who = session()?.name || '';
+      const author = isSignedInAs(cp.created_by);
+      const approveProblem = roleProblem('approving a command plan', 'approver');
       const reasons = [];
       if (cp.state !== 'draft') {
         reasons.push(
@@ -390,14 +397,22 @@ export async function render(root, params) {
             ? `Command plan #${cp.id} is outdated (${cp.outdated_because || 'its plan or formation changed'}): it can be neither approved nor exported; plan again and make a new one.`
             : `Command plan #${cp.id} is ${STATES[cp.state]?.[0] || cp.state}: only a draft can be approved.`
         );
-      } else if (who && who === cp.created_by) {
-        reasons.push(`A second operator must approve: ${cp.created_by} created command plan #${cp.id}; another operator has to approve it (the four-eyes rule).`);
-      } else if (!who) {
-        reasons.push('Enter your operator name at the top of the page to approve or export.');
+      } else if (author) {
+        reasons.push(`A second person must approve: ${cp.created_by} created command plan #${cp.id}; someone else has to approve and export it (the two-person rule).`);
+      } else if (approveProblem) {
+        reasons.push(approveProblem);
       }
       if (cp.state === 'draft') reasons.push('Export needs an approved plan.');
-      approve.disabled = cp.state !== 'draft' || (!!who && who === cp.created_by);
-      why.textContent = reasons.length ? reasons.join(' ') : `Acting as ${who}.`;
+      else if (cp.state === 'approved' && author) reasons.push(`${cp.created_by} created it: someone else has to export it.`);
+      else if (cp.state === 'approved' && approveProblem) reasons.push(roleProblem('exporting a command plan', 'approver'));
+      approve.disabled = cp.state !== 'draft' || author || !!approveProblem;
+      approve.title = approve.disabled && cp.state === 'draft' ? (author ? 'The two-person rule: the author cannot approve' : approveProblem || '') : '';
+      for (const b of exportButtons) {
+        const blocked = !exportable || (!again && (author || !!approveProblem));
+        b.disabled = blocked;
+        b.title = exportable && !again && blocked ? (author ? 'The two-person rule: the author cannot export' : roleProblem('exporting a command plan', 'approver')) : '';
+      }
+      why.textContent = reasons.length ? reasons.join(' ') : `Signed in as ${who} (${session()?.role}).`;
     };
     explain();
     const onOperator = () => {
@@ -494,7 +509,7 @@ export async function render(root, params) {
   createButton.addEventListener('click', () =>
     busy(createButton, async () => {
       try {
-        requireOperator('create a command plan');
+        requireRole('creating a command plan', 'operator');
         const p = selectedPlan();
         const body = { accept_stale_tracking: cpStale.accepted() };
         if (p) body.plan_id = p.id;

@@ -5,6 +5,7 @@ import { api } from '../api.js';
 import { badge, busy, errorBox, field, h, replace, section, table } from '../dom.js';
 import { utc } from '../format.js';
 import { href } from '../routes.js';
+import { guard, requireRole } from '../session.js';
 
 const FORMATS = [
   ['', 'Detect from the text'],
@@ -58,7 +59,7 @@ export async function render(root) {
     { class: 'dropzone', 'aria-hidden': 'true' },
     'Drop a file here, or paste into the box above.'
   );
-  const submit = h('button', { type: 'submit', class: 'primary' }, 'Upload');
+  const submit = guard(h('button', { type: 'submit', class: 'primary' }, 'Upload'), 'uploading tracking data', 'operator');
   const report = h('div', { id: 'tracking-report', 'aria-live': 'polite' });
 
   const readFile = async (f) => {
@@ -106,6 +107,7 @@ export async function render(root) {
     await busy(submit, async () => {
       submit.textContent = 'Uploading…';
       try {
+        requireRole('uploading tracking data', 'operator');
         const r = await api('/api/v1/tracking', {
           method: 'POST',
           body,
