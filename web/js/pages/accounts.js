@@ -115,7 +115,8 @@ export async function render(root) {
           {
             label: 'Action',
             cell: (a) => {
-              const b = h('button', { type: 'button' }, a.disabled_at ? `Enable ${a.name}` : `Disable ${a.name}`);
+              const self = a.name.toLowerCase() === session().name.toLowerCase();
+              const b = h('button', { type: 'button', disabled: self, title: self ? 'You are signed in as this account: another admin disables it.' : null }, a.disabled_at ? `Enable ${a.name}` : `Disable ${a.name}`);
               b.addEventListener('click', () =>
                 busy(b, async () => {
                   try {
