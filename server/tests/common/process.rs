@@ -68,9 +68,11 @@ impl ServeProcess {
         }
         let mut child = cmd.spawn().unwrap();
         let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
+        let mut out = BufReader::new(child.stdout.take().unwrap());
+        out.read_line(&mut line).unwrap();
+        // The server may print more (the first-admin hint on an empty database): keep reading, so
+        // a closed pipe never fails its println!.
+        std::thread::spawn(move || std::io::copy(&mut out, &mut std::io::sink()));
         // "dragfleet listening on http://127.0.0.1:PORT (sqlite database)"
         let addr = line
             .split("http://")
