@@ -138,7 +138,12 @@ async function serverStatus() {
   }
 }
 
-window.addEventListener('error', (e) => showBanner(e.error || { title: 'Script error', detail: e.message }));
+window.addEventListener('error', (e) => {
+  // A ResizeObserver that could not deliver every notification in one frame (charts resizing as a
+  // page is replaced) is reported as an error event; it is harmless and not the operator's concern.
+  if (/ResizeObserver loop/.test(e.message || '')) return;
+  showBanner(e.error || { title: 'Script error', detail: e.message });
+});
 window.addEventListener('unhandledrejection', (e) => showBanner(e.reason || { title: 'Unhandled error' }));
 window.addEventListener('hashchange', () => {
   if (session() && (location.hash.startsWith('#/') || location.hash === '')) {
