@@ -161,7 +161,7 @@ fn host_allowed(s: &AuthSettings, headers: &HeaderMap) -> bool {
         None => true,
         Some(Ok(v)) => {
             let name = host_name(v);
-            s.allowed_hosts.iter().any(|h| *h == name)
+            s.allowed_hosts.contains(&name)
         }
         Some(Err(_)) => false,
     }
