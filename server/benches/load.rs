@@ -73,7 +73,16 @@ impl Server {
         // The load's account: an admin's token from the CLI, as an operator would make one.
         if std::env::var("DRAGFLEET_TOKEN").is_err() {
             let t = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
-                .args(["token", "create", "--name", "load", "--role", "admin", "--database-url", db_url])
+                .args([
+                    "token",
+                    "create",
+                    "--name",
+                    "load",
+                    "--role",
+                    "admin",
+                    "--database-url",
+                    db_url,
+                ])
                 .output()
                 .unwrap();
             assert!(t.status.success(), "{}", String::from_utf8_lossy(&t.stderr));
@@ -161,7 +170,10 @@ impl Conn {
             .uri(path)
             .header("host", &self.addr)
             .header("content-type", content_type);
-        if let Some(token) = std::env::var("DRAGFLEET_TOKEN").ok().or_else(|| TOKEN.get().cloned()) {
+        if let Some(token) = std::env::var("DRAGFLEET_TOKEN")
+            .ok()
+            .or_else(|| TOKEN.get().cloned())
+        {
             req = req.header("authorization", format!("Bearer {token}"));
         }
         let req = req.body(Full::new(Bytes::from(body))).unwrap();
