@@ -45,8 +45,9 @@ const DAYS: usize = 365;
 const CONNECTIONS: usize = 32;
 const INGEST_BATCH: usize = 5;
 
-/// The bearer token the load sends (made by `dragfleet token create` unless `DRAGFLEET_TOKEN`).
-static TOKEN: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+/// The bearer token the load sends to the server started last (made by `dragfleet token create`
+/// on its database unless `DRAGFLEET_TOKEN`).
+static TOKEN: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
 
 /// A `dragfleet serve` child, killed when dropped.
 struct Server {
@@ -86,7 +87,7 @@ impl Server {
                 .output()
                 .unwrap();
             assert!(t.status.success(), "{}", String::from_utf8_lossy(&t.stderr));
-            let _ = TOKEN.set(String::from_utf8_lossy(&t.stdout).trim().to_owned());
+            *TOKEN.lock().unwrap() = String::from_utf8_lossy(&t.stdout).trim().to_owned();
         }
         let addr = line
             .split("http://")
@@ -172,7 +173,7 @@ impl Conn {
             .header("content-type", content_type);
         if let Some(token) = std::env::var("DRAGFLEET_TOKEN")
             .ok()
-            .or_else(|| TOKEN.get().cloned())
+            .or_else(|| Some(TOKEN.lock().unwrap().clone()).filter(|t| !t.is_empty()))
         {
             req = req.header("authorization", format!("Bearer {token}"));
         }
