@@ -1,4 +1,7 @@
 # dragfleet on PostgreSQL. `docker compose up --build`, then http://127.0.0.1:8080/readyz.
+# The first admin (nothing is open until one exists), on the service's own database:
+#   docker compose exec -T dragfleet dragfleet account create --name NAME --role admin --password-stdin <<< 'PASSWORD'
+# Other host names than localhost / 127.0.0.1: set DRAGFLEET_ALLOWED_HOSTS below.
 services:
   postgres:
     image: postgres:16
