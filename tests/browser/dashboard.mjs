@@ -623,8 +623,10 @@ const scenarios = {
       const nowS = Date.now() / 1000;
       const times = sat.commands.map((c) => Date.parse(c.time) / 1000);
       const t = Date.parse(shown) / 1000;
-      assert(times.includes(t), `${sat.name}: the next switch is one of command plan #1's commands`);
-      assert(times.filter((x) => x > t - 0.5 && x < t).length === 0 && times.filter((x) => x < t).every((x) => x <= nowS), `${sat.name}: no command between now and the next switch`);
+      // The page shows instants to the nearest second; commands carry fractions of one.
+      const m = times.find((x) => Math.abs(x - t) <= 0.5);
+      assert(m !== undefined, `${sat.name}: the next switch is one of command plan #1's commands (${shown})`);
+      assert(times.filter((x) => x < m).every((x) => x <= nowS), `${sat.name}: no command between now and the next switch`);
       const rel = /\(in (?:(\d+) d )?(?:(\d+) h ?)?(?:(\d+) min)?(?:(\d+) s)?\)/.exec(await next.textContent());
       assert(rel, `${sat.name}: relative time shown (${await next.textContent()})`);
       const relS = (Number(rel[1] || 0) * 86400) + (Number(rel[2] || 0) * 3600) + (Number(rel[3] || 0) * 60) + Number(rel[4] || 0);
