@@ -77,6 +77,49 @@ pub struct Epoch(hifitime::Epoch);
 /// Microseconds per second.
 const US_PER_S: i64 = 1_000_000;
 
+/// 1970-01-01T00:00:00 UTC (the Unix epoch) on the UTC clock face, in seconds after hifitime's
+/// reference 1900-01-01T00:00:00: 70 years of 365 days and 17 leap days.
+const UNIX_AFTER_J1900_S: i64 = 2_208_988_800;
+
+/// ΔAT = TAI − UTC from a day after the last leap second hifitime's table holds (IERS Bulletin C)
+/// on: constant there, so Unix time and TAI differ by a fixed offset and converting needs no
+/// look-up in the table (done ~10 times per printed timestamp otherwise). Earlier instants go
+/// through hifitime.
+struct SettledLeapSeconds {
+    /// ΔAT [s] after the last leap second.
+    delta_at_s: i64,
+    /// The first Unix time [µs] of the fast path.
+    from_unix_us: i64,
+    /// The same instant in TAI [ns after 1900-01-01T00:00:00 TAI].
+    from_tai_ns: i128,
+}
+
+fn settled_leap_seconds() -> &'static SettledLeapSeconds {
+    static SETTLED: std::sync::OnceLock<SettledLeapSeconds> = std::sync::OnceLock::new();
+    SETTLED.get_or_init(|| {
+        use hifitime::leap_seconds::LatestLeapSeconds;
+        let last = LatestLeapSeconds::default().rev().find(|l| l.announced_by_iers);
+        match last {
+            // The table's instants are on the UTC clock face after 1900; ΔAT a whole number.
+            Some(l) if l.delta_at.fract() == 0.0 => {
+                let delta_at_s = l.delta_at as i64;
+                let from_utc_s = l.timestamp_tai_s as i64 + 86_400;
+                SettledLeapSeconds {
+                    delta_at_s,
+                    from_unix_us: (from_utc_s - UNIX_AFTER_J1900_S) * US_PER_S,
+                    from_tai_ns: i128::from(from_utc_s + delta_at_s) * 1_000_000_000,
+                }
+            }
+            // No usable table entry: every instant through hifitime.
+            _ => SettledLeapSeconds {
+                delta_at_s: 0,
+                from_unix_us: i64::MAX,
+                from_tai_ns: i128::MAX,
+            },
+        }
+    })
+}
+
 impl Epoch {
     fn tai(e: hifitime::Epoch) -> Self {
         Self(e.to_time_scale(hifitime::TimeScale::TAI))
@@ -95,12 +138,35 @@ impl Epoch {
     /// 1970-01-01T00:00:00Z: the storage and wire resolution.
     #[must_use]
     pub fn from_unix_us(us: i64) -> Self {
+        let settled = settled_leap_seconds();
+        if us >= settled.from_unix_us {
+            let tai_ns =
+                i128::from(us) * 1_000 + i128::from(UNIX_AFTER_J1900_S + settled.delta_at_s) * 1_000_000_000;
+            return Self(hifitime::Epoch::from_duration(
+                Duration::from_total_nanoseconds(tai_ns),
+                hifitime::TimeScale::TAI,
+            ));
+        }
+        Self::from_unix_us_by_table(us)
+    }
+
+    fn from_unix_us_by_table(us: i64) -> Self {
         Self::tai(hifitime::Epoch::from_unix_duration(us * Unit::Microsecond))
     }
 
     /// Unix time [µs], rounded to the nearest microsecond.
     #[must_use]
     pub fn unix_us(&self) -> i64 {
+        let settled = settled_leap_seconds();
+        let tai_ns = self.0.duration.total_nanoseconds();
+        if tai_ns >= settled.from_tai_ns {
+            let ns = tai_ns - i128::from(UNIX_AFTER_J1900_S + settled.delta_at_s) * 1_000_000_000;
+            return ((ns + ns.signum() * 500) / 1000) as i64;
+        }
+        self.unix_us_by_table()
+    }
+
+    fn unix_us_by_table(&self) -> i64 {
         let ns = self.utc().to_unix_duration().total_nanoseconds();
         ((ns + ns.signum() * 500) / 1000) as i64
     }
@@ -289,11 +355,41 @@ impl Epoch {
     /// second, microsecond).
     #[must_use]
     pub fn utc_fields(&self) -> (i32, u8, u8, u8, u8, u8, u32) {
+        // Unix time gives every UTC day 86 400 s, so the calendar is plain arithmetic on it (no
+        // leap-second table; second 60 is never produced, as by the reader). Every timestamp the
+        // service writes comes through here: hifitime's Gregorian conversion cost ~10 table
+        // look-ups per call.
+        const US_PER_DAY: i64 = 86_400 * US_PER_S;
         let us = self.unix_us();
-        let whole = Self::from_unix_us(us.div_euclid(US_PER_S) * US_PER_S);
-        let (y, mo, d, h, mi, s, _) = whole.utc().to_gregorian_utc();
-        (y, mo, d, h, mi, s, us.rem_euclid(US_PER_S) as u32)
+        let (year, month, day) = civil_from_unix_days(us.div_euclid(US_PER_DAY));
+        let of_day = us.rem_euclid(US_PER_DAY);
+        let s = of_day / US_PER_S;
+        (
+            year,
+            month,
+            day,
+            (s / 3_600) as u8,
+            (s / 60 % 60) as u8,
+            (s % 60) as u8,
+            (of_day % US_PER_S) as u32,
+        )
     }
+}
+
+/// The proleptic Gregorian (year, month, day) of the `days`-th day after 1970-01-01: the
+/// era-of-400-years algorithm of H. Hinnant, "chrono-Compatible Low-Level Date Algorithms"
+/// (`civil_from_days`), exact over the whole `i64` range the callers pass (|days| < 2^40).
+fn civil_from_unix_days(days: i64) -> (i32, u8, u8) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097); // [0, 146096]
+    let yoe = (doe - doe / 1_460 + doe / 36_524 - doe / 146_096) / 365; // [0, 399]
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100); // [0, 365], from 1 March
+    let mp = (5 * doy + 2) / 153; // [0, 11], March = 0
+    let day = (doy - (153 * mp + 2) / 5 + 1) as u8;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 } as u8;
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    (year as i32, month, day)
 }
 
 /// Month and day of day `doy` (1-based) of `year` (Gregorian).
@@ -330,7 +426,26 @@ impl fmt::Display for Epoch {
     /// ISO 8601 UTC with `Z` and microseconds: `2026-12-13T02:00:00.000000Z`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let (y, mo, d, h, mi, s, us) = self.utc_fields();
-        write!(f, "{y:04}-{mo:02}-{d:02}T{h:02}:{mi:02}:{s:02}.{us:06}Z")
+        if !(0..=9_999).contains(&y) {
+            return write!(f, "{y:04}-{mo:02}-{d:02}T{h:02}:{mi:02}:{s:02}.{us:06}Z");
+        }
+        // The digits placed directly (every timestamp the service emits comes through here; the
+        // formatting machinery cost more than the calendar).
+        let mut out = *b"0000-00-00T00:00:00.000000Z";
+        let mut put = |at: usize, width: usize, mut v: u32| {
+            for k in (at..at + width).rev() {
+                out[k] = b'0' + (v % 10) as u8;
+                v /= 10;
+            }
+        };
+        put(0, 4, y as u32);
+        put(5, 2, u32::from(mo));
+        put(8, 2, u32::from(d));
+        put(11, 2, u32::from(h));
+        put(14, 2, u32::from(mi));
+        put(17, 2, u32::from(s));
+        put(20, 6, us);
+        f.write_str(std::str::from_utf8(&out).map_err(|_| fmt::Error)?)
     }
 }
 
@@ -410,6 +525,33 @@ mod tests {
             let e = p(s).unwrap();
             assert_eq!(Epoch::from_unix_us(e.unix_us()), e, "{s}");
             assert_eq!(e.to_string().replace(".000000", "").replace(".500000", ".5"), s);
+        }
+    }
+
+    proptest::proptest! {
+        /// The offset path equals hifitime's leap-second table, both ways, to the microsecond,
+        /// from before the last leap second (the table there) to 2200.
+        #[test]
+        fn val_unix_time_by_offset_agrees_with_the_leap_second_table(
+            us in 1_400_000_000_000_000i64..7_258_118_400_000_000i64,
+        ) {
+            let fast = Epoch::from_unix_us(us);
+            let by_table = Epoch::from_unix_us_by_table(us);
+            proptest::prop_assert_eq!(fast, by_table);
+            proptest::prop_assert_eq!(fast.unix_us(), us);
+            proptest::prop_assert_eq!(by_table.unix_us_by_table(), us);
+        }
+    }
+
+    #[test]
+    fn val_the_offset_path_starts_after_the_2017_leap_second() {
+        // IERS Bulletin C: the last leap second so far ended 2016-12-31; ΔAT = 37 s since.
+        let s = settled_leap_seconds();
+        assert_eq!(s.delta_at_s, 37);
+        assert_eq!(s.from_unix_us, 1_483_315_200 * US_PER_S, "2017-01-02T00:00:00Z");
+        for us in [s.from_unix_us - 1, s.from_unix_us, s.from_unix_us + 1] {
+            assert_eq!(Epoch::from_unix_us(us), Epoch::from_unix_us_by_table(us));
+            assert_eq!(Epoch::from_unix_us(us).unix_us(), us);
         }
     }
 

@@ -118,3 +118,27 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// The calendar of an instant, by the Unix-day arithmetic the printer uses, against chrono's
+    /// (an independent implementation) for the same Unix time, from 1900 to 2200, leap years and
+    /// century rules included; to the microsecond, and printed alike.
+    #[test]
+    fn val_utc_calendar_fields_agree_with_chrono(
+        unix_s in -2_208_988_800i64..7_258_118_400i64,
+        micros in 0u32..1_000_000,
+    ) {
+        use chrono::{Datelike, Timelike};
+        let us = unix_s * 1_000_000 + i64::from(micros);
+        let fields = flight_dynamics::time::Epoch::from_unix_us(us).utc_fields();
+        let r = chrono::DateTime::from_timestamp(unix_s, micros * 1_000).unwrap();
+        prop_assert_eq!(
+            fields,
+            (r.year(), r.month() as u8, r.day() as u8, r.hour() as u8, r.minute() as u8, r.second() as u8, micros)
+        );
+        prop_assert_eq!(
+            flight_dynamics::time::Epoch::from_unix_us(us).to_string(),
+            r.format("%Y-%m-%dT%H:%M:%S%.6fZ").to_string()
+        );
+    }
+}

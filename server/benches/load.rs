@@ -44,10 +44,19 @@ const SATELLITES: usize = 100;
 const DAYS: usize = 365;
 const CONNECTIONS: usize = 32;
 const INGEST_BATCH: usize = 5;
+/// Requests of each read alone, in sequence, unless `DRAGFLEET_LOAD_ALONE` (enough for the
+/// server's CPU time, counted in ticks of 10 ms, to within a few per cent).
+const ALONE: usize = 500;
 
 /// The bearer token the load sends to the server started last (made by `dragfleet token create`
 /// on its database unless `DRAGFLEET_TOKEN`).
 static TOKEN: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+
+/// The `dragfleet` binary under test: this build's, or `DRAGFLEET_LOAD_BIN` (to compare two builds
+/// under the same load).
+fn binary() -> String {
+    std::env::var("DRAGFLEET_LOAD_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_dragfleet").to_owned())
+}
 
 /// A `dragfleet serve` child, killed when dropped.
 struct Server {
@@ -57,7 +66,7 @@ struct Server {
 
 impl Server {
     fn start(db_url: &str) -> Self {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+        let mut child = Command::new(binary())
             .args(["serve", "--bind", "127.0.0.1:0", "--database-url", db_url])
             .env("RUST_LOG", "warn")
             .env("DRAGFLEET_RATE_LIMIT_PER_S", "0")
@@ -73,7 +82,7 @@ impl Server {
         std::thread::spawn(move || std::io::copy(&mut out, &mut std::io::sink()));
         // The load's account: an admin's token from the CLI, as an operator would make one.
         if std::env::var("DRAGFLEET_TOKEN").is_err() {
-            let t = Command::new(env!("CARGO_BIN_EXE_dragfleet"))
+            let t = Command::new(binary())
                 .args([
                     "token",
                     "create",
@@ -324,7 +333,7 @@ async fn alone(conn: &mut Conn, path: &str, n: usize) -> ((f64, f64, f64), usize
     (quantiles_ms(lat), errors)
 }
 
-async fn reads_alone(conn: &mut Conn, world: &World) {
+async fn reads_alone(conn: &mut Conn, world: &World, server: &Server) {
     let (_, body) = conn
         .call("GET", "/api/v1/fleet", "application/json", String::new())
         .await;
@@ -337,10 +346,17 @@ async fn reads_alone(conn: &mut Conn, world: &World) {
         format!("/api/v1/formations/{}/state", world.formation_id),
         "/readyz".to_owned(),
     ];
+    let n = std::env::var("DRAGFLEET_LOAD_ALONE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(ALONE);
     for path in paths {
-        let ((p50, p99, max), errors) = alone(conn, &path, 200).await;
+        let cpu0 = server.cpu_s();
+        let ((p50, p99, max), errors) = alone(conn, &path, n).await;
+        let cpu_us = (server.cpu_s() - cpu0) / n as f64 * 1e6;
         println!(
-            "  {path} alone (200 in sequence): p50 {p50:.2} ms, p99 {p99:.2} ms, max {max:.2} ms, errors {errors}"
+            "  {path} alone ({n} in sequence): p50 {p50:.2} ms, p99 {p99:.2} ms, max {max:.2} ms, errors {errors}; \
+             server CPU {cpu_us:.0} µs/request"
         );
     }
 }
@@ -571,7 +587,7 @@ async fn run(name: &str, db_url: &str, rate: f64, seconds: f64) {
     let server = Server::start(db_url);
     let mut conn = Conn::open(&server.addr).await;
     let world = setup(&mut conn).await;
-    reads_alone(&mut conn, &world).await;
+    reads_alone(&mut conn, &world, &server).await;
     let (before, cpu0, t0) = (server.rss_mib(), server.cpu_s(), Instant::now());
     let samples = open_loop(&server.addr, &world, rate, seconds).await;
     let (after, cpu1, wall) = (server.rss_mib(), server.cpu_s(), t0.elapsed().as_secs_f64());

@@ -132,11 +132,7 @@ async fn an_upload_whose_client_goes_away_stops_its_physics_and_stores_nothing()
     drop(s);
     assert_eq!(abandoned_ingests(&metrics).await, 1);
     assert_eq!(metrics.ingested_records.load(Ordering::Relaxed), 0);
-    let stored = store
-        .store
-        .tracking_with_quarantined(1, None, None)
-        .await
-        .unwrap();
+    let stored = store.store.tracking_entries(1, None, None).await.unwrap();
     assert!(stored.is_empty(), "{} records stored", stored.len());
     stop.send(()).unwrap();
 }
@@ -158,11 +154,7 @@ async fn an_upload_past_its_deadline_answers_503_and_stops_its_physics() {
     .await;
     assert_eq!(status, 503, "{body}");
     assert_eq!(abandoned_ingests(&metrics).await, 1);
-    let stored = store
-        .store
-        .tracking_with_quarantined(1, None, None)
-        .await
-        .unwrap();
+    let stored = store.store.tracking_entries(1, None, None).await.unwrap();
     assert!(stored.is_empty(), "{} records stored", stored.len());
     stop.send(()).unwrap();
 }

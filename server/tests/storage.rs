@@ -102,6 +102,59 @@ async fn tracking_is_deduplicated_and_read_by_epoch_range(store: Arc<dyn Storage
         store.latest_tracking(s.id).await.unwrap().unwrap().record.raw,
         "y"
     );
+    // The list of entries: the same records, in the same order, without the verbatim text.
+    let entries = store.tracking_entries(s.id, None, None).await.unwrap();
+    assert_eq!(entries, all.iter().cloned().map(Into::into).collect::<Vec<_>>());
+}
+
+async fn the_latest_records_of_several_satellites_are_read_in_one_call(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let mut sats = Vec::new();
+    for (name, norad) in [("a", 1), ("b", 2), ("c", 3)] {
+        sats.push(
+            store
+                .create_satellite(&fields(name, norad), t, "tester")
+                .await
+                .unwrap(),
+        );
+    }
+    let (a, b, c) = (sats[0].id, sats[1].id, sats[2].id);
+    let recs = [
+        record(a, "2027-01-02T00:00:00Z", "a1"),
+        record(a, "2027-01-04T00:00:00Z", "a2"),
+        record(b, "2027-01-03T00:00:00Z", "b1"),
+    ];
+    let out = store.insert_tracking(&recs, t, "tester").await.unwrap();
+    let InsertOutcome::Inserted(a2) = out[1] else {
+        panic!("{out:?}")
+    };
+    let raws = |mut v: Vec<dragfleet::model::tracking::TrackingRecord>| {
+        v.sort_by_key(|r| r.record.satellite_id);
+        v.into_iter().map(|r| r.record.raw).collect::<Vec<_>>()
+    };
+    // c has none; an id that is no satellite is no error.
+    let latest = store.latest_tracking_of(&[c, b, a, 4242]).await.unwrap();
+    assert_eq!(raws(latest), ["a2", "b1"]);
+    assert!(store.latest_tracking_of(&[]).await.unwrap().is_empty());
+    // A quarantined record is not in use: the one before it is the latest.
+    store
+        .quarantine_tracking(a2, "bad fit", "tester", t)
+        .await
+        .unwrap();
+    assert_eq!(
+        raws(store.latest_tracking_of(&[a, b]).await.unwrap()),
+        ["a1", "b1"]
+    );
+    let mut found: Vec<i64> = store
+        .satellites_by_ids(&[c, a, 4242])
+        .await
+        .unwrap()
+        .into_iter()
+        .map(|s| s.id)
+        .collect();
+    found.sort_unstable();
+    assert_eq!(found, [a, c]);
+    assert_eq!(store.satellites_by_ids(&[a]).await.unwrap(), [sats[0].clone()]);
 }
 
 async fn a_formation_round_trips_with_its_name_and_chief_as_columns(store: Arc<dyn Storage>) {
@@ -323,6 +376,7 @@ on_both_backends!(
     the_fleet_reads_each_satellites_latest_record_and_the_oldest_of_its_decay_window,
     names_and_catalog_numbers_are_unique,
     tracking_is_deduplicated_and_read_by_epoch_range,
+    the_latest_records_of_several_satellites_are_read_in_one_call,
     a_formation_round_trips_with_its_name_and_chief_as_columns,
     jobs_are_unique_per_slot_and_fenced_by_their_lease,
     the_audit_log_lists_a_subject_newest_first,

@@ -106,6 +106,45 @@ impl TrackingRecord {
     }
 }
 
+/// A stored record without its verbatim text: what a satellite's tracking list shows of each.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackingEntry {
+    /// Id.
+    pub id: i64,
+    /// The satellite it belongs to.
+    pub satellite_id: i64,
+    /// What it is.
+    pub format: RecordFormat,
+    /// Where it came from.
+    pub source: Option<String>,
+    /// Its epoch.
+    pub epoch: Epoch,
+    /// The reference frame of the original data.
+    pub frame: String,
+    /// dragfleet's mean elements at the epoch.
+    pub mean: MeanElements,
+    /// When it was received.
+    pub received_at: Epoch,
+    /// Set while an operator holds it out of states, drift and planning.
+    pub quarantine: Option<Quarantine>,
+}
+
+impl From<TrackingRecord> for TrackingEntry {
+    fn from(r: TrackingRecord) -> Self {
+        Self {
+            id: r.id,
+            satellite_id: r.record.satellite_id,
+            format: r.record.format,
+            source: r.record.source,
+            epoch: r.record.epoch,
+            frame: r.record.frame,
+            mean: r.record.mean,
+            received_at: r.received_at,
+            quarantine: r.quarantine,
+        }
+    }
+}
+
 /// Whether an insert created a row.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum InsertOutcome {

@@ -233,15 +233,18 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
     let f = ctx.formation(id).await?;
     let spec = f.spec;
     let ids: Vec<i64> = std::iter::once(spec.chief_id).chain(spec.member_ids()).collect();
+    // Two queries whatever the formation's size (a read of the state is a dashboard's poll).
+    let mut satellites = ctx.store.satellites_by_ids(&ids).await?;
+    let mut latest = ctx.store.latest_tracking_of(&ids).await?;
     let mut tracked: Vec<(Satellite, TrackingRecord)> = Vec::with_capacity(ids.len());
     for sid in ids {
-        let sat = ctx
-            .store
-            .get_satellite(sid)
-            .await?
+        let sat = satellites
+            .iter()
+            .position(|s| s.id == sid)
+            .map(|k| satellites.swap_remove(k))
             .ok_or_else(|| OpsError::Internal(format!("formation {id}: satellite {sid} vanished")))?;
-        match ctx.store.latest_tracking(sid).await? {
-            Some(t) => tracked.push((sat, t)),
+        match latest.iter().position(|t| t.record.satellite_id == sid) {
+            Some(k) => tracked.push((sat, latest.swap_remove(k))),
             None => return Ok(Snapshotted::Untracked(sid)),
         }
     }

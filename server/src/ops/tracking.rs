@@ -17,7 +17,7 @@ use crate::ingest::{BodyFormat, RecordError, check_record};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
 use crate::model::tracking::{
-    InsertOutcome, NewTrackingRecord, Quarantine, QuarantineReason, TrackingRecord,
+    InsertOutcome, NewTrackingRecord, Quarantine, QuarantineReason, TrackingEntry, TrackingRecord,
 };
 
 /// What became of one record.
@@ -321,18 +321,24 @@ pub struct StateView {
     pub quarantine: Option<Quarantine>,
 }
 
-impl From<TrackingRecord> for StateView {
-    fn from(r: TrackingRecord) -> Self {
+impl From<TrackingEntry> for StateView {
+    fn from(r: TrackingEntry) -> Self {
         Self {
             record_id: r.id,
-            epoch: r.record.epoch,
-            format: r.record.format,
-            frame: r.record.frame,
-            source: r.record.source,
+            epoch: r.epoch,
+            format: r.format,
+            frame: r.frame,
+            source: r.source,
             received_at: r.received_at,
-            mean_elements: r.record.mean.into(),
+            mean_elements: r.mean.into(),
             quarantine: r.quarantine,
         }
+    }
+}
+
+impl From<TrackingRecord> for StateView {
+    fn from(r: TrackingRecord) -> Self {
+        TrackingEntry::from(r).into()
     }
 }
 
@@ -384,9 +390,6 @@ pub async fn states(
     {
         return Err(OpsError::invalid("from", "must not be after to"));
     }
-    let rows = ctx
-        .store
-        .tracking_with_quarantined(satellite_id, from, to)
-        .await?;
+    let rows = ctx.store.tracking_entries(satellite_id, from, to).await?;
     Ok(rows.into_iter().map(StateView::from).collect())
 }

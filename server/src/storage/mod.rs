@@ -22,7 +22,9 @@ use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, NewJob};
 use crate::model::plan::{NewPlan, Plan, PlanSummary};
 use crate::model::satellite::{Satellite, SatelliteFields};
-use crate::model::tracking::{FleetTracking, InsertOutcome, NewTrackingRecord, TrackingRecord};
+use crate::model::tracking::{
+    FleetTracking, InsertOutcome, NewTrackingRecord, TrackingEntry, TrackingRecord,
+};
 
 pub use accounts::AccountStore;
 pub use sql::{PostgresStore, SqliteStore};
@@ -71,6 +73,8 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     async fn list_satellites(&self) -> Result<Vec<Satellite>, StoreError>;
     /// One satellite.
     async fn get_satellite(&self, id: i64) -> Result<Option<Satellite>, StoreError>;
+    /// The satellites of `ids` that exist, in one query, in no particular order.
+    async fn satellites_by_ids(&self, ids: &[i64]) -> Result<Vec<Satellite>, StoreError>;
     /// Replace a satellite's fields, audited as `actor`'s with the fields before and after (the
     /// same fields again change nothing and are not audited).
     async fn update_satellite(
@@ -103,14 +107,17 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     ) -> Result<Vec<TrackingRecord>, StoreError>;
     /// The record in use (not quarantined) with the latest epoch.
     async fn latest_tracking(&self, satellite_id: i64) -> Result<Option<TrackingRecord>, StoreError>;
+    /// [`latest_tracking`](Self::latest_tracking) of each of `satellite_ids`, in one query: the
+    /// records found, in no particular order (a satellite without tracking has none).
+    async fn latest_tracking_of(&self, satellite_ids: &[i64]) -> Result<Vec<TrackingRecord>, StoreError>;
     /// Every record of a satellite with from ≤ epoch ≤ to, quarantined ones included (each says
-    /// so), by epoch: what the satellite's tracking list shows.
-    async fn tracking_with_quarantined(
+    /// so), by epoch, without the verbatim records: what the satellite's tracking list shows.
+    async fn tracking_entries(
         &self,
         satellite_id: i64,
         from: Option<Epoch>,
         to: Option<Epoch>,
-    ) -> Result<Vec<TrackingRecord>, StoreError>;
+    ) -> Result<Vec<TrackingEntry>, StoreError>;
     /// One record, quarantined or not.
     async fn get_tracking(&self, id: i64) -> Result<Option<TrackingRecord>, StoreError>;
     /// Hold a record in use out of states, drift and planning, audited (on its satellite) as

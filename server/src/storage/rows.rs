@@ -16,7 +16,7 @@ use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::Job;
 use crate::model::plan::{Plan, PlanInput, PlanResult};
 use crate::model::satellite::{Satellite, SatelliteFields};
-use crate::model::tracking::{NewTrackingRecord, Quarantine, TrackingRecord};
+use crate::model::tracking::{NewTrackingRecord, Quarantine, TrackingEntry, TrackingRecord};
 
 /// A document as stored (JSON text).
 pub(super) fn to_json<T: Serialize>(what: &str, v: &T) -> Result<String, StoreError> {
@@ -117,6 +117,55 @@ impl TryFrom<TrackingRow> for TrackingRecord {
                     theta_rad: r.mean_theta_rad,
                     argp_rad: r.mean_argp_rad,
                 },
+            },
+            received_at: at(r.received_at_us),
+            quarantine: r.quarantined_at_us.map(|t| Quarantine {
+                by: r.quarantined_by.unwrap_or_default(),
+                reason: r.quarantine_reason.unwrap_or_default(),
+                at: at(t),
+            }),
+        })
+    }
+}
+
+/// `tracking_records` without the verbatim record and its hash ([`ENTRY_COLS`](super::sql)).
+#[derive(Debug, sqlx::FromRow)]
+pub(super) struct TrackingEntryRow {
+    id: i64,
+    satellite_id: i64,
+    format: String,
+    source: Option<String>,
+    epoch_us: i64,
+    frame: String,
+    mean_a_m: f64,
+    mean_e: f64,
+    mean_i_rad: f64,
+    mean_raan_rad: f64,
+    mean_theta_rad: f64,
+    mean_argp_rad: Option<f64>,
+    received_at_us: i64,
+    quarantined_at_us: Option<i64>,
+    quarantined_by: Option<String>,
+    quarantine_reason: Option<String>,
+}
+
+impl TryFrom<TrackingEntryRow> for TrackingEntry {
+    type Error = StoreError;
+    fn try_from(r: TrackingEntryRow) -> Result<Self, StoreError> {
+        Ok(Self {
+            id: r.id,
+            satellite_id: r.satellite_id,
+            format: parsed("tracking record format", &r.format)?,
+            source: r.source,
+            epoch: at(r.epoch_us),
+            frame: r.frame,
+            mean: MeanElements {
+                a_m: r.mean_a_m,
+                e: r.mean_e,
+                i_rad: r.mean_i_rad,
+                raan_rad: r.mean_raan_rad,
+                theta_rad: r.mean_theta_rad,
+                argp_rad: r.mean_argp_rad,
             },
             received_at: at(r.received_at_us),
             quarantine: r.quarantined_at_us.map(|t| Quarantine {

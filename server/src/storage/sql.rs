@@ -15,8 +15,8 @@ use super::accounts::{
     impl_account_store,
 };
 use super::rows::{
-    AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingRow, convert,
-    convert_readable, formation_document, to_json,
+    AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingEntryRow, TrackingRow,
+    convert, convert_readable, formation_document, to_json,
 };
 use super::{Storage, StoreError};
 use crate::model::Epoch;
@@ -30,7 +30,9 @@ use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, NewJob};
 use crate::model::plan::{NewPlan, Plan, PlanSummary};
 use crate::model::satellite::{Satellite, SatelliteFields};
-use crate::model::tracking::{EpochMeanA, FleetTracking, InsertOutcome, NewTrackingRecord, TrackingRecord};
+use crate::model::tracking::{
+    EpochMeanA, FleetTracking, InsertOutcome, NewTrackingRecord, TrackingEntry, TrackingRecord,
+};
 
 /// SQLite, the embedded default.
 #[derive(Debug, Clone)]
@@ -70,10 +72,13 @@ impl SqliteStore {
             // upload, an approval) survives an OS crash or power loss; NORMAL syncs only at
             // checkpoints and can drop the last commits. One fsync per request's transaction.
             .synchronous(SqliteSynchronous::Full)
-            // Pages are read from a shared memory map, not copied by a read(2) per page into each
-            // connection's own 2 MB cache (which a year of a fleet's tracking outgrows).
-            .pragma("mmap_size", "1073741824")
-            .busy_timeout(std::time::Duration::from_secs(5));
+            // No memory map (SQLite's default): a connection whose read follows another's write
+            // unmaps all of it and faults its pages back in, which under steady ingest cost more
+            // than the reads it saves (the load bench: ~15% of the server's CPU).
+            .busy_timeout(std::time::Duration::from_secs(5))
+            // A query's rows are handed from the connection's thread without waiting for the
+            // reader every 50 (sqlx's default): a year of one satellite's tracking is 365.
+            .row_buffer_size(1_024);
         // An in-memory database lives per connection: keep exactly one.
         let max = if url.contains(":memory:") { 1 } else { 8 };
         let pool = SqlitePoolOptions::new()
@@ -123,12 +128,19 @@ fn map_write(e: sqlx::Error, what: &str) -> StoreError {
     }
 }
 
+/// `$1, $2, …, $n`: an `IN` list of `n` bound values.
+fn placeholders(n: usize) -> String {
+    (1..=n).map(|i| format!("${i}")).collect::<Vec<_>>().join(", ")
+}
+
 fn us(e: &Epoch) -> i64 {
     e.unix_us()
 }
 
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
 const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us, quarantined_at_us, quarantined_by, quarantine_reason";
+/// [`TRK_COLS`] but the verbatim record and its hash: the tracking list's columns.
+const ENTRY_COLS: &str = "id, satellite_id, format, source, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us, quarantined_at_us, quarantined_by, quarantine_reason";
 const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, drift";
 const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
 const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
@@ -345,6 +357,18 @@ macro_rules! impl_storage {
                 self.satellite_where("id = $1", id).await
             }
 
+            async fn satellites_by_ids(&self, ids: &[i64]) -> Result<Vec<Satellite>, StoreError> {
+                if ids.is_empty() {
+                    return Ok(Vec::new());
+                }
+                let sql = $sql(&format!("SELECT {SAT_COLS} FROM satellites WHERE id IN ({})", placeholders(ids.len())));
+                let mut q = sqlx::query_as::<_, SatelliteRow>(&sql);
+                for id in ids {
+                    q = q.bind(*id);
+                }
+                Ok(q.fetch_all(&self.pool).await?.into_iter().map(Into::into).collect())
+            }
+
             async fn update_satellite(
                 &self,
                 id: i64,
@@ -468,17 +492,36 @@ macro_rules! impl_storage {
                 row.map(TryInto::try_into).transpose()
             }
 
-            async fn tracking_with_quarantined(
+            async fn latest_tracking_of(&self, satellite_ids: &[i64]) -> Result<Vec<TrackingRecord>, StoreError> {
+                if satellite_ids.is_empty() {
+                    return Ok(Vec::new());
+                }
+                // Each satellite's latest record in use by a probe of the index `tracking_in_use`,
+                // as `latest_tracking` does, then those rows.
+                let sql = $sql(&format!(
+                    "SELECT {TRK_COLS} FROM tracking_records WHERE id IN (\
+                     SELECT (SELECT l.id FROM tracking_records AS l WHERE l.satellite_id = s.id AND l.quarantined_at_us IS NULL \
+                     ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1) FROM satellites AS s WHERE s.id IN ({}))",
+                    placeholders(satellite_ids.len())
+                ));
+                let mut q = sqlx::query_as::<_, TrackingRow>(&sql);
+                for id in satellite_ids {
+                    q = q.bind(*id);
+                }
+                convert(q.fetch_all(&self.pool).await?)
+            }
+
+            async fn tracking_entries(
                 &self,
                 satellite_id: i64,
                 from: Option<Epoch>,
                 to: Option<Epoch>,
-            ) -> Result<Vec<TrackingRecord>, StoreError> {
+            ) -> Result<Vec<TrackingEntry>, StoreError> {
                 let sql = $sql(&format!(
-                    "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 AND epoch_us >= $2 AND epoch_us <= $3 \
+                    "SELECT {ENTRY_COLS} FROM tracking_records WHERE satellite_id = $1 AND epoch_us >= $2 AND epoch_us <= $3 \
                      ORDER BY epoch_us, id"
                 ));
-                let rows: Vec<TrackingRow> = sqlx::query_as(&sql)
+                let rows: Vec<TrackingEntryRow> = sqlx::query_as(&sql)
                     .bind(satellite_id)
                     .bind(from.as_ref().map_or(i64::MIN, us))
                     .bind(to.as_ref().map_or(i64::MAX, us))
