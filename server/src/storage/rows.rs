@@ -73,57 +73,33 @@ impl From<SatelliteRow> for Satellite {
     }
 }
 
-/// `tracking_records`.
+/// `tracking_records`: the entry and the verbatim record.
 #[derive(Debug, sqlx::FromRow)]
 pub(super) struct TrackingRow {
-    id: i64,
-    satellite_id: i64,
-    format: String,
-    source: Option<String>,
+    #[sqlx(flatten)]
+    entry: TrackingEntryRow,
     raw: String,
     raw_sha256: String,
-    epoch_us: i64,
-    frame: String,
-    mean_a_m: f64,
-    mean_e: f64,
-    mean_i_rad: f64,
-    mean_raan_rad: f64,
-    mean_theta_rad: f64,
-    mean_argp_rad: Option<f64>,
-    received_at_us: i64,
-    quarantined_at_us: Option<i64>,
-    quarantined_by: Option<String>,
-    quarantine_reason: Option<String>,
 }
 
 impl TryFrom<TrackingRow> for TrackingRecord {
     type Error = StoreError;
     fn try_from(r: TrackingRow) -> Result<Self, StoreError> {
+        let e = TrackingEntry::try_from(r.entry)?;
         Ok(Self {
-            id: r.id,
+            id: e.id,
             record: NewTrackingRecord {
-                satellite_id: r.satellite_id,
-                format: parsed("tracking record format", &r.format)?,
-                source: r.source,
+                satellite_id: e.satellite_id,
+                format: e.format,
+                source: e.source,
                 raw: r.raw,
                 raw_sha256: r.raw_sha256,
-                epoch: at(r.epoch_us),
-                frame: r.frame,
-                mean: MeanElements {
-                    a_m: r.mean_a_m,
-                    e: r.mean_e,
-                    i_rad: r.mean_i_rad,
-                    raan_rad: r.mean_raan_rad,
-                    theta_rad: r.mean_theta_rad,
-                    argp_rad: r.mean_argp_rad,
-                },
+                epoch: e.epoch,
+                frame: e.frame,
+                mean: e.mean,
             },
-            received_at: at(r.received_at_us),
-            quarantine: r.quarantined_at_us.map(|t| Quarantine {
-                by: r.quarantined_by.unwrap_or_default(),
-                reason: r.quarantine_reason.unwrap_or_default(),
-                at: at(t),
-            }),
+            received_at: e.received_at,
+            quarantine: e.quarantine,
         })
     }
 }
