@@ -74,7 +74,7 @@ impl SqliteStore {
             .synchronous(SqliteSynchronous::Full)
             // No memory map (SQLite's default): a connection whose read follows another's write
             // unmaps all of it and faults its pages back in, which under steady ingest cost more
-            // than the reads it saves (the load bench: ~15% of the server's CPU).
+            // than the reads it saves (the load bench: 1.12 against 1.27 cores of server CPU).
             .busy_timeout(std::time::Duration::from_secs(5))
             // A query's rows are handed from the connection's thread without waiting for the
             // reader every 50 (sqlx's default): a year of one satellite's tracking is 365.
