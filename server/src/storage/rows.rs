@@ -104,7 +104,7 @@ impl TryFrom<TrackingRow> for TrackingRecord {
     }
 }
 
-/// `tracking_records` without the verbatim record and its hash ([`ENTRY_COLS`](super::sql)).
+/// `tracking_records` without the verbatim record and its hash (`ENTRY_COLS` in `sql`).
 #[derive(Debug, sqlx::FromRow)]
 pub(super) struct TrackingEntryRow {
     id: i64,

@@ -138,9 +138,14 @@ fn us(e: &Epoch) -> i64 {
 }
 
 const SAT_COLS: &str = "id, name, norad_id, cospar_id, mass_kg, drag_coefficient, area_high_m2, area_low_m2, created_at_us, updated_at_us";
-const TRK_COLS: &str = "id, satellite_id, format, source, raw, raw_sha256, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us, quarantined_at_us, quarantined_by, quarantine_reason";
-/// [`TRK_COLS`] but the verbatim record and its hash: the tracking list's columns.
-const ENTRY_COLS: &str = "id, satellite_id, format, source, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us, quarantined_at_us, quarantined_by, quarantine_reason";
+/// A tracking record's columns but the verbatim record and its hash: the tracking list's.
+macro_rules! entry_cols {
+    () => {
+        "id, satellite_id, format, source, epoch_us, frame, mean_a_m, mean_e, mean_i_rad, mean_raan_rad, mean_theta_rad, mean_argp_rad, received_at_us, quarantined_at_us, quarantined_by, quarantine_reason"
+    };
+}
+const ENTRY_COLS: &str = entry_cols!();
+const TRK_COLS: &str = concat!(entry_cols!(), ", raw, raw_sha256");
 const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, drift";
 const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
 const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
