@@ -422,15 +422,14 @@ fn month_day_of(year: i32, doy: u32) -> Option<(u8, u8)> {
     None
 }
 
-impl fmt::Display for Epoch {
-    /// ISO 8601 UTC with `Z` and microseconds: `2026-12-13T02:00:00.000000Z`.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Epoch {
+    /// The ISO text of a year 0–9999, its digits placed directly: every timestamp the service
+    /// emits comes through here, and the formatting machinery cost more than the calendar.
+    fn iso_bytes(&self) -> Option<[u8; 27]> {
         let (y, mo, d, h, mi, s, us) = self.utc_fields();
         if !(0..=9_999).contains(&y) {
-            return write!(f, "{y:04}-{mo:02}-{d:02}T{h:02}:{mi:02}:{s:02}.{us:06}Z");
+            return None;
         }
-        // The digits placed directly (every timestamp the service emits comes through here; the
-        // formatting machinery cost more than the calendar).
         let mut out = *b"0000-00-00T00:00:00.000000Z";
         let mut put = |at: usize, width: usize, mut v: u32| {
             for k in (at..at + width).rev() {
@@ -445,7 +444,18 @@ impl fmt::Display for Epoch {
         put(14, 2, u32::from(mi));
         put(17, 2, u32::from(s));
         put(20, 6, us);
-        f.write_str(std::str::from_utf8(&out).map_err(|_| fmt::Error)?)
+        Some(out)
+    }
+}
+
+impl fmt::Display for Epoch {
+    /// ISO 8601 UTC with `Z` and microseconds: `2026-12-13T02:00:00.000000Z`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(out) = self.iso_bytes() {
+            return f.write_str(std::str::from_utf8(&out).map_err(|_| fmt::Error)?);
+        }
+        let (y, mo, d, h, mi, s, us) = self.utc_fields();
+        write!(f, "{y:04}-{mo:02}-{d:02}T{h:02}:{mi:02}:{s:02}.{us:06}Z")
     }
 }
 
@@ -464,7 +474,11 @@ impl std::str::FromStr for Epoch {
 
 impl Serialize for Epoch {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_str(self)
+        // As a plain string where it can be (collect_str goes through the formatter).
+        match self.iso_bytes().as_ref().map(|b| std::str::from_utf8(b)) {
+            Some(Ok(text)) => s.serialize_str(text),
+            _ => s.collect_str(self),
+        }
     }
 }
 

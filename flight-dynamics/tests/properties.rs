@@ -136,9 +136,12 @@ proptest! {
             fields,
             (r.year(), r.month() as u8, r.day() as u8, r.hour() as u8, r.minute() as u8, r.second() as u8, micros)
         );
+        let text = r.format("%Y-%m-%dT%H:%M:%S%.6fZ").to_string();
+        prop_assert_eq!(flight_dynamics::time::Epoch::from_unix_us(us).to_string(), text.clone());
+        // JSON writes the same text (its own path, not through the formatter).
         prop_assert_eq!(
-            flight_dynamics::time::Epoch::from_unix_us(us).to_string(),
-            r.format("%Y-%m-%dT%H:%M:%S%.6fZ").to_string()
+            serde_json::to_string(&flight_dynamics::time::Epoch::from_unix_us(us)).unwrap(),
+            format!("\"{text}\"")
         );
     }
 }

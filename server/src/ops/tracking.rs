@@ -384,12 +384,16 @@ pub async fn states(
     from: Option<Epoch>,
     to: Option<Epoch>,
 ) -> Result<Vec<StateView>, OpsError> {
-    satellites::get(ctx, satellite_id).await?;
     if let (Some(f), Some(t)) = (&from, &to)
         && f > t
     {
         return Err(OpsError::invalid("from", "must not be after to"));
     }
     let rows = ctx.store.tracking_entries(satellite_id, from, to).await?;
+    // Records name their satellite (a foreign key): only an empty answer can mean there is none,
+    // so the common case costs one query, not two.
+    if rows.is_empty() {
+        satellites::get(ctx, satellite_id).await?;
+    }
     Ok(rows.into_iter().map(StateView::from).collect())
 }

@@ -104,8 +104,9 @@ impl TryFrom<TrackingRow> for TrackingRecord {
     }
 }
 
-/// `tracking_records` without the verbatim record and its hash (`ENTRY_COLS` in `sql`).
-#[derive(Debug, sqlx::FromRow)]
+/// `tracking_records` without the verbatim record and its hash: the first columns of every query
+/// that reads it, in the order of `entry_cols!` in `sql`.
+#[derive(Debug)]
 pub(super) struct TrackingEntryRow {
     id: i64,
     satellite_id: i64,
@@ -123,6 +124,59 @@ pub(super) struct TrackingEntryRow {
     quarantined_at_us: Option<i64>,
     quarantined_by: Option<String>,
     quarantine_reason: Option<String>,
+}
+
+/// The columns of [`TrackingEntryRow`], in the order it reads them (a test holds `entry_cols!` to it).
+#[cfg(test)]
+pub(super) const TRACKING_ENTRY_COLUMNS: [&str; 16] = [
+    "id",
+    "satellite_id",
+    "format",
+    "source",
+    "epoch_us",
+    "frame",
+    "mean_a_m",
+    "mean_e",
+    "mean_i_rad",
+    "mean_raan_rad",
+    "mean_theta_rad",
+    "mean_argp_rad",
+    "received_at_us",
+    "quarantined_at_us",
+    "quarantined_by",
+    "quarantine_reason",
+];
+
+// By position, not by name: a year of one satellite's states is 365 rows of 16 columns, and
+// looking each column up by name was a tenth of the states list's decoding. Types are still
+// checked column by column.
+impl<'r, R: sqlx::Row> sqlx::FromRow<'r, R> for TrackingEntryRow
+where
+    usize: sqlx::ColumnIndex<R>,
+    i64: sqlx::Decode<'r, R::Database> + sqlx::Type<R::Database>,
+    f64: sqlx::Decode<'r, R::Database> + sqlx::Type<R::Database>,
+    String: sqlx::Decode<'r, R::Database> + sqlx::Type<R::Database>,
+{
+    fn from_row(row: &'r R) -> Result<Self, sqlx::Error> {
+        Ok(Self {
+            id: row.try_get(0)?,
+            satellite_id: row.try_get(1)?,
+            format: row.try_get(2)?,
+            source: row.try_get(3)?,
+            epoch_us: row.try_get(4)?,
+            frame: row.try_get(5)?,
+            mean_a_m: row.try_get(6)?,
+            mean_e: row.try_get(7)?,
+            mean_i_rad: row.try_get(8)?,
+            mean_raan_rad: row.try_get(9)?,
+            mean_theta_rad: row.try_get(10)?,
+            mean_argp_rad: row.try_get(11)?,
+            received_at_us: row.try_get(12)?,
+            quarantined_at_us: row.try_get(13)?,
+            quarantined_by: row.try_get(14)?,
+            quarantine_reason: row.try_get(15)?,
+        })
+    }
 }
 
 impl TryFrom<TrackingEntryRow> for TrackingEntry {

@@ -1138,31 +1138,35 @@ macro_rules! impl_storage {
                 earliest_before_us: i64,
                 latest_before_us: i64,
             ) -> Result<Vec<FleetTracking>, StoreError> {
-                // Scalar subqueries only, each a probe of the covering index `tracking_in_use`
-                // (no join whose plan would depend on the table's statistics): nothing of the
-                // records but epoch and mean a leaves the database.
-                let latest = |col: &str| {
+                // Each satellite's latest record, then its earliest in the window before that: one
+                // probe of the covering index `tracking_in_use` each, and nothing of the records but
+                // epoch and mean a leaves the database. Scalar subqueries in a derived table are
+                // flattened by both planners, which evaluated the latest record's probe again for
+                // every column that used it (8 probes a satellite on PostgreSQL, 3.1 ms for 100
+                // satellites by pgbench): PostgreSQL joins LATERAL (0.96 ms), SQLite, which has no
+                // LATERAL, joins each record by the id its probe found (0.28 against 0.49 ms).
+                let window = "w.satellite_id = s.id AND w.quarantined_at_us IS NULL \
+                              AND w.epoch_us >= l.epoch_us - $1 AND w.epoch_us <= l.epoch_us - $2";
+                let latest = "l.satellite_id = s.id AND l.quarantined_at_us IS NULL";
+                let select = "SELECT s.id, s.name, s.norad_id, l.epoch_us AS latest_epoch_us, l.mean_a_m AS latest_a_m, \
+                              e.epoch_us AS earlier_epoch_us, e.mean_a_m AS earlier_a_m FROM satellites AS s";
+                let sql = $sql(&if $backend == "postgres" {
                     format!(
-                        "(SELECT l.{col} FROM tracking_records AS l WHERE l.satellite_id = s.id AND l.quarantined_at_us IS NULL \
-                         ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1)"
+                        "{select} \
+                         LEFT JOIN LATERAL (SELECT l.epoch_us, l.mean_a_m FROM tracking_records AS l WHERE {latest} \
+                         ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1) AS l ON TRUE \
+                         LEFT JOIN LATERAL (SELECT w.epoch_us, w.mean_a_m FROM tracking_records AS w WHERE {window} \
+                         ORDER BY w.epoch_us, w.id LIMIT 1) AS e ON TRUE ORDER BY s.id"
                     )
-                };
-                let earlier = |col: &str| {
+                } else {
                     format!(
-                        "(SELECT e.{col} FROM tracking_records AS e WHERE e.satellite_id = f.id AND e.quarantined_at_us IS NULL \
-                         AND e.epoch_us >= f.latest_epoch_us - $1 AND e.epoch_us <= f.latest_epoch_us - $2 \
-                         ORDER BY e.epoch_us, e.id LIMIT 1)"
+                        "{select} \
+                         LEFT JOIN tracking_records AS l ON l.id = (SELECT l.id FROM tracking_records AS l WHERE {latest} \
+                         ORDER BY l.epoch_us DESC, l.id DESC LIMIT 1) \
+                         LEFT JOIN tracking_records AS e ON e.id = (SELECT w.id FROM tracking_records AS w WHERE {window} \
+                         ORDER BY w.epoch_us, w.id LIMIT 1) ORDER BY s.id"
                     )
-                };
-                let sql = $sql(&format!(
-                    "SELECT f.id, f.name, f.norad_id, f.latest_epoch_us, f.latest_a_m, {} AS earlier_epoch_us, {} AS earlier_a_m \
-                     FROM (SELECT s.id, s.name, s.norad_id, {} AS latest_epoch_us, {} AS latest_a_m FROM satellites AS s) AS f \
-                     ORDER BY f.id",
-                    earlier("epoch_us"),
-                    earlier("mean_a_m"),
-                    latest("epoch_us"),
-                    latest("mean_a_m"),
-                ));
+                });
                 let rows = sqlx::query(&sql)
                     .bind(earliest_before_us)
                     .bind(latest_before_us)
@@ -1373,6 +1377,13 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::SqliteStore;
+
+    #[test]
+    fn the_entry_columns_are_selected_in_the_order_the_entry_row_reads_them() {
+        let selected: Vec<&str> = super::ENTRY_COLS.split(", ").collect();
+        assert_eq!(selected, super::super::rows::TRACKING_ENTRY_COLUMNS);
+        assert!(super::TRK_COLS.starts_with(super::ENTRY_COLS));
+    }
 
     #[tokio::test]
     async fn every_sqlite_connection_syncs_the_wal_at_each_commit() {
