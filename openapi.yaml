@@ -1289,7 +1289,7 @@ components:
         id: { type: integer }
         at: { $ref: "#/components/schemas/Instant" }
         actor: { type: string }
-        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
+        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke, session.open / close (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
         subject_kind: { type: string, enum: [command_plan, plan, formation, satellite, account] }
         subject_id: { type: integer }
         detail: {}

@@ -76,8 +76,10 @@ fn cookie_of(h: &header::HeaderMap) -> String {
     set.split(';').next().unwrap().to_owned()
 }
 
-async fn signing_in_sets_an_http_only_strict_session_cookie_and_signing_out_ends_it(store: Arc<dyn Storage>) {
-    let (_, admin) = person(store, "alice", "operator").await;
+async fn signing_in_sets_an_http_only_strict_session_cookie_and_signing_out_ends_it_both_audited(
+    store: Arc<dyn Storage>,
+) {
+    let (ctx, admin) = person(store, "alice", "operator").await;
     let anon = admin.anonymous();
     let (s, h, v) = send(&anon, sign_in_request("alice", PASSWORD)).await;
     assert_eq!(s, StatusCode::CREATED, "{v}");
@@ -119,8 +121,39 @@ async fn signing_in_sets_an_http_only_strict_session_cookie_and_signing_out_ends
             .contains("Max-Age=0")
     );
     // The session ended on the server: the old cookie is worth nothing.
-    let (s, _, v) = send(&anon, whoami(cookie)).await;
+    let (s, _, v) = send(&anon, whoami(cookie.clone())).await;
     assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
+    // Opening and closing a session are writes, each the account's own, on the account; signing
+    // out again with the dead cookie writes nothing.
+    let again = Request::delete("/api/v1/session")
+        .header(header::COOKIE, cookie)
+        .header(header::HOST, "127.0.0.1:8080")
+        .header(header::ORIGIN, "http://127.0.0.1:8080")
+        .body(Body::empty())
+        .unwrap();
+    assert_eq!(send(&anon, again).await.0, StatusCode::UNAUTHORIZED);
+    let audit = ctx.store.list_audit(None, None, 10).await.unwrap();
+    let sessions: Vec<(&str, &str, &str)> = audit
+        .iter()
+        .filter(|a| a.action.starts_with("session."))
+        .map(|a| (a.actor.as_str(), a.action.as_str(), a.subject_kind.as_str()))
+        .collect();
+    assert_eq!(
+        sessions,
+        [
+            ("alice", "session.close", "account"),
+            ("alice", "session.open", "account")
+        ],
+        "newest first"
+    );
+    // 43,200 s: the session lifetime the cookie's Max-Age announced above.
+    let opened = audit.iter().find(|a| a.action == "session.open").unwrap();
+    let expires = opened.detail["expires_at"].as_str().unwrap();
+    let expires = flight_dynamics::time::Epoch::parse(expires).unwrap();
+    assert!(
+        (expires.seconds_since(&opened.at) - 43_200.0).abs() < 1.0,
+        "{opened:?}"
+    );
 }
 
 async fn a_wrong_password_and_an_unknown_name_are_told_apart_by_nothing(store: Arc<dyn Storage>) {
@@ -340,7 +373,7 @@ async fn a_trusted_proxy_names_the_user_and_no_one_else_can(store: Arc<dyn Stora
 }
 
 on_both_backends!(
-    signing_in_sets_an_http_only_strict_session_cookie_and_signing_out_ends_it,
+    signing_in_sets_an_http_only_strict_session_cookie_and_signing_out_ends_it_both_audited,
     a_wrong_password_and_an_unknown_name_are_told_apart_by_nothing,
     a_cookie_signed_write_from_another_origin_is_refused,
     a_token_is_shown_once_works_until_revoked_and_is_listed_without_its_secret,

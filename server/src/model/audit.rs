@@ -70,6 +70,10 @@ pub enum AuditAction {
     TokenCreate,
     /// A bearer token was revoked.
     TokenRevoke,
+    /// A dashboard session was opened (signed in with a password).
+    SessionOpen,
+    /// A dashboard session was closed (signed out).
+    SessionClose,
 }
 
 super::named_enum!(AuditAction {
@@ -91,6 +95,8 @@ super::named_enum!(AuditAction {
     AccountUpdate => "account.update",
     TokenCreate => "token.create",
     TokenRevoke => "token.revoke",
+    SessionOpen => "session.open",
+    SessionClose => "session.close",
 });
 
 /// What was done, with its details as stored (each kind its own fields).
@@ -189,6 +195,14 @@ pub enum AuditDetail {
         /// Revoked (true) or issued (false).
         revoked: bool,
     },
+    /// A session of the account was opened (`closed: false`) or closed by signing out (sessions
+    /// that merely expire are not entries).
+    Session {
+        /// When it would end by itself.
+        expires_at: Epoch,
+        /// Closed (true) or opened (false).
+        closed: bool,
+    },
 }
 
 impl AuditDetail {
@@ -209,6 +223,8 @@ impl AuditDetail {
             Self::TrackingQuarantined { released: true, .. } => AuditAction::TrackingRelease,
             Self::Token { revoked: false, .. } => AuditAction::TokenCreate,
             Self::Token { revoked: true, .. } => AuditAction::TokenRevoke,
+            Self::Session { closed: false, .. } => AuditAction::SessionOpen,
+            Self::Session { closed: true, .. } => AuditAction::SessionClose,
         }
     }
 }

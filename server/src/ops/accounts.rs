@@ -428,7 +428,7 @@ pub async fn sign_in(ctx: &Context, name: &str, password: String, ttl_s: f64) ->
     let secret = self::secret()?;
     let expires_at = now.plus_seconds(ttl_s);
     ctx.store
-        .create_session(&secret_digest(&secret), account.id, now, expires_at)
+        .create_session(&secret_digest(&secret), &account, now, expires_at)
         .await?;
     tracing::info!(account = %account.name, "signed in");
     Ok(Session {
@@ -438,9 +438,16 @@ pub async fn sign_in(ctx: &Context, name: &str, password: String, ttl_s: f64) ->
     })
 }
 
-/// End a session.
+/// End a session (a cookie that names none, already ended or never valid, changes nothing).
 pub async fn sign_out(ctx: &Context, secret: &str) -> Result<(), OpsError> {
-    Ok(ctx.store.delete_session(&secret_digest(secret)).await?)
+    let ended = ctx
+        .store
+        .delete_session(&secret_digest(secret), ctx.now())
+        .await?;
+    if ended {
+        tracing::info!("signed out");
+    }
+    Ok(())
 }
 
 /// Whether the database has no enabled admin yet (the service then says how to make one).

@@ -43,18 +43,19 @@ pub trait AccountStore: Send + Sync {
     async fn token_credential(&self, secret_sha256: &str) -> Result<Option<Credential>, StoreError>;
     /// Note that a token was used.
     async fn touch_token(&self, id: i64, at: Epoch) -> Result<(), StoreError>;
-    /// Store a session until `expires_at` (and drop the expired ones).
+    /// Store a session of `account` until `expires_at` (audited as the account's; the expired
+    /// ones are dropped).
     async fn create_session(
         &self,
         secret_sha256: &str,
-        account_id: i64,
+        account: &Account,
         at: Epoch,
         expires_at: Epoch,
     ) -> Result<(), StoreError>;
     /// The account a session's secret hash stands for.
     async fn session_credential(&self, secret_sha256: &str) -> Result<Option<Credential>, StoreError>;
-    /// End a session.
-    async fn delete_session(&self, secret_sha256: &str) -> Result<(), StoreError>;
+    /// End a session (audited as its account's); false when there was none.
+    async fn delete_session(&self, secret_sha256: &str, at: Epoch) -> Result<bool, StoreError>;
 }
 
 /// The columns of an account joined as `a`.
@@ -434,7 +435,7 @@ macro_rules! impl_account_store {
             async fn create_session(
                 &self,
                 secret_sha256: &str,
-                account_id: i64,
+                account: &Account,
                 at: Epoch,
                 expires_at: Epoch,
             ) -> Result<(), StoreError> {
@@ -447,12 +448,24 @@ macro_rules! impl_account_store {
                     "INSERT INTO sessions (secret_sha256, account_id, created_at_us, expires_at_us) VALUES ($1, $2, $3, $4)",
                 ))
                 .bind(secret_sha256)
-                .bind(account_id)
+                .bind(account.id)
                 .bind(us(&at))
                 .bind(us(&expires_at))
                 .execute(&mut *tx)
                 .await
-                .map_err(|e| map_write(e, "this session"))?;
+                .map_err(|e| match &e {
+                    sqlx::Error::Database(d) if d.is_foreign_key_violation() => {
+                        StoreError::NotFound(format!("account {} does not exist", account.id))
+                    }
+                    _ => map_write(e, "this session"),
+                })?;
+                let audit = NewAudit {
+                    actor: account.name.clone(),
+                    subject_kind: SubjectKind::Account,
+                    subject_id: account.id,
+                    detail: AuditDetail::Session { expires_at, closed: false },
+                };
+                Self::audit_in(&mut tx, &audit, &at).await?;
                 tx.commit().await?;
                 Ok(())
             }
@@ -468,12 +481,30 @@ macro_rules! impl_account_store {
                 row.map(Credential::try_from).transpose()
             }
 
-            async fn delete_session(&self, secret_sha256: &str) -> Result<(), StoreError> {
+            async fn delete_session(&self, secret_sha256: &str, at: Epoch) -> Result<bool, StoreError> {
+                let mut tx = self.pool.begin_with($begin_write).await?;
+                let sql = $sql(
+                    "SELECT s.account_id, s.expires_at_us, a.name FROM sessions s JOIN accounts a ON a.id = s.account_id \
+                     WHERE s.secret_sha256 = $1",
+                );
+                let row: Option<(i64, i64, String)> =
+                    sqlx::query_as(&sql).bind(secret_sha256).fetch_optional(&mut *tx).await?;
+                let Some((account_id, expires_at_us, name)) = row else {
+                    return Ok(false);
+                };
                 sqlx::query(&$sql("DELETE FROM sessions WHERE secret_sha256 = $1"))
                     .bind(secret_sha256)
-                    .execute(&self.pool)
+                    .execute(&mut *tx)
                     .await?;
-                Ok(())
+                let audit = NewAudit {
+                    actor: name,
+                    subject_kind: SubjectKind::Account,
+                    subject_id: account_id,
+                    detail: AuditDetail::Session { expires_at: Epoch::from_unix_us(expires_at_us), closed: true },
+                };
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(true)
             }
         }
     };
