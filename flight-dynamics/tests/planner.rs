@@ -149,6 +149,23 @@ fn val_spherical_distance_is_the_node_separation_when_dtheta_is_zero() {
 }
 
 #[test]
+fn regress_a_solve_out_of_time_stops_with_max_time() {
+    // No time at all: clarabel stops at its first check of the clock, and the planner says so.
+    let settings = PlannerSettings {
+        time_limit_s: 0.0,
+        ..PlannerSettings::default()
+    };
+    let err = FormationProblem::new(paper_lp())
+        .unwrap()
+        .solve(&settings)
+        .unwrap_err();
+    assert!(
+        matches!(&err, PlanError::SolverFailed { status, .. } if status == "max_time"),
+        "{err}"
+    );
+}
+
+#[test]
 fn regress_a_solution_over_tolerance_is_a_failure_whatever_the_solver_says() {
     // No interior-point solution meets a 1e-30 rad residual: the planner must refuse it.
     let settings = PlannerSettings {

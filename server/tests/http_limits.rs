@@ -22,7 +22,7 @@ use common::Client;
 use common::world::{cubesat, world};
 use dragfleet::api::{AuthSettings, HttpLimits, app_with};
 use dragfleet::model::account::Role;
-use dragfleet::ops::Context;
+use dragfleet::ops::{Context, plans};
 use dragfleet::storage::Storage;
 
 fn limits(max_body_bytes: usize) -> HttpLimits {
@@ -222,6 +222,36 @@ async fn a_request_past_its_deadline_is_a_timeout_problem(store: Arc<dyn Storage
     assert!(h.get(header::RETRY_AFTER).is_some());
 }
 
+async fn a_plan_past_its_deadline_stops_solving_and_frees_the_planner(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "deadline", "horizon_orbits": 4_500})).await;
+    let alice = dragfleet::model::actor::Actor::Cli;
+    // (The lowest-drag decay of the world's satellites leaves the model past orbit 4,880.) How
+    // long this machine takes to plan it, with no deadline: the scale of what follows.
+    let t = std::time::Instant::now();
+    plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    let full = t.elapsed();
+    common::known_token(&w.ctx, "alice", Role::Admin).await;
+    let router = app_with(
+        w.ctx.clone(),
+        HttpLimits {
+            request_timeout: full / 20,
+            ..limits(1024 * 1024)
+        },
+        AuthSettings::default(),
+    );
+    let t = std::time::Instant::now();
+    let path = format!("/api/v1/formations/{}/plans", w.formation);
+    let (s, h, v) = send(&router, post(&path, "application/json", Body::from("{}"))).await;
+    assert_problem(s, &h, &v, StatusCode::SERVICE_UNAVAILABLE, "timeout");
+    // The solve nobody waits for stops at the deadline: the planner (one at a time) takes the
+    // next plan at 60% of the time the first would have needed.
+    tokio::time::sleep((full * 6 / 10).saturating_sub(t.elapsed())).await;
+    let next = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice).await;
+    assert!(next.is_ok(), "{next:?} (a full plan took {full:?})");
+}
+
 async fn a_formation_over_the_caps_is_refused_naming_the_field(store: Arc<dyn Storage>) {
     let w = world(store, json!({"name": "caps"})).await;
     let c = Client::new(&w.ctx);
@@ -279,6 +309,7 @@ on_both_backends!(
     a_streamed_body_over_the_limit_is_a_problem_on_json_and_raw_routes,
     a_client_past_its_rate_limit_is_told_when_to_retry,
     a_request_past_its_deadline_is_a_timeout_problem,
+    a_plan_past_its_deadline_stops_solving_and_frees_the_planner,
     a_formation_over_the_caps_is_refused_naming_the_field,
     a_page_size_over_its_maximum_is_refused_naming_limit,
 );

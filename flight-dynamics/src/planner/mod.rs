@@ -164,6 +164,10 @@ pub struct PlannerSettings {
     pub solver_tolerance: f64,
     /// Interior-point iteration limit.
     pub max_iter: u32,
+    /// Wall-clock time the solver may iterate [s] (∞ for no limit); past it the solve fails with
+    /// status `max_time`. A service sets it to what is left of a request's deadline, so a solve
+    /// nobody waits for any more stops and frees the planner.
+    pub time_limit_s: f64,
     /// Print the solver's log.
     pub verbose: bool,
 }
@@ -177,6 +181,7 @@ impl Default for PlannerSettings {
             settle_tolerance_rad: 1e-6,
             solver_tolerance: 1e-10,
             max_iter: 400,
+            time_limit_s: f64::INFINITY,
             verbose: false,
         }
     }

@@ -151,6 +151,7 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
     let clarabel_settings = DefaultSettingsBuilder::default()
         .verbose(settings.verbose)
         .max_iter(settings.max_iter)
+        .time_limit(settings.time_limit_s)
         .tol_feas(settings.solver_tolerance)
         .tol_gap_abs(settings.solver_tolerance)
         .tol_gap_rel(settings.solver_tolerance)

@@ -129,8 +129,12 @@ impl Guard {
 
 /// Rate limit, refuse a declared body over the limit before reading it, and cut off a request
 /// past its deadline (its handler is dropped). A 413 from reading a body (axum's limit) becomes
+/// When a request's deadline passes (work a handler hands on, such as a solve, stops there).
+#[derive(Debug, Clone, Copy)]
+pub struct Deadline(pub Instant);
+
 /// a problem like every other error.
-pub async fn guard(State(g): State<Guard>, req: Request, next: Next) -> Response {
+pub async fn guard(State(g): State<Guard>, mut req: Request, next: Next) -> Response {
     if let Some(limiter) = &g.limiter
         && let Err(retry_after_s) = limiter.check(&client_key(&req), Instant::now())
     {
@@ -144,6 +148,8 @@ pub async fn guard(State(g): State<Guard>, req: Request, next: Next) -> Response
     if declared.is_some_and(|n| n > g.limits.max_body_bytes as u64) {
         return ApiError::PayloadTooLarge.into_response();
     }
+    req.extensions_mut()
+        .insert(Deadline(Instant::now() + g.limits.request_timeout));
     let resp = match tokio::time::timeout(g.limits.request_timeout, next.run(req)).await {
         Ok(resp) => resp,
         Err(_) => return ApiError::Timeout.into_response(),

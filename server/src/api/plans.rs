@@ -3,13 +3,14 @@
 
 use axum::Json;
 use axum::body::Bytes;
-use axum::extract::{Path, State};
+use axum::extract::{Extension, Path, State};
 use axum::http::StatusCode;
 use serde::Deserialize;
 
 use super::ApiError;
 use super::auth::Caller;
 use super::extract::{QueryParams, parse_id, parse_json};
+use super::limits::Deadline;
 use crate::model::plan::Plan;
 use crate::ops::plans::{MakePlan, PlanSummary};
 use crate::ops::{Context, plans};
@@ -19,6 +20,7 @@ use crate::ops::{Context, plans};
 pub async fn create(
     State(ctx): State<Context>,
     caller: Caller,
+    deadline: Option<Extension<Deadline>>,
     Path(id): Path<String>,
     body: Bytes,
 ) -> Result<(StatusCode, Json<Plan>), ApiError> {
@@ -29,7 +31,8 @@ pub async fn create(
     } else {
         parse_json(&body)?
     };
-    let plan = plans::plan_formation(&ctx, id, request, &actor).await?;
+    let deadline = deadline.map(|Extension(Deadline(at))| at);
+    let plan = plans::plan_formation_until(&ctx, id, request, &actor, deadline).await?;
     Ok((StatusCode::CREATED, Json(plan)))
 }
 

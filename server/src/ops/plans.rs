@@ -94,6 +94,18 @@ pub async fn plan_formation(
     request: MakePlan,
     actor: &Actor,
 ) -> Result<Plan, OpsError> {
+    plan_formation_until(ctx, formation_id, request, actor, None).await
+}
+
+/// [`plan_formation`], the solve stopping at `deadline` (a request's: past it nobody waits for
+/// the answer, and the planner is freed for the next).
+pub async fn plan_formation_until(
+    ctx: &Context,
+    formation_id: i64,
+    request: MakePlan,
+    actor: &Actor,
+    deadline: Option<std::time::Instant>,
+) -> Result<Plan, OpsError> {
     let f = ctx.formation(formation_id).await?;
     let (start, requested) = resolve_start(ctx, &f.spec, request.start)?;
     let Ok(permit) = ctx.planner.clone().try_acquire_owned() else {
@@ -108,6 +120,7 @@ pub async fn plan_formation(
         requested,
         request.accept_stale_tracking,
         permit,
+        deadline,
     )
     .await?;
     ctx.store
@@ -135,7 +148,7 @@ pub async fn plan_for_job(
     } else {
         start.to_string()
     };
-    let plan = compute(ctx, formation_id, start, requested, false, permit).await?;
+    let plan = compute(ctx, formation_id, start, requested, false, permit, None).await?;
     Ok(ctx
         .store
         .create_plan(&plan, Actor::Scheduler.as_str(), fence)
@@ -380,6 +393,7 @@ async fn compute(
     requested_start: String,
     accept_stale: bool,
     permit: OwnedSemaphorePermit,
+    deadline: Option<std::time::Instant>,
 ) -> Result<NewPlan, OpsError> {
     let snap = snapshot(ctx, formation_id, Some(start)).await?;
     check_tracking_age(
@@ -502,7 +516,14 @@ async fn compute(
             Some(caps) => problem.with_u_caps(caps).map_err(could_not)?,
             None => problem,
         };
-        let plan = problem.solve(&PlannerSettings::default()).map_err(could_not)?;
+        let settings = PlannerSettings {
+            time_limit_s: deadline.map_or(f64::INFINITY, |d| {
+                d.saturating_duration_since(std::time::Instant::now())
+                    .as_secs_f64()
+            }),
+            ..PlannerSettings::default()
+        };
+        let plan = problem.solve(&settings).map_err(could_not)?;
         let predicted = predict(
             &states,
             &plan.u,
