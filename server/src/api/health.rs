@@ -5,7 +5,7 @@ use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 use serde_json::json;
 
-use crate::ops::Context;
+use crate::ops::{Context, gauges};
 
 pub async fn healthz() -> impl IntoResponse {
     axum::Json(json!({ "status": "ok" }))
@@ -27,9 +27,9 @@ pub async fn readyz(State(ctx): State<Context>) -> impl IntoResponse {
     }
 }
 
+/// The counters, then the gauges read from the stored state at this scrape.
 pub async fn metrics(State(ctx): State<Context>) -> impl IntoResponse {
-    (
-        [(header::CONTENT_TYPE, "text/plain; version=0.0.4")],
-        ctx.metrics.render(),
-    )
+    let mut body = ctx.metrics.render();
+    body.push_str(&gauges::gauges(&ctx).await.render());
+    ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], body)
 }

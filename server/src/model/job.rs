@@ -98,6 +98,25 @@ pub struct Job {
     pub lease_expires_at: Option<Epoch>,
 }
 
+/// The job rows of one formation, kind and state, counted by the database (what `/metrics`
+/// reports).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct JobTally {
+    /// Formation.
+    pub formation_id: i64,
+    /// What they do.
+    pub kind: JobKind,
+    /// Where they are.
+    pub state: JobState,
+    /// How many.
+    pub count: i64,
+    /// Of them, queued with `run_after` before the instant asked about: overdue.
+    pub overdue: i64,
+    /// Of them, failed after the latest success of the formation's jobs of this kind (all failed
+    /// ones when none succeeded): failures nothing has made good yet.
+    pub failed_since_success: i64,
+}
+
 /// A job to enqueue.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewJob {

@@ -195,6 +195,18 @@ pub struct Plan {
     pub result: PlanResult,
 }
 
+/// The solver's time of a formation's newest plan (read out of the stored document by the
+/// database).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LatestSolve {
+    /// Formation.
+    pub formation_id: i64,
+    /// Its newest plan.
+    pub plan_id: i64,
+    /// The plan's solver time [s].
+    pub solve_time_s: f64,
+}
+
 /// A plan in a list: what it is and what it predicts, without its body (the full plan is
 /// `GET /api/v1/plans/{id}`).
 #[derive(Debug, Clone, PartialEq, Serialize)]

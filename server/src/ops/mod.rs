@@ -18,6 +18,7 @@ pub mod drift;
 pub mod error;
 pub mod feasibility;
 pub mod formations;
+pub mod gauges;
 pub mod jobs;
 pub mod plans;
 pub mod satellites;

@@ -19,8 +19,8 @@ use crate::model::audit::{AuditEntry, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, ExportFormat, NewCommandPlan};
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
-use crate::model::job::{Job, JobFence, JobKind, JobOutcome, NewJob};
-use crate::model::plan::{NewPlan, Plan, PlanSummary};
+use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobTally, NewJob};
+use crate::model::plan::{LatestSolve, NewPlan, Plan, PlanSummary};
 use crate::model::satellite::{Satellite, SatelliteFields};
 use crate::model::tracking::{
     FleetTracking, InsertOutcome, NewTrackingRecord, TrackingEntry, TrackingRecord,
@@ -228,6 +228,11 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     /// Jobs, newest first, optionally of one formation.
     async fn list_jobs(&self, formation_id: Option<i64>, limit: i64) -> Result<Vec<Job>, StoreError>;
 
+    /// Every (formation, kind, state) of the jobs with its count, queued jobs whose `run_after`
+    /// is before `overdue_before` counted as overdue, in one query (combinations without a job
+    /// are absent).
+    async fn job_tallies(&self, overdue_before: Epoch) -> Result<Vec<JobTally>, StoreError>;
+
     /// Set (or clear) a formation's drift flag, audited.
     async fn set_drift(
         &self,
@@ -262,6 +267,9 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
         formation_id: i64,
         limit: i64,
     ) -> Result<Vec<PlanSummary>, StoreError>;
+    /// The solver time of each formation's newest plan, read out of the stored documents by the
+    /// database: one query (formations without a plan are absent).
+    async fn latest_solve_times(&self) -> Result<Vec<LatestSolve>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

@@ -27,8 +27,8 @@ use crate::model::audit::{AuditAction, AuditDetail, AuditEntry, NewAudit, Subjec
 use crate::model::command_plan::{CommandPlan, CommandPlanState, ExportFormat, Freshness, NewCommandPlan};
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
-use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, NewJob};
-use crate::model::plan::{NewPlan, Plan, PlanSummary};
+use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, JobTally, NewJob};
+use crate::model::plan::{LatestSolve, NewPlan, Plan, PlanSummary};
 use crate::model::satellite::{Satellite, SatelliteFields};
 use crate::model::tracking::{
     EpochMeanA, FleetTracking, InsertOutcome, NewTrackingRecord, TrackingEntry, TrackingRecord,
@@ -1088,6 +1088,34 @@ macro_rules! impl_storage {
                 convert(rows)
             }
 
+            async fn job_tallies(&self, overdue_before: Epoch) -> Result<Vec<JobTally>, StoreError> {
+                // A failure is made good by a later success of the same formation and kind; the
+                // correlated probe runs for failed rows only.
+                let sql = $sql(
+                    "SELECT j.formation_id, j.kind, j.state, COUNT(*) AS n, \
+                     SUM(CASE WHEN j.state = 'queued' AND j.run_after_us < $1 THEN 1 ELSE 0 END) AS overdue, \
+                     SUM(CASE WHEN j.state = 'failed' AND NOT EXISTS (SELECT 1 FROM jobs AS s \
+                     WHERE s.formation_id = j.formation_id AND s.kind = j.kind AND s.state = 'succeeded' \
+                     AND s.finished_at_us >= j.finished_at_us) THEN 1 ELSE 0 END) AS unresolved \
+                     FROM jobs AS j GROUP BY j.formation_id, j.kind, j.state ORDER BY j.formation_id, j.kind, j.state",
+                );
+                let rows = sqlx::query(&sql).bind(us(&overdue_before)).fetch_all(&self.pool).await?;
+                rows.iter()
+                    .map(|r| {
+                        let kind: String = r.try_get("kind")?;
+                        let state: String = r.try_get("state")?;
+                        Ok(JobTally {
+                            formation_id: r.try_get("formation_id")?,
+                            kind: JobKind::from_str(&kind).map_err(|e| StoreError::Corrupt(format!("job kind: {e}")))?,
+                            state: JobState::from_str(&state).map_err(|e| StoreError::Corrupt(format!("job state: {e}")))?,
+                            count: r.try_get("n")?,
+                            overdue: r.try_get::<Option<i64>, _>("overdue")?.unwrap_or(0),
+                            failed_since_success: r.try_get::<Option<i64>, _>("unresolved")?.unwrap_or(0),
+                        })
+                    })
+                    .collect()
+            }
+
             async fn set_drift(
                 &self,
                 formation_id: i64,
@@ -1249,6 +1277,36 @@ macro_rules! impl_storage {
                         })
                     })
                     .collect()
+            }
+
+            async fn latest_solve_times(&self) -> Result<Vec<LatestSolve>, StoreError> {
+                let sql = format!(
+                    "SELECT p.formation_id, p.id, {} AS solve_time_ms FROM plans AS p \
+                     WHERE p.id = (SELECT MAX(q.id) FROM plans AS q WHERE q.formation_id = p.formation_id) \
+                     ORDER BY p.formation_id",
+                    json_field($backend, "result", "solve_time_ms")
+                );
+                let rows = sqlx::query(&sql).fetch_all(&self.pool).await?;
+                let mut out = Vec::with_capacity(rows.len());
+                for r in &rows {
+                    let id: i64 = r.try_get("id")?;
+                    let text: Option<String> = r.try_get("solve_time_ms")?;
+                    let ms = text
+                        .as_deref()
+                        .and_then(|t| serde_json::from_str::<serde_json::Value>(t).ok())
+                        .and_then(|v| v.as_f64());
+                    // A plan without a readable solver time has no gauge; it must not fail the scrape.
+                    let Some(ms) = ms else {
+                        tracing::warn!(plan = id, "plan without a readable solver time");
+                        continue;
+                    };
+                    out.push(LatestSolve {
+                        formation_id: r.try_get("formation_id")?,
+                        plan_id: id,
+                        solve_time_s: ms / 1e3,
+                    });
+                }
+                Ok(out)
             }
         }
     };

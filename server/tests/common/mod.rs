@@ -8,6 +8,7 @@
 
 pub mod client;
 pub mod process;
+pub mod prom;
 pub mod world;
 
 use std::sync::Arc;
