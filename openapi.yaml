@@ -66,7 +66,13 @@ paths:
   /metrics:
     get:
       x-dragfleet-role: viewer
-      summary: Prometheus text exposition (requests, latencies, ingested records, planner runs).
+      summary: Prometheus text exposition (requests, latencies, ingested records, planner runs, and gauges of the stored state).
+      description: >-
+        Counters, and gauges read from the database at each scrape: per satellite the tracking age
+        (dragfleet_satellite_tracking_age_seconds), per formation the drift flag and departure,
+        jobs by kind and state with the overdue and unmade-good failures, the on-board command
+        plan's end and the next uplink due (_timestamp_seconds, Unix time), and the newest plan's
+        solve time. deploy/prometheus/dragfleet-alerts.yml holds the alert rules over them.
       operationId: metrics
       responses:
         "200":
