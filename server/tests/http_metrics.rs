@@ -315,6 +315,44 @@ async fn an_empty_service_scrapes_as_valid_text(store: Arc<dyn Storage>) {
     }
 }
 
+/// SQLite only: a table renamed behind the store's back is a database failure that needs no
+/// server to stop (the PostgreSQL path is the same code).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_database_that_fails_the_scrape_leaves_the_counters_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let url = format!("sqlite://{}", dir.path().join("t.db").display());
+    let store = dragfleet::storage::SqliteStore::connect(&url).await.unwrap();
+    store.migrate().await.unwrap();
+    let store: Arc<dyn Storage> = Arc::new(store);
+    let w = world(store, json!({"name": "broken"})).await;
+    let c = Client::new(&w.ctx);
+    // The viewer's token first: signing in reads the accounts, which stay.
+    let viewer = c.as_role("prometheus", Role::Viewer);
+    viewer.bearer("prometheus").await;
+    let pool = sqlx::SqlitePool::connect(&url).await.unwrap();
+    sqlx::query("ALTER TABLE jobs RENAME TO jobs_gone")
+        .execute(&pool)
+        .await
+        .unwrap();
+    let (s, _, text) = viewer.request("GET", "/metrics", &[], None).await;
+    assert_eq!(s, StatusCode::OK, "{text}");
+    let e = parse(&text).unwrap_or_else(|err| panic!("{err}\n{text}"));
+    assert_eq!(e.value("dragfleet_state_readable", &[]), 0.0);
+    assert_eq!(
+        e.value("dragfleet_ingested_records_total", &[]),
+        2.0,
+        "the world's two states"
+    );
+    assert!(
+        e.samples
+            .iter()
+            .all(|x| !x.name.starts_with("dragfleet_formation")
+                && !x.name.starts_with("dragfleet_satellite")
+                && !x.name.starts_with("dragfleet_jobs")),
+        "no partial state: {text}"
+    );
+}
+
 on_both_backends!(
     the_state_gauges_follow_tracking_drift_jobs_and_command_plans,
     a_formation_without_plans_or_command_plans_has_no_such_series,

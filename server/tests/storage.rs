@@ -372,6 +372,75 @@ async fn the_fleet_reads_each_satellites_latest_record_and_the_oldest_of_its_dec
     );
 }
 
+async fn job_tallies_count_each_kind_and_state_with_the_overdue_and_the_failures_not_made_good(
+    store: Arc<dyn Storage>,
+) {
+    let t = at("2027-01-01T00:00:00Z");
+    let a = store
+        .create_satellite(&fields("a", 1), t, "tester")
+        .await
+        .unwrap();
+    let b = store
+        .create_satellite(&fields("b", 2), t, "tester")
+        .await
+        .unwrap();
+    let spec: FormationSpec<MemberTarget> = serde_json::from_value(json!({
+        "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 0.0, "l": 1}],
+        "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200}))
+    .unwrap();
+    let f = store.create_formation(&spec, t, "tester").await.unwrap();
+    let job = |kind, slot_s: f64| NewJob {
+        formation_id: f.id,
+        kind,
+        slot: t.plus_seconds(slot_s),
+        reason: JobReason::Manual,
+        max_attempts: 1,
+    };
+    // A re-plan whose only attempt's worker dies: failed when its lease expires.
+    store
+        .enqueue_job(&job(JobKind::Replan, 0.0), t)
+        .await
+        .unwrap()
+        .unwrap();
+    store
+        .claim_job("w", t, t.plus_seconds(60.0))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(store.expire_jobs(t.plus_seconds(120.0)).await.unwrap(), 1);
+    // Two command plans queued, due at t + 10 s and t + 20 s.
+    for s in [10.0, 20.0] {
+        store
+            .enqueue_job(&job(JobKind::CommandPlan, s), t.plus_seconds(s))
+            .await
+            .unwrap()
+            .unwrap();
+    }
+    let mut tallies = store.job_tallies(t.plus_seconds(20.0)).await.unwrap();
+    tallies.sort_by_key(|x| (x.kind.as_str(), x.state.as_str()));
+    let got: Vec<_> = tallies
+        .iter()
+        .map(|x| {
+            (
+                x.formation_id,
+                x.kind,
+                x.state,
+                x.count,
+                x.overdue,
+                x.failed_since_success,
+            )
+        })
+        .collect();
+    // Overdue is strictly before the instant asked about: the job due at t + 20 s is not.
+    assert_eq!(
+        got,
+        vec![
+            (f.id, JobKind::CommandPlan, JobState::Queued, 2, 1, 0),
+            (f.id, JobKind::Replan, JobState::Failed, 1, 0, 1),
+        ]
+    );
+}
+
 on_both_backends!(
     the_fleet_reads_each_satellites_latest_record_and_the_oldest_of_its_decay_window,
     names_and_catalog_numbers_are_unique,
@@ -380,4 +449,5 @@ on_both_backends!(
     a_formation_round_trips_with_its_name_and_chief_as_columns,
     jobs_are_unique_per_slot_and_fenced_by_their_lease,
     the_audit_log_lists_a_subject_newest_first,
+    job_tallies_count_each_kind_and_state_with_the_overdue_and_the_failures_not_made_good,
 );
