@@ -93,7 +93,7 @@ groups:
           severity: warning
         annotations:
           summary: "{{ $labels.kind }} jobs of {{ $labels.formation }} are overdue"
-          description: "{{ $value }} queued {{ $labels.kind }} job(s) of formation {{ $labels.formation }} have been due for more than 15 minutes and no worker ran them: the scheduler is off (DRAGFLEET_SCHEDULER), stuck, or starved of planner slots."
+          description: "{{ $value }} queued {{ $labels.kind }} job(s) of formation {{ $labels.formation }} have been overdue (past their run_after by more than 15 minutes' grace) for another 15 minutes and no worker ran them: the scheduler is off (DRAGFLEET_SCHEDULER), stuck, or starved of planner slots."
 
   - name: dragfleet-commands
     rules:

@@ -218,3 +218,24 @@ async fn read(ctx: &Context, g: &mut Gauges) -> Result<(), OpsError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{FAMILIES, JOB_OVERDUE_GRACE_S};
+
+    #[test]
+    fn every_family_is_named_once_and_the_overdue_help_states_the_grace() {
+        let mut names: Vec<&str> = FAMILIES.iter().map(|(n, _)| *n).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), FAMILIES.len());
+        let (_, help) = FAMILIES
+            .iter()
+            .find(|(n, _)| *n == "dragfleet_jobs_overdue")
+            .unwrap();
+        assert!(
+            help.contains(&format!("{} s", JOB_OVERDUE_GRACE_S as i64)),
+            "{help}"
+        );
+    }
+}
