@@ -57,7 +57,7 @@ groups:
           severity: warning
         annotations:
           summary: "tracking of {{ $labels.satellite }} is {{ $value | humanizeDuration }} old"
-          description: "The latest tracking of {{ $labels.satellite }} (NORAD {{ $labels.norad_id }}) is within a day of the age past which plans and command plans refuse it. Check the tracking provider's feed."
+          description: "The latest tracking of {{ $labels.satellite }}{{ with $labels.norad_id }} (NORAD {{ . }}){{ end }} is within a day of the age past which plans and command plans refuse it. Check the tracking provider's feed."
       - alert: DragfleetTrackingTooOldToPlan
         expr: dragfleet_satellite_tracking_age_seconds >= on (job, instance) group_left () dragfleet_tracking_age_limit_seconds
         for: 15m
