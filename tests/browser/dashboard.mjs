@@ -782,6 +782,7 @@ scenarios.accounts = async (browser) => {
   const row = tokens.locator('tr', { hasText: 'nightly export' });
   await row.getByRole('button', { name: /^Revoke token #\d+$/ }).click();
   await row.locator('.badge-bad', { hasText: 'revoked by ada' }).waitFor();
+  assert(/nightly export/.test(await tokens.locator('tr').first().textContent()), 'the newest token is listed first');
   assert((await whoami()).status() === 401, 'a revoked token no longer works');
   log('token for ci-bot created, used and revoked');
   expectClean(problems, [SIGNED_OUT]);

@@ -197,6 +197,12 @@ pub struct ValidScenario {
     pub spacecraft: Spacecraft,
 }
 
+/// The longest horizon a scenario may ask for: 100,000 orbits is 17 years at 90 minutes an orbit,
+/// twenty times the paper's longest maneuver (5,000 orbits) and past a drag-controlled mission's
+/// life, while the LP's memory grows with it (100 satellites × 1500 orbits take 1.5 GB): a typo
+/// is refused here rather than found by the allocator.
+const MAX_HORIZON_ORBITS: i64 = 100_000;
+
 impl Scenario {
     /// Parse TOML text.
     pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
@@ -218,10 +224,13 @@ impl Scenario {
         let coefficients = LinearCoefficients::new(&orbit, &spacecraft, &ExponentialAtmosphere::vallado())
             .map_err(|e| field("orbit.altitude_km", e.to_string()))?;
         let p = &self.planner;
-        if p.horizon_orbits < 2 {
+        if !(2..=MAX_HORIZON_ORBITS).contains(&p.horizon_orbits) {
             return Err(field(
                 "planner.horizon_orbits",
-                format!("must be an integer ≥ 2, got {}", p.horizon_orbits),
+                format!(
+                    "must be an integer in 2..={MAX_HORIZON_ORBITS}, got {}",
+                    p.horizon_orbits
+                ),
             ));
         }
         // The planner's bounds (Δa around the chief, a positive weight), refused here with the
@@ -512,6 +521,15 @@ l = 2
         assert_eq!(v.names, ["sat-1", "sat-2"]);
         assert_eq!(v.request.targets[0].l, 2);
         assert!((v.request.w_theta - 1.0).abs() < f64::EPSILON);
+    }
+
+    #[test]
+    fn a_horizon_past_any_mission_names_the_field() {
+        let e = Scenario::from_toml(&BASE.replace("horizon_orbits = 1500", "horizon_orbits = 1000000000"))
+            .unwrap()
+            .validate()
+            .unwrap_err();
+        assert!(e.to_string().contains("planner.horizon_orbits"), "{e}");
     }
 
     #[test]

@@ -141,7 +141,8 @@ export async function render(root) {
   const showTokens = async () => {
     let rows;
     try {
-      rows = await api('/api/v1/tokens');
+      // The API lists by id; the table shows the newest first, as its caption says.
+      rows = (await api('/api/v1/tokens')).reverse();
     } catch (e) {
       replace(tokensBox, errorBox(e, 'The tokens could not be loaded'));
       return;
