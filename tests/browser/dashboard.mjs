@@ -786,6 +786,26 @@ scenarios.accounts = async (browser) => {
   assert((await whoami()).status() === 401, 'a revoked token no longer works');
   log('token for ci-bot created, used and revoked');
   expectClean(problems, [SIGNED_OUT]);
+  // erin changes her own password from the header's link: the current one is asked again, and
+  // her sessions end, so she signs in again with the new one.
+  const { page: ep, problems: eProblems } = await newPage(browser);
+  await signIn(ep, 'erin', '/', 'erin has a long password');
+  await ep.locator('#session').getByRole('link', { name: 'Password' }).click();
+  await ready(ep, 'password');
+  await checkLabels(ep);
+  await shot(ep, 'password');
+  await ep.getByLabel('Current password').fill('not erin’s password');
+  await ep.getByLabel('New password', { exact: true }).fill('erin has a newer password');
+  await ep.getByLabel('New password again').fill('erin has a newer password');
+  await ep.getByRole('button', { name: 'Change password' }).click();
+  await ep.locator('#password-current[aria-invalid="true"]').waitFor();
+  await ep.getByLabel('Current password').fill('erin has a long password');
+  await ep.getByRole('button', { name: 'Change password' }).click();
+  await ep.locator('#password-changed').waitFor();
+  await ep.getByRole('button', { name: 'Sign in again' }).click();
+  await signIn(ep, 'erin', null, 'erin has a newer password');
+  log('erin changed her password and signed in with the new one');
+  expectClean(eProblems, [SIGNED_OUT, /\b400\b.*\/api\/v1\/session\/password$/]);
 };
 
 const run = scenarios[scenario];

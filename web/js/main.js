@@ -18,6 +18,7 @@ const PAGES = {
   jobs: () => import('./pages/jobs.js'),
   feasibility: () => import('./pages/feasibility.js'),
   accounts: () => import('./pages/accounts.js'),
+  password: () => import('./pages/password.js'),
 };
 
 const main = document.getElementById('main');

@@ -12,6 +12,7 @@ export const ROUTES = {
   jobs: 'Jobs',
   feasibility: 'Feasibility explorer',
   accounts: 'Accounts',
+  password: 'Your password',
 };
 
 const DEFAULT_PAGE = 'fleet';

@@ -71,6 +71,7 @@ const ASSETS: &[Asset] = &[
     asset!("js/pages/jobs.js", JS),
     asset!("js/pages/feasibility.js", JS),
     asset!("js/pages/accounts.js", JS),
+    asset!("js/pages/password.js", JS),
     asset!("vendor/uplot-1.6.32/uPlot.iife.min.js", JS),
     asset!("vendor/uplot-1.6.32/uPlot.min.css", CSS),
     asset!("vendor/uplot-1.6.32/LICENSE", TEXT),
