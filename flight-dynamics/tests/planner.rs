@@ -148,17 +148,21 @@ fn val_spherical_distance_is_the_node_separation_when_dtheta_is_zero() {
     );
 }
 
+/// The paper's §V-A problem solved under `settings`, expected to fail.
+fn paper_lp_refused(settings: &PlannerSettings) -> PlanError {
+    FormationProblem::new(paper_lp())
+        .unwrap()
+        .solve(settings)
+        .unwrap_err()
+}
+
 #[test]
 fn regress_a_solve_out_of_time_stops_with_max_time() {
     // No time at all: clarabel stops at its first check of the clock, and the planner says so.
-    let settings = PlannerSettings {
+    let err = paper_lp_refused(&PlannerSettings {
         time_limit_s: 0.0,
         ..PlannerSettings::default()
-    };
-    let err = FormationProblem::new(paper_lp())
-        .unwrap()
-        .solve(&settings)
-        .unwrap_err();
+    });
     assert!(
         matches!(&err, PlanError::SolverFailed { status, .. } if status == "max_time"),
         "{err}"
@@ -168,14 +172,10 @@ fn regress_a_solve_out_of_time_stops_with_max_time() {
 #[test]
 fn regress_a_solution_over_tolerance_is_a_failure_whatever_the_solver_says() {
     // No interior-point solution meets a 1e-30 rad residual: the planner must refuse it.
-    let settings = PlannerSettings {
+    let err = paper_lp_refused(&PlannerSettings {
         max_dynamics_residual_rad: 1e-30,
         ..PlannerSettings::default()
-    };
-    let err = FormationProblem::new(paper_lp())
-        .unwrap()
-        .solve(&settings)
-        .unwrap_err();
+    });
     assert!(
         matches!(
             err,

@@ -9,8 +9,9 @@ use std::sync::Arc;
 use serde_json::json;
 
 use common::world::at;
+use dragfleet::model::Epoch;
 use dragfleet::model::audit::{AuditDetail, NewAudit, SubjectKind};
-use dragfleet::model::formation::{FormationSpec, MemberTarget};
+use dragfleet::model::formation::{Formation, FormationSpec, MemberTarget};
 use dragfleet::model::job::{JobFence, JobKind, JobOutcome, JobReason, JobState, NewJob};
 use dragfleet::model::satellite::{SatelliteFields, SatelliteInput};
 use dragfleet::model::tracking::{InsertOutcome, NewTrackingRecord, RecordFormat};
@@ -191,8 +192,8 @@ async fn a_formation_round_trips_with_its_name_and_chief_as_columns(store: Arc<d
     );
 }
 
-async fn jobs_are_unique_per_slot_and_fenced_by_their_lease(store: Arc<dyn Storage>) {
-    let t = at("2027-01-01T00:00:00Z");
+/// Satellites a and b and the formation "pair" of them, stored at `t`.
+async fn pair(store: &Arc<dyn Storage>, t: Epoch) -> Formation {
     let a = store
         .create_satellite(&fields("a", 1), t, "tester")
         .await
@@ -205,7 +206,12 @@ async fn jobs_are_unique_per_slot_and_fenced_by_their_lease(store: Arc<dyn Stora
         "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 0.0, "l": 1}],
         "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200}))
     .unwrap();
-    let f = store.create_formation(&spec, t, "tester").await.unwrap();
+    store.create_formation(&spec, t, "tester").await.unwrap()
+}
+
+async fn jobs_are_unique_per_slot_and_fenced_by_their_lease(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let f = pair(&store, t).await;
     let job = NewJob {
         formation_id: f.id,
         kind: JobKind::Replan,
@@ -376,19 +382,7 @@ async fn job_tallies_count_each_kind_and_state_with_the_overdue_and_the_failures
     store: Arc<dyn Storage>,
 ) {
     let t = at("2027-01-01T00:00:00Z");
-    let a = store
-        .create_satellite(&fields("a", 1), t, "tester")
-        .await
-        .unwrap();
-    let b = store
-        .create_satellite(&fields("b", 2), t, "tester")
-        .await
-        .unwrap();
-    let spec: FormationSpec<MemberTarget> = serde_json::from_value(json!({
-        "name": "pair", "chief_id": a.id, "members": [{"satellite_id": b.id, "dtheta_f_deg": 0.0, "l": 1}],
-        "da_min_km": -5.0, "da_max_km": 5.0, "horizon_orbits": 1200}))
-    .unwrap();
-    let f = store.create_formation(&spec, t, "tester").await.unwrap();
+    let f = pair(&store, t).await;
     let job = |kind, slot_s: f64| NewJob {
         formation_id: f.id,
         kind,
