@@ -28,3 +28,13 @@ pub struct DriftFlag {
     #[serde(default)]
     pub replan_job_id: Option<i64>,
 }
+
+impl DriftFlag {
+    /// The departure in units of the thresholds, max(|Δθ| / Δθ threshold, |Δa| / Δa threshold):
+    /// above 1 is drift (the watch flags the member with the largest).
+    #[must_use]
+    pub fn departure_ratio(&self) -> f64 {
+        (self.dtheta_departure_deg.abs() / self.drift_dtheta_deg)
+            .max(self.da_departure_m.abs() / self.drift_da_m)
+    }
+}

@@ -84,25 +84,20 @@ pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsEr
         ) else {
             continue;
         };
-        let d_th = m.relative.dtheta_rad.to_degrees() - th;
-        let d_a = m.relative.da_m - a;
-        // The size of the departure in units of the thresholds.
-        let score = (d_th.abs() / snap.spec.drift_dtheta_deg).max(d_a.abs() / snap.spec.drift_da_m);
+        let flag = DriftFlag {
+            detected_at: now,
+            satellite_id: sid,
+            tracking_epoch: m.tracking_epoch,
+            dtheta_departure_deg: m.relative.dtheta_rad.to_degrees() - th,
+            da_departure_m: m.relative.da_m - a,
+            drift_dtheta_deg: snap.spec.drift_dtheta_deg,
+            drift_da_m: snap.spec.drift_da_m,
+            plan_id: plan.id,
+            replan_job_id: None,
+        };
+        let score = flag.departure_ratio();
         if score > 1.0 && worst.as_ref().is_none_or(|(s, _)| score > *s) {
-            worst = Some((
-                score,
-                DriftFlag {
-                    detected_at: now,
-                    satellite_id: sid,
-                    tracking_epoch: m.tracking_epoch,
-                    dtheta_departure_deg: d_th,
-                    da_departure_m: d_a,
-                    drift_dtheta_deg: snap.spec.drift_dtheta_deg,
-                    drift_da_m: snap.spec.drift_da_m,
-                    plan_id: plan.id,
-                    replan_job_id: None,
-                },
-            ));
+            worst = Some((score, flag));
         }
     }
     let Some((_, mut flag)) = worst else {

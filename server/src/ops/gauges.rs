@@ -144,8 +144,7 @@ async fn read(ctx: &Context, g: &mut Gauges) -> Result<(), OpsError> {
             f64::from(u8::from(f.drift.is_some())),
         );
         if let Some(d) = &f.drift {
-            let ratio = (d.dtheta_departure_deg.abs() / d.drift_dtheta_deg)
-                .max(d.da_departure_m.abs() / d.drift_da_m);
+            let ratio = d.departure_ratio();
             // Thresholds are validated positive; a flag stored with a zero one has no ratio.
             if ratio.is_finite() {
                 g.set("dragfleet_formation_drift_departure_ratio", &fl, ratio);

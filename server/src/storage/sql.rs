@@ -489,12 +489,8 @@ macro_rules! impl_storage {
             }
 
             async fn latest_tracking(&self, satellite_id: i64) -> Result<Option<TrackingRecord>, StoreError> {
-                let sql = $sql(&format!(
-                    "SELECT {TRK_COLS} FROM tracking_records WHERE satellite_id = $1 AND quarantined_at_us IS NULL \
-                     ORDER BY epoch_us DESC, id DESC LIMIT 1"
-                ));
-                let row: Option<TrackingRow> = sqlx::query_as(&sql).bind(satellite_id).fetch_optional(&self.pool).await?;
-                row.map(TryInto::try_into).transpose()
+                // One definition of "latest in use" for one satellite and for several.
+                Ok(self.latest_tracking_of(&[satellite_id]).await?.into_iter().next())
             }
 
             async fn latest_tracking_of(&self, satellite_ids: &[i64]) -> Result<Vec<TrackingRecord>, StoreError> {
@@ -502,7 +498,7 @@ macro_rules! impl_storage {
                     return Ok(Vec::new());
                 }
                 // Each satellite's latest record in use by a probe of the index `tracking_in_use`,
-                // as `latest_tracking` does, then those rows.
+                // then those rows.
                 let sql = $sql(&format!(
                     "SELECT {TRK_COLS} FROM tracking_records WHERE id IN (\
                      SELECT (SELECT l.id FROM tracking_records AS l WHERE l.satellite_id = s.id AND l.quarantined_at_us IS NULL \
