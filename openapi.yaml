@@ -658,6 +658,11 @@ paths:
       x-dragfleet-role: approver
       summary: "Approve a draft (403 for its creator; 409 unless a draft that fits the formation's latest plan). What is on board does not change; an earlier approved plan is replaced."
       operationId: approveCommandPlan
+      parameters:
+        - name: demo
+          in: query
+          description: "true marks the approval as the demo operator's (a simulated sky's, `dragfleet demo`); recorded in the audit entry, and refused (403) by a service not in demo mode."
+          schema: { type: string, enum: ["true", "false"], default: "false" }
       responses:
         "200":
           description: The approved plan.

@@ -196,11 +196,16 @@ impl From<AtmosphereError> for SimulationError {
 
 /// A deterministic normal generator (SplitMix64 + Box–Muller), so runs are reproducible.
 #[derive(Debug, Clone)]
-struct Gaussian {
+pub struct Gaussian {
     state: u64,
 }
 
 impl Gaussian {
+    /// A generator seeded with `seed`.
+    #[must_use]
+    pub fn new(seed: u64) -> Self {
+        Self { state: seed }
+    }
     fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.state;
@@ -211,7 +216,8 @@ impl Gaussian {
     fn uniform(&mut self) -> f64 {
         ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     }
-    fn normal(&mut self) -> f64 {
+    /// A standard normal deviate.
+    pub fn normal(&mut self) -> f64 {
         let (u1, u2) = (self.uniform(), self.uniform());
         (-2.0 * u1.ln()).sqrt() * (TAU * u2).cos()
     }

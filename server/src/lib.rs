@@ -13,6 +13,7 @@
 pub mod api;
 pub mod cli;
 pub mod config;
+pub mod demo;
 pub mod ingest;
 pub mod metrics;
 pub mod model;
@@ -20,3 +21,4 @@ pub mod ops;
 pub mod scheduler;
 pub mod server;
 pub mod storage;
+pub mod twin;

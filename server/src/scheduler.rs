@@ -1,6 +1,7 @@
 //! The scheduler: per formation, a re-plan at each slot of its re-plan cadence (nightly 02:00 UTC
-//! by default) and a command plan at each slot of its command cadence (Monday 00:00 UTC, covering
-//! the next 7 days). Slots become job rows whose (formation, kind, slot) key is unique, so every
+//! by default) and a command plan for each slot of its command cadence (Monday 00:00 UTC, covering
+//! the next 7 days), drafted [`SchedulerSettings::command_plan_lead_s`] before the slot so that it
+//! can be approved and uplinked before its window opens. Slots become job rows whose (formation, kind, slot) key is unique, so every
 //! process that sees a slot due may enqueue it and only one row exists. Workers claim runnable
 //! jobs under a lease (`FOR UPDATE SKIP LOCKED` on PostgreSQL); the job's result is written in the
 //! same transaction that marks it succeeded, and only while the lease is still held, so a job
@@ -31,6 +32,10 @@ pub struct SchedulerSettings {
     pub lease_s: f64,
     /// Wait before the first retry [s]; doubled for each later one.
     pub retry_backoff_s: f64,
+    /// How long before its window a week's command plan is drafted [s]. Its commands take effect
+    /// only once a second person has approved it and a ground pass has uplinked it, so a draft at
+    /// the window's start would lose the commands of the hours that takes.
+    pub command_plan_lead_s: f64,
 }
 
 impl Default for SchedulerSettings {
@@ -39,9 +44,15 @@ impl Default for SchedulerSettings {
             tick_s: 15.0,
             lease_s: 300.0,
             retry_backoff_s: 300.0,
+            command_plan_lead_s: COMMAND_PLAN_LEAD_S,
         }
     }
 }
+
+/// The default lead of a week's command plan [s]: half a day, so that a Monday 00:00 window is
+/// drafted at Sunday noon and the approval and uplink fit in the same day's working hours and
+/// passes.
+pub const COMMAND_PLAN_LEAD_S: f64 = 12.0 * 3600.0;
 
 /// What a tick did.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -89,16 +100,18 @@ impl Scheduler {
     }
 
     /// Enqueue every formation's latest due slot of each cadence (slots before the formation
-    /// existed are not run; a service that was down runs the latest missed slot once).
+    /// existed are not run; a service that was down runs the latest missed slot once). A command
+    /// plan's slot is due its lead before the slot.
     pub async fn enqueue_due(&self) -> Result<usize, StoreError> {
         let now = self.ctx.now();
+        let lead_s = self.settings.command_plan_lead_s.max(0.0);
         let mut n = 0;
         for f in self.ctx.store.list_formations().await? {
-            for (kind, cadence) in [
-                (JobKind::Replan, f.spec.replan_cadence()),
-                (JobKind::CommandPlan, f.spec.command_cadence()),
+            for (kind, cadence, lead_s) in [
+                (JobKind::Replan, f.spec.replan_cadence(), 0.0),
+                (JobKind::CommandPlan, f.spec.command_cadence(), lead_s),
             ] {
-                let slot = cadence.latest(&now);
+                let slot = cadence.latest(&now.plus_seconds(lead_s));
                 // Slots before the formation existed are not run.
                 if slot < f.created_at {
                     continue;

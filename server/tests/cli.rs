@@ -535,3 +535,68 @@ fn progress_is_drawn_on_a_terminal_and_cleared_before_the_result() {
         .unwrap_or_else(|| panic!("{screen}"));
     assert!(bar < table, "{screen}");
 }
+
+#[test]
+fn demo_serves_a_fresh_database_prints_its_sign_in_and_flies_the_days_asked() {
+    let dir = tempfile::tempdir().unwrap();
+    let url = format!("sqlite://{}", dir.path().join("demo.db").display());
+    let out = run(bin().args([
+        "demo",
+        "--days",
+        "2",
+        "--speed",
+        "max",
+        "--exit",
+        "--bind",
+        "127.0.0.1:0",
+        "--database-url",
+        &url,
+    ]));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.contains("sign in as demo / "), "{text}");
+    // One line per simulated day from day 0, the first command plan uplinked at once.
+    for day in ["day   0.0", "day   1.0", "day   2.0"] {
+        assert!(text.contains(day), "{day}: {text}");
+    }
+    assert!(text.contains("uplinks 1"), "{text}");
+    // The same database again: it has satellites now, and the demo refuses it, naming the flag.
+    let again = run(bin().args([
+        "demo",
+        "--days",
+        "1",
+        "--exit",
+        "--bind",
+        "127.0.0.1:0",
+        "--database-url",
+        &url,
+    ]));
+    assert_eq!(again.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        err.contains("--database-url") && err.contains("without satellites"),
+        "{err}"
+    );
+}
+
+#[test]
+fn demo_names_the_flag_of_a_bad_fault_option() {
+    for (args, field) in [
+        (vec!["--speed", "fast"], "--speed"),
+        (vec!["--missed-tracking", "3"], "--missed-tracking"),
+        (vec!["--ignore-commands", "sat-9"], "--ignore-commands"),
+        (vec!["--density-scale", "0"], "--density-scale"),
+    ] {
+        let out = run(bin()
+            .arg("demo")
+            .args(&args)
+            .args(["--exit", "--bind", "127.0.0.1:0"]));
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(field), "{args:?}: {err}");
+    }
+}

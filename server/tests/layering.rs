@@ -25,7 +25,16 @@ const ALLOWED: &[(&str, &[&str])] = &[
         "server",
         &["api", "scheduler", "ops", "storage", "config", "model"],
     ),
-    ("cli", &["server", "ops", "model", "config", "storage"]),
+    // The twin is a client of the HTTP API: it names no module of the service.
+    ("twin", &[]),
+    (
+        "demo",
+        &["api", "scheduler", "server", "ops", "storage", "model", "twin"],
+    ),
+    (
+        "cli",
+        &["server", "ops", "model", "config", "storage", "demo", "twin"],
+    ),
 ];
 
 fn files(dir: &Path, out: &mut Vec<PathBuf>) {

@@ -97,6 +97,31 @@ async fn the_weekly_command_plan_is_a_scheduler_draft_covering_seven_days(store:
     assert!(checked > 180, "{checked}");
 }
 
+async fn the_weekly_command_plan_is_drafted_twelve_hours_before_its_window(store: Arc<dyn Storage>) {
+    let w = sunday_world(store).await;
+    let sched = scheduler(&w.ctx, "worker-a");
+    // Sunday 11:59:59: Monday 00:00's command plan is not due yet (its lead is 12 h).
+    w.clock.set(&at("2027-01-03T11:59:59Z"));
+    sched.tick().await.unwrap();
+    assert!(
+        jobs_of(&w).await.iter().all(|j| j.kind != JobKind::CommandPlan),
+        "drafted before its lead"
+    );
+    // Sunday noon: drafted, for the window that opens at Monday 00:00, from a plan made for then.
+    w.clock.set(&at("2027-01-03T12:00:00Z"));
+    sched.tick().await.unwrap();
+    let cp = command_plans::list(&w.ctx, w.formation, None)
+        .await
+        .unwrap()
+        .remove(0);
+    assert_eq!(cp.created_at, at("2027-01-03T12:00:00Z"));
+    assert_eq!(
+        (cp.start, cp.end),
+        (at("2027-01-04T00:00:00Z"), at("2027-01-11T00:00:00Z"))
+    );
+    assert_eq!(plans::get(&w.ctx, cp.plan_id).await.unwrap().epoch, cp.start);
+}
+
 async fn a_late_weekly_command_plan_starts_at_the_next_minute_and_ends_with_its_week(
     store: Arc<dyn Storage>,
 ) {
@@ -295,6 +320,7 @@ on_both_backends!(
     a_formation_shows_its_cadences_and_next_runs,
     each_due_slot_runs_once_even_with_a_second_worker,
     the_weekly_command_plan_is_a_scheduler_draft_covering_seven_days,
+    the_weekly_command_plan_is_drafted_twelve_hours_before_its_window,
     a_late_weekly_command_plan_starts_at_the_next_minute_and_ends_with_its_week,
     a_dead_workers_job_runs_again_after_its_lease_and_its_late_write_is_refused,
     a_failing_job_is_retried_with_backoff_then_fails_with_its_error,

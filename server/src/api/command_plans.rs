@@ -56,15 +56,28 @@ pub async fn get_one(
     Ok(Json(command_plans::get(&ctx, id).await?))
 }
 
-/// By an operator other than its creator.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ApproveQuery {
+    demo: Option<String>,
+}
+
+/// By an operator other than its creator; `?demo=true` marks the demo operator's approval (demo
+/// mode only).
 pub async fn approve(
     State(ctx): State<Context>,
     caller: Caller,
     Path(id): Path<String>,
+    QueryParams(q): QueryParams<ApproveQuery>,
 ) -> Result<Json<CommandPlan>, ApiError> {
     let actor = caller.actor();
+    let demo = match q.demo.as_deref() {
+        None | Some("false") => false,
+        Some("true") => true,
+        Some(_) => return Err(ApiError::field("demo", "must be true or false")),
+    };
     let id = parse_id(&id, "command plan")?;
-    Ok(Json(command_plans::approve(&ctx, id, &actor).await?))
+    Ok(Json(command_plans::approve_as(&ctx, id, &actor, demo).await?))
 }
 
 #[derive(Debug, Deserialize)]

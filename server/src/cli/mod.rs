@@ -6,6 +6,7 @@
 //! A new command gets its arguments and function in a module here and a line in [`Command`].
 
 mod accounts;
+mod demo;
 mod feasibility;
 mod plan;
 mod plots;
@@ -21,6 +22,7 @@ use clap::{Parser, Subcommand};
 
 use flight_dynamics::planner::PlanError;
 
+pub use demo::demo_fleet;
 pub use scenario::{Scenario, ScenarioError, ValidScenario};
 
 /// The exit codes, as `--help` and the README's "Commands" give them.
@@ -55,6 +57,10 @@ enum Command {
     /// Fly a scenario closed-loop through the high-fidelity simulator (its `[simulation]` table).
     #[command(after_help = EXIT_CODES)]
     Simulate(simulate::SimulateArgs),
+    /// The service on a fresh database with a simulated sky flying a scenario's fleet through it
+    /// (the paper's scenario 1 by default): watch it in the dashboard.
+    #[command(after_help = EXIT_CODES)]
+    Demo(demo::DemoArgs),
     /// Run the HTTP service (creates and migrates ./dragfleet.db by default).
     #[command(after_help = EXIT_CODES)]
     Serve(service::ServeArgs),
@@ -94,6 +100,7 @@ pub fn run() -> ExitCode {
         Command::Plan(a) => (a.json, plan::plan(&a)),
         Command::Feasibility(a) => (a.json, feasibility::feasibility(&a)),
         Command::Simulate(a) => (a.json, simulate::simulate(&a)),
+        Command::Demo(a) => (false, demo::demo(&a)),
         Command::Serve(a) => (false, service::serve(&a)),
         Command::Migrate(a) => (false, service::migrate(&a)),
         Command::Replan(a) => (a.json, service::replan(&a)),

@@ -127,6 +127,10 @@ pub enum AuditDetail {
         formation_id: i64,
         /// The plan it quantizes.
         plan_id: i64,
+        /// Approved by the demo operator of `dragfleet demo` (a simulated sky), not by a person;
+        /// absent otherwise.
+        #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+        demo: bool,
     },
     /// A command plan was replaced.
     CommandPlanReplaced {

@@ -24,7 +24,8 @@ pub struct DriftFlag {
     pub drift_da_m: f64,
     /// The plan departed from.
     pub plan_id: i64,
-    /// The re-plan queued (none when one was already pending).
+    /// The job queued: a re-plan, or with commands on board a corrective command plan (which
+    /// plans first); none when one was already pending, or a command plan awaits approval.
     #[serde(default)]
     pub replan_job_id: Option<i64>,
 }

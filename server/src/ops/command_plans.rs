@@ -386,11 +386,22 @@ fn not_the_author(cp: &CommandPlan, actor: &Actor, doing: &str) -> Result<(), Op
 
 /// Approve a draft: by an account other than its author.
 pub async fn approve(ctx: &Context, id: i64, actor: &Actor) -> Result<CommandPlan, OpsError> {
+    approve_as(ctx, id, actor, false).await
+}
+
+/// Approve a draft, `demo` when the approver is the demo operator of a simulated sky (accepted
+/// only by a service in demo mode, and written to the audit entry).
+pub async fn approve_as(ctx: &Context, id: i64, actor: &Actor, demo: bool) -> Result<CommandPlan, OpsError> {
+    if demo && !ctx.demo {
+        return Err(OpsError::Forbidden(
+            "demo approvals are accepted only by a service started with `dragfleet demo`".into(),
+        ));
+    }
     let cp = get(ctx, id).await?;
     not_the_author(&cp, actor, "approve")?;
     Ok(ctx
         .store
-        .approve_command_plan(cp.id, actor.as_str(), ctx.now())
+        .approve_command_plan(cp.id, actor.as_str(), ctx.now(), demo)
         .await?)
 }
 

@@ -1,13 +1,17 @@
-//! The drift watch: when new tracking departs from the latest plan's prediction by more than the
-//! formation's thresholds (Δθ or Δa), flag the formation with the size of the departure and queue
-//! a re-plan. The next stored plan clears the flag (it re-baselines the prediction).
+//! The drift watch: when new tracking departs from the prediction of the plan the satellites fly
+//! (the command plan in force's, else the latest plan's) by more than the formation's thresholds
+//! (Δθ or Δa), flag the formation with the size of the departure and queue a re-plan or, when
+//! commands are on board, a corrective command plan for approval (it plans first). The next stored plan clears the
+//! flag (it re-baselines the prediction).
 
 use std::collections::BTreeSet;
 
 use super::snapshot::{Snapshotted, snapshot_if_tracked};
 use super::{Context, OpsError};
+use crate::model::Epoch;
 use crate::model::actor::Actor;
 use crate::model::audit::{AuditDetail, NewAudit, SubjectKind};
+use crate::model::command_plan::{CommandPlan, CommandPlanState};
 use crate::model::drift::DriftFlag;
 use crate::model::job::{JobKind, JobReason, MAX_ATTEMPTS, NewJob};
 
@@ -57,14 +61,31 @@ fn interpolate(nodes: &[f64], values: &[f64], x: f64) -> Option<f64> {
     Some(y0 + (y1 - y0) * (x - x0) / (x1 - x0))
 }
 
-/// Compare the formation's state now with its latest plan's prediction.
+/// The command plan in force at `epoch` (the latest exported whose window had opened by then:
+/// commands take effect from the later of their window's start and their uplink), if any.
+async fn in_force(ctx: &Context, formation_id: i64, epoch: Epoch) -> Result<Option<CommandPlan>, OpsError> {
+    let flown = ctx.store.flown_command_plans(formation_id, epoch, epoch).await?;
+    Ok(flown
+        .into_iter()
+        .filter(|cp| cp.exported_at.is_some_and(|x| x.max(cp.start) <= epoch) && epoch < cp.end)
+        .max_by_key(|cp| cp.exported_at))
+}
+
+/// Compare the formation's state now with the prediction of the plan its satellites fly: that of
+/// the command plan in force at the tracking epoch, else the formation's latest plan. (A nightly
+/// re-plan changes nothing on board, so its prediction is not what the satellites follow.)
 pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsError> {
-    let Some(plan) = ctx.store.list_plans(formation_id, 1).await?.into_iter().next() else {
+    let Some(latest) = ctx.store.list_plans(formation_id, 1).await?.into_iter().next() else {
         return Ok(DriftCheck::NothingToCompare);
     };
     let snap = match snapshot_if_tracked(ctx, formation_id, None).await? {
         Snapshotted::Ready(s) => s,
         Snapshotted::Untracked(_) => return Ok(DriftCheck::NothingToCompare),
+    };
+    let on_board = in_force(ctx, formation_id, snap.epoch).await?;
+    let plan = match &on_board {
+        Some(cp) if cp.plan_id != latest.id => ctx.store.get_plan(cp.plan_id).await?.unwrap_or(latest),
+        _ => latest,
     };
     if snap.epoch <= plan.epoch {
         return Ok(DriftCheck::NothingToCompare);
@@ -103,7 +124,10 @@ pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsEr
     let Some((_, mut flag)) = worst else {
         return Ok(DriftCheck::OnPlan);
     };
-    if !ctx.store.has_pending_job(formation_id, JobKind::Replan).await? {
+    if on_board.is_some() {
+        // The commands on board are what departed: only new ones correct it (the job plans first).
+        flag.replan_job_id = correct(ctx, formation_id, now).await?;
+    } else if !ctx.store.has_pending_job(formation_id, JobKind::Replan).await? {
         flag.replan_job_id = ctx
             .store
             .enqueue_job(
@@ -140,6 +164,41 @@ pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsEr
         "drift: tracking departed from the plan"
     );
     Ok(DriftCheck::Drifted(flag))
+}
+
+/// Queue a corrective command plan from the next minute, unless one is queued or a command plan
+/// is already waiting for approval or uplink (a draft or an approved one newer than what is on
+/// board): the commands on board are what departed, and only new ones correct it.
+async fn correct(ctx: &Context, formation_id: i64, now: Epoch) -> Result<Option<i64>, OpsError> {
+    if ctx
+        .store
+        .has_pending_job(formation_id, JobKind::CommandPlan)
+        .await?
+    {
+        return Ok(None);
+    }
+    let newest = ctx.store.list_command_plans(formation_id, 1).await?;
+    if newest
+        .first()
+        .is_some_and(|cp| matches!(cp.state, CommandPlanState::Draft | CommandPlanState::Approved))
+    {
+        return Ok(None);
+    }
+    let slot = Epoch::from_unix_us((now.unix_us() + 59_999_999).div_euclid(60_000_000) * 60_000_000);
+    Ok(ctx
+        .store
+        .enqueue_job(
+            &NewJob {
+                formation_id,
+                kind: JobKind::CommandPlan,
+                slot,
+                reason: JobReason::Drift,
+                max_attempts: MAX_ATTEMPTS,
+            },
+            now,
+        )
+        .await?
+        .map(|j| j.id))
 }
 
 #[cfg(test)]

@@ -49,6 +49,9 @@ pub struct Context {
     pub metrics: Arc<Metrics>,
     /// What the operations refuse past.
     pub limits: Limits,
+    /// A demo service (`dragfleet demo`): its simulated sky's demo operator may approve command
+    /// plans, each approval marked so in the audit log.
+    pub demo: bool,
 }
 
 /// Limits of the data operations accept.
@@ -77,7 +80,15 @@ impl Context {
             planner: Arc::new(tokio::sync::Semaphore::new(1)),
             metrics: Arc::new(Metrics::default()),
             limits: Limits::default(),
+            demo: false,
         }
+    }
+
+    /// The same, in demo mode.
+    #[must_use]
+    pub fn in_demo_mode(mut self) -> Self {
+        self.demo = true;
+        self
     }
 
     /// The same, with these limits.

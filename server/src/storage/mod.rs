@@ -199,7 +199,13 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     /// Approve a draft (by someone other than its creator). What is on board does not change; an
     /// earlier approved plan of the formation, not yet exported, is replaced by it. Audited, one
     /// transaction.
-    async fn approve_command_plan(&self, id: i64, actor: &str, at: Epoch) -> Result<CommandPlan, StoreError>;
+    async fn approve_command_plan(
+        &self,
+        id: i64,
+        actor: &str,
+        at: Epoch,
+        demo: bool,
+    ) -> Result<CommandPlan, StoreError>;
     /// Export (uplink) an approved plan: it is on board, and the plan on board before it is
     /// replaced. Exporting the plan on board again only records the export. Audited with the
     /// format.

@@ -840,7 +840,7 @@ macro_rules! impl_storage {
                 convert(rows)
             }
 
-            async fn approve_command_plan(&self, id: i64, actor: &str, at: Epoch) -> Result<CommandPlan, StoreError> {
+            async fn approve_command_plan(&self, id: i64, actor: &str, at: Epoch, demo: bool) -> Result<CommandPlan, StoreError> {
                 let current = self
                     .get_command_plan(id)
                     .await?
@@ -902,6 +902,7 @@ macro_rules! impl_storage {
                         detail: AuditDetail::CommandPlanApproved {
                             formation_id: approved.formation_id,
                             plan_id: approved.plan_id,
+                            demo,
                         },
                     },
                     &at,

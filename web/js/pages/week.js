@@ -90,13 +90,13 @@ export async function render(root) {
                     { class: 'next-switch', dataset: { time: s.next_switch.time } },
                     `to ${mode(s.next_switch.mode)} at `,
                     h('time', { datetime: s.next_switch.time }, utc(s.next_switch.time)),
-                    ` (${relative(s.next_switch.time, Date.now() / 1000)})`
+                    ` (${relative(s.next_switch.time, now)})`
                   )
                 : h('span', { class: 'muted' }, 'none commanded'),
           },
           { label: 'On board', cell: (s) => windowCell(s, ['on_board']) },
           { label: 'Approved, waiting for uplink', cell: (s) => windowCell(s, ['approved', 'outdated']) },
-          { label: 'Commands on board run out', cell: (s) => (s.on_board_until ? `${utc(s.on_board_until)} (${relative(s.on_board_until)})` : h('span', { class: 'muted' }, s.windows.some((w) => w.state === 'on_board') ? 'after this view' : '—')) },
+          { label: 'Commands on board run out', cell: (s) => (s.on_board_until ? `${utc(s.on_board_until)} (${relative(s.on_board_until, now)})` : h('span', { class: 'muted' }, s.windows.some((w) => w.state === 'on_board') ? 'after this view' : '—')) },
         ],
         week.satellites,
         { caption: 'Every satellite, by id', empty: 'No satellites yet: create them on the Fleet page.' }
