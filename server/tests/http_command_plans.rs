@@ -241,6 +241,47 @@ async fn another_operator_approves_a_command_plan(store: Arc<dyn Storage>) {
     );
 }
 
+async fn a_demo_approval_is_refused_outside_demo_mode_and_a_bad_flag_is_named(store: Arc<dyn Storage>) {
+    let p = planned(store).await;
+    let cp = p.draft("alice", json!({})).await;
+    let id = cp["id"].as_i64().unwrap();
+    let (s, v) =
+        p.c.post_as(
+            "bob",
+            &format!("/api/v1/command-plans/{id}/approve?demo=true"),
+            &json!({}),
+        )
+        .await;
+    assert_eq!(
+        s,
+        StatusCode::FORBIDDEN,
+        "only `dragfleet demo` takes demo approvals: {v}"
+    );
+    assert!(v["detail"].as_str().unwrap().contains("dragfleet demo"), "{v}");
+    let (s, v) =
+        p.c.post_as(
+            "bob",
+            &format!("/api/v1/command-plans/{id}/approve?demo=yes"),
+            &json!({}),
+        )
+        .await;
+    assert!(s.is_client_error(), "{s}: {v}");
+    assert_eq!(v["field"], "demo", "{v}");
+    // Nothing was approved by either.
+    let (s, v) =
+        p.c.post_as(
+            "bob",
+            &format!("/api/v1/command-plans/{id}/approve?demo=false"),
+            &json!({}),
+        )
+        .await;
+    assert_eq!(
+        (s, v["state"].as_str()),
+        (StatusCode::OK, Some("approved")),
+        "{v}"
+    );
+}
+
 async fn a_command_plan_is_approved_once(store: Arc<dyn Storage>) {
     let (p, cp) = approved(store).await;
     let (s, v) = p.approve("carol", cp["id"].as_i64().unwrap()).await;
@@ -409,6 +450,7 @@ async fn two_drafts_approved_at_once_leave_one_plan_current(store: Arc<dyn Stora
 
 on_both_backends!(
     a_command_plan_needs_a_signed_in_account,
+    a_demo_approval_is_refused_outside_demo_mode_and_a_bad_flag_is_named,
     no_account_may_take_a_name_the_service_writes_as_itself,
     its_author_in_other_letters_cannot_approve_or_export_a_command_plan,
     a_command_plan_starting_in_the_past_is_refused_naming_start,

@@ -1,6 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 //! The drift watch through the operations, on both backends: tracking on the plan's prediction
-//! raises nothing; 600 m off flags the formation, queues one re-plan, and the re-plan clears it.
+//! raises nothing; 600 m off flags the formation, queues one re-plan, and the re-plan clears it;
+//! with commands on board, the departure is from their plan, and one correction is drafted.
 
 mod common;
 
@@ -8,11 +9,12 @@ use std::sync::Arc;
 
 use serde_json::json;
 
-use common::world::{R0, World, gps, post_gps, world};
+use common::world::{R0, World, gps, operator, post_gps, world};
 use dragfleet::model::actor::{Actor, OperatorName};
 use dragfleet::model::audit::SubjectKind;
 use dragfleet::model::job::{JobKind, JobReason, JobState};
 use dragfleet::model::plan::Plan;
+use dragfleet::ops::command_plans::{self, CommandPlanRequest, ExportFormat};
 use dragfleet::ops::drift::{DriftCheck, check};
 use dragfleet::ops::{audit, formations, jobs, plans};
 use dragfleet::scheduler::{Scheduler, SchedulerSettings};
@@ -109,6 +111,80 @@ async fn a_departure_past_the_threshold_flags_drift_and_queues_one_replan(store:
     );
 }
 
+async fn with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_one_correction(
+    store: Arc<dyn Storage>,
+) {
+    let (w, p1, e1, da, dth) = planned(store).await;
+    let (alice, bob) = (operator("alice"), operator("bob"));
+    // P1's commands go up; a later plan (a nightly re-plan) changes nothing on board.
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
+        .await
+        .unwrap();
+    command_plans::approve(&w.ctx, cp.id, &bob).await.unwrap();
+    command_plans::export(&w.ctx, cp.id, &bob, ExportFormat::Json)
+        .await
+        .unwrap();
+    let p2 = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    assert!(p2.id > p1.id);
+    // A day on, 600 m below P1's prediction (drift_da_m is 200 m).
+    w.clock.set(&e1.plus_seconds(120.0));
+    let e1s = e1.to_string();
+    post_gps(
+        &w.ctx,
+        vec![gps(70001, &e1s, R0, 0.0), gps(70002, &e1s, R0 + da - 600.0, dth)],
+    )
+    .await;
+    let flag = formations::get(&w.ctx, w.formation).await.unwrap().drift.unwrap();
+    assert_eq!(
+        flag.plan_id, p1.id,
+        "compared with the plan on board, not the latest"
+    );
+    let queued: Vec<_> = jobs::list(&w.ctx, Some(w.formation), None)
+        .await
+        .unwrap()
+        .into_iter()
+        .filter(|j| j.reason == JobReason::Drift)
+        .collect();
+    assert_eq!(queued.len(), 1, "{queued:?}");
+    assert_eq!(
+        queued[0].kind,
+        JobKind::CommandPlan,
+        "only new commands correct it"
+    );
+    assert_eq!(flag.replan_job_id, Some(queued[0].id));
+    // The correction is drafted from now; while it waits for approval, nothing more is queued.
+    Scheduler::new(w.ctx.clone(), "w", SchedulerSettings::default())
+        .run_next()
+        .await
+        .unwrap()
+        .unwrap();
+    let draft = command_plans::list(&w.ctx, w.formation, Some(1))
+        .await
+        .unwrap()
+        .remove(0);
+    assert_eq!(
+        (draft.state.as_str(), draft.created_by.as_str()),
+        ("draft", "scheduler")
+    );
+    assert!(
+        draft.start >= e1 && draft.start <= e1.plus_seconds(180.0),
+        "{}",
+        draft.start
+    );
+    let later = e1.plus_seconds(600.0).to_string();
+    w.clock.set(&e1.plus_seconds(660.0));
+    post_gps(&w.ctx, vec![gps(70002, &later, R0 + da - 600.0, dth)]).await;
+    let n = jobs::list(&w.ctx, Some(w.formation), None)
+        .await
+        .unwrap()
+        .iter()
+        .filter(|j| j.reason == JobReason::Drift)
+        .count();
+    assert_eq!(n, 1);
+}
+
 async fn without_a_plan_there_is_nothing_to_compare(store: Arc<dyn Storage>) {
     let w = world(store, json!({"name": "drift"})).await;
     assert_eq!(
@@ -120,5 +196,6 @@ async fn without_a_plan_there_is_nothing_to_compare(store: Arc<dyn Storage>) {
 on_both_backends!(
     tracking_on_the_prediction_raises_nothing,
     a_departure_past_the_threshold_flags_drift_and_queues_one_replan,
+    with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_one_correction,
     without_a_plan_there_is_nothing_to_compare,
 );

@@ -1,0 +1,148 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! Each fault the digital twin injects raises the alarm it should (`GET /api/v1/alarms`, the
+//! conditions of the Prometheus rules in `deploy/prometheus/dragfleet-alerts.yml`), and the alarm
+//! clears when the service recovers: the paper's scenario 1 flown through the service from
+//! scratch, the alarms read every 6 simulated hours.
+//!
+//! The instants come from the rule file and the scenario, not from the code: tracking is stale a
+//! day before the 72 h planning limit (48 h old); the mission's first command plan covers 7 days
+//! from day 0, and the first weekly one (Monday 2025-01-06, day 5) is drafted 12 h ahead.
+
+mod common;
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use dragfleet::cli::{Scenario, demo_fleet};
+use dragfleet::demo::DemoService;
+use dragfleet::twin::{Faults, Twin, TwinSettings};
+use flight_dynamics::propagator::DensityScale;
+
+const SCENARIO_1: &str = include_str!("../../scenarios/iss-line-4sat.toml");
+
+/// The rules active at each look (every 6 h): day → rule names.
+type Seen = BTreeMap<u64, BTreeSet<String>>;
+
+async fn fly_watching(faults: Faults, density: Option<f64>, days: f64) -> Seen {
+    let db = common::sqlite().await;
+    let mut fleet = demo_fleet(&Scenario::from_toml(SCENARIO_1).unwrap()).unwrap();
+    if let Some(f) = density {
+        fleet.density_scale = DensityScale::Constant(f);
+    }
+    let service = DemoService::start(db.store.clone(), &fleet.epoch, "127.0.0.1:0".parse().unwrap())
+        .await
+        .unwrap();
+    let settings = TwinSettings {
+        faults,
+        ..TwinSettings::default()
+    };
+    let mut twin = Twin::new(fleet, settings, service.sky_client(), service.operator_client()).unwrap();
+    let mut viewer = service.operator_client();
+    let mut seen = Seen::new();
+    while twin.days_flown() < days - 1e-9 {
+        twin.run(&service, 0.25, &mut |_, _| {}).await.unwrap();
+        let list = viewer.get("/api/v1/alarms").await.unwrap();
+        let rules: BTreeSet<String> = list["alarms"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|a| a["rule"].as_str().map(str::to_owned))
+            .collect();
+        seen.insert((twin.days_flown() * 4.0).round() as u64, rules);
+    }
+    service.stop().await;
+    seen
+}
+
+/// The quarter-days at which `rule` was active.
+fn active(seen: &Seen, rule: &str) -> Vec<f64> {
+    seen.iter()
+        .filter(|(_, r)| r.contains(rule))
+        .map(|(q, _)| *q as f64 / 4.0)
+        .collect()
+}
+
+fn show(seen: &Seen) {
+    for (q, r) in seen {
+        if !r.is_empty() {
+            eprintln!(
+                "day {:5.2}: {}",
+                *q as f64 / 4.0,
+                r.iter().cloned().collect::<Vec<_>>().join(", ")
+            );
+        }
+    }
+}
+
+/// Raised at some look, and clear at a later one.
+fn raised_then_cleared(seen: &Seen, rule: &str) -> (f64, f64) {
+    let on = active(seen, rule);
+    let first = *on.first().unwrap_or_else(|| panic!("{rule} never raised"));
+    let cleared = seen
+        .iter()
+        .map(|(q, r)| (*q as f64 / 4.0, r))
+        .find(|(d, r)| *d > first && !r.contains(rule))
+        .map(|(d, _)| d)
+        .unwrap_or_else(|| panic!("{rule} raised on day {first} and never cleared"));
+    (first, cleared)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn missed_tracking_raises_the_stale_tracking_alarm_and_fresh_tracking_clears_it() {
+    // No tracking from day 1 to day 4: the last set is day 0.75's, 48 h old at day 2.75.
+    let faults = Faults {
+        tracking_gaps_days: vec![(1.0, 4.0)],
+        ..Faults::default()
+    };
+    let seen = fly_watching(faults, None, 5.0).await;
+    show(&seen);
+    let (raised, cleared) = raised_then_cleared(&seen, "DragfleetTrackingStale");
+    assert!((2.75..=3.0).contains(&raised), "raised on day {raised}");
+    // The pass at day 4 (the first after the gap) clears it.
+    assert!((4.0..=4.25).contains(&cleared), "cleared on day {cleared}");
+    // 72 h is never reached: the planning limit's alarm stays quiet.
+    assert!(active(&seen, "DragfleetTrackingTooOldToPlan").is_empty());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_skipped_uplink_raises_the_command_plan_alarms_and_the_next_uplink_clears_them() {
+    // The first weekly command plan (the 2nd drafted) never goes up: the mission's first one
+    // runs out at day 7 and nothing follows until the next weekly one, drafted at day 11.5.
+    let faults = Faults {
+        skipped_uplinks: BTreeSet::from([2]),
+        ..Faults::default()
+    };
+    let seen = fly_watching(faults, None, 13.0).await;
+    show(&seen);
+    let (running_out, _) = raised_then_cleared(&seen, "DragfleetCommandPlanRunningOut");
+    // Two days before the end of the plan on board.
+    assert!(running_out >= 5.0 - 1e-9, "running out from day {running_out}");
+    let (ended, ended_cleared) = raised_then_cleared(&seen, "DragfleetCommandPlanEnded");
+    let (overdue, overdue_cleared) = raised_then_cleared(&seen, "DragfleetUplinkOverdue");
+    assert!(ended >= 7.0 && overdue >= 7.0, "ended {ended}, overdue {overdue}");
+    assert!(
+        ended_cleared <= 12.0 && overdue_cleared <= 12.0,
+        "cleared {ended_cleared}, {overdue_cleared}"
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_denser_atmosphere_raises_the_drift_alarm_and_a_corrective_uplink_clears_it() {
+    let seen = fly_watching(Faults::default(), Some(1.3), 6.0).await;
+    show(&seen);
+    let (raised, cleared) = raised_then_cleared(&seen, "DragfleetDriftFlagRaised");
+    eprintln!("drift raised on day {raised}, cleared on day {cleared}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_satellite_ignoring_its_commands_raises_the_drift_alarm() {
+    let faults = Faults {
+        ignoring: BTreeSet::from(["sat-2".to_owned()]),
+        ..Faults::default()
+    };
+    let seen = fly_watching(faults, None, 4.0).await;
+    show(&seen);
+    assert!(
+        !active(&seen, "DragfleetDriftFlagRaised").is_empty(),
+        "never raised"
+    );
+}
