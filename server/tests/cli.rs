@@ -588,6 +588,7 @@ fn demo_names_the_flag_of_a_bad_fault_option() {
     for (args, field) in [
         (vec!["--speed", "fast"], "--speed"),
         (vec!["--missed-tracking", "3"], "--missed-tracking"),
+        (vec!["--late-uplink", "2"], "--late-uplink"),
         (vec!["--ignore-commands", "sat-9"], "--ignore-commands"),
         (vec!["--density-scale", "0"], "--density-scale"),
     ] {

@@ -54,6 +54,9 @@ pub struct DemoArgs {
     /// Fault: the Nth command plan is exported but rejected on board. Repeatable.
     #[arg(long, value_name = "N")]
     reject_uplink: Vec<usize>,
+    /// Fault: the Nth command plan is uplinked H hours after its window opened (N:H).
+    #[arg(long, value_name = "N:H")]
+    late_uplink: Option<String>,
     /// Fault: no tracking from day A to day B (A:B). Repeatable.
     #[arg(long, value_name = "A:B")]
     missed_tracking: Vec<String>,
@@ -139,13 +142,30 @@ fn settings(a: &DemoArgs) -> Result<TwinSettings, CliError> {
             }
         }
     }
+    let late_uplink_h = match &a.late_uplink {
+        None => None,
+        Some(text) => {
+            let parsed = text
+                .split_once(':')
+                .and_then(|(n, h)| Some((n.trim().parse::<usize>().ok()?, h.trim().parse::<f64>().ok()?)));
+            match parsed {
+                Some((n, h)) if n >= 1 && h.is_finite() && h > 0.0 => Some((n, h)),
+                _ => {
+                    return Err(invalid(
+                        "--late-uplink",
+                        format!("must be N:HOURS with N ≥ 1 and HOURS > 0, got {text:?}"),
+                    ));
+                }
+            }
+        }
+    };
     let mut s = TwinSettings {
         speed,
         faults: Faults {
             tracking_gaps_days: gaps,
             skipped_uplinks: a.skip_uplink.iter().copied().collect(),
             rejected_uplinks: a.reject_uplink.iter().copied().collect(),
-            late_uplink_h: None,
+            late_uplink_h,
             ignoring: a.ignore_commands.iter().cloned().collect::<BTreeSet<_>>(),
         },
         ..TwinSettings::default()
