@@ -42,15 +42,20 @@ pub async fn open_store(url: &str) -> Result<Arc<dyn Storage>, ServeError> {
     Ok(store)
 }
 
-/// Serve until a shutdown signal.
-pub async fn run(config: Config) -> Result<(), ServeError> {
+/// Log to stderr at `RUST_LOG`'s levels, or `default` without it (once per process).
+pub fn init_logging(default: &str) {
     let _ = tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,sqlx=warn")),
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default)),
         )
         .try_init();
+}
+
+/// Serve until a shutdown signal.
+pub async fn run(config: Config) -> Result<(), ServeError> {
+    init_logging("info,sqlx=warn");
     let store = open_store(&config.database_url).await?;
     let listener = TcpListener::bind(config.bind)
         .await

@@ -12,7 +12,7 @@ use serde_json::json;
 use common::world::{R0, World, gps, operator, post_gps, world};
 use dragfleet::model::actor::{Actor, OperatorName};
 use dragfleet::model::audit::SubjectKind;
-use dragfleet::model::job::{JobKind, JobReason, JobState};
+use dragfleet::model::job::{Job, JobKind, JobReason, JobState};
 use dragfleet::model::plan::Plan;
 use dragfleet::ops::command_plans::{self, CommandPlanRequest, ExportFormat};
 use dragfleet::ops::drift::{DriftCheck, check};
@@ -33,6 +33,16 @@ async fn planned(store: Arc<dyn Storage>) -> (World, Plan, dragfleet::model::Epo
     let da = plan.result.da_m[0][k];
     let dth = plan.result.dtheta_deg[0][k].to_radians();
     (w, plan, e1, da, dth)
+}
+
+/// The jobs the drift watch queued.
+async fn drift_jobs(w: &World) -> Vec<Job> {
+    jobs::list(&w.ctx, Some(w.formation), None)
+        .await
+        .unwrap()
+        .into_iter()
+        .filter(|j| j.reason == JobReason::Drift)
+        .collect()
 }
 
 async fn tracking_on_the_prediction_raises_nothing(store: Arc<dyn Storage>) {
@@ -70,12 +80,7 @@ async fn a_departure_past_the_threshold_flags_drift_and_queues_one_replan(store:
     // Osculating 600 m at one phase is mean Δa −600 m within the short-period terms.
     assert!((flag.da_departure_m + 600.0).abs() < 100.0, "{flag:?}");
     assert_eq!(flag.plan_id, plan.id);
-    let queued: Vec<_> = jobs::list(&w.ctx, Some(w.formation), None)
-        .await
-        .unwrap()
-        .into_iter()
-        .filter(|j| j.reason == JobReason::Drift)
-        .collect();
+    let queued = drift_jobs(&w).await;
     assert_eq!(queued.len(), 1);
     assert_eq!(
         (queued[0].kind, queued[0].state),
@@ -141,12 +146,7 @@ async fn with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_on
         flag.plan_id, p1.id,
         "compared with the plan on board, not the latest"
     );
-    let queued: Vec<_> = jobs::list(&w.ctx, Some(w.formation), None)
-        .await
-        .unwrap()
-        .into_iter()
-        .filter(|j| j.reason == JobReason::Drift)
-        .collect();
+    let queued = drift_jobs(&w).await;
     assert_eq!(queued.len(), 1, "{queued:?}");
     assert_eq!(
         queued[0].kind,
@@ -176,13 +176,7 @@ async fn with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_on
     let later = e1.plus_seconds(600.0).to_string();
     w.clock.set(&e1.plus_seconds(660.0));
     post_gps(&w.ctx, vec![gps(70002, &later, R0 + da - 600.0, dth)]).await;
-    let n = jobs::list(&w.ctx, Some(w.formation), None)
-        .await
-        .unwrap()
-        .iter()
-        .filter(|j| j.reason == JobReason::Drift)
-        .count();
-    assert_eq!(n, 1);
+    assert_eq!(drift_jobs(&w).await.len(), 1);
 }
 
 async fn without_a_plan_there_is_nothing_to_compare(store: Arc<dyn Storage>) {

@@ -15,34 +15,22 @@ mod common;
 
 use std::collections::BTreeSet;
 
-use dragfleet::cli::{Scenario, demo_fleet};
-use dragfleet::demo::DemoService;
+use dragfleet::cli::Scenario;
 use dragfleet::model::audit::AuditEntry;
-use dragfleet::twin::{Faults, Twin, TwinReport, TwinSettings};
-use flight_dynamics::propagator::DensityScale;
+use dragfleet::twin::{Faults, TwinReport, TwinSettings};
 use flight_dynamics::simulation::simulate;
 
-const SCENARIO_1: &str = include_str!("../../scenarios/iss-line-4sat.toml");
+use common::twin::SCENARIO_1;
 
 /// The longest the twin may fly: the direct simulation forms scenario 1 in 73 days (README).
 const MAX_DAYS: f64 = 110.0;
 
 async fn fly(faults: Faults, density: Option<f64>) -> (TwinReport, Vec<AuditEntry>) {
-    let db = common::sqlite().await;
-    let scenario = Scenario::from_toml(SCENARIO_1).unwrap();
-    let mut fleet = demo_fleet(&scenario).unwrap();
-    if let Some(f) = density {
-        fleet.density_scale = DensityScale::Constant(f);
-    }
-    let service = DemoService::start(db.store.clone(), &fleet.epoch, "127.0.0.1:0".parse().unwrap())
-        .await
-        .unwrap();
     let settings = TwinSettings {
         stop_when_settled: true,
-        faults,
         ..TwinSettings::default()
     };
-    let mut twin = Twin::new(fleet, settings, service.sky_client(), service.operator_client()).unwrap();
+    let (db, service, mut twin) = common::twin::scenario_1(faults, density, settings).await;
     let mut show = |s: &dragfleet::twin::TwinSample, _: &TwinReport| {
         if (s.t_days.round() as i64) % 10 == 0 {
             let e: Vec<String> = s

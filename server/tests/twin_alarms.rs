@@ -12,30 +12,13 @@ mod common;
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use dragfleet::cli::{Scenario, demo_fleet};
-use dragfleet::demo::DemoService;
-use dragfleet::twin::{Faults, Twin, TwinSettings};
-use flight_dynamics::propagator::DensityScale;
-
-const SCENARIO_1: &str = include_str!("../../scenarios/iss-line-4sat.toml");
+use dragfleet::twin::{Faults, TwinSettings};
 
 /// The rules active at each look (every 6 h): day → rule names.
 type Seen = BTreeMap<u64, BTreeSet<String>>;
 
 async fn fly_watching(faults: Faults, density: Option<f64>, days: f64) -> Seen {
-    let db = common::sqlite().await;
-    let mut fleet = demo_fleet(&Scenario::from_toml(SCENARIO_1).unwrap()).unwrap();
-    if let Some(f) = density {
-        fleet.density_scale = DensityScale::Constant(f);
-    }
-    let service = DemoService::start(db.store.clone(), &fleet.epoch, "127.0.0.1:0".parse().unwrap())
-        .await
-        .unwrap();
-    let settings = TwinSettings {
-        faults,
-        ..TwinSettings::default()
-    };
-    let mut twin = Twin::new(fleet, settings, service.sky_client(), service.operator_client()).unwrap();
+    let (_db, service, mut twin) = common::twin::scenario_1(faults, density, TwinSettings::default()).await;
     let mut viewer = service.operator_client();
     let mut seen = Seen::new();
     while twin.days_flown() < days - 1e-9 {

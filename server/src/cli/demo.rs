@@ -239,13 +239,8 @@ pub fn demo(a: &DemoArgs) -> Result<String, CliError> {
     let days = a.days;
     let serve_on = !a.exit;
     rt.block_on(async move {
-        let _ = tracing_subscriber::fmt()
-            .with_writer(std::io::stderr)
-            .with_env_filter(
-                tracing_subscriber::EnvFilter::try_from_default_env()
-                    .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn,sqlx=warn")),
-            )
-            .try_init();
+        // The day lines are the demo's output; the service's routine logs would drown them.
+        crate::server::init_logging("warn,sqlx=warn");
         let store = open_store(&url)
             .await
             .map_err(|e| CliError::new("database", e.to_string()).exit(Exit::Database))?;

@@ -9,6 +9,7 @@
 pub mod client;
 pub mod process;
 pub mod prom;
+pub mod twin;
 pub mod world;
 
 use std::sync::Arc;
