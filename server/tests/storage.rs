@@ -1,6 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 //! The storage trait, one suite on both backends: uniqueness, documents and instants round trip
-//! exactly, ranges of tracking, jobs unique per slot and fenced by their lease, the audit log.
+//! exactly, ranges of tracking, jobs unique per slot and fenced by their lease, the audit log,
+//! alarm acknowledgements per occurrence.
 
 mod common;
 
@@ -10,7 +11,9 @@ use serde_json::json;
 
 use common::world::at;
 use dragfleet::model::Epoch;
+use dragfleet::model::alarm::{AlarmAck, NewAlarmAck};
 use dragfleet::model::audit::{AuditDetail, NewAudit, SubjectKind};
+use dragfleet::model::drift::DriftFlag;
 use dragfleet::model::formation::{Formation, FormationSpec, MemberTarget};
 use dragfleet::model::job::{JobFence, JobKind, JobOutcome, JobReason, JobState, NewJob};
 use dragfleet::model::satellite::{SatelliteFields, SatelliteInput};
@@ -435,6 +438,115 @@ async fn job_tallies_count_each_kind_and_state_with_the_overdue_and_the_failures
     );
 }
 
+async fn an_alarm_occurrence_is_acknowledged_once_with_its_audit_entry(store: Arc<dyn Storage>) {
+    let t = at("2027-01-04T00:00:00Z");
+    let key = "tracking_stale:satellite:7";
+    let occurrence = |since: &str, by: &str, comment: Option<&str>| NewAlarmAck {
+        key: key.into(),
+        since: at(since),
+        by: by.into(),
+        comment: comment.map(Into::into),
+    };
+    let audit = |ack: &NewAlarmAck| NewAudit {
+        actor: ack.by.clone(),
+        subject_kind: SubjectKind::Satellite,
+        subject_id: 7,
+        detail: AuditDetail::AlarmAcknowledged {
+            key: ack.key.clone(),
+            since: ack.since,
+            comment: ack.comment.clone(),
+        },
+    };
+    let first = occurrence("2027-01-03T00:00:00.000001Z", "olga", Some("feed restarted"));
+    let stored = store.acknowledge_alarm(&first, &audit(&first), t).await.unwrap();
+    assert_eq!(
+        stored,
+        AlarmAck {
+            key: key.into(),
+            since: at("2027-01-03T00:00:00.000001Z"),
+            by: "olga".into(),
+            at: t,
+            comment: Some("feed restarted".into()),
+        }
+    );
+    // The same occurrence again, by anyone: refused, and nothing more is audited.
+    let again = occurrence("2027-01-03T00:00:00.000001Z", "oscar", None);
+    let e = store
+        .acknowledge_alarm(&again, &audit(&again), t.plus_seconds(1.0))
+        .await
+        .unwrap_err();
+    assert!(matches!(e, StoreError::Conflict(_)), "{e:?}");
+    // Another occurrence of the same alarm (a microsecond apart is another instant).
+    let next = occurrence("2027-01-03T00:00:00.000002Z", "oscar", None);
+    store
+        .acknowledge_alarm(&next, &audit(&next), t.plus_seconds(2.0))
+        .await
+        .unwrap();
+
+    let mut acks = store
+        .alarm_acks(&[key.to_owned(), "drift:formation:1".to_owned()])
+        .await
+        .unwrap();
+    acks.sort_by_key(|a| a.since.unix_us());
+    let got: Vec<_> = acks
+        .iter()
+        .map(|a| (a.by.as_str(), a.comment.as_deref()))
+        .collect();
+    assert_eq!(got, [("olga", Some("feed restarted")), ("oscar", None)]);
+    assert!(store.alarm_acks(&[]).await.unwrap().is_empty());
+    let log = store
+        .list_audit(Some(SubjectKind::Satellite), Some(7), 10)
+        .await
+        .unwrap();
+    let entries: Vec<_> = log
+        .iter()
+        .map(|e| (e.actor.as_str(), e.action.as_str()))
+        .collect();
+    assert_eq!(
+        entries,
+        [("oscar", "alarm.acknowledge"), ("olga", "alarm.acknowledge")]
+    );
+    assert_eq!(
+        log[1].detail,
+        json!({"key": key, "since": "2027-01-03T00:00:00.000001Z", "comment": "feed restarted"})
+    );
+}
+
+async fn a_raised_drift_flag_is_dated_by_its_first_raise_since_the_newest_plan(store: Arc<dyn Storage>) {
+    let t = at("2027-01-01T00:00:00Z");
+    let f = pair(&store, t).await;
+    assert!(store.drift_raised_since().await.unwrap().is_empty());
+    for hours in [3.0, 4.0] {
+        let flag = DriftFlag {
+            detected_at: t.plus_seconds(hours * 3600.0),
+            satellite_id: f.spec.members[0].satellite_id,
+            tracking_epoch: t,
+            dtheta_departure_deg: 0.02,
+            da_departure_m: 5.0,
+            drift_dtheta_deg: 0.01,
+            drift_da_m: 100.0,
+            plan_id: 1,
+            replan_job_id: None,
+        };
+        let audit = NewAudit {
+            actor: "drift-watch".into(),
+            subject_kind: SubjectKind::Formation,
+            subject_id: f.id,
+            detail: AuditDetail::FormationDrift(flag.clone()),
+        };
+        store
+            .set_drift(f.id, Some(&flag), &audit, flag.detected_at)
+            .await
+            .unwrap();
+    }
+    let raised = store.drift_raised_since().await.unwrap();
+    assert_eq!(raised.len(), 1);
+    assert_eq!(
+        (raised[0].formation_id, raised[0].since),
+        (f.id, t.plus_seconds(3.0 * 3600.0))
+    );
+}
+
 on_both_backends!(
     the_fleet_reads_each_satellites_latest_record_and_the_oldest_of_its_decay_window,
     names_and_catalog_numbers_are_unique,
@@ -444,4 +556,6 @@ on_both_backends!(
     jobs_are_unique_per_slot_and_fenced_by_their_lease,
     the_audit_log_lists_a_subject_newest_first,
     job_tallies_count_each_kind_and_state_with_the_overdue_and_the_failures_not_made_good,
+    an_alarm_occurrence_is_acknowledged_once_with_its_audit_entry,
+    a_raised_drift_flag_is_dated_by_its_first_raise_since_the_newest_plan,
 );

@@ -74,6 +74,8 @@ pub enum AuditAction {
     SessionOpen,
     /// A dashboard session was closed (signed out).
     SessionClose,
+    /// An occurrence of an alarm was acknowledged by an operator.
+    AlarmAcknowledge,
 }
 
 super::named_enum!(AuditAction {
@@ -97,6 +99,7 @@ super::named_enum!(AuditAction {
     TokenRevoke => "token.revoke",
     SessionOpen => "session.open",
     SessionClose => "session.close",
+    AlarmAcknowledge => "alarm.acknowledge",
 });
 
 /// What was done, with its details as stored (each kind its own fields).
@@ -203,6 +206,15 @@ pub enum AuditDetail {
         /// Closed (true) or opened (false).
         closed: bool,
     },
+    /// An occurrence of an alarm about the subject was acknowledged.
+    AlarmAcknowledged {
+        /// The alarm's key.
+        key: String,
+        /// When the occurrence's condition started.
+        since: Epoch,
+        /// The operator's comment.
+        comment: Option<String>,
+    },
 }
 
 impl AuditDetail {
@@ -225,6 +237,7 @@ impl AuditDetail {
             Self::Token { revoked: true, .. } => AuditAction::TokenRevoke,
             Self::Session { closed: false, .. } => AuditAction::SessionOpen,
             Self::Session { closed: true, .. } => AuditAction::SessionClose,
+            Self::AlarmAcknowledged { .. } => AuditAction::AlarmAcknowledge,
         }
     }
 }

@@ -115,6 +115,10 @@ pub struct JobTally {
     /// Of them, failed after the latest success of the formation's jobs of this kind (all failed
     /// ones when none succeeded): failures nothing has made good yet.
     pub failed_since_success: i64,
+    /// The earliest `run_after` of the overdue ones: when the oldest became due.
+    pub oldest_overdue_run_after: Option<Epoch>,
+    /// When the first of the failures not made good finished.
+    pub first_failed_since_success_at: Option<Epoch>,
 }
 
 /// A job to enqueue.

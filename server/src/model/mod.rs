@@ -8,6 +8,7 @@
 
 pub mod account;
 pub mod actor;
+pub mod alarm;
 pub mod audit;
 pub mod cadence;
 pub mod command_plan;

@@ -15,6 +15,7 @@ use async_trait::async_trait;
 use thiserror::Error;
 
 use crate::model::Epoch;
+use crate::model::alarm::{AlarmAck, DriftRaised, NewAlarmAck};
 use crate::model::audit::{AuditEntry, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, ExportFormat, NewCommandPlan};
 use crate::model::drift::DriftFlag;
@@ -270,6 +271,23 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     /// The solver time of each formation's newest plan, read out of the stored documents by the
     /// database: one query (formations without a plan are absent).
     async fn latest_solve_times(&self) -> Result<Vec<LatestSolve>, StoreError>;
+    /// For each formation whose drift flag is raised, when the drift watch first raised it
+    /// against the newest plan (the earliest drift entry of the audit log since that plan was
+    /// stored: the watch raises the flag again at each tracking that still departs, and only a
+    /// plan clears it): one query. Formations without such an entry are absent.
+    async fn drift_raised_since(&self) -> Result<Vec<DriftRaised>, StoreError>;
+
+    /// Store an acknowledgement of an alarm's occurrence with its audit entry, in one
+    /// transaction. `Conflict` when that occurrence is acknowledged already.
+    async fn acknowledge_alarm(
+        &self,
+        ack: &NewAlarmAck,
+        audit: &NewAudit,
+        at: Epoch,
+    ) -> Result<AlarmAck, StoreError>;
+    /// The acknowledgements of the alarms of `keys` (every occurrence), in one query, in no
+    /// particular order.
+    async fn alarm_acks(&self, keys: &[String]) -> Result<Vec<AlarmAck>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

@@ -9,6 +9,7 @@ use flight_dynamics::mean_elements::MeanElements;
 
 use super::StoreError;
 use crate::model::Epoch;
+use crate::model::alarm::AlarmAck;
 use crate::model::audit::AuditEntry;
 use crate::model::command_plan::{CommandDocument, CommandPlan};
 use crate::model::drift::DriftFlag;
@@ -398,6 +399,27 @@ impl From<AuditRow> for AuditEntry {
             subject_id: r.subject_id,
             // Details are informative: an entry whose detail no longer parses is still shown.
             detail: serde_json::from_str(&r.detail).unwrap_or(serde_json::Value::Null),
+        }
+    }
+}
+
+#[derive(sqlx::FromRow)]
+pub(super) struct AlarmAckRow {
+    alarm_key: String,
+    since_us: i64,
+    acknowledged_by: String,
+    acknowledged_at_us: i64,
+    comment: Option<String>,
+}
+
+impl From<AlarmAckRow> for AlarmAck {
+    fn from(r: AlarmAckRow) -> Self {
+        Self {
+            key: r.alarm_key,
+            since: at(r.since_us),
+            by: r.acknowledged_by,
+            at: at(r.acknowledged_at_us),
+            comment: r.comment,
         }
     }
 }

@@ -15,14 +15,15 @@ use super::accounts::{
     impl_account_store,
 };
 use super::rows::{
-    AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingEntryRow, TrackingRow,
-    convert, convert_readable, formation_document, to_json,
+    AlarmAckRow, AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingEntryRow,
+    TrackingRow, convert, convert_readable, formation_document, to_json,
 };
 use super::{Storage, StoreError};
 use crate::model::Epoch;
 use crate::model::account::{
     Account, AccountChange, AccountSecret, ApiToken, Credential, NewAccount, NewToken, Role,
 };
+use crate::model::alarm::{AlarmAck, DriftRaised, NewAlarmAck};
 use crate::model::audit::{AuditAction, AuditDetail, AuditEntry, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, CommandPlanState, ExportFormat, Freshness, NewCommandPlan};
 use crate::model::drift::DriftFlag;
@@ -1087,14 +1088,18 @@ macro_rules! impl_storage {
             async fn job_tallies(&self, overdue_before: Epoch) -> Result<Vec<JobTally>, StoreError> {
                 // A failure is made good by a later success of the same formation and kind; the
                 // correlated probe runs for failed rows only.
-                let sql = $sql(
-                    "SELECT j.formation_id, j.kind, j.state, COUNT(*) AS n, \
-                     SUM(CASE WHEN j.state = 'queued' AND j.run_after_us < $1 THEN 1 ELSE 0 END) AS overdue, \
-                     SUM(CASE WHEN j.state = 'failed' AND NOT EXISTS (SELECT 1 FROM jobs AS s \
+                let overdue = "j.state = 'queued' AND j.run_after_us < $1";
+                let unresolved = "j.state = 'failed' AND NOT EXISTS (SELECT 1 FROM jobs AS s \
                      WHERE s.formation_id = j.formation_id AND s.kind = j.kind AND s.state = 'succeeded' \
-                     AND s.finished_at_us >= j.finished_at_us) THEN 1 ELSE 0 END) AS unresolved \
+                     AND s.finished_at_us >= j.finished_at_us)";
+                let sql = $sql(&format!(
+                    "SELECT j.formation_id, j.kind, j.state, COUNT(*) AS n, \
+                     SUM(CASE WHEN {overdue} THEN 1 ELSE 0 END) AS overdue, \
+                     MIN(CASE WHEN {overdue} THEN j.run_after_us END) AS oldest_overdue_us, \
+                     SUM(CASE WHEN {unresolved} THEN 1 ELSE 0 END) AS unresolved, \
+                     MIN(CASE WHEN {unresolved} THEN j.finished_at_us END) AS first_unresolved_us \
                      FROM jobs AS j GROUP BY j.formation_id, j.kind, j.state ORDER BY j.formation_id, j.kind, j.state",
-                );
+                ));
                 let rows = sqlx::query(&sql).bind(us(&overdue_before)).fetch_all(&self.pool).await?;
                 rows.iter()
                     .map(|r| {
@@ -1107,6 +1112,10 @@ macro_rules! impl_storage {
                             count: r.try_get("n")?,
                             overdue: r.try_get::<Option<i64>, _>("overdue")?.unwrap_or(0),
                             failed_since_success: r.try_get::<Option<i64>, _>("unresolved")?.unwrap_or(0),
+                            oldest_overdue_run_after: r.try_get::<Option<i64>, _>("oldest_overdue_us")?.map(Epoch::from_unix_us),
+                            first_failed_since_success_at: r
+                                .try_get::<Option<i64>, _>("first_unresolved_us")?
+                                .map(Epoch::from_unix_us),
                         })
                     })
                     .collect()
@@ -1307,6 +1316,78 @@ macro_rules! impl_storage {
                     });
                 }
                 Ok(out)
+            }
+
+            async fn drift_raised_since(&self) -> Result<Vec<DriftRaised>, StoreError> {
+                // A plan clears the flag and is audited at its created_at: the entries from then
+                // on are the raises of the current flag.
+                let sql = "SELECT f.id AS formation_id, MIN(a.at_us) AS since_us FROM formations AS f \
+                     JOIN audit_log AS a ON a.subject_kind = 'formation' AND a.subject_id = f.id \
+                     AND a.action = 'formation.drift' \
+                     WHERE f.drift IS NOT NULL AND a.at_us >= COALESCE((SELECT MAX(p.created_at_us) \
+                     FROM plans AS p WHERE p.formation_id = f.id), a.at_us) \
+                     GROUP BY f.id ORDER BY f.id";
+                let rows = sqlx::query(sql).fetch_all(&self.pool).await?;
+                rows.iter()
+                    .map(|r| {
+                        Ok(DriftRaised {
+                            formation_id: r.try_get("formation_id")?,
+                            since: Epoch::from_unix_us(r.try_get("since_us")?),
+                        })
+                    })
+                    .collect()
+            }
+
+            async fn acknowledge_alarm(&self, ack: &NewAlarmAck, audit: &NewAudit, at: Epoch) -> Result<AlarmAck, StoreError> {
+                let mut tx = self.pool.begin_with($begin_write).await?;
+                let existing = $sql(
+                    "SELECT alarm_key, since_us, acknowledged_by, acknowledged_at_us, comment \
+                     FROM alarm_acknowledgements WHERE alarm_key = $1 AND since_us = $2",
+                );
+                let before: Option<AlarmAckRow> = sqlx::query_as(&existing)
+                    .bind(&ack.key)
+                    .bind(us(&ack.since))
+                    .fetch_optional(&mut *tx)
+                    .await?;
+                if let Some(b) = before.map(AlarmAck::from) {
+                    return Err(StoreError::Conflict(format!(
+                        "alarm {} (since {}) was acknowledged by {} at {} already",
+                        ack.key, ack.since, b.by, b.at
+                    )));
+                }
+                let sql = $sql(
+                    "INSERT INTO alarm_acknowledgements (alarm_key, since_us, acknowledged_by, acknowledged_at_us, comment) \
+                     VALUES ($1, $2, $3, $4, $5) \
+                     RETURNING alarm_key, since_us, acknowledged_by, acknowledged_at_us, comment",
+                );
+                let row: AlarmAckRow = sqlx::query_as(&sql)
+                    .bind(&ack.key)
+                    .bind(us(&ack.since))
+                    .bind(&ack.by)
+                    .bind(us(&at))
+                    .bind(&ack.comment)
+                    .fetch_one(&mut *tx)
+                    .await
+                    .map_err(|e| map_write(e, "an acknowledgement of this occurrence"))?;
+                Self::audit_in(&mut tx, audit, &at).await?;
+                tx.commit().await?;
+                Ok(row.into())
+            }
+
+            async fn alarm_acks(&self, keys: &[String]) -> Result<Vec<AlarmAck>, StoreError> {
+                if keys.is_empty() {
+                    return Ok(Vec::new());
+                }
+                let sql = $sql(&format!(
+                    "SELECT alarm_key, since_us, acknowledged_by, acknowledged_at_us, comment \
+                     FROM alarm_acknowledgements WHERE alarm_key IN ({})",
+                    placeholders(keys.len())
+                ));
+                let mut q = sqlx::query_as::<_, AlarmAckRow>(&sql);
+                for k in keys {
+                    q = q.bind(k);
+                }
+                Ok(q.fetch_all(&self.pool).await?.into_iter().map(Into::into).collect())
             }
         }
     };
