@@ -1,9 +1,11 @@
 //! The gauges of `/metrics` read from the stored state at each scrape: what an operator is woken
 //! for (tracking age, the drift flag, failed and overdue jobs, the command plan on board and the
-//! next uplink, plan solve time), per satellite and formation. A scrape is a handful of queries
-//! whatever the fleet's size: the fleet's latest tracking in one, the formations in one, the job
-//! tallies in one, the command plans on board and approved (each judged per formation), and the
-//! newest plans' solver times in one.
+//! next uplink, plan solve time), per satellite and formation. The state is read once into
+//! [`Facts`], which the dashboard's alarms (`ops::alarms`) judge as well, so a gauge and an alarm
+//! never disagree about what is stored. A read is a handful of queries whatever the fleet's size:
+//! the fleet's latest tracking in one, the formations in one, the job tallies in one, the command
+//! plans on board and approved (each judged per formation), the newest plans' solver times in
+//! one, and when the raised drift flags were first raised in one.
 //!
 //! Every instant is Unix seconds (`_timestamp_seconds`), every age on the service clock
 //! ([`Context::now`]), which is Prometheus' `time()` except on a drill clock. A satellite without
@@ -13,6 +15,7 @@ use super::{Context, OpsError};
 use crate::metrics::Gauges;
 use crate::model::Epoch;
 use crate::model::command_plan::CommandPlanState;
+use crate::model::drift::DriftFlag;
 use crate::model::job::{JobKind, JobState};
 
 /// A queued job whose `run_after` is more than this far past is overdue [s]: three scheduler
@@ -91,41 +94,92 @@ fn declared() -> Gauges {
     g
 }
 
-/// The gauge families, with their samples from the stored state.
-pub async fn gauges(ctx: &Context) -> Gauges {
-    let mut g = declared();
-    if let Err(e) = read(ctx, &mut g).await {
-        // The counters are still worth scraping; the state gauges go absent and this says why.
-        tracing::warn!(error = %e.operator_message(), "metrics: the stored state could not be read");
-        g = declared();
-        g.set("dragfleet_state_readable", &[], 0.0);
-        return g;
-    }
-    g.set("dragfleet_state_readable", &[], 1.0);
-    g
+/// The stored state the gauges and the alarms are computed from, read at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Facts {
+    /// When it was read (service clock).
+    pub now: Epoch,
+    /// Tracking older than this is refused by plans and command plans [s].
+    pub tracking_age_limit_s: f64,
+    /// The satellites with tracking in use, in the fleet's order (by id).
+    pub satellites: Vec<SatelliteFacts>,
+    /// Every formation, by id.
+    pub formations: Vec<FormationFacts>,
 }
 
-async fn read(ctx: &Context, g: &mut Gauges) -> Result<(), OpsError> {
+/// A tracked satellite.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SatelliteFacts {
+    /// Satellite.
+    pub id: i64,
+    /// Its name.
+    pub name: String,
+    /// Its catalog number.
+    pub norad_id: Option<i64>,
+    /// The epoch of its latest tracking record in use.
+    pub latest_epoch: Epoch,
+}
+
+/// A formation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FormationFacts {
+    /// Formation.
+    pub id: i64,
+    /// Its name.
+    pub name: String,
+    /// The drift watch's flag, while raised.
+    pub drift: Option<DriftFlag>,
+    /// When the raised flag was first raised against the newest plan (the watch raises it again
+    /// at each tracking that still departs), when the audit log says.
+    pub drift_raised_since: Option<Epoch>,
+    /// Its jobs, one entry per kind ([`JobKind::ALL`]'s order).
+    pub jobs: Vec<JobFacts>,
+    /// The end of the window of the command plan on board.
+    pub on_board_end: Option<Epoch>,
+    /// When the next command plan must be on board: the end of the plan on board, or the window
+    /// start of an approved plan waiting for uplink if earlier.
+    pub next_uplink_due: Option<Epoch>,
+    /// The LP solver time of its newest plan [s].
+    pub plan_solve_s: Option<f64>,
+}
+
+/// A formation's jobs of one kind.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JobFacts {
+    /// The kind.
+    pub kind: JobKind,
+    /// How many are in each state, every state ([`JobState::ALL`]'s order), zeros included.
+    pub by_state: Vec<(JobState, i64)>,
+    /// Queued ones whose `run_after` is more than [`JOB_OVERDUE_GRACE_S`] past.
+    pub overdue: i64,
+    /// The earliest `run_after` of the overdue ones.
+    pub oldest_overdue_run_after: Option<Epoch>,
+    /// Failed ones that finished after the latest success of this kind (all failed ones when
+    /// none succeeded).
+    pub failed_since_success: i64,
+    /// When the first of those finished.
+    pub first_failed_since_success_at: Option<Epoch>,
+}
+
+/// Read the stored state at the service clock's now.
+pub async fn facts(ctx: &Context) -> Result<Facts, OpsError> {
     let now = ctx.now();
-    g.set(
-        "dragfleet_tracking_age_limit_seconds",
-        &[],
-        ctx.limits.max_tracking_age_s,
-    );
     // Windows of zero: the "earlier" record is the latest itself; only the latest is read here.
-    for sat in ctx.store.fleet_tracking(0, 0).await? {
-        let Some(latest) = sat.latest else { continue };
-        let norad = sat.norad_id.map(|n| n.to_string());
-        let mut labels = vec![("satellite", sat.name.as_str())];
-        if let Some(n) = norad.as_deref() {
-            labels.push(("norad_id", n));
-        }
-        g.set(
-            "dragfleet_satellite_tracking_age_seconds",
-            &labels,
-            now.seconds_since(&latest.epoch),
-        );
-    }
+    let satellites = ctx
+        .store
+        .fleet_tracking(0, 0)
+        .await?
+        .into_iter()
+        .filter_map(|sat| {
+            let latest = sat.latest?;
+            Some(SatelliteFacts {
+                id: sat.satellite_id,
+                name: sat.name,
+                norad_id: sat.norad_id,
+                latest_epoch: latest.epoch,
+            })
+        })
+        .collect();
 
     let formations = ctx.store.list_formations().await?;
     let tallies = ctx
@@ -135,9 +189,124 @@ async fn read(ctx: &Context, g: &mut Gauges) -> Result<(), OpsError> {
     let on_board = ctx.store.on_board_command_plans().await?;
     let approved = ctx.store.approved_command_plans().await?;
     let solves = ctx.store.latest_solve_times().await?;
-    for f in &formations {
+    let raised = ctx.store.drift_raised_since().await?;
+    let formations = formations
+        .into_iter()
+        .map(|f| {
+            let jobs = JobKind::ALL
+                .iter()
+                .map(|kind| {
+                    let mine: Vec<_> = tallies
+                        .iter()
+                        .filter(|t| t.formation_id == f.id && t.kind == *kind)
+                        .collect();
+                    JobFacts {
+                        kind: *kind,
+                        by_state: JobState::ALL
+                            .iter()
+                            .map(|state| {
+                                let n = mine.iter().filter(|t| t.state == *state).map(|t| t.count).sum();
+                                (*state, n)
+                            })
+                            .collect(),
+                        overdue: mine.iter().map(|t| t.overdue).sum(),
+                        oldest_overdue_run_after: mine
+                            .iter()
+                            .filter_map(|t| t.oldest_overdue_run_after)
+                            .min(),
+                        failed_since_success: mine.iter().map(|t| t.failed_since_success).sum(),
+                        first_failed_since_success_at: mine
+                            .iter()
+                            .filter_map(|t| t.first_failed_since_success_at)
+                            .min(),
+                    }
+                })
+                .collect();
+            let on_board_end = on_board
+                .iter()
+                .filter(|cp| cp.formation_id == f.id)
+                .map(|cp| cp.end)
+                .max();
+            // An approved plan judged outdated can no longer be exported: it is not waiting.
+            let waiting_start = approved
+                .iter()
+                .filter(|cp| cp.formation_id == f.id && cp.state == CommandPlanState::Approved)
+                .map(|cp| cp.start)
+                .min();
+            let next_uplink_due = match (on_board_end, waiting_start) {
+                (Some(a), Some(b)) => Some(a.min(b)),
+                (a, b) => a.or(b),
+            };
+            FormationFacts {
+                id: f.id,
+                drift_raised_since: f
+                    .drift
+                    .as_ref()
+                    .and(raised.iter().find(|r| r.formation_id == f.id))
+                    .map(|r| r.since),
+                name: f.spec.name,
+                drift: f.drift,
+                jobs,
+                on_board_end,
+                next_uplink_due,
+                plan_solve_s: solves
+                    .iter()
+                    .find(|s| s.formation_id == f.id)
+                    .map(|s| s.solve_time_s),
+            }
+        })
+        .collect();
+    Ok(Facts {
+        now,
+        tracking_age_limit_s: ctx.limits.max_tracking_age_s,
+        satellites,
+        formations,
+    })
+}
+
+/// The gauge families, with their samples from the stored state.
+pub async fn gauges(ctx: &Context) -> Gauges {
+    match facts(ctx).await {
+        Ok(f) => {
+            let mut g = render(&f);
+            g.set("dragfleet_state_readable", &[], 1.0);
+            g
+        }
+        Err(e) => {
+            // The counters are still worth scraping; the state gauges go absent and this says why.
+            tracing::warn!(error = %e.operator_message(), "metrics: the stored state could not be read");
+            let mut g = declared();
+            g.set("dragfleet_state_readable", &[], 0.0);
+            g
+        }
+    }
+}
+
+/// The gauges of the facts (every family declared, `dragfleet_state_readable` not set).
+#[must_use]
+pub fn render(facts: &Facts) -> Gauges {
+    let mut g = declared();
+    g.set(
+        "dragfleet_tracking_age_limit_seconds",
+        &[],
+        facts.tracking_age_limit_s,
+    );
+    for sat in &facts.satellites {
+        let norad = sat.norad_id.map(|n| n.to_string());
+        let mut labels = vec![("satellite", sat.name.as_str())];
+        if let Some(n) = norad.as_deref() {
+            labels.push(("norad_id", n));
+        }
+        g.set(
+            "dragfleet_satellite_tracking_age_seconds",
+            &labels,
+            facts.now.seconds_since(&sat.latest_epoch),
+        );
+    }
+
+    for f in &facts.formations {
         let id = f.id.to_string();
-        let fl = [("formation", f.spec.name.as_str()), ("formation_id", id.as_str())];
+        let fl = [("formation", f.name.as_str()), ("formation_id", id.as_str())];
         g.set(
             "dragfleet_formation_drift_flag",
             &fl,
@@ -162,60 +331,39 @@ async fn read(ctx: &Context, g: &mut Gauges) -> Result<(), OpsError> {
         }
 
         // Every kind and state, zeros included: a series that vanishes reads as "no data", not 0.
-        for kind in JobKind::ALL {
-            let mine = |t: &&crate::model::job::JobTally| t.formation_id == f.id && t.kind == *kind;
-            let kl = [fl[0], fl[1], ("kind", kind.as_str())];
-            for state in JobState::ALL {
-                let n = tallies
-                    .iter()
-                    .filter(mine)
-                    .filter(|t| t.state == *state)
-                    .map(|t| t.count)
-                    .sum::<i64>();
+        for jobs in &f.jobs {
+            let kl = [fl[0], fl[1], ("kind", jobs.kind.as_str())];
+            for (state, n) in &jobs.by_state {
                 let sl = [kl[0], kl[1], kl[2], ("state", state.as_str())];
-                g.set("dragfleet_jobs", &sl, n as f64);
+                g.set("dragfleet_jobs", &sl, *n as f64);
             }
-            let overdue: i64 = tallies.iter().filter(mine).map(|t| t.overdue).sum();
-            let failed: i64 = tallies.iter().filter(mine).map(|t| t.failed_since_success).sum();
-            g.set("dragfleet_jobs_overdue", &kl, overdue as f64);
-            g.set("dragfleet_jobs_failed_since_success", &kl, failed as f64);
+            g.set("dragfleet_jobs_overdue", &kl, jobs.overdue as f64);
+            g.set(
+                "dragfleet_jobs_failed_since_success",
+                &kl,
+                jobs.failed_since_success as f64,
+            );
         }
 
-        let on_board_end = on_board
-            .iter()
-            .filter(|cp| cp.formation_id == f.id)
-            .map(|cp| cp.end)
-            .max();
-        if let Some(end) = on_board_end {
+        if let Some(end) = &f.on_board_end {
             g.set(
                 "dragfleet_formation_command_plan_end_timestamp_seconds",
                 &fl,
-                unix_s(&end),
+                unix_s(end),
             );
         }
-        // An approved plan judged outdated can no longer be exported: it is not waiting.
-        let waiting_start = approved
-            .iter()
-            .filter(|cp| cp.formation_id == f.id && cp.state == CommandPlanState::Approved)
-            .map(|cp| cp.start)
-            .min();
-        let due = match (on_board_end, waiting_start) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
-        if let Some(due) = due {
+        if let Some(due) = &f.next_uplink_due {
             g.set(
                 "dragfleet_formation_next_uplink_due_timestamp_seconds",
                 &fl,
-                unix_s(&due),
+                unix_s(due),
             );
         }
-
-        if let Some(s) = solves.iter().find(|s| s.formation_id == f.id) {
-            g.set("dragfleet_formation_plan_solve_seconds", &fl, s.solve_time_s);
+        if let Some(s) = f.plan_solve_s {
+            g.set("dragfleet_formation_plan_solve_seconds", &fl, s);
         }
     }
-    Ok(())
+    g
 }
 
 #[cfg(test)]
