@@ -748,6 +748,38 @@ paths:
             application/json:
               schema: { type: array, items: { $ref: "#/components/schemas/AuditEntry" } }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/alarms:
+    get:
+      x-dragfleet-role: viewer
+      summary: "The active alarms: the conditions of deploy/prometheus/dragfleet-alerts.yml judged from the stored state now (tracking stale or too old to plan, drift flag raised, jobs failed or overdue, the command plan on board running out or ended, the next uplink overdue), critical first, then the oldest first, each with its occurrence's acknowledgement."
+      operationId: listAlarms
+      responses:
+        "200":
+          description: The active alarms (none when all is well).
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/AlarmList" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/alarms/{key}/acknowledge:
+    parameters:
+      - { name: key, in: path, required: true, schema: { type: string, minLength: 1 }, description: "The alarm's key, e.g. tracking_stale:satellite:12." }
+    post:
+      x-dragfleet-role: operator
+      summary: "Acknowledge the current occurrence of an active alarm (stored with an audit entry on its satellite or formation). An acknowledgement holds for that occurrence only: when the condition clears and comes back, the alarm is unacknowledged again."
+      operationId: acknowledgeAlarm
+      requestBody:
+        required: false
+        description: Optional; an empty body acknowledges without a comment.
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/AlarmAcknowledgeInput" }
+      responses:
+        "200":
+          description: The alarm, acknowledged. 404 when no alarm of that key is active, 409 when this occurrence is acknowledged already.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/Alarm" }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/fleet:
     get:
       x-dragfleet-role: viewer
@@ -1295,10 +1327,52 @@ components:
         id: { type: integer }
         at: { $ref: "#/components/schemas/Instant" }
         actor: { type: string }
-        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke, session.open / close (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
+        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke, session.open / close, alarm.acknowledge (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
         subject_kind: { type: string, enum: [command_plan, plan, formation, satellite, account] }
         subject_id: { type: integer }
         detail: {}
+    AlarmList:
+      type: object
+      required: [generated_at, alarms]
+      additionalProperties: false
+      properties:
+        generated_at: { $ref: "#/components/schemas/Instant" }
+        alarms: { type: array, items: { $ref: "#/components/schemas/Alarm" }, description: "Critical first, then the oldest (by since) first." }
+    Alarm:
+      type: object
+      required: [key, rule, severity, subject, message, since, acknowledged]
+      additionalProperties: false
+      properties:
+        key: { type: string, description: "Stable for the condition and its subject: tracking_stale:satellite:12, tracking_too_old:satellite:12, drift:formation:3, job_failed:formation:3:replan, jobs_overdue:formation:3:command_plan, command_plan_running_out:formation:3, command_plan_ended:formation:3, uplink_overdue:formation:3." }
+        rule: { type: string, description: "The Prometheus rule of the same condition (DragfleetTrackingStale, …)." }
+        severity: { type: string, enum: [critical, warning], description: "The rule's severity (page is critical)." }
+        subject:
+          type: object
+          required: [kind, id, name]
+          additionalProperties: false
+          properties:
+            kind: { type: string, enum: [satellite, formation] }
+            id: { type: integer }
+            name: { type: string }
+        message: { type: string, description: What holds, with its figures. }
+        since: { $ref: "#/components/schemas/Instant", description: "When the condition started (with the key, the occurrence an acknowledgement names)." }
+        acknowledged:
+          oneOf:
+            - type: "null"
+            - { $ref: "#/components/schemas/AlarmAcknowledgement" }
+    AlarmAcknowledgement:
+      type: object
+      required: [by, at, comment]
+      additionalProperties: false
+      properties:
+        by: { type: string }
+        at: { $ref: "#/components/schemas/Instant" }
+        comment: { type: [string, "null"] }
+    AlarmAcknowledgeInput:
+      type: object
+      additionalProperties: false
+      properties:
+        comment: { type: [string, "null"], maxLength: 500, description: "Why, or what is being done about it: one line of printable text (trimmed; blank is none)." }
     FleetEntry:
       type: object
       required: [satellite_id, name, norad_id, latest_tracking_epoch, tracking_age_s, mean_altitude_km, decay_rate_m_per_day, attitude]

@@ -6,6 +6,7 @@
 //! A new route goes in [`routes`], in the module of its resource, and in openapi.yaml.
 
 mod accounts;
+mod alarms;
 mod audit;
 mod auth;
 mod command_plans;
@@ -172,6 +173,12 @@ pub fn routes() -> Vec<Route> {
             get(jobs::list).post(jobs::queue),
         ),
         ("/api/v1/audit", &[("GET", VIEWER)], get(audit::list)),
+        ("/api/v1/alarms", &[("GET", VIEWER)], get(alarms::list)),
+        (
+            "/api/v1/alarms/{key}/acknowledge",
+            &[("POST", OPERATOR)],
+            post(alarms::acknowledge),
+        ),
         ("/api/v1/fleet", &[("GET", VIEWER)], get(views::fleet)),
         (
             "/api/v1/fleet/commands",

@@ -11,6 +11,7 @@
 //! `&Context`, and is tested directly against both backends in `server/tests/ops_*.rs`.
 
 pub mod accounts;
+pub mod alarms;
 pub mod audit;
 pub mod clock;
 pub mod command_plans;
