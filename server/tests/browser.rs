@@ -289,6 +289,29 @@ fn stale_tracking_file(artifacts: &Path) -> PathBuf {
     path
 }
 
+/// [`STALE_CUBES`] on the seeded server, with tracking past the rule file's limits: CUBE-D's
+/// latest element set five days old (past the 72 h limit: DragfleetTrackingTooOldToPlan, a page),
+/// CUBE-E's 60 h old (past the limit less a day, 48 h: DragfleetTrackingStale, a warning).
+fn seed_stale_satellites(server: &ServeProcess) {
+    let now = Utc::now();
+    // The last element set of week_of_tracking_of is three hours before the instant given.
+    for ((name, norad), last_age_h) in STALE_CUBES.into_iter().zip([5 * 24 + 3, 60]) {
+        let s = json!({"name": name, "norad_id": norad, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015});
+        server.json("POST", "/api/v1/satellites", Some(SEEDER), &s, 201);
+        let text = week_of_tracking_of(now - chrono::Duration::hours(last_age_h - 3), &[(name, norad)]);
+        let (status, body) = server.request(
+            "POST",
+            "/api/v1/tracking?source=browser-test",
+            &[
+                ("Content-Type", "text/plain"),
+                ("Authorization", &server.bearer(SEEDER)),
+            ],
+            &text,
+        );
+        assert_eq!(status, 200, "{body}");
+    }
+}
+
 /// Start a seeded server and run one scenario of the browser script against it.
 fn run(scenario: &str) {
     run_on(scenario, true);
@@ -296,6 +319,11 @@ fn run(scenario: &str) {
 
 /// Run one scenario against a fresh server, seeded or empty.
 fn run_on(scenario: &str, seeded: bool) {
+    run_with(scenario, seeded, |_| {});
+}
+
+/// Run one scenario against a fresh server, seeded or empty, then given `more`.
+fn run_with(scenario: &str, seeded: bool, more: impl FnOnce(&ServeProcess)) {
     let b = browser();
     let started = Instant::now();
     let server = start_server();
@@ -303,6 +331,7 @@ fn run_on(scenario: &str, seeded: bool) {
     if seeded {
         seed(&server);
     }
+    more(&server);
     let artifacts = Path::new(ROOT).join("target/browser-artifacts");
     std::fs::create_dir_all(&artifacts).unwrap();
     let mut child = Command::new(&b.node)
@@ -448,6 +477,16 @@ fn chart_axes_stay_readable_at_every_zoom_and_the_hover_legend_shows_only_real_s
 )]
 fn an_admin_manages_accounts_and_tokens_on_the_accounts_page() {
     run_on("accounts", false);
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
+fn stale_tracking_raises_the_alarm_banner_on_every_page_and_an_operators_acknowledgement_with_a_comment_is_shown_and_audited()
+ {
+    run_with("alarms", true, seed_stale_satellites);
 }
 
 /// A response's header value (case-insensitive name), from the raw head.

@@ -4,7 +4,7 @@
 // playwright-core drives Debian's chromium (DRAGFLEET_CHROMIUM, default /usr/bin/chromium),
 // headless, at 1366×768 in a non-UTC time zone (the dashboard must still show UTC).
 // Scenarios: pages, upload, approve, jobs, errors (seeded server); forms, stale, accounts (empty
-// server); week, charts (seeded). Each signs in through the form first (browser.rs creates the
+// server); week, charts (seeded); alarms (seeded, with two satellites' tracking stale). Each signs in through the form first (browser.rs creates the
 // people, DRAGFLEET_TEST_PASSWORD); requests outside the page carry DRAGFLEET_TEST_SEEDER_AUTH.
 // Exit status 0 when the scenario passed.
 
@@ -15,7 +15,7 @@ import { chromium } from 'playwright-core';
 
 const [base, artifacts, scenario] = process.argv.slice(2);
 if (!base || !artifacts || !scenario) {
-  console.error('usage: node dashboard.mjs BASE_URL ARTIFACT_DIR pages|upload|approve|jobs|errors|forms|stale|week|charts|accounts');
+  console.error('usage: node dashboard.mjs BASE_URL ARTIFACT_DIR pages|upload|approve|jobs|errors|forms|stale|week|charts|accounts|alarms');
   process.exit(2);
 }
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -806,6 +806,89 @@ scenarios.accounts = async (browser) => {
   await signIn(ep, 'erin', null, 'erin has a newer password');
   log('erin changed her password and signed in with the new one');
   expectClean(eProblems, [SIGNED_OUT, /\b400\b.*\/api\/v1\/session\/password$/]);
+};
+
+/**
+ * The alarm banner (browser.rs seeds CUBE-D's tracking five days old, past the 72 h limit, and
+ * CUBE-E's 60 h old, past the limit less a day): on every page, critical first and announced, red
+ * while a critical alarm is unacknowledged; alice (operator) acknowledges CUBE-D's with a comment,
+ * the banner collapses it to "1 acknowledged" and turns amber, the audit log has it as hers; dana
+ * (viewer) sees the banner but may not acknowledge.
+ */
+scenarios.alarms = async (browser) => {
+  const { page, problems } = await newPage(browser);
+  await signIn(page, 'alice', '/#/fleet');
+  await ready(page, 'fleet');
+  const banner = page.locator('#alarms');
+  const head = banner.locator('.alarms-head');
+  const open = banner.locator('ul[aria-label="Unacknowledged alarms"] > li');
+  await head.filter({ hasText: '2 active alarms: 1 critical, 1 warning' }).waitFor();
+  const texts = await open.allTextContents();
+  assert(texts.length === 2 && /^critical/.test(texts[0]) && /CUBE-D/.test(texts[0]) && /^warning/.test(texts[1]) && /CUBE-E/.test(texts[1]), `critical first: ${texts.join(' | ')}`);
+  // The figures of the rule file: 123 h old against the 72 h limit; 60 h old, refused in 12 h.
+  assert(/123\.\d h old, past the 72 h limit/.test(texts[0]), `CUBE-D's age and the limit: ${texts[0]}`);
+  assert(/60\.\d h old/.test(texts[1]) && /past 72 h, in 1[12]\.\d h/.test(texts[1]), `CUBE-E's age and time left: ${texts[1]}`);
+  assert((await banner.locator('li.alarm-critical[role="alert"]').count()) === 1, 'the new critical alarm is announced (role alert)');
+  assert((await banner.locator('li.alarm-warning[role="alert"]').count()) === 0, 'a warning is not an alert');
+  const colour = async () => page.evaluate(() => getComputedStyle(document.getElementById('alarms')).borderLeftColor);
+  assert((await colour()) === 'rgb(179, 38, 30)', `red while a critical alarm is unacknowledged (${await colour()})`);
+  await checkLabels(page);
+  await shot(page, 'alarms-fleet');
+  // Every page shows it: the week view and the jobs page.
+  for (const [link, name] of [['Week view', 'week'], ['Jobs', 'jobs']]) {
+    await page.getByRole('navigation', { name: 'Pages' }).getByRole('link', { name: link, exact: true }).click();
+    await ready(page, name);
+    await head.filter({ hasText: '2 active alarms' }).waitFor();
+    assert((await open.count()) === 2, `${name}: both alarms in the banner`);
+  }
+  // The subject links to its satellite on the fleet page, marked there.
+  await banner.getByRole('link', { name: 'CUBE-E', exact: true }).click();
+  await ready(page, 'fleet');
+  const marked = await page.locator('main tr.row-selected').allTextContents();
+  assert(marked.length === 1 && marked[0].includes('CUBE-E'), `the alarm's satellite is marked: ${marked.join(' | ')}`);
+  log('banner on the fleet, week and jobs pages; its link marks the satellite');
+
+  // alice acknowledges CUBE-D's alarm with a comment.
+  await banner.getByRole('button', { name: /^Acknowledge CUBE-D/ }).click();
+  const comment = page.getByLabel('Comment (optional)');
+  await comment.waitFor();
+  assert(await comment.evaluate((el) => el === document.activeElement), 'the comment field has the focus');
+  await checkLabels(page);
+  await comment.fill('provider feed restarted, ticket 4711');
+  await shot(page, 'alarms-acknowledging');
+  await page.getByRole('button', { name: 'Confirm acknowledgement', exact: true }).click();
+  await head.filter({ hasText: '1 active alarm: 1 warning' }).waitFor();
+  assert((await colour()) === 'rgb(208, 138, 0)', `amber with only a warning left (${await colour()})`);
+  const summary = banner.locator('details.alarms-acknowledged > summary');
+  assert((await summary.textContent()).trim() === '1 acknowledged', 'the acknowledged alarm is collapsed to a count');
+  await summary.click();
+  const acked = banner.locator('li.alarm-acknowledged', { hasText: 'CUBE-D' });
+  await acked.waitFor();
+  const ackedText = await acked.textContent();
+  assert(/Acknowledged by alice at \d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ: “provider feed restarted, ticket 4711”/.test(ackedText), `who, when and why: ${ackedText}`);
+  await shot(page, 'alarms-acknowledged');
+  // Still acknowledged, and open, after a page change (the banner is polled again).
+  await page.getByRole('navigation', { name: 'Pages' }).getByRole('link', { name: 'Formation', exact: true }).click();
+  await ready(page, 'formation');
+  await head.filter({ hasText: '1 active alarm: 1 warning' }).waitFor();
+  assert(await acked.isVisible(), 'the acknowledged alarms stay open across pages');
+  // The audit log, as the dashboard reads it: alice's acknowledgement on CUBE-D, with the comment.
+  const log_ = await page.evaluate(async () => (await fetch('/api/v1/audit?subject_kind=satellite&limit=50')).json());
+  const entry = log_.find((e) => e.action === 'alarm.acknowledge');
+  assert(entry && entry.actor === 'alice' && /^tracking_too_old:satellite:\d+$/.test(entry.detail.key) && entry.detail.comment === 'provider feed restarted, ticket 4711', `the audit log has it: ${JSON.stringify(entry)}`);
+  log(`acknowledged by alice, audited as ${entry.action} of ${entry.subject_kind} #${entry.subject_id}`);
+  expectClean(problems, [SIGNED_OUT]);
+
+  // dana (viewer) sees the banner on her first page; she may not acknowledge.
+  const { page: dp, problems: dProblems } = await newPage(browser);
+  await signIn(dp, 'dana', '/#/week');
+  await ready(dp, 'week');
+  await dp.locator('#alarms .alarms-head', { hasText: '1 active alarm: 1 warning' }).waitFor();
+  const button = dp.locator('#alarms').getByRole('button', { name: /^Acknowledge CUBE-E/ });
+  assert(await button.isDisabled(), 'a viewer may not acknowledge');
+  assert(/operator role/.test((await button.getAttribute('title')) || ''), 'the button says which role it needs');
+  log('dana sees the banner, her Acknowledge is disabled');
+  expectClean(dProblems, [SIGNED_OUT]);
 };
 
 const run = scenarios[scenario];

@@ -1,7 +1,9 @@
 // The dashboard shell: the sign-in view until the browser is signed in, then the page of the hash
-// route (routes.js) with who is signed in and a Sign out button in the header; errors in words
-// instead of a blank page. It imports the pages; nothing imports it.
+// route (routes.js) with who is signed in and a Sign out button in the header, and the alarm
+// banner above every page (alarms.js); errors in words instead of a blank page. It imports the
+// pages; nothing imports it.
 
+import { refreshAlarms, startAlarms, stopAlarms } from './alarms.js';
 import { api } from './api.js';
 import { disposeCharts } from './charts.js';
 import { errorBox, field, h, replace } from './dom.js';
@@ -84,8 +86,10 @@ function showSession(s) {
   if (!s) {
     area.hidden = true;
     nav.hidden = true;
+    stopAlarms();
     return;
   }
+  startAlarms(document.getElementById('alarms'));
   replace(document.getElementById('session-who'), h('strong', {}, s.name), ` · ${s.role}`);
   // Pages for a role (Accounts: admins) are in the navigation only for it.
   for (const li of nav.querySelectorAll('li[data-role]')) li.hidden = !hasRole(li.dataset.role);
@@ -107,6 +111,8 @@ async function render() {
     else a.removeAttribute('aria-current');
   }
   disposeCharts();
+  // A page change is often the next step after an action elsewhere: the banner catches up.
+  refreshAlarms();
   const heading = h('h1', { tabindex: '-1' }, title);
   const body = h('div', { class: 'page-body' }, h('p', { class: 'loading', role: 'status' }, 'Loading…'));
   replace(main, heading, body);

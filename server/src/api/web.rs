@@ -63,6 +63,7 @@ const ASSETS: &[Asset] = &[
     asset!("js/formations.js", JS),
     asset!("js/editors.js", JS),
     asset!("js/session.js", JS),
+    asset!("js/alarms.js", JS),
     asset!("js/pages/fleet.js", JS),
     asset!("js/pages/week.js", JS),
     asset!("js/pages/formation.js", JS),

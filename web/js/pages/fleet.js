@@ -1,6 +1,7 @@
 // Fleet: every satellite, its latest tracking and age (stale past 72 h), mean altitude, decay
 // rate, the attitude commanded by the command plan on board; the forms that create and edit
-// satellites and create formations (also on an empty fleet).
+// satellites and create formations (also on an empty fleet). An alarm's link marks its satellite
+// (#/fleet?satellite=ID).
 
 import { api } from '../api.js';
 import { chart, joinSeries } from '../charts.js';
@@ -13,7 +14,7 @@ import { STALE_TEXT, isStale } from '../thresholds.js';
 const HISTORY_DAYS = 30;
 const MAX_CHARTED = 24;
 
-export async function render(root) {
+export async function render(root, params = {}) {
   const summary = h('div', { class: 'summary', role: 'status' });
   const tableBox = h('div');
   const editBox = h('div', { id: 'satellite-editor' });
@@ -128,7 +129,9 @@ export async function render(root) {
         },
       },
     ];
-    columns.rowClass = (r) => (stale.includes(r) ? 'row-stale' : null);
+    // The satellite an alarm links to (#/fleet?satellite=ID) is marked and scrolled to.
+    const selected = Number(params.satellite);
+    columns.rowClass = (r) => [stale.includes(r) ? 'row-stale' : '', r.satellite_id === selected ? 'row-selected' : ''].join(' ').trim() || null;
     replace(
       tableBox,
       table(columns, rows, {
@@ -144,6 +147,7 @@ export async function render(root) {
   };
   showTable();
   showFormationForm();
+  tableBox.querySelector('tr.row-selected')?.scrollIntoView({ block: 'center' });
   if (!rows.length) newSatellite.open = true;
   if (!formations.length && satellites.length >= 2) newFormation.open = true;
 
