@@ -1103,7 +1103,7 @@ components:
         drift_da_m: { type: number }
         default_attitude: { type: string, enum: [HIGH_DRAG, LOW_DRAG] }
         drift:
-          description: "Set by the drift watch when tracking departed from the latest plan by more than a threshold; cleared by the next plan."
+          description: "Set by the drift watch when tracking departed by more than a threshold from the plan the satellites fly (the command plan in force's, else the latest plan); cleared by the next plan, or, when raised against commands on board (command_plan_id), by the next command plan's export."
           oneOf:
             - type: "null"
             - type: object
@@ -1115,6 +1115,7 @@ components:
                 dtheta_departure_deg: { type: number }
                 da_departure_m: { type: number }
                 plan_id: { type: integer }
+                command_plan_id: { type: integer, description: "The command plan in force whose commands departed; absent when none was." }
                 replan_job_id: { type: [integer, "null"] }
         schedule:
           type: object

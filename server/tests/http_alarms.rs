@@ -355,6 +355,7 @@ async fn drift_and_jobs_raise_formation_alarms_since_their_first_instant(store: 
             drift_dtheta_deg: 0.01,
             drift_da_m: 100.0,
             plan_id: 1,
+            command_plan_id: None,
             replan_job_id: None,
         };
         let audit = NewAudit {

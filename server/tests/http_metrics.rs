@@ -171,6 +171,7 @@ async fn the_state_gauges_follow_tracking_drift_jobs_and_command_plans(store: Ar
         drift_dtheta_deg: 0.5,
         drift_da_m: 200.0,
         plan_id,
+        command_plan_id: None,
         replan_job_id: None,
     };
     let audit = NewAudit {

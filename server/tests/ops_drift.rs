@@ -173,10 +173,25 @@ async fn with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_on
         "{}",
         draft.start
     );
+    // Its plan changes nothing flown: the flag stays up until its commands go up.
+    let flag = formations::get(&w.ctx, w.formation).await.unwrap().drift.unwrap();
+    assert_eq!(flag.command_plan_id, Some(cp.id));
     let later = e1.plus_seconds(600.0).to_string();
     w.clock.set(&e1.plus_seconds(660.0));
     post_gps(&w.ctx, vec![gps(70002, &later, R0 + da - 600.0, dth)]).await;
     assert_eq!(drift_jobs(&w).await.len(), 1);
+    // Uplinked, the correction clears the flag; the next tracking judges its commands.
+    command_plans::approve(&w.ctx, draft.id, &bob).await.unwrap();
+    command_plans::export(&w.ctx, draft.id, &bob, ExportFormat::Json)
+        .await
+        .unwrap();
+    assert!(
+        formations::get(&w.ctx, w.formation)
+            .await
+            .unwrap()
+            .drift
+            .is_none()
+    );
 }
 
 async fn without_a_plan_there_is_nothing_to_compare(store: Arc<dyn Storage>) {

@@ -526,6 +526,7 @@ async fn a_raised_drift_flag_is_dated_by_its_first_raise_since_the_newest_plan(s
             drift_dtheta_deg: 0.01,
             drift_da_m: 100.0,
             plan_id: 1,
+            command_plan_id: None,
             replan_job_id: None,
         };
         let audit = NewAudit {

@@ -14,15 +14,16 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use dragfleet::twin::{Faults, TwinSettings};
 
-/// The rules active at each look (every 6 h): day → rule names.
+/// The rules active at each look: hour → rule names.
 type Seen = BTreeMap<u64, BTreeSet<String>>;
 
-async fn fly_watching(faults: Faults, density: Option<f64>, days: f64) -> Seen {
+/// Fly `days` from scratch, reading the alarms every `look_h` simulated hours.
+async fn fly_watching(faults: Faults, density: Option<f64>, days: f64, look_h: f64) -> Seen {
     let (_db, service, mut twin) = common::twin::scenario_1(faults, density, TwinSettings::default()).await;
     let mut viewer = service.operator_client();
     let mut seen = Seen::new();
     while twin.days_flown() < days - 1e-9 {
-        twin.run(&service, 0.25, &mut |_, _| {}).await.unwrap();
+        twin.run(&service, look_h / 24.0, &mut |_, _| {}).await.unwrap();
         let list = viewer.get("/api/v1/alarms").await.unwrap();
         let rules: BTreeSet<String> = list["alarms"]
             .as_array()
@@ -30,17 +31,17 @@ async fn fly_watching(faults: Faults, density: Option<f64>, days: f64) -> Seen {
             .iter()
             .filter_map(|a| a["rule"].as_str().map(str::to_owned))
             .collect();
-        seen.insert((twin.days_flown() * 4.0).round() as u64, rules);
+        seen.insert((twin.days_flown() * 24.0).round() as u64, rules);
     }
     service.stop().await;
     seen
 }
 
-/// The quarter-days at which `rule` was active.
+/// The days at which `rule` was active.
 fn active(seen: &Seen, rule: &str) -> Vec<f64> {
     seen.iter()
         .filter(|(_, r)| r.contains(rule))
-        .map(|(q, _)| *q as f64 / 4.0)
+        .map(|(q, _)| *q as f64 / 24.0)
         .collect()
 }
 
@@ -49,7 +50,7 @@ fn show(seen: &Seen) {
         if !r.is_empty() {
             eprintln!(
                 "day {:5.2}: {}",
-                *q as f64 / 4.0,
+                *q as f64 / 24.0,
                 r.iter().cloned().collect::<Vec<_>>().join(", ")
             );
         }
@@ -62,7 +63,7 @@ fn raised_then_cleared(seen: &Seen, rule: &str) -> (f64, f64) {
     let first = *on.first().unwrap_or_else(|| panic!("{rule} never raised"));
     let cleared = seen
         .iter()
-        .map(|(q, r)| (*q as f64 / 4.0, r))
+        .map(|(q, r)| (*q as f64 / 24.0, r))
         .find(|(d, r)| *d > first && !r.contains(rule))
         .map(|(d, _)| d)
         .unwrap_or_else(|| panic!("{rule} raised on day {first} and never cleared"));
@@ -71,17 +72,19 @@ fn raised_then_cleared(seen: &Seen, rule: &str) -> (f64, f64) {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn missed_tracking_raises_the_stale_tracking_alarm_and_fresh_tracking_clears_it() {
-    // No tracking from day 1 to day 4: the last set is day 0.75's, 48 h old at day 2.75.
+    // No tracking from day 1 to day 3.5: the last set is day 0.75's, 48 h old at day 2.75 and
+    // 66 h at the next pass.
     let faults = Faults {
-        tracking_gaps_days: vec![(1.0, 4.0)],
+        tracking_gaps_days: vec![(1.0, 3.5)],
         ..Faults::default()
     };
-    let seen = fly_watching(faults, None, 5.0).await;
+    let seen = fly_watching(faults, None, 4.0, 6.0).await;
     show(&seen);
     let (raised, cleared) = raised_then_cleared(&seen, "DragfleetTrackingStale");
-    assert!((2.75..=3.0).contains(&raised), "raised on day {raised}");
-    // The pass at day 4 (the first after the gap) clears it.
-    assert!((4.0..=4.25).contains(&cleared), "cleared on day {cleared}");
+    // Past 48 h (the rule is strict): the look after day 2.75.
+    assert!(raised > 2.75 && raised <= 3.0, "raised on day {raised}");
+    // The pass at day 3.5 (the first after the gap) clears it.
+    assert!((cleared - 3.5).abs() < 1e-9, "cleared on day {cleared}");
     // 72 h is never reached: the planning limit's alarm stays quiet.
     assert!(active(&seen, "DragfleetTrackingTooOldToPlan").is_empty());
 }
@@ -94,7 +97,7 @@ async fn a_skipped_uplink_raises_the_command_plan_alarms_and_the_next_uplink_cle
         skipped_uplinks: BTreeSet::from([2]),
         ..Faults::default()
     };
-    let seen = fly_watching(faults, None, 13.0).await;
+    let seen = fly_watching(faults, None, 13.0, 6.0).await;
     show(&seen);
     let (running_out, _) = raised_then_cleared(&seen, "DragfleetCommandPlanRunningOut");
     // Two days before the end of the plan on board.
@@ -110,10 +113,15 @@ async fn a_skipped_uplink_raises_the_command_plan_alarms_and_the_next_uplink_cle
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_denser_atmosphere_raises_the_drift_alarm_and_a_corrective_uplink_clears_it() {
-    let seen = fly_watching(Faults::default(), Some(1.3), 6.0).await;
+    // Looked at hourly: the demo operator uplinks a correction within 3 h of its draft.
+    let seen = fly_watching(Faults::default(), Some(1.3), 6.0, 1.0).await;
     show(&seen);
     let (raised, cleared) = raised_then_cleared(&seen, "DragfleetDriftFlagRaised");
     eprintln!("drift raised on day {raised}, cleared on day {cleared}");
+    assert!(
+        cleared - raised <= 3.0 / 24.0 + 1e-9,
+        "raised {raised}, cleared {cleared}"
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -122,7 +130,7 @@ async fn a_satellite_ignoring_its_commands_raises_the_drift_alarm() {
         ignoring: BTreeSet::from(["sat-2".to_owned()]),
         ..Faults::default()
     };
-    let seen = fly_watching(faults, None, 4.0).await;
+    let seen = fly_watching(faults, None, 4.0, 1.0).await;
     show(&seen);
     assert!(
         !active(&seen, "DragfleetDriftFlagRaised").is_empty(),

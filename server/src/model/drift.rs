@@ -24,6 +24,11 @@ pub struct DriftFlag {
     pub drift_da_m: f64,
     /// The plan departed from.
     pub plan_id: i64,
+    /// The command plan in force whose commands departed from `plan_id`'s prediction, when
+    /// commands were on board: a new plan then changes nothing flown and leaves the flag up; the
+    /// export of a new command plan clears it (the next tracking judges the new commands).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub command_plan_id: Option<i64>,
     /// The job queued: a re-plan, or with commands on board a corrective command plan (which
     /// plans first); none when one was already pending, or a command plan awaits approval.
     #[serde(default)]

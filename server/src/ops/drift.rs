@@ -114,6 +114,7 @@ pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsEr
             drift_dtheta_deg: snap.spec.drift_dtheta_deg,
             drift_da_m: snap.spec.drift_da_m,
             plan_id: plan.id,
+            command_plan_id: on_board.as_ref().map(|cp| cp.id),
             replan_job_id: None,
         };
         let score = flag.departure_ratio();

@@ -72,7 +72,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ),
     (
         "dragfleet_formation_next_uplink_due_timestamp_seconds",
-        "When the next command plan must be on board [Unix s]: the end of the plan on board, or the window start of an approved plan waiting for uplink if earlier (commands take effect only once uplinked, so those before the uplink are lost). The scheduler drafts each week's command plan at its command slot with no lead time, so no lead is subtracted. Absent with nothing on board or approved.",
+        "When the next command plan must be on board [Unix s]: the end of the plan on board, or the window start of an approved plan waiting for uplink if earlier (commands take effect only once uplinked, so those before the uplink are lost). The scheduler drafts each week's command plan 12 h before its window, so that it can be approved and uplinked by then. Absent with nothing on board or approved.",
     ),
     (
         "dragfleet_formation_plan_solve_seconds",

@@ -719,8 +719,11 @@ macro_rules! impl_storage {
                     tx.rollback().await?;
                     return Ok(None);
                 }
-                sqlx::query(&$sql("UPDATE formations SET drift = NULL WHERE id = $1"))
-                    .bind(p.formation_id)
+                // A flag raised against commands on board stays up: a plan changes nothing flown.
+                sqlx::query(&$sql(
+                    "UPDATE formations SET drift = NULL WHERE id = $1 AND drift NOT LIKE '%\"command_plan_id\"%'",
+                ))
+                .bind(p.formation_id)
                     .execute(&mut *tx)
                     .await?;
                 let audit = NewAudit {
@@ -968,6 +971,13 @@ macro_rules! impl_storage {
                     .fetch_one(&mut *tx)
                     .await
                     .map_err(|e| map_write(e, "a command plan on board of this formation"))?;
+                let exported = CommandPlan::try_from(row)?;
+                // New commands on board: the drift flag judged the old ones; the next tracking
+                // judges these.
+                sqlx::query(&$sql("UPDATE formations SET drift = NULL WHERE id = $1"))
+                    .bind(exported.formation_id)
+                    .execute(&mut *tx)
+                    .await?;
                 Self::audit_in(
                     &mut tx,
                     &NewAudit {
@@ -981,7 +991,7 @@ macro_rules! impl_storage {
                 .await?;
                 Self::audit_replaced_in(&mut tx, actor, &replaced, id, CommandPlanState::OnBoard, &at).await?;
                 tx.commit().await?;
-                CommandPlan::try_from(row)
+                Ok(exported)
             }
 
             async fn enqueue_job(&self, j: &NewJob, at: Epoch) -> Result<Option<Job>, StoreError> {
@@ -1320,13 +1330,14 @@ macro_rules! impl_storage {
             }
 
             async fn drift_raised_since(&self) -> Result<Vec<DriftRaised>, StoreError> {
-                // A plan clears the flag and is audited at its created_at: the entries from then
-                // on are the raises of the current flag.
+                // A plan clears the flag (one raised against commands on board: an export), at
+                // its created_at (exported_at): the entries from then on are the current flag's.
                 let sql = "SELECT f.id AS formation_id, MIN(a.at_us) AS since_us FROM formations AS f \
                      JOIN audit_log AS a ON a.subject_kind = 'formation' AND a.subject_id = f.id \
                      AND a.action = 'formation.drift' \
-                     WHERE f.drift IS NOT NULL AND a.at_us >= COALESCE((SELECT MAX(p.created_at_us) \
-                     FROM plans AS p WHERE p.formation_id = f.id), a.at_us) \
+                     WHERE f.drift IS NOT NULL AND a.at_us >= COALESCE(CASE WHEN f.drift LIKE '%\"command_plan_id\"%' \
+                     THEN (SELECT MAX(c.exported_at_us) FROM command_plans AS c WHERE c.formation_id = f.id) \
+                     ELSE (SELECT MAX(p.created_at_us) FROM plans AS p WHERE p.formation_id = f.id) END, a.at_us) \
                      GROUP BY f.id ORDER BY f.id";
                 let rows = sqlx::query(sql).fetch_all(&self.pool).await?;
                 rows.iter()

@@ -332,6 +332,7 @@ impl Twin {
             sats.push(sat);
         }
         let first_tracking_s = settings.tracking_every_s;
+        let settings_step = settings.step_s;
         Ok(Self {
             rng: Gaussian::new(settings.seed),
             fleet,
@@ -345,7 +346,9 @@ impl Twin {
             late: Vec::new(),
             t_s: 0.0,
             next_tracking_s: first_tracking_s,
-            next_operator_s: 0.0,
+            // An hour in, then every `operator_every_s`: between the tracking passes, so that
+            // what a pass raises is on the dashboard before the operator acts on it.
+            next_operator_s: settings_step,
             next_sample_s: 0.0,
             settled_since_days: None,
         })
