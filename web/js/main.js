@@ -116,6 +116,7 @@ async function render() {
   const heading = h('h1', { tabindex: '-1' }, title);
   const body = h('div', { class: 'page-body' }, h('p', { class: 'loading', role: 'status' }, 'Loading…'));
   replace(main, heading, body);
+  edited = false;
   main.dataset.page = page;
   main.dataset.ready = 'false';
   try {
@@ -133,6 +134,31 @@ async function render() {
   } finally {
     if (gen === generation) main.dataset.ready = 'true';
   }
+}
+
+// Live refresh: the page is shown again every LIVE_MS while the box is ticked (kept per browser),
+// the tab is visible, and nothing on the page was edited since it was shown (a form being filled
+// in is never wiped).
+const LIVE_MS = 20000;
+let edited = false;
+main.addEventListener('input', () => {
+  edited = true;
+});
+let liveStarted = false;
+function startLive() {
+  const box = document.getElementById('live-refresh');
+  if (!box || liveStarted) return;
+  liveStarted = true;
+  box.checked = localStorage.getItem('dragfleet.live') === '1';
+  box.addEventListener('change', () => localStorage.setItem('dragfleet.live', box.checked ? '1' : '0'));
+  setInterval(() => {
+    if (!box.checked || !session() || document.hidden || edited) return;
+    const focused = document.activeElement;
+    if (focused && main.contains(focused) && /^(INPUT|SELECT|TEXTAREA)$/.test(focused.tagName)) return;
+    if (main.dataset.ready !== 'true') return;
+    const y = window.scrollY;
+    render().then(() => window.scrollTo(0, y));
+  }, LIVE_MS);
 }
 
 async function serverStatus() {
@@ -199,6 +225,7 @@ async function start() {
   }
   booted = true;
   showSession(session());
+  startLive();
   render();
 }
 

@@ -258,7 +258,7 @@ pub fn demo(a: &DemoArgs) -> Result<String, CliError> {
             .await
             .map_err(|e| CliError::new("io_error", e.to_string()))?;
         println!(
-            "dragfleet demo: {} ({} satellites) on http://{}/ — sign in as {DEMO_ADMIN} / {}\n  database {}; the sky posts GPS tracking every 6 h, the demo operator approves and uplinks each weekly command plan (marked demo in the audit log)",
+            "dragfleet demo: {} ({} satellites) on http://{}/ — sign in as {DEMO_ADMIN} / {}\n  database {}; the sky posts GPS tracking every 6 h, the demo operator approves and uplinks each command plan (marked demo in the audit log); tick Live in the dashboard's header to follow it",
             fleet.name,
             fleet.names.len(),
             service.addr,
