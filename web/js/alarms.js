@@ -7,7 +7,7 @@
 
 import { api } from './api.js';
 import { badge, errorBox, h, replace } from './dom.js';
-import { plural, relative, utc } from './format.js';
+import { plural, relative, toSeconds, utc } from './format.js';
 import { href } from './routes.js';
 import { guard } from './session.js';
 
@@ -87,7 +87,9 @@ function severityBadge(a) {
 }
 
 function sinceText(a) {
-  return h('span', { class: 'alarm-since muted' }, `since ${utc(a.since)} (${relative(a.since)})`);
+  // Ages on the service clock (a demo's simulated one too), as the list was judged.
+  const now = latest && latest.generated_at ? toSeconds(latest.generated_at) : undefined;
+  return h('span', { class: 'alarm-since muted' }, `since ${utc(a.since)} (${relative(a.since, now)})`);
 }
 
 /** The acknowledgement form of one alarm, in its row: an optional comment, then the POST. */
