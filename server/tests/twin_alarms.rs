@@ -137,3 +137,50 @@ async fn a_satellite_ignoring_its_commands_raises_the_drift_alarm() {
         "never raised"
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_rejected_uplink_raises_the_drift_alarm_and_the_uplinked_correction_clears_it() {
+    // The first weekly command plan (the 2nd drafted) is exported, so the service counts it on
+    // board from day 5, but the satellites keep flying the first one: tracking departs from the
+    // plan on board, and the correction the drift watch drafts goes up (looked at hourly).
+    let faults = Faults {
+        rejected_uplinks: BTreeSet::from([2]),
+        ..Faults::default()
+    };
+    let seen = fly_watching(faults, None, 8.0, 1.0).await;
+    show(&seen);
+    let (raised, cleared) = raised_then_cleared(&seen, "DragfleetDriftFlagRaised");
+    assert!(
+        raised >= 5.0,
+        "raised on day {raised}, before the rejected plan's window"
+    );
+    assert!(
+        cleared - raised <= 3.0 / 24.0 + 1e-9,
+        "raised {raised}, cleared {cleared}"
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_late_uplink_raises_the_uplink_overdue_alarm_when_its_window_opens() {
+    // The first weekly command plan, approved at its draft (day 4.5), is to go up 12 h after
+    // its window opened (day 5): from day 5 its commands were due on board.
+    let faults = Faults {
+        late_uplink_h: Some((2, 12.0)),
+        ..Faults::default()
+    };
+    let seen = fly_watching(faults, None, 5.5, 1.0).await;
+    show(&seen);
+    let (raised, _) = raised_then_cleared(&seen, "DragfleetUplinkOverdue");
+    assert!(
+        raised > 5.0 && raised <= 5.0 + 1.0 / 24.0 + 1e-9,
+        "raised on day {raised}"
+    );
+    // Monday's 02:00 re-plan (day 5 + 2 h) outdates the plan still waiting: it can no longer go
+    // up, the next uplink due is the end of the plan on board (day 7), and the alarm clears then.
+    let cleared = seen
+        .iter()
+        .find(|(q, r)| **q as f64 / 24.0 > raised && !r.contains("DragfleetUplinkOverdue"))
+        .map(|(q, _)| *q as f64 / 24.0)
+        .unwrap();
+    assert!(cleared <= 5.0 + 3.0 / 24.0 + 1e-9, "cleared on day {cleared}");
+}
