@@ -116,3 +116,29 @@ on_both_backends!(
     the_metrics_count_requests_by_method_route_and_status,
     the_metrics_are_prometheus_text,
 );
+
+#[tokio::test]
+async fn every_response_carries_the_service_clock_even_an_error() {
+    use tower::ServiceExt;
+    // A drill clock far from the system's: the dashboard's ages must be on it.
+    let db = common::sqlite().await;
+    let ctx =
+        Context::new(db.store.clone()).with_clock(Arc::new(ManualClock::new(&at("2031-05-06T07:08:09Z"))));
+    let router = dragfleet::api::app(ctx, 1 << 20);
+    for path in ["/healthz", "/api/v1/no-such-route"] {
+        let resp = router
+            .clone()
+            .oneshot(
+                axum::http::Request::get(path)
+                    .body(axum::body::Body::empty())
+                    .unwrap(),
+            )
+            .await
+            .unwrap();
+        let t = resp
+            .headers()
+            .get(dragfleet::api::SERVICE_TIME_HEADER)
+            .map(|v| v.to_str().unwrap().to_owned());
+        assert_eq!(t.as_deref(), Some("2031-05-06T07:08:09.000000Z"), "{path}");
+    }
+}

@@ -2,6 +2,8 @@
 // field). The browser sends the session cookie itself (same origin); a 401 means the session is
 // gone: api() says so with a 'dragfleet:unauthenticated' event (session.js signs the page out).
 
+import { noteServiceTime } from './format.js';
+
 export class ApiError extends Error {
   constructor(status, problem, path) {
     const title = problem.title || (status ? `HTTP ${status}` : 'Request failed');
@@ -47,6 +49,8 @@ export async function api(path, options = {}) {
       detail: `The dashboard could not reach the dragfleet server (${e.message}). Check that it is running and reload the page.`,
     }, path);
   }
+  const serviceTime = resp.headers.get('dragfleet-service-time');
+  if (serviceTime) noteServiceTime(serviceTime);
   if (!resp.ok) {
     let problem = {};
     const ct = resp.headers.get('content-type') || '';

@@ -85,8 +85,23 @@ export function duration(seconds) {
   return hh ? `${d} d ${hh} h` : `${d} d`;
 }
 
-/** "in 3 h 12 min" / "5 h ago" relative to now (or to `nowS` [s since the Unix epoch]). */
-export function relative(iso, nowS = Date.now() / 1000) {
+// The service clock less this browser's [s], from the latest response's Dragfleet-Service-Time:
+// a drill or a demo runs the service on a clock of its own, and ages are on it.
+let serviceOffsetS = 0;
+
+/** Note the service's now, as a response gave it. */
+export function noteServiceTime(iso) {
+  const s = toSeconds(iso);
+  if (Number.isFinite(s)) serviceOffsetS = s - Date.now() / 1000;
+}
+
+/** Now on the service clock [s since the Unix epoch]. */
+export function serviceNow() {
+  return Date.now() / 1000 + serviceOffsetS;
+}
+
+/** "in 3 h 12 min" / "5 h ago" relative to the service's now (or to `nowS` [s since the Unix epoch]). */
+export function relative(iso, nowS = serviceNow()) {
   const s = typeof iso === 'number' ? iso : toSeconds(iso);
   if (!Number.isFinite(s)) return '—';
   const d = s - nowS;

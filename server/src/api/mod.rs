@@ -28,7 +28,7 @@ use std::time::Instant;
 
 use axum::Router;
 use axum::extract::{MatchedPath, Request, State};
-use axum::http::Method;
+use axum::http::{HeaderValue, Method};
 use axum::middleware::{self, Next};
 use axum::response::Response;
 use axum::routing::{MethodRouter, get, post};
@@ -241,6 +241,9 @@ pub fn app_with(ctx: Context, limits: HttpLimits, auth_settings: AuthSettings) -
 }
 
 /// Count requests and latencies per route for `/metrics`.
+/// The response header carrying the service clock's now (ISO 8601 UTC with Z).
+pub const SERVICE_TIME_HEADER: &str = "dragfleet-service-time";
+
 async fn track(State(ctx): State<Context>, req: Request, next: Next) -> Response {
     let route = req
         .extensions()
@@ -248,7 +251,12 @@ async fn track(State(ctx): State<Context>, req: Request, next: Next) -> Response
         .map_or_else(|| "unmatched".to_owned(), |m| m.as_str().to_owned());
     let method = req.method().to_string();
     let start = Instant::now();
-    let resp = next.run(req).await;
+    let mut resp = next.run(req).await;
+    // The service clock, so that the dashboard says "3 h ago" on it (a drill or demo clock
+    // is not the browser's).
+    if let Ok(v) = HeaderValue::from_str(&ctx.now().to_string()) {
+        resp.headers_mut().insert(SERVICE_TIME_HEADER, v);
+    }
     ctx.metrics.observe(
         &method,
         &route,

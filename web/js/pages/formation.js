@@ -253,8 +253,14 @@ function driftFlag(formation, satName, state, plan) {
       'div',
       { class: 'flag flag-bad', role: 'alert', id: 'drift-flag' },
       badge('DRIFT', 'bad'),
-      ` Detected ${utc(d.detected_at)}: ${satName(d.satellite_id)}${d.tracking_epoch ? ` (tracking of ${utc(d.tracking_epoch)})` : ''} departed from plan #${d.plan_id} by ${signed(d.dtheta_departure_deg, 3, 'deg')} in Δθ and ${signed(d.da_departure_m, 0, 'm')} in Δa${limits}. `,
-      d.replan_job_id ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Re-plan job #${d.replan_job_id} queued.`) : 'A re-plan is due.'
+      ` Detected ${utc(d.detected_at)}: ${satName(d.satellite_id)}${d.tracking_epoch ? ` (tracking of ${utc(d.tracking_epoch)})` : ''} departed from plan #${d.plan_id}${d.command_plan_id ? ` (flown by command plan #${d.command_plan_id})` : ''} by ${signed(d.dtheta_departure_deg, 3, 'deg')} in Δθ and ${signed(d.da_departure_m, 0, 'm')} in Δa${limits}. `,
+      d.command_plan_id
+        ? d.replan_job_id
+          ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Corrective command plan job #${d.replan_job_id} queued; the flag clears when new commands are exported.`)
+          : 'A corrective command plan awaits approval and uplink; the flag clears when new commands are exported.'
+        : d.replan_job_id
+          ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Re-plan job #${d.replan_job_id} queued.`)
+          : 'A re-plan is due.'
     );
   }
   // No drift flag only means something when the tracking it was checked with is recent: with
@@ -270,7 +276,7 @@ function driftFlag(formation, satName, state, plan) {
     );
   }
   if (!plan) {
-    return h('p', { class: 'flag', id: 'drift-flag' }, badge('no plan yet', 'neutral'), ' The drift watch compares new tracking with the latest plan: run the planner on the Plan page.');
+    return h('p', { class: 'flag', id: 'drift-flag' }, badge('no plan yet', 'neutral'), ' The drift watch compares new tracking with the plan flown (that of the commands on board, else the latest): run the planner on the Plan page.');
   }
-  return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the latest plan${limits}.`);
+  return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the plan flown${limits}.`);
 }
