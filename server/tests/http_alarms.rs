@@ -19,12 +19,12 @@ use axum::http::StatusCode;
 use serde_json::{Value, json};
 
 use common::Client;
-use common::world::{E0, R0, at, gps, post_gps, world};
+use common::world::{E0, R0, at, fail_at, gps, post_gps, world};
 use dragfleet::model::Epoch;
 use dragfleet::model::account::Role;
 use dragfleet::model::audit::{AuditDetail, NewAudit, SubjectKind};
 use dragfleet::model::drift::DriftFlag;
-use dragfleet::model::job::{JobFence, JobKind, JobOutcome, JobReason, NewJob};
+use dragfleet::model::job::{JobKind, JobReason, NewJob};
 use dragfleet::ops::alarms::{COMMAND_PLAN_RUNNING_OUT_S, TRACKING_STALE_LEAD_S};
 use dragfleet::storage::Storage;
 
@@ -301,24 +301,6 @@ async fn an_acknowledgement_does_not_carry_over_to_the_next_occurrence(store: Ar
     let again = list.iter().find(|a| a["key"] == json!(key)).unwrap();
     assert_eq!(again["since"], json!(iso_plus_h(97.0)));
     assert_eq!(again["acknowledged"], Value::Null, "{again}");
-}
-
-/// Claim the only runnable job at `t` and fail it for good.
-async fn fail_at(store: &Arc<dyn Storage>, id: i64, t: Epoch) {
-    let job = store
-        .claim_job("worker", t, t.plus_seconds(300.0))
-        .await
-        .unwrap()
-        .unwrap();
-    assert_eq!(job.id, id);
-    let fence = JobFence {
-        job_id: id,
-        owner: "worker".into(),
-    };
-    let failed = JobOutcome::Failed {
-        error: "injected".into(),
-    };
-    assert!(store.fail_job(&fence, &failed, t).await.unwrap());
 }
 
 async fn drift_and_jobs_raise_formation_alarms_since_their_first_instant(store: Arc<dyn Storage>) {

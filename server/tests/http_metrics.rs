@@ -16,12 +16,12 @@ use serde_json::json;
 
 use common::Client;
 use common::prom::{Exposition, parse};
-use common::world::{E0, at, cubesat, seeder, world};
+use common::world::{E0, at, cubesat, fail_at, seeder, world};
 use dragfleet::model::Epoch;
 use dragfleet::model::account::Role;
 use dragfleet::model::audit::{AuditDetail, NewAudit, SubjectKind};
 use dragfleet::model::drift::DriftFlag;
-use dragfleet::model::job::{JobFence, JobKind, JobOutcome, JobReason, NewJob};
+use dragfleet::model::job::{JobKind, JobReason, NewJob};
 use dragfleet::ops::{Context, ManualClock};
 use dragfleet::scheduler::{Scheduler, SchedulerSettings};
 use dragfleet::storage::Storage;
@@ -61,24 +61,6 @@ async fn enqueue(store: &Arc<dyn Storage>, formation_id: i64, kind: JobKind, t: 
         max_attempts: 3,
     };
     store.enqueue_job(&job, t).await.unwrap().unwrap().id
-}
-
-/// Claim the only runnable job at `t` and fail it for good.
-async fn fail_at(store: &Arc<dyn Storage>, id: i64, t: Epoch) {
-    let job = store
-        .claim_job("worker", t, t.plus_seconds(300.0))
-        .await
-        .unwrap()
-        .unwrap();
-    assert_eq!(job.id, id);
-    let fence = JobFence {
-        job_id: id,
-        owner: "worker".into(),
-    };
-    let failed = JobOutcome::Failed {
-        error: "injected".into(),
-    };
-    assert!(store.fail_job(&fence, &failed, t).await.unwrap());
 }
 
 async fn the_state_gauges_follow_tracking_drift_jobs_and_command_plans(store: Arc<dyn Storage>) {

@@ -86,6 +86,11 @@ function severityBadge(a) {
   return badge(a.severity, a.severity === 'critical' ? 'bad' : 'warn');
 }
 
+/** What a row says of its alarm: severity, subject, message and since when. */
+function alarmText(a) {
+  return [severityBadge(a), ' ', subjectLink(a), ' ', h('span', { class: 'alarm-message' }, a.message), ' ', sinceText(a)];
+}
+
 function sinceText(a) {
   // Ages on the service clock (a demo's simulated one too), as the list was judged.
   const now = latest && latest.generated_at ? toSeconds(latest.generated_at) : undefined;
@@ -151,13 +156,7 @@ function unacknowledgedRow(a) {
   const row = h(
     'li',
     { class: `alarm alarm-${a.severity}`, 'data-key': a.key, role: fresh ? 'alert' : null },
-    severityBadge(a),
-    ' ',
-    subjectLink(a),
-    ' ',
-    h('span', { class: 'alarm-message' }, a.message),
-    ' ',
-    sinceText(a),
+    ...alarmText(a),
     ' ',
     button
   );
@@ -170,13 +169,7 @@ function acknowledgedRow(a) {
   return h(
     'li',
     { class: `alarm alarm-acknowledged alarm-${a.severity}`, 'data-key': a.key },
-    severityBadge(a),
-    ' ',
-    subjectLink(a),
-    ' ',
-    h('span', { class: 'alarm-message' }, a.message),
-    ' ',
-    sinceText(a),
+    ...alarmText(a),
     h('span', { class: 'alarm-ack-by' }, `Acknowledged by ${ack.by} at ${utc(ack.at)}`, ack.comment ? `: “${ack.comment}”` : '.')
   );
 }

@@ -13,6 +13,7 @@ use dragfleet::model::Epoch;
 use dragfleet::model::actor::{Actor, OperatorName};
 use dragfleet::model::command_plan::CommandDocument;
 use dragfleet::model::formation::FormationInput;
+use dragfleet::model::job::{JobFence, JobOutcome};
 use dragfleet::model::plan::PlanResult;
 use dragfleet::model::satellite::SatelliteInput;
 use dragfleet::ops::{Context, ManualClock, formations, satellites, tracking};
@@ -202,4 +203,22 @@ pub fn check_commands(
         }
     }
     checked
+}
+
+/// Claim the only runnable job at `t` and fail it for good.
+pub async fn fail_at(store: &Arc<dyn Storage>, id: i64, t: Epoch) {
+    let job = store
+        .claim_job("worker", t, t.plus_seconds(300.0))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(job.id, id);
+    let fence = JobFence {
+        job_id: id,
+        owner: "worker".into(),
+    };
+    let failed = JobOutcome::Failed {
+        error: "injected".into(),
+    };
+    assert!(store.fail_job(&fence, &failed, t).await.unwrap());
 }
