@@ -32,7 +32,7 @@ pub struct DemoArgs {
     /// machine goes.
     #[arg(long, default_value = "20000")]
     speed: String,
-    /// Simulated days to fly (the scenario-1 formation forms in about 75).
+    /// Simulated days to fly (the scenario-1 formation forms in about 80).
     #[arg(long, default_value_t = 90.0)]
     days: f64,
     /// Listen address.
