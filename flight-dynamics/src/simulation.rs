@@ -20,7 +20,7 @@ use thiserror::Error;
 
 use crate::atmosphere::{Atmosphere, AtmosphereError};
 use crate::constants::{MU_EARTH_M3_S2, R_EARTH_M};
-use crate::elements::KeplerianElements;
+use crate::elements::{CartesianState, KeplerianElements};
 use crate::forces::ZonalGravity;
 use crate::integrator::IntegratorSettings;
 use crate::mean_dynamics::{LinearCoefficients, OrbitError, ReferenceOrbit};
@@ -223,6 +223,26 @@ impl Gaussian {
     }
 }
 
+/// The states of `n` satellites deployed together at `initial`: the chief exactly there, every
+/// other one with the `dispersion` (1-σ velocity per axis [m/s], seed) added, reproducibly.
+#[must_use]
+pub fn deployed(
+    initial: &KeplerianElements,
+    n: usize,
+    dispersion: Option<(f64, u64)>,
+) -> Vec<CartesianState> {
+    let mut states = vec![initial.to_cartesian(); n];
+    if let Some((sigma, seed)) = dispersion {
+        let mut g = Gaussian::new(seed ^ 0xD1B5_4A32_D192_ED03);
+        for s in states.iter_mut().skip(1) {
+            for k in 0..3 {
+                s.v_m_s[k] += sigma * g.normal();
+            }
+        }
+    }
+    states
+}
+
 fn wrap_pi(x: f64) -> f64 {
     let y = x.rem_euclid(TAU);
     if y > PI { y - TAU } else { y }
@@ -288,18 +308,7 @@ pub fn simulate_with_progress(
         .map(|_| Propagator::new(forces.clone(), cfg.integrator, high, low))
         .collect::<Result<_, _>>()
         .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
-    let s0 = cfg.initial.to_cartesian();
-    let mut states = vec![s0; n];
-    if let Some((sigma, seed)) = cfg.dispersion {
-        let mut g = Gaussian {
-            state: seed ^ 0xD1B5_4A32_D192_ED03,
-        };
-        for s in states.iter_mut().skip(1) {
-            for k in 0..3 {
-                s.v_m_s[k] += sigma * g.normal();
-            }
-        }
-    }
+    let mut states = deployed(&cfg.initial, n, cfg.dispersion);
     let mut rng = cfg.noise.map(|nz| Gaussian { state: nz.seed });
     let avg = AveragingSettings::default();
 

@@ -1,8 +1,9 @@
 //! The scheduler: per formation, a re-plan at each slot of its re-plan cadence (nightly 02:00 UTC
 //! by default) and a command plan for each slot of its command cadence (Monday 00:00 UTC, covering
 //! the next 7 days), drafted [`SchedulerSettings::command_plan_lead_s`] before the slot so that it
-//! can be approved and uplinked before its window opens. Slots become job rows whose (formation, kind, slot) key is unique, so every
-//! process that sees a slot due may enqueue it and only one row exists. Workers claim runnable
+//! can be approved and uplinked before its window opens. Slots become job rows whose (formation,
+//! kind, slot) key is unique, so every process that sees a slot due may enqueue it and only one
+//! row exists. Workers claim runnable
 //! jobs under a lease (`FOR UPDATE SKIP LOCKED` on PostgreSQL); the job's result is written in the
 //! same transaction that marks it succeeded, and only while the lease is still held, so a job
 //! runs to a stored result exactly once. A worker that dies leaves its lease to expire, and the

@@ -54,7 +54,7 @@ async fn fly(faults: Faults, density: Option<f64>) -> (TwinReport, Vec<AuditEntr
 }
 
 fn settled_within_tolerances(r: &TwinReport) {
-    assert!(r.settled, "not formed in {} days: {:?}", r.days, r.last());
+    assert!(r.settled(), "not formed in {} days: {:?}", r.days, r.last());
     let last = r.last().unwrap();
     for (k, p) in last.pairs.iter().enumerate() {
         assert!(

@@ -102,6 +102,12 @@ fn invalid(field: &str, reason: impl std::fmt::Display) -> CliError {
     CliError::new("invalid_input", format!("{field}: {reason}")).exit(Exit::Usage)
 }
 
+/// `X:Y`, each side parsed.
+fn pair<X: std::str::FromStr, Y: std::str::FromStr>(text: &str) -> Option<(X, Y)> {
+    let (x, y) = text.split_once(':')?;
+    Some((x.trim().parse().ok()?, y.trim().parse().ok()?))
+}
+
 fn settings(a: &DemoArgs) -> Result<TwinSettings, CliError> {
     let speed = match a.speed.as_str() {
         "max" => None,
@@ -129,10 +135,7 @@ fn settings(a: &DemoArgs) -> Result<TwinSettings, CliError> {
     }
     let mut gaps = Vec::new();
     for g in &a.missed_tracking {
-        let parsed = g
-            .split_once(':')
-            .and_then(|(x, y)| Some((x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?)));
-        match parsed {
+        match pair::<f64, f64>(g) {
             Some((x, y)) if x.is_finite() && y.is_finite() && x < y => gaps.push((x, y)),
             _ => {
                 return Err(invalid(
@@ -142,21 +145,14 @@ fn settings(a: &DemoArgs) -> Result<TwinSettings, CliError> {
             }
         }
     }
-    let late_uplink_h = match &a.late_uplink {
+    let late_uplink_h = match a.late_uplink.as_deref().map(|t| (t, pair::<usize, f64>(t))) {
         None => None,
-        Some(text) => {
-            let parsed = text
-                .split_once(':')
-                .and_then(|(n, h)| Some((n.trim().parse::<usize>().ok()?, h.trim().parse::<f64>().ok()?)));
-            match parsed {
-                Some((n, h)) if n >= 1 && h.is_finite() && h > 0.0 => Some((n, h)),
-                _ => {
-                    return Err(invalid(
-                        "--late-uplink",
-                        format!("must be N:HOURS with N ≥ 1 and HOURS > 0, got {text:?}"),
-                    ));
-                }
-            }
+        Some((_, Some((n, h)))) if n >= 1 && h.is_finite() && h > 0.0 => Some((n, h)),
+        Some((text, _)) => {
+            return Err(invalid(
+                "--late-uplink",
+                format!("must be N:HOURS with N ≥ 1 and HOURS > 0, got {text:?}"),
+            ));
         }
     };
     let mut s = TwinSettings {
@@ -186,7 +182,7 @@ fn day_line(s: &TwinSample, r: &TwinReport) -> String {
             )
         })
         .collect();
-    let held = if r.settled { "  formation reached" } else { "" };
+    let held = if r.settled() { "  formation reached" } else { "" };
     format!(
         "day {:5.1}  {:.1} km  {}  uplinks {}{held}",
         s.t_days,

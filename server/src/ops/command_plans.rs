@@ -65,7 +65,7 @@ struct SatelliteInput {
 }
 
 /// The first whole minute at or after `t`.
-fn next_minute(t: &Epoch) -> Epoch {
+pub(super) fn next_minute(t: &Epoch) -> Epoch {
     Epoch::from_unix_us((t.unix_us() + 59_999_999).div_euclid(60_000_000) * 60_000_000)
 }
 

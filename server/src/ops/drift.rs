@@ -1,11 +1,13 @@
 //! The drift watch: when new tracking departs from the prediction of the plan the satellites fly
 //! (the command plan in force's, else the latest plan's) by more than the formation's thresholds
 //! (Δθ or Δa), flag the formation with the size of the departure and queue a re-plan or, when
-//! commands are on board, a corrective command plan for approval (it plans first). The next stored plan clears the
-//! flag (it re-baselines the prediction).
+//! commands are on board, a corrective command plan for approval (it plans first). The next stored
+//! plan clears the flag (it re-baselines the prediction), except one raised against commands on
+//! board: a plan changes nothing flown, and the next export of commands clears it.
 
 use std::collections::BTreeSet;
 
+use super::command_plans::next_minute;
 use super::snapshot::{Snapshotted, snapshot_if_tracked};
 use super::{Context, OpsError};
 use crate::model::Epoch;
@@ -185,7 +187,7 @@ async fn correct(ctx: &Context, formation_id: i64, now: Epoch) -> Result<Option<
     {
         return Ok(None);
     }
-    let slot = Epoch::from_unix_us((now.unix_us() + 59_999_999).div_euclid(60_000_000) * 60_000_000);
+    let slot = next_minute(&now);
     Ok(ctx
         .store
         .enqueue_job(

@@ -31,7 +31,7 @@ use flight_dynamics::elements::KeplerianElements;
 use flight_dynamics::forces::ZonalGravity;
 use flight_dynamics::integrator::IntegratorSettings;
 use flight_dynamics::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, Propagator};
-use flight_dynamics::simulation::Gaussian;
+use flight_dynamics::simulation::{Gaussian, deployed};
 use flight_dynamics::spacecraft::Spacecraft;
 use flight_dynamics::time::Epoch;
 
@@ -228,9 +228,7 @@ pub struct WallTime {
 /// What a run did.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TwinReport {
-    /// Every pair held its target for the settle time.
-    pub settled: bool,
-    /// Start of the held window [days], if settled.
+    /// Start of the window in which every pair held its target for the settle time [days].
     pub t_f_days: Option<f64>,
     /// Simulated days flown since the start (not only in this run).
     pub days: f64,
@@ -247,6 +245,12 @@ pub struct TwinReport {
 }
 
 impl TwinReport {
+    /// Every pair held its target for the settle time (from `t_f_days`).
+    #[must_use]
+    pub fn settled(&self) -> bool {
+        self.t_f_days.is_some()
+    }
+
     /// The last sample.
     #[must_use]
     pub fn last(&self) -> Option<&TwinSample> {
@@ -273,7 +277,8 @@ pub struct Twin {
     formation_id: Option<i64>,
     handled: BTreeSet<i64>,
     drafts_seen: usize,
-    late: Vec<(i64, f64)>,
+    /// Approved plans held back by the late-uplink fault: (id, draft number, uplink time [s]).
+    late: Vec<(i64, usize, f64)>,
     /// Simulated time flown [s since the epoch], and the next tracking, operator visit and
     /// sample: a run continues where the last one stopped.
     t_s: f64,
@@ -311,20 +316,12 @@ impl Twin {
                 epoch: fleet.epoch,
             }),
         };
-        let s0 = fleet.initial.to_cartesian();
-        let mut dispersion = fleet
-            .dispersion
-            .map(|(sigma, seed)| (sigma, Gaussian::new(seed ^ 0xD1B5_4A32_D192_ED03)));
+        // Deployed as the closed-loop simulator deploys them, so that the two runs compare.
+        let states = deployed(&fleet.initial, fleet.names.len(), fleet.dispersion);
         let mut sats = Vec::with_capacity(fleet.names.len());
-        for (k, name) in fleet.names.iter().enumerate() {
+        for (k, (name, s)) in fleet.names.iter().zip(states).enumerate() {
             let prop = Propagator::new(forces.clone(), IntegratorSettings::default(), high, low)
                 .map_err(|e| sky(e.to_string()))?;
-            let mut s = s0;
-            if let (true, Some((sigma, g))) = (k > 0, dispersion.as_mut()) {
-                for j in 0..3 {
-                    s.v_m_s[j] += *sigma * g.normal();
-                }
-            }
             // Catalogue numbers from the 90000s, the range analysts use for objects not (yet)
             // in the public catalogue.
             let mut sat = SkySatellite::new(name.clone(), 90_001 + k as i64, prop, s, AttitudeMode::LowDrag);
@@ -352,12 +349,6 @@ impl Twin {
             next_sample_s: 0.0,
             settled_since_days: None,
         })
-    }
-
-    /// The formation's id, once registered.
-    #[must_use]
-    pub fn formation_id(&self) -> Option<i64> {
-        self.formation_id
     }
 
     fn epoch_at(&self, t_s: f64) -> Epoch {
@@ -481,20 +472,15 @@ impl Twin {
                     events.push(format!(
                         "{now}: command plan {id} approved; uplink delayed {hours} h past its start (fault)"
                     ));
-                    self.late.push((id, due));
+                    self.late.push((id, k, due));
                 }
                 _ => uplinks += self.uplink(id, t_s, k, events).await?,
             }
         }
-        let due: Vec<i64> = self
-            .late
-            .iter()
-            .filter(|(_, at)| *at <= t_s)
-            .map(|(id, _)| *id)
-            .collect();
-        self.late.retain(|(_, at)| *at > t_s);
-        for id in due {
-            uplinks += self.uplink(id, t_s, 0, events).await?;
+        let (due, later): (Vec<_>, Vec<_>) = self.late.drain(..).partition(|(_, _, at)| *at <= t_s);
+        self.late = later;
+        for (id, k, _) in due {
+            uplinks += self.uplink(id, t_s, k, events).await?;
         }
         Ok(uplinks)
     }
@@ -616,7 +602,6 @@ impl Twin {
     ) -> Result<TwinReport, TwinError> {
         let wall = Instant::now();
         let mut report = TwinReport {
-            settled: false,
             t_f_days: None,
             days: 0.0,
             samples: Vec::new(),
@@ -700,12 +685,10 @@ impl Twin {
                 if self.on_target(&sample) {
                     let since = *self.settled_since_days.get_or_insert(sample.t_days);
                     if sample.t_days - since >= self.settings.settle_days - 1e-9 {
-                        report.settled = true;
                         report.t_f_days = Some(since);
                     }
                 } else {
                     self.settled_since_days = None;
-                    report.settled = false;
                     report.t_f_days = None;
                 }
                 report.days = t / 86_400.0;
@@ -713,7 +696,7 @@ impl Twin {
                 if let Some(last) = report.samples.last() {
                     progress(last, &report);
                 }
-                if report.settled && self.settings.stop_when_settled {
+                if report.settled() && self.settings.stop_when_settled {
                     break;
                 }
             }
