@@ -187,9 +187,98 @@ async fn a_record_without_its_fields_is_rejected_and_an_empty_upload_is_one_reje
     );
 }
 
+/// The states list as the API sends it, parsed.
+async fn states_json(ctx: &Context, id: i64) -> serde_json::Value {
+    serde_json::from_slice(&tracking::states_json(ctx, id, None, None).await.unwrap()).unwrap()
+}
+
+async fn the_rendered_states_list_follows_every_change_to_the_records_from_any_process(
+    store: Arc<dyn Storage>,
+) {
+    let (ctx, iss) = with_satellites(store.clone()).await;
+    // A second service on the same database (another process, as behind a load balancer):
+    // its writes must reach the first one's rendered lists.
+    let other = Context::new(store);
+    let r = tracking::ingest(
+        &ctx,
+        ISS_3LE.into(),
+        BodyFormat::Tle,
+        None,
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
+    let id = r.records[0].record_id.unwrap();
+    let fresh = |ctx: &Context| {
+        let ctx = ctx.clone();
+        async move { serde_json::to_value(tracking::states(&ctx, iss, None, None).await.unwrap()).unwrap() }
+    };
+    assert_eq!(states_json(&ctx, iss).await, fresh(&ctx).await);
+    // Asked again with nothing changed: the same rendering, not a new one.
+    let (a, b) = (
+        tracking::states_json(&ctx, iss, None, None).await.unwrap(),
+        tracking::states_json(&ctx, iss, None, None).await.unwrap(),
+    );
+    assert_eq!(a.as_ptr(), b.as_ptr(), "kept, not rendered twice");
+    // Quarantined and released by the other service, then a second record from it.
+    let reason = tracking::QuarantineInput {
+        reason: Some("ranging says otherwise".into()),
+    };
+    tracking::quarantine(&other, id, reason, &common::world::seeder())
+        .await
+        .unwrap();
+    let shown = states_json(&ctx, iss).await;
+    assert_eq!(shown[0]["quarantine"]["reason"], "ranging says otherwise");
+    assert_eq!(shown, fresh(&ctx).await);
+    tracking::release(&other, id, &common::world::seeder())
+        .await
+        .unwrap();
+    assert!(states_json(&ctx, iss).await[0]["quarantine"].is_null());
+    let later = ISS_3LE
+        .replace("08264.51782528", "08265.51782528")
+        .replace("0  2927", "0  2928");
+    let r2 = tracking::ingest(&other, later, BodyFormat::Tle, None, &common::world::seeder())
+        .await
+        .unwrap();
+    assert_eq!(r2.accepted, 1, "{r2:?}");
+    assert_eq!(states_json(&ctx, iss).await.as_array().unwrap().len(), 2);
+    assert_eq!(states_json(&ctx, iss).await, fresh(&ctx).await);
+    // A duplicate changes nothing and moves nothing.
+    let before = tracking::states_json(&ctx, iss, None, None).await.unwrap();
+    tracking::ingest(
+        &other,
+        ISS_3LE.into(),
+        BodyFormat::Tle,
+        None,
+        &common::world::seeder(),
+    )
+    .await
+    .unwrap();
+    let after = tracking::states_json(&ctx, iss, None, None).await.unwrap();
+    assert_eq!(before.as_ptr(), after.as_ptr(), "a duplicate is not a change");
+    // A window is its own list; a satellite that does not exist is not an empty one.
+    let at = |s: &str| dragfleet::model::Epoch::parse(s).unwrap();
+    let window = tracking::states_json(&ctx, iss, Some(at("2008-09-21T00:00:00Z")), None)
+        .await
+        .unwrap();
+    assert_eq!(
+        serde_json::from_slice::<serde_json::Value>(&window)
+            .unwrap()
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
+    let e = tracking::states_json(&ctx, 999_999, None, None)
+        .await
+        .unwrap_err();
+    assert!(matches!(e, OpsError::NotFound(_)), "{e:?}");
+}
+
 on_both_backends!(
     a_batch_reports_every_record_and_stores_the_good_ones,
     the_stored_state_has_the_element_sets_epoch_and_mean_elements,
     gps_states_keep_their_source_and_frame,
     a_record_without_its_fields_is_rejected_and_an_empty_upload_is_one_rejection_naming_the_body,
+    the_rendered_states_list_follows_every_change_to_the_records_from_any_process,
 );

@@ -144,9 +144,14 @@ pub async fn states(
     State(ctx): State<Context>,
     Path(id): Path<String>,
     QueryParams(q): QueryParams<StatesParams>,
-) -> Result<Json<Vec<StateView>>, ApiError> {
+) -> Result<Response, ApiError> {
     let id = parse_id(&id, "satellite")?;
     let from = instant("from", q.from.as_deref())?;
     let to = instant("to", q.to.as_deref())?;
-    Ok(Json(tracking::states(&ctx, id, from, to).await?))
+    let json = tracking::states_json(&ctx, id, from, to).await?;
+    Ok((
+        [(header::CONTENT_TYPE, HeaderValue::from_static("application/json"))],
+        json,
+    )
+        .into_response())
 }

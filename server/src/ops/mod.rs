@@ -24,6 +24,7 @@ pub mod jobs;
 pub mod plans;
 pub mod satellites;
 pub mod snapshot;
+pub mod states_cache;
 pub mod tracking;
 pub mod views;
 
@@ -53,6 +54,8 @@ pub struct Context {
     /// A demo service (`dragfleet demo`): its simulated sky's demo operator may approve command
     /// plans, each approval marked so in the audit log.
     pub demo: bool,
+    /// Rendered states lists, until their satellite's tracking moves.
+    pub states: Arc<states_cache::StatesCache>,
 }
 
 /// Limits of the data operations accept.
@@ -82,6 +85,7 @@ impl Context {
             metrics: Arc::new(Metrics::default()),
             limits: Limits::default(),
             demo: false,
+            states: Arc::new(states_cache::StatesCache::default()),
         }
     }
 

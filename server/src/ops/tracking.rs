@@ -377,6 +377,45 @@ pub async fn release(ctx: &Context, record_id: i64, actor: &Actor) -> Result<Sta
     Ok(r.into())
 }
 
+/// [`states`] as its JSON array, from the rendered lists kept until the satellite's tracking
+/// revision moves (see [`super::states_cache`]).
+pub async fn states_json(
+    ctx: &Context,
+    satellite_id: i64,
+    from: Option<Epoch>,
+    to: Option<Epoch>,
+) -> Result<bytes::Bytes, OpsError> {
+    check_window(from.as_ref(), to.as_ref())?;
+    // The revision before the records: what is rendered is then at least as new as the key says.
+    let revision = ctx
+        .store
+        .tracking_revision(satellite_id)
+        .await?
+        .ok_or_else(|| OpsError::NotFound(format!("satellite {satellite_id} does not exist")))?;
+    let key = (
+        satellite_id,
+        from.as_ref().map_or(i64::MIN, Epoch::unix_us),
+        to.as_ref().map_or(i64::MAX, Epoch::unix_us),
+    );
+    if let Some(json) = ctx.states.get(key, revision) {
+        return Ok(json);
+    }
+    let rows = ctx.store.tracking_entries(satellite_id, from, to).await?;
+    let views: Vec<StateView> = rows.into_iter().map(StateView::from).collect();
+    let json = bytes::Bytes::from(
+        serde_json::to_vec(&views).map_err(|e| OpsError::Internal(format!("rendering states: {e}")))?,
+    );
+    ctx.states.put(key, revision, json.clone());
+    Ok(json)
+}
+
+fn check_window(from: Option<&Epoch>, to: Option<&Epoch>) -> Result<(), OpsError> {
+    match (from, to) {
+        (Some(f), Some(t)) if f > t => Err(OpsError::invalid("from", "must not be after to")),
+        _ => Ok(()),
+    }
+}
+
 /// A satellite's tracked states with from ≤ epoch ≤ to, quarantined ones included (marked).
 pub async fn states(
     ctx: &Context,
@@ -384,11 +423,7 @@ pub async fn states(
     from: Option<Epoch>,
     to: Option<Epoch>,
 ) -> Result<Vec<StateView>, OpsError> {
-    if let (Some(f), Some(t)) = (&from, &to)
-        && f > t
-    {
-        return Err(OpsError::invalid("from", "must not be after to"));
-    }
+    check_window(from.as_ref(), to.as_ref())?;
     let rows = ctx.store.tracking_entries(satellite_id, from, to).await?;
     // Records name their satellite (a foreign key): only an empty answer can mean there is none,
     // so the common case costs one query, not two.

@@ -119,6 +119,10 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
         from: Option<Epoch>,
         to: Option<Epoch>,
     ) -> Result<Vec<TrackingEntry>, StoreError>;
+    /// The satellite's tracking revision (`None` without the satellite): it moves in the same
+    /// transaction as every change to the satellite's records, so what was rendered of the records
+    /// read after revision r stays true until it moves.
+    async fn tracking_revision(&self, satellite_id: i64) -> Result<Option<i64>, StoreError>;
     /// One record, quarantined or not.
     async fn get_tracking(&self, id: i64) -> Result<Option<TrackingRecord>, StoreError>;
     /// Hold a record in use out of states, drift and planning, audited (on its satellite) as

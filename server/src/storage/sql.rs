@@ -1,6 +1,7 @@
 //! The SQLite and PostgreSQL implementations. Both run the same SQL (written with `$n`
 //! placeholders, rewritten to SQLite's `?n`), so one macro expands one implementation per backend.
 
+use std::collections::BTreeSet;
 use std::str::FromStr;
 
 use async_trait::async_trait;
@@ -191,6 +192,19 @@ macro_rules! impl_storage {
                     .bind(a.subject_kind.as_str())
                     .bind(a.subject_id)
                     .bind(to_json("audit detail", &a.detail)?)
+                    .execute(&mut **tx)
+                    .await?;
+                Ok(())
+            }
+
+            /// Move a satellite's tracking revision (see [`Storage::tracking_revision`]), in the
+            /// transaction that changes its records.
+            async fn raise_tracking_revision(
+                tx: &mut sqlx::Transaction<'_, $db>,
+                satellite_id: i64,
+            ) -> Result<(), StoreError> {
+                sqlx::query(&$sql("UPDATE satellites SET tracking_revision = tracking_revision + 1 WHERE id = $1"))
+                    .bind(satellite_id)
                     .execute(&mut **tx)
                     .await?;
                 Ok(())
@@ -463,6 +477,15 @@ macro_rules! impl_storage {
                         }
                     });
                 }
+                let changed: BTreeSet<i64> = records
+                    .iter()
+                    .zip(&out)
+                    .filter(|(_, o)| matches!(o, InsertOutcome::Inserted(_)))
+                    .map(|(r, _)| r.satellite_id)
+                    .collect();
+                for satellite_id in changed {
+                    Self::raise_tracking_revision(&mut tx, satellite_id).await?;
+                }
                 for audit in tracking_audits(records, &out, actor) {
                     Self::audit_in(&mut tx, &audit, &at).await?;
                 }
@@ -532,6 +555,12 @@ macro_rules! impl_storage {
                 convert(rows)
             }
 
+            async fn tracking_revision(&self, satellite_id: i64) -> Result<Option<i64>, StoreError> {
+                let sql = $sql("SELECT tracking_revision FROM satellites WHERE id = $1");
+                let row = sqlx::query(&sql).bind(satellite_id).fetch_optional(&self.pool).await?;
+                Ok(row.map(|r| r.try_get::<i64, _>("tracking_revision")).transpose()?)
+            }
+
             async fn get_tracking(&self, id: i64) -> Result<Option<TrackingRecord>, StoreError> {
                 let sql = $sql(&format!("SELECT {TRK_COLS} FROM tracking_records WHERE id = $1"));
                 let row: Option<TrackingRow> = sqlx::query_as(&sql).bind(id).fetch_optional(&self.pool).await?;
@@ -565,6 +594,7 @@ macro_rules! impl_storage {
                     });
                 };
                 let record: TrackingRecord = row.try_into()?;
+                Self::raise_tracking_revision(&mut tx, record.record.satellite_id).await?;
                 let audit = NewAudit {
                     actor: actor.to_owned(),
                     subject_kind: SubjectKind::Satellite,
@@ -599,6 +629,7 @@ macro_rules! impl_storage {
                     return Err(StoreError::Rejected(format!("tracking record {id} is not quarantined")));
                 };
                 let record: TrackingRecord = row.try_into()?;
+                Self::raise_tracking_revision(&mut tx, record.record.satellite_id).await?;
                 let audit = NewAudit {
                     actor: actor.to_owned(),
                     subject_kind: SubjectKind::Satellite,
