@@ -562,6 +562,64 @@ paths:
             application/problem+json:
               schema: { $ref: "#/components/schemas/Problem" }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}/plan-preview:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    post:
+      x-dragfleet-role: operator
+      summary: The formation as the body edits it, planned from its tracking now; nothing is stored.
+      description: |
+        The body is the formation as `PUT /api/v1/formations/{id}` would store it, checked the
+        same way. The plan is computed as `POST …/plans` would compute one starting now (the
+        formation's flown commands carry its tracking), and only its outcome is answered: the
+        maneuver time, the optimum, the solver's time and the age of the tracking it came from.
+        Stale tracking is refused (422) as for plans; a busy planner answers 503 with Retry-After.
+        The dashboard's formation editor asks for one as a target changes.
+      operationId: previewFormationEdit
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/FormationInput" }
+      responses:
+        "200":
+          description: The preview.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/PlanPreview" }
+        "503":
+          description: The planner is busy; see Retry-After.
+          headers:
+            Retry-After: { schema: { type: integer } }
+          content:
+            application/problem+json:
+              schema: { $ref: "#/components/schemas/Problem" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/plan-preview:
+    post:
+      x-dragfleet-role: operator
+      summary: A formation not created yet, planned from its satellites' tracking now; nothing is stored.
+      description: As `POST /api/v1/formations/{id}/plan-preview`, for the body of `POST /api/v1/formations`.
+      operationId: previewNewFormation
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/FormationInput" }
+      responses:
+        "200":
+          description: The preview.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/PlanPreview" }
+        "503":
+          description: The planner is busy; see Retry-After.
+          headers:
+            Retry-After: { schema: { type: integer } }
+          content:
+            application/problem+json:
+              schema: { $ref: "#/components/schemas/Problem" }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/plans/{id}:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
@@ -1148,6 +1206,23 @@ components:
               da_m: { type: number }
               spherical_distance_km: { type: number }
               target_dtheta_deg: { type: number }
+    PlanPreview:
+      type: object
+      additionalProperties: false
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
+      properties:
+        computed_at: { $ref: "#/components/schemas/Instant" }
+        oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
+        tracking_age_s: { type: number, description: Age of the oldest tracking it came from. }
+        status: { type: string, description: The solver's status. }
+        objective: { type: number }
+        iterations: { type: integer }
+        solve_time_ms: { type: number }
+        horizon_orbits: { type: integer }
+        period_s: { type: number }
+        maneuver_orbits: { type: [integer, "null"], description: Orbits until every member holds its target; null when not within the horizon. }
+        maneuver_days: { type: [number, "null"] }
+        predicted_completion: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
     PlanSummary:
       type: object
       additionalProperties: false

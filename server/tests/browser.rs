@@ -446,6 +446,15 @@ fn on_an_empty_fleet_satellites_and_a_formation_are_created_and_edited_in_the_br
     not(dragfleet_browser),
     ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
 )]
+fn the_formation_editor_re_plans_the_whole_formation_as_a_target_changes_and_saves_nothing() {
+    run("livePlan");
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn a_plan_from_stale_tracking_is_refused_until_the_operator_accepts_it_and_no_green_badge_sits_beside_the_staleness()
  {
     run_on("stale", false);

@@ -223,6 +223,92 @@ async fn a_horizon_longer_than_the_orbit_lasts_is_refused_before_the_solve(store
     assert_eq!(plans.as_array().map(Vec::len), Some(0), "nothing stored: {plans}");
 }
 
+/// The world's formation as its body (`common::world::world` with no overrides), with `l` and
+/// the horizon.
+fn pair_body(w: &World, l: i64, horizon_orbits: i64) -> Value {
+    json!({"name": "pair-preview", "chief_id": w.ids.0,
+           "members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "l": l}],
+           "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": horizon_orbits})
+}
+
+async fn a_preview_is_the_plan_the_formation_would_make_now_and_stores_nothing(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "preview"})).await;
+    let c = Client::new(&w.ctx);
+    let (_, audit_before) = c.get("/api/v1/audit?limit=500").await;
+    let (s, v) = c
+        .post_json(
+            &format!("/api/v1/formations/{}/plan-preview", w.formation),
+            &pair_body(&w, 1, 1000),
+        )
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (_, plans) = c.get(&format!("/api/v1/formations/{}/plans", w.formation)).await;
+    assert_eq!(plans.as_array().map(Vec::len), Some(0), "nothing stored: {plans}");
+    let (_, audit_after) = c.get("/api/v1/audit?limit=500").await;
+    assert_eq!(audit_before, audit_after, "nothing audited");
+    // The plan made now from the same tracking on the same clock (the formation as stored is the
+    // body): the same optimum and maneuver time.
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    assert_eq!(v["maneuver_orbits"], p["result"]["maneuver_orbits"], "{v}");
+    assert_eq!(v["objective"], p["result"]["objective"], "{v}");
+    assert_eq!(
+        v["predicted_completion"], p["result"]["predicted_completion"],
+        "{v}"
+    );
+    // Days from orbits and the period (86,400 s a day).
+    let days = v["maneuver_orbits"].as_f64().unwrap() * v["period_s"].as_f64().unwrap() / 86_400.0;
+    assert!((v["maneuver_days"].as_f64().unwrap() - days).abs() < 1e-9, "{v}");
+    // The world's tracking is at E0 and so is its clock.
+    assert_eq!(v["tracking_age_s"].as_f64(), Some(0.0), "{v}");
+}
+
+async fn a_preview_of_an_edit_moves_with_the_target_and_leaves_the_formation_as_it_was(
+    store: Arc<dyn Storage>,
+) {
+    let w = world(store, json!({"name": "edit"})).await;
+    let c = Client::new(&w.ctx);
+    let path = format!("/api/v1/formations/{}/plan-preview", w.formation);
+    let (_, one) = c.post_json(&path, &pair_body(&w, 1, 2000)).await;
+    let (s, two) = c.post_json(&path, &pair_body(&w, 2, 2000)).await;
+    assert_eq!(s, StatusCode::OK, "{two}");
+    // Physics: the bang-bang minimum time to drift Δθ grows as √Δθ (paper §IV), so two
+    // revolutions take longer than one (by about √2 on the analytic minimum).
+    let (o1, o2) = (
+        one["maneuver_orbits"].as_f64().unwrap(),
+        two["maneuver_orbits"].as_f64().unwrap(),
+    );
+    assert!(o2 > o1 * 1.2, "ℓ = 1: {o1} orbits, ℓ = 2: {o2}");
+    let (_, f) = c.get(&format!("/api/v1/formations/{}", w.formation)).await;
+    assert_eq!(f["members"][0]["l"], 1, "the stored formation is unchanged: {f}");
+    // A formation not created yet previews the same way.
+    let (s, new) = c.post_json("/api/v1/plan-preview", &pair_body(&w, 2, 2000)).await;
+    assert_eq!(
+        (s, &new["maneuver_orbits"]),
+        (StatusCode::OK, &two["maneuver_orbits"]),
+        "{new}"
+    );
+}
+
+async fn a_preview_of_a_bad_formation_names_the_field(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "bad"})).await;
+    let c = Client::new(&w.ctx);
+    let mut body = pair_body(&w, 1, 1000);
+    body["members"][0]["satellite_id"] = json!(424_242);
+    let (s, v) = c.post_json("/api/v1/plan-preview", &body).await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("members[0].satellite_id")),
+        "{v}"
+    );
+    let (s, v) = c
+        .post_json("/api/v1/formations/424242/plan-preview", &pair_body(&w, 1, 1000))
+        .await;
+    assert_eq!(s, StatusCode::NOT_FOUND, "{v}");
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -236,4 +322,7 @@ on_both_backends!(
     plans_are_immutable,
     a_horizon_longer_than_the_orbit_lasts_is_refused_before_the_solve,
     an_eclipse_only_plan_says_its_u_was_capped_by_eclipse,
+    a_preview_is_the_plan_the_formation_would_make_now_and_stores_nothing,
+    a_preview_of_an_edit_moves_with_the_target_and_leaves_the_formation_as_it_was,
+    a_preview_of_a_bad_formation_names_the_field,
 );

@@ -511,6 +511,12 @@ const scenarios = {
     const k4 = -3.5 * J2 * (6378.137 / (6378.137 + 440)) ** 2 * Math.cos((51.5 * Math.PI) / 180);
     assert(Math.abs(one.draan - k4 * 360) < 0.01, `ℓ = 1: ΔΩ_f = k4·360° = ${(k4 * 360).toFixed(4)}° (${one.draan})`);
     assert(one.orbits < two.orbits, `one revolution takes less time (${one.orbits} < ${two.orbits})`);
+    // The live plan from this five-day-old tracking is refused, saying how old it is.
+    const livePlan = ff.locator('#ff-new-plan-preview[data-state="refused"]');
+    await livePlan.waitFor();
+    const refusal = await livePlan.textContent();
+    assert(/older than the/.test(refusal), `the live plan refuses stale tracking and says so (${refusal.slice(0, 200)})`);
+    log('live plan:', refusal.slice(0, 160));
     // Too short a horizon: the hint says so, and the server's refusal sits by the horizon input.
     await ff.getByLabel('Horizon [orbits]').fill('100');
     await ff.locator('#ff-new-m0-feasibility', { hasText: 'the horizon must be at least' }).waitFor();
@@ -535,6 +541,44 @@ const scenarios = {
     log('formation pair-de created with ℓ = 1 and edited to ℓ = 2');
     await shot(page, 'formation-edited');
     expectClean(problems, [SIGNED_OUT, /status of 4\d\d/, /api\/v1\/(satellites|formations)$/, /api\/v1\/feasibility/]);
+  },
+
+  /**
+   * alice (operator) edits the seeded formation's second target from ℓ = 2 to ℓ = 1: the editor
+   * re-plans the whole formation as she types (nothing is saved), and the maneuver time shown
+   * drops from beyond the ℓ = 2 analytic minimum to below it.
+   */
+  async livePlan(browser) {
+    const { page, problems } = await newPage(browser);
+    await signIn(page, 'alice', '/#/formation');
+    await ready(page, 'formation');
+    await page.locator('#edit-formation > summary').click();
+    const ef = page.locator('#ff-1-form');
+    const solvedOrbits = async (previous) => {
+      await page.waitForFunction(
+        (prev) => {
+          const el = document.querySelector('#ff-1-plan-preview');
+          return el && el.dataset.state === 'solved' && el.dataset.maneuverOrbits && el.dataset.maneuverOrbits !== prev;
+        },
+        previous
+      );
+      const el = ef.locator('#ff-1-plan-preview');
+      return { orbits: Number(await el.getAttribute('data-maneuver-orbits')), text: await el.textContent() };
+    };
+    const before = await solvedOrbits(null);
+    // design.md: ℓ = 2 at 440 km / 51.5° with ±10 km needs at least ≈ 1116 orbits (bang-bang bound).
+    assert(before.orbits >= 1116 * 0.98, `with ℓ = 2 the maneuver takes at least the analytic minimum (${before.orbits} orbits)`);
+    assert(/Solved in \d/.test(before.text) && /not saved/.test(before.text), `the preview says how it was made (${before.text})`);
+    log('live plan, ℓ = 1, 2:', before.text.slice(0, 160));
+    await ef.getByLabel('ℓ (whole relative revolutions)').nth(1).fill('1');
+    const after = await solvedOrbits(String(before.orbits));
+    assert(after.orbits < 1116, `with ℓ = 1, 1 it ends before the ℓ = 2 minimum (${after.orbits} orbits)`);
+    log('live plan, ℓ = 1, 1:', after.text.slice(0, 160));
+    await shot(page, 'formation-live-plan');
+    // Nothing was saved: the page still shows the stored targets.
+    const members = await page.locator('section[aria-labelledby="s-members-now"]').textContent();
+    assert(/ℓ = 2/.test(members), `the stored target is still ℓ = 2 (${members.slice(0, 200)})`);
+    expectClean(problems, [SIGNED_OUT]);
   },
 
   /**

@@ -6,7 +6,7 @@
 import { api } from './api.js';
 import { busy, clearFieldErrors, errorBox, field, fieldError, flash, h, replace } from './dom.js';
 import { duration, num, utc } from './format.js';
-import { guard, requireRole } from './session.js';
+import { guard, hasRole, requireRole } from './session.js';
 
 /** What the server accepts (openapi.yaml: SatelliteInput), for the hints. */
 export const SATELLITE_LIMITS = {
@@ -270,12 +270,85 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     return map;
   };
 
+  // The formation as the form has it: what is saved, and what the plan preview plans.
+  const bodyOf = () => {
+    const body = {
+      name: c.name.value.trim(),
+      chief_id: Number(c.chief_id.value) || undefined,
+      members: memberRows
+        .filter((r) => !r.removed)
+        .map((r) => ({ satellite_id: Number(r.satellite_id.value) || undefined, dtheta_f_deg: numberOf(r.dtheta_f_deg), l: numberOf(r.l) })),
+      placement: c.placement.value,
+      default_attitude: c.default_attitude.value,
+      replan_at_utc: textOf(c.replan_at_utc),
+      command_plan_weekday: c.command_plan_weekday.value,
+      command_plan_at_utc: textOf(c.command_plan_at_utc),
+    };
+    for (const k of ['da_min_km', 'da_max_km', 'u_min', 'u_max', 'horizon_orbits', 'altitude_floor_km', 'placement_center_deg', 'replan_every_hours', 'command_plan_days', 'min_dwell_s', 'eclipse_margin_s', 'drift_dtheta_deg', 'drift_da_m', 'w_theta']) {
+      body[k] = numberOf(c[k]);
+    }
+    return body;
+  };
+
+  // The live plan: the whole formation's LP solved by the server from the tracking as it stands
+  // (nothing stored), as the targets change. Debounced longer than the hints, and only the answer
+  // to the latest form counts.
+  const planOut = h('div', { class: 'plan-preview', id: `${p}-plan-preview`, 'aria-live': 'polite' });
+  let planGeneration = 0;
+  let planTimer = null;
+  const schedulePlan = () => {
+    clearTimeout(planTimer);
+    planTimer = setTimeout(planPreview, 600);
+  };
+  const planPreview = async (retry = true) => {
+    if (!hasRole('operator')) {
+      replace(planOut, h('span', { class: 'muted' }, 'The live plan needs the operator role.'));
+      return;
+    }
+    const gen = ++planGeneration;
+    const body = bodyOf();
+    if (!body.chief_id || !body.members.length) {
+      replace(planOut, h('span', { class: 'muted' }, 'Choose a chief and a member to see the plan.'));
+      return;
+    }
+    planOut.dataset.state = 'solving';
+    planOut.classList.add('stale');
+    try {
+      const v = await api(formation ? `/api/v1/formations/${formation.id}/plan-preview` : '/api/v1/plan-preview', { method: 'POST', json: body });
+      if (gen !== planGeneration) return;
+      planOut.dataset.state = 'solved';
+      planOut.classList.remove('stale');
+      if (v.maneuver_orbits !== null) planOut.dataset.maneuverOrbits = String(v.maneuver_orbits);
+      else delete planOut.dataset.maneuverOrbits;
+      replace(
+        planOut,
+        h('strong', {}, 'Plan from now: '),
+        v.maneuver_orbits !== null
+          ? h('span', { class: 'plan-preview-time' }, `the maneuver ends after ${num(v.maneuver_orbits, 0, 'orbits')} = ${num(v.maneuver_days, 1, 'days')} (${utc(v.predicted_completion, { seconds: false })})`)
+          : h('span', { class: 'bad-text' }, `the members do not all settle within the ${v.horizon_orbits}-orbit horizon`),
+        h('br'),
+        h('span', { class: 'hint' }, `Solved in ${num(v.solve_time_ms, 1, 'ms')} from tracking ${duration(v.tracking_age_s)} old; not saved until you save the formation.`)
+      );
+    } catch (e) {
+      if (gen !== planGeneration) return;
+      if (e.status === 503 && retry) {
+        setTimeout(() => gen === planGeneration && planPreview(false), 1000);
+        return;
+      }
+      planOut.dataset.state = 'refused';
+      planOut.classList.remove('stale');
+      delete planOut.dataset.maneuverOrbits;
+      replace(planOut, h('strong', {}, 'Plan from now: '), h('span', { class: 'bad-text' }, `${e.title}${e.detail ? `: ${e.detail}` : ''}`));
+    }
+  };
+
   let generation = 0;
   let chiefOrbitFor = null;
   let timer = null;
   const schedule = () => {
     clearTimeout(timer);
     timer = setTimeout(preview, 250);
+    schedulePlan();
   };
   const preview = async () => {
     const gen = ++generation;
@@ -382,6 +455,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       orbitNote,
       h('div', { class: 'table-wrap' }, h('table', { class: 'members-table' }, h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'Satellite'), h('th', { scope: 'col' }, 'Δθ_f'), h('th', { scope: 'col' }, 'ℓ'), h('th', { scope: 'col' }, 'Feasibility (ΔΩ_f = k4 (Δθ_f + 2πℓ), analytic minimum time)'), h('th', { scope: 'col' }, h('span', { class: 'visually-hidden' }, 'Remove')))), membersBody)),
       h('div', { class: 'row' }, addButton),
+      planOut,
       h('p', { class: 'hint' }, 'The minimum time is the analytic bang-bang bound (full differential drag, hold at the Δa bound): the horizon must exceed it. With HIGH drag in eclipse only, the server bounds u by the eclipse and may ask for more.')
     ),
     h(
@@ -416,22 +490,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       clearFieldErrors(map);
       try {
         requireRole(formation ? 'changing a formation' : 'creating a formation', 'operator');
-        const body = {
-          name: c.name.value.trim(),
-          chief_id: Number(c.chief_id.value) || undefined,
-          members: memberRows
-            .filter((r) => !r.removed)
-            .map((r) => ({ satellite_id: Number(r.satellite_id.value) || undefined, dtheta_f_deg: numberOf(r.dtheta_f_deg), l: numberOf(r.l) })),
-          placement: c.placement.value,
-          default_attitude: c.default_attitude.value,
-          replan_at_utc: textOf(c.replan_at_utc),
-          command_plan_weekday: c.command_plan_weekday.value,
-          command_plan_at_utc: textOf(c.command_plan_at_utc),
-        };
-        for (const k of ['da_min_km', 'da_max_km', 'u_min', 'u_max', 'horizon_orbits', 'altitude_floor_km', 'placement_center_deg', 'replan_every_hours', 'command_plan_days', 'min_dwell_s', 'eclipse_margin_s', 'drift_dtheta_deg', 'drift_da_m', 'w_theta']) {
-          body[k] = numberOf(c[k]);
-        }
-        const saved = await api(formation ? `/api/v1/formations/${formation.id}` : '/api/v1/formations', { method: formation ? 'PUT' : 'POST', json: body });
+        const saved = await api(formation ? `/api/v1/formations/${formation.id}` : '/api/v1/formations', { method: formation ? 'PUT' : 'POST', json: bodyOf() });
         flash(status, formation ? `Formation ${saved.name} (#${saved.id}) saved; command plans made before it are now outdated.` : `Formation ${saved.name} (#${saved.id}) created.`);
         if (onSaved) await onSaved(saved);
       } catch (err) {
@@ -441,5 +500,6 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     });
   });
   preview();
+  planPreview();
   return form;
 }

@@ -141,6 +141,16 @@ pub fn routes() -> Vec<Route> {
             &[("GET", VIEWER), ("POST", OPERATOR)],
             get(plans::list).post(plans::create),
         ),
+        (
+            "/api/v1/formations/{id}/plan-preview",
+            &[("POST", OPERATOR)],
+            post(plans::preview_edit),
+        ),
+        (
+            "/api/v1/plan-preview",
+            &[("POST", OPERATOR)],
+            post(plans::preview_new),
+        ),
         ("/api/v1/plans/{id}", &[("GET", VIEWER)], get(plans::get_one)),
         (
             "/api/v1/formations/{id}/command-plans",

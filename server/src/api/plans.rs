@@ -1,5 +1,6 @@
 //! Plans: `POST /api/v1/formations/{id}/plans` plans from the formation's current state (a busy
-//! planner answers 503 with Retry-After); stored plans are read, never changed.
+//! planner answers 503 with Retry-After); stored plans are read, never changed. The previews plan
+//! a formation as edited, or not created yet, without storing anything.
 
 use axum::Json;
 use axum::body::Bytes;
@@ -9,10 +10,11 @@ use serde::Deserialize;
 
 use super::ApiError;
 use super::auth::Caller;
-use super::extract::{QueryParams, parse_id, parse_json};
+use super::extract::{JsonBody, QueryParams, parse_id, parse_json};
 use super::limits::Deadline;
+use crate::model::formation::FormationInput;
 use crate::model::plan::Plan;
-use crate::ops::plans::{MakePlan, PlanSummary};
+use crate::ops::plans::{MakePlan, PlanPreview, PlanSummary};
 use crate::ops::{Context, plans};
 
 /// The body, if any, is a JSON object: `start` ("now", "next_command_window" or an instant) and
@@ -54,4 +56,28 @@ pub async fn list(
 pub async fn get_one(State(ctx): State<Context>, Path(id): Path<String>) -> Result<Json<Plan>, ApiError> {
     let id = parse_id(&id, "plan")?;
     Ok(Json(plans::get(&ctx, id).await?))
+}
+
+/// `POST /api/v1/formations/{id}/plan-preview`: the formation as the body edits it, planned from
+/// its tracking now and not stored.
+pub async fn preview_edit(
+    State(ctx): State<Context>,
+    deadline: Option<Extension<Deadline>>,
+    Path(id): Path<String>,
+    JsonBody(input): JsonBody<FormationInput>,
+) -> Result<Json<PlanPreview>, ApiError> {
+    let id = parse_id(&id, "formation")?;
+    let deadline = deadline.map(|Extension(Deadline(at))| at);
+    Ok(Json(plans::preview(&ctx, Some(id), input, deadline).await?))
+}
+
+/// `POST /api/v1/plan-preview`: a formation not created yet, planned from its satellites'
+/// tracking now and not stored.
+pub async fn preview_new(
+    State(ctx): State<Context>,
+    deadline: Option<Extension<Deadline>>,
+    JsonBody(input): JsonBody<FormationInput>,
+) -> Result<Json<PlanPreview>, ApiError> {
+    let deadline = deadline.map(|Extension(Deadline(at))| at);
+    Ok(Json(plans::preview(&ctx, None, input, deadline).await?))
 }

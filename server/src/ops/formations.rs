@@ -69,7 +69,10 @@ pub struct FormationView {
 /// Check a formation against the store (the satellites exist) and the physics of the chief's
 /// latest orbit (ΔΩ targets on the fundamental limit, the horizon at least the analytic minimum
 /// maneuver time, the end altitude above the floor), and resolve the members' ℓ.
-async fn validate(ctx: &Context, input: FormationInput) -> Result<FormationSpec<MemberTarget>, OpsError> {
+pub(super) async fn validate(
+    ctx: &Context,
+    input: FormationInput,
+) -> Result<FormationSpec<MemberTarget>, OpsError> {
     check_caps(input.members.len(), input.horizon_orbits)?;
     let members = input.check()?;
     let chief = ctx.store.get_satellite(input.chief_id).await?.ok_or_else(|| {

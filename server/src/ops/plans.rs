@@ -5,7 +5,7 @@
 
 use std::sync::atomic::Ordering;
 
-use serde::{Deserialize, Deserializer};
+use serde::{Deserialize, Deserializer, Serialize};
 use tokio::sync::OwnedSemaphorePermit;
 
 use flight_dynamics::decay::decay_model;
@@ -17,11 +17,11 @@ use flight_dynamics::planner::{
 };
 use flight_dynamics::{ExponentialAtmosphere, ReferenceOrbit, constants::R_EARTH_M};
 
-use super::snapshot::{Snapshot, snapshot};
+use super::snapshot::{Snapshot, Snapshotted, snapshot, snapshot_of_spec};
 use super::{Context, OpsError, age_text, page_limit};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode};
+use crate::model::formation::{FormationInput, FormationSpec, MemberTarget, PlacementMode};
 use crate::model::job::JobFence;
 use crate::model::plan::{InitialState, NewPlan, Plan, PlanInput, PlanResult, UCaps};
 use crate::model::satellite::Satellite;
@@ -113,10 +113,11 @@ pub async fn plan_formation_until(
             "the planner is busy with another formation; retry shortly".into(),
         ));
     };
+    let snap = snapshot(ctx, formation_id, Some(start)).await?;
     let plan = compute(
         ctx,
+        snap,
         formation_id,
-        start,
         requested,
         request.accept_stale_tracking,
         permit,
@@ -127,6 +128,92 @@ pub async fn plan_formation_until(
         .create_plan(&plan, actor.as_str(), None)
         .await?
         .ok_or_else(|| OpsError::Internal("plan insert returned nothing".into()))
+}
+
+/// What a plan of a formation as edited would do: computed from the stored tracking as a plan
+/// made now would be, and not stored (an operator dragging a target sees the maneuver time move).
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanPreview {
+    /// When it was computed (the plan's start).
+    pub computed_at: Epoch,
+    /// The oldest tracking epoch it was computed from.
+    pub oldest_tracking_epoch: Epoch,
+    /// How old that tracking is [s].
+    pub tracking_age_s: f64,
+    /// The solver's status.
+    pub status: String,
+    /// The LP's optimum.
+    pub objective: f64,
+    /// Interior-point iterations.
+    pub iterations: u32,
+    /// Solver time [ms].
+    pub solve_time_ms: f64,
+    /// The horizon [orbits].
+    pub horizon_orbits: i64,
+    /// The reference period [s].
+    pub period_s: f64,
+    /// Orbits until every member holds its target (null: not within the horizon).
+    pub maneuver_orbits: Option<usize>,
+    /// The same in days.
+    pub maneuver_days: Option<f64>,
+    /// When the maneuver would end.
+    pub predicted_completion: Option<Epoch>,
+}
+
+/// Preview a plan of `input` (an edit of formation `formation_id`, whose flown commands count, or
+/// a new formation), if the planner is free (`Busy` otherwise), stopping at `deadline`.
+pub async fn preview(
+    ctx: &Context,
+    formation_id: Option<i64>,
+    input: FormationInput,
+    deadline: Option<std::time::Instant>,
+) -> Result<PlanPreview, OpsError> {
+    if let Some(id) = formation_id {
+        ctx.formation(id).await?;
+    }
+    let spec = super::formations::validate(ctx, input).await?;
+    let (start, requested) = resolve_start(ctx, &spec, PlanStart::Now)?;
+    let horizon_orbits = spec.horizon_orbits;
+    let Ok(permit) = ctx.planner.clone().try_acquire_owned() else {
+        return Err(OpsError::Busy(
+            "the planner is busy with another formation; retry shortly".into(),
+        ));
+    };
+    let snap = match snapshot_of_spec(ctx, formation_id, spec, Some(start)).await? {
+        Snapshotted::Ready(s) => *s,
+        Snapshotted::Untracked(sid) => {
+            return Err(OpsError::unprocessable(
+                "tracking",
+                format!("satellite {sid} has no tracking yet; post tracking data first"),
+            ));
+        }
+    };
+    let oldest = snap.oldest;
+    let p = compute(
+        ctx,
+        snap,
+        formation_id.unwrap_or(0),
+        requested,
+        false,
+        permit,
+        deadline,
+    )
+    .await?;
+    let r = p.result;
+    Ok(PlanPreview {
+        computed_at: p.created_at,
+        oldest_tracking_epoch: oldest,
+        tracking_age_s: p.created_at.seconds_since(&oldest),
+        status: r.status,
+        objective: r.objective,
+        iterations: r.iterations,
+        solve_time_ms: r.solve_time_ms,
+        horizon_orbits,
+        period_s: r.period_s,
+        maneuver_orbits: r.maneuver_orbits,
+        maneuver_days: r.maneuver_orbits.map(|o| o as f64 * r.period_s / 86_400.0),
+        predicted_completion: r.predicted_completion,
+    })
 }
 
 /// A plan starting at `start` for the scheduler, waiting for the planner: stored only while the
@@ -148,7 +235,8 @@ pub async fn plan_for_job(
     } else {
         start.to_string()
     };
-    let plan = compute(ctx, formation_id, start, requested, false, permit, None).await?;
+    let snap = snapshot(ctx, formation_id, Some(start)).await?;
+    let plan = compute(ctx, snap, formation_id, requested, false, permit, None).await?;
     Ok(ctx
         .store
         .create_plan(&plan, Actor::Scheduler.as_str(), fence)
@@ -388,14 +476,13 @@ fn predict(
 /// Plan a formation from its state at `start` (not stored yet), holding a planner slot.
 async fn compute(
     ctx: &Context,
+    snap: Snapshot,
     formation_id: i64,
-    start: Epoch,
     requested_start: String,
     accept_stale: bool,
     permit: OwnedSemaphorePermit,
     deadline: Option<std::time::Instant>,
 ) -> Result<NewPlan, OpsError> {
-    let snap = snapshot(ctx, formation_id, Some(start)).await?;
     check_tracking_age(
         ctx,
         snap.satellites()

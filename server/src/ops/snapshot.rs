@@ -231,7 +231,17 @@ fn flown_attitude(
 /// when every satellite has tracking.
 pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> Result<Snapshotted, OpsError> {
     let f = ctx.formation(id).await?;
-    let spec = f.spec;
+    snapshot_of_spec(ctx, Some(id), f.spec, at).await
+}
+
+/// [`snapshot_if_tracked`] of a formation as `spec` has it (an edit not saved yet, or a new
+/// formation when `formation_id` is `None`): the commands flown are the stored formation's.
+pub async fn snapshot_of_spec(
+    ctx: &Context,
+    formation_id: Option<i64>,
+    spec: FormationSpec<MemberTarget>,
+    at: Option<Epoch>,
+) -> Result<Snapshotted, OpsError> {
     let ids: Vec<i64> = std::iter::once(spec.chief_id).chain(spec.member_ids()).collect();
     // Two queries whatever the formation's size (a read of the state is a dashboard's poll).
     let mut satellites = ctx.store.satellites_by_ids(&ids).await?;
@@ -242,7 +252,10 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
             .iter()
             .position(|s| s.id == sid)
             .map(|k| satellites.swap_remove(k))
-            .ok_or_else(|| OpsError::Internal(format!("formation {id}: satellite {sid} vanished")))?;
+            .ok_or_else(|| match formation_id {
+                Some(id) => OpsError::Internal(format!("formation {id}: satellite {sid} vanished")),
+                None => OpsError::unprocessable("members", format!("satellite {sid} does not exist")),
+            })?;
         match latest.iter().position(|t| t.record.satellite_id == sid) {
             Some(k) => tracked.push((sat, latest.swap_remove(k))),
             None => return Ok(Snapshotted::Untracked(sid)),
@@ -258,7 +271,7 @@ pub async fn snapshot_if_tracked(ctx: &Context, id: i64, at: Option<Epoch>) -> R
         .ok_or_else(|| OpsError::Internal("empty formation".into()))?;
     let oldest = epochs.min().unwrap_or(latest);
     let epoch = at.unwrap_or(latest);
-    let flown = if epoch > oldest {
+    let flown = if let (Some(id), true) = (formation_id, epoch > oldest) {
         ctx.store.flown_command_plans(id, oldest, epoch).await?
     } else {
         Vec::new()
