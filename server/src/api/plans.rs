@@ -15,7 +15,7 @@ use super::limits::Deadline;
 use crate::model::formation::FormationInput;
 use crate::model::plan::Plan;
 use crate::ops::plans::{MakePlan, PlanPreview, PlanSummary};
-use crate::ops::{Context, plans};
+use crate::ops::{Context, formations, plans};
 
 /// The body, if any, is a JSON object: `start` ("now", "next_command_window" or an instant) and
 /// `accept_stale_tracking`; an empty body plans from now.
@@ -68,7 +68,7 @@ pub async fn preview_edit(
 ) -> Result<Json<PlanPreview>, ApiError> {
     let id = parse_id(&id, "formation")?;
     let deadline = deadline.map(|Extension(Deadline(at))| at);
-    Ok(Json(plans::preview(&ctx, Some(id), input, deadline).await?))
+    Ok(Json(formations::preview(&ctx, Some(id), input, deadline).await?))
 }
 
 /// `POST /api/v1/plan-preview`: a formation not created yet, planned from its satellites'
@@ -79,5 +79,5 @@ pub async fn preview_new(
     JsonBody(input): JsonBody<FormationInput>,
 ) -> Result<Json<PlanPreview>, ApiError> {
     let deadline = deadline.map(|Extension(Deadline(at))| at);
-    Ok(Json(plans::preview(&ctx, None, input, deadline).await?))
+    Ok(Json(formations::preview(&ctx, None, input, deadline).await?))
 }

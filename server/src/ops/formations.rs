@@ -262,6 +262,22 @@ pub async fn update(
     view(ctx, f).await
 }
 
+/// What a plan of the formation as `input` has it would do now (an edit of formation
+/// `formation_id`, or a formation not created yet), checked as a save would check it; nothing is
+/// stored.
+pub async fn preview(
+    ctx: &Context,
+    formation_id: Option<i64>,
+    input: FormationInput,
+    deadline: Option<std::time::Instant>,
+) -> Result<super::plans::PlanPreview, OpsError> {
+    if let Some(id) = formation_id {
+        ctx.formation(id).await?;
+    }
+    let spec = validate(ctx, input).await?;
+    super::plans::preview(ctx, formation_id, spec, deadline).await
+}
+
 /// One formation.
 pub async fn get(ctx: &Context, id: i64) -> Result<FormationView, OpsError> {
     let f = ctx.formation(id).await?;

@@ -21,7 +21,7 @@ use super::snapshot::{Snapshot, Snapshotted, snapshot, snapshot_of_spec};
 use super::{Context, OpsError, age_text, page_limit};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::formation::{FormationInput, FormationSpec, MemberTarget, PlacementMode};
+use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode};
 use crate::model::job::JobFence;
 use crate::model::plan::{InitialState, NewPlan, Plan, PlanInput, PlanResult, UCaps};
 use crate::model::satellite::Satellite;
@@ -160,18 +160,15 @@ pub struct PlanPreview {
     pub predicted_completion: Option<Epoch>,
 }
 
-/// Preview a plan of `input` (an edit of formation `formation_id`, whose flown commands count, or
-/// a new formation), if the planner is free (`Busy` otherwise), stopping at `deadline`.
+/// Preview a plan of `spec`, checked as a stored formation is (an edit of formation
+/// `formation_id`, whose flown commands count, or a new formation; `formations::preview` checks
+/// it), if the planner is free (`Busy` otherwise), stopping at `deadline`.
 pub async fn preview(
     ctx: &Context,
     formation_id: Option<i64>,
-    input: FormationInput,
+    spec: FormationSpec<MemberTarget>,
     deadline: Option<std::time::Instant>,
 ) -> Result<PlanPreview, OpsError> {
-    if let Some(id) = formation_id {
-        ctx.formation(id).await?;
-    }
-    let spec = super::formations::validate(ctx, input).await?;
     let (start, requested) = resolve_start(ctx, &spec, PlanStart::Now)?;
     let horizon_orbits = spec.horizon_orbits;
     let Ok(permit) = ctx.planner.clone().try_acquire_owned() else {
