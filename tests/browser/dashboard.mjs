@@ -512,7 +512,7 @@ const scenarios = {
     assert(Math.abs(one.draan - k4 * 360) < 0.01, `ℓ = 1: ΔΩ_f = k4·360° = ${(k4 * 360).toFixed(4)}° (${one.draan})`);
     assert(one.orbits < two.orbits, `one revolution takes less time (${one.orbits} < ${two.orbits})`);
     // The live plan from this five-day-old tracking is refused, saying how old it is.
-    const livePlan = ff.locator('#ff-new-plan-preview[data-state="refused"]');
+    const livePlan = ff.locator('#ff-new-plan-preview[data-state="refused"]', { hasText: 'older than the' });
     await livePlan.waitFor();
     const refusal = await livePlan.textContent();
     assert(/older than the/.test(refusal), `the live plan refuses stale tracking and says so (${refusal.slice(0, 200)})`);
@@ -540,7 +540,8 @@ const scenarios = {
     await page.waitForFunction(() => /ℓ = 2/.test(document.querySelector('section[aria-labelledby="s-members-now"]')?.textContent || ''));
     log('formation pair-de created with ℓ = 1 and edited to ℓ = 2');
     await shot(page, 'formation-edited');
-    expectClean(problems, [SIGNED_OUT, /status of 4\d\d/, /api\/v1\/(satellites|formations)$/, /api\/v1\/feasibility/]);
+    // The live plan's refusals of this stale tracking are answers the page shows, not faults.
+    expectClean(problems, [SIGNED_OUT, /status of 4\d\d/, /api\/v1\/(satellites|formations)$/, /api\/v1\/feasibility/, /plan-preview$/]);
   },
 
   /**

@@ -300,13 +300,30 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     clearTimeout(planTimer);
     planTimer = setTimeout(planPreview, 600);
   };
+  // Solved only while the editor is on screen and once it matters: as the operator edits, and
+  // for a stored formation when its editor is opened (a page that merely holds a collapsed
+  // editor, or the empty new-formation form, plans nothing).
+  let planPending = Boolean(formation);
+  document.addEventListener(
+    'toggle',
+    (e) => {
+      if (planPending && e.target.open && e.target.contains(form)) planPreview();
+    },
+    true
+  );
   const planPreview = async (retry = true) => {
+    if (!form.isConnected || form.offsetParent === null) {
+      planPending = true;
+      return;
+    }
+    planPending = false;
     if (!hasRole('operator')) {
       replace(planOut, h('span', { class: 'muted' }, 'The live plan needs the operator role.'));
       return;
     }
     const gen = ++planGeneration;
-    const body = bodyOf();
+    // The name is the save's business, not the plan's.
+    const body = { ...bodyOf(), name: c.name.value.trim() || formation?.name || 'preview' };
     if (!body.chief_id || !body.members.length) {
       replace(planOut, h('span', { class: 'muted' }, 'Choose a chief and a member to see the plan.'));
       return;
@@ -500,6 +517,5 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     });
   });
   preview();
-  planPreview();
   return form;
 }
