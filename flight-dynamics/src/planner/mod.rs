@@ -1,5 +1,5 @@
 //! The n-satellite differential-drag planner: the paper's linear program (§IV-C, eqs. 10–11),
-//! built as a sparse LP and solved with clarabel.
+//! built as a sparse LP and solved by a structured interior-point method (`ipm`) or clarabel.
 //!
 //! Canonical formulation (the one exported to MPS and checked against other solvers):
 //! - relative state of member p = 2..n: (Δθ_p [rad], Δa_p [m]) = x_p − x_1;
@@ -13,6 +13,7 @@
 //!
 //! The absolute values are epigraph variables t ≥ ±(Δθ − Δθ*); the node-1 term is a constant.
 
+mod ipm;
 mod lp;
 mod solve;
 
@@ -147,9 +148,24 @@ impl TimeGrid {
     }
 }
 
+/// Which LP solver `FormationProblem::solve` uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Solver {
+    /// The structured primal–dual interior-point method for this LP (block-tridiagonal normal
+    /// equations in time); if it does not converge, clarabel solves the problem instead and the
+    /// plan says so.
+    #[default]
+    Structured,
+    /// clarabel, a general conic interior-point solver, on the sparse LP.
+    Clarabel,
+}
+
 /// Solver and acceptance settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlannerSettings {
+    /// The LP solver.
+    pub solver: Solver,
     /// Largest accepted Δθ dynamics residual [rad] in SI.
     pub max_dynamics_residual_rad: f64,
     /// Largest accepted Δa dynamics residual [m].
@@ -159,7 +175,7 @@ pub struct PlannerSettings {
     pub max_bound_violation: f64,
     /// Settling tolerance on |Δθ − Δθ*| [rad].
     pub settle_tolerance_rad: f64,
-    /// clarabel's feasibility and gap tolerances (relative, in scaled units). Tighter than its
+    /// The solver's feasibility and gap tolerances (relative, in scaled units). Tighter than its
     /// default 1e-8 so that the SI residual checks pass with margin on 5000-orbit horizons.
     pub solver_tolerance: f64,
     /// Interior-point iteration limit.
@@ -175,6 +191,7 @@ pub struct PlannerSettings {
 impl Default for PlannerSettings {
     fn default() -> Self {
         Self {
+            solver: Solver::default(),
             max_dynamics_residual_rad: 1e-7,
             max_dynamics_residual_m: 1e-4,
             max_bound_violation: 1e-7,
@@ -250,7 +267,7 @@ pub enum PlanError {
     /// The solver ended without an optimum.
     #[error("solver ended with status {status} after {iterations} iterations")]
     SolverFailed {
-        /// clarabel's status.
+        /// The solver's status.
         status: String,
         /// Iterations run.
         iterations: u32,
@@ -272,6 +289,15 @@ pub enum PlanError {
 }
 
 impl PlanError {
+    /// The solver status of a `SolverFailed`.
+    #[must_use]
+    pub fn status(&self) -> Option<&str> {
+        match self {
+            Self::SolverFailed { status, .. } => Some(status),
+            _ => None,
+        }
+    }
+
     /// A short stable kind, for machine-readable output.
     #[must_use]
     pub fn kind(&self) -> &'static str {
@@ -616,9 +642,15 @@ impl FormationProblem {
         self.linear_program().to_free_mps(name)
     }
 
-    /// Solve with clarabel and check the solution in SI.
+    /// Solve with the solver `settings` names and check the solution in SI.
     pub fn solve(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
         solve::solve(self, settings)
+    }
+
+    /// Solve with the structured interior-point method only, without the clarabel fallback (for
+    /// tests and benchmarks that must know which solver answered).
+    pub fn solve_structured(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
+        solve::solve_structured(self, settings)
     }
 }
 

@@ -1,4 +1,5 @@
-//! Solving the canonical LP with clarabel, in scaled units, and checking the answer in SI.
+//! Solving the canonical LP, with the structured interior-point method (`ipm`) or clarabel, in
+//! scaled units, and checking the answer in SI.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -6,7 +7,7 @@ use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
 
-use super::{FormationProblem, PlanError, PlannerSettings};
+use super::{FormationProblem, PlanError, PlannerSettings, Solver, ipm};
 
 /// Orbits M of the scaling unit (see `solve`).
 const SCALE_ORBITS: f64 = 30.0;
@@ -48,13 +49,16 @@ pub struct PairResult {
 /// A solved plan.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Plan {
-    /// clarabel's final status, in snake case ("solved", "almost_solved").
+    /// The solver's final status, in snake case ("solved", "almost_solved").
     pub status: String,
+    /// Which solver made the plan: "structured", "clarabel", or "clarabel (fallback: …)" when the
+    /// structured solver did not converge and clarabel solved the problem instead.
+    pub solver: String,
     /// Objective of the canonical LP, the constant node-1 term included.
     pub objective: f64,
     /// Interior-point iterations.
     pub iterations: u32,
-    /// Solver time [s] (clarabel's own measure, setup and factorizations included).
+    /// Solver time [s] (the solver's own measure, setup and factorizations included).
     pub solve_time_s: f64,
     /// Wall time to build, scale, solve and check [s].
     pub wall_time_s: f64,
@@ -109,24 +113,119 @@ pub fn central_angle_rad(draan_rad: f64, dtheta_rad: f64, inclination_rad: f64) 
     (cross.x.hypot(cross.y).hypot(cross.z)).atan2(a.dot(&b))
 }
 
+/// The scaling units (s_a [m], s_θ [rad]) of the canonical LP.
+///
+/// In SI the coefficients span ~1e-6..1e5 and clarabel stalls ("almost solved") or stops with
+/// dynamics broken by ~1e-6 rad. Measure Δa in units of the Δa a full differential drag builds up
+/// over M orbits, s_a = |k3| T M, and Δθ in units of the Δθ that Δa drifts in M orbits,
+/// s_θ = |k1| T s_a M. The dynamics rows then read
+///   Δa'_{k+1} = Δa'_k ± Δu / M,   Δθ'_{k+1} = Δθ'_k ± Δa'_k / M ± Δu / (2M²),
+/// with every coefficient within [1/(2M²), 1]. M = 30 balances coefficient spread against the
+/// size of the scaled variables (tuned on the paper's scenarios and 20–100 satellites).
+fn scale_units(problem: &FormationProblem) -> (f64, f64) {
+    let m = SCALE_ORBITS;
+    let c0 = &problem.request().coefficients;
+    let s_a = (c0.k3_m_per_s * c0.period_s).abs() * m;
+    let s_th = (c0.k1_rad_per_m_s * c0.period_s).abs() * s_a * m;
+    (s_a, s_th)
+}
+
+/// Solve with the solver `settings` names; a structured solve that does not converge falls back
+/// to clarabel.
 pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {
+    match settings.solver {
+        Solver::Clarabel => solve_clarabel(problem, settings, "clarabel".into()),
+        Solver::Structured => match solve_structured(problem, settings) {
+            Ok(plan) => Ok(plan),
+            // Out of time: clarabel would be too.
+            Err(e @ PlanError::SolverFailed { .. }) if e.status() == Some("max_time") => Err(e),
+            Err(e) => {
+                let why = match &e {
+                    PlanError::SolverFailed { status, .. } => status.clone(),
+                    PlanError::ResidualTooLarge { what, .. } => format!("{what} too large"),
+                    other => other.kind().to_owned(),
+                };
+                solve_clarabel(
+                    problem,
+                    settings,
+                    format!("clarabel (fallback: structured {why})"),
+                )
+            }
+        },
+    }
+}
+
+/// Solve with the structured interior-point method only (no fallback).
+pub(super) fn solve_structured(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+) -> Result<Plan, PlanError> {
     let wall = Instant::now();
+    let (s_a, s_th) = scale_units(problem);
+    let Some(lp) = ipm::build(problem, s_a, s_th) else {
+        return Err(PlanError::SolverFailed {
+            status: "primal_infeasible".into(),
+            iterations: 0,
+        });
+    };
+    let res = ipm::solve(
+        &lp,
+        settings.solver_tolerance,
+        settings.max_iter,
+        settings.time_limit_s,
+        settings.verbose,
+    );
+    if res.status != "solved" {
+        return Err(PlanError::SolverFailed {
+            status: res.status.into(),
+            iterations: res.iterations,
+        });
+    }
+    let traj = ipm::trajectories(problem, &lp, &res.x, s_a, s_th);
+    // The canonical objective at this point, t = |Δθ − Δθ*| (what the epigraph rows reach at an
+    // optimum), the node-1 constant included.
     let r = problem.request();
+    let h = problem.steps_orbits();
+    let mut objective: f64 = traj
+        .u
+        .iter()
+        .map(|up| up.iter().zip(h).map(|(u, h)| u * h).sum::<f64>())
+        .sum();
+    for (j, t) in r.targets.iter().enumerate() {
+        let star = t.unwrapped_rad();
+        let th = &traj.dtheta[j];
+        objective += r.w_theta * (th[0] - star).abs();
+        objective += r.w_theta
+            * (1..th.len())
+                .map(|k| h[k - 1] * (th[k] - star).abs())
+                .sum::<f64>();
+    }
+    finish(
+        problem,
+        settings,
+        traj,
+        Outcome {
+            status: "solved".into(),
+            solver: "structured".into(),
+            objective,
+            iterations: res.iterations,
+            solve_time_s: res.solve_time_s,
+        },
+        wall,
+    )
+}
+
+/// Solve with clarabel, recorded in the plan as `solver`.
+pub(super) fn solve_clarabel(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+    solver_name: String,
+) -> Result<Plan, PlanError> {
+    let wall = Instant::now();
     let lay = problem.layout();
     let (n, nn) = (lay.n_satellites, lay.n_nodes);
     let lp = problem.linear_program();
-
-    // Scaling. In SI the coefficients span ~1e-6..1e5 and clarabel stalls ("almost solved") or
-    // stops with dynamics broken by ~1e-6 rad. Measure Δa in units of the Δa a full differential
-    // drag builds up over M orbits, s_a = |k3| T M, and Δθ in units of the Δθ that Δa drifts in
-    // M orbits, s_θ = |k1| T s_a M. The dynamics rows then read
-    //   Δa'_{k+1} = Δa'_k ± Δu / M,   Δθ'_{k+1} = Δθ'_k ± Δa'_k / M ± Δu / (2M²),
-    // with every coefficient within [1/(2M²), 1]. M = 30 balances coefficient spread against
-    // the size of the scaled variables (tuned on the paper's scenarios and 20–100 satellites).
-    let m = SCALE_ORBITS;
-    let c0 = &r.coefficients;
-    let s_a = (c0.k3_m_per_s * c0.period_s).abs() * m;
-    let s_th = (c0.k1_rad_per_m_s * c0.period_s).abs() * s_a * m;
+    let (s_a, s_th) = scale_units(problem);
     let mut col_scale = vec![1.0; lp.n_vars()];
     for j in 0..n - 1 {
         for k in 1..nn {
@@ -178,7 +277,7 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
     let x = scaled.unscale(&sol.x);
 
     // Trajectories in SI, node 1 included.
-    let c = &r.coefficients;
+    let r = problem.request();
     let steps = nn - 1;
     let u: Vec<Vec<f64>> = (0..n)
         .map(|p| (0..steps).map(|k| x[lay.u(p, k)]).collect())
@@ -195,7 +294,54 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
         dtheta.push(th);
         da.push(a);
     }
+    finish(
+        problem,
+        settings,
+        Trajectories { u, dtheta, da },
+        Outcome {
+            status,
+            solver: solver_name,
+            objective: lp.objective(&x),
+            iterations: sol.iterations,
+            solve_time_s: sol.solve_time,
+        },
+        wall,
+    )
+}
 
+/// A solution's trajectories in SI: u[p][k] (p = 0 the chief), Δθ[j][k] and Δa[j][k] of member
+/// j at nodes k = 0..N−1.
+#[derive(Debug)]
+pub(super) struct Trajectories {
+    pub u: Vec<Vec<f64>>,
+    pub dtheta: Vec<Vec<f64>>,
+    pub da: Vec<Vec<f64>>,
+}
+
+/// What the solver reports.
+#[derive(Debug)]
+struct Outcome {
+    status: String,
+    solver: String,
+    objective: f64,
+    iterations: u32,
+    solve_time_s: f64,
+}
+
+/// Check a solution's residuals in SI and build its `Plan`.
+fn finish(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+    traj: Trajectories,
+    out: Outcome,
+    wall: Instant,
+) -> Result<Plan, PlanError> {
+    let r = problem.request();
+    let c = &r.coefficients;
+    let n = r.n_satellites;
+    let nn = problem.steps_orbits().len() + 1;
+    let Trajectories { u, dtheta, da } = traj;
+    let status = out.status;
     let residuals = residuals(problem, &u, &dtheta, &da);
     for (what, value, tolerance) in [
         (
@@ -261,9 +407,10 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
 
     Ok(Plan {
         status,
-        objective: lp.objective(&x),
-        iterations: sol.iterations,
-        solve_time_s: sol.solve_time,
+        solver: out.solver,
+        objective: out.objective,
+        iterations: out.iterations,
+        solve_time_s: out.solve_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),
         horizon_orbits: r.horizon_orbits,
         period_s: c.period_s,

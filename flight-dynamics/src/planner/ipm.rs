@@ -1,0 +1,978 @@
+//! A structured primal–dual interior-point method for the canonical LP.
+//!
+//! The canonical LP (see the module docs of `planner`) is rewritten, in the scaled units of
+//! `solve`, as a bounded-variable LP  min c·x  s.t.  A x = b,  lo ≤ x ≤ hi  with
+//! - u_{p,s} ∈ [u_min, u_upper(p,s)], cost h_s;
+//! - Δa_{j,k}, k = 1..N−2 (Δa_{j,N−1} = 0 is substituted), within the bounds of `solver_program`;
+//! - Δθ_{j,k} − Δθ*_j = p_{j,k} − q_{j,k}, p, q ≥ 0, cost w_θ h_{k−1} each (|·| split, so every
+//!   variable has a finite lower bound and the normal matrix exists);
+//! - two dynamics rows per member j and step s.
+//!
+//! Mehrotra's predictor–corrector solves the Newton systems through the normal equations
+//! A D Aᵀ Δy = r. Ordered time-major (the 2m rows of step s together), A D Aᵀ is block
+//! tridiagonal: the diagonal block of step s is block-diagonal over members plus the rank-one
+//! term of the chief's u_{0,s}, and the coupling between steps s and s+1 is 2×2 block-diagonal
+//! over members. A block-tridiagonal Cholesky factorization (dense blocks of size 2m) solves it
+//! exactly in O(N (2m)³) flops and O(N (2m)²) memory.
+
+// Index loops over several parallel arrays read better than zipped iterators here.
+#![allow(clippy::needless_range_loop)]
+
+use std::time::Instant;
+
+/// The LP in the structured form, scaled.
+#[derive(Debug, Clone)]
+pub(super) struct StructuredLp {
+    /// Satellites n (chief included).
+    pub n: usize,
+    /// Steps S = N − 1.
+    pub steps: usize,
+    /// Per step: coefficient of Δa_s in the Δθ row (scaled k1 h), of Δu in the Δθ row (scaled
+    /// ½ k1 k3 h²) and of Δu in the Δa row (scaled k3 h).
+    pub c1: Vec<f64>,
+    pub cth: Vec<f64>,
+    pub c3: Vec<f64>,
+    /// Cost, lower and upper bounds of every variable (upper may be +∞).
+    pub cost: Vec<f64>,
+    pub lo: Vec<f64>,
+    pub hi: Vec<f64>,
+    /// Right-hand side, rows time-major: row (j, s, e) = s·2m + 2j + e, e = 0 Δθ, 1 Δa.
+    pub b: Vec<f64>,
+    /// Primal starting point: u mid-range, so Δu = 0, Δa held at its initial value and
+    /// p − q = Δθ_0 − Δθ* (nearly primal feasible), each p, q one unit off its bound.
+    pub x0: Vec<f64>,
+}
+
+impl StructuredLp {
+    fn m(&self) -> usize {
+        self.n - 1
+    }
+    /// Index of u_{p,s}.
+    pub fn iu(&self, p: usize, s: usize) -> usize {
+        p * self.steps + s
+    }
+    /// Index of Δa_{j,k}, 1 ≤ k ≤ S − 1.
+    pub fn ia(&self, j: usize, k: usize) -> usize {
+        self.n * self.steps + j * (self.steps - 1) + (k - 1)
+    }
+    /// Index of p_{j,k}, 1 ≤ k ≤ S; q_{j,k} follows all p.
+    pub fn ip(&self, j: usize, k: usize) -> usize {
+        self.n * self.steps + self.m() * (self.steps - 1) + j * self.steps + (k - 1)
+    }
+    pub fn iq(&self, j: usize, k: usize) -> usize {
+        self.ip(j, k) + self.m() * self.steps
+    }
+    pub fn n_vars(&self) -> usize {
+        self.n * self.steps + self.m() * (self.steps - 1) + 2 * self.m() * self.steps
+    }
+    pub fn n_rows(&self) -> usize {
+        2 * self.m() * self.steps
+    }
+    fn row(&self, j: usize, s: usize, e: usize) -> usize {
+        s * 2 * self.m() + 2 * j + e
+    }
+
+    /// y = A x.
+    fn apply(&self, x: &[f64], y: &mut [f64]) {
+        let (m, ns) = (self.m(), self.steps);
+        for s in 0..ns {
+            let u0 = x[self.iu(0, s)];
+            for j in 0..m {
+                let du = x[self.iu(j + 1, s)] - u0;
+                let k = s + 1;
+                let mut th = x[self.ip(j, k)] - x[self.iq(j, k)] - self.cth[s] * du;
+                let mut a = -self.c3[s] * du;
+                if s >= 1 {
+                    th -= x[self.ip(j, s)] - x[self.iq(j, s)] + self.c1[s] * x[self.ia(j, s)];
+                    a -= x[self.ia(j, s)];
+                }
+                if k < ns {
+                    a += x[self.ia(j, k)];
+                }
+                y[self.row(j, s, 0)] = th;
+                y[self.row(j, s, 1)] = a;
+            }
+        }
+    }
+
+    /// x = Aᵀ y.
+    fn apply_t(&self, y: &[f64], x: &mut [f64]) {
+        let (m, ns) = (self.m(), self.steps);
+        x.iter_mut().for_each(|v| *v = 0.0);
+        for s in 0..ns {
+            let mut u0 = 0.0;
+            for j in 0..m {
+                let (yt, ya) = (y[self.row(j, s, 0)], y[self.row(j, s, 1)]);
+                let g = self.cth[s] * yt + self.c3[s] * ya;
+                x[self.iu(j + 1, s)] -= g;
+                u0 += g;
+                let k = s + 1;
+                x[self.ip(j, k)] += yt;
+                x[self.iq(j, k)] -= yt;
+                if s >= 1 {
+                    x[self.ip(j, s)] -= yt;
+                    x[self.iq(j, s)] += yt;
+                    x[self.ia(j, s)] -= self.c1[s] * yt + ya;
+                }
+                if k < ns {
+                    x[self.ia(j, k)] += ya;
+                }
+            }
+            x[self.iu(0, s)] += u0;
+        }
+    }
+}
+
+/// The block-tridiagonal Cholesky factor of A D Aᵀ.
+#[derive(Debug)]
+struct Factor {
+    nb: usize,
+    /// L_s, row-major lower triangles, nb² each.
+    l: Vec<f64>,
+    /// F_s = L_s⁻¹ E_s column-major, nb² each (S − 1 of them).
+    f: Vec<f64>,
+}
+
+// Regularization, as clarabel's (static 1e-8, dynamic pivots below 1e-13 of their size raised
+// to 2e-7). Near the optimum this LP is degenerate (Δθ = Δθ* exactly on a settled tail, p = q = 0
+// with zero reduced costs) and A D Aᵀ loses rank to rounding: without it pivots cancel to noise
+// and the steps stall at a gap of ~1e-9. The regularized factor is only a preconditioner:
+// iterative refinement against the unregularized system (`newton`) restores the Newton step.
+// Tried on the paper's §V-A case and the 4 × 1400 and 4 × 5000 cases: δ = 1e-6 slows the 5000-orbit
+// case (it swamps the Δu coefficients of the Δθ rows, ~1e-7), 1e-10 and below break down.
+
+/// Added to the diagonal of A D Aᵀ (scaled units) before it is factored.
+const DUAL_REGULARIZATION: f64 = 1e-8;
+/// Added to the barrier Hessian of every variable, so no D exceeds 1e8.
+const PRIMAL_REGULARIZATION: f64 = 1e-8;
+/// A pivot that cancels to below 1e-13 of its diagonal is replaced by this.
+const DYNAMIC_PIVOT: f64 = 2e-7;
+/// Most refinement steps per Newton solve (they stop when the residual stops shrinking 5×).
+const REFINEMENT_STEPS: usize = 10;
+/// Gondzio centrality correctors per iteration (2: 146 → 86 iterations on 4 × 5000).
+const CENTRALITY_CORRECTORS: usize = 2;
+/// Iterations without halving the largest relative residual before giving up.
+const STALL_ITERATIONS: u32 = 30;
+static REFINES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Dense in-place Cholesky of a row-major nb×nb symmetric matrix (lower triangle used). A pivot
+/// that has lost all but 1e-14 of its size to cancellation is replaced by a huge one, which drops
+/// that (numerically dependent) direction, as interior-point codes do.
+fn cholesky(a: &mut [f64], nb: usize) {
+    for i in 0..nb {
+        let orig = a[i * nb + i];
+        let mut d = orig;
+        for k in 0..i {
+            d -= a[i * nb + k] * a[i * nb + k];
+        }
+        let d = if d > 1e-13 * orig.abs().max(f64::MIN_POSITIVE) {
+            d.sqrt()
+        } else {
+            DYNAMIC_PIVOT.sqrt()
+        };
+        a[i * nb + i] = d;
+        for r in i + 1..nb {
+            let mut v = a[r * nb + i];
+            let (ri, ii) = (&a[r * nb..r * nb + i], &a[i * nb..i * nb + i]);
+            v -= ri.iter().zip(ii).map(|(x, y)| x * y).sum::<f64>();
+            a[r * nb + i] = v / d;
+        }
+    }
+}
+
+/// x ← L⁻¹ x, with x nonzero from `start` on.
+fn forward(l: &[f64], nb: usize, x: &mut [f64], start: usize) {
+    for i in start..nb {
+        let row = &l[i * nb..i * nb + i];
+        let s: f64 = row[start..].iter().zip(&x[start..i]).map(|(a, b)| a * b).sum();
+        x[i] = (x[i] - s) / l[i * nb + i];
+    }
+}
+
+/// x ← L⁻ᵀ x.
+fn backward(l: &[f64], nb: usize, x: &mut [f64]) {
+    for i in (0..nb).rev() {
+        let xi = x[i] / l[i * nb + i];
+        x[i] = xi;
+        for k in 0..i {
+            x[k] -= l[i * nb + k] * xi;
+        }
+    }
+}
+
+impl StructuredLp {
+    /// Factor A diag(d) Aᵀ.
+    fn factor(&self, d: &[f64], fac: &mut Factor) {
+        let (m, ns) = (self.m(), self.steps);
+        let nb = 2 * m;
+        let sq = nb * nb;
+        let mut sigma = vec![0.0; sq];
+        let mut e = vec![[0.0f64; 3]; m]; // per member (θθ, aθ, aa) of E_s
+        for s in 0..ns {
+            // Diagonal block of step s.
+            let (cth, c3) = (self.cth[s], self.c3[s]);
+            let d0 = d[self.iu(0, s)];
+            let blk = &mut sigma;
+            // Start from the chief's rank-one term, then subtract FᵀF of the previous step.
+            for r in 0..nb {
+                let gr = if r % 2 == 0 { cth } else { c3 };
+                for c in 0..=r {
+                    let gc = if c % 2 == 0 { cth } else { c3 };
+                    blk[r * nb + c] = d0 * gr * gc;
+                }
+            }
+            for j in 0..m {
+                let (t, a) = (2 * j, 2 * j + 1);
+                let du = d[self.iu(j + 1, s)];
+                blk[t * nb + t] += du * cth * cth;
+                blk[a * nb + t] += du * cth * c3;
+                blk[a * nb + a] += du * c3 * c3;
+                // p, q of node s + 1 (row (j, s, θ), coefficient +1).
+                let k = s + 1;
+                blk[t * nb + t] += d[self.ip(j, k)] + d[self.iq(j, k)];
+                // a of node s + 1 (row (j, s, a), coefficient +1).
+                if k < ns {
+                    blk[a * nb + a] += d[self.ia(j, k)];
+                }
+                if s >= 1 {
+                    // p, q of node s (row (j, s, θ), −1) and a of node s (θ: −c1, a: −1).
+                    let c1 = self.c1[s];
+                    let da = d[self.ia(j, s)];
+                    blk[t * nb + t] += d[self.ip(j, s)] + d[self.iq(j, s)] + c1 * c1 * da;
+                    blk[a * nb + t] += c1 * da;
+                    blk[a * nb + a] += da;
+                }
+            }
+            if s >= 1 {
+                let f = &fac.f[(s - 1) * sq..s * sq];
+                for r in 0..nb {
+                    let fr = &f[r * nb..(r + 1) * nb];
+                    // Column r of F is nonzero from row 2⌊r/2⌋ on.
+                    for c in 0..=r {
+                        let fc = &f[c * nb..(c + 1) * nb];
+                        let st = 2 * (r / 2);
+                        let v: f64 = fr[st..].iter().zip(&fc[st..]).map(|(x, y)| x * y).sum();
+                        blk[r * nb + c] -= v;
+                    }
+                }
+            }
+            for i in 0..nb {
+                blk[i * nb + i] += DUAL_REGULARIZATION;
+            }
+            cholesky(blk, nb);
+            fac.l[s * sq..(s + 1) * sq].copy_from_slice(blk);
+            if s + 1 < ns {
+                // E_s: rows step s, columns step s + 1, per member
+                // θ_s·θ_{s+1}: −(d_p + d_q) of node s + 1; a_s·θ_{s+1}: −c1 d_a; a_s·a_{s+1}: −d_a.
+                let k = s + 1;
+                let c1 = self.c1[k];
+                for (j, ej) in e.iter_mut().enumerate() {
+                    let da = d[self.ia(j, k)];
+                    *ej = [-(d[self.ip(j, k)] + d[self.iq(j, k)]), -c1 * da, -da];
+                }
+                let l = &fac.l[s * sq..(s + 1) * sq];
+                let f = &mut fac.f[s * sq..(s + 1) * sq];
+                for (j, ej) in e.iter().enumerate() {
+                    let (t, a) = (2 * j, 2 * j + 1);
+                    // Column θ_{j,s+1}: entries at rows t (θθ) and a (aθ).
+                    let col = &mut f[t * nb..(t + 1) * nb];
+                    col.iter_mut().for_each(|v| *v = 0.0);
+                    col[t] = ej[0];
+                    col[a] = ej[1];
+                    forward(l, nb, col, t);
+                    // Column a_{j,s+1}: entry at row a.
+                    let col = &mut f[a * nb..(a + 1) * nb];
+                    col.iter_mut().for_each(|v| *v = 0.0);
+                    col[a] = ej[2];
+                    forward(l, nb, col, a);
+                }
+            }
+        }
+    }
+
+    /// Solve A D Aᵀ y = r with the factor, in place.
+    fn solve_factored(&self, fac: &Factor, r: &mut [f64]) {
+        let (ns, nb) = (self.steps, fac.nb);
+        let sq = nb * nb;
+        for s in 0..ns {
+            if s >= 1 {
+                let (prev, cur) = r.split_at_mut(s * nb);
+                let z = &prev[(s - 1) * nb..];
+                let f = &fac.f[(s - 1) * sq..s * sq];
+                for (c, rc) in cur[..nb].iter_mut().enumerate() {
+                    let fc = &f[c * nb..(c + 1) * nb];
+                    let st = 2 * (c / 2);
+                    *rc -= fc[st..].iter().zip(&z[st..]).map(|(a, b)| a * b).sum::<f64>();
+                }
+            }
+            forward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb], 0);
+        }
+        for s in (0..ns).rev() {
+            if s + 1 < ns {
+                let (cur, next) = r.split_at_mut((s + 1) * nb);
+                let y = &next[..nb];
+                let f = &fac.f[s * sq..(s + 1) * sq];
+                let zc = &mut cur[s * nb..];
+                for (c, yc) in y.iter().enumerate() {
+                    let fc = &f[c * nb..(c + 1) * nb];
+                    let st = 2 * (c / 2);
+                    for (zr, fr) in zc[st..].iter_mut().zip(&fc[st..]) {
+                        *zr -= fr * yc;
+                    }
+                }
+            }
+            backward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb]);
+        }
+    }
+}
+
+/// Result of the interior-point method.
+#[derive(Debug)]
+pub(super) struct IpmResult {
+    /// "solved", or why it stopped ("max_iterations", "max_time", "insufficient_progress").
+    pub status: &'static str,
+    pub iterations: u32,
+    /// Primal solution in scaled units.
+    pub x: Vec<f64>,
+    pub solve_time_s: f64,
+}
+
+fn inf_norm(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Largest α ≤ 1 with v + α dv ≥ 0 wherever `mask`.
+fn max_step(v: &[f64], dv: &[f64]) -> f64 {
+    let mut a = 1.0f64;
+    for (x, d) in v.iter().zip(dv) {
+        if *d < 0.0 {
+            a = a.min(-x / d);
+        }
+    }
+    a
+}
+
+/// Mehrotra predictor–corrector on `lp`.
+pub(super) fn solve(
+    lp: &StructuredLp,
+    tol: f64,
+    max_iter: u32,
+    time_limit_s: f64,
+    verbose: bool,
+) -> IpmResult {
+    let t0 = Instant::now();
+    let nv = lp.n_vars();
+    let nr = lp.n_rows();
+    let nb = 2 * lp.m();
+    let mut fac = Factor {
+        nb,
+        l: vec![0.0; lp.steps * nb * nb],
+        f: vec![0.0; lp.steps.saturating_sub(1) * nb * nb],
+    };
+    // Cost normalised to max |c| = 1 (the solution does not change).
+    let cs = inf_norm(&lp.cost).max(1e-300);
+    let c: Vec<f64> = lp.cost.iter().map(|v| v / cs).collect();
+    // A variable whose bounds coincide (a u cap at u_min) stays at its bound: no barrier, no
+    // step, its reduced cost enters the dual objective.
+    #[allow(clippy::float_cmp)]
+    let fixed: Vec<bool> = lp.lo.iter().zip(&lp.hi).map(|(l, h)| l == h).collect();
+    let has_hi: Vec<bool> = (0..nv).map(|i| lp.hi[i].is_finite() && !fixed[i]).collect();
+    let n_compl = (nv - fixed.iter().filter(|f| **f).count() + has_hi.iter().filter(|h| **h).count()).max(1);
+
+    // Starting point: the structured primal start; y = 0 and bound duals that satisfy the dual
+    // equations exactly, z − w = c, each at least zeta.
+    let mut x = lp.x0.clone();
+    let zeta = 0.1;
+    let eta = 0.995;
+    let mut y = vec![0.0; nr];
+    let mut z = vec![0.0; nv];
+    let mut w = vec![0.0; nv];
+    for i in 0..nv {
+        if fixed[i] {
+            continue;
+        }
+        if has_hi[i] {
+            let far = (lp.hi[i] - x[i]).max(1.0);
+            w[i] = (-c[i]).max(0.0) + zeta / far;
+            z[i] = c[i] + w[i];
+            if z[i] < zeta {
+                z[i] = zeta;
+            }
+        } else {
+            z[i] = c[i].max(zeta);
+        }
+    }
+
+    let bn = inf_norm(&lp.b);
+    let cn = inf_norm(&c);
+    let mut rp = vec![0.0; nr];
+    let mut rd = vec![0.0; nv];
+    let mut tmp = vec![0.0; nv];
+    let mut dinv = vec![0.0; nv];
+    let mut rhat = vec![0.0; nv];
+    let mut xl = vec![0.0; nv];
+    let mut xu = vec![0.0; nv];
+    let (mut dx, mut dy, mut dz, mut dw) = (vec![0.0; nv], vec![0.0; nr], vec![0.0; nv], vec![0.0; nv]);
+    let (mut rzl, mut rwu) = (vec![0.0; nv], vec![0.0; nv]);
+    let mut ey = vec![0.0; nr];
+    let (mut cx, mut cy, mut cz, mut cw) = (vec![0.0; nv], vec![0.0; nr], vec![0.0; nv], vec![0.0; nv]);
+    let (zero_r, zero_d) = (vec![0.0; nr], vec![0.0; nv]);
+    let mut status = "max_iterations";
+    let mut iterations = 0;
+    let mut best = f64::INFINITY;
+    let mut best_iter = 0u32;
+
+    // One Newton solve for the given complementarity right-hand sides.
+    #[allow(clippy::too_many_arguments)]
+    let newton = |fac: &Factor,
+                  rp: &[f64],
+                  rd: &[f64],
+                  rzl: &[f64],
+                  rwu: &[f64],
+                  xl: &[f64],
+                  xu: &[f64],
+                  z: &[f64],
+                  w: &[f64],
+                  dinv: &[f64],
+                  rhat: &mut [f64],
+                  tmp: &mut [f64],
+                  dx: &mut [f64],
+                  dy: &mut [f64],
+                  dz: &mut [f64],
+                  dw: &mut [f64],
+                  ey: &mut [f64]| {
+        for i in 0..nv {
+            rhat[i] = rd[i] - rzl[i] / xl[i] + if has_hi[i] { rwu[i] / xu[i] } else { 0.0 };
+            tmp[i] = dinv[i] * rhat[i];
+        }
+        lp.apply(tmp, dy);
+        for (a, b) in dy.iter_mut().zip(rp) {
+            *a += b;
+        }
+        lp.solve_factored(fac, dy);
+        lp.apply_t(dy, dx);
+        for i in 0..nv {
+            dx[i] = dinv[i] * (dx[i] - rhat[i]);
+        }
+        // Iterative refinement on A dx = r_p (the factor is of the regularized matrix, and the
+        // normal equations lose accuracy as D spreads): e = r_p − A dx, A D Aᵀ δy = e, dy += δy,
+        // dx += D Aᵀ δy, until e is at rounding level.
+        let target = 1e-13 * (1.0 + inf_norm(rp));
+        let mut last = f64::INFINITY;
+        for _ in 0..REFINEMENT_STEPS {
+            lp.apply(dx, ey);
+            for (e, r) in ey.iter_mut().zip(rp) {
+                *e = r - *e;
+            }
+            let en = inf_norm(ey);
+            if en <= target || en > 0.2 * last {
+                break;
+            }
+            last = en;
+            REFINES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            lp.solve_factored(fac, ey);
+            for (a, b) in dy.iter_mut().zip(ey.iter()) {
+                *a += b;
+            }
+            lp.apply_t(ey, tmp);
+            for i in 0..nv {
+                dx[i] += dinv[i] * tmp[i];
+            }
+        }
+        for i in 0..nv {
+            dz[i] = (rzl[i] - z[i] * dx[i]) / xl[i];
+            dw[i] = if has_hi[i] {
+                (rwu[i] + w[i] * dx[i]) / xu[i]
+            } else {
+                0.0
+            };
+        }
+    };
+
+    while iterations < max_iter {
+        // Residuals.
+        lp.apply(&x, &mut rp);
+        for (r, b) in rp.iter_mut().zip(&lp.b) {
+            *r = b - *r;
+        }
+        lp.apply_t(&y, &mut rd);
+        let mut dobj = dot(&lp.b, &y);
+        for i in 0..nv {
+            if fixed[i] {
+                dobj += lp.lo[i] * (c[i] - rd[i]);
+                rd[i] = 0.0;
+                xl[i] = 1.0;
+            } else {
+                rd[i] = c[i] - rd[i] - z[i] + w[i];
+                xl[i] = x[i] - lp.lo[i];
+            }
+            xu[i] = if has_hi[i] { lp.hi[i] - x[i] } else { 1.0 };
+        }
+        let mut compl = dot(&xl, &z);
+        for i in 0..nv {
+            dobj += lp.lo[i] * z[i];
+            if has_hi[i] {
+                compl += xu[i] * w[i];
+                dobj -= lp.hi[i] * w[i];
+            }
+        }
+        let mu = compl / n_compl as f64;
+        if verbose {
+            let (mut lo_i, mut lo_v, mut hi_v) = (0, f64::INFINITY, 0.0f64);
+            for i in 0..nv {
+                if fixed[i] {
+                    continue;
+                }
+                let v = xl[i] * z[i];
+                if v < lo_v {
+                    lo_v = v;
+                    lo_i = i;
+                }
+                hi_v = hi_v.max(v);
+                if has_hi[i] {
+                    let v = xu[i] * w[i];
+                    if v < lo_v {
+                        lo_v = v;
+                        lo_i = i;
+                    }
+                    hi_v = hi_v.max(v);
+                }
+            }
+            println!(
+                "    compl min {:.2e} (var {lo_i}, x {:.3e} lo {:.3e} hi {:.3e} z {:.2e} w {:.2e}) max {:.2e} (relative to mu)",
+                lo_v / mu,
+                x[lo_i],
+                lp.lo[lo_i],
+                lp.hi[lo_i],
+                z[lo_i],
+                w[lo_i],
+                hi_v / mu
+            );
+        }
+        let pobj = dot(&c, &x);
+        // As clarabel measures them: residuals relative to max(1, ‖b‖ + ‖x‖) and
+        // max(1, ‖c‖ + ‖y‖ + ‖z‖), the gap relative to max(1, min(|pobj|, |dobj|)).
+        let xn = inf_norm(&x);
+        let pres = inf_norm(&rp) / (bn + xn).max(1.0);
+        let dres = inf_norm(&rd) / (cn + inf_norm(&y) + inf_norm(&z).max(inf_norm(&w))).max(1.0);
+        let gap = (pobj - dobj).abs() / pobj.abs().min(dobj.abs()).max(1.0);
+        if !(pres.is_finite() && dres.is_finite() && gap.is_finite()) {
+            status = "numerical_error";
+            break;
+        }
+        if verbose {
+            println!(
+                "ipm {iterations:3} pobj {:.10e} dobj {:.10e} pres {pres:.2e} dres {dres:.2e} gap {gap:.2e} mu {mu:.2e}",
+                pobj * cs,
+                dobj * cs
+            );
+        }
+        if pres <= tol && dres <= tol && gap <= tol {
+            status = "solved";
+            break;
+        }
+        if t0.elapsed().as_secs_f64() > time_limit_s {
+            status = "max_time";
+            break;
+        }
+        let merit = pres.max(dres).max(gap);
+        if merit < 0.5 * best {
+            best = merit;
+            best_iter = iterations;
+        } else if iterations > best_iter + STALL_ITERATIONS {
+            status = "insufficient_progress";
+            break;
+        }
+        iterations += 1;
+
+        for i in 0..nv {
+            let h = z[i] / xl[i] + if has_hi[i] { w[i] / xu[i] } else { 0.0 };
+            dinv[i] = if fixed[i] {
+                0.0
+            } else {
+                1.0 / (h + PRIMAL_REGULARIZATION)
+            };
+        }
+        lp.factor(&dinv, &mut fac);
+
+        // Predictor (affine scaling).
+        for i in 0..nv {
+            rzl[i] = -xl[i] * z[i];
+            rwu[i] = if has_hi[i] { -xu[i] * w[i] } else { 0.0 };
+        }
+        newton(
+            &fac, &rp, &rd, &rzl, &rwu, &xl, &xu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
+            &mut dz, &mut dw, &mut ey,
+        );
+        let steps = |dx: &[f64], dz: &[f64], dw: &[f64]| {
+            let mut ap = max_step(&xl, dx);
+            let mut ad = max_step(&z, dz);
+            for i in 0..nv {
+                if has_hi[i] {
+                    if dx[i] > 0.0 {
+                        ap = ap.min(xu[i] / dx[i]);
+                    }
+                    if dw[i] < 0.0 {
+                        ad = ad.min(-w[i] / dw[i]);
+                    }
+                }
+            }
+            (ap, ad)
+        };
+        let (ap, ad) = steps(&dx, &dz, &dw);
+        let mut c_aff = 0.0;
+        for i in 0..nv {
+            c_aff += (xl[i] + ap * dx[i]) * (z[i] + ad * dz[i]);
+            if has_hi[i] {
+                c_aff += (xu[i] - ap * dx[i]) * (w[i] + ad * dw[i]);
+            }
+        }
+        let mu_aff = c_aff / n_compl as f64;
+        let sigma = (mu_aff / mu).powi(3).min(1.0);
+
+        // Corrector.
+        for i in 0..nv {
+            rzl[i] = if fixed[i] {
+                0.0
+            } else {
+                sigma * mu - xl[i] * z[i] - dx[i] * dz[i]
+            };
+            rwu[i] = if has_hi[i] {
+                sigma * mu - xu[i] * w[i] + dx[i] * dw[i]
+            } else {
+                0.0
+            };
+        }
+        newton(
+            &fac, &rp, &rd, &rzl, &rwu, &xl, &xu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
+            &mut dz, &mut dw, &mut ey,
+        );
+        let (mut ap, mut ad) = steps(&dx, &dz, &dw);
+        // Gondzio's centrality correctors: aim at a slightly longer step and pull the
+        // complementarity products there back into [0.1, 10]·σμ; keep the correction if it
+        // lengthens the step enough.
+        for _ in 0..CENTRALITY_CORRECTORS {
+            let (tp, td) = ((1.5 * ap + 0.1).min(1.0), (1.5 * ad + 0.1).min(1.0));
+            let smu = sigma * mu;
+            let clip = |v: f64| {
+                let t = v.clamp(0.1 * smu, 10.0 * smu) - v;
+                t.max(-10.0 * smu)
+            };
+            for i in 0..nv {
+                rzl[i] = if fixed[i] {
+                    0.0
+                } else {
+                    clip((xl[i] + tp * dx[i]) * (z[i] + td * dz[i]))
+                };
+                rwu[i] = if has_hi[i] {
+                    clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]))
+                } else {
+                    0.0
+                };
+            }
+            newton(
+                &fac, &zero_r, &zero_d, &rzl, &rwu, &xl, &xu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx,
+                &mut cy, &mut cz, &mut cw, &mut ey,
+            );
+            for i in 0..nv {
+                cx[i] += dx[i];
+                cz[i] += dz[i];
+                cw[i] += dw[i];
+            }
+            for (a, b) in cy.iter_mut().zip(&dy) {
+                *a += b;
+            }
+            let (np, nd) = steps(&cx, &cz, &cw);
+            if np.min(nd) >= 1.01 * ap.min(ad) {
+                std::mem::swap(&mut dx, &mut cx);
+                std::mem::swap(&mut dy, &mut cy);
+                std::mem::swap(&mut dz, &mut cz);
+                std::mem::swap(&mut dw, &mut cw);
+                (ap, ad) = (np, nd);
+            } else {
+                break;
+            }
+        }
+        let (ap, ad) = ((eta * ap).min(1.0), (eta * ad).min(1.0));
+        if verbose {
+            let mut bp = (0, 1.0f64, "");
+            let mut bd = (0, 1.0f64, "");
+            for i in 0..nv {
+                if fixed[i] {
+                    continue;
+                }
+                if dx[i] < 0.0 && -xl[i] / dx[i] < bp.1 {
+                    bp = (i, -xl[i] / dx[i], "lo");
+                }
+                if has_hi[i] && dx[i] > 0.0 && xu[i] / dx[i] < bp.1 {
+                    bp = (i, xu[i] / dx[i], "hi");
+                }
+                if dz[i] < 0.0 && -z[i] / dz[i] < bd.1 {
+                    bd = (i, -z[i] / dz[i], "z");
+                }
+                if has_hi[i] && dw[i] < 0.0 && -w[i] / dw[i] < bd.1 {
+                    bd = (i, -w[i] / dw[i], "w");
+                }
+            }
+            println!(
+                "    step primal {ap:.3e} dual {ad:.3e} sigma {sigma:.2e} blocked by {:?} {:?} refinements {}",
+                bp,
+                bd,
+                REFINES.swap(0, std::sync::atomic::Ordering::Relaxed)
+            );
+        }
+        if !(ap.is_finite() && ad.is_finite() && dy.iter().all(|v| v.is_finite())) {
+            status = "numerical_error";
+            break;
+        }
+        for i in 0..nv {
+            x[i] += ap * dx[i];
+            z[i] += ad * dz[i];
+            w[i] += ad * dw[i];
+        }
+        for (a, b) in y.iter_mut().zip(&dy) {
+            *a += ad * b;
+        }
+    }
+    IpmResult {
+        status,
+        iterations,
+        x,
+        solve_time_s: t0.elapsed().as_secs_f64(),
+    }
+}
+
+/// The structured LP of `problem` in the scaled units s_a [m], s_θ [rad] of `solve`; `None` if
+/// the bounds the canonical constraints imply on Δa are empty (Δa_N = 0 is out of reach).
+pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> Option<StructuredLp> {
+    let r = problem.request();
+    let c = &r.coefficients;
+    let n = r.n_satellites;
+    let h = problem.steps_orbits();
+    let ns = h.len();
+    let zoh: Vec<(f64, f64, f64)> = h.iter().map(|&o| super::step_coefficients(c, o)).collect();
+    let mut lp = StructuredLp {
+        n,
+        steps: ns,
+        c1: zoh.iter().map(|z| z.0 * s_a / s_th).collect(),
+        cth: zoh.iter().map(|z| z.2 / s_th).collect(),
+        c3: zoh.iter().map(|z| z.1 / s_a).collect(),
+        cost: Vec::new(),
+        lo: Vec::new(),
+        hi: Vec::new(),
+        b: Vec::new(),
+        x0: Vec::new(),
+    };
+    let nv = lp.n_vars();
+    lp.cost = vec![0.0; nv];
+    lp.lo = vec![0.0; nv];
+    lp.hi = vec![f64::INFINITY; nv];
+    for p in 0..n {
+        for s in 0..ns {
+            let i = lp.iu(p, s);
+            lp.cost[i] = h[s];
+            lp.lo[i] = r.u_min;
+            lp.hi[i] = problem.u_upper(p, s);
+        }
+    }
+    // The Δa bounds `solver_program` adds: |Δa_k − Δa_1| ≤ ramp up to k, |Δa_k| ≤ ramp to the end.
+    let span = r.u_max - r.u_min;
+    let amax = r.da_max_m.abs().max(r.da_min_m.abs());
+    let ramp: Vec<f64> = zoh.iter().map(|z| z.1.abs() * span).collect();
+    let mut to_end = vec![0.0; ns + 1];
+    for k in (0..ns).rev() {
+        to_end[k] = to_end[k + 1] + ramp[k];
+    }
+    for (j, x0) in r.initial.iter().enumerate() {
+        let mut from_start = 0.0;
+        for k in 1..ns {
+            from_start += ramp[k - 1];
+            let lo = r.da_min_m.max(-to_end[k]).max(x0.da_m - from_start);
+            let hi = r.da_max_m.min(to_end[k]).min(x0.da_m + from_start);
+            if lo > hi {
+                return None;
+            }
+            let i = lp.ia(j, k);
+            (lp.lo[i], lp.hi[i]) = (lo / s_a, hi / s_a);
+        }
+        // Δθ_k stays within Δθ_0 ± reach_k (the bound `solver_program` gives Δθ), so
+        // p = (Δθ − Δθ*)⁺ ≤ Δθ_0 + reach − Δθ* and q = (Δθ − Δθ*)⁻ ≤ Δθ* − Δθ_0 + reach; a
+        // side the target is out of reach of is fixed at 0.
+        let star = r.targets[j].unwrapped_rad();
+        let mut reach = 0.0;
+        for k in 1..=ns {
+            let w = r.w_theta * h[k - 1] * s_th;
+            let (ip, iq) = (lp.ip(j, k), lp.iq(j, k));
+            lp.cost[ip] = w;
+            lp.cost[iq] = w;
+            let (k1t, _, ct) = zoh[k - 1];
+            reach += k1t.abs() * amax + ct.abs() * span;
+            let p_hi = (x0.dtheta_rad + reach - star) / s_th;
+            let q_hi = (star - x0.dtheta_rad + reach) / s_th;
+            lp.hi[ip] = if p_hi > 1e-9 { p_hi } else { 0.0 };
+            lp.hi[iq] = if q_hi > 1e-9 { q_hi } else { 0.0 };
+        }
+    }
+    // The last step reaches Δa_N = 0 from Δa_{N−1}: unreachable if it needs more than one ramp.
+    if ns == 1 && r.initial.iter().any(|x0| x0.da_m.abs() > ramp[0]) {
+        return None;
+    }
+    lp.b = vec![0.0; lp.n_rows()];
+    for (j, (t, x0)) in r.targets.iter().zip(&r.initial).enumerate() {
+        let (k1t, _, _) = zoh[0];
+        let (rt, ra) = (lp.row(j, 0, 0), lp.row(j, 0, 1));
+        lp.b[rt] = (x0.dtheta_rad + k1t * x0.da_m - t.unwrapped_rad()) / s_th;
+        lp.b[ra] = x0.da_m / s_a;
+    }
+    let mut start: Vec<f64> = (0..nv)
+        .map(|i| {
+            if lp.hi[i].is_finite() {
+                0.5 * (lp.lo[i] + lp.hi[i])
+            } else {
+                lp.lo[i] + 1.0
+            }
+        })
+        .collect();
+    for j in 0..n - 1 {
+        let a0 = r.initial[j].da_m / s_a;
+        for k in 1..ns {
+            let i = lp.ia(j, k);
+            let (lo, hi) = (lp.lo[i], lp.hi[i]);
+            start[i] = a0.clamp(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo));
+        }
+        let d = lp.b[lp.row(j, 0, 0)];
+        for k in 1..=ns {
+            for (i, v) in [
+                (lp.ip(j, k), d.max(0.0) + 1.0),
+                (lp.iq(j, k), (-d).max(0.0) + 1.0),
+            ] {
+                let hi = lp.hi[i];
+                start[i] = if hi.is_finite() {
+                    v.clamp(0.1 * hi, 0.9 * hi)
+                } else {
+                    v
+                };
+            }
+        }
+    }
+    lp.x0 = start;
+    Some(lp)
+}
+
+/// Trajectories in SI from the structured solution: u[p][s], Δθ[j][k], Δa[j][k] (node 0 included).
+pub(super) fn trajectories(
+    problem: &super::FormationProblem,
+    lp: &StructuredLp,
+    x: &[f64],
+    s_a: f64,
+    s_th: f64,
+) -> super::solve::Trajectories {
+    let r = problem.request();
+    let ns = lp.steps;
+    let u = (0..lp.n)
+        .map(|p| (0..ns).map(|s| x[lp.iu(p, s)]).collect())
+        .collect();
+    let mut dtheta = Vec::with_capacity(lp.m());
+    let mut da = Vec::with_capacity(lp.m());
+    for (j, (t, x0)) in r.targets.iter().zip(&r.initial).enumerate() {
+        let star = t.unwrapped_rad();
+        let mut th = vec![x0.dtheta_rad];
+        let mut a = vec![x0.da_m];
+        for k in 1..=ns {
+            th.push(star + s_th * (x[lp.ip(j, k)] - x[lp.iq(j, k)]));
+            a.push(if k < ns { s_a * x[lp.ia(j, k)] } else { 0.0 });
+        }
+        dtheta.push(th);
+        da.push(a);
+    }
+    super::solve::Trajectories { u, dtheta, da }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small structured LP with arbitrary coefficients (3 satellites, 5 steps).
+    fn small() -> StructuredLp {
+        let (n, steps) = (3, 5);
+        let mut lp = StructuredLp {
+            n,
+            steps,
+            c1: (0..steps).map(|s| 0.3 + 0.1 * s as f64).collect(),
+            cth: (0..steps).map(|s| 0.05 + 0.01 * s as f64).collect(),
+            c3: (0..steps).map(|s| -0.2 - 0.03 * s as f64).collect(),
+            cost: Vec::new(),
+            lo: Vec::new(),
+            hi: Vec::new(),
+            b: Vec::new(),
+            x0: Vec::new(),
+        };
+        let nv = lp.n_vars();
+        lp.cost = vec![1.0; nv];
+        lp.lo = vec![0.0; nv];
+        lp.hi = vec![1.0; nv];
+        lp.b = vec![0.0; lp.n_rows()];
+        lp
+    }
+
+    fn unit(len: usize, i: usize) -> Vec<f64> {
+        let mut v = vec![0.0; len];
+        v[i] = 1.0;
+        v
+    }
+
+    #[test]
+    fn apply_t_is_the_transpose_of_apply() {
+        let lp = small();
+        let (nv, nr) = (lp.n_vars(), lp.n_rows());
+        let mut ax = vec![0.0; nr];
+        let mut aty = vec![0.0; nv];
+        for i in 0..nv {
+            lp.apply(&unit(nv, i), &mut ax);
+            for r in 0..nr {
+                lp.apply_t(&unit(nr, r), &mut aty);
+                // Exact: both are sums of the same products.
+                assert!(
+                    (ax[r] - aty[i]).abs() < 1e-15,
+                    "A[{r}][{i}] {} vs {}",
+                    ax[r],
+                    aty[i]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_block_factor_solves_the_normal_equations() {
+        let lp = small();
+        let (nv, nr) = (lp.n_vars(), lp.n_rows());
+        let d: Vec<f64> = (0..nv).map(|i| 0.5 + ((i * 37) % 11) as f64).collect();
+        let nb = 2 * (lp.n - 1);
+        let mut fac = Factor {
+            nb,
+            l: vec![0.0; lp.steps * nb * nb],
+            f: vec![0.0; (lp.steps - 1) * nb * nb],
+        };
+        lp.factor(&d, &mut fac);
+        let rhs: Vec<f64> = (0..nr).map(|r| (r as f64 * 0.7).sin()).collect();
+        let mut y = rhs.clone();
+        lp.solve_factored(&fac, &mut y);
+        // (A D Aᵀ + δ I) y through apply / apply_t.
+        let mut aty = vec![0.0; nv];
+        lp.apply_t(&y, &mut aty);
+        for (v, di) in aty.iter_mut().zip(&d) {
+            *v *= di;
+        }
+        let mut m_y = vec![0.0; nr];
+        lp.apply(&aty, &mut m_y);
+        for r in 0..nr {
+            let v = m_y[r] + DUAL_REGULARIZATION * y[r];
+            // Rounding of a well-conditioned 20×20 system.
+            assert!((v - rhs[r]).abs() < 1e-12, "row {r}: {v} vs {}", rhs[r]);
+        }
+    }
+}
