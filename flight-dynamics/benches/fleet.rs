@@ -1,14 +1,15 @@
 //! Large-fleet planner timing: median wall time of repeated solves of 20 and 100 satellites ×
 //! 1500 orbits (criterion's ten samples would take most of an hour at 100 satellites).
 //! `cargo bench -p flight-dynamics --bench fleet [-- RUNS]`, RUNS = 3 by default;
-//! `DRAGFLEET_BENCH_SATELLITES=20,100` picks the fleet sizes.
+//! `DRAGFLEET_BENCH_SATELLITES=20,100` picks the fleet sizes, `DRAGFLEET_BENCH_SOLVERS=structured,clarabel`
+//! the solvers (structured: `solve_structured`, the structured method whatever the fleet size).
 #![allow(clippy::expect_used)]
 
 mod common;
 
 use std::time::Instant;
 
-use flight_dynamics::planner::{FormationProblem, PlannerSettings};
+use flight_dynamics::planner::{FormationProblem, PlannerSettings, Solver};
 
 fn main() {
     let runs: usize = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(3);
@@ -17,20 +18,36 @@ fn main() {
         .split(',')
         .filter_map(|s| s.trim().parse().ok())
         .collect();
-    for n in sizes {
+    let solvers: Vec<String> = std::env::var("DRAGFLEET_BENCH_SOLVERS")
+        .unwrap_or_else(|_| "clarabel".into())
+        .split(',')
+        .map(|s| s.trim().to_owned())
+        .collect();
+    for (n, solver) in sizes
+        .iter()
+        .flat_map(|&n| solvers.iter().map(move |s| (n, s.as_str())))
+    {
         let problem = FormationProblem::new(common::fleet(n)).expect("valid fleet");
         let mut walls = Vec::with_capacity(runs);
         let mut last = None;
         for _ in 0..runs {
             let t0 = Instant::now();
-            let plan = problem.solve(&PlannerSettings::default()).expect("solves");
+            let plan = if solver == "structured" {
+                problem.solve_structured(&PlannerSettings::default())
+            } else {
+                problem.solve(&PlannerSettings {
+                    solver: Solver::Clarabel,
+                    ..PlannerSettings::default()
+                })
+            }
+            .expect("solves");
             walls.push(t0.elapsed().as_secs_f64());
             last = Some(plan);
         }
         walls.sort_by(f64::total_cmp);
         let plan = last.expect("at least one run");
         println!(
-            "fleet-{n}sat-1500: median {:.2} s over {runs} runs (min {:.2}, max {:.2}); status {}, {} iterations, residuals {:.1e} rad {:.1e} m {:.1e}",
+            "fleet-{n}sat-1500/{solver}: median {:.2} s over {runs} runs (min {:.2}, max {:.2}); status {}, {} iterations, residuals {:.1e} rad {:.1e} m {:.1e}",
             walls[walls.len() / 2],
             walls[0],
             walls[walls.len() - 1],

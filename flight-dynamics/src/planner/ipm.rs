@@ -4,16 +4,23 @@
 //! `solve`, as a bounded-variable LP  min c·x  s.t.  A x = b,  lo ≤ x ≤ hi  with
 //! - u_{p,s} ∈ [u_min, u_upper(p,s)], cost h_s;
 //! - Δa_{j,k}, k = 1..N−2 (Δa_{j,N−1} = 0 is substituted), within the bounds of `solver_program`;
-//! - Δθ_{j,k} − Δθ*_j = p_{j,k} − q_{j,k}, p, q ≥ 0, cost w_θ h_{k−1} each (|·| split, so every
-//!   variable has a finite lower bound and the normal matrix exists);
+//! - Δθ_{j,k} − Δθ*_j = p_{j,k} − q_{j,k}, p, q ≥ 0, cost w_θ h_{k−1} each (the |·| split, so
+//!   every variable has a finite lower bound and the normal matrix exists); p and q are bounded
+//!   above by the reach of Δθ (the Δθ bounds of `solver_program`), and a side the target is out
+//!   of reach of is fixed at 0;
 //! - two dynamics rows per member j and step s.
 //!
-//! Mehrotra's predictor–corrector solves the Newton systems through the normal equations
-//! A D Aᵀ Δy = r. Ordered time-major (the 2m rows of step s together), A D Aᵀ is block
-//! tridiagonal: the diagonal block of step s is block-diagonal over members plus the rank-one
-//! term of the chief's u_{0,s}, and the coupling between steps s and s+1 is 2×2 block-diagonal
-//! over members. A block-tridiagonal Cholesky factorization (dense blocks of size 2m) solves it
-//! exactly in O(N (2m)³) flops and O(N (2m)²) memory.
+//! Mehrotra's predictor–corrector with two Gondzio centrality correctors solves the Newton systems
+//! through the normal equations A D Aᵀ Δy = r. Ordered time-major (the 2m rows of step s
+//! together), A D Aᵀ is block tridiagonal: the diagonal block of step s is block-diagonal over
+//! members plus the rank-one term of the chief's u_{0,s}, and the coupling between steps s and
+//! s+1 is 2×2 block-diagonal over members. A block-tridiagonal Cholesky factorization (dense
+//! blocks of size 2m) solves it in O(N (2m)³) flops and O(N (2m)²) memory; the factor is
+//! regularized as clarabel's KKT factor is, and iterative refinement against the exact operator
+//! (A and Aᵀ applied by structure) makes each step exact to the primal tolerance.
+//!
+//! Cost: fine for a few members (2 × 1500 in ~11 iterations); at 2m ≈ 40 the dense blocks
+//! dominate, and past `MAX_STRUCTURED_MEMBERS` `solve` hands the problem to clarabel.
 
 // Index loops over several parallel arrays read better than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
@@ -153,18 +160,36 @@ const REFINEMENT_STEPS: usize = 10;
 const CENTRALITY_CORRECTORS: usize = 2;
 /// Iterations without halving the largest relative residual before giving up.
 const STALL_ITERATIONS: u32 = 30;
-static REFINES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// a·b over the shorter length, in four interleaved sums (so the compiler can use SIMD lanes).
+#[inline(always)]
+fn dotp(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        s += x * y;
+    }
+    s
+}
 
 /// Dense in-place Cholesky of a row-major nb×nb symmetric matrix (lower triangle used). A pivot
-/// that has lost all but 1e-14 of its size to cancellation is replaced by a huge one, which drops
-/// that (numerically dependent) direction, as interior-point codes do.
+/// that has lost all but 1e-13 of its size to cancellation is replaced by `DYNAMIC_PIVOT`
+/// (clarabel's dynamic regularization).
+#[inline(always)]
 fn cholesky(a: &mut [f64], nb: usize) {
     for i in 0..nb {
         let orig = a[i * nb + i];
-        let mut d = orig;
-        for k in 0..i {
-            d -= a[i * nb + k] * a[i * nb + k];
-        }
+        let row = &a[i * nb..i * nb + i];
+        let d = orig - dotp(row, row);
         let d = if d > 1e-13 * orig.abs().max(f64::MIN_POSITIVE) {
             d.sqrt()
         } else {
@@ -174,22 +199,24 @@ fn cholesky(a: &mut [f64], nb: usize) {
         for r in i + 1..nb {
             let mut v = a[r * nb + i];
             let (ri, ii) = (&a[r * nb..r * nb + i], &a[i * nb..i * nb + i]);
-            v -= ri.iter().zip(ii).map(|(x, y)| x * y).sum::<f64>();
+            v -= dotp(ri, ii);
             a[r * nb + i] = v / d;
         }
     }
 }
 
 /// x ← L⁻¹ x, with x nonzero from `start` on.
+#[inline(always)]
 fn forward(l: &[f64], nb: usize, x: &mut [f64], start: usize) {
     for i in start..nb {
         let row = &l[i * nb..i * nb + i];
-        let s: f64 = row[start..].iter().zip(&x[start..i]).map(|(a, b)| a * b).sum();
+        let s = dotp(&row[start..], &x[start..i]);
         x[i] = (x[i] - s) / l[i * nb + i];
     }
 }
 
 /// x ← L⁻ᵀ x.
+#[inline(always)]
 fn backward(l: &[f64], nb: usize, x: &mut [f64]) {
     for i in (0..nb).rev() {
         let xi = x[i] / l[i * nb + i];
@@ -203,8 +230,22 @@ fn backward(l: &[f64], nb: usize, x: &mut [f64]) {
 impl StructuredLp {
     /// Factor A diag(d) Aᵀ.
     fn factor(&self, d: &[f64], fac: &mut Factor) {
+        // Small blocks get code specialized to their size (unrolled loops, no bounds checks).
+        match fac.nb {
+            2 => self.factor_nb::<2>(d, fac),
+            4 => self.factor_nb::<4>(d, fac),
+            6 => self.factor_nb::<6>(d, fac),
+            8 => self.factor_nb::<8>(d, fac),
+            10 => self.factor_nb::<10>(d, fac),
+            _ => self.factor_nb::<0>(d, fac),
+        }
+    }
+
+    /// `factor` for blocks of NB rows (0: any, from `fac`).
+    #[inline(always)]
+    fn factor_nb<const NB: usize>(&self, d: &[f64], fac: &mut Factor) {
         let (m, ns) = (self.m(), self.steps);
-        let nb = 2 * m;
+        let nb = if NB == 0 { fac.nb } else { NB };
         let sq = nb * nb;
         let mut sigma = vec![0.0; sq];
         let mut e = vec![[0.0f64; 3]; m]; // per member (θθ, aθ, aa) of E_s
@@ -251,7 +292,7 @@ impl StructuredLp {
                     for c in 0..=r {
                         let fc = &f[c * nb..(c + 1) * nb];
                         let st = 2 * (r / 2);
-                        let v: f64 = fr[st..].iter().zip(&fc[st..]).map(|(x, y)| x * y).sum();
+                        let v = dotp(&fr[st..], &fc[st..]);
                         blk[r * nb + c] -= v;
                     }
                 }
@@ -292,7 +333,21 @@ impl StructuredLp {
 
     /// Solve A D Aᵀ y = r with the factor, in place.
     fn solve_factored(&self, fac: &Factor, r: &mut [f64]) {
-        let (ns, nb) = (self.steps, fac.nb);
+        match fac.nb {
+            2 => self.solve_nb::<2>(fac, r),
+            4 => self.solve_nb::<4>(fac, r),
+            6 => self.solve_nb::<6>(fac, r),
+            8 => self.solve_nb::<8>(fac, r),
+            10 => self.solve_nb::<10>(fac, r),
+            _ => self.solve_nb::<0>(fac, r),
+        }
+    }
+
+    /// `solve_factored` for blocks of NB rows (0: any).
+    #[inline(always)]
+    fn solve_nb<const NB: usize>(&self, fac: &Factor, r: &mut [f64]) {
+        let ns = self.steps;
+        let nb = if NB == 0 { fac.nb } else { NB };
         let sq = nb * nb;
         for s in 0..ns {
             if s >= 1 {
@@ -302,7 +357,7 @@ impl StructuredLp {
                 for (c, rc) in cur[..nb].iter_mut().enumerate() {
                     let fc = &f[c * nb..(c + 1) * nb];
                     let st = 2 * (c / 2);
-                    *rc -= fc[st..].iter().zip(&z[st..]).map(|(a, b)| a * b).sum::<f64>();
+                    *rc -= dotp(&fc[st..], &z[st..]);
                 }
             }
             forward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb], 0);
@@ -416,6 +471,7 @@ pub(super) fn solve(
     let mut rhat = vec![0.0; nv];
     let mut xl = vec![0.0; nv];
     let mut xu = vec![0.0; nv];
+    let (mut ixl, mut ixu) = (vec![0.0; nv], vec![0.0; nv]);
     let (mut dx, mut dy, mut dz, mut dw) = (vec![0.0; nv], vec![0.0; nr], vec![0.0; nv], vec![0.0; nv]);
     let (mut rzl, mut rwu) = (vec![0.0; nv], vec![0.0; nv]);
     let mut ey = vec![0.0; nr];
@@ -433,8 +489,8 @@ pub(super) fn solve(
                   rd: &[f64],
                   rzl: &[f64],
                   rwu: &[f64],
-                  xl: &[f64],
-                  xu: &[f64],
+                  ixl: &[f64],
+                  ixu: &[f64],
                   z: &[f64],
                   w: &[f64],
                   dinv: &[f64],
@@ -444,9 +500,10 @@ pub(super) fn solve(
                   dy: &mut [f64],
                   dz: &mut [f64],
                   dw: &mut [f64],
-                  ey: &mut [f64]| {
+                  ey: &mut [f64],
+                  refine_to: f64| {
         for i in 0..nv {
-            rhat[i] = rd[i] - rzl[i] / xl[i] + if has_hi[i] { rwu[i] / xu[i] } else { 0.0 };
+            rhat[i] = rd[i] - rzl[i] * ixl[i] + rwu[i] * ixu[i];
             tmp[i] = dinv[i] * rhat[i];
         }
         lp.apply(tmp, dy);
@@ -461,7 +518,7 @@ pub(super) fn solve(
         // Iterative refinement on A dx = r_p (the factor is of the regularized matrix, and the
         // normal equations lose accuracy as D spreads): e = r_p − A dx, A D Aᵀ δy = e, dy += δy,
         // dx += D Aᵀ δy, until e is at rounding level.
-        let target = 1e-13 * (1.0 + inf_norm(rp));
+        let target = refine_to;
         let mut last = f64::INFINITY;
         for _ in 0..REFINEMENT_STEPS {
             lp.apply(dx, ey);
@@ -473,7 +530,6 @@ pub(super) fn solve(
                 break;
             }
             last = en;
-            REFINES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             lp.solve_factored(fac, ey);
             for (a, b) in dy.iter_mut().zip(ey.iter()) {
                 *a += b;
@@ -484,12 +540,8 @@ pub(super) fn solve(
             }
         }
         for i in 0..nv {
-            dz[i] = (rzl[i] - z[i] * dx[i]) / xl[i];
-            dw[i] = if has_hi[i] {
-                (rwu[i] + w[i] * dx[i]) / xu[i]
-            } else {
-                0.0
-            };
+            dz[i] = (rzl[i] - z[i] * dx[i]) * ixl[i];
+            dw[i] = (rwu[i] + w[i] * dx[i]) * ixu[i];
         }
     };
 
@@ -521,38 +573,6 @@ pub(super) fn solve(
             }
         }
         let mu = compl / n_compl as f64;
-        if verbose {
-            let (mut lo_i, mut lo_v, mut hi_v) = (0, f64::INFINITY, 0.0f64);
-            for i in 0..nv {
-                if fixed[i] {
-                    continue;
-                }
-                let v = xl[i] * z[i];
-                if v < lo_v {
-                    lo_v = v;
-                    lo_i = i;
-                }
-                hi_v = hi_v.max(v);
-                if has_hi[i] {
-                    let v = xu[i] * w[i];
-                    if v < lo_v {
-                        lo_v = v;
-                        lo_i = i;
-                    }
-                    hi_v = hi_v.max(v);
-                }
-            }
-            println!(
-                "    compl min {:.2e} (var {lo_i}, x {:.3e} lo {:.3e} hi {:.3e} z {:.2e} w {:.2e}) max {:.2e} (relative to mu)",
-                lo_v / mu,
-                x[lo_i],
-                lp.lo[lo_i],
-                lp.hi[lo_i],
-                z[lo_i],
-                w[lo_i],
-                hi_v / mu
-            );
-        }
         let pobj = dot(&c, &x);
         // As clarabel measures them: residuals relative to max(1, ‖b‖ + ‖x‖) and
         // max(1, ‖c‖ + ‖y‖ + ‖z‖), the gap relative to max(1, min(|pobj|, |dobj|)).
@@ -565,7 +585,7 @@ pub(super) fn solve(
             break;
         }
         if verbose {
-            println!(
+            eprintln!(
                 "ipm {iterations:3} pobj {:.10e} dobj {:.10e} pres {pres:.2e} dres {dres:.2e} gap {gap:.2e} mu {mu:.2e}",
                 pobj * cs,
                 dobj * cs
@@ -588,9 +608,14 @@ pub(super) fn solve(
             break;
         }
         iterations += 1;
+        // Refine Newton steps until A dx = r_p holds to 1% of the primal tolerance (the absolute
+        // residual the stopping test allows), so the step never breaks primal feasibility more.
+        let refine_to = 0.01 * tol * (bn + xn).max(1.0);
 
         for i in 0..nv {
-            let h = z[i] / xl[i] + if has_hi[i] { w[i] / xu[i] } else { 0.0 };
+            ixl[i] = 1.0 / xl[i];
+            ixu[i] = if has_hi[i] { 1.0 / xu[i] } else { 0.0 };
+            let h = z[i] * ixl[i] + w[i] * ixu[i];
             dinv[i] = if fixed[i] {
                 0.0
             } else {
@@ -605,8 +630,8 @@ pub(super) fn solve(
             rwu[i] = if has_hi[i] { -xu[i] * w[i] } else { 0.0 };
         }
         newton(
-            &fac, &rp, &rd, &rzl, &rwu, &xl, &xu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
-            &mut dz, &mut dw, &mut ey,
+            &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
+            &mut dz, &mut dw, &mut ey, refine_to,
         );
         let steps = |dx: &[f64], dz: &[f64], dw: &[f64]| {
             let mut ap = max_step(&xl, dx);
@@ -648,8 +673,8 @@ pub(super) fn solve(
             };
         }
         newton(
-            &fac, &rp, &rd, &rzl, &rwu, &xl, &xu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
-            &mut dz, &mut dw, &mut ey,
+            &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
+            &mut dz, &mut dw, &mut ey, refine_to,
         );
         let (mut ap, mut ad) = steps(&dx, &dz, &dw);
         // Gondzio's centrality correctors: aim at a slightly longer step and pull the
@@ -675,8 +700,8 @@ pub(super) fn solve(
                 };
             }
             newton(
-                &fac, &zero_r, &zero_d, &rzl, &rwu, &xl, &xu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx,
-                &mut cy, &mut cz, &mut cw, &mut ey,
+                &fac, &zero_r, &zero_d, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx,
+                &mut cy, &mut cz, &mut cw, &mut ey, refine_to,
             );
             for i in 0..nv {
                 cx[i] += dx[i];
@@ -699,31 +724,7 @@ pub(super) fn solve(
         }
         let (ap, ad) = ((eta * ap).min(1.0), (eta * ad).min(1.0));
         if verbose {
-            let mut bp = (0, 1.0f64, "");
-            let mut bd = (0, 1.0f64, "");
-            for i in 0..nv {
-                if fixed[i] {
-                    continue;
-                }
-                if dx[i] < 0.0 && -xl[i] / dx[i] < bp.1 {
-                    bp = (i, -xl[i] / dx[i], "lo");
-                }
-                if has_hi[i] && dx[i] > 0.0 && xu[i] / dx[i] < bp.1 {
-                    bp = (i, xu[i] / dx[i], "hi");
-                }
-                if dz[i] < 0.0 && -z[i] / dz[i] < bd.1 {
-                    bd = (i, -z[i] / dz[i], "z");
-                }
-                if has_hi[i] && dw[i] < 0.0 && -w[i] / dw[i] < bd.1 {
-                    bd = (i, -w[i] / dw[i], "w");
-                }
-            }
-            println!(
-                "    step primal {ap:.3e} dual {ad:.3e} sigma {sigma:.2e} blocked by {:?} {:?} refinements {}",
-                bp,
-                bd,
-                REFINES.swap(0, std::sync::atomic::Ordering::Relaxed)
-            );
+            eprintln!("    step primal {ap:.3e} dual {ad:.3e} sigma {sigma:.2e}");
         }
         if !(ap.is_finite() && ad.is_finite() && dy.iter().all(|v| v.is_finite())) {
             status = "numerical_error";

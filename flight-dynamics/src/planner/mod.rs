@@ -18,7 +18,7 @@ mod lp;
 mod solve;
 
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
-pub use solve::{PairResult, Plan, Residuals, central_angle_rad, residuals};
+pub use solve::{MAX_STRUCTURED_MEMBERS, PairResult, Plan, Residuals, central_angle_rad, residuals};
 
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -153,8 +153,8 @@ impl TimeGrid {
 #[serde(rename_all = "snake_case")]
 pub enum Solver {
     /// The structured primal–dual interior-point method for this LP (block-tridiagonal normal
-    /// equations in time); if it does not converge, clarabel solves the problem instead and the
-    /// plan says so.
+    /// equations in time) up to `MAX_STRUCTURED_MEMBERS` members, clarabel beyond; if it does not
+    /// converge, clarabel solves the problem instead. The plan says which solved it.
     #[default]
     Structured,
     /// clarabel, a general conic interior-point solver, on the sparse LP.

@@ -9,6 +9,10 @@ use std::time::Instant;
 
 use super::{FormationProblem, PlanError, PlannerSettings, Solver, ipm};
 
+/// Most members (n − 1) `Solver::Structured` solves with the structured method; larger fleets go
+/// to clarabel.
+pub const MAX_STRUCTURED_MEMBERS: usize = 24;
+
 /// Orbits M of the scaling unit (see `solve`).
 const SCALE_ORBITS: f64 = 30.0;
 
@@ -135,6 +139,17 @@ fn scale_units(problem: &FormationProblem) -> (f64, f64) {
 pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {
     match settings.solver {
         Solver::Clarabel => solve_clarabel(problem, settings, "clarabel".into()),
+        // The block factorization costs O(N (2m)³): past MAX_STRUCTURED_MEMBERS clarabel's sparse
+        // LDLᵀ is the faster (measured: 19 members 2.2× faster structured; 99 members estimated
+        // several times slower).
+        Solver::Structured if problem.request().n_satellites - 1 > MAX_STRUCTURED_MEMBERS => solve_clarabel(
+            problem,
+            settings,
+            format!(
+                "clarabel (structured solver limited to {} members)",
+                MAX_STRUCTURED_MEMBERS
+            ),
+        ),
         Solver::Structured => match solve_structured(problem, settings) {
             Ok(plan) => Ok(plan),
             // Out of time: clarabel would be too.

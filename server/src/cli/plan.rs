@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::minimum_maneuver;
-use flight_dynamics::planner::{FormationProblem, Plan, PlannerSettings};
+use flight_dynamics::planner::{FormationProblem, Plan, PlannerSettings, Solver};
 
 use super::progress::{self, Progress};
 use super::scenario::{Scenario, ValidScenario};
@@ -27,9 +27,19 @@ pub struct PlanArgs {
     /// Write the canonical LP in free MPS.
     #[arg(long, value_name = "FILE")]
     mps: Option<PathBuf>,
-    /// Print clarabel's iteration log to stderr.
+    /// Print the solver's iteration log.
     #[arg(long)]
     verbose: bool,
+    /// LP solver: the structured interior-point method (falls back to clarabel if it fails) or
+    /// clarabel.
+    #[arg(long, value_enum, default_value = "structured")]
+    solver: SolverArg,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum SolverArg {
+    Structured,
+    Clarabel,
 }
 
 fn load_scenario(path: &Path) -> Result<ValidScenario, CliError> {
@@ -49,6 +59,8 @@ fn load_scenario(path: &Path) -> Result<ValidScenario, CliError> {
 struct PlanReport {
     scenario: String,
     status: String,
+    /// Which solver made the plan (`Plan::solver`).
+    solver: String,
     objective: f64,
     iterations: u32,
     solve_time_ms: f64,
@@ -88,6 +100,10 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
     }
     let settings = PlannerSettings {
         verbose: args.verbose,
+        solver: match args.solver {
+            SolverArg::Structured => Solver::Structured,
+            SolverArg::Clarabel => Solver::Clarabel,
+        },
         ..PlannerSettings::default()
     };
     // clarabel's own log (--verbose) is the progress then.
@@ -146,6 +162,7 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
     PlanReport {
         scenario: sc.name.clone(),
         status: plan.status.clone(),
+        solver: plan.solver.clone(),
         objective: plan.objective,
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
