@@ -499,9 +499,7 @@ pub(super) fn solve(
                   dx: &mut [f64],
                   dy: &mut [f64],
                   dz: &mut [f64],
-                  dw: &mut [f64],
-                  ey: &mut [f64],
-                  refine_to: f64| {
+                  dw: &mut [f64]| {
         for i in 0..nv {
             rhat[i] = rd[i] - rzl[i] * ixl[i] + rwu[i] * ixu[i];
             tmp[i] = dinv[i] * rhat[i];
@@ -514,30 +512,6 @@ pub(super) fn solve(
         lp.apply_t(dy, dx);
         for i in 0..nv {
             dx[i] = dinv[i] * (dx[i] - rhat[i]);
-        }
-        // Iterative refinement on A dx = r_p (the factor is of the regularized matrix, and the
-        // normal equations lose accuracy as D spreads): e = r_p − A dx, A D Aᵀ δy = e, dy += δy,
-        // dx += D Aᵀ δy, until e is at rounding level.
-        let target = refine_to;
-        let mut last = f64::INFINITY;
-        for _ in 0..REFINEMENT_STEPS {
-            lp.apply(dx, ey);
-            for (e, r) in ey.iter_mut().zip(rp) {
-                *e = r - *e;
-            }
-            let en = inf_norm(ey);
-            if en <= target || en > 0.2 * last {
-                break;
-            }
-            last = en;
-            lp.solve_factored(fac, ey);
-            for (a, b) in dy.iter_mut().zip(ey.iter()) {
-                *a += b;
-            }
-            lp.apply_t(ey, tmp);
-            for i in 0..nv {
-                dx[i] += dinv[i] * tmp[i];
-            }
         }
         for i in 0..nv {
             dz[i] = (rzl[i] - z[i] * dx[i]) * ixl[i];
@@ -631,7 +605,7 @@ pub(super) fn solve(
         }
         newton(
             &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
-            &mut dz, &mut dw, &mut ey, refine_to,
+            &mut dz, &mut dw,
         );
         let steps = |dx: &[f64], dz: &[f64], dw: &[f64]| {
             let mut ap = max_step(&xl, dx);
@@ -674,7 +648,7 @@ pub(super) fn solve(
         }
         newton(
             &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
-            &mut dz, &mut dw, &mut ey, refine_to,
+            &mut dz, &mut dw,
         );
         let (mut ap, mut ad) = steps(&dx, &dz, &dw);
         // Gondzio's centrality correctors: aim at a slightly longer step and pull the
@@ -701,7 +675,7 @@ pub(super) fn solve(
             }
             newton(
                 &fac, &zero_r, &zero_d, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx,
-                &mut cy, &mut cz, &mut cw, &mut ey, refine_to,
+                &mut cy, &mut cz, &mut cw,
             );
             for i in 0..nv {
                 cx[i] += dx[i];
@@ -721,6 +695,37 @@ pub(super) fn solve(
             } else {
                 break;
             }
+        }
+        // Iterative refinement of the final direction against the exact operator (the factor is
+        // of the regularized matrix, which leaves A dx − r_p = δ·dy, and the normal equations
+        // lose accuracy as D spreads): e = r_p − A dx, A D Aᵀ δy ≈ e, dy += δy, dx += D Aᵀ δy;
+        // dz, dw follow dx linearly. Stops at `refine_to` or when e stops shrinking 5×.
+        let (mut last, mut refined) = (f64::INFINITY, false);
+        for _ in 0..REFINEMENT_STEPS {
+            lp.apply(&dx, &mut ey);
+            for (e, r) in ey.iter_mut().zip(&rp) {
+                *e = r - *e;
+            }
+            let en = inf_norm(&ey);
+            if en <= refine_to || en > 0.2 * last {
+                break;
+            }
+            last = en;
+            lp.solve_factored(&fac, &mut ey);
+            for (a, b) in dy.iter_mut().zip(ey.iter()) {
+                *a += b;
+            }
+            lp.apply_t(&ey, &mut tmp);
+            for i in 0..nv {
+                let ddx = dinv[i] * tmp[i];
+                dx[i] += ddx;
+                dz[i] -= z[i] * ddx * ixl[i];
+                dw[i] += w[i] * ddx * ixu[i];
+            }
+            refined = true;
+        }
+        if refined {
+            (ap, ad) = steps(&dx, &dz, &dw);
         }
         let (ap, ad) = ((eta * ap).min(1.0), (eta * ad).min(1.0));
         if verbose {
