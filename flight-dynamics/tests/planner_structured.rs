@@ -161,7 +161,8 @@ fn an_infeasible_request_the_bounds_do_not_reveal_is_a_failure_too() {
 }
 
 /// A random small instance: n 2–5, horizon 50–400 orbits, targets with ℓ ≠ 0, Δa bounds, u caps
-/// on some steps, uniform or graded time grid.
+/// on some steps, uniform or graded time grid, w_θ over four decades, members off their initial
+/// Δθ = 0 (Δa_1 = 0 keeps every instance feasible).
 #[derive(Debug, Clone)]
 struct Case {
     alt_km: f64,
@@ -170,6 +171,8 @@ struct Case {
     targets: Vec<(f64, i64)>,
     caps: Option<Vec<Vec<f64>>>,
     graded: bool,
+    w_theta: f64,
+    dtheta0: Vec<f64>,
 }
 
 fn case() -> impl Strategy<Value = Case> {
@@ -181,8 +184,9 @@ fn case() -> impl Strategy<Value = Case> {
         any::<bool>(),
         any::<bool>(),
         any::<u64>(),
+        -1.0..3.0f64,
     )
-        .prop_map(|(n, horizon, alt_km, da_km, graded, capped, seed)| {
+        .prop_map(|(n, horizon, alt_km, da_km, graded, capped, seed, log_w)| {
             // A small deterministic generator for the per-member and per-step values.
             let mut state = seed | 1;
             let mut next = move || {
@@ -214,6 +218,7 @@ fn case() -> impl Strategy<Value = Case> {
                     })
                     .collect()
             });
+            let dtheta0 = (1..n).map(|_| next() - 0.5).collect();
             Case {
                 alt_km,
                 da_km,
@@ -221,16 +226,22 @@ fn case() -> impl Strategy<Value = Case> {
                 targets,
                 caps,
                 graded,
+                w_theta: 10f64.powf(log_w),
+                dtheta0,
             }
         })
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(ProptestConfig::with_cases(32))]
 
     #[test]
     fn random_small_instances_have_the_same_optimum_both_ways(c in case()) {
-        let req = request(c.alt_km, 51.5, c.da_km, c.horizon, &c.targets);
+        let mut req = request(c.alt_km, 51.5, c.da_km, c.horizon, &c.targets);
+        req.w_theta = c.w_theta;
+        for (x0, th) in req.initial.iter_mut().zip(&c.dtheta0) {
+            x0.dtheta_rad = *th;
+        }
         let options = PlanOptions {
             time_grid: if c.graded {
                 TimeGrid::Graded { fine_orbits: 20, block_steps: 10, max_step_orbits: 8 }
