@@ -385,6 +385,7 @@ async fn open_loop(addr: &str, world: &World, rate: f64, seconds: f64) -> Vec<Sa
         workers.push(tokio::spawn(async move {
             loop {
                 let job = rx.lock().await.recv().await;
+                // n: the request's ordinal within its class.
                 let Some((class, scheduled, n)) = job else { break };
                 let (ids, formation) = (&world.0, world.1);
                 let (method, path, ct, body) = match class {
@@ -442,13 +443,22 @@ async fn open_loop(addr: &str, world: &World, rate: f64, seconds: f64) -> Vec<Sa
         .iter()
         .flat_map(|(c, w)| std::iter::repeat_n(*c, *w))
         .collect();
+    // The n-th request of its class picks the satellite, so tracking reads and ingests cycle
+    // through all the satellites (the schedule index would keep each on the few satellites its
+    // slots in the cycle map to).
+    let ordinals: Vec<usize> = (0..cycle.len())
+        .map(|i| cycle[..i].iter().filter(|c| **c == cycle[i]).count())
+        .collect();
+    let per_cycle = |c: Class| cycle.iter().filter(|x| **x == c).count();
     let total = (rate * seconds).round() as usize;
     let period = Duration::from_secs_f64(1.0 / rate);
     let start = Instant::now();
     for n in 0..total {
         let at = start + period * n as u32;
         tokio::time::sleep_until(at.into()).await;
-        tx.send((cycle[n % cycle.len()], at, n)).await.unwrap();
+        let class = cycle[n % cycle.len()];
+        let ordinal = n / cycle.len() * per_cycle(class) + ordinals[n % cycle.len()];
+        tx.send((class, at, ordinal)).await.unwrap();
     }
     drop(tx);
     for w in workers {
