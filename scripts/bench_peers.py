@@ -17,7 +17,7 @@ structured solver's (the MPS objective constant added back).
 Usage:
     pip install highspy==1.16.0 clarabel==0.11.1 numpy scipy
     cargo build --release
-    python3 scripts/bench_peers.py [--repeat 3] [--only NAME] [--time-limit 600] [--skip-peers]
+    python3 scripts/bench_peers.py [--repeat 3] [--only NAME,NAME] [--time-limit 600] [--skip-peers]
 """
 import argparse
 import json
@@ -195,7 +195,7 @@ def fmt_s(s: float) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=3, help="runs per solver and case (median)")
-    ap.add_argument("--only", help="cases whose name contains this")
+    ap.add_argument("--only", help="cases whose name contains one of these (comma-separated)")
     ap.add_argument("--time-limit", type=float, default=600.0, help="per solve [s]")
     ap.add_argument("--skip-peers", action="store_true", help="dragfleet's two paths only")
     ap.add_argument("--solve-one", nargs=2, metavar=("KIND", "MPS"), help=argparse.SUPPRESS)
@@ -210,7 +210,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as d:
         tmp = pathlib.Path(d)
         for name, toml in cases(tmp):
-            if args.only and args.only not in name:
+            if args.only and not any(o in name for o in args.only.split(",")):
                 continue
             mps = tmp / (toml.stem + ".mps")
             row = {"case": name}
@@ -282,7 +282,9 @@ def main() -> None:
                 cell += f" {status}"
             cells.append(cell)
             peaks.append(f"{r['peak_mb']:.0f}" if not math.isnan(r["peak_mb"]) else "—")
-            if key != ref_key and math.isfinite(r.get("objective", float("nan"))):
+            # Only optima are held to agree: a run stopped by its time limit has no optimum to compare.
+            optimal = status in ("", "solved", "Optimal", "Solved")
+            if key != ref_key and optimal and math.isfinite(r.get("objective", float("nan"))):
                 diffs.append(abs(r["objective"] - ref["objective"]) / max(1.0, abs(ref["objective"])))
         diff = f"{max(diffs):.1e}" if diffs else "—"
         print(f"| {row['case']} | " + " | ".join(cells) + f" | {' / '.join(peaks)} | {diff} |")
