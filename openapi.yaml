@@ -24,6 +24,10 @@ info:
     400 naming `limit`. A connection that does not send its headers within
     `header_read_timeout_s` (10 s), or idles longer between requests, is closed. A formation
     has at most 20 members besides its chief and a horizon of at most 10,000 orbits.
+
+    Every response carries `Dragfleet-Service-Time`: the service clock's now (ISO 8601 UTC with
+    `Z`), against which ages such as `tracking_age_s` are measured; a drill or demo clock is not
+    the client's.
   license:
     name: Apache-2.0
 servers:

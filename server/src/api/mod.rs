@@ -250,10 +250,10 @@ pub fn app_with(ctx: Context, limits: HttpLimits, auth_settings: AuthSettings) -
         .with_state(ctx)
 }
 
-/// Count requests and latencies per route for `/metrics`.
 /// The response header carrying the service clock's now (ISO 8601 UTC with Z).
 pub const SERVICE_TIME_HEADER: &str = "dragfleet-service-time";
 
+/// Count requests and latencies per route for `/metrics`, and stamp the service clock.
 async fn track(State(ctx): State<Context>, req: Request, next: Next) -> Response {
     let route = req
         .extensions()
