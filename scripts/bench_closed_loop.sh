@@ -1,15 +1,29 @@
 #!/usr/bin/env bash
-# Closed-loop wall time of the paper's two scenarios: median of RUNS (default 3) runs of
-# `dragfleet simulate --json --no-open-loop`, release build.
+# Closed-loop time of the paper's two scenarios: median of RUNS (default 3) runs of
+# `dragfleet simulate --json --no-open-loop`, release build, each scenario as shipped (re-plans
+# warm-started from the previous one's solver point) and with `warm_start = false`: the wall time
+# and the planner's share of it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs="${1:-3}"
 cargo build --release --quiet
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+median() { sort -g | awk '{a[NR]=$1} END {printf "%.2f", a[int((NR+1)/2)]}'; }
 for s in iss-line-4sat sso-square-4sat; do
-  times=()
-  for _ in $(seq "$runs"); do
-    t=$(./target/release/dragfleet simulate --json --no-open-loop "scenarios/$s.toml" | python3 -c 'import json,sys; print(json.load(sys.stdin)["wall_time_s"])')
-    times+=("$t")
+  sed 's/^\[simulation\].*/[simulation]\nwarm_start = false/' "scenarios/$s.toml" > "$tmp/$s-cold.toml"
+  for variant in warm cold; do
+    file="scenarios/$s.toml"
+    [ "$variant" = cold ] && file="$tmp/$s-cold.toml"
+    walls=()
+    planner=()
+    for _ in $(seq "$runs"); do
+      read -r w p < <(./target/release/dragfleet simulate --json --no-open-loop "$file" |
+        python3 -c 'import json,sys; d=json.load(sys.stdin); print(d["wall_time_s"], d["planner_time_s"])')
+      walls+=("$w")
+      planner+=("$p")
+    done
+    printf '%s (%s start): median wall %s s, planner %s s over %d runs\n' "$s" "$variant" \
+      "$(printf '%s\n' "${walls[@]}" | median)" "$(printf '%s\n' "${planner[@]}" | median)" "$runs"
   done
-  printf '%s\n' "${times[@]}" | sort -g | awk -v s="$s" -v n="$runs" '{a[NR]=$1} END {printf "%s: median %.1f s over %d runs (min %.1f, max %.1f)\n", s, a[int((NR+1)/2)], n, a[1], a[NR]}'
 done

@@ -85,6 +85,9 @@ pub struct SimulationConfig {
     pub replan_every_orbits: usize,
     /// Time grid of the re-plans (the canonical uniform one, or graded).
     pub time_grid: TimeGrid,
+    /// Start each re-plan's structured solve from the previous one's point, shifted by the
+    /// orbits flown since (the same optimum, fewer iterations).
+    pub warm_start: bool,
     /// Atmosphere of the truth and of the controller's model.
     pub atmosphere: Arc<dyn Atmosphere>,
     /// Deployment epoch.
@@ -318,6 +321,8 @@ pub fn simulate_with_progress(
     let mut u_per_orbit: Vec<Vec<f64>> = vec![Vec::new(); n];
     let mut replans = 0usize;
     let mut planner_time_s = 0.0;
+    // The previous re-plan's point and the orbit it was planned at.
+    let mut warm: Option<(crate::planner::WarmStart, usize)> = None;
     let mut prev_dtheta = vec![0.0; n - 1];
     let mut settled_since: Option<(usize, f64)> = None;
     let last_orbit = cfg.horizon_orbits + cfg.overrun_orbits;
@@ -437,9 +442,14 @@ pub fn simulate_with_progress(
             source,
         };
         let t_plan = Instant::now();
-        let plan = FormationProblem::with_options(request, options)
-            .and_then(|p| p.solve(&replan_settings))
+        let start = warm
+            .as_ref()
+            .filter(|_| cfg.warm_start)
+            .map(|(w, at)| (w, (orbit - at) as f64));
+        let (plan, next) = FormationProblem::with_options(request, options)
+            .and_then(|p| p.solve_warm(&replan_settings, start))
             .map_err(plan_err)?;
+        warm = next.map(|w| (w, orbit));
         planner_time_s += t_plan.elapsed().as_secs_f64();
         replans += 1;
         // Fly the next orbits of the plan as duty cycles; orbit o lies in the step whose start node

@@ -117,6 +117,81 @@ fn val_sso_square_4sat_5000_structured_optimum_equals_clarabel() {
     same_optimum(&problem);
 }
 
+/// Scenario 1 planned from deployment, then re-planned one orbit later from where the first plan
+/// put the members after that orbit, off by what a flown orbit gets wrong (Δa 30 m high, Δθ 1e-4
+/// relative): the first plan and the re-plan's problem.
+fn replanned(grid: TimeGrid) -> (FormationProblem, Plan, FormationProblem) {
+    let options = PlanOptions {
+        time_grid: grid,
+        enforce_minimum_horizon: false,
+    };
+    let first = FormationProblem::with_options(
+        request(440.0, 51.5, 100.0, 1400, &[(0.0, 1), (0.0, 2), (0.0, 3)]),
+        options,
+    )
+    .unwrap();
+    let plan = structured(&first).unwrap();
+    let k = plan.node_orbits.partition_point(|&x| x <= 1.0) - 1;
+    let mut next = request(440.0, 51.5, 100.0, 1399, &[(0.0, 1), (0.0, 2), (0.0, 3)]);
+    next.initial = (0..3)
+        .map(|j| RelativeState {
+            dtheta_rad: plan.dtheta_rad[j][k] * (1.0 + 1e-4),
+            da_m: plan.da_m[j][k] + 30.0,
+            draan_rad: 0.0,
+        })
+        .collect();
+    (
+        first,
+        plan,
+        FormationProblem::with_options(next, options).unwrap(),
+    )
+}
+
+#[test]
+fn val_a_re_plan_started_from_the_previous_plan_reaches_clarabels_optimum() {
+    for grid in [
+        TimeGrid::Uniform,
+        TimeGrid::Graded {
+            fine_orbits: 24,
+            block_steps: 8,
+            max_step_orbits: 32,
+        },
+    ] {
+        let (first, _, next) = replanned(grid);
+        let (_, warm) = first.solve_warm(&PlannerSettings::default(), None).unwrap();
+        let warm = warm.expect("a structured solve keeps its point");
+        let (plan, again) = next
+            .solve_warm(&PlannerSettings::default(), Some((&warm, 1.0)))
+            .unwrap();
+        assert_eq!(plan.solver, "structured");
+        assert!(again.is_some());
+        // Clarabel on the identical problem, cold: 1e-6 relative (the planner's acceptance).
+        let reference = clarabel(&next).unwrap().objective;
+        assert!(
+            rel(plan.objective, reference) < 1e-6,
+            "{grid:?}: warm {} vs clarabel {reference}",
+            plan.objective
+        );
+    }
+}
+
+#[test]
+fn regress_a_re_plan_started_from_the_previous_plan_takes_fewer_iterations_than_a_cold_one() {
+    // Measured on this case: 20 iterations cold, 16 warm (canonical grid).
+    let (first, _, next) = replanned(TimeGrid::Uniform);
+    let (_, warm) = first.solve_warm(&PlannerSettings::default(), None).unwrap();
+    let cold = structured(&next).unwrap();
+    let (plan, _) = next
+        .solve_warm(&PlannerSettings::default(), Some((&warm.unwrap(), 1.0)))
+        .unwrap();
+    assert!(
+        plan.iterations < cold.iterations,
+        "warm {} vs cold {} iterations",
+        plan.iterations,
+        cold.iterations
+    );
+}
+
 #[test]
 fn an_unreachable_final_da_is_a_failure_from_both_solvers_not_a_plan() {
     // A member starts 50 km high with 10 orbits to bring Δa to 0: at most |k3| T (u_max − u_min)

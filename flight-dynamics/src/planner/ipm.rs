@@ -50,33 +50,75 @@ pub(super) struct StructuredLp {
     pub x0: Vec<f64>,
 }
 
-impl StructuredLp {
-    fn m(&self) -> usize {
+/// Where the variables and rows of a structured LP of n satellites and S steps live.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct Dims {
+    /// Satellites n (chief included).
+    pub n: usize,
+    /// Steps S.
+    pub steps: usize,
+}
+
+impl Dims {
+    fn m(self) -> usize {
         self.n - 1
     }
     /// Index of u_{p,s}.
-    pub fn iu(&self, p: usize, s: usize) -> usize {
+    pub fn iu(self, p: usize, s: usize) -> usize {
         p * self.steps + s
     }
     /// Index of Δa_{j,k}, 1 ≤ k ≤ S − 1.
-    pub fn ia(&self, j: usize, k: usize) -> usize {
+    pub fn ia(self, j: usize, k: usize) -> usize {
         self.n * self.steps + j * (self.steps - 1) + (k - 1)
     }
     /// Index of p_{j,k}, 1 ≤ k ≤ S; q_{j,k} follows all p.
-    pub fn ip(&self, j: usize, k: usize) -> usize {
+    pub fn ip(self, j: usize, k: usize) -> usize {
         self.n * self.steps + self.m() * (self.steps - 1) + j * self.steps + (k - 1)
     }
-    pub fn iq(&self, j: usize, k: usize) -> usize {
+    pub fn iq(self, j: usize, k: usize) -> usize {
         self.ip(j, k) + self.m() * self.steps
     }
-    pub fn n_vars(&self) -> usize {
+    pub fn n_vars(self) -> usize {
         self.n * self.steps + self.m() * (self.steps - 1) + 2 * self.m() * self.steps
     }
-    pub fn n_rows(&self) -> usize {
+    pub fn n_rows(self) -> usize {
         2 * self.m() * self.steps
     }
-    fn row(&self, j: usize, s: usize, e: usize) -> usize {
+    fn row(self, j: usize, s: usize, e: usize) -> usize {
         s * 2 * self.m() + 2 * j + e
+    }
+}
+
+impl StructuredLp {
+    pub fn dims(&self) -> Dims {
+        Dims {
+            n: self.n,
+            steps: self.steps,
+        }
+    }
+    fn m(&self) -> usize {
+        self.n - 1
+    }
+    pub fn iu(&self, p: usize, s: usize) -> usize {
+        self.dims().iu(p, s)
+    }
+    pub fn ia(&self, j: usize, k: usize) -> usize {
+        self.dims().ia(j, k)
+    }
+    pub fn ip(&self, j: usize, k: usize) -> usize {
+        self.dims().ip(j, k)
+    }
+    pub fn iq(&self, j: usize, k: usize) -> usize {
+        self.dims().iq(j, k)
+    }
+    pub fn n_vars(&self) -> usize {
+        self.dims().n_vars()
+    }
+    pub fn n_rows(&self) -> usize {
+        self.dims().n_rows()
+    }
+    fn row(&self, j: usize, s: usize, e: usize) -> usize {
+        self.dims().row(j, s, e)
     }
 
     /// y = A x.
@@ -158,6 +200,10 @@ const DYNAMIC_PIVOT: f64 = 2e-7;
 const REFINEMENT_STEPS: usize = 10;
 /// Gondzio centrality correctors per iteration (2: 146 → 86 iterations on 4 × 5000).
 const CENTRALITY_CORRECTORS: usize = 2;
+/// Which iterate to keep for a warm start: the first with μ below this fraction of the first μ.
+const KEEP_MU_FRACTION: f64 = 1e-6;
+/// A warm start's x is kept this fraction of its range inside its bounds.
+const WARM_MARGIN: f64 = 1e-3;
 /// Iterations without halving the largest relative residual before giving up.
 const STALL_ITERATIONS: u32 = 30;
 
@@ -381,6 +427,75 @@ impl StructuredLp {
     }
 }
 
+/// A primal–dual point of a structured LP (scaled units, cost normalised as `solve` does).
+#[derive(Debug, Clone)]
+pub(super) struct Iterate {
+    pub dims: Dims,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub z: Vec<f64>,
+    pub w: Vec<f64>,
+    /// Its average complementarity.
+    pub mu: f64,
+}
+
+impl Iterate {
+    /// This point moved onto `lp`, whose step s starts where this point's step `step_of(s)`
+    /// runs and whose node k stands where this point's node `node_of(k)` does (the caller maps
+    /// by time: the previous plan shifted by the elapsed orbits). `None` if the satellites differ
+    /// or either LP is too short to map.
+    pub fn mapped(
+        &self,
+        lp: &StructuredLp,
+        step_of: impl Fn(usize) -> usize,
+        node_of: impl Fn(usize) -> usize,
+    ) -> Option<Self> {
+        let (old, new) = (self.dims, lp.dims());
+        if old.n != new.n || old.steps < 2 || new.steps < 2 {
+            return None;
+        }
+        let (nv, nr) = (new.n_vars(), new.n_rows());
+        let mut out = Self {
+            dims: new,
+            x: vec![0.0; nv],
+            y: vec![0.0; nr],
+            z: vec![0.0; nv],
+            w: vec![0.0; nv],
+            mu: self.mu,
+        };
+        let mut copy = |to: usize, from: usize| {
+            out.x[to] = self.x[from];
+            out.z[to] = self.z[from];
+            out.w[to] = self.w[from];
+        };
+        for s in 0..new.steps {
+            let so = step_of(s).min(old.steps - 1);
+            for p in 0..new.n {
+                copy(new.iu(p, s), old.iu(p, so));
+            }
+        }
+        for j in 0..new.m() {
+            for k in 1..=new.steps {
+                let ko = node_of(k).clamp(1, old.steps);
+                copy(new.ip(j, k), old.ip(j, ko));
+                copy(new.iq(j, k), old.iq(j, ko));
+                if k < new.steps {
+                    copy(new.ia(j, k), old.ia(j, ko.min(old.steps - 1)));
+                }
+            }
+        }
+        for s in 0..new.steps {
+            let so = step_of(s).min(old.steps - 1);
+            for j in 0..new.m() {
+                for e in 0..2 {
+                    out.y[new.row(j, s, e)] = self.y[old.row(j, so, e)];
+                }
+            }
+        }
+        Some(out)
+    }
+}
+
 /// Result of the interior-point method.
 #[derive(Debug)]
 pub(super) struct IpmResult {
@@ -390,6 +505,10 @@ pub(super) struct IpmResult {
     /// Primal solution in scaled units.
     pub x: Vec<f64>,
     pub solve_time_s: f64,
+    /// The iterate at which μ first fell to `KEEP_MU_FRACTION` of its start (else the last): the
+    /// warm start of the next re-plan. A nearly optimal point sits on its bounds and makes a
+    /// poor start for a changed problem; one this far from them is still central.
+    pub kept: Option<Iterate>,
 }
 
 fn inf_norm(v: &[f64]) -> f64 {
@@ -418,6 +537,7 @@ pub(super) fn solve(
     max_iter: u32,
     time_limit_s: f64,
     verbose: bool,
+    warm: Option<&Iterate>,
 ) -> IpmResult {
     let t0 = Instant::now();
     let nv = lp.n_vars();
@@ -462,6 +582,33 @@ pub(super) fn solve(
         }
     }
 
+    // A warm start: the kept point of the previous solve, mapped onto this LP by the caller, moved
+    // strictly inside this LP's bounds and given complementarity products of at least its μ.
+    if let Some(warm) = warm.filter(|w| w.dims == lp.dims()) {
+        x.copy_from_slice(&warm.x);
+        y.copy_from_slice(&warm.y);
+        let floor = warm.mu.max(1e-12);
+        for i in 0..nv {
+            if fixed[i] {
+                // Never moved from its bound by the iterations.
+                (x[i], z[i], w[i]) = (lp.lo[i], 0.0, 0.0);
+                continue;
+            }
+            let (lo, hi) = (lp.lo[i], lp.hi[i]);
+            let margin = if has_hi[i] {
+                WARM_MARGIN * (hi - lo)
+            } else {
+                WARM_MARGIN * (1.0 + (x[i] - lo).abs())
+            };
+            x[i] = x[i].max(lo + margin);
+            if has_hi[i] {
+                x[i] = x[i].min(hi - margin);
+                w[i] = warm.w[i].max(floor / (hi - x[i]));
+            }
+            z[i] = warm.z[i].max(floor / (x[i] - lo));
+        }
+    }
+
     let bn = inf_norm(&lp.b);
     let cn = inf_norm(&c);
     let mut rp = vec![0.0; nr];
@@ -481,6 +628,8 @@ pub(super) fn solve(
     let mut iterations = 0;
     let mut best = f64::INFINITY;
     let mut best_iter = 0u32;
+    let mut mu0 = f64::NAN;
+    let mut kept: Option<Iterate> = None;
 
     // One Newton solve for the given complementarity right-hand sides.
     #[allow(clippy::too_many_arguments)]
@@ -547,6 +696,20 @@ pub(super) fn solve(
             }
         }
         let mu = compl / n_compl as f64;
+        if mu0.is_nan() {
+            // A warm start keeps its successor's start at the level it was itself kept at.
+            mu0 = warm.map_or(mu, |w| w.mu / KEEP_MU_FRACTION);
+        }
+        if kept.is_none() && mu <= KEEP_MU_FRACTION * mu0 {
+            kept = Some(Iterate {
+                dims: lp.dims(),
+                x: x.clone(),
+                y: y.clone(),
+                z: z.clone(),
+                w: w.clone(),
+                mu,
+            });
+        }
         let pobj = dot(&c, &x);
         // As clarabel measures them: residuals relative to max(1, ‖b‖ + ‖x‖) and
         // max(1, ‖c‖ + ‖y‖ + ‖z‖), the gap relative to max(1, min(|pobj|, |dobj|)).
@@ -744,11 +907,22 @@ pub(super) fn solve(
             *a += ad * b;
         }
     }
+    let kept = kept.or_else(|| {
+        Some(Iterate {
+            dims: lp.dims(),
+            x: x.clone(),
+            y,
+            z,
+            w,
+            mu: mu0 * KEEP_MU_FRACTION,
+        })
+    });
     IpmResult {
         status,
         iterations,
         x,
         solve_time_s: t0.elapsed().as_secs_f64(),
+        kept,
     }
 }
 

@@ -18,7 +18,9 @@ mod lp;
 mod solve;
 
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
-pub use solve::{MAX_STRUCTURED_MEMBERS, PairResult, Plan, Residuals, central_angle_rad, residuals};
+pub use solve::{
+    MAX_STRUCTURED_MEMBERS, PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals,
+};
 
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -645,6 +647,18 @@ impl FormationProblem {
     /// Solve with the solver `settings` names and check the solution in SI.
     pub fn solve(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
         solve::solve(self, settings)
+    }
+
+    /// `solve`, starting the structured method from `warm`: a previous solve's point of the same
+    /// formation and the orbits elapsed since that plan's start (the receding-horizon loop). The
+    /// optimum is the cold solve's; a warm start that fails is retried cold. Also returns the point
+    /// to start the next re-plan from (`None` when clarabel answered).
+    pub fn solve_warm(
+        &self,
+        settings: &PlannerSettings,
+        warm: Option<(&WarmStart, f64)>,
+    ) -> Result<(Plan, Option<WarmStart>), PlanError> {
+        solve::solve_warm(self, settings, warm)
     }
 
     /// Solve with the structured interior-point method only, without the clarabel fallback (for

@@ -134,24 +134,63 @@ fn scale_units(problem: &FormationProblem) -> (f64, f64) {
     (s_a, s_th)
 }
 
+/// Where a structured solve stood when it was still well inside its bounds, to start the next
+/// re-plan of the same formation from (`FormationProblem::solve_warm`).
+#[derive(Debug, Clone)]
+pub struct WarmStart {
+    iterate: ipm::Iterate,
+    /// Node times of the plan it belongs to [orbits from that plan's start].
+    node_orbits: Vec<f64>,
+}
+
+/// Node times [orbits from the start] of `problem`'s grid.
+fn node_orbits(problem: &FormationProblem) -> Vec<f64> {
+    std::iter::once(0.0)
+        .chain(problem.steps_orbits().iter().scan(0.0, |acc, h| {
+            *acc += h;
+            Some(*acc)
+        }))
+        .collect()
+}
+
 /// Solve with the solver `settings` names; a structured solve that does not converge falls back
 /// to clarabel.
 pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {
+    solve_warm(problem, settings, None).map(|(plan, _)| plan)
+}
+
+/// `solve`, the structured method starting from `warm` (a previous solve's point and the orbits
+/// elapsed since that plan's start) when given; a warm start that fails is retried cold before
+/// clarabel. Returns the point to warm-start the next re-plan from (structured solves only).
+pub(super) fn solve_warm(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+    warm: Option<(&WarmStart, f64)>,
+) -> Result<(Plan, Option<WarmStart>), PlanError> {
+    let cold = |r: Result<Plan, PlanError>| r.map(|p| (p, None));
     match settings.solver {
-        Solver::Clarabel => solve_clarabel(problem, settings, "clarabel".into()),
+        Solver::Clarabel => cold(solve_clarabel(problem, settings, "clarabel".into())),
         // The block factorization costs O(N (2m)³): past MAX_STRUCTURED_MEMBERS clarabel's sparse
         // LDLᵀ is the faster (measured: 19 members 2.2× faster structured; 99 members estimated
         // several times slower).
-        Solver::Structured if problem.request().n_satellites - 1 > MAX_STRUCTURED_MEMBERS => solve_clarabel(
-            problem,
-            settings,
-            format!(
-                "clarabel (structured solver limited to {} members)",
-                MAX_STRUCTURED_MEMBERS
-            ),
-        ),
-        Solver::Structured => match solve_structured(problem, settings) {
-            Ok(plan) => Ok(plan),
+        Solver::Structured if problem.request().n_satellites - 1 > MAX_STRUCTURED_MEMBERS => {
+            cold(solve_clarabel(
+                problem,
+                settings,
+                format!(
+                    "clarabel (structured solver limited to {} members)",
+                    MAX_STRUCTURED_MEMBERS
+                ),
+            ))
+        }
+        Solver::Structured => match solve_structured_from(problem, settings, warm).or_else(|e| {
+            if warm.is_some() {
+                solve_structured_from(problem, settings, None)
+            } else {
+                Err(e)
+            }
+        }) {
+            Ok(solved) => Ok(solved),
             // Out of time: clarabel would be too.
             Err(e @ PlanError::SolverFailed { .. }) if e.status() == Some("max_time") => Err(e),
             Err(e) => {
@@ -160,11 +199,11 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
                     PlanError::ResidualTooLarge { what, .. } => format!("{what} too large"),
                     other => other.kind().to_owned(),
                 };
-                solve_clarabel(
+                cold(solve_clarabel(
                     problem,
                     settings,
                     format!("clarabel (fallback: structured {why})"),
-                )
+                ))
             }
         },
     }
@@ -175,6 +214,15 @@ pub(super) fn solve_structured(
     problem: &FormationProblem,
     settings: &PlannerSettings,
 ) -> Result<Plan, PlanError> {
+    solve_structured_from(problem, settings, None).map(|(plan, _)| plan)
+}
+
+/// `solve_structured` from a warm start when given.
+fn solve_structured_from(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+    warm: Option<(&WarmStart, f64)>,
+) -> Result<(Plan, Option<WarmStart>), PlanError> {
     let wall = Instant::now();
     let (s_a, s_th) = scale_units(problem);
     let Some(lp) = ipm::build(problem, s_a, s_th) else {
@@ -183,12 +231,31 @@ pub(super) fn solve_structured(
             iterations: 0,
         });
     };
+    let nodes = node_orbits(problem);
+    // The previous point shifted by the elapsed orbits: this LP's step s takes the previous step
+    // running at its start, node k the previous node nearest in time.
+    let start = warm.and_then(|(w, elapsed)| {
+        let old = &w.node_orbits;
+        let at = |t: f64| old.partition_point(|&x| x <= t + 1e-9);
+        let step_of = |s: usize| at(elapsed + nodes[s]).saturating_sub(1);
+        let node_of = |k: usize| {
+            let t = elapsed + nodes[k];
+            let i = at(t).min(old.len() - 1);
+            if i > 0 && (t - old[i - 1]).abs() <= (old[i] - t).abs() {
+                i - 1
+            } else {
+                i
+            }
+        };
+        w.iterate.mapped(&lp, step_of, node_of)
+    });
     let res = ipm::solve(
         &lp,
         settings.solver_tolerance,
         settings.max_iter,
         settings.time_limit_s,
         settings.verbose,
+        start.as_ref(),
     );
     if res.status != "solved" {
         return Err(PlanError::SolverFailed {
@@ -215,6 +282,10 @@ pub(super) fn solve_structured(
                 .map(|k| h[k - 1] * (th[k] - star).abs())
                 .sum::<f64>();
     }
+    let next = res.kept.map(|iterate| WarmStart {
+        iterate,
+        node_orbits: nodes,
+    });
     finish(
         problem,
         settings,
@@ -228,6 +299,7 @@ pub(super) fn solve_structured(
         },
         wall,
     )
+    .map(|plan| (plan, next))
 }
 
 /// Solve with clarabel, recorded in the plan as `solver`.

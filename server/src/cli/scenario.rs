@@ -94,6 +94,9 @@ pub struct SimulationSection {
     /// Re-plan time grid: "graded" (default) or "uniform" (the canonical LP at every re-plan).
     #[serde(default)]
     pub grid: Option<String>,
+    /// Start each re-plan from the previous one's solver point (default true).
+    #[serde(default)]
+    pub warm_start: Option<bool>,
     /// True density / model density (constant, or the mean of a sinusoid).
     #[serde(default)]
     pub density_scale: Option<f64>,
@@ -471,6 +474,7 @@ impl Scenario {
             horizon_orbits: r.horizon_orbits,
             replan_every_orbits: sim.replan_every_orbits as usize,
             time_grid,
+            warm_start: sim.warm_start.unwrap_or(true),
             atmosphere,
             epoch,
             density_scale,
