@@ -8,34 +8,17 @@ use std::path::Path;
 
 use flight_dynamics::planner::{
     FormationProblem, Plan, PlanError, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Solver,
-    Target, TimeGrid, step_coefficients,
+    TimeGrid, step_coefficients,
 };
-use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 use proptest::prelude::*;
 
+#[path = "../benches/common/mod.rs"]
+mod common;
+
+/// A request on the paper's spacecraft and density; targets as (Δθ_f [rev], ℓ).
 fn request(alt_km: f64, inc_deg: f64, da_km: f64, horizon: usize, targets: &[(f64, i64)]) -> PlanRequest {
-    let orbit = ReferenceOrbit::from_altitude(alt_km * 1e3, inc_deg.to_radians()).unwrap();
-    let sc = Spacecraft::paper_cubesat();
-    let coefficients = LinearCoefficients::new(&orbit, &sc, &ExponentialAtmosphere::vallado()).unwrap();
-    PlanRequest {
-        orbit,
-        coefficients,
-        n_satellites: targets.len() + 1,
-        u_min: sc.u_min(),
-        u_max: sc.u_max(),
-        da_min_m: -da_km * 1e3,
-        da_max_m: da_km * 1e3,
-        horizon_orbits: horizon,
-        w_theta: 1.0,
-        targets: targets
-            .iter()
-            .map(|&(rev, l)| Target {
-                dtheta_f_rad: rev * std::f64::consts::TAU,
-                l,
-            })
-            .collect(),
-        initial: vec![RelativeState::default(); targets.len()],
-    }
+    let targets = targets.iter().map(|&(rev, l)| common::t(rev, l)).collect();
+    common::request(alt_km, inc_deg, da_km, horizon, targets)
 }
 
 fn structured(problem: &FormationProblem) -> Result<Plan, PlanError> {

@@ -273,18 +273,25 @@ fn backward(l: &[f64], nb: usize, x: &mut [f64]) {
     }
 }
 
+/// Calls `$lp.$f::<NB>(args)` with NB the block size when small blocks have code specialized to
+/// their size (unrolled loops, no bounds checks), NB = 0 (any size) otherwise.
+macro_rules! by_block_size {
+    ($nb:expr, $lp:ident . $f:ident ( $($arg:expr),* )) => {
+        match $nb {
+            2 => $lp.$f::<2>($($arg),*),
+            4 => $lp.$f::<4>($($arg),*),
+            6 => $lp.$f::<6>($($arg),*),
+            8 => $lp.$f::<8>($($arg),*),
+            10 => $lp.$f::<10>($($arg),*),
+            _ => $lp.$f::<0>($($arg),*),
+        }
+    };
+}
+
 impl StructuredLp {
     /// Factor A diag(d) Aᵀ.
     fn factor(&self, d: &[f64], fac: &mut Factor) {
-        // Small blocks get code specialized to their size (unrolled loops, no bounds checks).
-        match fac.nb {
-            2 => self.factor_nb::<2>(d, fac),
-            4 => self.factor_nb::<4>(d, fac),
-            6 => self.factor_nb::<6>(d, fac),
-            8 => self.factor_nb::<8>(d, fac),
-            10 => self.factor_nb::<10>(d, fac),
-            _ => self.factor_nb::<0>(d, fac),
-        }
+        by_block_size!(fac.nb, self.factor_nb(d, fac))
     }
 
     /// `factor` for blocks of NB rows (0: any, from `fac`).
@@ -379,14 +386,7 @@ impl StructuredLp {
 
     /// Solve A D Aᵀ y = r with the factor, in place.
     fn solve_factored(&self, fac: &Factor, r: &mut [f64]) {
-        match fac.nb {
-            2 => self.solve_nb::<2>(fac, r),
-            4 => self.solve_nb::<4>(fac, r),
-            6 => self.solve_nb::<6>(fac, r),
-            8 => self.solve_nb::<8>(fac, r),
-            10 => self.solve_nb::<10>(fac, r),
-            _ => self.solve_nb::<0>(fac, r),
-        }
+        by_block_size!(fac.nb, self.solve_nb(fac, r))
     }
 
     /// `solve_factored` for blocks of NB rows (0: any).
