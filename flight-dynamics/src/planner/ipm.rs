@@ -473,6 +473,11 @@ impl Iterate {
             for p in 0..new.n {
                 copy(new.iu(p, s), old.iu(p, so));
             }
+            for j in 0..new.m() {
+                for e in 0..2 {
+                    out.y[new.row(j, s, e)] = self.y[old.row(j, so, e)];
+                }
+            }
         }
         for j in 0..new.m() {
             for k in 1..=new.steps {
@@ -481,14 +486,6 @@ impl Iterate {
                 copy(new.iq(j, k), old.iq(j, ko));
                 if k < new.steps {
                     copy(new.ia(j, k), old.ia(j, ko.min(old.steps - 1)));
-                }
-            }
-        }
-        for s in 0..new.steps {
-            let so = step_of(s).min(old.steps - 1);
-            for j in 0..new.m() {
-                for e in 0..2 {
-                    out.y[new.row(j, s, e)] = self.y[old.row(j, so, e)];
                 }
             }
         }
@@ -508,7 +505,7 @@ pub(super) struct IpmResult {
     /// The iterate at which μ first fell to `KEEP_MU_FRACTION` of its start (else the last): the
     /// warm start of the next re-plan. A nearly optimal point sits on its bounds and makes a
     /// poor start for a changed problem; one this far from them is still central.
-    pub kept: Option<Iterate>,
+    pub kept: Iterate,
 }
 
 fn inf_norm(v: &[f64]) -> f64 {
@@ -907,15 +904,13 @@ pub(super) fn solve(
             *a += ad * b;
         }
     }
-    let kept = kept.or_else(|| {
-        Some(Iterate {
-            dims: lp.dims(),
-            x: x.clone(),
-            y,
-            z,
-            w,
-            mu: mu0 * KEEP_MU_FRACTION,
-        })
+    let kept = kept.unwrap_or_else(|| Iterate {
+        dims: lp.dims(),
+        x: x.clone(),
+        y,
+        z,
+        w,
+        mu: mu0 * KEEP_MU_FRACTION,
     });
     IpmResult {
         status,

@@ -183,12 +183,11 @@ pub(super) fn solve_warm(
                 ),
             ))
         }
-        Solver::Structured => match solve_structured_from(problem, settings, warm).or_else(|e| {
-            if warm.is_some() {
-                solve_structured_from(problem, settings, None)
-            } else {
-                Err(e)
-            }
+        Solver::Structured => match solve_structured_from(problem, settings, warm).or_else(|e| match e {
+            // Out of time: a cold start would be too.
+            PlanError::SolverFailed { .. } if e.status() == Some("max_time") => Err(e),
+            _ if warm.is_some() => solve_structured_from(problem, settings, None),
+            _ => Err(e),
         }) {
             Ok(solved) => Ok(solved),
             // Out of time: clarabel would be too.
@@ -282,8 +281,8 @@ fn solve_structured_from(
                 .map(|k| h[k - 1] * (th[k] - star).abs())
                 .sum::<f64>();
     }
-    let next = res.kept.map(|iterate| WarmStart {
-        iterate,
+    let next = Some(WarmStart {
+        iterate: res.kept,
         node_orbits: nodes,
     });
     finish(
@@ -458,12 +457,7 @@ fn finish(
     }
 
     let inc = r.orbit.inclination_rad();
-    let node_orbits: Vec<f64> = std::iter::once(0.0)
-        .chain(problem.steps_orbits().iter().scan(0.0, |acc, h| {
-            *acc += h;
-            Some(*acc)
-        }))
-        .collect();
+    let node_orbits = node_orbits(problem);
     let pairs: Vec<PairResult> = (0..n - 1)
         .map(|j| {
             let star = r.targets[j].unwrapped_rad();
