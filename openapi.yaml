@@ -552,6 +552,7 @@ paths:
                   default: now
                   description: '"now", "next_command_window" (the formation''s next weekly command plan) or an ISO 8601 UTC instant, now or later and within 14 days.'
                 accept_stale_tracking: { type: boolean, default: false, description: Plan even from tracking older than the limit (recorded in the plan). }
+                objective: { $ref: "#/components/schemas/PlanObjective", description: "What to minimize, instead of the formation's objective." }
       responses:
         "201":
           description: The stored plan.
@@ -1114,6 +1115,7 @@ components:
         u_max: { type: number, default: 1.0, maximum: 1, description: "At most 1 (HIGH_DRAG)." }
         horizon_orbits: { type: integer, minimum: 2, maximum: 10000 }
         w_theta: { type: number, default: 1.0 }
+        objective: { $ref: "#/components/schemas/PlanObjective" }
         replan_every_hours: { type: number, default: 24 }
         replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
         altitude_floor_km: { type: number, default: 250 }
@@ -1129,7 +1131,7 @@ components:
         default_attitude: { type: string, enum: [HIGH_DRAG, LOW_DRAG], default: LOW_DRAG, description: "What the satellites hold where no exported command plan covers them; plans carry tracking forward with it there." }
     Formation:
       type: object
-      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
+      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, objective, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
       properties:
         id: { type: integer }
         name: { type: string }
@@ -1151,6 +1153,7 @@ components:
         u_max: { type: number }
         horizon_orbits: { type: integer }
         w_theta: { type: number }
+        objective: { $ref: "#/components/schemas/PlanObjective" }
         replan_every_hours: { type: number }
         replan_at_utc: { type: string }
         altitude_floor_km: { type: number }
@@ -1210,16 +1213,41 @@ components:
               da_m: { type: number }
               spherical_distance_km: { type: number }
               target_dtheta_deg: { type: number }
+    PlanObjective:
+      type: string
+      enum: [l1, min_time]
+      default: l1
+      description: |
+        What plans minimize. `l1`: the paper's cost, w_θ Σ |Δθ − Δθ*| + Σ u (members share the
+        chief's drag, so its optimum may settle well after the fastest arrival). `min_time`: the
+        earliest node at which every member can hold its target (a bisection on the arrival node,
+        one LP per test), then the least drag Σ u that arrives there; the paper's plan of the same
+        problem is reported beside it (`minimum_time`). Several LPs: slower than `l1`.
+    MinimumTime:
+      type: object
+      additionalProperties: false
+      required: [arrival_orbits, arrival, arrival_tests, l1_maneuver_orbits, l1_paper_cost, l1_drag_orbits, search_time_ms]
+      properties:
+        arrival_orbits: { type: number, description: Orbits from the start to the earliest node at which every member can hold its target (the discrete minimum time). }
+        arrival: { $ref: "#/components/schemas/Instant" }
+        arrival_tests: { type: integer, description: Arrival LPs the bisection solved. }
+        l1_maneuver_orbits: { type: [integer, "null"], description: "When the paper's (l1) plan of the same problem settles; null: not within the horizon." }
+        l1_paper_cost: { type: number, description: "The l1 optimum." }
+        l1_drag_orbits: { type: number, description: "The l1 plan's drag Σ h u [orbits]." }
+        search_time_ms: { type: number, description: Wall time of the search, both plans included. }
     PlanPreview:
       type: object
       additionalProperties: false
-      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
       properties:
         computed_at: { $ref: "#/components/schemas/Instant" }
         oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
         tracking_age_s: { type: number, description: Age of the oldest tracking it came from. }
         status: { type: string, description: The solver's status. }
-        objective: { type: number }
+        objective_kind: { $ref: "#/components/schemas/PlanObjective" }
+        objective: { type: number, description: "The LP's optimum: the paper's cost (l1) or the drag (min_time)." }
+        paper_cost: { type: [number, "null"], description: "The paper's cost of the plan." }
+        minimum_time: { oneOf: [{ $ref: "#/components/schemas/MinimumTime" }, { type: "null" }] }
         iterations: { type: integer }
         solve_time_ms: { type: number }
         horizon_orbits: { type: integer }
@@ -1259,6 +1287,7 @@ components:
             epoch: { $ref: "#/components/schemas/Instant", description: "The plan's start: every satellite was carried to it." }
             requested_start: { type: string, description: '"now", "next_command_window" or the instant asked for.' }
             accepted_stale_tracking: { type: boolean }
+            objective: { $ref: "#/components/schemas/PlanObjective" }
             carried:
               type: array
               description: Each satellite's tracking and its mean state carried to the start, the chief first.
@@ -1293,7 +1322,10 @@ components:
           required: [status, objective, iterations, solve_time_ms, period_s, maneuver_orbits, predicted_completion, satellite_ids, u, node_orbits, dtheta_deg, da_m]
           properties:
             status: { type: string }
-            objective: { type: number }
+            objective: { type: number, description: "The LP's optimum: the paper's cost (input.objective l1) or the drag (min_time)." }
+            paper_cost: { type: number, description: "The paper's L1 cost of this plan, whatever it minimized." }
+            drag_orbits: { type: number, description: "Its drag Σ_p Σ_k h u [orbits]." }
+            minimum_time: { $ref: "#/components/schemas/MinimumTime" }
             iterations: { type: integer }
             solve_time_ms: { type: number }
             period_s: { type: number }

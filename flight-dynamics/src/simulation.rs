@@ -436,6 +436,7 @@ pub fn simulate_with_progress(
         let options = PlanOptions {
             time_grid: cfg.time_grid,
             enforce_minimum_horizon: false,
+            ..PlanOptions::default()
         };
         let plan_err = |source| SimulationError::Plan {
             t_days: t / 86_400.0,

@@ -107,6 +107,7 @@ fn replanned(grid: TimeGrid) -> (FormationProblem, Plan, FormationProblem) {
     let options = PlanOptions {
         time_grid: grid,
         enforce_minimum_horizon: false,
+        ..PlanOptions::default()
     };
     let first = FormationProblem::with_options(
         request(440.0, 51.5, 100.0, 1400, &[(0.0, 1), (0.0, 2), (0.0, 3)]),
@@ -307,6 +308,7 @@ proptest! {
                 TimeGrid::Uniform
             },
             enforce_minimum_horizon: false,
+            ..PlanOptions::default()
         };
         let mut problem = FormationProblem::with_options(req, options).unwrap();
         if let Some(caps) = c.caps.clone() {

@@ -88,6 +88,58 @@ fn plan_json_of_the_paper_lp_carries_the_contract_fields_and_the_paper_numbers()
 }
 
 #[test]
+fn plan_min_time_of_the_sso_square_arrives_at_the_discrete_minimum_and_reports_the_papers_plan() {
+    let out = run(bin()
+        .args(["plan", "--json", "--objective", "min_time"])
+        .arg(scenario("sso-square-4sat.toml")));
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json(&out);
+    assert_eq!(v["objective_kind"], "min_time");
+    // Issue 15, from an independent solver: the paper's (L1) optimum of scenario 2 settles at
+    // orbit 4403, the discrete minimum is 3632.
+    let mt = &v["minimum_time"];
+    assert_eq!(mt["arrival_orbits"].as_f64(), Some(3632.0), "{mt}");
+    assert_eq!(mt["l1_maneuver_orbits"], 4403, "{mt}");
+    assert_eq!(v["maneuver_orbits"], 3632);
+    // The L1 optimum is the least paper cost any plan has (1e-9: the solver's gaps).
+    let (paper, l1) = (
+        v["paper_cost"].as_f64().unwrap(),
+        mt["l1_paper_cost"].as_f64().unwrap(),
+    );
+    assert!(paper >= l1 * (1.0 - 1e-9), "{paper} < {l1}");
+    // The table says both.
+    let out = run(bin()
+        .args(["plan", "--objective", "min_time"])
+        .arg(scenario("sso-square-4sat.toml")));
+    let table = stdout(&out);
+    assert!(table.contains("min_time: arrival at orbit 3632"), "{table}");
+    assert!(
+        table
+            .lines()
+            .any(|l| l.trim_start().starts_with("l1") && l.contains("4403")),
+        "{table}"
+    );
+}
+
+#[test]
+fn a_min_time_scenario_is_refused_by_the_closed_loop_with_the_field_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(scenario("iss-line-4sat.toml")).unwrap();
+    assert!(text.contains("[simulation]"), "the scenario simulates");
+    let path = dir.path().join("s.toml");
+    std::fs::write(
+        &path,
+        text.replace("[planner]", "[planner]\nobjective = \"min_time\""),
+    )
+    .unwrap();
+    let out = run(bin().args(["simulate"]).arg(&path));
+    assert!(!out.status.success());
+    let err = stderr(&out);
+    assert!(err.contains("planner.objective"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
 fn plan_writes_the_trajectory_csv_and_the_mps_file() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("traj.csv");
@@ -209,6 +261,11 @@ fn each_bad_scenario_exits_non_zero_with_a_message_naming_the_field() {
         (
             base.replace("inclination_deg = 51.5", "inclination_deg = 200.0"),
             "inclination_deg",
+            "invalid_input",
+        ),
+        (
+            base.replace("w_theta = 1.0", "w_theta = 1.0\nobjective = \"fastest\""),
+            "objective",
             "invalid_input",
         ),
         (

@@ -309,6 +309,84 @@ async fn a_preview_of_a_bad_formation_names_the_field(store: Arc<dyn Storage>) {
     assert_eq!(s, StatusCode::NOT_FOUND, "{v}");
 }
 
+async fn a_min_time_plan_arrives_no_later_than_the_papers_plan_and_reports_both(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "fastest"})).await;
+    let c = Client::new(&w.ctx);
+    let path = format!("/api/v1/formations/{}/plans", w.formation);
+    let (s, p) = c.post_json(&path, &json!({"objective": "min_time"})).await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    let (input, r) = (&p["input"], &p["result"]);
+    let f = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    assert_eq!(input["objective"], "min_time");
+    let mt = &r["minimum_time"];
+    let arrival = f(&mt["arrival_orbits"]);
+    // The paper's plan settles at a node every member can hold its target from, so the earliest
+    // such node is no later; the plan settles by it.
+    assert!(arrival <= f(&mt["l1_maneuver_orbits"]), "{mt}");
+    assert!(f(&r["maneuver_orbits"]) <= arrival, "{r}");
+    // The L1 optimum is the least paper cost of any feasible plan (1e-9: the solver's gaps).
+    assert!(
+        f(&r["paper_cost"]) >= f(&mt["l1_paper_cost"]) * (1.0 - 1e-9),
+        "{mt}"
+    );
+    // What it minimized is its drag.
+    assert_eq!(r["objective"], r["drag_orbits"]);
+    // The arrival instant: the start plus that many periods, in UTC.
+    let epoch = dragfleet::model::Epoch::parse(input["epoch"].as_str().unwrap()).unwrap();
+    let at = dragfleet::model::Epoch::parse(mt["arrival"].as_str().unwrap()).unwrap();
+    assert!(
+        (at.seconds_since(&epoch) - arrival * f(&r["period_s"])).abs() < 1e-3,
+        "{mt}"
+    );
+    assert!(mt["arrival"].as_str().unwrap().ends_with('Z'));
+
+    // Without the override the formation's objective (the paper's cost by default) is planned.
+    let (s, l1) = c.post_json(&path, &json!({})).await;
+    assert_eq!(s, StatusCode::CREATED, "{l1}");
+    assert_eq!(l1["input"]["objective"], "l1");
+    assert!(l1["result"].get("minimum_time").is_none(), "{}", l1["result"]);
+    assert_eq!(l1["result"]["objective"], l1["result"]["paper_cost"]);
+    // The same optimum as the search's own paper plan, 1e-9 relative.
+    let (a, b) = (f(&l1["result"]["paper_cost"]), f(&mt["l1_paper_cost"]));
+    assert!((a - b).abs() <= 1e-9 * b.abs(), "{a} vs {b}");
+}
+
+async fn a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "min-time", "objective": "min_time"})).await;
+    let c = Client::new(&w.ctx);
+    let (_, f) = c.get(&format!("/api/v1/formations/{}", w.formation)).await;
+    assert_eq!(f["objective"], "min_time", "{f}");
+    let path = format!("/api/v1/formations/{}/plans", w.formation);
+    let (s, p) = c.post_json(&path, &json!({})).await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    assert_eq!(p["input"]["objective"], "min_time");
+    assert!(
+        p["result"]["minimum_time"]["arrival_orbits"].is_number(),
+        "{}",
+        p["result"]
+    );
+    let (s, v) = c.post_json(&path, &json!({"objective": "fastest"})).await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("objective")),
+        "{v}"
+    );
+    let mut body = pair_body(&w, 1, 1000);
+    body["objective"] = json!("soonest");
+    let (s, v) = c.post_json("/api/v1/plan-preview", &body).await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("objective")),
+        "{v}"
+    );
+    // A preview says what it minimized.
+    body["objective"] = json!("min_time");
+    let (s, v) = c.post_json("/api/v1/plan-preview", &body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["objective_kind"], "min_time");
+    assert!(v["minimum_time"]["arrival_orbits"].is_number(), "{v}");
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -325,4 +403,6 @@ on_both_backends!(
     a_preview_is_the_plan_the_formation_would_make_now_and_stores_nothing,
     a_preview_of_an_edit_moves_with_the_target_and_leaves_the_formation_as_it_was,
     a_preview_of_a_bad_formation_names_the_field,
+    a_min_time_plan_arrives_no_later_than_the_papers_plan_and_reports_both,
+    a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named,
 );

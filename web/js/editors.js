@@ -194,6 +194,12 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       h('option', { value: 'eclipse_only', selected: f.placement === 'eclipse_only' }, 'in eclipse only')
     ),
     placement_center_deg: numberInput(`${p}-center`, f.placement_center_deg ?? 180, { min: 0, max: 359.999 }),
+    objective: h(
+      'select',
+      { id: `${p}-objective`, name: 'objective' },
+      h('option', { value: 'l1', selected: (f.objective || 'l1') === 'l1' }, "the paper's cost (L1)"),
+      h('option', { value: 'min_time', selected: f.objective === 'min_time' }, 'minimum time, then least drag')
+    ),
     default_attitude: h(
       'select',
       { id: `${p}-default-attitude`, name: 'default_attitude' },
@@ -279,6 +285,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
         .filter((r) => !r.removed)
         .map((r) => ({ satellite_id: Number(r.satellite_id.value) || undefined, dtheta_f_deg: numberOf(r.dtheta_f_deg), l: numberOf(r.l) })),
       placement: c.placement.value,
+      objective: c.objective.value,
       default_attitude: c.default_attitude.value,
       replan_at_utc: textOf(c.replan_at_utc),
       command_plan_weekday: c.command_plan_weekday.value,
@@ -337,14 +344,26 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       planOut.classList.remove('stale');
       if (v.maneuver_orbits !== null) planOut.dataset.maneuverOrbits = String(v.maneuver_orbits);
       else delete planOut.dataset.maneuverOrbits;
+      const mt = v.minimum_time;
+      planOut.dataset.objective = v.objective_kind;
       replace(
         planOut,
         h('strong', {}, 'Plan from now: '),
         v.maneuver_orbits !== null
           ? h('span', { class: 'plan-preview-time' }, `the maneuver ends after ${num(v.maneuver_orbits, 0, 'orbits')} = ${num(v.maneuver_days, 1, 'days')} (${utc(v.predicted_completion, { seconds: false })})`)
           : h('span', { class: 'bad-text' }, `the members do not all settle within the ${v.horizon_orbits}-orbit horizon`),
+        mt
+          ? h(
+              'span',
+              { class: 'plan-preview-compare' },
+              h('br'),
+              mt.l1_maneuver_orbits !== null
+                ? `Minimum time: ${num(mt.l1_maneuver_orbits - mt.arrival_orbits, 0, 'orbits')} sooner than the paper's cost would settle (orbit ${num(mt.l1_maneuver_orbits, 0)}), at a paper cost ${num((100 * (v.paper_cost - mt.l1_paper_cost)) / mt.l1_paper_cost, 2, '%')} higher.`
+                : "Minimum time: the paper's cost would not settle within the horizon."
+            )
+          : null,
         h('br'),
-        h('span', { class: 'hint' }, `Solved in ${num(v.solve_time_ms, 1, 'ms')} from tracking ${duration(v.tracking_age_s)} old; not saved until you save the formation.`)
+        h('span', { class: 'hint' }, mt ? `Searched in ${num(mt.search_time_ms, 0, 'ms')} (${mt.arrival_tests} arrival LPs and both plans) from tracking ${duration(v.tracking_age_s)} old; not saved until you save the formation.` : `Solved in ${num(v.solve_time_ms, 1, 'ms')} from tracking ${duration(v.tracking_age_s)} old; not saved until you save the formation.`)
       );
     } catch (e) {
       if (gen !== planGeneration) return;
@@ -483,7 +502,8 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       withLive('u_min', c.u_min, uHint),
       field('u_max', c.u_max, '≤ 1'),
       field('Horizon [orbits]', c.horizon_orbits),
-      field('Altitude floor [km]', c.altitude_floor_km)
+      field('Altitude floor [km]', c.altitude_floor_km),
+      field('Plans minimize', c.objective)
     ),
     h('div', { class: 'row' }, field('HIGH-drag placement', c.placement), field('Centre argument of latitude [deg]', c.placement_center_deg, '180: descending node'), field('Attitude without commands', c.default_attitude)),
     h(

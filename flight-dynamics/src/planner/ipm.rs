@@ -943,13 +943,14 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
         x0: Vec::new(),
     };
     let nv = lp.n_vars();
+    let shape = problem.shape();
     lp.cost = vec![0.0; nv];
     lp.lo = vec![0.0; nv];
     lp.hi = vec![f64::INFINITY; nv];
     for p in 0..n {
         for s in 0..ns {
             let i = lp.iu(p, s);
-            lp.cost[i] = h[s];
+            lp.cost[i] = shape.u_weight() * h[s];
             lp.lo[i] = r.u_min;
             lp.hi[i] = problem.u_upper(p, s);
         }
@@ -972,15 +973,20 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
                 return None;
             }
             let i = lp.ia(j, k);
-            (lp.lo[i], lp.hi[i]) = (lo / s_a, hi / s_a);
+            (lp.lo[i], lp.hi[i]) = if shape.arrived(k) {
+                (0.0, 0.0)
+            } else {
+                (lo / s_a, hi / s_a)
+            };
         }
         // Δθ_k stays within Δθ_0 ± reach_k (the bound `solver_program` gives Δθ), so
         // p = (Δθ − Δθ*)⁺ ≤ Δθ_0 + reach − Δθ* and q = (Δθ − Δθ*)⁻ ≤ Δθ* − Δθ_0 + reach; a
         // side the target is out of reach of is fixed at 0.
         let star = r.targets[j].unwrapped_rad();
         let mut reach = 0.0;
+        let band = shape.arrival_tolerance_rad / s_th;
         for k in 1..=ns {
-            let w = r.w_theta * h[k - 1] * s_th;
+            let w = shape.theta_weight(r.w_theta, h[k - 1], k, ns + 1) * s_th;
             let (ip, iq) = (lp.ip(j, k), lp.iq(j, k));
             lp.cost[ip] = w;
             lp.cost[iq] = w;
@@ -990,6 +996,12 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
             let q_hi = (star - x0.dtheta_rad + reach) / s_th;
             lp.hi[ip] = if p_hi > 1e-9 { p_hi } else { 0.0 };
             lp.hi[iq] = if q_hi > 1e-9 { q_hi } else { 0.0 };
+            if shape.arrived(k) {
+                // Held inside the arrival band: a thin box, but never a fixed Δθ, which the
+                // discrete dynamics may miss by a hair.
+                lp.hi[ip] = p_hi.clamp(0.0, band);
+                lp.hi[iq] = q_hi.clamp(0.0, band);
+            }
         }
     }
     // The last step reaches Δa_N = 0 from Δa_{N−1}: unreachable if it needs more than one ramp.

@@ -15,9 +15,11 @@
 
 mod ipm;
 mod lp;
+mod min_time;
 mod solve;
 
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
+pub use min_time::MinimumTime;
 pub use solve::{
     MAX_STRUCTURED_MEMBERS, PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals,
 };
@@ -103,6 +105,41 @@ pub enum TimeGrid {
     },
 }
 
+/// What a plan minimizes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// The paper's cost (canonical): w_θ Σ |Δθ − Δθ*| + Σ u. Because the members share the
+    /// chief, its optimum may settle well after the fastest possible arrival.
+    #[default]
+    L1,
+    /// Arrive at the discrete minimum time (the first node at which every member can hold its
+    /// target, found by bisection on the arrival node), then the least drag Σ h u that arrives
+    /// there. The paper's cost of the result is reported beside it (`Plan::paper_cost`).
+    MinTime,
+}
+
+impl Objective {
+    /// Its name in files and APIs ("l1", "min_time").
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::L1 => "l1",
+            Self::MinTime => "min_time",
+        }
+    }
+
+    /// Parse a name given by `as_str`.
+    #[must_use]
+    pub fn parse(name: &str) -> Option<Self> {
+        match name {
+            "l1" => Some(Self::L1),
+            "min_time" => Some(Self::MinTime),
+            _ => None,
+        }
+    }
+}
+
 /// Options that depart from the canonical problem.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlanOptions {
@@ -111,6 +148,8 @@ pub struct PlanOptions {
     /// Refuse horizons shorter than the analytic minimum maneuver time (canonical: yes). A
     /// receding-horizon controller near the end of its window plans anyway.
     pub enforce_minimum_horizon: bool,
+    /// What the plan minimizes (canonical: the paper's L1 cost).
+    pub objective: Objective,
 }
 
 impl Default for PlanOptions {
@@ -118,7 +157,59 @@ impl Default for PlanOptions {
         Self {
             time_grid: TimeGrid::Uniform,
             enforce_minimum_horizon: true,
+            objective: Objective::L1,
         }
+    }
+}
+
+/// Which Δθ terms an LP costs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(crate) enum ThetaCost {
+    /// w_θ h |Δθ_k − Δθ*| at every node, and Σ h u: the paper's cost.
+    #[default]
+    EveryNode,
+    /// None: Σ h u alone (the least drag, once an arrival is imposed).
+    Drag,
+    /// |Δθ_N − Δθ*| [rad] at the last node alone, no u cost: how close the horizon can come
+    /// (the minimum-time search's arrival test).
+    LastNode,
+}
+
+/// How an internal LP departs from the canonical one (the minimum-time search builds these).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Shape {
+    /// Node from which every member holds its target: |Δθ_k − Δθ*| ≤ `arrival_tolerance_rad`
+    /// and Δa_k = 0.
+    pub arrival_node: Option<usize>,
+    /// Half-width of the arrival band [rad].
+    pub arrival_tolerance_rad: f64,
+    /// The cost.
+    pub theta_cost: ThetaCost,
+}
+
+impl Shape {
+    /// Cost of u per orbit of step length.
+    pub(crate) fn u_weight(self) -> f64 {
+        if self.theta_cost == ThetaCost::LastNode {
+            0.0
+        } else {
+            1.0
+        }
+    }
+
+    /// Cost of |Δθ_k − Δθ*| at node k ≥ 1 of `nn` nodes, after a step of `h` orbits.
+    pub(crate) fn theta_weight(self, w_theta: f64, h: f64, k: usize, nn: usize) -> f64 {
+        match self.theta_cost {
+            ThetaCost::EveryNode => w_theta * h,
+            ThetaCost::Drag => 0.0,
+            ThetaCost::LastNode if k + 1 == nn => 1.0,
+            ThetaCost::LastNode => 0.0,
+        }
+    }
+
+    /// Whether node k is held at the target.
+    pub(crate) fn arrived(self, k: usize) -> bool {
+        self.arrival_node.is_some_and(|a| k >= a)
     }
 }
 
@@ -263,6 +354,14 @@ pub enum PlanError {
         /// The smallest horizon (nodes) that fits it.
         minimum_horizon_orbits: usize,
     },
+    /// No node of the horizon lets every member hold its target (a minimum-time plan).
+    #[error(
+        "planner.horizon_orbits = {horizon_orbits} is too short: no node of the horizon lets every member hold its target; use a longer horizon_orbits"
+    )]
+    NoArrival {
+        /// Requested horizon (nodes).
+        horizon_orbits: usize,
+    },
     /// The solver could not be set up.
     #[error("solver setup failed: {0}")]
     SolverSetup(String),
@@ -311,7 +410,7 @@ impl PlanError {
             | Self::HorizonTooSmall(_)
             | Self::Satellite { .. }
             | Self::Degenerate(_) => "invalid_input",
-            Self::HorizonShorterThanMinimum { .. } => "horizon_too_short",
+            Self::HorizonShorterThanMinimum { .. } | Self::NoArrival { .. } => "horizon_too_short",
             Self::SolverSetup(_) | Self::SolverFailed { .. } => "solver_failed",
             Self::ResidualTooLarge { .. } => "residual_too_large",
         }
@@ -328,6 +427,8 @@ pub struct FormationProblem {
     /// Reachable upper bound of u per satellite per step, where it is below u_max (an attitude
     /// that may only be held in eclipse, say).
     u_caps: Option<Vec<Vec<f64>>>,
+    /// Canonical unless the minimum-time search built it.
+    shape: Shape,
 }
 
 impl FormationProblem {
@@ -441,7 +542,36 @@ impl FormationProblem {
             options,
             steps_orbits,
             u_caps: None,
+            shape: Shape::default(),
         })
+    }
+
+    /// This problem cut after its first `steps` steps (nodes 0..=steps), with `shape`. The
+    /// request's horizon follows; the minimum-horizon check does not apply (the search asks
+    /// exactly whether the cut horizon is long enough).
+    pub(crate) fn cut(&self, steps: usize, shape: Shape) -> Self {
+        let steps = steps.clamp(1, self.steps_orbits.len());
+        let mut req = self.req.clone();
+        req.horizon_orbits = steps + 1;
+        Self {
+            req,
+            options: PlanOptions {
+                enforce_minimum_horizon: false,
+                objective: Objective::L1,
+                ..self.options
+            },
+            steps_orbits: self.steps_orbits[..steps].to_vec(),
+            u_caps: self
+                .u_caps
+                .as_ref()
+                .map(|c| c.iter().map(|row| row[..steps].to_vec()).collect()),
+            shape,
+        }
+    }
+
+    /// How this LP departs from the canonical one.
+    pub(crate) fn shape(&self) -> Shape {
+        self.shape
     }
 
     /// Cap u per satellite (chief first) per step at what the satellite can fly: the LP's upper
@@ -518,7 +648,7 @@ impl FormationProblem {
             for k in 0..steps {
                 let idx = lp.add_var(
                     format!("u_{}_{}", p + 1, k + 1),
-                    self.steps_orbits[k],
+                    self.shape.u_weight() * self.steps_orbits[k],
                     r.u_min,
                     self.u_upper(p, k),
                 );
@@ -526,24 +656,28 @@ impl FormationProblem {
             }
         }
         for j in 0..n - 1 {
+            let star = r.targets[j].unwrapped_rad();
             for k in 1..nn {
                 let last = k == nn - 1;
-                let (alo, ahi) = if last {
+                let arrived = self.shape.arrived(k);
+                let (alo, ahi) = if last || arrived {
                     (0.0, 0.0)
                 } else {
                     (r.da_min_m, r.da_max_m)
                 };
-                let i_th = lp.add_var(
-                    format!("th_{}_{}", j + 2, k + 1),
-                    0.0,
-                    f64::NEG_INFINITY,
-                    f64::INFINITY,
-                );
+                let band = self.shape.arrival_tolerance_rad;
+                let (tlo, thi) = if arrived {
+                    (star - band, star + band)
+                } else {
+                    (f64::NEG_INFINITY, f64::INFINITY)
+                };
+                let i_th = lp.add_var(format!("th_{}_{}", j + 2, k + 1), 0.0, tlo, thi);
                 let i_da = lp.add_var(format!("da_{}_{}", j + 2, k + 1), 0.0, alo, ahi);
                 // Each node stands for the step that reaches it (1 orbit on the canonical grid).
                 let i_t = lp.add_var(
                     format!("t_{}_{}", j + 2, k + 1),
-                    r.w_theta * self.steps_orbits[k - 1],
+                    self.shape
+                        .theta_weight(r.w_theta, self.steps_orbits[k - 1], k, nn),
                     f64::NEG_INFINITY,
                     f64::INFINITY,
                 );
@@ -555,7 +689,9 @@ impl FormationProblem {
         }
         for (j, (target, x0)) in r.targets.iter().zip(&r.initial).enumerate() {
             let star = target.unwrapped_rad();
-            lp.cost_constant += r.w_theta * (x0.dtheta_rad - star).abs();
+            if self.shape.theta_cost == ThetaCost::EveryNode {
+                lp.cost_constant += r.w_theta * (x0.dtheta_rad - star).abs();
+            }
             for s in 0..steps {
                 let (k1t, k3t, ct) = zoh(s);
                 let (up, u1) = (lay.u(j + 1, s), lay.u(0, s));
@@ -629,8 +765,9 @@ impl FormationProblem {
                     lp.lower[i] = lp.lower[i].max(-to_end[k]).max(x0.da_m - from_start);
                     lp.upper[i] = lp.upper[i].min(to_end[k]).min(x0.da_m + from_start);
                 }
-                lp.lower[lay.theta(j, k)] = x0.dtheta_rad - b;
-                lp.upper[lay.theta(j, k)] = x0.dtheta_rad + b;
+                let th = lay.theta(j, k);
+                lp.lower[th] = lp.lower[th].max(x0.dtheta_rad - b);
+                lp.upper[th] = lp.upper[th].min(x0.dtheta_rad + b);
                 lp.lower[lay.slack(j, k)] = 0.0;
                 lp.upper[lay.slack(j, k)] = (x0.dtheta_rad - target.unwrapped_rad()).abs() + b;
             }
@@ -644,9 +781,13 @@ impl FormationProblem {
         self.linear_program().to_free_mps(name)
     }
 
-    /// Solve with the solver `settings` names and check the solution in SI.
+    /// Solve with the solver `settings` names and check the solution in SI. A minimum-time
+    /// objective (`PlanOptions::objective`) solves a sequence of LPs (`min_time`).
     pub fn solve(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
-        solve::solve(self, settings)
+        match self.options.objective {
+            Objective::L1 => solve::solve(self, settings),
+            Objective::MinTime => min_time::solve(self, settings),
+        }
     }
 
     /// `solve`, starting the structured method from `warm`: a previous solve's point of the same
@@ -658,7 +799,11 @@ impl FormationProblem {
         settings: &PlannerSettings,
         warm: Option<(&WarmStart, f64)>,
     ) -> Result<(Plan, Option<WarmStart>), PlanError> {
-        solve::solve_warm(self, settings, warm)
+        match self.options.objective {
+            Objective::L1 => solve::solve_warm(self, settings, warm),
+            // The search solves LPs of other shapes: nothing to start from or keep.
+            Objective::MinTime => min_time::solve(self, settings).map(|plan| (plan, None)),
+        }
     }
 
     /// Solve with the structured interior-point method only, without the clarabel fallback (for

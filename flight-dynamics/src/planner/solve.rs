@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
 
-use super::{FormationProblem, PlanError, PlannerSettings, Solver, ipm};
+use super::{FormationProblem, MinimumTime, Objective, PlanError, PlannerSettings, Solver, ThetaCost, ipm};
 
 /// Most members (n − 1) `Solver::Structured` solves with the structured method; larger fleets go
 /// to clarabel.
@@ -58,8 +58,19 @@ pub struct Plan {
     /// Which solver made the plan: "structured", "clarabel", or "clarabel (fallback: …)" when the
     /// structured solver did not converge and clarabel solved the problem instead.
     pub solver: String,
-    /// Objective of the canonical LP, the constant node-1 term included.
+    /// What the plan minimized (`Plan::objective_kind`): the paper's cost, or for a
+    /// minimum-time plan the drag Σ h u at the minimum arrival.
+    pub objective_kind: Objective,
+    /// The value of what was minimized: for the paper's objective its cost (= `paper_cost`),
+    /// for a minimum-time plan its drag (= `drag_orbits`).
     pub objective: f64,
+    /// The paper's L1 cost of this plan, w_θ Σ_k h |Δθ_k − Δθ*| + Σ h u, the constant node-1
+    /// term included, whatever the plan minimized.
+    pub paper_cost: f64,
+    /// Its drag term Σ_p Σ_k h_k u_{p,k} [orbits × drag ratio].
+    pub drag_orbits: f64,
+    /// For a minimum-time plan, the search and the paper's plan it is measured against.
+    pub minimum_time: Option<MinimumTime>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [s] (the solver's own measure, setup and factorizations included).
@@ -144,7 +155,7 @@ pub struct WarmStart {
 }
 
 /// Node times [orbits from the start] of `problem`'s grid.
-fn node_orbits(problem: &FormationProblem) -> Vec<f64> {
+pub(super) fn node_orbits(problem: &FormationProblem) -> Vec<f64> {
     std::iter::once(0.0)
         .chain(problem.steps_orbits().iter().scan(0.0, |acc, h| {
             *acc += h;
@@ -263,24 +274,6 @@ fn solve_structured_from(
         });
     }
     let traj = ipm::trajectories(problem, &lp, &res.x, s_a, s_th);
-    // The canonical objective at this point, t = |Δθ − Δθ*| (what the epigraph rows reach at an
-    // optimum), the node-1 constant included.
-    let r = problem.request();
-    let h = problem.steps_orbits();
-    let mut objective: f64 = traj
-        .u
-        .iter()
-        .map(|up| up.iter().zip(h).map(|(u, h)| u * h).sum::<f64>())
-        .sum();
-    for (j, t) in r.targets.iter().enumerate() {
-        let star = t.unwrapped_rad();
-        let th = &traj.dtheta[j];
-        objective += r.w_theta * (th[0] - star).abs();
-        objective += r.w_theta
-            * (1..th.len())
-                .map(|k| h[k - 1] * (th[k] - star).abs())
-                .sum::<f64>();
-    }
     let next = Some(WarmStart {
         iterate: res.kept,
         node_orbits: nodes,
@@ -292,7 +285,6 @@ fn solve_structured_from(
         Outcome {
             status: "solved".into(),
             solver: "structured".into(),
-            objective,
             iterations: res.iterations,
             solve_time_s: res.solve_time_s,
         },
@@ -387,7 +379,6 @@ pub(super) fn solve_clarabel(
         Outcome {
             status,
             solver: solver_name,
-            objective: lp.objective(&x),
             iterations: sol.iterations,
             solve_time_s: sol.solve_time,
         },
@@ -409,7 +400,6 @@ pub(super) struct Trajectories {
 struct Outcome {
     status: String,
     solver: String,
-    objective: f64,
     iterations: u32,
     solve_time_s: f64,
 }
@@ -485,11 +475,21 @@ fn finish(
     let maneuver_orbits = pairs
         .iter()
         .try_fold(0usize, |m, p| p.settled_orbit.map(|s| m.max(s)));
+    let costs = Costs::of(problem, &u, &dtheta);
+    let objective = match problem.shape().theta_cost {
+        ThetaCost::EveryNode => costs.paper(),
+        ThetaCost::Drag => costs.drag_orbits,
+        ThetaCost::LastNode => costs.terminal_rad,
+    };
 
     Ok(Plan {
         status,
         solver: out.solver,
-        objective: out.objective,
+        objective_kind: Objective::L1,
+        objective,
+        paper_cost: costs.paper(),
+        drag_orbits: costs.drag_orbits,
+        minimum_time: None,
         iterations: out.iterations,
         solve_time_s: out.solve_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),
@@ -503,6 +503,48 @@ fn finish(
         residuals,
         maneuver_orbits,
     })
+}
+
+/// The cost terms of a trajectory, at t = |Δθ − Δθ*| (what the epigraph rows reach at an optimum).
+#[derive(Debug, Clone, Copy)]
+struct Costs {
+    /// Σ_p Σ_k h_k u_{p,k} [orbits].
+    drag_orbits: f64,
+    /// w_θ Σ_j (|Δθ_{j,1} − Δθ*| + Σ_k h |Δθ_{j,k} − Δθ*|), the node-1 constant included.
+    tracking: f64,
+    /// Σ_j |Δθ_{j,N} − Δθ*| [rad].
+    terminal_rad: f64,
+}
+
+impl Costs {
+    fn of(problem: &FormationProblem, u: &[Vec<f64>], dtheta: &[Vec<f64>]) -> Self {
+        let r = problem.request();
+        let h = problem.steps_orbits();
+        let drag_orbits = u
+            .iter()
+            .map(|up| up.iter().zip(h).map(|(u, h)| u * h).sum::<f64>())
+            .sum();
+        let (mut tracking, mut terminal_rad) = (0.0, 0.0);
+        for (t, th) in r.targets.iter().zip(dtheta) {
+            let star = t.unwrapped_rad();
+            tracking += r.w_theta * (th[0] - star).abs();
+            tracking += r.w_theta
+                * (1..th.len())
+                    .map(|k| h[k - 1] * (th[k] - star).abs())
+                    .sum::<f64>();
+            terminal_rad += th.last().map_or(0.0, |v| (v - star).abs());
+        }
+        Self {
+            drag_orbits,
+            tracking,
+            terminal_rad,
+        }
+    }
+
+    /// The paper's cost.
+    fn paper(self) -> f64 {
+        self.drag_orbits + self.tracking
+    }
 }
 
 /// Residuals of a trajectory against the canonical dynamics and bounds, in SI.
@@ -533,8 +575,12 @@ pub fn residuals(
             out.max_dynamics_residual_rad = out.max_dynamics_residual_rad.max(rth.abs());
             out.max_dynamics_residual_m = out.max_dynamics_residual_m.max(ra.abs());
         }
-        for &v in &a[1..] {
-            let viol = (r.da_min_m - v).max(v - r.da_max_m).max(0.0) / a_range;
+        for (k, &v) in a.iter().enumerate().skip(1) {
+            let mut viol = (r.da_min_m - v).max(v - r.da_max_m).max(0.0) / a_range;
+            if problem.shape().arrived(k) {
+                // Held at Δa = 0 once arrived.
+                viol = viol.max(v.abs() / a_range);
+            }
             out.max_bound_violation = out.max_bound_violation.max(viol);
         }
         if let Some(last) = a.last() {

@@ -8,7 +8,9 @@ use serde::Serialize;
 
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::minimum_maneuver;
-use flight_dynamics::planner::{FormationProblem, Plan, PlannerSettings, Solver};
+use flight_dynamics::planner::{FormationProblem, MinimumTime, Plan, PlanOptions, PlannerSettings, Solver};
+
+use crate::model::formation::PlanObjective;
 
 use super::progress::{self, Progress};
 use super::scenario::{Scenario, ValidScenario};
@@ -34,6 +36,18 @@ pub struct PlanArgs {
     /// clarabel.
     #[arg(long, value_enum, default_value = "structured")]
     solver: SolverArg,
+    /// What to minimize, instead of the scenario's `[planner] objective`: the paper's L1 cost, or
+    /// the earliest arrival and then the least drag.
+    #[arg(long, value_enum)]
+    objective: Option<ObjectiveArg>,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum ObjectiveArg {
+    L1,
+    // The name the scenario file and the API use.
+    #[value(name = "min_time")]
+    MinTime,
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -61,7 +75,15 @@ struct PlanReport {
     status: String,
     /// Which solver made the plan (`Plan::solver`).
     solver: String,
+    /// What was minimized: "l1" or "min_time".
+    objective_kind: &'static str,
     objective: f64,
+    /// The paper's L1 cost of the plan (= objective for "l1").
+    paper_cost: f64,
+    /// Its drag Σ h u [orbits].
+    drag_orbits: f64,
+    /// A minimum-time plan's search and the paper's plan beside it.
+    minimum_time: Option<MinimumTime>,
     iterations: u32,
     solve_time_ms: f64,
     horizon_orbits: usize,
@@ -94,7 +116,16 @@ struct PairReport {
 
 pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
     let sc = load_scenario(&args.scenario)?;
-    let problem = FormationProblem::new(sc.request.clone())?;
+    let objective = match args.objective {
+        None => sc.objective,
+        Some(ObjectiveArg::L1) => PlanObjective::L1,
+        Some(ObjectiveArg::MinTime) => PlanObjective::MinTime,
+    };
+    let options = PlanOptions {
+        objective: objective.planner(),
+        ..PlanOptions::default()
+    };
+    let problem = FormationProblem::with_options(sc.request.clone(), options)?;
     if let Some(path) = &args.mps {
         write_file(path, &problem.to_free_mps(&mps_name(&sc.name)))?;
     }
@@ -110,8 +141,14 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
     let spinner = Progress::spinner(
         progress::wanted(args.json) && !args.verbose,
         format!(
-            "solving the LP: {} satellites × {} orbits",
-            sc.request.n_satellites, sc.request.horizon_orbits
+            "solving the LP{}: {} satellites × {} orbits",
+            if objective == PlanObjective::MinTime {
+                "s of the minimum-time search"
+            } else {
+                ""
+            },
+            sc.request.n_satellites,
+            sc.request.horizon_orbits
         ),
     );
     let plan = problem.solve(&settings)?;
@@ -163,7 +200,11 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
         scenario: sc.name.clone(),
         status: plan.status.clone(),
         solver: plan.solver.clone(),
+        objective_kind: plan.objective_kind.as_str(),
         objective: plan.objective,
+        paper_cost: plan.paper_cost,
+        drag_orbits: plan.drag_orbits,
+        minimum_time: plan.minimum_time.clone(),
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
         horizon_orbits: plan.horizon_orbits,
@@ -195,7 +236,39 @@ fn plan_table(r: &PlanReport) -> String {
         "status          {} ({} iterations, {:.1} ms)",
         r.status, r.iterations, r.solve_time_ms
     );
-    let _ = writeln!(s, "objective       {:.9e}", r.objective);
+    match &r.minimum_time {
+        None => {
+            let _ = writeln!(s, "objective       {:.9e} (the paper's L1 cost)", r.objective);
+        }
+        Some(m) => {
+            let _ = writeln!(
+                s,
+                "objective       min_time: arrival at orbit {:.0} ({} arrival LPs, {:.1} s in all)",
+                m.arrival_orbits, m.arrival_tests, m.search_time_s
+            );
+            let _ = writeln!(
+                s,
+                "                {:<10} {:>14} {:>14} {:>10}",
+                "", "paper cost", "drag [orbits]", "settles"
+            );
+            let _ = writeln!(
+                s,
+                "                {:<10} {:>14.6e} {:>14.3} {:>10}",
+                "min_time",
+                r.paper_cost,
+                r.drag_orbits,
+                opt(r.maneuver_orbits)
+            );
+            let _ = writeln!(
+                s,
+                "                {:<10} {:>14.6e} {:>14.3} {:>10}",
+                "l1",
+                m.l1_paper_cost,
+                m.l1_drag_orbits,
+                opt(m.l1_maneuver_orbits)
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "satellites      {}   horizon {} orbits   period {:.1} s",

@@ -15,6 +15,8 @@ use flight_dynamics::simulation::{MeasurementNoise, SettleCriteria, SimulationCo
 use flight_dynamics::time::Epoch;
 use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
 
+use crate::model::formation::PlanObjective;
+
 /// A scenario as written in TOML (km and degrees, as analysts write them).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -76,6 +78,9 @@ pub struct PlannerSection {
     /// Weight of the Δθ tracking cost.
     #[serde(default = "one")]
     pub w_theta: f64,
+    /// What `plan` minimizes: "l1" (the paper's cost) or "min_time".
+    #[serde(default)]
+    pub objective: PlanObjective,
 }
 
 fn one() -> f64 {
@@ -198,6 +203,8 @@ pub struct ValidScenario {
     pub request: PlanRequest,
     /// The spacecraft.
     pub spacecraft: Spacecraft,
+    /// What `plan` minimizes.
+    pub objective: PlanObjective,
 }
 
 /// The longest horizon a scenario may ask for: 100,000 orbits is 17 years at 90 minutes an orbit,
@@ -339,6 +346,7 @@ impl Scenario {
             names,
             request,
             spacecraft,
+            objective: p.objective,
         })
     }
 
@@ -349,6 +357,15 @@ impl Scenario {
             .simulation
             .as_ref()
             .ok_or_else(|| field("simulation", "the scenario has no [simulation] table"))?;
+        if valid.objective != PlanObjective::L1 {
+            return Err(field(
+                "planner.objective",
+                format!(
+                    "the closed loop re-plans with the paper's cost only: use \"l1\", got \"{}\"",
+                    valid.objective
+                ),
+            ));
+        }
         if sim.replan_every_orbits < 1 {
             return Err(field(
                 "simulation.replan_every_orbits",

@@ -28,6 +28,32 @@ super::named_enum!(PlacementMode {
     ArgumentOfLatitude => "argument_of_latitude",
 });
 
+/// What the formation's plans minimize.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PlanObjective {
+    /// The paper's L1 cost, w_θ Σ |Δθ − Δθ*| + Σ u.
+    #[default]
+    L1,
+    /// The earliest arrival the LP allows, then the least drag that arrives then.
+    MinTime,
+}
+
+super::named_enum!(PlanObjective {
+    L1 => "l1",
+    MinTime => "min_time",
+});
+
+impl PlanObjective {
+    /// The planner's objective.
+    #[must_use]
+    pub fn planner(self) -> flight_dynamics::planner::Objective {
+        match self {
+            Self::L1 => flight_dynamics::planner::Objective::L1,
+            Self::MinTime => flight_dynamics::planner::Objective::MinTime,
+        }
+    }
+}
+
 /// A formation's fields, generic over how its members are given.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -53,6 +79,9 @@ pub struct FormationSpec<M> {
     /// Weight of the Δθ tracking cost.
     #[serde(default = "defaults::one")]
     pub w_theta: f64,
+    /// What its plans minimize (the nightly re-plan's too).
+    #[serde(default)]
+    pub objective: PlanObjective,
     /// Re-plan cadence [hours] (nightly: 24).
     #[serde(default = "defaults::day")]
     pub replan_every_hours: f64,
@@ -397,6 +426,7 @@ impl<M> FormationSpec<M> {
             u_max,
             horizon_orbits,
             w_theta,
+            objective,
             replan_every_hours,
             replan_at_utc,
             altitude_floor_km,
@@ -421,6 +451,7 @@ impl<M> FormationSpec<M> {
             u_max,
             horizon_orbits,
             w_theta,
+            objective,
             replan_every_hours,
             replan_at_utc,
             altitude_floor_km,

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::Epoch;
+use super::formation::PlanObjective;
 
 /// Whether the planner's upper bound of u was capped orbit by orbit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -87,6 +88,9 @@ pub struct PlanInput {
     /// The plan was made although some tracking was older than the limit.
     #[serde(default)]
     pub accepted_stale_tracking: bool,
+    /// What the plan minimized (plans made before there was a choice minimized the paper's cost).
+    #[serde(default)]
+    pub objective: PlanObjective,
     /// The chief's tracking record.
     pub chief_tracking_record_id: i64,
     /// The members' tracking records, in member order.
@@ -108,13 +112,41 @@ pub struct PlanInput {
     pub lowest_u_cap: Option<f64>,
 }
 
+/// A minimum-time plan's search, and the paper's plan of the same problem beside it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MinimumTimeResult {
+    /// Orbits to the earliest node at which every member can hold its target.
+    pub arrival_orbits: f64,
+    /// When that is.
+    pub arrival: Epoch,
+    /// Arrival LPs the bisection solved.
+    pub arrival_tests: usize,
+    /// The paper's plan: orbits until it settles (null: not within the horizon), ...
+    pub l1_maneuver_orbits: Option<usize>,
+    /// ... its cost, ...
+    pub l1_paper_cost: f64,
+    /// ... and its drag [orbits].
+    pub l1_drag_orbits: f64,
+    /// Wall time of the search, both plans included [ms].
+    pub search_time_ms: f64,
+}
+
 /// The planner's answer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanResult {
     /// The solver's status (clarabel's, in snake case).
     pub status: String,
-    /// The LP's optimum.
+    /// The LP's optimum: the paper's cost, or for a minimum-time plan its drag.
     pub objective: f64,
+    /// The paper's L1 cost of this plan (absent in plans made before it was reported).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub paper_cost: Option<f64>,
+    /// Its drag Σ h u [orbits] (absent in older plans).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_orbits: Option<f64>,
+    /// For a minimum-time plan: the arrival found and the paper's plan beside it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub minimum_time: Option<MinimumTimeResult>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].

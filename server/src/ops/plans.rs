@@ -21,9 +21,9 @@ use super::snapshot::{Snapshot, Snapshotted, snapshot, snapshot_of_spec};
 use super::{Context, OpsError, age_text, page_limit};
 use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode};
+use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode, PlanObjective};
 use crate::model::job::JobFence;
-use crate::model::plan::{InitialState, NewPlan, Plan, PlanInput, PlanResult, UCaps};
+use crate::model::plan::{InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput, PlanResult, UCaps};
 use crate::model::satellite::Satellite;
 
 /// Where a plan starts.
@@ -63,6 +63,9 @@ pub struct MakePlan {
     /// Plan even from tracking older than the limit (recorded in the plan).
     #[serde(default)]
     pub accept_stale_tracking: bool,
+    /// What to minimize, instead of the formation's `objective`.
+    #[serde(default)]
+    pub objective: Option<PlanObjective>,
 }
 
 /// The instant a plan asked to start at `start` begins, checked against now.
@@ -114,12 +117,16 @@ pub async fn plan_formation_until(
         ));
     };
     let snap = snapshot(ctx, formation_id, Some(start)).await?;
+    let objective = request.objective.unwrap_or(f.spec.objective);
     let plan = compute(
         ctx,
         snap,
         formation_id,
-        requested,
-        request.accept_stale_tracking,
+        Asked {
+            start: requested,
+            accept_stale: request.accept_stale_tracking,
+            objective,
+        },
         permit,
         deadline,
     )
@@ -142,8 +149,14 @@ pub struct PlanPreview {
     pub tracking_age_s: f64,
     /// The solver's status.
     pub status: String,
-    /// The LP's optimum.
+    /// What it minimized (the edited formation's `objective`).
+    pub objective_kind: PlanObjective,
+    /// The LP's optimum: the paper's cost, or for a minimum-time plan its drag.
     pub objective: f64,
+    /// The paper's L1 cost of the plan.
+    pub paper_cost: Option<f64>,
+    /// For a minimum-time plan: the arrival and the paper's plan beside it.
+    pub minimum_time: Option<MinimumTimeResult>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].
@@ -171,6 +184,7 @@ pub async fn preview(
 ) -> Result<PlanPreview, OpsError> {
     let (start, requested) = resolve_start(ctx, &spec, PlanStart::Now)?;
     let horizon_orbits = spec.horizon_orbits;
+    let objective = spec.objective;
     let Ok(permit) = ctx.planner.clone().try_acquire_owned() else {
         return Err(OpsError::Busy(
             "the planner is busy with another formation; retry shortly".into(),
@@ -190,8 +204,11 @@ pub async fn preview(
         ctx,
         snap,
         formation_id.unwrap_or(0),
-        requested,
-        false,
+        Asked {
+            start: requested,
+            accept_stale: false,
+            objective,
+        },
         permit,
         deadline,
     )
@@ -202,7 +219,10 @@ pub async fn preview(
         oldest_tracking_epoch: oldest,
         tracking_age_s: p.created_at.seconds_since(&oldest),
         status: r.status,
+        objective_kind: objective,
         objective: r.objective,
+        paper_cost: r.paper_cost,
+        minimum_time: r.minimum_time,
         iterations: r.iterations,
         solve_time_ms: r.solve_time_ms,
         horizon_orbits,
@@ -233,7 +253,13 @@ pub async fn plan_for_job(
         start.to_string()
     };
     let snap = snapshot(ctx, formation_id, Some(start)).await?;
-    let plan = compute(ctx, snap, formation_id, requested, false, permit, None).await?;
+    let objective = snap.spec.objective;
+    let asked = Asked {
+        start: requested,
+        accept_stale: false,
+        objective,
+    };
+    let plan = compute(ctx, snap, formation_id, asked, permit, None).await?;
     Ok(ctx
         .store
         .create_plan(&plan, Actor::Scheduler.as_str(), fence)
@@ -470,16 +496,30 @@ fn predict(
     [th, da, dr]
 }
 
+/// What a plan was asked for.
+struct Asked {
+    /// How its start was asked for.
+    start: String,
+    /// Plan from tracking older than the limit.
+    accept_stale: bool,
+    /// What to minimize.
+    objective: PlanObjective,
+}
+
 /// Plan a formation from its state at `start` (not stored yet), holding a planner slot.
 async fn compute(
     ctx: &Context,
     snap: Snapshot,
     formation_id: i64,
-    requested_start: String,
-    accept_stale: bool,
+    asked: Asked,
     permit: OwnedSemaphorePermit,
     deadline: Option<std::time::Instant>,
 ) -> Result<NewPlan, OpsError> {
+    let Asked {
+        start: requested_start,
+        accept_stale,
+        objective,
+    } = asked;
     check_tracking_age(
         ctx,
         snap.satellites()
@@ -537,6 +577,7 @@ async fn compute(
         carried: snap.satellites().map(|s| s.record(&now)).collect(),
         requested_start: Some(requested_start),
         accepted_stale_tracking: accept_stale,
+        objective,
         chief_tracking_record_id: snap.chief_tracking_id,
         tracking_record_ids: snap.members.iter().map(|m| m.tracking_id).collect(),
         reference_altitude_km: orbit.altitude_m() / 1e3,
@@ -591,6 +632,7 @@ async fn compute(
         let options = PlanOptions {
             time_grid: TimeGrid::Uniform,
             enforce_minimum_horizon: false,
+            objective: objective.planner(),
         };
         let could_not = |e: flight_dynamics::planner::PlanError| {
             OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
@@ -651,6 +693,18 @@ async fn compute(
             .map(|v| v.into_iter().map(f64::to_degrees).collect())
             .collect()
     };
+    let minimum_time = plan.minimum_time.as_ref().map(|m| MinimumTimeResult {
+        arrival_orbits: m.arrival_orbits,
+        arrival: snap
+            .epoch
+            .plus_seconds(m.arrival_orbits * plan.period_s)
+            .round_to_us(),
+        arrival_tests: m.arrival_tests,
+        l1_maneuver_orbits: m.l1_maneuver_orbits,
+        l1_paper_cost: m.l1_paper_cost,
+        l1_drag_orbits: m.l1_drag_orbits,
+        search_time_ms: m.search_time_s * 1e3,
+    });
     let result = PlanResult {
         draan_deg: to_deg(p_raan),
         dtheta_deg: to_deg(p_theta),
@@ -659,6 +713,9 @@ async fn compute(
         lp_da_m: plan.da_m.clone(),
         status: plan.status,
         objective: plan.objective,
+        paper_cost: Some(plan.paper_cost),
+        drag_orbits: Some(plan.drag_orbits),
+        minimum_time,
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
         period_s: plan.period_s,

@@ -192,7 +192,14 @@ export async function render(root, params) {
         { class: 'grid2' },
         facts([
           ['Solver status', badge(r.status, r.status === 'solved' ? 'ok' : 'warn')],
-          ['Objective', sci(r.objective, 6)],
+          ['Minimized', inp.objective === 'min_time' ? 'minimum time, then least drag' : "the paper's cost (L1)"],
+          ['Objective', `${sci(r.objective, 6)}${inp.objective === 'min_time' ? ' (drag, orbits)' : ''}`],
+          ...(r.minimum_time
+            ? [
+                ['Earliest arrival', `orbit ${num(r.minimum_time.arrival_orbits, 0)} (${utc(r.minimum_time.arrival)}), found with ${r.minimum_time.arrival_tests} arrival LPs in ${num(r.minimum_time.search_time_ms, 0, 'ms')}`],
+                ["Paper's cost", `${sci(r.paper_cost, 6)}, against ${sci(r.minimum_time.l1_paper_cost, 6)} for the paper's plan, which settles ${r.minimum_time.l1_maneuver_orbits === null ? 'beyond the horizon' : `at orbit ${num(r.minimum_time.l1_maneuver_orbits, 0)}`}`],
+              ]
+            : []),
           ['Iterations', num(r.iterations, 0)],
           ['Solve time', num(r.solve_time_ms, 1, 'ms')],
           ['Max dynamics residual', r.max_dynamics_residual_rad !== undefined ? `${sci(r.max_dynamics_residual_rad, 2, 'rad')}, ${sci(r.max_dynamics_residual_m, 2, 'm')}` : '—'],
