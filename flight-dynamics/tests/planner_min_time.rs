@@ -165,3 +165,21 @@ fn a_horizon_that_ends_before_the_minimum_arrival_is_refused_as_too_short() {
     assert_eq!(err.kind(), "horizon_too_short");
     assert!(err.to_string().contains("planner.horizon_orbits"));
 }
+
+#[test]
+fn the_whole_search_stops_at_the_callers_time_limit() {
+    // 50 ms: less than the search of scenario 2 takes (its L1 solve alone takes longer on this
+    // machine's cores), so some LP of it runs out of time, and the search stops there.
+    let options = PlanOptions {
+        objective: Objective::MinTime,
+        ..PlanOptions::default()
+    };
+    let err = FormationProblem::with_options(scenario_2(5000), options)
+        .unwrap()
+        .solve(&PlannerSettings {
+            time_limit_s: 0.05,
+            ..PlannerSettings::default()
+        })
+        .unwrap_err();
+    assert_eq!(err.status(), Some("max_time"), "{err}");
+}

@@ -46,9 +46,23 @@ pub struct MinimumTime {
 /// Solve `problem` for its minimum-time plan.
 pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {
     let wall = std::time::Instant::now();
+    // Every LP of the search shares the caller's time limit.
+    let left = || -> Result<PlannerSettings, PlanError> {
+        let time_limit_s = settings.time_limit_s - wall.elapsed().as_secs_f64();
+        if time_limit_s <= 0.0 {
+            return Err(PlanError::SolverFailed {
+                status: "max_time".into(),
+                iterations: 0,
+            });
+        }
+        Ok(PlannerSettings {
+            time_limit_s,
+            ..*settings
+        })
+    };
     let l1 = super::solve::solve(
         &problem.cut(problem.steps_orbits().len(), Shape::default()),
-        settings,
+        &left()?,
     )?;
     let nodes = node_orbits(problem);
     let last = nodes.len() - 1;
@@ -64,7 +78,7 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
                 theta_cost: ThetaCost::LastNode,
             },
         );
-        match super::solve::solve(&probe, settings) {
+        match super::solve::solve(&probe, &left()?) {
             // Σ_j |Δθ_{j,k} − Δθ*_j| ≤ band: every member within the band.
             Ok(plan) => Ok(plan.objective <= band),
             // Δa_k = 0 out of reach within k steps.
@@ -134,7 +148,7 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
             theta_cost: ThetaCost::Drag,
         },
     );
-    let mut plan = super::solve::solve(&held, settings)?;
+    let mut plan = super::solve::solve(&held, &left()?)?;
     let arrival_orbits = nodes[yes];
     // The LP holds the band; the plan's own settling test must agree.
     if plan
