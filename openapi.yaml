@@ -1116,6 +1116,7 @@ components:
         horizon_orbits: { type: integer, minimum: 2, maximum: 10000 }
         w_theta: { type: number, default: 1.0 }
         objective: { $ref: "#/components/schemas/PlanObjective" }
+        min_separation_km: { type: number, minimum: 0, maximum: 1000, default: 1, description: "Closest approach wanted between any two of its satellites; plans flag the pairs that come closer once apart (result.separations[].below_minimum). Not yet enforced by the LP." }
         replan_every_hours: { type: number, default: 24 }
         replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
         altitude_floor_km: { type: number, default: 250 }
@@ -1131,7 +1132,7 @@ components:
         default_attitude: { type: string, enum: [HIGH_DRAG, LOW_DRAG], default: LOW_DRAG, description: "What the satellites hold where no exported command plan covers them; plans carry tracking forward with it there." }
     Formation:
       type: object
-      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, objective, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
+      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, objective, min_separation_km, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
       properties:
         id: { type: integer }
         name: { type: string }
@@ -1154,6 +1155,7 @@ components:
         horizon_orbits: { type: integer }
         w_theta: { type: number }
         objective: { $ref: "#/components/schemas/PlanObjective" }
+        min_separation_km: { type: number }
         replan_every_hours: { type: number }
         replan_at_utc: { type: string }
         altitude_floor_km: { type: number }
@@ -1223,6 +1225,26 @@ components:
         earliest node at which every member can hold its target (a bisection on the arrival node,
         one LP per test), then the least drag Σ u that arrives there; the paper's plan of the same
         problem is reported beside it (`minimum_time`). Several LPs: slower than `l1`.
+    Separation:
+      type: object
+      additionalProperties: false
+      required: [satellite_id, other_satellite_id, min_separation_km, at_orbits, at, da_m, crossing, below_minimum]
+      description: |
+        A pair's closest predicted approach over a plan, counted once the pair has been farther
+        apart than the formation's min_separation_km (a common deployment starts them together):
+        √(Δa² + c²), c the chord of the along-track angle Δθ + ΔΩ cos i, with the cross-track term
+        (−a ΔΩ sin i cos u) at its zero, which it reaches twice an orbit for equal inclinations: a
+        bound below the true separation whatever the argument of latitude. Evaluated along the
+        exact zero-order hold of every step, at its ends and at each crossing.
+      properties:
+        satellite_id: { type: integer }
+        other_satellite_id: { type: integer }
+        min_separation_km: { type: number }
+        at_orbits: { type: number, description: Orbits from the plan's start. }
+        at: { $ref: "#/components/schemas/Instant" }
+        da_m: { type: number, description: "Δa between them then (other − satellite)." }
+        crossing: { type: boolean, description: "At the same place along the track: Δa alone separates them." }
+        below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km." }
     MinimumTime:
       type: object
       additionalProperties: false
@@ -1238,7 +1260,7 @@ components:
     PlanPreview:
       type: object
       additionalProperties: false
-      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, close_approaches, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
       properties:
         computed_at: { $ref: "#/components/schemas/Instant" }
         oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
@@ -1248,6 +1270,7 @@ components:
         objective: { type: number, description: "The LP's optimum: the paper's cost (l1) or the drag (min_time)." }
         paper_cost: { type: [number, "null"], description: "The paper's cost of the plan." }
         minimum_time: { oneOf: [{ $ref: "#/components/schemas/MinimumTime" }, { type: "null" }] }
+        close_approaches: { type: array, items: { $ref: "#/components/schemas/Separation" }, description: "The pairs that would come closer than min_separation_km." }
         iterations: { type: integer }
         solve_time_ms: { type: number }
         horizon_orbits: { type: integer }
@@ -1326,6 +1349,7 @@ components:
             paper_cost: { type: number, description: "The paper's L1 cost of this plan, whatever it minimized." }
             drag_orbits: { type: number, description: "Its drag Σ_p Σ_k h u [orbits]." }
             minimum_time: { $ref: "#/components/schemas/MinimumTime" }
+            separations: { type: array, items: { $ref: "#/components/schemas/Separation" }, description: "Every pair's closest predicted approach." }
             iterations: { type: integer }
             solve_time_ms: { type: number }
             period_s: { type: number }

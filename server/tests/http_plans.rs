@@ -387,6 +387,59 @@ async fn a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named(s
     assert!(v["minimum_time"]["arrival_orbits"].is_number(), "{v}");
 }
 
+async fn a_plan_reports_every_pairs_closest_approach_and_flags_those_under_the_minimum(
+    store: Arc<dyn Storage>,
+) {
+    // The pair ends one revolution on (Δθ_f = 0, ℓ = 1) at the chief's place along its own track,
+    // its node k4 · 2π away (the paper's fundamental limit), so the two end apart along the track
+    // by the chord of Δθ + ΔΩ cos i − 2π = 2π k4 cos i: the closest they come once they have
+    // separated by 1000 km.
+    let w = world(store, json!({"name": "apart", "min_separation_km": 1000.0})).await;
+    let c = Client::new(&w.ctx);
+    let (_, f) = c.get(&format!("/api/v1/formations/{}", w.formation)).await;
+    assert_eq!(f["min_separation_km"].as_f64(), Some(1000.0), "{f}");
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    let seps = p["result"]["separations"].as_array().unwrap();
+    assert_eq!(seps.len(), 1, "{seps:?}");
+    let sep = &seps[0];
+    assert_eq!(sep["satellite_id"].as_i64(), Some(w.ids.0));
+    assert_eq!(sep["other_satellite_id"].as_i64(), Some(w.ids.1));
+    assert_eq!(sep["below_minimum"], true, "{sep}");
+    let k4 = f["k4"].as_f64().unwrap();
+    let inc = p["input"]["reference_inclination_deg"]
+        .as_f64()
+        .unwrap()
+        .to_radians();
+    let a = p["input"]["carried"][0]["a_m"].as_f64().unwrap();
+    let end_km = 2.0 * a * (std::f64::consts::PI * k4 * inc.cos()).abs().sin() / 1e3;
+    let got = sep["min_separation_km"].as_f64().unwrap();
+    // 2%: the measured initial ΔΩ and Δa, and the chief's a against the reference's.
+    assert!((got / end_km - 1.0).abs() < 0.02, "{got} km vs {end_km} km");
+    assert!(sep["at"].as_str().unwrap().ends_with('Z'));
+
+    // Against the default 1 km nothing is flagged, and a bad minimum names its field.
+    let path = format!("/api/v1/formations/{}/plan-preview", w.formation);
+    let mut body = pair_body(&w, 1, 1000);
+    let (s, v) = c.post_json(&path, &body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["close_approaches"].as_array().map(Vec::len), Some(0), "{v}");
+    body["min_separation_km"] = json!(-1.0);
+    let (s, v) = c.post_json(&path, &body).await;
+    assert_eq!(
+        (s, v["field"].as_str()),
+        (StatusCode::BAD_REQUEST, Some("min_separation_km")),
+        "{v}"
+    );
+    // A preview lists the approaches under the minimum.
+    body["min_separation_km"] = json!(1000.0);
+    let (s, v) = c.post_json(&path, &body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["close_approaches"].as_array().map(Vec::len), Some(1), "{v}");
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -405,4 +458,5 @@ on_both_backends!(
     a_preview_of_a_bad_formation_names_the_field,
     a_min_time_plan_arrives_no_later_than_the_papers_plan_and_reports_both,
     a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named,
+    a_plan_reports_every_pairs_closest_approach_and_flags_those_under_the_minimum,
 );

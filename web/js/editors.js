@@ -216,6 +216,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     drift_dtheta_deg: numberInput(`${p}-drift-dtheta`, f.drift_dtheta_deg ?? 0.5, { min: 0 }),
     drift_da_m: numberInput(`${p}-drift-da`, f.drift_da_m ?? 200, { min: 0 }),
     w_theta: numberInput(`${p}-w-theta`, f.w_theta ?? 1, { min: 0 }),
+    min_separation_km: numberInput(`${p}-min-separation`, f.min_separation_km ?? 1, { min: 0, max: 1000 }),
   };
   // The orbit the feasibility preview is computed at: the chief's latest tracking when it has one.
   const orbit = {
@@ -291,7 +292,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       command_plan_weekday: c.command_plan_weekday.value,
       command_plan_at_utc: textOf(c.command_plan_at_utc),
     };
-    for (const k of ['da_min_km', 'da_max_km', 'u_min', 'u_max', 'horizon_orbits', 'altitude_floor_km', 'placement_center_deg', 'replan_every_hours', 'command_plan_days', 'min_dwell_s', 'eclipse_margin_s', 'drift_dtheta_deg', 'drift_da_m', 'w_theta']) {
+    for (const k of ['da_min_km', 'da_max_km', 'u_min', 'u_max', 'horizon_orbits', 'altitude_floor_km', 'placement_center_deg', 'replan_every_hours', 'command_plan_days', 'min_dwell_s', 'eclipse_margin_s', 'drift_dtheta_deg', 'drift_da_m', 'w_theta', 'min_separation_km']) {
       body[k] = numberOf(c[k]);
     }
     return body;
@@ -360,6 +361,14 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
               mt.l1_maneuver_orbits !== null
                 ? `Minimum time: ${num(mt.l1_maneuver_orbits - mt.arrival_orbits, 0, 'orbits')} sooner than the paper's cost would settle (orbit ${num(mt.l1_maneuver_orbits, 0)}), at a paper cost ${num((100 * (v.paper_cost - mt.l1_paper_cost)) / mt.l1_paper_cost, 2, '%')} higher.`
                 : "Minimum time: the paper's cost would not settle within the horizon."
+            )
+          : null,
+        v.close_approaches.length
+          ? h(
+              'span',
+              { class: 'bad-text plan-preview-close' },
+              h('br'),
+              `Closer than ${num(numberOf(c.min_separation_km), 3, 'km')}: ${v.close_approaches.map((x) => `#${x.satellite_id}–#${x.other_satellite_id} ${num(x.min_separation_km, 3, 'km')} at orbit ${num(x.at_orbits, 0)}`).join('; ')}.`
             )
           : null,
         h('br'),
@@ -503,7 +512,8 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       field('u_max', c.u_max, '≤ 1'),
       field('Horizon [orbits]', c.horizon_orbits),
       field('Altitude floor [km]', c.altitude_floor_km),
-      field('Plans minimize', c.objective)
+      field('Plans minimize', c.objective),
+      field('Minimum separation [km]', c.min_separation_km)
     ),
     h('div', { class: 'row' }, field('HIGH-drag placement', c.placement), field('Centre argument of latitude [deg]', c.placement_center_deg, '180: descending node'), field('Attitude without commands', c.default_attitude)),
     h(

@@ -16,10 +16,12 @@
 mod ipm;
 mod lp;
 mod min_time;
+mod separation;
 mod solve;
 
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
 pub use min_time::MinimumTime;
+pub use separation::{PairSeparation, separations};
 pub use solve::{
     MAX_STRUCTURED_MEMBERS, PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals,
 };
@@ -268,6 +270,10 @@ pub struct PlannerSettings {
     pub max_bound_violation: f64,
     /// Settling tolerance on |Δθ − Δθ*| [rad].
     pub settle_tolerance_rad: f64,
+    /// Least predicted separation wanted between any two satellites [m]: every plan reports each
+    /// pair's closest approach once the pair has been farther apart than this
+    /// (`Plan::separations`) and flags those that come closer. Not enforced in the LP yet.
+    pub min_separation_m: f64,
     /// The solver's feasibility and gap tolerances (relative, in scaled units). Tighter than its
     /// default 1e-8 so that the SI residual checks pass with margin on 5000-orbit horizons.
     pub solver_tolerance: f64,
@@ -289,6 +295,8 @@ impl Default for PlannerSettings {
             max_dynamics_residual_m: 1e-4,
             max_bound_violation: 1e-7,
             settle_tolerance_rad: 1e-6,
+            // Issue 15's default for a formation.
+            min_separation_m: 1000.0,
             solver_tolerance: 1e-10,
             max_iter: 400,
             time_limit_s: f64::INFINITY,

@@ -71,6 +71,9 @@ pub struct Plan {
     pub drag_orbits: f64,
     /// For a minimum-time plan, the search and the paper's plan it is measured against.
     pub minimum_time: Option<MinimumTime>,
+    /// Every pair's closest predicted approach (`separation`), counted once the pair is farther
+    /// apart than `PlannerSettings::min_separation_m`.
+    pub separations: Vec<super::PairSeparation>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [s] (the solver's own measure, setup and factorizations included).
@@ -482,7 +485,7 @@ fn finish(
         ThetaCost::LastNode => costs.terminal_rad,
     };
 
-    Ok(Plan {
+    let mut plan = Plan {
         status,
         solver: out.solver,
         objective_kind: Objective::L1,
@@ -490,6 +493,7 @@ fn finish(
         paper_cost: costs.paper(),
         drag_orbits: costs.drag_orbits,
         minimum_time: None,
+        separations: Vec::new(),
         iterations: out.iterations,
         solve_time_s: out.solve_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),
@@ -502,7 +506,17 @@ fn finish(
         pairs,
         residuals,
         maneuver_orbits,
-    })
+    };
+    let initial_draan: Vec<f64> = r.initial.iter().map(|x| x.draan_rad).collect();
+    plan.separations = super::separations(
+        &plan,
+        c,
+        r.orbit.semi_major_axis_m(),
+        inc,
+        &initial_draan,
+        settings.min_separation_m,
+    );
+    Ok(plan)
 }
 
 /// The cost terms of a trajectory, at t = |Δθ − Δθ*| (what the epigraph rows reach at an optimum).

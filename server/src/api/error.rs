@@ -91,6 +91,13 @@ impl ApiError {
                     None,
                 ),
                 OpsError::Busy(d) => (StatusCode::SERVICE_UNAVAILABLE, "busy", "Planner busy", d, None),
+                OpsError::OutOfTime(d) => (
+                    StatusCode::SERVICE_UNAVAILABLE,
+                    "timeout",
+                    "Request timed out",
+                    d,
+                    None,
+                ),
                 OpsError::Internal(_) => (
                     StatusCode::INTERNAL_SERVER_ERROR,
                     "internal",
@@ -200,7 +207,11 @@ impl IntoResponse for ApiError {
 
 impl From<OpsError> for ApiError {
     fn from(e: OpsError) -> Self {
-        Self::Ops(e)
+        match e {
+            // The same answer as the deadline's own, whichever notices first.
+            OpsError::OutOfTime(_) => Self::Timeout,
+            e => Self::Ops(e),
+        }
     }
 }
 

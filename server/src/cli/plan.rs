@@ -84,6 +84,10 @@ struct PlanReport {
     drag_orbits: f64,
     /// A minimum-time plan's search and the paper's plan beside it.
     minimum_time: Option<MinimumTime>,
+    /// The closest approach wanted [km]; `separations[].below_minimum` flags those closer.
+    min_separation_km: f64,
+    /// Every pair's closest predicted approach.
+    separations: Vec<SeparationReport>,
     iterations: u32,
     solve_time_ms: f64,
     horizon_orbits: usize,
@@ -97,6 +101,19 @@ struct PlanReport {
     max_dynamics_residual_rad: f64,
     max_dynamics_residual_m: f64,
     max_bound_violation: f64,
+}
+
+/// A pair's closest approach (`PairSeparation`), by name.
+#[derive(Debug, Serialize)]
+struct SeparationReport {
+    a: String,
+    b: String,
+    min_separation_km: f64,
+    at_orbit: f64,
+    da_m: f64,
+    crossing: bool,
+    starts_together: bool,
+    below_minimum: bool,
 }
 
 #[derive(Debug, Serialize)]
@@ -135,6 +152,7 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             SolverArg::Structured => Solver::Structured,
             SolverArg::Clarabel => Solver::Clarabel,
         },
+        min_separation_m: sc.min_separation_m,
         ..PlannerSettings::default()
     };
     // clarabel's own log (--verbose) is the progress then.
@@ -205,6 +223,21 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
         paper_cost: plan.paper_cost,
         drag_orbits: plan.drag_orbits,
         minimum_time: plan.minimum_time.clone(),
+        min_separation_km: sc.min_separation_m / 1e3,
+        separations: plan
+            .separations
+            .iter()
+            .map(|s| SeparationReport {
+                a: sc.names[s.a - 1].clone(),
+                b: sc.names[s.b - 1].clone(),
+                min_separation_km: s.min_separation_m / 1e3,
+                at_orbit: s.at_orbits,
+                da_m: s.da_m,
+                crossing: s.crossing,
+                starts_together: s.starts_together,
+                below_minimum: s.below_minimum,
+            })
+            .collect(),
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
         horizon_orbits: plan.horizon_orbits,
@@ -305,6 +338,33 @@ fn plan_table(r: &PlanReport) -> String {
             p.spherical_distance_km,
             opt(p.settled_orbit)
         );
+    }
+    let close: Vec<&SeparationReport> = r.separations.iter().filter(|x| x.below_minimum).collect();
+    if close.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nclosest approaches: none under {:.3} km once apart",
+            r.min_separation_km
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "\nWARNING: {} pair(s) come closer than {:.3} km once apart (radial Δa alone at a crossing; not yet enforced by the LP):",
+            close.len(),
+            r.min_separation_km
+        );
+        for x in close {
+            let _ = writeln!(
+                s,
+                "  {} – {}: {:.3} km at orbit {:.1}{} (Δa {:.3} km)",
+                x.a,
+                x.b,
+                x.min_separation_km,
+                x.at_orbit,
+                if x.crossing { ", crossing" } else { "" },
+                x.da_m / 1e3
+            );
+        }
     }
     s
 }

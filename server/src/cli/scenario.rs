@@ -81,6 +81,9 @@ pub struct PlannerSection {
     /// What `plan` minimizes: "l1" (the paper's cost) or "min_time".
     #[serde(default)]
     pub objective: PlanObjective,
+    /// Closest approach wanted between any two satellites [km]; closer ones are flagged.
+    #[serde(default = "one")]
+    pub min_separation_km: f64,
 }
 
 fn one() -> f64 {
@@ -205,6 +208,8 @@ pub struct ValidScenario {
     pub spacecraft: Spacecraft,
     /// What `plan` minimizes.
     pub objective: PlanObjective,
+    /// Closest approach wanted between any two satellites [m].
+    pub min_separation_m: f64,
 }
 
 /// The longest horizon a scenario may ask for: 100,000 orbits is 17 years at 90 minutes an orbit,
@@ -261,6 +266,12 @@ impl Scenario {
             return Err(field(
                 "planner.da_max_km",
                 format!("must be above da_min_km ({}), got {}", p.da_min_km, p.da_max_km),
+            ));
+        }
+        if !(p.min_separation_km.is_finite() && (0.0..=1000.0).contains(&p.min_separation_km)) {
+            return Err(field(
+                "planner.min_separation_km",
+                format!("must be between 0 and 1000 km, got {}", p.min_separation_km),
             ));
         }
         if !(p.w_theta.is_finite() && p.w_theta > 0.0) {
@@ -347,6 +358,7 @@ impl Scenario {
             request,
             spacecraft,
             objective: p.objective,
+            min_separation_m: p.min_separation_km * 1e3,
         })
     }
 

@@ -82,6 +82,10 @@ pub struct FormationSpec<M> {
     /// What its plans minimize (the nightly re-plan's too).
     #[serde(default)]
     pub objective: PlanObjective,
+    /// Closest approach wanted between any two of its satellites [km]; plans flag the pairs
+    /// that come closer once apart.
+    #[serde(default = "defaults::one")]
+    pub min_separation_km: f64,
     /// Re-plan cadence [hours] (nightly: 24).
     #[serde(default = "defaults::day")]
     pub replan_every_hours: f64,
@@ -306,6 +310,9 @@ impl FormationSpec<MemberInput> {
             }
         };
         positive("w_theta", self.w_theta, "")?;
+        if !(self.min_separation_km.is_finite() && (0.0..=1000.0).contains(&self.min_separation_km)) {
+            return Err(Invalid::new("min_separation_km", "must be between 0 and 1000 km"));
+        }
         if !(self.replan_every_hours.is_finite() && (1.0..=24.0 * 14.0).contains(&self.replan_every_hours)) {
             return Err(Invalid::new(
                 "replan_every_hours",
@@ -427,6 +434,7 @@ impl<M> FormationSpec<M> {
             horizon_orbits,
             w_theta,
             objective,
+            min_separation_km,
             replan_every_hours,
             replan_at_utc,
             altitude_floor_km,
@@ -452,6 +460,7 @@ impl<M> FormationSpec<M> {
             horizon_orbits,
             w_theta,
             objective,
+            min_separation_km,
             replan_every_hours,
             replan_at_utc,
             altitude_floor_km,

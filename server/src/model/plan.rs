@@ -112,6 +112,30 @@ pub struct PlanInput {
     pub lowest_u_cap: Option<f64>,
 }
 
+/// A pair's closest predicted approach over a plan: √(Δa² + chord²) of the along-track angle
+/// Δθ + ΔΩ cos i, with the cross-track term at its zero (it vanishes twice an orbit for equal
+/// inclinations), counted once the pair has been farther apart than the formation's
+/// `min_separation_km`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SeparationResult {
+    /// One satellite.
+    pub satellite_id: i64,
+    /// The other.
+    pub other_satellite_id: i64,
+    /// Their least predicted separation [km].
+    pub min_separation_km: f64,
+    /// When [orbits from the start].
+    pub at_orbits: f64,
+    /// When.
+    pub at: Epoch,
+    /// Δa between them then [m].
+    pub da_m: f64,
+    /// The approach is a crossing (same place along the track: Δa alone separates them).
+    pub crossing: bool,
+    /// Closer than the formation's `min_separation_km`.
+    pub below_minimum: bool,
+}
+
 /// A minimum-time plan's search, and the paper's plan of the same problem beside it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MinimumTimeResult {
@@ -147,6 +171,9 @@ pub struct PlanResult {
     /// For a minimum-time plan: the arrival found and the paper's plan beside it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub minimum_time: Option<MinimumTimeResult>,
+    /// Every pair's closest predicted approach (absent in plans made before they were reported).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub separations: Vec<SeparationResult>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].

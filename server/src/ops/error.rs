@@ -41,6 +41,9 @@ pub enum OpsError {
     /// The planner is busy; retry shortly.
     #[error("{0}")]
     Busy(String),
+    /// The work ran past the request's deadline and was stopped (nobody waits for it).
+    #[error("{0}")]
+    OutOfTime(String),
     /// Our fault; the cause is for the log.
     #[error("internal error: {0}")]
     Internal(String),

@@ -23,7 +23,9 @@ use crate::model::Epoch;
 use crate::model::actor::Actor;
 use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode, PlanObjective};
 use crate::model::job::JobFence;
-use crate::model::plan::{InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput, PlanResult, UCaps};
+use crate::model::plan::{
+    InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput, PlanResult, SeparationResult, UCaps,
+};
 use crate::model::satellite::Satellite;
 
 /// Where a plan starts.
@@ -157,6 +159,8 @@ pub struct PlanPreview {
     pub paper_cost: Option<f64>,
     /// For a minimum-time plan: the arrival and the paper's plan beside it.
     pub minimum_time: Option<MinimumTimeResult>,
+    /// The pairs that would come closer than the formation's `min_separation_km`.
+    pub close_approaches: Vec<SeparationResult>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].
@@ -223,6 +227,7 @@ pub async fn preview(
         objective: r.objective,
         paper_cost: r.paper_cost,
         minimum_time: r.minimum_time,
+        close_approaches: r.separations.into_iter().filter(|s| s.below_minimum).collect(),
         iterations: r.iterations,
         solve_time_ms: r.solve_time_ms,
         horizon_orbits,
@@ -605,6 +610,7 @@ async fn compute(
     let satellite_ids: Vec<i64> = snap.satellites().map(|c| c.satellite.id).collect();
     let states: Vec<(MeanState, Decay)> = snap.satellites().map(|c| (c.state, c.decay.clone())).collect();
     let hold_u = spec.u_min;
+    let min_separation_km = spec.min_separation_km;
     // CPU work off the async runtime; the permit is held until the solve ends.
     let (epoch, bounds) = (snap.epoch, (spec.u_min, spec.u_max));
     let names: Vec<String> = snap
@@ -635,6 +641,10 @@ async fn compute(
             objective: objective.planner(),
         };
         let could_not = |e: flight_dynamics::planner::PlanError| {
+            if e.status() == Some("max_time") {
+                // Not the formation's fault: the request's deadline stopped the solve.
+                return OpsError::OutOfTime(format!("the planner was stopped at the request's deadline: {e}"));
+            }
             OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
         };
         let problem = FormationProblem::with_options(request, options).map_err(could_not)?;
@@ -647,6 +657,7 @@ async fn compute(
                 d.saturating_duration_since(std::time::Instant::now())
                     .as_secs_f64()
             }),
+            min_separation_m: min_separation_km * 1e3,
             ..PlannerSettings::default()
         };
         let plan = problem.solve(&settings).map_err(could_not)?;
@@ -705,6 +716,20 @@ async fn compute(
         l1_drag_orbits: m.l1_drag_orbits,
         search_time_ms: m.search_time_s * 1e3,
     });
+    let separations = plan
+        .separations
+        .iter()
+        .map(|s| SeparationResult {
+            satellite_id: satellite_ids[s.a - 1],
+            other_satellite_id: satellite_ids[s.b - 1],
+            min_separation_km: s.min_separation_m / 1e3,
+            at_orbits: s.at_orbits,
+            at: snap.epoch.plus_seconds(s.at_orbits * plan.period_s).round_to_us(),
+            da_m: s.da_m,
+            crossing: s.crossing,
+            below_minimum: s.below_minimum,
+        })
+        .collect();
     let result = PlanResult {
         draan_deg: to_deg(p_raan),
         dtheta_deg: to_deg(p_theta),
@@ -716,6 +741,7 @@ async fn compute(
         paper_cost: Some(plan.paper_cost),
         drag_orbits: Some(plan.drag_orbits),
         minimum_time,
+        separations,
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
         period_s: plan.period_s,

@@ -218,6 +218,33 @@ export async function render(root, params) {
         ])
       )
     );
+    // Every pair's closest predicted approach once apart; those under the formation's minimum
+    // separation first.
+    if (r.separations && r.separations.length) {
+      const seps = [...r.separations].sort((x, y) => Number(y.below_minimum) - Number(x.below_minimum) || x.min_separation_km - y.min_separation_km);
+      const flagged = seps.filter((x) => x.below_minimum).length;
+      detail.append(
+        h('h3', {}, 'Closest approaches'),
+        h(
+          'p',
+          { class: flagged ? 'hint-warn' : 'hint', id: 'plan-separation-summary' },
+          flagged
+            ? `${flagged} pair${flagged === 1 ? '' : 's'} come closer than the formation's minimum separation of ${num(formation.min_separation_km, 3, 'km')} once apart. The LP does not yet keep them apart: change the targets or widen the Δa bounds before exporting commands.`
+            : `No pair comes closer than ${num(formation.min_separation_km, 3, 'km')} once apart.`
+        ),
+        table(
+          [
+            { label: 'Pair', cell: (x) => `${satName(x.satellite_id)} – ${satName(x.other_satellite_id)}` },
+            { label: 'Closest [km]', num: true, cell: (x) => (x.below_minimum ? badge(num(x.min_separation_km, 3), 'bad') : num(x.min_separation_km, 3)) },
+            { label: 'When', cell: (x) => `orbit ${num(x.at_orbits, 1)} (${utc(x.at, { seconds: false })})` },
+            { label: 'Δa then [km]', num: true, cell: (x) => num(x.da_m / 1e3, 3) },
+            { label: 'Kind', cell: (x) => (x.crossing ? 'crossing (same place along the track)' : 'closest in-plane distance') },
+          ],
+          seps,
+          { caption: 'Closest predicted approach of every pair: √(Δa² + along-track chord²), the cross-track term at its zero (twice an orbit)' }
+        )
+      );
+    }
     // u per satellite per orbit: a step per orbit, held to the next node.
     const t = nodeTimes(p);
     const box = h('div', { class: 'chart-box' });

@@ -1,0 +1,107 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! Closest approaches (`Plan::separations`) against direct geometry: two circular orbits of equal
+//! inclination placed in 3-D, their distance minimized over the argument of latitude; and against
+//! the LP's own bound on Δa, which caps the radial separation at every crossing.
+
+use flight_dynamics::planner::{FormationProblem, PlannerSettings};
+
+#[path = "../benches/common/mod.rs"]
+mod common;
+use common::{request, t};
+
+/// Position [m] on a circular orbit of radius r, node Ω, inclination i, argument of latitude u.
+fn position(r: f64, raan: f64, inc: f64, u: f64) -> [f64; 3] {
+    let (so, co) = raan.sin_cos();
+    let (su, cu) = u.sin_cos();
+    let (si, ci) = inc.sin_cos();
+    [
+        r * (co * cu - so * su * ci),
+        r * (so * cu + co * su * ci),
+        r * su * si,
+    ]
+}
+
+/// The least distance between a satellite at (r, Ω = 0, u) and one at (r + Δa, ΔΩ, u + Δθ) as the
+/// pair goes round (u over a revolution, 20,000 samples).
+fn least_distance(r: f64, inc: f64, da: f64, dtheta: f64, draan: f64) -> f64 {
+    (0..20_000)
+        .map(|k| {
+            let u = std::f64::consts::TAU * f64::from(k) / 20_000.0;
+            let p = position(r, 0.0, inc, u);
+            let q = position(r + da, draan, inc, u + dtheta);
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn val_a_closest_approach_is_the_least_3d_distance_of_the_two_orbits_over_a_revolution() {
+    // The paper's §V-A pair laps the chief twice (ℓ = 2): its crossings.
+    let req = request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2)]);
+    let (c, r0, inc) = (
+        req.coefficients,
+        req.orbit.semi_major_axis_m(),
+        req.orbit.inclination_rad(),
+    );
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
+    let s = plan.separations[0];
+    assert_eq!((s.a, s.b), (1, 2));
+    assert!(s.crossing, "{s:?}");
+    // The pair's state at the crossing, from the plan's nodes either side (the step's exact
+    // zero-order hold, as the LP flies it).
+    let k = s.at_orbits.floor() as usize;
+    let tau = (s.at_orbits - k as f64) * plan.period_s;
+    let (da0, du) = (plan.da_m[0][k], plan.u[1][k] - plan.u[0][k]);
+    let (k1, k2, k3) = (c.k1_rad_per_m_s, c.k2_rad_per_m_s, c.k3_m_per_s);
+    let draan = plan.predicted_draan_rad(&c, &[0.0]);
+    let da = da0 + k3 * du * tau;
+    let dtheta = plan.dtheta_rad[0][k] + k1 * da0 * tau + 0.5 * k1 * k3 * du * tau * tau;
+    let draan = draan[0][k] + k2 * da0 * tau + 0.5 * k2 * k3 * du * tau * tau;
+    assert!((da - s.da_m).abs() < 1e-6, "{da} vs {}", s.da_m);
+    let direct = least_distance(r0, inc, da, dtheta, draan);
+    // The reported separation is a bound below the direct distance whatever u is, and at a
+    // crossing it is the direct one: within 0.5% (the samples' spacing along the track and the
+    // curvature over the along-track offset of the cross-track zero).
+    assert!(
+        s.min_separation_m <= direct * 1.000_001,
+        "{} > {direct}",
+        s.min_separation_m
+    );
+    assert!(
+        (s.min_separation_m / direct - 1.0).abs() < 5e-3,
+        "{} vs {direct}",
+        s.min_separation_m
+    );
+}
+
+#[test]
+fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_under_3_km() {
+    // ℓ = 1 to the opposite side (Δθ* = 1.5 rev): the member crosses the chief's place once,
+    // mid-maneuver, with |Δa| ≤ 2 km (the LP's bound), so the radial separation there is at most
+    // 2 km and any minimum above it is flagged.
+    let req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
+    let settings = PlannerSettings {
+        min_separation_m: 3000.0,
+        ..PlannerSettings::default()
+    };
+    let plan = FormationProblem::new(req).unwrap().solve(&settings).unwrap();
+    let s = plan.separations[0];
+    assert!(s.crossing, "{s:?}");
+    assert!(s.da_m.abs() <= 2000.0 + 1e-3, "{s:?}");
+    assert!((s.min_separation_m - s.da_m.abs()).abs() < 1e-6, "{s:?}");
+    assert!(s.below_minimum && s.starts_together, "{s:?}");
+    // The same plan judged against 1 km: the crossing is well clear (the drift runs at the
+    // bound), so nothing is flagged.
+    let plan = FormationProblem::new(request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]))
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
+    assert!(
+        plan.separations.iter().all(|s| !s.below_minimum),
+        "{:?}",
+        plan.separations
+    );
+}
