@@ -1116,7 +1116,8 @@ components:
         horizon_orbits: { type: integer, minimum: 2, maximum: 10000 }
         w_theta: { type: number, default: 1.0 }
         objective: { $ref: "#/components/schemas/PlanObjective" }
-        min_separation_km: { type: number, minimum: 0, maximum: 1000, default: 1, description: "Closest approach wanted between any two of its satellites; plans flag the pairs that come closer once apart (result.separations[].below_minimum). Not yet enforced by the LP." }
+        min_separation_km: { type: number, minimum: 0, maximum: 1000, default: 1, description: "Closest approach wanted between any two of its satellites once apart: plans flag the pairs that come closer (result.separations[].below_minimum)." }
+        keep_apart: { type: boolean, default: false, description: "Hold pairs at least min_separation_km apart: the planner holds them short of places along the track they have no need to pass (result.kept_apart), and refuses (422) a plan whose targets need a closer pass, naming the pair and the orbit. Off by default until it has flown the receding horizon." }
         replan_every_hours: { type: number, default: 24 }
         replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
         altitude_floor_km: { type: number, default: 250 }
@@ -1132,7 +1133,7 @@ components:
         default_attitude: { type: string, enum: [HIGH_DRAG, LOW_DRAG], default: LOW_DRAG, description: "What the satellites hold where no exported command plan covers them; plans carry tracking forward with it there." }
     Formation:
       type: object
-      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, objective, min_separation_km, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
+      required: [id, name, chief_id, members, da_min_km, da_max_km, u_min, u_max, horizon_orbits, w_theta, objective, min_separation_km, keep_apart, replan_every_hours, replan_at_utc, altitude_floor_km, placement, placement_center_deg, min_dwell_s, eclipse_margin_s, command_plan_weekday, command_plan_at_utc, command_plan_days, drift_dtheta_deg, drift_da_m, default_attitude, drift, schedule, created_at, updated_at]
       properties:
         id: { type: integer }
         name: { type: string }
@@ -1156,6 +1157,7 @@ components:
         w_theta: { type: number }
         objective: { $ref: "#/components/schemas/PlanObjective" }
         min_separation_km: { type: number }
+        keep_apart: { type: boolean }
         replan_every_hours: { type: number }
         replan_at_utc: { type: string }
         altitude_floor_km: { type: number }
@@ -1244,7 +1246,7 @@ components:
         at: { $ref: "#/components/schemas/Instant" }
         da_m: { type: number, description: "Δa between them then (other − satellite)." }
         crossing: { type: boolean, description: "At the same place along the track: Δa alone separates them." }
-        below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km." }
+        below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km (never, in a plan made with keep_apart)." }
     MinimumTime:
       type: object
       additionalProperties: false
@@ -1260,7 +1262,7 @@ components:
     PlanPreview:
       type: object
       additionalProperties: false
-      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, close_approaches, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
       properties:
         computed_at: { $ref: "#/components/schemas/Instant" }
         oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
@@ -1270,7 +1272,7 @@ components:
         objective: { type: number, description: "The LP's optimum: the paper's cost (l1) or the drag (min_time)." }
         paper_cost: { type: [number, "null"], description: "The paper's cost of the plan." }
         minimum_time: { oneOf: [{ $ref: "#/components/schemas/MinimumTime" }, { type: "null" }] }
-        close_approaches: { type: array, items: { $ref: "#/components/schemas/Separation" }, description: "The pairs that would come closer than min_separation_km." }
+        kept_apart: { type: array, items: { type: array, items: { type: integer }, minItems: 2, maxItems: 2 }, description: "Pairs (satellite ids) held short of a place along the track they had no need to pass, to keep min_separation_km." }
         iterations: { type: integer }
         solve_time_ms: { type: number }
         horizon_orbits: { type: integer }
@@ -1311,6 +1313,8 @@ components:
             requested_start: { type: string, description: '"now", "next_command_window" or the instant asked for.' }
             accepted_stale_tracking: { type: boolean }
             objective: { $ref: "#/components/schemas/PlanObjective" }
+            min_separation_km: { type: number, description: "The closest approach the plan was measured against (the formation's then)." }
+            keep_apart: { type: boolean, description: "Whether the plan was held to it (the formation's keep_apart then)." }
             carried:
               type: array
               description: Each satellite's tracking and its mean state carried to the start, the chief first.
@@ -1350,6 +1354,7 @@ components:
             drag_orbits: { type: number, description: "Its drag Σ_p Σ_k h u [orbits]." }
             minimum_time: { $ref: "#/components/schemas/MinimumTime" }
             separations: { type: array, items: { $ref: "#/components/schemas/Separation" }, description: "Every pair's closest predicted approach." }
+            kept_apart: { type: array, items: { type: array, items: { type: integer }, minItems: 2, maxItems: 2 }, description: "Pairs (satellite ids) held short of a place along the track they had no need to pass, to keep min_separation_km." }
             iterations: { type: integer }
             solve_time_ms: { type: number }
             period_s: { type: number }

@@ -3,7 +3,7 @@
 //! inclination placed in 3-D, their distance minimized over the argument of latitude; and against
 //! the LP's own bound on Δa, which caps the radial separation at every crossing.
 
-use flight_dynamics::planner::{FormationProblem, PlannerSettings};
+use flight_dynamics::planner::{FormationProblem, PlannerSettings, separations};
 
 #[path = "../benches/common/mod.rs"]
 mod common;
@@ -81,27 +81,98 @@ fn val_a_closest_approach_is_the_least_3d_distance_of_the_two_orbits_over_a_revo
 fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_under_3_km() {
     // ℓ = 1 to the opposite side (Δθ* = 1.5 rev): the member crosses the chief's place once,
     // mid-maneuver, with |Δa| ≤ 2 km (the LP's bound), so the radial separation there is at most
-    // 2 km and any minimum above it is flagged.
+    // 2 km and a 3 km minimum flags it. (The canonical LP keeps nobody apart: judged afterwards.)
     let req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
-    let settings = PlannerSettings {
-        min_separation_m: 3000.0,
-        ..PlannerSettings::default()
-    };
-    let plan = FormationProblem::new(req).unwrap().solve(&settings).unwrap();
-    let s = plan.separations[0];
+    let (c, r0, inc) = (
+        req.coefficients,
+        req.orbit.semi_major_axis_m(),
+        req.orbit.inclination_rad(),
+    );
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
+    let s = separations(&plan, &c, r0, inc, &[0.0], 3000.0)[0];
     assert!(s.crossing, "{s:?}");
     assert!(s.da_m.abs() <= 2000.0 + 1e-3, "{s:?}");
     assert!((s.min_separation_m - s.da_m.abs()).abs() < 1e-6, "{s:?}");
     assert!(s.below_minimum && s.starts_together, "{s:?}");
-    // The same plan judged against 1 km: the crossing is well clear (the drift runs at the
-    // bound), so nothing is flagged.
-    let plan = FormationProblem::new(request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]))
+    // Judged against 1 km the crossing is clear: the single pair's optimum is bang-bang (paper
+    // §IV), drifting at the Δa bound through the crossing.
+    let s = separations(&plan, &c, r0, inc, &[0.0], 1000.0)[0];
+    assert!(!s.below_minimum, "{s:?}");
+}
+
+fn scenario_1() -> flight_dynamics::planner::PlanRequest {
+    request(440.0, 51.5, 100.0, 1400, vec![t(0.0, 1), t(0.0, 2), t(0.0, 3)])
+}
+
+#[test]
+fn val_scenario_1_is_kept_a_kilometre_apart_at_no_less_than_the_canonical_cost() {
+    let canonical = FormationProblem::new(scenario_1())
         .unwrap()
         .solve(&PlannerSettings::default())
         .unwrap();
+    let settings = PlannerSettings {
+        min_separation_m: 1000.0,
+        keep_apart: true,
+        ..PlannerSettings::default()
+    };
+    let plan = FormationProblem::new(scenario_1())
+        .unwrap()
+        .solve(&settings)
+        .unwrap();
+    // Every pair, once apart, stays at least the minimum apart (1 mm: the flag's tolerance).
+    for s in &plan.separations {
+        assert!(s.min_separation_m >= 1000.0 - 1e-3, "{s:?}");
+        assert!(!s.below_minimum);
+    }
+    // The canonical optimum passes closer (the report before the bounds), so some pair was bounded.
+    assert!(!plan.kept_apart.is_empty());
+    // More constraints cannot lower an LP's optimum (1e-9: the solvers' gaps); the members still
+    // reach their targets.
+    assert!(plan.paper_cost >= canonical.paper_cost * (1.0 - 1e-9));
+    assert!(plan.maneuver_orbits.is_some());
+    for p in &plan.pairs {
+        assert!((p.final_dtheta_rad - p.target_dtheta_rad).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn val_a_crossing_the_targets_require_under_the_minimum_is_refused_naming_the_pair_and_orbit() {
+    // As above: |Δa| ≤ 2 km at the crossing the target needs, against a 3 km minimum.
+    let settings = PlannerSettings {
+        min_separation_m: 3000.0,
+        keep_apart: true,
+        ..PlannerSettings::default()
+    };
+    let err = FormationProblem::new(request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]))
+        .unwrap()
+        .solve(&settings)
+        .unwrap_err();
+    assert_eq!(err.kind(), "too_close");
+    let text = err.to_string();
     assert!(
-        plan.separations.iter().all(|s| !s.below_minimum),
-        "{:?}",
-        plan.separations
+        text.contains("satellites 1 and 2") && text.contains("at orbit"),
+        "{text}"
+    );
+    assert!(text.contains("da_min_km"), "{text}");
+}
+
+#[test]
+fn two_members_given_the_same_slot_are_refused() {
+    let settings = PlannerSettings {
+        min_separation_m: 1000.0,
+        keep_apart: true,
+        ..PlannerSettings::default()
+    };
+    let err = FormationProblem::new(request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2), t(0.0, 2)]))
+        .unwrap()
+        .solve(&settings)
+        .unwrap_err();
+    let text = err.to_string();
+    assert!(
+        text.contains("satellites 2 and 3") && text.contains("same place"),
+        "{text}"
     );
 }

@@ -122,6 +122,42 @@ fn plan_min_time_of_the_sso_square_arrives_at_the_discrete_minimum_and_reports_t
 }
 
 #[test]
+fn plan_keeps_the_iss_line_a_kilometre_apart_at_no_less_than_the_canonical_cost() {
+    let out = run(bin().args(["plan", "--json"]).arg(scenario("iss-line-4sat.toml")));
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let kept = json(&out);
+    // The scenario's default minimum, 1 km, held by every pair once apart (1 mm: the flag's
+    // tolerance); the paper's own optimum passes closer, so some pair was held back.
+    assert_eq!(kept["min_separation_km"].as_f64(), Some(1.0));
+    for s in kept["separations"].as_array().unwrap() {
+        assert!(s["min_separation_km"].as_f64().unwrap() >= 1.0 - 1e-6, "{s}");
+    }
+    assert!(!kept["kept_apart"].as_array().unwrap().is_empty(), "{kept}");
+    // The canonical LP (min_separation_km = 0) is the least cost: constraints cannot lower it.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(scenario("iss-line-4sat.toml")).unwrap();
+    let path = dir.path().join("s.toml");
+    std::fs::write(
+        &path,
+        text.replace("[planner]", "[planner]\nmin_separation_km = 0.0"),
+    )
+    .unwrap();
+    let canonical = json(&run(bin().args(["plan", "--json"]).arg(&path)));
+    assert_eq!(canonical["kept_apart"], serde_json::json!([]));
+    let (a, b) = (
+        kept["paper_cost"].as_f64().unwrap(),
+        canonical["paper_cost"].as_f64().unwrap(),
+    );
+    assert!(a >= b * (1.0 - 1e-9), "{a} < {b}");
+    // The table names the pairs held back.
+    let table = stdout(&run(bin().arg("plan").arg(scenario("iss-line-4sat.toml"))));
+    assert!(
+        table.contains("kept apart") && table.contains("sat-1 – sat-2"),
+        "{table}"
+    );
+}
+
+#[test]
 fn a_min_time_scenario_is_refused_by_the_closed_loop_with_the_field_named() {
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(scenario("iss-line-4sat.toml")).unwrap();

@@ -387,27 +387,27 @@ async fn a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named(s
     assert!(v["minimum_time"]["arrival_orbits"].is_number(), "{v}");
 }
 
-async fn a_plan_reports_every_pairs_closest_approach_and_flags_those_under_the_minimum(
+async fn a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_than_the_minimum(
     store: Arc<dyn Storage>,
 ) {
     // The pair ends one revolution on (Δθ_f = 0, ℓ = 1) at the chief's place along its own track,
     // its node k4 · 2π away (the paper's fundamental limit), so the two end apart along the track
-    // by the chord of Δθ + ΔΩ cos i − 2π = 2π k4 cos i: the closest they come once they have
-    // separated by 1000 km.
-    let w = world(store, json!({"name": "apart", "min_separation_km": 1000.0})).await;
+    // by the chord of Δθ + ΔΩ cos i − 2π = 2π k4 cos i: the closest they come once apart.
+    let w = world(store, json!({"name": "apart"})).await;
     let c = Client::new(&w.ctx);
     let (_, f) = c.get(&format!("/api/v1/formations/{}", w.formation)).await;
-    assert_eq!(f["min_separation_km"].as_f64(), Some(1000.0), "{f}");
+    assert_eq!(f["min_separation_km"].as_f64(), Some(1.0), "the default: {f}");
     let (s, p) = c
         .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
         .await;
     assert_eq!(s, StatusCode::CREATED, "{p}");
+    assert_eq!(p["input"]["min_separation_km"].as_f64(), Some(1.0));
     let seps = p["result"]["separations"].as_array().unwrap();
     assert_eq!(seps.len(), 1, "{seps:?}");
     let sep = &seps[0];
     assert_eq!(sep["satellite_id"].as_i64(), Some(w.ids.0));
     assert_eq!(sep["other_satellite_id"].as_i64(), Some(w.ids.1));
-    assert_eq!(sep["below_minimum"], true, "{sep}");
+    assert_eq!(sep["below_minimum"], false, "{sep}");
     let k4 = f["k4"].as_f64().unwrap();
     let inc = p["input"]["reference_inclination_deg"]
         .as_f64()
@@ -420,12 +420,22 @@ async fn a_plan_reports_every_pairs_closest_approach_and_flags_those_under_the_m
     assert!((got / end_km - 1.0).abs() < 0.02, "{got} km vs {end_km} km");
     assert!(sep["at"].as_str().unwrap().ends_with('Z'));
 
-    // Against the default 1 km nothing is flagged, and a bad minimum names its field.
+    // A minimum past that end separation cannot be held by any plan to these targets: flagged
+    // only by default, refused naming both satellites when the formation keeps pairs apart; a bad
+    // value is named.
     let path = format!("/api/v1/formations/{}/plan-preview", w.formation);
     let mut body = pair_body(&w, 1, 1000);
+    body["min_separation_km"] = json!(2.0 * end_km);
     let (s, v) = c.post_json(&path, &body).await;
-    assert_eq!(s, StatusCode::OK, "{v}");
-    assert_eq!(v["close_approaches"].as_array().map(Vec::len), Some(0), "{v}");
+    assert_eq!(s, StatusCode::OK, "flag only: {v}");
+    body["keep_apart"] = json!(true);
+    let (s, v) = c.post_json(&path, &body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    let detail = v["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("satellites 1 and 2") && detail.contains("change the targets"),
+        "{detail}"
+    );
     body["min_separation_km"] = json!(-1.0);
     let (s, v) = c.post_json(&path, &body).await;
     assert_eq!(
@@ -433,11 +443,10 @@ async fn a_plan_reports_every_pairs_closest_approach_and_flags_those_under_the_m
         (StatusCode::BAD_REQUEST, Some("min_separation_km")),
         "{v}"
     );
-    // A preview lists the approaches under the minimum.
-    body["min_separation_km"] = json!(1000.0);
+    body["min_separation_km"] = json!(1.0);
     let (s, v) = c.post_json(&path, &body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
-    assert_eq!(v["close_approaches"].as_array().map(Vec::len), Some(1), "{v}");
+    assert_eq!(v["kept_apart"], json!([]), "{v}");
 }
 
 on_both_backends!(
@@ -458,5 +467,5 @@ on_both_backends!(
     a_preview_of_a_bad_formation_names_the_field,
     a_min_time_plan_arrives_no_later_than_the_papers_plan_and_reports_both,
     a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named,
-    a_plan_reports_every_pairs_closest_approach_and_flags_those_under_the_minimum,
+    a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_than_the_minimum,
 );

@@ -571,10 +571,13 @@ const scenarios = {
     assert(before.orbits >= 1116 * 0.98, `with ℓ = 2 the maneuver takes at least the analytic minimum (${before.orbits} orbits)`);
     assert(/Solved in \d/.test(before.text) && /not saved/.test(before.text), `the preview says how it was made (${before.text})`);
     log('live plan, ℓ = 1, 2:', before.text.slice(0, 160));
+    // The second member a quarter revolution past the first (the same slot would be a collision,
+    // which the planner refuses): Δθ* = 450° needs less than the 720° minimum.
+    await ef.getByLabel('Δθ_f [deg]').nth(1).fill('90');
     await ef.getByLabel('ℓ (whole relative revolutions)').nth(1).fill('1');
     const after = await solvedOrbits(String(before.orbits));
-    assert(after.orbits < 1116, `with ℓ = 1, 1 it ends before the ℓ = 2 minimum (${after.orbits} orbits)`);
-    log('live plan, ℓ = 1, 1:', after.text.slice(0, 160));
+    assert(after.orbits < 1116, `with Δθ* = 360°, 450° it ends before the ℓ = 2 minimum (${after.orbits} orbits)`);
+    log('live plan, Δθ* = 360°, 450°:', after.text.slice(0, 160));
     await shot(page, 'formation-live-plan');
     // Nothing was saved: the page still shows the stored targets.
     const members = await page.locator('section[aria-labelledby="s-members-now"]').textContent();

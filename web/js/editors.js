@@ -217,6 +217,12 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     drift_da_m: numberInput(`${p}-drift-da`, f.drift_da_m ?? 200, { min: 0 }),
     w_theta: numberInput(`${p}-w-theta`, f.w_theta ?? 1, { min: 0 }),
     min_separation_km: numberInput(`${p}-min-separation`, f.min_separation_km ?? 1, { min: 0, max: 1000 }),
+    keep_apart: h(
+      'select',
+      { id: `${p}-keep-apart`, name: 'keep_apart' },
+      h('option', { value: 'false', selected: !f.keep_apart }, 'flag closer pairs only'),
+      h('option', { value: 'true', selected: Boolean(f.keep_apart) }, 'hold pairs apart (or refuse)')
+    ),
   };
   // The orbit the feasibility preview is computed at: the chief's latest tracking when it has one.
   const orbit = {
@@ -287,6 +293,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
         .map((r) => ({ satellite_id: Number(r.satellite_id.value) || undefined, dtheta_f_deg: numberOf(r.dtheta_f_deg), l: numberOf(r.l) })),
       placement: c.placement.value,
       objective: c.objective.value,
+      keep_apart: c.keep_apart.value === 'true',
       default_attitude: c.default_attitude.value,
       replan_at_utc: textOf(c.replan_at_utc),
       command_plan_weekday: c.command_plan_weekday.value,
@@ -363,12 +370,12 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
                 : "Minimum time: the paper's cost would not settle within the horizon."
             )
           : null,
-        v.close_approaches.length
+        v.kept_apart.length
           ? h(
               'span',
-              { class: 'bad-text plan-preview-close' },
+              { class: 'plan-preview-kept' },
               h('br'),
-              `Closer than ${num(numberOf(c.min_separation_km), 3, 'km')}: ${v.close_approaches.map((x) => `#${x.satellite_id}–#${x.other_satellite_id} ${num(x.min_separation_km, 3, 'km')} at orbit ${num(x.at_orbits, 0)}`).join('; ')}.`
+              `Kept at least ${num(numberOf(c.min_separation_km), 3, 'km')} apart: ${v.kept_apart.map(([a, b]) => `${byId.get(a)?.name ?? `#${a}`} – ${byId.get(b)?.name ?? `#${b}`}`).join(', ')} (held short of a place along the track they had no need to pass).`
             )
           : null,
         h('br'),
@@ -513,7 +520,8 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       field('Horizon [orbits]', c.horizon_orbits),
       field('Altitude floor [km]', c.altitude_floor_km),
       field('Plans minimize', c.objective),
-      field('Minimum separation [km]', c.min_separation_km)
+      field('Minimum separation [km]', c.min_separation_km),
+      field('Closer pairs', c.keep_apart)
     ),
     h('div', { class: 'row' }, field('HIGH-drag placement', c.placement), field('Centre argument of latitude [deg]', c.placement_center_deg, '180: descending node'), field('Attitude without commands', c.default_attitude)),
     h(

@@ -996,6 +996,16 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
             let q_hi = (star - x0.dtheta_rad + reach) / s_th;
             lp.hi[ip] = if p_hi > 1e-9 { p_hi } else { 0.0 };
             lp.hi[iq] = if q_hi > 1e-9 { q_hi } else { 0.0 };
+            // Bounds on Δθ against the chief (`keep_apart`): p = (Δθ − Δθ*)⁺ ≤ U − Δθ* and
+            // q ≤ Δθ* − L, which imply L ≤ Δθ ≤ U (the target lies inside them).
+            for tb in problem
+                .theta_bounds()
+                .iter()
+                .filter(|tb| tb.a == 1 && tb.b == j + 2)
+            {
+                lp.hi[ip] = lp.hi[ip].min(((tb.upper - star) / s_th).max(0.0));
+                lp.hi[iq] = lp.hi[iq].min(((star - tb.lower) / s_th).max(0.0));
+            }
             if shape.arrived(k) {
                 // Held inside the arrival band: a thin box, but never a fixed Δθ, which the
                 // discrete dynamics may miss by a hair.

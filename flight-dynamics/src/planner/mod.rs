@@ -14,6 +14,7 @@
 //! The absolute values are epigraph variables t ≥ ±(Δθ − Δθ*); the node-1 term is a constant.
 
 mod ipm;
+mod keep_apart;
 mod lp;
 mod min_time;
 mod separation;
@@ -177,6 +178,17 @@ pub(crate) enum ThetaCost {
     LastNode,
 }
 
+/// A bound on a pair's relative Δθ_b − Δθ_a [rad] at every node after the first, a and b
+/// 1-based satellites (1 the chief), a < b: how `keep_apart` stops a pair passing a place along
+/// the track it has no need to pass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ThetaBound {
+    pub a: usize,
+    pub b: usize,
+    pub lower: f64,
+    pub upper: f64,
+}
+
 /// How an internal LP departs from the canonical one (the minimum-time search builds these).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct Shape {
@@ -272,8 +284,12 @@ pub struct PlannerSettings {
     pub settle_tolerance_rad: f64,
     /// Least predicted separation wanted between any two satellites [m]: every plan reports each
     /// pair's closest approach once the pair has been farther apart than this
-    /// (`Plan::separations`) and flags those that come closer. Not enforced in the LP yet.
+    /// (`Plan::separations`) and flags the pairs that come closer. 0, the canonical LP's default:
+    /// report only.
     pub min_separation_m: f64,
+    /// Keep pairs at least `min_separation_m` apart: `solve` holds them short of places along the
+    /// track they have no need to pass (`keep_apart`) or refuses (`PlanError::TooClose`).
+    pub keep_apart: bool,
     /// The solver's feasibility and gap tolerances (relative, in scaled units). Tighter than its
     /// default 1e-8 so that the SI residual checks pass with margin on 5000-orbit horizons.
     pub solver_tolerance: f64,
@@ -295,8 +311,9 @@ impl Default for PlannerSettings {
             max_dynamics_residual_m: 1e-4,
             max_bound_violation: 1e-7,
             settle_tolerance_rad: 1e-6,
-            // Issue 15's default for a formation.
-            min_separation_m: 1000.0,
+            // The canonical LP keeps nobody apart (formations and scenarios default to 1 km).
+            min_separation_m: 0.0,
+            keep_apart: false,
             solver_tolerance: 1e-10,
             max_iter: 400,
             time_limit_s: f64::INFINITY,
@@ -362,6 +379,27 @@ pub enum PlanError {
         /// The smallest horizon (nodes) that fits it.
         minimum_horizon_orbits: usize,
     },
+    /// Two satellites come closer than the minimum separation and the planner could not keep
+    /// them apart.
+    #[error(
+        "satellites {a} and {b} would pass within {separation_km:.3} km of each other at orbit {orbit:.1} (Δa = {da_km:.3} km there), under the minimum separation of {minimum_km:.3} km, and {why}"
+    )]
+    TooClose {
+        /// 1-based satellites.
+        a: usize,
+        /// The other.
+        b: usize,
+        /// When [orbits from the start].
+        orbit: f64,
+        /// Their predicted separation then [km].
+        separation_km: f64,
+        /// Δa between them then [km].
+        da_km: f64,
+        /// The minimum [km].
+        minimum_km: f64,
+        /// Why they could not be kept apart, and what to change.
+        why: String,
+    },
     /// No node of the horizon lets every member hold its target (a minimum-time plan).
     #[error(
         "planner.horizon_orbits = {horizon_orbits} is too short: no node of the horizon lets every member hold its target; use a longer horizon_orbits"
@@ -421,6 +459,7 @@ impl PlanError {
             Self::HorizonShorterThanMinimum { .. } | Self::NoArrival { .. } => "horizon_too_short",
             Self::SolverSetup(_) | Self::SolverFailed { .. } => "solver_failed",
             Self::ResidualTooLarge { .. } => "residual_too_large",
+            Self::TooClose { .. } => "too_close",
         }
     }
 }
@@ -437,6 +476,8 @@ pub struct FormationProblem {
     u_caps: Option<Vec<Vec<f64>>>,
     /// Canonical unless the minimum-time search built it.
     shape: Shape,
+    /// Bounds on relative Δθ that keep pairs apart (none in the canonical LP).
+    theta_bounds: Vec<ThetaBound>,
 }
 
 impl FormationProblem {
@@ -551,6 +592,7 @@ impl FormationProblem {
             steps_orbits,
             u_caps: None,
             shape: Shape::default(),
+            theta_bounds: Vec::new(),
         })
     }
 
@@ -574,7 +616,25 @@ impl FormationProblem {
                 .as_ref()
                 .map(|c| c.iter().map(|row| row[..steps].to_vec()).collect()),
             shape,
+            theta_bounds: self.theta_bounds.clone(),
         }
+    }
+
+    /// The bounds on relative Δθ.
+    pub(crate) fn theta_bounds(&self) -> &[ThetaBound] {
+        &self.theta_bounds
+    }
+
+    /// Whether some bound couples two members (rows the structured method does not take).
+    pub(crate) fn bounds_couple_members(&self) -> bool {
+        self.theta_bounds.iter().any(|b| b.a != 1)
+    }
+
+    /// This problem with more bounds on relative Δθ.
+    pub(crate) fn with_theta_bounds(&self, more: &[ThetaBound]) -> Self {
+        let mut p = self.clone();
+        p.theta_bounds.extend_from_slice(more);
+        p
     }
 
     /// How this LP departs from the canonical one.
@@ -730,6 +790,32 @@ impl FormationProblem {
                 );
             }
         }
+        // Bounds on relative Δθ: on the variable against the chief, two rows between members.
+        for tb in &self.theta_bounds {
+            for k in 1..nn {
+                let ib = lay.theta(tb.b - 2, k);
+                if tb.a == 1 {
+                    lp.lower[ib] = lp.lower[ib].max(tb.lower);
+                    lp.upper[ib] = lp.upper[ib].min(tb.upper);
+                    continue;
+                }
+                let ia = lay.theta(tb.a - 2, k);
+                if tb.upper.is_finite() {
+                    lp.add_le(
+                        format!("apart_hi_{}_{}_{}", tb.a, tb.b, k + 1),
+                        vec![(ib, 1.0), (ia, -1.0)],
+                        tb.upper,
+                    );
+                }
+                if tb.lower.is_finite() {
+                    lp.add_le(
+                        format!("apart_lo_{}_{}_{}", tb.a, tb.b, k + 1),
+                        vec![(ib, -1.0), (ia, 1.0)],
+                        -tb.lower,
+                    );
+                }
+            }
+        }
         lp
     }
 
@@ -792,10 +878,10 @@ impl FormationProblem {
     /// Solve with the solver `settings` names and check the solution in SI. A minimum-time
     /// objective (`PlanOptions::objective`) solves a sequence of LPs (`min_time`).
     pub fn solve(&self, settings: &PlannerSettings) -> Result<Plan, PlanError> {
-        match self.options.objective {
-            Objective::L1 => solve::solve(self, settings),
-            Objective::MinTime => min_time::solve(self, settings),
-        }
+        keep_apart::solve(self, settings, |p, s| match p.options.objective {
+            Objective::L1 => solve::solve(p, s),
+            Objective::MinTime => min_time::solve(p, s),
+        })
     }
 
     /// `solve`, starting the structured method from `warm`: a previous solve's point of the same

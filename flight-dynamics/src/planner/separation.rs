@@ -41,8 +41,10 @@ pub struct PairSeparation {
     pub crossing: bool,
     /// Whether the pair starts closer than the minimum asked for.
     pub starts_together: bool,
-    /// Whether the approach is closer than the minimum asked for.
+    /// Whether the approach is closer than the minimum asked for (by more than 1 mm).
     pub below_minimum: bool,
+    /// The along-track angle ψ = Δθ + ΔΩ cos i then, unwrapped [rad].
+    pub along_track_rad: f64,
 }
 
 /// Relative state of satellite b with respect to a at the nodes: Δθ, Δa, ΔΩ and the control
@@ -73,6 +75,7 @@ fn relative(plan: &Plan, draan: &[Vec<f64>], a: usize, b: usize) -> Relative {
 #[derive(Debug, Clone, Copy)]
 struct Point {
     t_orbits: f64,
+    psi: f64,
     d_m: f64,
     da_m: f64,
     crossing: bool,
@@ -88,6 +91,7 @@ fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f6
     let psi0 = r.dtheta[0] + r.draan[0] * cos_i;
     out.push(Point {
         t_orbits: plan.node_orbits[0],
+        psi: psi0,
         d_m: distance(psi0, r.da[0]),
         da_m: r.da[0],
         crossing: false,
@@ -137,6 +141,7 @@ fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f6
         for tau in roots {
             out.push(Point {
                 t_orbits: t0 + tau / plan.period_s,
+                psi: psi(tau),
                 d_m: da(tau).abs(),
                 da_m: da(tau),
                 crossing: true,
@@ -144,6 +149,7 @@ fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f6
         }
         out.push(Point {
             t_orbits: t1,
+            psi: psi(h),
             d_m: distance(psi(h), da(h)),
             da_m: da(h),
             crossing: false,
@@ -198,7 +204,8 @@ pub fn separations(
                 da_m: p.da_m,
                 crossing: p.crossing,
                 starts_together,
-                below_minimum: p.d_m < min_separation_m,
+                below_minimum: p.d_m < min_separation_m - 1e-3,
+                along_track_rad: p.psi,
             });
         }
     }

@@ -74,6 +74,9 @@ pub struct Plan {
     /// Every pair's closest predicted approach (`separation`), counted once the pair is farther
     /// apart than `PlannerSettings::min_separation_m`.
     pub separations: Vec<super::PairSeparation>,
+    /// Pairs the planner kept from passing a place along the track they had no need to pass
+    /// (`keep_apart`), as (a, b), 1-based; empty when none came too close.
+    pub kept_apart: Vec<(usize, usize)>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [s] (the solver's own measure, setup and factorizations included).
@@ -197,6 +200,11 @@ pub(super) fn solve_warm(
                 ),
             ))
         }
+        Solver::Structured if problem.bounds_couple_members() => cold(solve_clarabel(
+            problem,
+            settings,
+            "clarabel (separation bounds couple members)".into(),
+        )),
         Solver::Structured => match solve_structured_from(problem, settings, warm).or_else(|e| match e {
             // Out of time: a cold start would be too.
             PlanError::SolverFailed { .. } if e.status() == Some("max_time") => Err(e),
@@ -494,6 +502,7 @@ fn finish(
         drag_orbits: costs.drag_orbits,
         minimum_time: None,
         separations: Vec::new(),
+        kept_apart: problem.theta_bounds().iter().map(|b| (b.a, b.b)).collect(),
         iterations: out.iterations,
         solve_time_s: out.solve_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),

@@ -88,6 +88,8 @@ struct PlanReport {
     min_separation_km: f64,
     /// Every pair's closest predicted approach.
     separations: Vec<SeparationReport>,
+    /// Pairs held short of a place along the track they had no need to pass.
+    kept_apart: Vec<[String; 2]>,
     iterations: u32,
     solve_time_ms: f64,
     horizon_orbits: usize,
@@ -153,6 +155,7 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             SolverArg::Clarabel => Solver::Clarabel,
         },
         min_separation_m: sc.min_separation_m,
+        keep_apart: sc.keep_apart,
         ..PlannerSettings::default()
     };
     // clarabel's own log (--verbose) is the progress then.
@@ -237,6 +240,11 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
                 starts_together: s.starts_together,
                 below_minimum: s.below_minimum,
             })
+            .collect(),
+        kept_apart: plan
+            .kept_apart
+            .iter()
+            .map(|&(a, b)| [sc.names[a - 1].clone(), sc.names[b - 1].clone()])
             .collect(),
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
@@ -339,32 +347,29 @@ fn plan_table(r: &PlanReport) -> String {
             opt(p.settled_orbit)
         );
     }
-    let close: Vec<&SeparationReport> = r.separations.iter().filter(|x| x.below_minimum).collect();
-    if close.is_empty() {
+    let closest = r
+        .separations
+        .iter()
+        .min_by(|x, y| x.min_separation_km.total_cmp(&y.min_separation_km));
+    if let Some(x) = closest {
         let _ = writeln!(
             s,
-            "\nclosest approaches: none under {:.3} km once apart",
+            "\nclosest approach {:.3} km: {} – {} at orbit {:.1}{} (minimum {:.3} km once apart)",
+            x.min_separation_km,
+            x.a,
+            x.b,
+            x.at_orbit,
+            if x.crossing { ", crossing" } else { "" },
             r.min_separation_km
         );
-    } else {
+    }
+    if !r.kept_apart.is_empty() {
+        let pairs: Vec<String> = r.kept_apart.iter().map(|[a, b]| format!("{a} – {b}")).collect();
         let _ = writeln!(
             s,
-            "\nWARNING: {} pair(s) come closer than {:.3} km once apart (radial Δa alone at a crossing; not yet enforced by the LP):",
-            close.len(),
-            r.min_separation_km
+            "kept apart       {} (held short of a place along the track they had no need to pass)",
+            pairs.join(", ")
         );
-        for x in close {
-            let _ = writeln!(
-                s,
-                "  {} – {}: {:.3} km at orbit {:.1}{} (Δa {:.3} km)",
-                x.a,
-                x.b,
-                x.min_separation_km,
-                x.at_orbit,
-                if x.crossing { ", crossing" } else { "" },
-                x.da_m / 1e3
-            );
-        }
     }
     s
 }

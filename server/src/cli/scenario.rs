@@ -84,6 +84,13 @@ pub struct PlannerSection {
     /// Closest approach wanted between any two satellites [km]; closer ones are flagged.
     #[serde(default = "one")]
     pub min_separation_km: f64,
+    /// Hold pairs at least `min_separation_km` apart (or refuse the plan).
+    #[serde(default = "yes")]
+    pub keep_apart: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn one() -> f64 {
@@ -210,6 +217,8 @@ pub struct ValidScenario {
     pub objective: PlanObjective,
     /// Closest approach wanted between any two satellites [m].
     pub min_separation_m: f64,
+    /// Hold pairs that far apart.
+    pub keep_apart: bool,
 }
 
 /// The longest horizon a scenario may ask for: 100,000 orbits is 17 years at 90 minutes an orbit,
@@ -359,6 +368,7 @@ impl Scenario {
             spacecraft,
             objective: p.objective,
             min_separation_m: p.min_separation_km * 1e3,
+            keep_apart: p.keep_apart,
         })
     }
 

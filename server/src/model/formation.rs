@@ -86,6 +86,10 @@ pub struct FormationSpec<M> {
     /// that come closer once apart.
     #[serde(default = "defaults::one")]
     pub min_separation_km: f64,
+    /// Hold pairs at least `min_separation_km` apart (or refuse the plan); off: flag only. Off by
+    /// default until it has flown the receding horizon (the twin's nightly re-plans).
+    #[serde(default)]
+    pub keep_apart: bool,
     /// Re-plan cadence [hours] (nightly: 24).
     #[serde(default = "defaults::day")]
     pub replan_every_hours: f64,
@@ -435,6 +439,7 @@ impl<M> FormationSpec<M> {
             w_theta,
             objective,
             min_separation_km,
+            keep_apart,
             replan_every_hours,
             replan_at_utc,
             altitude_floor_km,
@@ -461,6 +466,7 @@ impl<M> FormationSpec<M> {
             w_theta,
             objective,
             min_separation_km,
+            keep_apart,
             replan_every_hours,
             replan_at_utc,
             altitude_floor_km,

@@ -91,6 +91,12 @@ pub struct PlanInput {
     /// What the plan minimized (plans made before there was a choice minimized the paper's cost).
     #[serde(default)]
     pub objective: PlanObjective,
+    /// The closest approach it was held to [km] (absent in plans made before there was one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_separation_km: Option<f64>,
+    /// Whether it was held to it (off: flagged only).
+    #[serde(default)]
+    pub keep_apart: bool,
     /// The chief's tracking record.
     pub chief_tracking_record_id: i64,
     /// The members' tracking records, in member order.
@@ -174,6 +180,10 @@ pub struct PlanResult {
     /// Every pair's closest predicted approach (absent in plans made before they were reported).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub separations: Vec<SeparationResult>,
+    /// Pairs (satellite ids) the planner kept from passing a place along the track they had no
+    /// need to pass, to hold the formation's `min_separation_km`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub kept_apart: Vec<[i64; 2]>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].

@@ -159,8 +159,9 @@ pub struct PlanPreview {
     pub paper_cost: Option<f64>,
     /// For a minimum-time plan: the arrival and the paper's plan beside it.
     pub minimum_time: Option<MinimumTimeResult>,
-    /// The pairs that would come closer than the formation's `min_separation_km`.
-    pub close_approaches: Vec<SeparationResult>,
+    /// Pairs (satellite ids) the planner kept from passing a place along the track they had no
+    /// need to pass, to hold the formation's `min_separation_km`.
+    pub kept_apart: Vec<[i64; 2]>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].
@@ -227,7 +228,7 @@ pub async fn preview(
         objective: r.objective,
         paper_cost: r.paper_cost,
         minimum_time: r.minimum_time,
-        close_approaches: r.separations.into_iter().filter(|s| s.below_minimum).collect(),
+        kept_apart: r.kept_apart,
         iterations: r.iterations,
         solve_time_ms: r.solve_time_ms,
         horizon_orbits,
@@ -583,6 +584,8 @@ async fn compute(
         requested_start: Some(requested_start),
         accepted_stale_tracking: accept_stale,
         objective,
+        min_separation_km: Some(spec.min_separation_km),
+        keep_apart: spec.keep_apart,
         chief_tracking_record_id: snap.chief_tracking_id,
         tracking_record_ids: snap.members.iter().map(|m| m.tracking_id).collect(),
         reference_altitude_km: orbit.altitude_m() / 1e3,
@@ -610,7 +613,7 @@ async fn compute(
     let satellite_ids: Vec<i64> = snap.satellites().map(|c| c.satellite.id).collect();
     let states: Vec<(MeanState, Decay)> = snap.satellites().map(|c| (c.state, c.decay.clone())).collect();
     let hold_u = spec.u_min;
-    let min_separation_km = spec.min_separation_km;
+    let (min_separation_km, keep_apart) = (spec.min_separation_km, spec.keep_apart);
     // CPU work off the async runtime; the permit is held until the solve ends.
     let (epoch, bounds) = (snap.epoch, (spec.u_min, spec.u_max));
     let names: Vec<String> = snap
@@ -658,6 +661,7 @@ async fn compute(
                     .as_secs_f64()
             }),
             min_separation_m: min_separation_km * 1e3,
+            keep_apart,
             ..PlannerSettings::default()
         };
         let plan = problem.solve(&settings).map_err(could_not)?;
@@ -742,6 +746,11 @@ async fn compute(
         drag_orbits: Some(plan.drag_orbits),
         minimum_time,
         separations,
+        kept_apart: plan
+            .kept_apart
+            .iter()
+            .map(|&(a, b)| [satellite_ids[a - 1], satellite_ids[b - 1]])
+            .collect(),
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
         period_s: plan.period_s,

@@ -223,14 +223,16 @@ export async function render(root, params) {
     if (r.separations && r.separations.length) {
       const seps = [...r.separations].sort((x, y) => Number(y.below_minimum) - Number(x.below_minimum) || x.min_separation_km - y.min_separation_km);
       const flagged = seps.filter((x) => x.below_minimum).length;
+      const kept = (r.kept_apart || []).map(([a, b]) => `${satName(a)} – ${satName(b)}`);
       detail.append(
         h('h3', {}, 'Closest approaches'),
         h(
           'p',
           { class: flagged ? 'hint-warn' : 'hint', id: 'plan-separation-summary' },
           flagged
-            ? `${flagged} pair${flagged === 1 ? '' : 's'} come closer than the formation's minimum separation of ${num(formation.min_separation_km, 3, 'km')} once apart. The LP does not yet keep them apart: change the targets or widen the Δa bounds before exporting commands.`
-            : `No pair comes closer than ${num(formation.min_separation_km, 3, 'km')} once apart.`
+            ? `${flagged} pair${flagged === 1 ? '' : 's'} come closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart: this plan was not held to it (the formation's "Closer pairs" is "flag only"). Change the targets, or have the planner hold pairs apart, before exporting commands.`
+            : `No pair comes closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart.`,
+          kept.length ? ` Kept apart: ${kept.join(', ')} (held short of a place along the track they had no need to pass).` : ''
         ),
         table(
           [
