@@ -3,7 +3,8 @@
 //! inclination placed in 3-D, their distance minimized over the argument of latitude; and against
 //! the LP's own bound on Δa, which caps the radial separation at every crossing.
 
-use flight_dynamics::planner::{FormationProblem, PlannerSettings, separations};
+use flight_dynamics::LinearCoefficients;
+use flight_dynamics::planner::{FormationProblem, Plan, PlanRequest, PlannerSettings, separations};
 
 #[path = "../benches/common/mod.rs"]
 mod common;
@@ -34,10 +35,8 @@ fn least_distance(r: f64, inc: f64, da: f64, dtheta: f64, draan: f64) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-#[test]
-fn val_a_closest_approach_is_the_least_3d_distance_of_the_two_orbits_over_a_revolution() {
-    // The paper's §V-A pair laps the chief twice (ℓ = 2): its crossings.
-    let req = request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2)]);
+/// The canonical plan of `req` with its coefficients, reference a [m] and inclination [rad].
+fn canonical(req: PlanRequest) -> (LinearCoefficients, f64, f64, Plan) {
     let (c, r0, inc) = (
         req.coefficients,
         req.orbit.semi_major_axis_m(),
@@ -47,6 +46,14 @@ fn val_a_closest_approach_is_the_least_3d_distance_of_the_two_orbits_over_a_revo
         .unwrap()
         .solve(&PlannerSettings::default())
         .unwrap();
+    (c, r0, inc, plan)
+}
+
+#[test]
+fn val_a_closest_approach_is_the_least_3d_distance_of_the_two_orbits_over_a_revolution() {
+    // The paper's §V-A pair laps the chief twice (ℓ = 2): its crossings.
+    let req = request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2)]);
+    let (c, r0, inc, plan) = canonical(req);
     let s = plan.separations[0];
     assert_eq!((s.a, s.b), (1, 2));
     assert!(s.crossing, "{s:?}");
@@ -83,15 +90,7 @@ fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_un
     // mid-maneuver, with |Δa| ≤ 2 km (the LP's bound), so the radial separation there is at most
     // 2 km and a 3 km minimum flags it. (The canonical LP keeps nobody apart: judged afterwards.)
     let req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
-    let (c, r0, inc) = (
-        req.coefficients,
-        req.orbit.semi_major_axis_m(),
-        req.orbit.inclination_rad(),
-    );
-    let plan = FormationProblem::new(req)
-        .unwrap()
-        .solve(&PlannerSettings::default())
-        .unwrap();
+    let (c, r0, inc, plan) = canonical(req);
     let s = separations(&plan, &c, r0, inc, &[0.0], 3000.0)[0];
     assert!(s.crossing, "{s:?}");
     assert!(s.da_m.abs() <= 2000.0 + 1e-3, "{s:?}");
@@ -103,7 +102,7 @@ fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_un
     assert!(!s.below_minimum, "{s:?}");
 }
 
-fn scenario_1() -> flight_dynamics::planner::PlanRequest {
+fn scenario_1() -> PlanRequest {
     request(440.0, 51.5, 100.0, 1400, vec![t(0.0, 1), t(0.0, 2), t(0.0, 3)])
 }
 
