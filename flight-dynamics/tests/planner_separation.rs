@@ -126,8 +126,29 @@ fn val_scenario_1_is_kept_a_kilometre_apart_at_no_less_than_the_canonical_cost()
         assert!(s.min_separation_m >= 1000.0 - 1e-3, "{s:?}");
         assert!(!s.below_minimum);
     }
-    // The canonical optimum passes closer (the report before the bounds), so some pair was bounded.
-    assert!(!plan.kept_apart.is_empty());
+    // Every pair the canonical optimum brings closer than 1 km (its report, judged at 1 km) is
+    // among those held back.
+    let (c, r0, inc) = {
+        let r = scenario_1();
+        (
+            r.coefficients,
+            r.orbit.semi_major_axis_m(),
+            r.orbit.inclination_rad(),
+        )
+    };
+    let flagged: Vec<(usize, usize)> = separations(&canonical, &c, r0, inc, &[0.0; 3], 1000.0)
+        .iter()
+        .filter(|s| s.below_minimum)
+        .map(|s| (s.a, s.b))
+        .collect();
+    assert!(!flagged.is_empty());
+    for pair in &flagged {
+        assert!(
+            plan.kept_apart.contains(pair),
+            "{pair:?} not in {:?}",
+            plan.kept_apart
+        );
+    }
     // More constraints cannot lower an LP's optimum (1e-9: the solvers' gaps); the members still
     // reach their targets.
     assert!(plan.paper_cost >= canonical.paper_cost * (1.0 - 1e-9));

@@ -127,21 +127,17 @@ fn plan_keeps_the_iss_line_a_kilometre_apart_at_no_less_than_the_canonical_cost(
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let kept = json(&out);
     // The scenario's default minimum, 1 km, held by every pair once apart (1 mm: the flag's
-    // tolerance); the paper's own optimum passes closer, so some pair was held back.
+    // tolerance).
     assert_eq!(kept["min_separation_km"].as_f64(), Some(1.0));
     for s in kept["separations"].as_array().unwrap() {
         assert!(s["min_separation_km"].as_f64().unwrap() >= 1.0 - 1e-6, "{s}");
     }
-    assert!(!kept["kept_apart"].as_array().unwrap().is_empty(), "{kept}");
-    // The canonical LP (min_separation_km = 0) is the least cost: constraints cannot lower it.
+    // The canonical LP (keep_apart = false: flagged only) is the least cost, since constraints
+    // cannot lower it, and every pair it flags is held back.
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(scenario("iss-line-4sat.toml")).unwrap();
     let path = dir.path().join("s.toml");
-    std::fs::write(
-        &path,
-        text.replace("[planner]", "[planner]\nmin_separation_km = 0.0"),
-    )
-    .unwrap();
+    std::fs::write(&path, text.replace("[planner]", "[planner]\nkeep_apart = false")).unwrap();
     let canonical = json(&run(bin().args(["plan", "--json"]).arg(&path)));
     assert_eq!(canonical["kept_apart"], serde_json::json!([]));
     let (a, b) = (
@@ -149,12 +145,26 @@ fn plan_keeps_the_iss_line_a_kilometre_apart_at_no_less_than_the_canonical_cost(
         canonical["paper_cost"].as_f64().unwrap(),
     );
     assert!(a >= b * (1.0 - 1e-9), "{a} < {b}");
+    let held = kept["kept_apart"].as_array().unwrap();
+    let flagged: Vec<_> = canonical["separations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| s["below_minimum"] == true)
+        .map(|s| serde_json::json!([s["a"], s["b"]]))
+        .collect();
+    assert!(!flagged.is_empty(), "{canonical}");
+    for pair in &flagged {
+        assert!(held.contains(pair), "{pair} not in {held:?}");
+    }
     // The table names the pairs held back.
     let table = stdout(&run(bin().arg("plan").arg(scenario("iss-line-4sat.toml"))));
-    assert!(
-        table.contains("kept apart") && table.contains("sat-1 – sat-2"),
-        "{table}"
+    let first = format!(
+        "{} – {}",
+        held[0][0].as_str().unwrap(),
+        held[0][1].as_str().unwrap()
     );
+    assert!(table.contains("kept apart") && table.contains(&first), "{table}");
 }
 
 #[test]

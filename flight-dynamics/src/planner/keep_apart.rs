@@ -53,7 +53,11 @@ pub(super) fn solve(
             walls.push(wall);
         }
         current = current.with_theta_bounds(&walls);
-        let worst = close[0];
+        let worst = close
+            .iter()
+            .copied()
+            .min_by(|x, y| x.min_separation_m.total_cmp(&y.min_separation_m))
+            .unwrap_or(close[0]);
         plan = once(&current, settings).map_err(|e| {
             too_close(
                 &worst,

@@ -131,16 +131,6 @@ impl Objective {
             Self::MinTime => "min_time",
         }
     }
-
-    /// Parse a name given by `as_str`.
-    #[must_use]
-    pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "l1" => Some(Self::L1),
-            "min_time" => Some(Self::MinTime),
-            _ => None,
-        }
-    }
 }
 
 /// Options that depart from the canonical problem.
@@ -887,12 +877,16 @@ impl FormationProblem {
     /// `solve`, starting the structured method from `warm`: a previous solve's point of the same
     /// formation and the orbits elapsed since that plan's start (the receding-horizon loop). The
     /// optimum is the cold solve's; a warm start that fails is retried cold. Also returns the point
-    /// to start the next re-plan from (`None` when clarabel answered).
+    /// to start the next re-plan from (`None` when clarabel answered). Keeping pairs apart
+    /// (`PlannerSettings::keep_apart`) solves LPs of other shapes: `solve`, with nothing kept.
     pub fn solve_warm(
         &self,
         settings: &PlannerSettings,
         warm: Option<(&WarmStart, f64)>,
     ) -> Result<(Plan, Option<WarmStart>), PlanError> {
+        if settings.keep_apart && settings.min_separation_m > 0.0 {
+            return self.solve(settings).map(|plan| (plan, None));
+        }
         match self.options.objective {
             Objective::L1 => solve::solve_warm(self, settings, warm),
             // The search solves LPs of other shapes: nothing to start from or keep.
