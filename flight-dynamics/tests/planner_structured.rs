@@ -100,6 +100,14 @@ fn val_sso_square_4sat_5000_structured_optimum_equals_clarabel() {
     same_optimum(&problem);
 }
 
+#[test]
+fn val_a_fleet_of_12_solved_member_by_member_has_clarabels_optimum() {
+    // 11 members: past the block factor, the normal equations are solved by member chains and
+    // the chief's Riccati recursion. The fleet of benches/common (ℓ spread over 0..3).
+    let problem = FormationProblem::new(common::fleet(12)).unwrap();
+    same_optimum(&problem);
+}
+
 /// Scenario 1 planned from deployment, then re-planned one orbit later from where the first plan
 /// put the members after that orbit, off by what a flown orbit gets wrong (Δa 30 m high, Δθ 1e-4
 /// relative): the first plan and the re-plan's problem.
@@ -145,7 +153,13 @@ fn val_a_re_plan_started_from_the_previous_plan_reaches_clarabels_optimum() {
         let (_, warm) = first.solve_warm(&PlannerSettings::default(), None).unwrap();
         let warm = warm.expect("a structured solve keeps its point");
         let (plan, again) = next
-            .solve_warm(&PlannerSettings::default(), Some((&warm, 1.0)))
+            .solve_warm(
+                &PlannerSettings {
+                    verbose: true,
+                    ..PlannerSettings::default()
+                },
+                Some((&warm, 1.0)),
+            )
             .unwrap();
         assert_eq!(plan.solver, "structured");
         assert!(again.is_some());
@@ -236,7 +250,9 @@ struct Case {
 
 fn case() -> impl Strategy<Value = Case> {
     (
-        2usize..=5,
+        // Up to 8 members: both factorizations of the normal equations (block below 6 members,
+        // member chains from 6).
+        2usize..=9,
         50usize..=400,
         350.0..600.0f64,
         2.0..100.0f64,

@@ -19,8 +19,12 @@
 //! regularized as clarabel's KKT factor is, and iterative refinement against the exact operator
 //! (A and Aᵀ applied by structure) makes each step exact to the primal tolerance.
 //!
-//! Cost: fine for a few members (2 × 1500 in ~11 iterations); at 2m ≈ 40 the dense blocks
-//! dominate, and past `MAX_STRUCTURED_MEMBERS` `solve` hands the problem to clarabel.
+//! That costs little for a few members (2 × 1500 in ~11 iterations), but the dense blocks grow as
+//! m³; from `CHAIN_FROM_MEMBERS` members the normal equations are solved instead member by member
+//! with the chief's control eliminated last (`chain`: O(N m²) flops, O(N m) memory), which is
+//! exact in arithmetic but amplifies rounding where a member's own rows are nearly free; the
+//! refinement of each direction is therefore by conjugate gradients preconditioned with the
+//! factor, not plain iterative refinement.
 
 // Index loops over several parallel arrays read better than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
@@ -172,9 +176,39 @@ impl StructuredLp {
     }
 }
 
+mod chain;
+
+/// A factor of A D Aᵀ: block-tridiagonal in time (few members), or by member chains and the
+/// chief's Riccati recursion (`chain`).
+#[derive(Debug)]
+enum Factor {
+    Block(BlockFactor),
+    Chain(Box<chain::ChainFactor>),
+}
+
+/// Members from which the chain factor is used. Measured on 1500-orbit fleets (whole solves,
+/// medians of 3): 2 members block 57 ms / chain 115 ms, 4: 116 / 201 ms, 6: 370 / 255 ms, 9: 537 /
+/// 321 ms, 19: 5.2 / 1.7 s. The block factor's small blocks have size-specialized code up to 5.
+const CHAIN_FROM_MEMBERS: usize = 6;
+
+impl Factor {
+    fn new(lp: &StructuredLp) -> Self {
+        let nb = 2 * lp.m();
+        if lp.m() >= CHAIN_FROM_MEMBERS {
+            Factor::Chain(Box::new(chain::ChainFactor::new(lp)))
+        } else {
+            Factor::Block(BlockFactor {
+                nb,
+                l: vec![0.0; lp.steps * nb * nb],
+                f: vec![0.0; lp.steps.saturating_sub(1) * nb * nb],
+            })
+        }
+    }
+}
+
 /// The block-tridiagonal Cholesky factor of A D Aᵀ.
 #[derive(Debug)]
-struct Factor {
+struct BlockFactor {
     nb: usize,
     /// L_s, row-major lower triangles, nb² each.
     l: Vec<f64>,
@@ -196,7 +230,7 @@ const DUAL_REGULARIZATION: f64 = 1e-8;
 const PRIMAL_REGULARIZATION: f64 = 1e-8;
 /// A pivot that cancels to below 1e-13 of its diagonal is replaced by this.
 const DYNAMIC_PIVOT: f64 = 2e-7;
-/// Most refinement steps per Newton solve (they stop when the residual stops shrinking 5×).
+/// Most conjugate-gradient refinement steps per Newton direction.
 const REFINEMENT_STEPS: usize = 10;
 /// Gondzio centrality correctors per iteration (2: 146 → 86 iterations on 4 × 5000).
 const CENTRALITY_CORRECTORS: usize = 2;
@@ -204,6 +238,12 @@ const CENTRALITY_CORRECTORS: usize = 2;
 const KEEP_MU_FRACTION: f64 = 1e-6;
 /// A warm start's x is kept this fraction of its range inside its bounds.
 const WARM_MARGIN: f64 = 1e-3;
+/// An iterate within this multiple of the tolerance is kept, and returned as "almost_solved" if
+/// the iterations stop short of the tolerance. Near a degenerate optimum the measured gap can stall
+/// just above 1e-10: it includes the primal residual times |y|, which grows as μ → 0 (seen on a
+/// 7-member fleet: gap 1.03e-10 at μ = 2e-16, then a breakdown). 1e-8 relative is still far inside
+/// the planner's 1e-6 acceptance against clarabel, whose own reduced tolerance is 5e-5.
+const ALMOST_FACTOR: f64 = 100.0;
 /// Iterations without halving the largest relative residual before giving up.
 const STALL_ITERATIONS: u32 = 30;
 
@@ -289,14 +329,17 @@ macro_rules! by_block_size {
 }
 
 impl StructuredLp {
-    /// Factor A diag(d) Aᵀ.
+    /// Factor A diag(d) Aᵀ (+ δ I).
     fn factor(&self, d: &[f64], fac: &mut Factor) {
-        by_block_size!(fac.nb, self.factor_nb(d, fac))
+        match fac {
+            Factor::Block(fac) => by_block_size!(fac.nb, self.factor_nb(d, fac)),
+            Factor::Chain(fac) => fac.factor(self, d),
+        }
     }
 
     /// `factor` for blocks of NB rows (0: any, from `fac`).
     #[inline(always)]
-    fn factor_nb<const NB: usize>(&self, d: &[f64], fac: &mut Factor) {
+    fn factor_nb<const NB: usize>(&self, d: &[f64], fac: &mut BlockFactor) {
         let (m, ns) = (self.m(), self.steps);
         let nb = if NB == 0 { fac.nb } else { NB };
         let sq = nb * nb;
@@ -386,12 +429,15 @@ impl StructuredLp {
 
     /// Solve A D Aᵀ y = r with the factor, in place.
     fn solve_factored(&self, fac: &Factor, r: &mut [f64]) {
-        by_block_size!(fac.nb, self.solve_nb(fac, r))
+        match fac {
+            Factor::Block(fac) => by_block_size!(fac.nb, self.solve_nb(fac, r)),
+            Factor::Chain(fac) => fac.solve(self, r),
+        }
     }
 
     /// `solve_factored` for blocks of NB rows (0: any).
     #[inline(always)]
-    fn solve_nb<const NB: usize>(&self, fac: &Factor, r: &mut [f64]) {
+    fn solve_nb<const NB: usize>(&self, fac: &BlockFactor, r: &mut [f64]) {
         let ns = self.steps;
         let nb = if NB == 0 { fac.nb } else { NB };
         let sq = nb * nb;
@@ -496,7 +542,9 @@ impl Iterate {
 /// Result of the interior-point method.
 #[derive(Debug)]
 pub(super) struct IpmResult {
-    /// "solved", or why it stopped ("max_iterations", "max_time", "insufficient_progress").
+    /// "solved"; "almost_solved" when it stopped short of `tol` (for a reason below) after an
+    /// iterate within `ALMOST_FACTOR`·tol, which it returns; or why it stopped
+    /// ("max_iterations", "max_time", "insufficient_progress", "numerical_error").
     pub status: &'static str,
     pub iterations: u32,
     /// Primal solution in scaled units.
@@ -516,17 +564,6 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// Largest α ≤ 1 with v + α dv ≥ 0 wherever `mask`.
-fn max_step(v: &[f64], dv: &[f64]) -> f64 {
-    let mut a = 1.0f64;
-    for (x, d) in v.iter().zip(dv) {
-        if *d < 0.0 {
-            a = a.min(-x / d);
-        }
-    }
-    a
-}
-
 /// Mehrotra predictor–corrector on `lp`.
 pub(super) fn solve(
     lp: &StructuredLp,
@@ -539,12 +576,7 @@ pub(super) fn solve(
     let t0 = Instant::now();
     let nv = lp.n_vars();
     let nr = lp.n_rows();
-    let nb = 2 * lp.m();
-    let mut fac = Factor {
-        nb,
-        l: vec![0.0; lp.steps * nb * nb],
-        f: vec![0.0; lp.steps.saturating_sub(1) * nb * nb],
-    };
+    let mut fac = Factor::new(lp);
     // Cost normalised to max |c| = 1 (the solution does not change).
     let cs = inf_norm(&lp.cost).max(1e-300);
     let c: Vec<f64> = lp.cost.iter().map(|v| v / cs).collect();
@@ -608,6 +640,13 @@ pub(super) fn solve(
 
     let bn = inf_norm(&lp.b);
     let cn = inf_norm(&c);
+    // Masks as numbers, so the per-variable loops below run without branches: `free` 0 for a
+    // fixed variable (it keeps x = lo, z = w = 0, dx = dz = dw = 0), `him` 1 where an upper bound
+    // is in play (elsewhere w = 0, 1/xu is taken as 0), `hif` that bound (0 elsewhere).
+    let free: Vec<f64> = fixed.iter().map(|&f| if f { 0.0 } else { 1.0 }).collect();
+    let him: Vec<f64> = has_hi.iter().map(|&h| if h { 1.0 } else { 0.0 }).collect();
+    let hif: Vec<f64> = (0..nv).map(|i| if has_hi[i] { lp.hi[i] } else { 0.0 }).collect();
+    let lo = &lp.lo[..];
     let mut rp = vec![0.0; nr];
     let mut rd = vec![0.0; nv];
     let mut tmp = vec![0.0; nv];
@@ -619,6 +658,13 @@ pub(super) fn solve(
     let (mut dx, mut dy, mut dz, mut dw) = (vec![0.0; nv], vec![0.0; nr], vec![0.0; nv], vec![0.0; nv]);
     let (mut rzl, mut rwu) = (vec![0.0; nv], vec![0.0; nv]);
     let mut ey = vec![0.0; nr];
+    let (mut pz, mut pdir, mut qv, mut sy, mut best_sy) = (
+        vec![0.0; nr],
+        vec![0.0; nr],
+        vec![0.0; nr],
+        vec![0.0; nr],
+        vec![0.0; nr],
+    );
     let (mut cx, mut cy, mut cz, mut cw) = (vec![0.0; nv], vec![0.0; nr], vec![0.0; nv], vec![0.0; nv]);
     let (zero_r, zero_d) = (vec![0.0; nr], vec![0.0; nv]);
     let mut status = "max_iterations";
@@ -627,8 +673,28 @@ pub(super) fn solve(
     let mut best_iter = 0u32;
     let mut mu0 = f64::NAN;
     let mut kept: Option<Iterate> = None;
+    // The best iterate within `ALMOST_FACTOR`·tol, and its largest relative residual or gap.
+    let mut almost: Option<(Vec<f64>, f64)> = None;
 
-    // One Newton solve for the given complementarity right-hand sides.
+    // Largest steps (primal, dual) ≤ 1 keeping xl, xu, z, w ≥ 0 along (dx, dz, dw). Every ratio
+    // is computed and the wrong ones discarded by selects, not branches (the signs of a
+    // direction are unpredictable).
+    let steps = |xl: &[f64], xu: &[f64], z: &[f64], w: &[f64], dx: &[f64], dz: &[f64], dw: &[f64]| {
+        let (mut ap, mut ad) = (1.0f64, 1.0f64);
+        let inf = f64::INFINITY;
+        for i in 0..nv {
+            let (d, e, f) = (dx[i], dz[i], dw[i]);
+            let to_lo = if d < 0.0 { -xl[i] / d } else { inf };
+            let to_hi = if d > 0.0 && him[i] > 0.0 { xu[i] / d } else { inf };
+            let to_z = if e < 0.0 { -z[i] / e } else { inf };
+            let to_w = if f < 0.0 { -w[i] / f } else { inf };
+            ap = ap.min(to_lo.min(to_hi));
+            ad = ad.min(to_z.min(to_w));
+        }
+        (ap, ad)
+    };
+
+    // One Newton solve for the given complementarity right-hand sides; returns its steps.
     #[allow(clippy::too_many_arguments)]
     let newton = |fac: &Factor,
                   rp: &[f64],
@@ -657,40 +723,39 @@ pub(super) fn solve(
         lp.solve_factored(fac, dy);
         lp.apply_t(dy, dx);
         for i in 0..nv {
-            dx[i] = dinv[i] * (dx[i] - rhat[i]);
-        }
-        for i in 0..nv {
-            dz[i] = (rzl[i] - z[i] * dx[i]) * ixl[i];
-            dw[i] = (rwu[i] + w[i] * dx[i]) * ixu[i];
+            let d = dinv[i] * (dx[i] - rhat[i]);
+            dx[i] = d;
+            dz[i] = (rzl[i] - z[i] * d) * ixl[i];
+            dw[i] = (rwu[i] + w[i] * d) * ixu[i];
         }
     };
 
     while iterations < max_iter {
-        // Residuals.
+        // Residuals, complementarity, objectives and norms in one pass.
         lp.apply(&x, &mut rp);
         for (r, b) in rp.iter_mut().zip(&lp.b) {
             *r = b - *r;
         }
         lp.apply_t(&y, &mut rd);
         let mut dobj = dot(&lp.b, &y);
+        let (mut compl, mut pobj) = (0.0, 0.0);
+        let (mut xn, mut rdn, mut zwn) = (0.0f64, 0.0f64, 0.0f64);
         for i in 0..nv {
-            if fixed[i] {
-                dobj += lp.lo[i] * (c[i] - rd[i]);
-                rd[i] = 0.0;
-                xl[i] = 1.0;
-            } else {
-                rd[i] = c[i] - rd[i] - z[i] + w[i];
-                xl[i] = x[i] - lp.lo[i];
-            }
-            xu[i] = if has_hi[i] { lp.hi[i] - x[i] } else { 1.0 };
-        }
-        let mut compl = dot(&xl, &z);
-        for i in 0..nv {
-            dobj += lp.lo[i] * z[i];
-            if has_hi[i] {
-                compl += xu[i] * w[i];
-                dobj -= lp.hi[i] * w[i];
-            }
+            let f = free[i];
+            let r = c[i] - rd[i] - z[i] + w[i];
+            // A fixed variable's reduced cost c − Aᵀy enters the dual objective at its bound.
+            dobj += (1.0 - f) * lo[i] * r + lo[i] * z[i] - hif[i] * w[i];
+            let rdi = f * r;
+            rd[i] = rdi;
+            let l = f * (x[i] - lo[i]) + (1.0 - f);
+            let u = him[i] * (hif[i] - x[i]) + (1.0 - him[i]);
+            xl[i] = l;
+            xu[i] = u;
+            compl += l * z[i] + u * w[i];
+            pobj += c[i] * x[i];
+            xn = xn.max(x[i].abs());
+            rdn = rdn.max(rdi.abs());
+            zwn = zwn.max(z[i].abs()).max(w[i].abs());
         }
         let mu = compl / n_compl as f64;
         if mu0.is_nan() {
@@ -707,12 +772,10 @@ pub(super) fn solve(
                 mu,
             });
         }
-        let pobj = dot(&c, &x);
         // As clarabel measures them: residuals relative to max(1, ‖b‖ + ‖x‖) and
         // max(1, ‖c‖ + ‖y‖ + ‖z‖), the gap relative to max(1, min(|pobj|, |dobj|)).
-        let xn = inf_norm(&x);
         let pres = inf_norm(&rp) / (bn + xn).max(1.0);
-        let dres = inf_norm(&rd) / (cn + inf_norm(&y) + inf_norm(&z).max(inf_norm(&w))).max(1.0);
+        let dres = rdn / (cn + inf_norm(&y) + zwn).max(1.0);
         let gap = (pobj - dobj).abs() / pobj.abs().min(dobj.abs()).max(1.0);
         if !(pres.is_finite() && dres.is_finite() && gap.is_finite()) {
             status = "numerical_error";
@@ -728,6 +791,13 @@ pub(super) fn solve(
         if pres <= tol && dres <= tol && gap <= tol {
             status = "solved";
             break;
+        }
+        let loose = ALMOST_FACTOR * tol;
+        if pres <= loose && dres <= loose && gap <= loose {
+            let better = almost.as_ref().is_none_or(|(_, m)| pres.max(dres).max(gap) < *m);
+            if better {
+                almost = Some((x.clone(), pres.max(dres).max(gap)));
+            }
         }
         if t0.elapsed().as_secs_f64() > time_limit_s {
             status = "max_time";
@@ -746,92 +816,54 @@ pub(super) fn solve(
         // residual the stopping test allows), so the step never breaks primal feasibility more.
         let refine_to = 0.01 * tol * (bn + xn).max(1.0);
 
+        // Barrier Hessian and the predictor's (affine scaling) right-hand sides.
         for i in 0..nv {
-            ixl[i] = 1.0 / xl[i];
-            ixu[i] = if has_hi[i] { 1.0 / xu[i] } else { 0.0 };
-            let h = z[i] * ixl[i] + w[i] * ixu[i];
-            dinv[i] = if fixed[i] {
-                0.0
-            } else {
-                1.0 / (h + PRIMAL_REGULARIZATION)
-            };
+            let il = 1.0 / xl[i];
+            let iu = him[i] / xu[i];
+            ixl[i] = il;
+            ixu[i] = iu;
+            dinv[i] = free[i] / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
+            rzl[i] = -xl[i] * z[i];
+            rwu[i] = -xu[i] * w[i];
         }
         lp.factor(&dinv, &mut fac);
 
-        // Predictor (affine scaling).
-        for i in 0..nv {
-            rzl[i] = -xl[i] * z[i];
-            rwu[i] = if has_hi[i] { -xu[i] * w[i] } else { 0.0 };
-        }
         newton(
             &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
             &mut dz, &mut dw,
         );
-        let steps = |dx: &[f64], dz: &[f64], dw: &[f64]| {
-            let mut ap = max_step(&xl, dx);
-            let mut ad = max_step(&z, dz);
-            for i in 0..nv {
-                if has_hi[i] {
-                    if dx[i] > 0.0 {
-                        ap = ap.min(xu[i] / dx[i]);
-                    }
-                    if dw[i] < 0.0 {
-                        ad = ad.min(-w[i] / dw[i]);
-                    }
-                }
-            }
-            (ap, ad)
-        };
-        let (ap, ad) = steps(&dx, &dz, &dw);
+        let (ap, ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         let mut c_aff = 0.0;
         for i in 0..nv {
-            c_aff += (xl[i] + ap * dx[i]) * (z[i] + ad * dz[i]);
-            if has_hi[i] {
-                c_aff += (xu[i] - ap * dx[i]) * (w[i] + ad * dw[i]);
-            }
+            c_aff += (xl[i] + ap * dx[i]) * (z[i] + ad * dz[i]) + (xu[i] - ap * dx[i]) * (w[i] + ad * dw[i]);
         }
         let mu_aff = c_aff / n_compl as f64;
         let sigma = (mu_aff / mu).powi(3).min(1.0);
 
-        // Corrector.
+        // Corrector (a fixed variable's products are 0 − 0 = 0, one without an upper bound's w
+        // side too, since w = dw = 0 there).
+        let smu = sigma * mu;
         for i in 0..nv {
-            rzl[i] = if fixed[i] {
-                0.0
-            } else {
-                sigma * mu - xl[i] * z[i] - dx[i] * dz[i]
-            };
-            rwu[i] = if has_hi[i] {
-                sigma * mu - xu[i] * w[i] + dx[i] * dw[i]
-            } else {
-                0.0
-            };
+            rzl[i] = free[i] * (smu - xl[i] * z[i] - dx[i] * dz[i]);
+            rwu[i] = him[i] * (smu - xu[i] * w[i] + dx[i] * dw[i]);
         }
         newton(
             &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
             &mut dz, &mut dw,
         );
-        let (mut ap, mut ad) = steps(&dx, &dz, &dw);
+        let (mut ap, mut ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         // Gondzio's centrality correctors: aim at a slightly longer step and pull the
         // complementarity products there back into [0.1, 10]·σμ; keep the correction if it
         // lengthens the step enough.
         for _ in 0..CENTRALITY_CORRECTORS {
             let (tp, td) = ((1.5 * ap + 0.1).min(1.0), (1.5 * ad + 0.1).min(1.0));
-            let smu = sigma * mu;
             let clip = |v: f64| {
                 let t = v.clamp(0.1 * smu, 10.0 * smu) - v;
                 t.max(-10.0 * smu)
             };
             for i in 0..nv {
-                rzl[i] = if fixed[i] {
-                    0.0
-                } else {
-                    clip((xl[i] + tp * dx[i]) * (z[i] + td * dz[i]))
-                };
-                rwu[i] = if has_hi[i] {
-                    clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]))
-                } else {
-                    0.0
-                };
+                rzl[i] = free[i] * clip((xl[i] + tp * dx[i]) * (z[i] + td * dz[i]));
+                rwu[i] = him[i] * clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]));
             }
             newton(
                 &fac, &zero_r, &zero_d, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx,
@@ -845,7 +877,7 @@ pub(super) fn solve(
             for (a, b) in cy.iter_mut().zip(&dy) {
                 *a += b;
             }
-            let (np, nd) = steps(&cx, &cz, &cw);
+            let (np, nd) = steps(&xl, &xu, &z, &w, &cx, &cz, &cw);
             if np.min(nd) >= 1.01 * ap.min(ad) {
                 std::mem::swap(&mut dx, &mut cx);
                 std::mem::swap(&mut dy, &mut cy);
@@ -856,36 +888,77 @@ pub(super) fn solve(
                 break;
             }
         }
-        // Iterative refinement of the final direction against the exact operator (the factor is
-        // of the regularized matrix, which leaves A dx − r_p = δ·dy, and the normal equations
-        // lose accuracy as D spreads): e = r_p − A dx, A D Aᵀ δy ≈ e, dy += δy, dx += D Aᵀ δy;
-        // dz, dw follow dx linearly. Stops at `refine_to` or when e stops shrinking 5×.
-        let (mut last, mut refined) = (f64::INFINITY, false);
-        for _ in 0..REFINEMENT_STEPS {
-            lp.apply(&dx, &mut ey);
-            for (e, r) in ey.iter_mut().zip(&rp) {
-                *e = r - *e;
+        // Refinement of the final direction against the exact operator (the factor is of the
+        // regularized matrix, which leaves A dx − r_p = δ·dy, and the normal equations lose
+        // accuracy as D spreads): e = r_p − A dx is the residual of A D Aᵀ dy = rhs, and a
+        // correction δy from conjugate gradients on A D Aᵀ δy = e, preconditioned by the factor,
+        // gives dy += δy, dx += D Aᵀ δy (dz, dw follow dx linearly). Stops at `refine_to`, or
+        // when the residual stops shrinking, keeping the best correction.
+        lp.apply(&dx, &mut ey);
+        for (e, r) in ey.iter_mut().zip(&rp) {
+            *e = r - *e;
+        }
+        let mut en = inf_norm(&ey);
+        let mut refined = false;
+        if en > refine_to {
+            let (mut best_en, mut best_step) = (en, 0usize);
+            sy.iter_mut().for_each(|v| *v = 0.0);
+            best_sy.iter_mut().for_each(|v| *v = 0.0);
+            pz.copy_from_slice(&ey);
+            lp.solve_factored(&fac, &mut pz);
+            pdir.copy_from_slice(&pz);
+            let mut rz = dot(&ey, &pz);
+            for step in 1..=REFINEMENT_STEPS {
+                lp.apply_t(&pdir, &mut tmp);
+                for (t, di) in tmp.iter_mut().zip(&dinv) {
+                    *t *= di;
+                }
+                lp.apply(&tmp, &mut qv);
+                let pq = dot(&pdir, &qv);
+                if !(pq > 0.0 && rz.is_finite()) {
+                    break;
+                }
+                let a = rz / pq;
+                for i in 0..nr {
+                    sy[i] += a * pdir[i];
+                    ey[i] -= a * qv[i];
+                }
+                en = inf_norm(&ey);
+                if verbose {
+                    eprintln!("    refine {step} {en:.2e} (to {refine_to:.1e})");
+                }
+                if en < best_en {
+                    (best_en, best_step) = (en, step);
+                    best_sy.copy_from_slice(&sy);
+                }
+                if en <= refine_to || step > best_step + 2 {
+                    break;
+                }
+                pz.copy_from_slice(&ey);
+                lp.solve_factored(&fac, &mut pz);
+                let rz_new = dot(&ey, &pz);
+                let beta = rz_new / rz;
+                rz = rz_new;
+                for i in 0..nr {
+                    pdir[i] = pz[i] + beta * pdir[i];
+                }
             }
-            let en = inf_norm(&ey);
-            if en <= refine_to || en > 0.2 * last {
-                break;
+            if best_step > 0 {
+                for (a, b) in dy.iter_mut().zip(best_sy.iter()) {
+                    *a += b;
+                }
+                lp.apply_t(&best_sy, &mut tmp);
+                for i in 0..nv {
+                    let ddx = dinv[i] * tmp[i];
+                    dx[i] += ddx;
+                    dz[i] -= z[i] * ddx * ixl[i];
+                    dw[i] += w[i] * ddx * ixu[i];
+                }
+                refined = true;
             }
-            last = en;
-            lp.solve_factored(&fac, &mut ey);
-            for (a, b) in dy.iter_mut().zip(ey.iter()) {
-                *a += b;
-            }
-            lp.apply_t(&ey, &mut tmp);
-            for i in 0..nv {
-                let ddx = dinv[i] * tmp[i];
-                dx[i] += ddx;
-                dz[i] -= z[i] * ddx * ixl[i];
-                dw[i] += w[i] * ddx * ixu[i];
-            }
-            refined = true;
         }
         if refined {
-            (ap, ad) = steps(&dx, &dz, &dw);
+            (ap, ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         }
         let (ap, ad) = ((eta * ap).min(1.0), (eta * ad).min(1.0));
         if verbose {
@@ -903,6 +976,13 @@ pub(super) fn solve(
         for (a, b) in y.iter_mut().zip(&dy) {
             *a += ad * b;
         }
+    }
+    if status != "solved"
+        && status != "max_time"
+        && let Some((xa, _)) = almost
+    {
+        status = "almost_solved";
+        x = xa;
     }
     let kept = kept.unwrap_or_else(|| Iterate {
         dims: lp.dims(),
@@ -1095,7 +1175,11 @@ mod tests {
 
     /// A small structured LP with arbitrary coefficients (3 satellites, 5 steps).
     fn small() -> StructuredLp {
-        let (n, steps) = (3, 5);
+        sized(3, 5)
+    }
+
+    /// A structured LP of n satellites and `steps` steps with arbitrary coefficients.
+    fn sized(n: usize, steps: usize) -> StructuredLp {
         let mut lp = StructuredLp {
             n,
             steps,
@@ -1143,33 +1227,72 @@ mod tests {
         }
     }
 
+    /// (A D Aᵀ + δ I) y through apply / apply_t.
+    fn normal_times(lp: &StructuredLp, d: &[f64], y: &[f64]) -> Vec<f64> {
+        let mut aty = vec![0.0; lp.n_vars()];
+        lp.apply_t(y, &mut aty);
+        for (v, di) in aty.iter_mut().zip(d) {
+            *v *= di;
+        }
+        let mut m_y = vec![0.0; lp.n_rows()];
+        lp.apply(&aty, &mut m_y);
+        for (v, yi) in m_y.iter_mut().zip(y) {
+            *v += DUAL_REGULARIZATION * yi;
+        }
+        m_y
+    }
+
     #[test]
-    fn the_block_factor_solves_the_normal_equations() {
-        let lp = small();
+    fn the_chain_factor_solves_the_normal_equations_on_two_threads_too() {
+        // 29 members: the Riccati recursion splits between two threads.
+        const { assert!(29 >= chain::PARALLEL_FROM_MEMBERS) };
+        let lp = sized(30, 40);
         let (nv, nr) = (lp.n_vars(), lp.n_rows());
         let d: Vec<f64> = (0..nv).map(|i| 0.5 + ((i * 37) % 11) as f64).collect();
-        let nb = 2 * (lp.n - 1);
-        let mut fac = Factor {
-            nb,
-            l: vec![0.0; lp.steps * nb * nb],
-            f: vec![0.0; (lp.steps - 1) * nb * nb],
-        };
+        let mut fac = Factor::Chain(Box::new(chain::ChainFactor::new(&lp)));
         lp.factor(&d, &mut fac);
         let rhs: Vec<f64> = (0..nr).map(|r| (r as f64 * 0.7).sin()).collect();
         let mut y = rhs.clone();
         lp.solve_factored(&fac, &mut y);
-        // (A D Aᵀ + δ I) y through apply / apply_t.
-        let mut aty = vec![0.0; nv];
-        lp.apply_t(&y, &mut aty);
-        for (v, di) in aty.iter_mut().zip(&d) {
-            *v *= di;
-        }
-        let mut m_y = vec![0.0; nr];
-        lp.apply(&aty, &mut m_y);
+        let m_y = normal_times(&lp, &d, &y);
         for r in 0..nr {
-            let v = m_y[r] + DUAL_REGULARIZATION * y[r];
-            // Rounding of a well-conditioned 20×20 system.
-            assert!((v - rhs[r]).abs() < 1e-12, "row {r}: {v} vs {}", rhs[r]);
+            // Rounding of a well-conditioned system (diagonally dominant by the member rows).
+            assert!(
+                (m_y[r] - rhs[r]).abs() < 1e-10,
+                "row {r}: {} vs {}",
+                m_y[r],
+                rhs[r]
+            );
+        }
+    }
+
+    #[test]
+    fn both_factors_solve_the_normal_equations() {
+        let lp = small();
+        let (nv, nr) = (lp.n_vars(), lp.n_rows());
+        let d: Vec<f64> = (0..nv).map(|i| 0.5 + ((i * 37) % 11) as f64).collect();
+        let nb = 2 * (lp.n - 1);
+        let block = Factor::Block(BlockFactor {
+            nb,
+            l: vec![0.0; lp.steps * nb * nb],
+            f: vec![0.0; (lp.steps - 1) * nb * nb],
+        });
+        let chain = Factor::Chain(Box::new(chain::ChainFactor::new(&lp)));
+        for mut fac in [block, chain] {
+            lp.factor(&d, &mut fac);
+            let rhs: Vec<f64> = (0..nr).map(|r| (r as f64 * 0.7).sin()).collect();
+            let mut y = rhs.clone();
+            lp.solve_factored(&fac, &mut y);
+            let m_y = normal_times(&lp, &d, &y);
+            for r in 0..nr {
+                // Rounding of a well-conditioned 20×20 system.
+                assert!(
+                    (m_y[r] - rhs[r]).abs() < 1e-12,
+                    "{fac:?} row {r}: {} vs {}",
+                    m_y[r],
+                    rhs[r]
+                );
+            }
         }
     }
 }

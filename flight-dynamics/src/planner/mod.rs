@@ -23,9 +23,7 @@ mod solve;
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
 pub use min_time::MinimumTime;
 pub use separation::{PairSeparation, separations};
-pub use solve::{
-    MAX_STRUCTURED_MEMBERS, PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals,
-};
+pub use solve::{PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals};
 
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -249,9 +247,10 @@ impl TimeGrid {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Solver {
-    /// The structured primal–dual interior-point method for this LP (block-tridiagonal normal
-    /// equations in time) up to `MAX_STRUCTURED_MEMBERS` members, clarabel beyond; if it does not
-    /// converge, clarabel solves the problem instead. The plan says which solved it.
+    /// The structured primal–dual interior-point method for this LP (normal equations solved
+    /// block-tridiagonally in time for a few members, member by member with the chief's control
+    /// eliminated last for more), any fleet size; if it does not converge, clarabel solves the
+    /// problem instead. The plan says which solved it.
     #[default]
     Structured,
     /// clarabel, a general conic interior-point solver, on the sparse LP.

@@ -9,10 +9,6 @@ use std::time::Instant;
 
 use super::{FormationProblem, MinimumTime, Objective, PlanError, PlannerSettings, Solver, ThetaCost, ipm};
 
-/// Most members (n − 1) `Solver::Structured` solves with the structured method; larger fleets go
-/// to clarabel.
-pub const MAX_STRUCTURED_MEMBERS: usize = 24;
-
 /// Orbits M of the scaling unit (see `solve`).
 const SCALE_ORBITS: f64 = 30.0;
 
@@ -187,19 +183,6 @@ pub(super) fn solve_warm(
     let cold = |r: Result<Plan, PlanError>| r.map(|p| (p, None));
     match settings.solver {
         Solver::Clarabel => cold(solve_clarabel(problem, settings, "clarabel".into())),
-        // The block factorization costs O(N (2m)³): past MAX_STRUCTURED_MEMBERS clarabel's sparse
-        // LDLᵀ is the faster (measured: 19 members 2.2× faster structured; 99 members estimated
-        // several times slower).
-        Solver::Structured if problem.request().n_satellites - 1 > MAX_STRUCTURED_MEMBERS => {
-            cold(solve_clarabel(
-                problem,
-                settings,
-                format!(
-                    "clarabel (structured solver limited to {} members)",
-                    MAX_STRUCTURED_MEMBERS
-                ),
-            ))
-        }
         Solver::Structured if problem.bounds_couple_members() => cold(solve_clarabel(
             problem,
             settings,
@@ -278,7 +261,7 @@ fn solve_structured_from(
         settings.verbose,
         start.as_ref(),
     );
-    if res.status != "solved" {
+    if res.status != "solved" && res.status != "almost_solved" {
         return Err(PlanError::SolverFailed {
             status: res.status.into(),
             iterations: res.iterations,
@@ -294,7 +277,7 @@ fn solve_structured_from(
         settings,
         traj,
         Outcome {
-            status: "solved".into(),
+            status: res.status.into(),
             solver: "structured".into(),
             iterations: res.iterations,
             solve_time_s: res.solve_time_s,
