@@ -553,7 +553,8 @@ pub(super) struct IpmResult {
     /// The iterate at which μ first fell to `KEEP_MU_FRACTION` of its start (else the last): the
     /// warm start of the next re-plan. A nearly optimal point sits on its bounds and makes a
     /// poor start for a changed problem; one this far from them is still central.
-    pub kept: Iterate,
+    /// `None` unless asked for.
+    pub kept: Option<Iterate>,
 }
 
 fn inf_norm(v: &[f64]) -> f64 {
@@ -572,6 +573,7 @@ pub(super) fn solve(
     time_limit_s: f64,
     verbose: bool,
     warm: Option<&Iterate>,
+    keep: bool,
 ) -> IpmResult {
     let t0 = Instant::now();
     let nv = lp.n_vars();
@@ -580,6 +582,7 @@ pub(super) fn solve(
     // Cost normalised to max |c| = 1 (the solution does not change).
     let cs = inf_norm(&lp.cost).max(1e-300);
     let c: Vec<f64> = lp.cost.iter().map(|v| v / cs).collect();
+    let c = &c[..];
     // A variable whose bounds coincide (a u cap at u_min) stays at its bound: no barrier, no
     // step, its reduced cost enters the dual objective.
     #[allow(clippy::float_cmp)]
@@ -639,7 +642,7 @@ pub(super) fn solve(
     }
 
     let bn = inf_norm(&lp.b);
-    let cn = inf_norm(&c);
+    let cn = inf_norm(c);
     // Masks as numbers, so the per-variable loops below run without branches: `free` 0 for a
     // fixed variable (it keeps x = lo, z = w = 0, dx = dz = dw = 0), `him` 1 where an upper bound
     // is in play (elsewhere w = 0, 1/xu is taken as 0), `hif` that bound (0 elsewhere).
@@ -666,7 +669,6 @@ pub(super) fn solve(
         vec![0.0; nr],
     );
     let (mut cx, mut cy, mut cz, mut cw) = (vec![0.0; nv], vec![0.0; nr], vec![0.0; nv], vec![0.0; nv]);
-    let (zero_r, zero_d) = (vec![0.0; nr], vec![0.0; nv]);
     let mut status = "max_iterations";
     let mut iterations = 0;
     let mut best = f64::INFINITY;
@@ -696,9 +698,10 @@ pub(super) fn solve(
 
     // One Newton solve for the given complementarity right-hand sides; returns its steps.
     #[allow(clippy::too_many_arguments)]
+    // `residuals`: with the residuals r_p, r_d (predictor, corrector), else with zeros (a
+    // centrality corrector).
     let newton = |fac: &Factor,
-                  rp: &[f64],
-                  rd: &[f64],
+                  residuals: Option<(&[f64], &[f64])>,
                   rzl: &[f64],
                   rwu: &[f64],
                   ixl: &[f64],
@@ -712,13 +715,25 @@ pub(super) fn solve(
                   dy: &mut [f64],
                   dz: &mut [f64],
                   dw: &mut [f64]| {
-        for i in 0..nv {
-            rhat[i] = rd[i] - rzl[i] * ixl[i] + rwu[i] * ixu[i];
-            tmp[i] = dinv[i] * rhat[i];
+        match residuals {
+            Some((_, rd)) => {
+                for i in 0..nv {
+                    rhat[i] = rd[i] - rzl[i] * ixl[i] + rwu[i] * ixu[i];
+                    tmp[i] = dinv[i] * rhat[i];
+                }
+            }
+            None => {
+                for i in 0..nv {
+                    rhat[i] = rwu[i] * ixu[i] - rzl[i] * ixl[i];
+                    tmp[i] = dinv[i] * rhat[i];
+                }
+            }
         }
         lp.apply(tmp, dy);
-        for (a, b) in dy.iter_mut().zip(rp) {
-            *a += b;
+        if let Some((rp, _)) = residuals {
+            for (a, b) in dy.iter_mut().zip(rp) {
+                *a += b;
+            }
         }
         lp.solve_factored(fac, dy);
         lp.apply_t(dy, dx);
@@ -762,7 +777,7 @@ pub(super) fn solve(
             // A warm start keeps its successor's start at the level it was itself kept at.
             mu0 = warm.map_or(mu, |w| w.mu / KEEP_MU_FRACTION);
         }
-        if kept.is_none() && mu <= KEEP_MU_FRACTION * mu0 {
+        if keep && kept.is_none() && mu <= KEEP_MU_FRACTION * mu0 {
             kept = Some(Iterate {
                 dims: lp.dims(),
                 x: x.clone(),
@@ -829,8 +844,21 @@ pub(super) fn solve(
         lp.factor(&dinv, &mut fac);
 
         newton(
-            &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
-            &mut dz, &mut dw,
+            &fac,
+            Some((&rp, &rd)),
+            &rzl,
+            &rwu,
+            &ixl,
+            &ixu,
+            &z,
+            &w,
+            &dinv,
+            &mut rhat,
+            &mut tmp,
+            &mut dx,
+            &mut dy,
+            &mut dz,
+            &mut dw,
         );
         let (ap, ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         let mut c_aff = 0.0;
@@ -848,8 +876,21 @@ pub(super) fn solve(
             rwu[i] = him[i] * (smu - xu[i] * w[i] + dx[i] * dw[i]);
         }
         newton(
-            &fac, &rp, &rd, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut dx, &mut dy,
-            &mut dz, &mut dw,
+            &fac,
+            Some((&rp, &rd)),
+            &rzl,
+            &rwu,
+            &ixl,
+            &ixu,
+            &z,
+            &w,
+            &dinv,
+            &mut rhat,
+            &mut tmp,
+            &mut dx,
+            &mut dy,
+            &mut dz,
+            &mut dw,
         );
         let (mut ap, mut ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         // Gondzio's centrality correctors: aim at a slightly longer step and pull the
@@ -866,8 +907,8 @@ pub(super) fn solve(
                 rwu[i] = him[i] * clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]));
             }
             newton(
-                &fac, &zero_r, &zero_d, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx,
-                &mut cy, &mut cz, &mut cw,
+                &fac, None, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx, &mut cy,
+                &mut cz, &mut cw,
             );
             for i in 0..nv {
                 cx[i] += dx[i];
@@ -984,13 +1025,15 @@ pub(super) fn solve(
         status = "almost_solved";
         x = xa;
     }
-    let kept = kept.unwrap_or_else(|| Iterate {
-        dims: lp.dims(),
-        x: x.clone(),
-        y,
-        z,
-        w,
-        mu: mu0 * KEEP_MU_FRACTION,
+    let kept = keep.then(|| {
+        kept.unwrap_or_else(|| Iterate {
+            dims: lp.dims(),
+            x: x.clone(),
+            y,
+            z,
+            w,
+            mu: mu0 * KEEP_MU_FRACTION,
+        })
     });
     IpmResult {
         status,

@@ -169,7 +169,7 @@ pub(super) fn node_orbits(problem: &FormationProblem) -> Vec<f64> {
 /// Solve with the solver `settings` names; a structured solve that does not converge falls back
 /// to clarabel.
 pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> Result<Plan, PlanError> {
-    solve_warm(problem, settings, None).map(|(plan, _)| plan)
+    solve_keeping(problem, settings, None, false).map(|(plan, _)| plan)
 }
 
 /// `solve`, the structured method starting from `warm` (a previous solve's point and the orbits
@@ -180,6 +180,17 @@ pub(super) fn solve_warm(
     settings: &PlannerSettings,
     warm: Option<(&WarmStart, f64)>,
 ) -> Result<(Plan, Option<WarmStart>), PlanError> {
+    solve_keeping(problem, settings, warm, true)
+}
+
+/// `solve_warm`; the point for the next re-plan is kept only when `keep` (it costs four copies of
+/// the LP's vectors, 19 MB on 100 satellites × 1500 orbits).
+fn solve_keeping(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+    warm: Option<(&WarmStart, f64)>,
+    keep: bool,
+) -> Result<(Plan, Option<WarmStart>), PlanError> {
     let cold = |r: Result<Plan, PlanError>| r.map(|p| (p, None));
     match settings.solver {
         Solver::Clarabel => cold(solve_clarabel(problem, settings, "clarabel".into())),
@@ -188,28 +199,30 @@ pub(super) fn solve_warm(
             settings,
             "clarabel (separation bounds couple members)".into(),
         )),
-        Solver::Structured => match solve_structured_from(problem, settings, warm).or_else(|e| match e {
-            // Out of time: a cold start would be too.
-            PlanError::SolverFailed { .. } if e.status() == Some("max_time") => Err(e),
-            _ if warm.is_some() => solve_structured_from(problem, settings, None),
-            _ => Err(e),
-        }) {
-            Ok(solved) => Ok(solved),
-            // Out of time: clarabel would be too.
-            Err(e @ PlanError::SolverFailed { .. }) if e.status() == Some("max_time") => Err(e),
-            Err(e) => {
-                let why = match &e {
-                    PlanError::SolverFailed { status, .. } => status.clone(),
-                    PlanError::ResidualTooLarge { what, .. } => format!("{what} too large"),
-                    other => other.kind().to_owned(),
-                };
-                cold(solve_clarabel(
-                    problem,
-                    settings,
-                    format!("clarabel (fallback: structured {why})"),
-                ))
+        Solver::Structured => {
+            match solve_structured_from(problem, settings, warm, keep).or_else(|e| match e {
+                // Out of time: a cold start would be too.
+                PlanError::SolverFailed { .. } if e.status() == Some("max_time") => Err(e),
+                _ if warm.is_some() => solve_structured_from(problem, settings, None, keep),
+                _ => Err(e),
+            }) {
+                Ok(solved) => Ok(solved),
+                // Out of time: clarabel would be too.
+                Err(e @ PlanError::SolverFailed { .. }) if e.status() == Some("max_time") => Err(e),
+                Err(e) => {
+                    let why = match &e {
+                        PlanError::SolverFailed { status, .. } => status.clone(),
+                        PlanError::ResidualTooLarge { what, .. } => format!("{what} too large"),
+                        other => other.kind().to_owned(),
+                    };
+                    cold(solve_clarabel(
+                        problem,
+                        settings,
+                        format!("clarabel (fallback: structured {why})"),
+                    ))
+                }
             }
-        },
+        }
     }
 }
 
@@ -218,7 +231,7 @@ pub(super) fn solve_structured(
     problem: &FormationProblem,
     settings: &PlannerSettings,
 ) -> Result<Plan, PlanError> {
-    solve_structured_from(problem, settings, None).map(|(plan, _)| plan)
+    solve_structured_from(problem, settings, None, false).map(|(plan, _)| plan)
 }
 
 /// `solve_structured` from a warm start when given.
@@ -226,6 +239,7 @@ fn solve_structured_from(
     problem: &FormationProblem,
     settings: &PlannerSettings,
     warm: Option<(&WarmStart, f64)>,
+    keep: bool,
 ) -> Result<(Plan, Option<WarmStart>), PlanError> {
     let wall = Instant::now();
     let (s_a, s_th) = scale_units(problem);
@@ -260,6 +274,7 @@ fn solve_structured_from(
         settings.time_limit_s,
         settings.verbose,
         start.as_ref(),
+        keep,
     );
     if res.status != "solved" && res.status != "almost_solved" {
         return Err(PlanError::SolverFailed {
@@ -268,8 +283,8 @@ fn solve_structured_from(
         });
     }
     let traj = ipm::trajectories(problem, &lp, &res.x, s_a, s_th);
-    let next = Some(WarmStart {
-        iterate: res.kept,
+    let next = res.kept.map(|iterate| WarmStart {
+        iterate,
         node_orbits: nodes,
     });
     finish(
