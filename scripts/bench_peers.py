@@ -56,16 +56,28 @@ def fleet_toml(n: int) -> str:
         f'name = "fleet-{n}sat-1500"\ndescription = "{n} satellites, ISS orbit, 1500 orbits"\n'
         "[orbit]\naltitude_km = 440.0\ninclination_deg = 51.5\n"
         + SPACECRAFT
-        + "[planner]\nhorizon_orbits = 1500\nda_min_km = -100.0\nda_max_km = 100.0\nw_theta = 1.0\n\n"
+        + "[planner]\nkeep_apart = false\nhorizon_orbits = 1500\nda_min_km = -100.0\nda_max_km = 100.0\nw_theta = 1.0\n\n"
         + "\n".join(sats)
     )
 
 
+def canonical(src: pathlib.Path, tmp: pathlib.Path) -> pathlib.Path:
+    """A copy of a shipped scenario that plans the canonical LP: scenario files keep pairs apart
+    by default (separation bounds, issue 15), which is not the LP the peers are given."""
+    text = src.read_text()
+    if "[planner]" not in text:
+        sys.exit(f"{src}: no [planner] section")
+    p = tmp / src.name
+    p.write_text(text.replace("[planner]", "[planner]\nkeep_apart = false", 1))
+    return p
+
+
 def cases(tmp: pathlib.Path) -> list[tuple[str, pathlib.Path]]:
+    scen = ROOT / "scenarios"
     out = [
-        ("paper §V-A (2 × 1500)", ROOT / "scenarios" / "paper-lp-2sat.toml"),
-        ("scenario 1 (4 × 1400)", ROOT / "scenarios" / "iss-line-4sat.toml"),
-        ("scenario 2 (4 × 5000)", ROOT / "scenarios" / "sso-square-4sat.toml"),
+        ("paper §V-A (2 × 1500)", canonical(scen / "paper-lp-2sat.toml", tmp)),
+        ("scenario 1 (4 × 1400)", canonical(scen / "iss-line-4sat.toml", tmp)),
+        ("scenario 2 (4 × 5000)", canonical(scen / "sso-square-4sat.toml", tmp)),
     ]
     for n in (20, 100):
         p = tmp / f"fleet-{n}.toml"
@@ -214,10 +226,13 @@ def main() -> None:
                 continue
             mps = tmp / (toml.stem + ".mps")
             row = {"case": name}
+            # The LP as MPS for the peers, in a run of its own: building the sparse LP to write it
+            # is not part of a plan, and would count in dragfleet's peak memory.
+            subprocess.run([str(BIN), "plan", str(toml), "--json", "--mps", str(mps)], check=True, capture_output=True)
             for solver in ("structured", "clarabel"):
                 times, walls, rss, objs, info = [], [], [], [], {}
                 for _ in range(args.repeat):
-                    cmd = [str(BIN), "plan", str(toml), "--json", "--solver", solver, "--mps", str(mps)]
+                    cmd = [str(BIN), "plan", str(toml), "--json", "--solver", solver]
                     out, wall, peak = run_measured(cmd, args.time_limit + 60)
                     rep = json.loads(out)
                     times.append(rep["solve_time_ms"] / 1e3)

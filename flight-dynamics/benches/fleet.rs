@@ -2,7 +2,7 @@
 //! 1500 orbits (criterion's ten samples would take most of an hour at 100 satellites).
 //! `cargo bench -p flight-dynamics --bench fleet [-- RUNS]`, RUNS = 3 by default;
 //! `DRAGFLEET_BENCH_SATELLITES=20,100` picks the fleet sizes, `DRAGFLEET_BENCH_SOLVERS=structured,clarabel`
-//! the solvers (structured: `solve_structured`, the structured method whatever the fleet size).
+//! the solvers (default both; structured: `solve_structured`, no clarabel fallback).
 #![allow(clippy::expect_used)]
 
 mod common;
@@ -19,7 +19,7 @@ fn main() {
         .filter_map(|s| s.trim().parse().ok())
         .collect();
     let solvers: Vec<String> = std::env::var("DRAGFLEET_BENCH_SOLVERS")
-        .unwrap_or_else(|_| "clarabel".into())
+        .unwrap_or_else(|_| "structured,clarabel".into())
         .split(',')
         .map(|s| s.trim().to_owned())
         .collect();

@@ -647,7 +647,11 @@ pub(super) fn solve(
     // fixed variable (it keeps x = lo, z = w = 0, dx = dz = dw = 0), `him` 1 where an upper bound
     // is in play (elsewhere w = 0, 1/xu is taken as 0), `hif` that bound (0 elsewhere).
     let free: Vec<f64> = fixed.iter().map(|&f| if f { 0.0 } else { 1.0 }).collect();
-    let him: Vec<f64> = has_hi.iter().map(|&h| if h { 1.0 } else { 0.0 }).collect();
+    // Every free variable of the canonical LP has an upper bound: then one vector serves both.
+    let him_own: Option<Vec<f64>> = (0..nv)
+        .any(|i| has_hi[i] == fixed[i])
+        .then(|| has_hi.iter().map(|&h| if h { 1.0 } else { 0.0 }).collect());
+    let him = him_own.as_deref().unwrap_or(&free);
     let hif: Vec<f64> = (0..nv).map(|i| if has_hi[i] { lp.hi[i] } else { 0.0 }).collect();
     let lo = &lp.lo[..];
     let mut rp = vec![0.0; nr];
@@ -842,24 +846,17 @@ pub(super) fn solve(
             rwu[i] = -xu[i] * w[i];
         }
         lp.factor(&dinv, &mut fac);
+        // `newton` with this iteration's scaling and right-hand sides, into the given direction.
+        macro_rules! newton {
+            ($res:expr, $dx:ident, $dy:ident, $dz:ident, $dw:ident) => {
+                newton(
+                    &fac, $res, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut $dx,
+                    &mut $dy, &mut $dz, &mut $dw,
+                )
+            };
+        }
 
-        newton(
-            &fac,
-            Some((&rp, &rd)),
-            &rzl,
-            &rwu,
-            &ixl,
-            &ixu,
-            &z,
-            &w,
-            &dinv,
-            &mut rhat,
-            &mut tmp,
-            &mut dx,
-            &mut dy,
-            &mut dz,
-            &mut dw,
-        );
+        newton!(Some((&rp, &rd)), dx, dy, dz, dw);
         let (ap, ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         let mut c_aff = 0.0;
         for i in 0..nv {
@@ -875,23 +872,7 @@ pub(super) fn solve(
             rzl[i] = free[i] * (smu - xl[i] * z[i] - dx[i] * dz[i]);
             rwu[i] = him[i] * (smu - xu[i] * w[i] + dx[i] * dw[i]);
         }
-        newton(
-            &fac,
-            Some((&rp, &rd)),
-            &rzl,
-            &rwu,
-            &ixl,
-            &ixu,
-            &z,
-            &w,
-            &dinv,
-            &mut rhat,
-            &mut tmp,
-            &mut dx,
-            &mut dy,
-            &mut dz,
-            &mut dw,
-        );
+        newton!(Some((&rp, &rd)), dx, dy, dz, dw);
         let (mut ap, mut ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         // Gondzio's centrality correctors: aim at a slightly longer step and pull the
         // complementarity products there back into [0.1, 10]·σμ; keep the correction if it
@@ -906,10 +887,7 @@ pub(super) fn solve(
                 rzl[i] = free[i] * clip((xl[i] + tp * dx[i]) * (z[i] + td * dz[i]));
                 rwu[i] = him[i] * clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]));
             }
-            newton(
-                &fac, None, &rzl, &rwu, &ixl, &ixu, &z, &w, &dinv, &mut rhat, &mut tmp, &mut cx, &mut cy,
-                &mut cz, &mut cw,
-            );
+            newton!(None, cx, cy, cz, cw);
             for i in 0..nv {
                 cx[i] += dx[i];
                 cz[i] += dz[i];
@@ -1285,57 +1263,40 @@ mod tests {
         m_y
     }
 
-    #[test]
-    fn the_chain_factor_solves_the_normal_equations_on_two_threads_too() {
-        // 29 members: the Riccati recursion splits between two threads.
-        const { assert!(29 >= chain::PARALLEL_FROM_MEMBERS) };
-        let lp = sized(30, 40);
-        let (nv, nr) = (lp.n_vars(), lp.n_rows());
-        let d: Vec<f64> = (0..nv).map(|i| 0.5 + ((i * 37) % 11) as f64).collect();
-        let mut fac = Factor::Chain(Box::new(chain::ChainFactor::new(&lp)));
+    /// Factors A D Aᵀ of `lp` (an arbitrary positive D) with `fac`, solves a right-hand side and
+    /// asserts every row of the product back within `tol`.
+    fn assert_solves(lp: &StructuredLp, mut fac: Factor, tol: f64) {
+        let d: Vec<f64> = (0..lp.n_vars()).map(|i| 0.5 + ((i * 37) % 11) as f64).collect();
         lp.factor(&d, &mut fac);
-        let rhs: Vec<f64> = (0..nr).map(|r| (r as f64 * 0.7).sin()).collect();
+        let rhs: Vec<f64> = (0..lp.n_rows()).map(|r| (r as f64 * 0.7).sin()).collect();
         let mut y = rhs.clone();
         lp.solve_factored(&fac, &mut y);
-        let m_y = normal_times(&lp, &d, &y);
-        for r in 0..nr {
-            // Rounding of a well-conditioned system (diagonally dominant by the member rows).
-            assert!(
-                (m_y[r] - rhs[r]).abs() < 1e-10,
-                "row {r}: {} vs {}",
-                m_y[r],
-                rhs[r]
-            );
+        let m_y = normal_times(lp, &d, &y);
+        for (r, (got, want)) in m_y.iter().zip(&rhs).enumerate() {
+            assert!((got - want).abs() < tol, "{fac:?} row {r}: {got} vs {want}");
         }
     }
 
     #[test]
+    fn the_chain_factor_solves_the_normal_equations_on_two_threads_too() {
+        // 29 members: the Riccati recursion splits between two threads. Rounding of a
+        // well-conditioned system (diagonally dominant by the member rows).
+        const { assert!(29 >= chain::PARALLEL_FROM_MEMBERS) };
+        let lp = sized(30, 40);
+        assert_solves(&lp, Factor::Chain(Box::new(chain::ChainFactor::new(&lp))), 1e-10);
+    }
+
+    #[test]
     fn both_factors_solve_the_normal_equations() {
+        // Rounding of a well-conditioned 20×20 system.
         let lp = small();
-        let (nv, nr) = (lp.n_vars(), lp.n_rows());
-        let d: Vec<f64> = (0..nv).map(|i| 0.5 + ((i * 37) % 11) as f64).collect();
         let nb = 2 * (lp.n - 1);
         let block = Factor::Block(BlockFactor {
             nb,
             l: vec![0.0; lp.steps * nb * nb],
             f: vec![0.0; (lp.steps - 1) * nb * nb],
         });
-        let chain = Factor::Chain(Box::new(chain::ChainFactor::new(&lp)));
-        for mut fac in [block, chain] {
-            lp.factor(&d, &mut fac);
-            let rhs: Vec<f64> = (0..nr).map(|r| (r as f64 * 0.7).sin()).collect();
-            let mut y = rhs.clone();
-            lp.solve_factored(&fac, &mut y);
-            let m_y = normal_times(&lp, &d, &y);
-            for r in 0..nr {
-                // Rounding of a well-conditioned 20×20 system.
-                assert!(
-                    (m_y[r] - rhs[r]).abs() < 1e-12,
-                    "{fac:?} row {r}: {} vs {}",
-                    m_y[r],
-                    rhs[r]
-                );
-            }
-        }
+        assert_solves(&lp, block, 1e-12);
+        assert_solves(&lp, Factor::Chain(Box::new(chain::ChainFactor::new(&lp))), 1e-12);
     }
 }
