@@ -196,3 +196,32 @@ fn two_members_given_the_same_slot_are_refused() {
         "{text}"
     );
 }
+
+#[test]
+fn two_members_a_short_horizon_keeps_together_are_refused_as_never_separating() {
+    // Seven members on the ISS orbit with ±20 km of Δa and 720 orbits, just over the slowest
+    // member's analytic minimum (686 orbits): the L1 optimum cannot bring members 3 (90° + 2π)
+    // and 8 (−45° + 2π) to their slots and flies them together from deployment to the end, so
+    // no approach exists to bound. Found with `dragfleet plan` on this scenario.
+    let settings = PlannerSettings {
+        min_separation_m: 1000.0,
+        keep_apart: true,
+        ..PlannerSettings::default()
+    };
+    let targets = vec![
+        t(45.0 / 360.0, 0),
+        t(90.0 / 360.0, 1),
+        t(135.0 / 360.0, -1),
+        t(0.5, 0),
+        t(-135.0 / 360.0, 1),
+        t(-90.0 / 360.0, 0),
+        t(-45.0 / 360.0, 1),
+    ];
+    let err = FormationProblem::new(request(440.0, 51.5, 20.0, 720, targets))
+        .unwrap()
+        .solve(&settings)
+        .unwrap_err();
+    assert_eq!(err.kind(), "too_close");
+    let text = err.to_string();
+    assert!(text.contains("never get farther apart"), "{text}");
+}

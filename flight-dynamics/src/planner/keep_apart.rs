@@ -113,6 +113,14 @@ fn wall(
             "they start and end at the same place along the track: change the targets".into(),
         ));
     }
+    // A pair the plan never separates has no approach to bound: it travels together.
+    if !s.separates {
+        return Err(too_close(
+            s,
+            settings,
+            "they never get farther apart than that: the plan keeps them together throughout (their targets are out of its reach): lengthen the horizon or change the targets".into(),
+        ));
+    }
     let needed = (psi0.min(psi_star) < multiple) && (multiple < psi0.max(psi_star));
     if needed {
         return Err(too_close(

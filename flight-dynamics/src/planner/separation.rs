@@ -41,6 +41,9 @@ pub struct PairSeparation {
     pub crossing: bool,
     /// Whether the pair starts closer than the minimum asked for.
     pub starts_together: bool,
+    /// Whether the pair is ever farther apart than the minimum asked for (a plan can keep two
+    /// members together throughout: the L1 optimum of a horizon too short for their targets).
+    pub separates: bool,
     /// Whether the approach is closer than the minimum asked for (by more than 1 mm).
     pub below_minimum: bool,
     /// The along-track angle ψ = Δθ + ΔΩ cos i then, unwrapped [rad].
@@ -204,6 +207,7 @@ pub fn separations(
                 da_m: p.da_m,
                 crossing: p.crossing,
                 starts_together,
+                separates: apart.is_some(),
                 below_minimum: p.d_m < min_separation_m - 1e-3,
                 along_track_rad: p.psi,
             });

@@ -1,6 +1,6 @@
 //! The normal equations A D Aᵀ y = r solved member by member, with the chief's control as the
 //! only coupling: O(N m²) flops per factorization and O(N m) memory, against O(N (2m)³) and
-//! O(N (2m)²) for the block-tridiagonal factor of `block`.
+//! O(N (2m)²) for the block-tridiagonal `BlockFactor`.
 //!
 //! Without the chief's u_{0,s}, A D Aᵀ is block-diagonal over members, each member's rows a chain
 //! in time (2×2 blocks, block tridiagonal): M = ⊕_j M_j, each factored M_j = L_j L_jᵀ in O(N).
@@ -15,7 +15,13 @@
 //! block-diagonal, and only the gains k_s, α_s are kept.
 //!
 //! The Riccati state is stored split (index e·m + j, e = 0 Δθ, 1 Δa) so that F's 2×2 blocks act
-//! on contiguous columns and rows, which the compiler vectorizes.
+//! on contiguous columns and rows, which the compiler vectorizes; from `PARALLEL_FROM_MEMBERS`
+//! members its rows, and the chains' solves, are shared between two threads by member.
+//!
+//! Exact in arithmetic, this is not backward stable as a Cholesky factor of A D Aᵀ is: where a
+//! member's own rows are nearly free (its variables at their bounds) and only the chief's control
+//! holds them, M_j is nearly singular while A D Aᵀ is not, and M⁻¹ amplifies rounding. The IPM
+//! therefore refines every direction by conjugate gradients preconditioned with this factor.
 
 // Index loops over several parallel arrays read better than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
@@ -60,7 +66,7 @@ struct Work {
     q2: Vec<f64>,
 }
 
-/// Cholesky of the symmetric 2×2 [[a, b], [b, c]] with the dynamic pivot of `block`.
+/// Cholesky of the symmetric 2×2 [[a, b], [b, c]] with the dynamic pivot of the block factor.
 #[inline(always)]
 fn chol2(a: f64, b: f64, c: f64) -> (f64, f64, f64) {
     let pivot = |d: f64, orig: f64| {
@@ -113,7 +119,7 @@ impl ChainFactor {
             let (cth, c3) = (lp.cth[s], lp.c3[s]);
             let k = s + 1;
             for j in 0..m {
-                // Diagonal block of member j, step s (θθ, aθ, aa), as in `block`.
+                // Diagonal block of member j, step s (θθ, aθ, aa), as in `BlockFactor`.
                 let du = d[lp.iu(j + 1, s)];
                 let mut btt = du * cth * cth + d[lp.ip(j, k)] + d[lp.iq(j, k)] + DUAL_REGULARIZATION;
                 let mut bat = du * cth * c3;
@@ -206,60 +212,37 @@ impl ChainFactor {
     }
 
     /// x ← M⁻¹ x, every member's chain; x in the split layout (s·2m + e·m + j), so each step's
-    /// loop over members runs on contiguous slices.
+    /// loop over members runs on contiguous slices. From `PARALLEL_FROM_MEMBERS` members, half
+    /// the members' chains on a second thread.
     fn solve_chains(&self, x: &mut [f64]) {
-        let (m, ns) = (self.m, self.steps);
-        let r = 2 * m;
-        // Forward: Λ_s w_s = x_s − Γ_s w_{s−1}.
-        for s in 0..ns {
-            let (lb, gb) = (s * 3 * m, s * 4 * m);
-            let (l00, l10, l11) = (
-                &self.lam[lb..lb + m],
-                &self.lam[lb + m..lb + 2 * m],
-                &self.lam[lb + 2 * m..lb + 3 * m],
-            );
-            let (prev, cur) = x.split_at_mut(s * r);
-            let (ct, ca) = cur[..r].split_at_mut(m);
-            if s >= 1 {
-                let (pt, pa) = prev[(s - 1) * r..].split_at(m);
-                let g = &self.gam[gb..gb + 4 * m];
-                let (g00, g01, g10, g11) = (&g[..m], &g[m..2 * m], &g[2 * m..3 * m], &g[3 * m..]);
-                for j in 0..m {
-                    ct[j] -= g00[j] * pt[j] + g01[j] * pa[j];
-                    ca[j] -= g10[j] * pt[j] + g11[j] * pa[j];
-                }
-            }
-            for j in 0..m {
-                let wt = ct[j] / l00[j];
-                ct[j] = wt;
-                ca[j] = (ca[j] - l10[j] * wt) / l11[j];
-            }
+        let m = self.m;
+        // Every step's Δθ and Δa slices, split by member between the two halves (the chains
+        // are independent: each half runs its own members' recursions alone).
+        let half = if m >= PARALLEL_FROM_MEMBERS { m / 2 } else { m };
+        let (mut first, mut second) = (Vec::with_capacity(self.steps), Vec::with_capacity(self.steps));
+        for step in x.chunks_mut(2 * m) {
+            let (t, a) = step.split_at_mut(m);
+            let ((t0, t1), (a0, a1)) = (t.split_at_mut(half), a.split_at_mut(half));
+            first.push((t0, a0));
+            second.push((t1, a1));
         }
-        // Backward: Λ_sᵀ y_s = w_s − Γ_{s+1}ᵀ y_{s+1}.
-        for s in (0..ns).rev() {
-            let lb = s * 3 * m;
-            let (l00, l10, l11) = (
-                &self.lam[lb..lb + m],
-                &self.lam[lb + m..lb + 2 * m],
-                &self.lam[lb + 2 * m..lb + 3 * m],
-            );
-            let (cur, next) = x.split_at_mut((s + 1) * r);
-            let (ct, ca) = cur[s * r..].split_at_mut(m);
-            if s + 1 < ns {
-                let gb = (s + 1) * 4 * m;
-                let (nt, na) = next[..r].split_at(m);
-                let g = &self.gam[gb..gb + 4 * m];
-                let (g00, g01, g10, g11) = (&g[..m], &g[m..2 * m], &g[2 * m..3 * m], &g[3 * m..]);
-                for j in 0..m {
-                    ct[j] -= g00[j] * nt[j] + g10[j] * na[j];
-                    ca[j] -= g01[j] * nt[j] + g11[j] * na[j];
+        let chains = Chains {
+            m,
+            steps: self.steps,
+            lam: &self.lam,
+            gam: &self.gam,
+        };
+        if half == m {
+            chains.run(0, &mut first);
+        } else {
+            std::thread::scope(|scope| {
+                let other = scope.spawn(|| chains.run(half, &mut second));
+                chains.run(0, &mut first);
+                // A panic in the other half is a bug; re-raise it here.
+                if let Err(e) = other.join() {
+                    std::panic::resume_unwind(e);
                 }
-            }
-            for j in 0..m {
-                let ya = ca[j] / l11[j];
-                ca[j] = ya;
-                ct[j] = (ct[j] - l10[j] * ya) / l00[j];
-            }
+            });
         }
     }
 
@@ -348,8 +331,77 @@ impl ChainFactor {
     }
 }
 
-/// Members from which the Riccati recursion runs on two threads (below, a step's work is too
-/// small for the threads' meeting to pay).
+/// The member chains' factor (Λ, Γ of `ChainFactor`), for solves on either thread.
+struct Chains<'a> {
+    m: usize,
+    steps: usize,
+    lam: &'a [f64],
+    gam: &'a [f64],
+}
+
+impl Chains<'_> {
+    /// The chains of the members from `j0` on whose slices of each step `parts` holds (Δθ, Δa).
+    fn run(&self, j0: usize, parts: &mut [(&mut [f64], &mut [f64])]) {
+        let (m, ns) = (self.m, self.steps);
+        let Some(len) = parts.first().map(|p| p.0.len()) else {
+            return;
+        };
+        let span = j0..j0 + len;
+        let at = |base: usize, c: usize| base + c * m + j0..base + c * m + j0 + len;
+        // Forward: Λ_s w_s = x_s − Γ_s w_{s−1}.
+        for s in 0..ns {
+            let (lb, gb) = (s * 3 * m, s * 4 * m);
+            let (l00, l10, l11) = (&self.lam[at(lb, 0)], &self.lam[at(lb, 1)], &self.lam[at(lb, 2)]);
+            let (prev, cur) = parts.split_at_mut(s);
+            let (ct, ca) = (&mut *cur[0].0, &mut *cur[0].1);
+            if let Some((pt, pa)) = prev.last() {
+                let (g00, g01, g10, g11) = (
+                    &self.gam[at(gb, 0)],
+                    &self.gam[at(gb, 1)],
+                    &self.gam[at(gb, 2)],
+                    &self.gam[at(gb, 3)],
+                );
+                for j in 0..span.len() {
+                    ct[j] -= g00[j] * pt[j] + g01[j] * pa[j];
+                    ca[j] -= g10[j] * pt[j] + g11[j] * pa[j];
+                }
+            }
+            for j in 0..span.len() {
+                let wt = ct[j] / l00[j];
+                ct[j] = wt;
+                ca[j] = (ca[j] - l10[j] * wt) / l11[j];
+            }
+        }
+        // Backward: Λ_sᵀ y_s = w_s − Γ_{s+1}ᵀ y_{s+1}.
+        for s in (0..ns).rev() {
+            let lb = s * 3 * m;
+            let (l00, l10, l11) = (&self.lam[at(lb, 0)], &self.lam[at(lb, 1)], &self.lam[at(lb, 2)]);
+            let (cur, next) = parts.split_at_mut(s + 1);
+            let (ct, ca) = (&mut *cur[s].0, &mut *cur[s].1);
+            if let Some((nt, na)) = next.first() {
+                let gb = (s + 1) * 4 * m;
+                let (g00, g01, g10, g11) = (
+                    &self.gam[at(gb, 0)],
+                    &self.gam[at(gb, 1)],
+                    &self.gam[at(gb, 2)],
+                    &self.gam[at(gb, 3)],
+                );
+                for j in 0..span.len() {
+                    ct[j] -= g00[j] * nt[j] + g10[j] * na[j];
+                    ca[j] -= g01[j] * nt[j] + g11[j] * na[j];
+                }
+            }
+            for j in 0..span.len() {
+                let ya = ca[j] / l11[j];
+                ca[j] = ya;
+                ct[j] = (ct[j] - l10[j] * ya) / l00[j];
+            }
+        }
+    }
+}
+
+/// Members from which the Riccati recursion and the chains' solves run on two threads (below, a
+/// step's work is too small for the threads' meeting, a solve's for a thread's start, to pay).
 pub(super) const PARALLEL_FROM_MEMBERS: usize = 24;
 
 /// What both halves of the Riccati recursion read.
