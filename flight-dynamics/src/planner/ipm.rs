@@ -700,10 +700,10 @@ pub(super) fn solve(
         (ap, ad)
     };
 
-    // One Newton solve for the given complementarity right-hand sides; returns its steps.
+    // One Newton solve for the given complementarity right-hand sides, with the residuals r_p,
+    // r_d (`residuals`: predictor, corrector) or with zeros in their place (a centrality
+    // corrector).
     #[allow(clippy::too_many_arguments)]
-    // `residuals`: with the residuals r_p, r_d (predictor, corrector), else with zeros (a
-    // centrality corrector).
     let newton = |fac: &Factor,
                   residuals: Option<(&[f64], &[f64])>,
                   rzl: &[f64],
@@ -811,18 +811,14 @@ pub(super) fn solve(
             status = "solved";
             break;
         }
-        let loose = ALMOST_FACTOR * tol;
-        if pres <= loose && dres <= loose && gap <= loose {
-            let better = almost.as_ref().is_none_or(|(_, m)| pres.max(dres).max(gap) < *m);
-            if better {
-                almost = Some((x.clone(), pres.max(dres).max(gap)));
-            }
+        let merit = pres.max(dres).max(gap);
+        if merit <= ALMOST_FACTOR * tol && almost.as_ref().is_none_or(|(_, m)| merit < *m) {
+            almost = Some((x.clone(), merit));
         }
         if t0.elapsed().as_secs_f64() > time_limit_s {
             status = "max_time";
             break;
         }
-        let merit = pres.max(dres).max(gap);
         if merit < 0.5 * best {
             best = merit;
             best_iter = iterations;

@@ -54,7 +54,7 @@ pub(super) struct ChainFactor {
     work: RefCell<Work>,
 }
 
-#[derive(Debug, Default)]
+#[derive(Debug)]
 struct Work {
     /// Uᵀ M⁻¹ r, then the Riccati offsets c0_s.
     t: Vec<f64>,
@@ -346,27 +346,31 @@ impl Chains<'_> {
         let Some(len) = parts.first().map(|p| p.0.len()) else {
             return;
         };
-        let span = j0..j0 + len;
+        // Component c of this half's members in the per-step arrays starting at `base`.
         let at = |base: usize, c: usize| base + c * m + j0..base + c * m + j0 + len;
+        let lam3 = |b: usize| (&self.lam[at(b, 0)], &self.lam[at(b, 1)], &self.lam[at(b, 2)]);
+        let gam4 = |b: usize| {
+            (
+                &self.gam[at(b, 0)],
+                &self.gam[at(b, 1)],
+                &self.gam[at(b, 2)],
+                &self.gam[at(b, 3)],
+            )
+        };
         // Forward: Λ_s w_s = x_s − Γ_s w_{s−1}.
         for s in 0..ns {
             let (lb, gb) = (s * 3 * m, s * 4 * m);
-            let (l00, l10, l11) = (&self.lam[at(lb, 0)], &self.lam[at(lb, 1)], &self.lam[at(lb, 2)]);
+            let (l00, l10, l11) = lam3(lb);
             let (prev, cur) = parts.split_at_mut(s);
             let (ct, ca) = (&mut *cur[0].0, &mut *cur[0].1);
             if let Some((pt, pa)) = prev.last() {
-                let (g00, g01, g10, g11) = (
-                    &self.gam[at(gb, 0)],
-                    &self.gam[at(gb, 1)],
-                    &self.gam[at(gb, 2)],
-                    &self.gam[at(gb, 3)],
-                );
-                for j in 0..span.len() {
+                let (g00, g01, g10, g11) = gam4(gb);
+                for j in 0..len {
                     ct[j] -= g00[j] * pt[j] + g01[j] * pa[j];
                     ca[j] -= g10[j] * pt[j] + g11[j] * pa[j];
                 }
             }
-            for j in 0..span.len() {
+            for j in 0..len {
                 let wt = ct[j] / l00[j];
                 ct[j] = wt;
                 ca[j] = (ca[j] - l10[j] * wt) / l11[j];
@@ -375,23 +379,18 @@ impl Chains<'_> {
         // Backward: Λ_sᵀ y_s = w_s − Γ_{s+1}ᵀ y_{s+1}.
         for s in (0..ns).rev() {
             let lb = s * 3 * m;
-            let (l00, l10, l11) = (&self.lam[at(lb, 0)], &self.lam[at(lb, 1)], &self.lam[at(lb, 2)]);
+            let (l00, l10, l11) = lam3(lb);
             let (cur, next) = parts.split_at_mut(s + 1);
             let (ct, ca) = (&mut *cur[s].0, &mut *cur[s].1);
             if let Some((nt, na)) = next.first() {
                 let gb = (s + 1) * 4 * m;
-                let (g00, g01, g10, g11) = (
-                    &self.gam[at(gb, 0)],
-                    &self.gam[at(gb, 1)],
-                    &self.gam[at(gb, 2)],
-                    &self.gam[at(gb, 3)],
-                );
-                for j in 0..span.len() {
+                let (g00, g01, g10, g11) = gam4(gb);
+                for j in 0..len {
                     ct[j] -= g00[j] * nt[j] + g10[j] * na[j];
                     ca[j] -= g01[j] * nt[j] + g11[j] * na[j];
                 }
             }
-            for j in 0..span.len() {
+            for j in 0..len {
                 let ya = ca[j] / l11[j];
                 ca[j] = ya;
                 ct[j] = (ct[j] - l10[j] * ya) / l00[j];
