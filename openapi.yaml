@@ -625,6 +625,67 @@ paths:
             application/problem+json:
               schema: { $ref: "#/components/schemas/Problem" }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/formations/{id}/slot-allocation:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    post:
+      x-dragfleet-role: operator
+      summary: Which member of the formation as the body edits it takes which of its targets (slots) so the maneuver ends soonest; nothing is stored.
+      description: |
+        The body is the formation as `PUT /api/v1/formations/{id}` would store it, checked the
+        same way; its members' targets are the slots, the chief keeps its place. Each member's
+        minimum time to each slot (alone against the chief, from its tracking now: bang, coast at
+        the Δa bound, bang) gives the assignment that makes the latest of them least, and among
+        those the least sum of squared times; the given order is kept when it is as good. Both
+        orders are then planned as `POST …/plan-preview` plans, and the allocation is taken only if
+        its plan settles no later (`taken`). To fly it, `PUT` the formation with each member's
+        target replaced by its `members[].dtheta_f_deg` and `l`. Stale tracking is refused (422)
+        as for plans; a busy planner answers 503 with Retry-After.
+      operationId: allocateFormationSlots
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/FormationInput" }
+      responses:
+        "200":
+          description: The allocation.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/SlotAllocation" }
+        "503":
+          description: The planner is busy; see Retry-After.
+          headers:
+            Retry-After: { schema: { type: integer } }
+          content:
+            application/problem+json:
+              schema: { $ref: "#/components/schemas/Problem" }
+        default: { $ref: "#/components/responses/Problem" }
+  /api/v1/slot-allocation:
+    post:
+      x-dragfleet-role: operator
+      summary: A slot allocation of a formation not created yet; nothing is stored.
+      description: As `POST /api/v1/formations/{id}/slot-allocation`, for the body of `POST /api/v1/formations`.
+      operationId: allocateNewFormationSlots
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/FormationInput" }
+      responses:
+        "200":
+          description: The allocation.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/SlotAllocation" }
+        "503":
+          description: The planner is busy; see Retry-After.
+          headers:
+            Retry-After: { schema: { type: integer } }
+          content:
+            application/problem+json:
+              schema: { $ref: "#/components/schemas/Problem" }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/plans/{id}:
     parameters:
       - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
@@ -1280,6 +1341,34 @@ components:
         maneuver_orbits: { type: [integer, "null"], description: Orbits until every member holds its target; null when not within the horizon. }
         maneuver_days: { type: [number, "null"] }
         predicted_completion: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+    SlotAllocation:
+      type: object
+      additionalProperties: false
+      required: [taken, members, bottleneck_orbits, given_bottleneck_orbits, given_maneuver_orbits, chosen_maneuver_orbits, gain_orbits, gain_days, minimum_orbits, plan]
+      properties:
+        taken: { type: string, enum: [chosen, given], description: "chosen: the allocation; given: the given order is kept (it is the allocation, or the allocation's plan settles later)." }
+        members:
+          type: array
+          description: Per member, in the given order.
+          items:
+            type: object
+            additionalProperties: false
+            required: [satellite_id, given_slot, slot, dtheta_f_deg, l, minimum_orbits]
+            properties:
+              satellite_id: { type: integer }
+              given_slot: { type: integer, minimum: 1, description: "Its slot in the given order: slot k is the k-th member's target as written." }
+              slot: { type: integer, minimum: 1, description: The slot it takes. }
+              dtheta_f_deg: { type: number, description: "That slot's Δθ_f." }
+              l: { type: integer, description: "That slot's ℓ." }
+              minimum_orbits: { type: number, description: Its minimum time to that slot, alone against the chief. }
+        bottleneck_orbits: { type: number, description: "The latest minimum time of the assignment taken (a lower bound: the members share the chief's control)." }
+        given_bottleneck_orbits: { type: number, description: The same for the given order. }
+        given_maneuver_orbits: { type: [integer, "null"], description: Where the given order's plan settles; null when not within the horizon. }
+        chosen_maneuver_orbits: { type: [integer, "null"], description: "Where the allocation's plan settles." }
+        gain_orbits: { type: [integer, "null"], description: "Orbits the plan taken settles before the given order's; null when either never settles." }
+        gain_days: { type: [number, "null"] }
+        minimum_orbits: { type: array, items: { type: array, items: { type: [number, "null"] } }, description: "Pairwise minimum times, member × slot in the given order; null where the Δa bounds forbid it." }
+        plan: { $ref: "#/components/schemas/PlanPreview" }
     PlanSummary:
       type: object
       additionalProperties: false

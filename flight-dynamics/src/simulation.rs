@@ -26,8 +26,8 @@ use crate::integrator::IntegratorSettings;
 use crate::mean_dynamics::{LinearCoefficients, OrbitError, ReferenceOrbit};
 use crate::mean_elements::{AveragingSettings, MeanElements, mean_elements};
 use crate::planner::{
-    FormationProblem, PlanError, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Target, TimeGrid,
-    central_angle_rad,
+    FormationProblem, PlanError, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome,
+    Target, TimeGrid, central_angle_rad, choose_slots,
 };
 use crate::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, PropagationError, Propagator};
 use crate::spacecraft::Spacecraft;
@@ -99,6 +99,12 @@ pub struct SimulationConfig {
     /// Deployment dispersion: 1-σ velocity per axis [m/s] added to every satellite but the chief,
     /// with its seed.
     pub dispersion: Option<(f64, u64)>,
+    /// Where each member starts relative to the chief (a staggered release: Δθ along the track,
+    /// Δa, ΔΩ), as offsets of its osculating elements; empty: all deployed together.
+    pub offsets: Vec<RelativeState>,
+    /// Allocate the targets (slots) to the members from the first measurement
+    /// ([`crate::planner::choose_slots`]) instead of flying them in the given order.
+    pub assign_slots: bool,
     /// Settling criteria.
     pub settle: SettleCriteria,
     /// Extra orbits flown after the window before giving up.
@@ -151,6 +157,11 @@ pub struct SimulationResult {
     pub planner_time_s: f64,
     /// Total wall time [s].
     pub wall_time_s: f64,
+    /// The targets flown, satellite 2..n (the given ones, or as the slot allocation assigned
+    /// them).
+    pub targets: Vec<Target>,
+    /// The slot allocation made from the first measurement (`assign_slots`).
+    pub slots: Option<SlotOutcome>,
 }
 
 /// Simulation failures.
@@ -226,15 +237,35 @@ impl Gaussian {
     }
 }
 
-/// The states of `n` satellites deployed together at `initial`: the chief exactly there, every
-/// other one with the `dispersion` (1-σ velocity per axis [m/s], seed) added, reproducibly.
+/// The states of `n` satellites deployed at `initial`: the chief exactly there, member j + 2 moved
+/// by `offsets[j]` if given (true anomaly by Δθ, a by Δa, Ω by ΔΩ), every member with the
+/// `dispersion` (1-σ velocity per axis [m/s], seed) added, reproducibly.
 #[must_use]
 pub fn deployed(
     initial: &KeplerianElements,
     n: usize,
     dispersion: Option<(f64, u64)>,
+    offsets: &[RelativeState],
 ) -> Vec<CartesianState> {
-    let mut states = vec![initial.to_cartesian(); n];
+    let mut states: Vec<CartesianState> = (0..n)
+        .map(|p| match p.checked_sub(1).and_then(|j| offsets.get(j)) {
+            Some(o) => KeplerianElements {
+                a_m: initial.a_m + o.da_m,
+                raan_rad: initial.raan_rad + o.draan_rad,
+                true_anomaly_rad: initial.true_anomaly_rad + o.dtheta_rad,
+                ..*initial
+            }
+            .to_cartesian(),
+            None => initial.to_cartesian(),
+        })
+        .collect();
+    disperse(&mut states, dispersion);
+    states
+}
+
+/// Add the deployment `dispersion` (1-σ velocity per axis [m/s], seed) to every satellite but
+/// the chief, reproducibly.
+fn disperse(states: &mut [CartesianState], dispersion: Option<(f64, u64)>) {
     if let Some((sigma, seed)) = dispersion {
         let mut g = Gaussian::new(seed ^ 0xD1B5_4A32_D192_ED03);
         for s in states.iter_mut().skip(1) {
@@ -243,7 +274,33 @@ pub fn deployed(
             }
         }
     }
-    states
+}
+
+/// Move each member so that its mean state relative to the chief is `offsets[j]`. An offset of
+/// the osculating elements is not one of the mean elements: J2's short-period terms make the
+/// osculating a and i of a satellite depend on where it is along the orbit (a by kilometres at
+/// low altitude), so the osculating a, i, true anomaly and node are corrected until the mean ones
+/// match (the chief's i, the offsets' a, θ and Ω).
+fn place_at_mean_offsets(
+    states: &mut [CartesianState],
+    offsets: &[RelativeState],
+    avg: &AveragingSettings,
+) -> Result<(), PropagationError> {
+    let chief = mean_elements(&states[0], avg)?;
+    for (s, o) in states.iter_mut().skip(1).zip(offsets) {
+        // Four corrections take the mean offsets to well under a metre and a microradian.
+        for _ in 0..4 {
+            let m = mean_elements(s, avg)?;
+            let mut k = KeplerianElements::from_cartesian(s);
+            k.a_m -= m.a_m - chief.a_m - o.da_m;
+            k.true_anomaly_rad -= wrap_pi(m.theta_rad - chief.theta_rad - o.dtheta_rad);
+            k.raan_rad -= wrap_pi(m.raan_rad - chief.raan_rad - o.draan_rad);
+            // The mean inclination too: a Δi would drift the node apart (J2's cos i).
+            k.i_rad -= m.i_rad - chief.i_rad;
+            *s = k.to_cartesian();
+        }
+    }
+    Ok(())
 }
 
 fn wrap_pi(x: f64) -> f64 {
@@ -311,9 +368,16 @@ pub fn simulate_with_progress(
         .map(|_| Propagator::new(forces.clone(), cfg.integrator, high, low))
         .collect::<Result<_, _>>()
         .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
-    let mut states = deployed(&cfg.initial, n, cfg.dispersion);
-    let mut rng = cfg.noise.map(|nz| Gaussian { state: nz.seed });
     let avg = AveragingSettings::default();
+    let mut states = deployed(&cfg.initial, n, None, &cfg.offsets);
+    if cfg.offsets.iter().any(|o| *o != RelativeState::default()) {
+        place_at_mean_offsets(&mut states, &cfg.offsets, &avg)
+            .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
+    }
+    disperse(&mut states, cfg.dispersion);
+    let mut targets = cfg.targets.clone();
+    let mut slots = None;
+    let mut rng = cfg.noise.map(|nz| Gaussian { state: nz.seed });
 
     let mut t = 0.0;
     let mut orbit = 0usize;
@@ -378,7 +442,7 @@ pub fn simulate_with_progress(
                 draan_rad: draan,
             });
         }
-        let on_target = rel.iter().zip(&cfg.targets).all(|(r, tg)| {
+        let on_target = rel.iter().zip(&targets).all(|(r, tg)| {
             r.da_m.abs() < settle.da_tolerance_m
                 && (r.dtheta_rad - tg.unwrapped_rad()).abs() < settle.dtheta_tolerance_rad
         });
@@ -430,7 +494,7 @@ pub fn simulate_with_progress(
             da_max_m: cfg.da_max_m.max(rel.iter().map(|r| r.da_m).fold(0.0, f64::max)),
             horizon_orbits: remaining + 1,
             w_theta: cfg.w_theta,
-            targets: cfg.targets.clone(),
+            targets: targets.clone(),
             initial: rel,
         };
         let options = PlanOptions {
@@ -441,6 +505,14 @@ pub fn simulate_with_progress(
         let plan_err = |source| SimulationError::Plan {
             t_days: t / 86_400.0,
             source,
+        };
+        let request = if cfg.assign_slots && replans == 0 {
+            let choice = choose_slots(&request, options, &replan_settings).map_err(plan_err)?;
+            targets = choice.assignment.iter().map(|&s| cfg.targets[s]).collect();
+            slots = Some(choice.outcome());
+            request.with_assignment(&choice.assignment)
+        } else {
+            request
         };
         let t_plan = Instant::now();
         let start = warm
@@ -495,6 +567,8 @@ pub fn simulate_with_progress(
         final_chief,
         planner_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),
+        targets,
+        slots,
     })
 }
 

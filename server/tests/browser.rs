@@ -455,6 +455,15 @@ fn the_formation_editor_re_plans_the_whole_formation_as_a_target_changes_and_sav
     not(dragfleet_browser),
     ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
 )]
+fn the_formation_editor_gives_crossed_slots_back_to_the_members_that_reach_them_soonest() {
+    run("slots");
+}
+
+#[test]
+#[cfg_attr(
+    not(dragfleet_browser),
+    ignore = "needs chromium and tests/browser/node_modules: set DRAGFLEET_TEST_BROWSER=1 when building the tests"
+)]
 fn a_plan_from_stale_tracking_is_refused_until_the_operator_accepts_it_and_no_green_badge_sits_beside_the_staleness()
  {
     run_on("stale", false);

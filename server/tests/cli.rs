@@ -122,6 +122,68 @@ fn plan_min_time_of_the_sso_square_arrives_at_the_discrete_minimum_and_reports_t
 }
 
 #[test]
+fn plan_assign_slots_gives_each_drifted_satellite_of_a_staggered_release_the_slot_ahead_of_it() {
+    let out = run(bin()
+        .args(["plan", "--json", "--assign-slots", "--objective", "min_time"])
+        .arg(scenario("staggered-release-4sat.toml")));
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json(&out);
+    let slots = &v["slots"];
+    assert_eq!(slots["taken"], "chosen", "{slots}");
+    // Geometry: the satellites drifted to 40°, 75° and 10°; the train's slots are 90°, 60°, 30°.
+    // Each takes the slot just ahead of it (75° → 90°, 40° → 60°, 10° → 30°), so no member
+    // drifts across another's path.
+    let taken: Vec<(String, f64)> = slots["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            (
+                m["satellite"].as_str().unwrap().to_owned(),
+                m["dtheta_f_deg"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        taken,
+        [
+            ("sat-2".into(), 60.0),
+            ("sat-3".into(), 90.0),
+            ("sat-4".into(), 30.0)
+        ],
+        "{slots}"
+    );
+    // The plan flies the slots taken, and arrives sooner than the given order's.
+    let targets: Vec<f64> = v["pairs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["target_dtheta_deg"].as_f64().unwrap())
+        .collect();
+    assert_eq!(targets, [60.0, 90.0, 30.0]);
+    let (chosen, given) = (
+        slots["chosen_maneuver_orbits"].as_i64().unwrap(),
+        slots["given_maneuver_orbits"].as_i64().unwrap(),
+    );
+    assert!(chosen < given, "{slots}");
+    assert_eq!(v["maneuver_orbits"].as_i64(), Some(chosen));
+    assert_eq!(slots["gain_orbits"].as_i64(), Some(given - chosen));
+    // A discrete arrival is no sooner than the continuous pairwise bound.
+    assert!(
+        chosen as f64 >= slots["bottleneck_orbits"].as_f64().unwrap() - 1e-3,
+        "{slots}"
+    );
+    let out = run(bin()
+        .args(["plan", "--assign-slots"])
+        .arg(scenario("staggered-release-4sat.toml")));
+    let table = stdout(&out);
+    assert!(
+        table.contains("slots           allocated: settles at orbit"),
+        "{table}"
+    );
+}
+
+#[test]
 fn plan_keeps_the_iss_line_a_kilometre_apart_at_no_less_than_the_canonical_cost() {
     let out = run(bin().args(["plan", "--json"]).arg(scenario("iss-line-4sat.toml")));
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));

@@ -449,6 +449,107 @@ async fn a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_th
     assert_eq!(v["kept_apart"], json!([]), "{v}");
 }
 
+/// The world with a third CubeSat: the member 10° behind the chief and the new one 10° ahead, on
+/// the chief's circle (the same J2 short-period term in a at ±10°, so both members share one mean
+/// Δa), and the slots (±10°) given crossed.
+async fn crossed(store: Arc<dyn Storage>) -> (World, Client, i64, Value) {
+    use dragfleet::model::satellite::SatelliteInput;
+    let w = world(store, json!({"name": "slots"})).await;
+    let sat: SatelliteInput = serde_json::from_value(common::world::cubesat("cube-c", 70003)).unwrap();
+    let third = dragfleet::ops::satellites::create(&w.ctx, sat, &common::world::seeder())
+        .await
+        .unwrap()
+        .id;
+    let back = w.ctx.now();
+    w.clock.set(&common::world::at(common::world::E0));
+    let (m, p) = (-10f64.to_radians(), 10f64.to_radians());
+    let r = common::world::post_gps(
+        &w.ctx,
+        vec![
+            common::world::gps(70002, common::world::E0, R0, m),
+            common::world::gps(70003, common::world::E0, R0, p),
+        ],
+    )
+    .await;
+    assert_eq!(r.accepted, 2, "{r:?}");
+    w.clock.set(&back);
+    let c = Client::new(&w.ctx);
+    let body = json!({"name": "crossed", "chief_id": w.ids.0,
+           "members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 10.0, "l": 0},
+                       {"satellite_id": third, "dtheta_f_deg": -10.0, "l": 0}],
+           "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000});
+    (w, c, third, body)
+}
+
+async fn a_slot_allocation_uncrosses_members_given_each_others_slots_and_stores_nothing(
+    store: Arc<dyn Storage>,
+) {
+    let (w, c, third, body) = crossed(store).await;
+    let (_, audit_before) = c.get("/api/v1/audit?limit=500").await;
+    let (s, v) = c
+        .post_json(
+            &format!("/api/v1/formations/{}/slot-allocation", w.formation),
+            &body,
+        )
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    // Geometry: each member already sits in the other's slot with the same Δa, so swapping needs
+    // no drift across 20°; the given order needs two 20° drifts.
+    assert_eq!(v["taken"], "chosen", "{v}");
+    let m = &v["members"];
+    assert_eq!(
+        (m[0]["satellite_id"].as_i64(), m[0]["slot"].as_i64()),
+        (Some(w.ids.1), Some(2)),
+        "{v}"
+    );
+    assert_eq!(
+        (m[1]["satellite_id"].as_i64(), m[1]["slot"].as_i64()),
+        (Some(third), Some(1)),
+        "{v}"
+    );
+    assert_eq!(m[0]["dtheta_f_deg"].as_f64(), Some(-10.0), "{v}");
+    let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v}"));
+    assert!(f("bottleneck_orbits") < f("given_bottleneck_orbits"), "{v}");
+    assert!(f("chosen_maneuver_orbits") < f("given_maneuver_orbits"), "{v}");
+    let i = |k: &str| v[k].as_i64().unwrap_or_else(|| panic!("{k}: {v}"));
+    assert_eq!(
+        i("gain_orbits"),
+        i("given_maneuver_orbits") - i("chosen_maneuver_orbits"),
+        "{v}"
+    );
+    // The plan taken is the preview of the swapped formation.
+    assert_eq!(v["plan"]["maneuver_orbits"], v["chosen_maneuver_orbits"], "{v}");
+    let mut swapped = body.clone();
+    swapped["members"][0]["dtheta_f_deg"] = json!(-10.0);
+    swapped["members"][1]["dtheta_f_deg"] = json!(10.0);
+    let (s, p) = c
+        .post_json(
+            &format!("/api/v1/formations/{}/plan-preview", w.formation),
+            &swapped,
+        )
+        .await;
+    assert_eq!(s, StatusCode::OK, "{p}");
+    assert_eq!(p["maneuver_orbits"], v["chosen_maneuver_orbits"], "{p}");
+    // Applied again, the allocation keeps the order it is given.
+    let (_, again) = c.post_json("/api/v1/slot-allocation", &swapped).await;
+    assert_eq!(again["taken"], "given", "{again}");
+    assert_eq!(again["gain_orbits"], json!(0), "{again}");
+    let (_, audit_after) = c.get("/api/v1/audit?limit=500").await;
+    assert_eq!(audit_before, audit_after, "nothing audited");
+}
+
+async fn a_slot_allocation_of_a_bad_formation_names_the_field(store: Arc<dyn Storage>) {
+    let (w, c, _, mut body) = crossed(store).await;
+    body["members"][1]["satellite_id"] = json!(w.ids.1);
+    let (s, v) = c.post_json("/api/v1/slot-allocation", &body).await;
+    assert_eq!(s, StatusCode::BAD_REQUEST, "{v}");
+    assert!(v["field"].as_str().unwrap_or("").starts_with("members"), "{v}");
+    let (s, v) = c
+        .post_json("/api/v1/formations/424242/slot-allocation", &body)
+        .await;
+    assert_eq!(s, StatusCode::NOT_FOUND, "{v}");
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -468,4 +569,6 @@ on_both_backends!(
     a_min_time_plan_arrives_no_later_than_the_papers_plan_and_reports_both,
     a_formation_that_minimizes_time_plans_so_and_a_bad_objective_is_named,
     a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_than_the_minimum,
+    a_slot_allocation_uncrosses_members_given_each_others_slots_and_stores_nothing,
+    a_slot_allocation_of_a_bad_formation_names_the_field,
 );

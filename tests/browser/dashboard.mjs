@@ -586,6 +586,37 @@ const scenarios = {
   },
 
   /**
+   * alice crosses the seeded formation's targets in the editor (the member 1 km below the chief
+   * given ℓ = 2, the one 2 km below ℓ = 1) and asks for slots: the server gives the farther slot
+   * back to the lower, faster-drifting member (it gets there soonest), says how much sooner, and
+   * Apply puts the targets back in the rows; nothing is saved.
+   */
+  async slots(browser) {
+    const { page, problems } = await newPage(browser);
+    await signIn(page, 'alice', '/#/formation');
+    await ready(page, 'formation');
+    await page.locator('#edit-formation > summary').click();
+    const ef = page.locator('#ff-1-form');
+    const l = ef.getByLabel('ℓ (whole relative revolutions)');
+    await l.nth(0).fill('2');
+    await l.nth(1).fill('1');
+    await ef.getByRole('button', { name: 'Choose slots' }).click();
+    const out = ef.locator('#ff-1-slot-allocation[data-state="chosen"]');
+    await out.waitFor({ timeout: 120000 });
+    const text = await out.textContent();
+    assert(/Allocated: settles at orbit \d+/.test(text) && /sooner than the given order/.test(text), `the allocation says what it gains (${text.slice(0, 200)})`);
+    assert(/slot 2: Δθ_f 0\.000°, ℓ 1/.test(text) && /slot 1: Δθ_f 0\.000°, ℓ 2/.test(text), `the members swap slots (${text.slice(0, 400)})`);
+    log('slot allocation:', text.slice(0, 200));
+    await shot(page, 'formation-slot-allocation');
+    await ef.getByRole('button', { name: 'Apply to the members' }).click();
+    assert((await l.nth(0).inputValue()) === '1' && (await l.nth(1).inputValue()) === '2', 'Apply puts ℓ = 1, 2 back in the rows');
+    await ef.locator('#ff-1-slot-allocation', { hasText: 'save the formation to keep them' }).waitFor();
+    const members = await page.locator('section[aria-labelledby="s-members-now"]').textContent();
+    assert(/ℓ = 2/.test(members), `nothing was saved (${members.slice(0, 200)})`);
+    expectClean(problems, [SIGNED_OUT]);
+  },
+
+  /**
    * Five-day-old tracking: the formation page warns and its drift badge is "unknown", never green;
    * the planner is refused naming the satellites and their age, the checkbox appears, and with it
    * ticked the plan is made and marked as made from stale tracking.

@@ -394,6 +394,59 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     }
   };
 
+  // Slot allocation: the members' targets as slots, each member given the one that ends the
+  // maneuver soonest (the server plans both orders); applied to the rows only when asked.
+  const slotsButton = h('button', { type: 'button', id: `${p}-choose-slots` }, 'Choose slots');
+  const slotsOut = h('div', { class: 'slot-allocation', id: `${p}-slot-allocation`, 'aria-live': 'polite' });
+  const nameOf = (id) => byId.get(id)?.name ?? `#${id}`;
+  slotsButton.addEventListener('click', async () => {
+    const body = { ...bodyOf(), name: c.name.value.trim() || formation?.name || 'preview' };
+    if (!body.chief_id || body.members.length < 2) {
+      replace(slotsOut, h('span', { class: 'muted' }, 'Slots need a chief and at least two members.'));
+      return;
+    }
+    slotsOut.dataset.state = 'solving';
+    replace(slotsOut, h('span', { class: 'muted' }, 'Planning both orders…'));
+    try {
+      const v = await busy(slotsButton, () =>
+        api(formation ? `/api/v1/formations/${formation.id}/slot-allocation` : '/api/v1/slot-allocation', { method: 'POST', json: body })
+      );
+      slotsOut.dataset.state = v.taken;
+      const settles = (o) => (o === null ? 'never within the horizon' : `at orbit ${num(o, 0)}`);
+      const rows = v.members.map((m) =>
+        h(
+          'tr',
+          {},
+          h('td', {}, nameOf(m.satellite_id)),
+          h('td', {}, `slot ${m.given_slot}`),
+          h('td', { class: m.slot === m.given_slot ? '' : 'changed' }, `slot ${m.slot}: Δθ_f ${num(m.dtheta_f_deg, 3, '°')}, ℓ ${m.l}`),
+          h('td', {}, num(m.minimum_orbits, 1, 'orbits'))
+        )
+      );
+      const live = memberRows.filter((r) => !r.removed);
+      const apply = h('button', { type: 'button', id: `${p}-apply-slots` }, 'Apply to the members');
+      apply.addEventListener('click', () => {
+        v.members.forEach((m, j) => {
+          if (!live[j] || Number(live[j].satellite_id.value) !== m.satellite_id) return;
+          live[j].dtheta_f_deg.value = String(m.dtheta_f_deg);
+          live[j].l.value = String(m.l);
+        });
+        replace(slotsOut, h('span', { class: 'hint' }, 'Slots applied to the members; save the formation to keep them.'));
+        schedule();
+      });
+      replace(
+        slotsOut,
+        h('strong', {}, v.taken === 'chosen' ? `Allocated: settles ${settles(v.chosen_maneuver_orbits)}, ${num(v.gain_orbits, 0, 'orbits')} (${num(v.gain_days, 1, 'days')}) sooner than the given order (${settles(v.given_maneuver_orbits)}).` : `The given order is kept: it settles ${settles(v.given_maneuver_orbits)}${v.chosen_maneuver_orbits !== v.given_maneuver_orbits ? `, the pairwise choice ${settles(v.chosen_maneuver_orbits)}` : ''}.`),
+        h('div', { class: 'table-wrap' }, h('table', {}, h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'Member'), h('th', { scope: 'col' }, 'Given'), h('th', { scope: 'col' }, 'Takes'), h('th', { scope: 'col' }, 'Minimum time alone'))), h('tbody', {}, rows))),
+        h('span', { class: 'hint' }, `Latest pairwise minimum ${num(v.bottleneck_orbits, 1, 'orbits')} against ${num(v.given_bottleneck_orbits, 1, 'orbits')} in the given order (each member alone against the chief: a lower bound). From tracking ${duration(v.plan.tracking_age_s)} old; nothing is saved.`),
+        v.taken === 'chosen' ? h('div', { class: 'row' }, apply) : null
+      );
+    } catch (e) {
+      slotsOut.dataset.state = 'refused';
+      replace(slotsOut, h('span', { class: 'bad-text' }, `${e.title}${e.detail ? `: ${e.detail}` : ''}`));
+    }
+  });
+
   let generation = 0;
   let chiefOrbitFor = null;
   let timer = null;
@@ -506,7 +559,8 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
       h('div', { class: 'row' }, withLive('Preview altitude [km]', orbit.altitude_km, altitudeHint), field('Preview inclination [deg]', orbit.inclination_deg)),
       orbitNote,
       h('div', { class: 'table-wrap' }, h('table', { class: 'members-table' }, h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'Satellite'), h('th', { scope: 'col' }, 'Δθ_f'), h('th', { scope: 'col' }, 'ℓ'), h('th', { scope: 'col' }, 'Feasibility (ΔΩ_f = k4 (Δθ_f + 2πℓ), analytic minimum time)'), h('th', { scope: 'col' }, h('span', { class: 'visually-hidden' }, 'Remove')))), membersBody)),
-      h('div', { class: 'row' }, addButton),
+      h('div', { class: 'row' }, addButton, hasRole('operator') ? slotsButton : null),
+      slotsOut,
       planOut,
       h('p', { class: 'hint' }, 'The minimum time is the analytic bang-bang bound (full differential drag, hold at the Δa bound): the horizon must exceed it. With HIGH drag in eclipse only, the server bounds u by the eclipse and may ask for more.')
     ),

@@ -18,11 +18,15 @@ mod keep_apart;
 mod lp;
 mod min_time;
 mod separation;
+mod slots;
 mod solve;
 
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
 pub use min_time::MinimumTime;
 pub use separation::{PairSeparation, separations};
+pub use slots::{
+    SlotAllocation, SlotChoice, SlotOutcome, allocate, choose_slots, choose_slots_with, minimum_time_from_s,
+};
 pub use solve::{PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals};
 
 use serde::Serialize;
@@ -389,6 +393,11 @@ pub enum PlanError {
         /// Why they could not be kept apart, and what to change.
         why: String,
     },
+    /// No assignment of members to slots lets every member reach its slot (slot allocation).
+    #[error(
+        "satellites: no assignment of the members to the slots lets every member reach its slot within planner.da_min_km / planner.da_max_km"
+    )]
+    NoSlotAssignment,
     /// No node of the horizon lets every member hold its target (a minimum-time plan).
     #[error(
         "planner.horizon_orbits = {horizon_orbits} is too short: no node of the horizon lets every member hold its target; use a longer horizon_orbits"
@@ -444,7 +453,8 @@ impl PlanError {
             | Self::WTheta(_)
             | Self::HorizonTooSmall(_)
             | Self::Satellite { .. }
-            | Self::Degenerate(_) => "invalid_input",
+            | Self::Degenerate(_)
+            | Self::NoSlotAssignment => "invalid_input",
             Self::HorizonShorterThanMinimum { .. } | Self::NoArrival { .. } => "horizon_too_short",
             Self::SolverSetup(_) | Self::SolverFailed { .. } => "solver_failed",
             Self::ResidualTooLarge { .. } => "residual_too_large",

@@ -151,6 +151,16 @@ pub fn routes() -> Vec<Route> {
             &[("POST", OPERATOR)],
             post(plans::preview_new),
         ),
+        (
+            "/api/v1/formations/{id}/slot-allocation",
+            &[("POST", OPERATOR)],
+            post(plans::slots_edit),
+        ),
+        (
+            "/api/v1/slot-allocation",
+            &[("POST", OPERATOR)],
+            post(plans::slots_new),
+        ),
         ("/api/v1/plans/{id}", &[("GET", VIEWER)], get(plans::get_one)),
         (
             "/api/v1/formations/{id}/command-plans",

@@ -14,7 +14,7 @@ use super::extract::{JsonBody, QueryParams, parse_id, parse_json};
 use super::limits::Deadline;
 use crate::model::formation::FormationInput;
 use crate::model::plan::Plan;
-use crate::ops::plans::{MakePlan, PlanPreview, PlanSummary};
+use crate::ops::plans::{MakePlan, PlanPreview, PlanSummary, SlotAllocationView};
 use crate::ops::{Context, formations, plans};
 
 /// The body, if any, is a JSON object: `start` ("now", "next_command_window" or an instant) and
@@ -80,4 +80,32 @@ pub async fn preview_new(
 ) -> Result<Json<PlanPreview>, ApiError> {
     let deadline = deadline.map(|Extension(Deadline(at))| at);
     Ok(Json(formations::preview(&ctx, None, input, deadline).await?))
+}
+
+/// `POST /api/v1/formations/{id}/slot-allocation`: which member of the formation as the body
+/// edits it takes which of its targets so the maneuver ends soonest, planned from its tracking
+/// now and not stored.
+pub async fn slots_edit(
+    State(ctx): State<Context>,
+    deadline: Option<Extension<Deadline>>,
+    Path(id): Path<String>,
+    JsonBody(input): JsonBody<FormationInput>,
+) -> Result<Json<SlotAllocationView>, ApiError> {
+    let id = parse_id(&id, "formation")?;
+    let deadline = deadline.map(|Extension(Deadline(at))| at);
+    Ok(Json(
+        formations::slot_allocation(&ctx, Some(id), input, deadline).await?,
+    ))
+}
+
+/// `POST /api/v1/slot-allocation`: the same for a formation not created yet.
+pub async fn slots_new(
+    State(ctx): State<Context>,
+    deadline: Option<Extension<Deadline>>,
+    JsonBody(input): JsonBody<FormationInput>,
+) -> Result<Json<SlotAllocationView>, ApiError> {
+    let deadline = deadline.map(|Extension(Deadline(at))| at);
+    Ok(Json(
+        formations::slot_allocation(&ctx, None, input, deadline).await?,
+    ))
 }

@@ -7,8 +7,10 @@ use clap::Args;
 use serde::Serialize;
 
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
-use flight_dynamics::minimum_maneuver;
-use flight_dynamics::planner::{FormationProblem, MinimumTime, Plan, PlanOptions, PlannerSettings, Solver};
+use flight_dynamics::planner::{
+    FormationProblem, MinimumTime, Plan, PlanOptions, PlannerSettings, SlotOutcome, Solver, Target,
+    choose_slots, minimum_time_from_s,
+};
 
 use crate::model::formation::PlanObjective;
 
@@ -40,6 +42,10 @@ pub struct PlanArgs {
     /// the earliest arrival and then the least drag.
     #[arg(long, value_enum)]
     objective: Option<ObjectiveArg>,
+    /// Treat the members' targets as slots to allocate: each member takes the slot that makes the
+    /// maneuver end soonest (pairwise minimum times, checked by planning both orders).
+    #[arg(long)]
+    assign_slots: bool,
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -84,6 +90,9 @@ struct PlanReport {
     drag_orbits: f64,
     /// A minimum-time plan's search and the paper's plan beside it.
     minimum_time: Option<MinimumTime>,
+    /// The slot allocation (`--assign-slots`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    slots: Option<SlotReport>,
     /// The closest approach wanted [km]; `separations[].below_minimum` flags those closer.
     min_separation_km: f64,
     /// Every pair's closest predicted approach.
@@ -118,6 +127,80 @@ struct SeparationReport {
     below_minimum: bool,
 }
 
+/// `--assign-slots`: which member took which slot, and what it gained.
+#[derive(Debug, Serialize)]
+pub(super) struct SlotReport {
+    /// "chosen" (the pairwise allocation), "given" (it is the given order, or its plan settled
+    /// later than the given order's).
+    taken: &'static str,
+    /// Per member: its slot in the given order and the one it takes (1-based slot numbers: slot
+    /// k is the k-th member's target as written).
+    members: Vec<SlotMember>,
+    /// Latest pairwise minimum time of the assignment taken and of the given order [orbits].
+    bottleneck_orbits: f64,
+    given_bottleneck_orbits: f64,
+    /// Where each order's plan settles [orbits].
+    given_maneuver_orbits: Option<usize>,
+    chosen_maneuver_orbits: Option<usize>,
+    /// Orbits (and days) the plan taken settles before the given order's.
+    gain_orbits: Option<i64>,
+    gain_days: Option<f64>,
+    /// Pairwise minimum times [orbits], member × slot (null: out of reach).
+    minimum_orbits: Vec<Vec<Option<f64>>>,
+}
+
+#[derive(Debug, Serialize)]
+struct SlotMember {
+    satellite: String,
+    given_slot: usize,
+    slot: usize,
+    dtheta_f_deg: f64,
+    l: i64,
+    minimum_orbits: f64,
+}
+
+pub(super) fn slot_report(sc: &ValidScenario, given: &[Target], o: &SlotOutcome) -> SlotReport {
+    let m = &o.allocation.minimum_orbits;
+    let bottleneck = o
+        .assignment
+        .iter()
+        .enumerate()
+        .map(|(j, &s)| m[j][s])
+        .fold(0.0, f64::max);
+    SlotReport {
+        taken: if o.assignment == o.allocation.assignment && !o.allocation.is_given_order() {
+            "chosen"
+        } else {
+            "given"
+        },
+        members: o
+            .assignment
+            .iter()
+            .enumerate()
+            .map(|(j, &s)| SlotMember {
+                satellite: sc.names[j + 1].clone(),
+                given_slot: j + 1,
+                slot: s + 1,
+                dtheta_f_deg: given[s].dtheta_f_rad.to_degrees(),
+                l: given[s].l,
+                minimum_orbits: m[j][s],
+            })
+            .collect(),
+        bottleneck_orbits: bottleneck,
+        given_bottleneck_orbits: o.allocation.given_bottleneck_orbits,
+        given_maneuver_orbits: o.given_maneuver_orbits,
+        chosen_maneuver_orbits: o.chosen_maneuver_orbits,
+        gain_orbits: o.gain_orbits,
+        gain_days: o
+            .gain_orbits
+            .map(|g| g as f64 * sc.request.coefficients.period_s / SECONDS_PER_DAY),
+        minimum_orbits: m
+            .iter()
+            .map(|row| row.iter().map(|&x| x.is_finite().then_some(x)).collect())
+            .collect(),
+    }
+}
+
 #[derive(Debug, Serialize)]
 struct PairReport {
     satellite: String,
@@ -144,10 +227,7 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
         objective: objective.planner(),
         ..PlanOptions::default()
     };
-    let problem = FormationProblem::with_options(sc.request.clone(), options)?;
-    if let Some(path) = &args.mps {
-        write_file(path, &problem.to_free_mps(&mps_name(&sc.name)))?;
-    }
+    let mut sc = sc;
     let settings = PlannerSettings {
         verbose: args.verbose,
         solver: match args.solver {
@@ -172,12 +252,30 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             sc.request.horizon_orbits
         ),
     );
-    let plan = problem.solve(&settings)?;
+    let (plan, slots) = if args.assign_slots {
+        let choice = choose_slots(&sc.request, options, &settings)?;
+        let given = sc.request.targets.clone();
+        sc.request = sc.request.with_assignment(&choice.assignment);
+        (
+            choice.plan().clone(),
+            Some(slot_report(&sc, &given, &choice.outcome())),
+        )
+    } else {
+        (
+            FormationProblem::with_options(sc.request.clone(), options)?.solve(&settings)?,
+            None,
+        )
+    };
     drop(spinner);
+    if let Some(path) = &args.mps {
+        let problem = FormationProblem::with_options(sc.request.clone(), options)?;
+        write_file(path, &problem.to_free_mps(&mps_name(&sc.name)))?;
+    }
     if let Some(path) = &args.trajectory_csv {
         write_file(path, &trajectory_csv(&sc, &plan))?;
     }
-    let report = report(&sc, &plan);
+    let mut report = report(&sc, &plan);
+    report.slots = slots;
     if args.json {
         let mut s =
             serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
@@ -201,7 +299,17 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
         .pairs
         .iter()
         .map(|p| {
-            let m = minimum_maneuver(c, r.u_min, r.u_max, r.da_min_m, r.da_max_m, p.target_dtheta_rad);
+            // From where the member starts (at rest at the chief: the paper's bang-bang time).
+            let minimum_orbits = minimum_time_from_s(
+                c,
+                r.u_min,
+                r.u_max,
+                r.da_min_m,
+                r.da_max_m,
+                &r.initial[p.satellite - 2],
+                p.target_dtheta_rad,
+            )
+            .map_or(f64::INFINITY, |t| t / c.period_s);
             PairReport {
                 satellite: sc.names[p.satellite - 1].clone(),
                 index: p.satellite,
@@ -213,7 +321,7 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
                 max_abs_da_m: p.max_abs_da_m,
                 spherical_distance_km: p.spherical_distance_m / 1e3,
                 settled_orbit: p.settled_orbit,
-                minimum_maneuver_orbits: m.orbits,
+                minimum_maneuver_orbits: minimum_orbits,
             }
         })
         .collect();
@@ -226,6 +334,7 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
         paper_cost: plan.paper_cost,
         drag_orbits: plan.drag_orbits,
         minimum_time: plan.minimum_time.clone(),
+        slots: None,
         min_separation_km: sc.min_separation_m / 1e3,
         separations: plan
             .separations
@@ -310,6 +419,9 @@ fn plan_table(r: &PlanReport) -> String {
             );
         }
     }
+    if let Some(slots) = &r.slots {
+        slot_table(&mut s, slots);
+    }
     let _ = writeln!(
         s,
         "satellites      {}   horizon {} orbits   period {:.1} s",
@@ -372,6 +484,47 @@ fn plan_table(r: &PlanReport) -> String {
         );
     }
     s
+}
+
+pub(super) fn slot_table(s: &mut String, r: &SlotReport) {
+    let _ = writeln!(
+        s,
+        "slots           {}: settles at orbit {} against {} in the given order (gain {} orbits{})",
+        if r.taken == "chosen" {
+            "allocated"
+        } else {
+            "the given order kept"
+        },
+        opt(r
+            .chosen_maneuver_orbits
+            .filter(|_| r.taken == "chosen")
+            .or(r.given_maneuver_orbits)),
+        opt(r.given_maneuver_orbits),
+        opt(r.gain_orbits),
+        r.gain_days
+            .map_or_else(String::new, |d| format!(" = {d:.1} days"))
+    );
+    let _ = writeln!(
+        s,
+        "                pairwise minimum: latest {:.1} orbits against {:.1} in the given order",
+        r.bottleneck_orbits, r.given_bottleneck_orbits
+    );
+    for m in &r.members {
+        let _ = writeln!(
+            s,
+            "                {:<14} slot {} (Δθ_f {:.4}°, ℓ {}){}  minimum {:.1} orbits",
+            m.satellite,
+            m.slot,
+            m.dtheta_f_deg,
+            m.l,
+            if m.slot == m.given_slot {
+                String::new()
+            } else {
+                format!(", given slot {}", m.given_slot)
+            },
+            m.minimum_orbits
+        );
+    }
 }
 
 fn trajectory_csv(sc: &ValidScenario, plan: &Plan) -> String {

@@ -168,6 +168,16 @@ pub struct SatelliteSection {
     /// Whole relative revolutions ℓ (an integer; read as a number so that 2.5 gets a clear error).
     #[serde(default)]
     pub l: Option<f64>,
+    /// Where a member starts relative to the chief, for a staggered release (default 0): Δθ
+    /// along the track [deg], ...
+    #[serde(default)]
+    pub initial_dtheta_deg: Option<f64>,
+    /// ... Δa [km], ...
+    #[serde(default)]
+    pub initial_da_km: Option<f64>,
+    /// ... and ΔΩ [deg].
+    #[serde(default)]
+    pub initial_draan_deg: Option<f64>,
 }
 
 /// A scenario that cannot be used; the message names the field.
@@ -300,6 +310,7 @@ impl Scenario {
         }
         let mut names = Vec::with_capacity(self.satellites.len());
         let mut targets = Vec::new();
+        let mut initial = Vec::new();
         for (i, sat) in self.satellites.iter().enumerate() {
             let at = format!("satellites[{}]", i + 1);
             if sat.name.trim().is_empty() {
@@ -319,8 +330,30 @@ impl Scenario {
                         "the first satellite is the chief and takes no target (dtheta_f_*, l)",
                     ));
                 }
+                if sat.initial_dtheta_deg.is_some()
+                    || sat.initial_da_km.is_some()
+                    || sat.initial_draan_deg.is_some()
+                {
+                    return Err(field(
+                        at,
+                        "the first satellite is the chief, the reference of every initial_* offset, and takes none",
+                    ));
+                }
                 continue;
             }
+            let offset = |name: &str, v: Option<f64>, lo: f64, hi: f64| match v {
+                Some(x) if !(x.is_finite() && (lo..=hi).contains(&x)) => Err(field(
+                    format!("{at}.{name}"),
+                    format!("must be a finite number within [{lo}, {hi}], got {x}"),
+                )),
+                v => Ok(v.unwrap_or(0.0)),
+            };
+            initial.push(RelativeState {
+                dtheta_rad: offset("initial_dtheta_deg", sat.initial_dtheta_deg, -180.0, 180.0)?.to_radians(),
+                // Within the planner's Δa bounds, which hold at every node.
+                da_m: offset("initial_da_km", sat.initial_da_km, p.da_min_km, p.da_max_km)? * 1e3,
+                draan_rad: offset("initial_draan_deg", sat.initial_draan_deg, -180.0, 180.0)?.to_radians(),
+            });
             let dtheta_f_rad = match (sat.dtheta_f_deg, sat.dtheta_f_rev) {
                 (Some(_), Some(_)) => {
                     return Err(field(
@@ -359,7 +392,7 @@ impl Scenario {
             horizon_orbits: p.horizon_orbits as usize,
             w_theta: p.w_theta,
             targets,
-            initial: vec![RelativeState::default(); n - 1],
+            initial,
         };
         Ok(ValidScenario {
             name: self.name.clone(),
@@ -519,6 +552,8 @@ impl Scenario {
             density_scale,
             noise,
             dispersion: (dispersion > 0.0).then_some((dispersion, sim.seed.unwrap_or(1))),
+            offsets: r.initial.clone(),
+            assign_slots: false,
             settle,
             overrun_orbits: overrun as usize,
             integrator: IntegratorSettings {

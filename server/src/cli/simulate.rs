@@ -13,6 +13,7 @@ use flight_dynamics::simulation::{
     spherical_distance_m,
 };
 
+use super::plan::{SlotReport, slot_report, slot_table};
 use super::plots::{Series, line_chart, member_minus_chief};
 use super::progress::{self, Progress};
 use super::scenario::ValidScenario;
@@ -31,6 +32,10 @@ pub struct SimulateArgs {
     /// Skip the open-loop LP solved for comparison.
     #[arg(long)]
     no_open_loop: bool,
+    /// Treat the members' targets as slots to allocate from the first measurement: each member
+    /// takes the slot that makes the maneuver end soonest (checked by planning both orders).
+    #[arg(long)]
+    assign_slots: bool,
 }
 
 #[derive(Debug, Serialize)]
@@ -59,6 +64,9 @@ struct SimulateReport {
     planner_time_s: f64,
     wall_time_s: f64,
     pairs: Vec<PairOut>,
+    /// The slot allocation (`--assign-slots`), made at the first re-plan.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    slots: Option<SlotReport>,
 }
 
 /// Wrap to (−180°, 180°].
@@ -69,10 +77,19 @@ fn wrap_deg(x: f64) -> f64 {
 
 pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
     let scenario = read_scenario(&args.scenario)?;
-    let (valid, cfg) = scenario
+    let (valid, mut cfg) = scenario
         .simulation_config()
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", args.scenario.display())))?;
+    cfg.assign_slots = args.assign_slots;
     let show = progress::wanted(args.json);
+    let bar = Progress::bar(show, cfg.horizon_orbits as u64, "orbit");
+    let result = run_closed_loop(&cfg, &mut |p| show_progress(&bar, &p))
+        .map_err(|e| CliError::new("simulation_failed", format!("the closed loop failed: {e}")))?;
+    drop(bar);
+    // The open loop flies the targets the closed loop flew (as allocated, with --assign-slots).
+    let given = valid.request.targets.clone();
+    let mut valid = valid;
+    valid.request.targets.clone_from(&result.targets);
     let open_loop = if args.no_open_loop {
         None
     } else {
@@ -83,11 +100,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         plan.maneuver_orbits
             .map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
     };
-    let bar = Progress::bar(show, cfg.horizon_orbits as u64, "orbit");
-    let result = run_closed_loop(&cfg, &mut |p| show_progress(&bar, &p))
-        .map_err(|e| CliError::new("simulation_failed", format!("the closed loop failed: {e}")))?;
-    drop(bar);
-    let report = report(&valid, &result, open_loop);
+    let mut report = report(&valid, &result, open_loop);
+    report.slots = result.slots.as_ref().map(|o| slot_report(&valid, &given, o));
     if let Some(dir) = &args.out {
         write_outputs(dir, &valid, &result)?;
     }
@@ -121,6 +135,12 @@ fn show_progress(bar: &Progress, p: &SimProgress) {
 fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f64>) -> SimulateReport {
     let k4 = valid.request.coefficients.k4;
     let last = r.samples.last();
+    // Where the target takes ΔΩ: from the first measurement, by k4 per radian of Δθ flown.
+    let start = |j: usize| {
+        r.samples
+            .first()
+            .map_or((0.0, 0.0), |s| (s.dtheta_rad[j], s.draan_rad[j]))
+    };
     let pairs = valid
         .request
         .targets
@@ -134,7 +154,7 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
                 target_dtheta_deg: wrap_deg(t.dtheta_f_rad.to_degrees()),
                 final_dtheta_deg: wrap_deg(dth.to_degrees()),
                 final_draan_deg: dom.to_degrees(),
-                target_draan_deg: (k4 * t.unwrapped_rad()).to_degrees(),
+                target_draan_deg: (start(j).1 + k4 * (t.unwrapped_rad() - start(j).0)).to_degrees(),
                 final_da_m: da,
                 spherical_distance_km: spherical_distance_m(&r.final_chief, dom, dth.rem_euclid(TAU)) / 1e3,
             }
@@ -155,6 +175,7 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
         planner_time_s: r.planner_time_s,
         wall_time_s: r.wall_time_s,
         pairs,
+        slots: None,
     }
 }
 
@@ -180,6 +201,9 @@ fn table(r: &SimulateReport) -> String {
         "replans       {}  (planner {:.1} s, total {:.1} s)",
         r.replans, r.planner_time_s, r.wall_time_s
     );
+    if let Some(slots) = &r.slots {
+        slot_table(&mut s, slots);
+    }
     let _ = writeln!(
         s,
         "\n{:<12} {:>10} {:>10} {:>11} {:>11} {:>10} {:>9}",

@@ -278,6 +278,22 @@ pub async fn preview(
     super::plans::preview(ctx, formation_id, spec, deadline).await
 }
 
+/// Which member of `input` takes which of its targets so the maneuver ends soonest (an edit of
+/// formation `formation_id`, or a formation not created yet), checked as a save would check it;
+/// nothing is stored.
+pub async fn slot_allocation(
+    ctx: &Context,
+    formation_id: Option<i64>,
+    input: FormationInput,
+    deadline: Option<std::time::Instant>,
+) -> Result<super::plans::SlotAllocationView, OpsError> {
+    if let Some(id) = formation_id {
+        ctx.formation(id).await?;
+    }
+    let spec = validate(ctx, input).await?;
+    super::plans::slot_allocation(ctx, formation_id, spec, deadline).await
+}
+
 /// One formation.
 pub async fn get(ctx: &Context, id: i64) -> Result<FormationView, OpsError> {
     let f = ctx.formation(id).await?;

@@ -13,7 +13,8 @@ use flight_dynamics::eclipse::{CappedOrbit, EclipseCapSettings, eclipse_u_caps};
 use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, carry_through};
 use flight_dynamics::planner::{
-    FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, Target, TimeGrid,
+    FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome, Target,
+    TimeGrid, choose_slots_with,
 };
 use flight_dynamics::{ExponentialAtmosphere, ReferenceOrbit, constants::R_EARTH_M};
 
@@ -120,7 +121,7 @@ pub async fn plan_formation_until(
     };
     let snap = snapshot(ctx, formation_id, Some(start)).await?;
     let objective = request.objective.unwrap_or(f.spec.objective);
-    let plan = compute(
+    let (plan, _) = compute(
         ctx,
         snap,
         formation_id,
@@ -128,6 +129,7 @@ pub async fn plan_formation_until(
             start: requested,
             accept_stale: request.accept_stale_tracking,
             objective,
+            assign_slots: false,
         },
         permit,
         deadline,
@@ -187,6 +189,110 @@ pub async fn preview(
     spec: FormationSpec<MemberTarget>,
     deadline: Option<std::time::Instant>,
 ) -> Result<PlanPreview, OpsError> {
+    Ok(preview_assigning(ctx, formation_id, spec, deadline, false)
+        .await?
+        .0)
+}
+
+/// A slot allocation of a formation as edited: which member takes which of its members' targets
+/// (slots) so that the maneuver ends soonest, checked by planning both orders from the stored
+/// tracking as [`preview`] does, and the preview of the plan taken; nothing is stored.
+#[derive(Debug, Clone, Serialize)]
+pub struct SlotAllocationView {
+    /// "chosen": the allocation is taken; "given": the given order is kept (it is the allocation,
+    /// or its plan settles no later).
+    pub taken: &'static str,
+    /// Per member, in the given order: the slot it takes.
+    pub members: Vec<SlotMember>,
+    /// The latest pairwise minimum time of the assignment taken [orbits] (a lower bound: the
+    /// members share the chief's control).
+    pub bottleneck_orbits: f64,
+    /// The same for the given order [orbits].
+    pub given_bottleneck_orbits: f64,
+    /// Where the given order's plan settles [orbits] (null: not within the horizon).
+    pub given_maneuver_orbits: Option<usize>,
+    /// Where the allocation's plan settles [orbits].
+    pub chosen_maneuver_orbits: Option<usize>,
+    /// Orbits the plan taken settles before the given order's (null: either never settles).
+    pub gain_orbits: Option<i64>,
+    /// The same in days.
+    pub gain_days: Option<f64>,
+    /// Pairwise minimum times [orbits], member × slot in the given order (null: out of reach).
+    pub minimum_orbits: Vec<Vec<Option<f64>>>,
+    /// The plan taken, as a preview.
+    pub plan: PlanPreview,
+}
+
+/// A member's slot in a [`SlotAllocationView`].
+#[derive(Debug, Clone, Serialize)]
+pub struct SlotMember {
+    /// The member satellite.
+    pub satellite_id: i64,
+    /// Its slot in the given order (1-based: slot k is the k-th member's target as written).
+    pub given_slot: usize,
+    /// The slot it takes.
+    pub slot: usize,
+    /// That slot's Δθ_f [deg] ...
+    pub dtheta_f_deg: f64,
+    /// ... and ℓ.
+    pub l: i64,
+    /// Its pairwise minimum time to that slot [orbits].
+    pub minimum_orbits: f64,
+}
+
+/// Allocate the slots of `spec` (see [`SlotAllocationView`]), checked as [`preview`] checks.
+pub async fn slot_allocation(
+    ctx: &Context,
+    formation_id: Option<i64>,
+    spec: FormationSpec<MemberTarget>,
+    deadline: Option<std::time::Instant>,
+) -> Result<SlotAllocationView, OpsError> {
+    let given: Vec<MemberTarget> = spec.members.clone();
+    let (plan, outcome) = preview_assigning(ctx, formation_id, spec, deadline, true).await?;
+    let o = outcome.ok_or_else(|| OpsError::Internal("a slot allocation without its outcome".into()))?;
+    let m = &o.allocation.minimum_orbits;
+    let taken = o.assignment == o.allocation.assignment && !o.allocation.is_given_order();
+    Ok(SlotAllocationView {
+        taken: if taken { "chosen" } else { "given" },
+        members: o
+            .assignment
+            .iter()
+            .enumerate()
+            .map(|(j, &s)| SlotMember {
+                satellite_id: given[j].satellite_id,
+                given_slot: j + 1,
+                slot: s + 1,
+                dtheta_f_deg: given[s].dtheta_f_deg,
+                l: given[s].l,
+                minimum_orbits: m[j][s],
+            })
+            .collect(),
+        bottleneck_orbits: o
+            .assignment
+            .iter()
+            .enumerate()
+            .map(|(j, &s)| m[j][s])
+            .fold(0.0, f64::max),
+        given_bottleneck_orbits: o.allocation.given_bottleneck_orbits,
+        given_maneuver_orbits: o.given_maneuver_orbits,
+        chosen_maneuver_orbits: o.chosen_maneuver_orbits,
+        gain_orbits: o.gain_orbits,
+        gain_days: o.gain_orbits.map(|g| g as f64 * plan.period_s / 86_400.0),
+        minimum_orbits: m
+            .iter()
+            .map(|row| row.iter().map(|&x| x.is_finite().then_some(x)).collect())
+            .collect(),
+        plan,
+    })
+}
+
+async fn preview_assigning(
+    ctx: &Context,
+    formation_id: Option<i64>,
+    spec: FormationSpec<MemberTarget>,
+    deadline: Option<std::time::Instant>,
+    assign_slots: bool,
+) -> Result<(PlanPreview, Option<SlotOutcome>), OpsError> {
     let (start, requested) = resolve_start(ctx, &spec, PlanStart::Now)?;
     let horizon_orbits = spec.horizon_orbits;
     let objective = spec.objective;
@@ -205,7 +311,7 @@ pub async fn preview(
         }
     };
     let oldest = snap.oldest;
-    let p = compute(
+    let (p, slots) = compute(
         ctx,
         snap,
         formation_id.unwrap_or(0),
@@ -213,13 +319,14 @@ pub async fn preview(
             start: requested,
             accept_stale: false,
             objective,
+            assign_slots,
         },
         permit,
         deadline,
     )
     .await?;
     let r = p.result;
-    Ok(PlanPreview {
+    let preview = PlanPreview {
         computed_at: p.created_at,
         oldest_tracking_epoch: oldest,
         tracking_age_s: p.created_at.seconds_since(&oldest),
@@ -236,7 +343,8 @@ pub async fn preview(
         maneuver_orbits: r.maneuver_orbits,
         maneuver_days: r.maneuver_orbits.map(|o| o as f64 * r.period_s / 86_400.0),
         predicted_completion: r.predicted_completion,
-    })
+    };
+    Ok((preview, slots))
 }
 
 /// A plan starting at `start` for the scheduler, waiting for the planner: stored only while the
@@ -264,8 +372,9 @@ pub async fn plan_for_job(
         start: requested,
         accept_stale: false,
         objective,
+        assign_slots: false,
     };
-    let plan = compute(ctx, snap, formation_id, asked, permit, None).await?;
+    let (plan, _) = compute(ctx, snap, formation_id, asked, permit, None).await?;
     Ok(ctx
         .store
         .create_plan(&plan, Actor::Scheduler.as_str(), fence)
@@ -510,6 +619,8 @@ struct Asked {
     accept_stale: bool,
     /// What to minimize.
     objective: PlanObjective,
+    /// Allocate the slots (the members' targets) before planning.
+    assign_slots: bool,
 }
 
 /// Plan a formation from its state at `start` (not stored yet), holding a planner slot.
@@ -520,11 +631,12 @@ async fn compute(
     asked: Asked,
     permit: OwnedSemaphorePermit,
     deadline: Option<std::time::Instant>,
-) -> Result<NewPlan, OpsError> {
+) -> Result<(NewPlan, Option<SlotOutcome>), OpsError> {
     let Asked {
         start: requested_start,
         accept_stale,
         objective,
+        assign_slots,
     } = asked;
     check_tracking_age(
         ctx,
@@ -650,10 +762,13 @@ async fn compute(
             }
             OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
         };
-        let problem = FormationProblem::with_options(request, options).map_err(could_not)?;
-        let problem = match caps {
-            Some(caps) => problem.with_u_caps(caps).map_err(could_not)?,
-            None => problem,
+        // What does not depend on the targets (the eclipse caps) is the same for every order.
+        let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
+            let problem = FormationProblem::with_options(r, options)?;
+            match &caps {
+                Some(caps) => problem.with_u_caps(caps.clone()),
+                None => Ok(problem),
+            }
         };
         let settings = PlannerSettings {
             time_limit_s: deadline.map_or(f64::INFINITY, |d| {
@@ -664,7 +779,12 @@ async fn compute(
             keep_apart,
             ..PlannerSettings::default()
         };
-        let plan = problem.solve(&settings).map_err(could_not)?;
+        let (plan, slots) = if assign_slots {
+            let choice = choose_slots_with(&request, &settings, build).map_err(could_not)?;
+            (choice.plan().clone(), Some(choice.outcome()))
+        } else {
+            (build(request).and_then(|p| p.solve(&settings)).map_err(could_not)?, None)
+        };
         let predicted = predict(
             &states,
             &plan.u,
@@ -673,13 +793,18 @@ async fn compute(
             &plan.node_orbits,
             &initial,
         );
-        Ok::<_, OpsError>((plan, predicted, lowest_cap))
+        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots))
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
-    let (plan, [p_theta, p_da, p_raan], lowest_cap) =
+    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots) =
         solved.map_err(|e| OpsError::Internal(format!("planner worker: {e}")))??;
     input.lowest_u_cap = lowest_cap;
+    if let Some(o) = &slots {
+        for (state, &s) in input.initial.iter_mut().zip(&o.assignment) {
+            state.target_dtheta_deg = snap.members[s].target.target_dtheta_deg();
+        }
+    }
     // A horizon longer than an orbit lasts: the mean-element prediction leaves the atmosphere
     // model (the satellite decays below its range) and turns non-finite. Never stored (JSON has
     // no NaN): the operator is told which satellite and from which orbit.
@@ -762,12 +887,15 @@ async fn compute(
         max_dynamics_residual_rad: plan.residuals.max_dynamics_residual_rad,
         max_dynamics_residual_m: plan.residuals.max_dynamics_residual_m,
     };
-    Ok(NewPlan {
-        formation_id,
-        created_at: now,
-        input,
-        result,
-    })
+    Ok((
+        NewPlan {
+            formation_id,
+            created_at: now,
+            input,
+            result,
+        },
+        slots,
+    ))
 }
 
 pub use crate::model::plan::PlanSummary;

@@ -317,7 +317,7 @@ impl Twin {
             }),
         };
         // Deployed as the closed-loop simulator deploys them, so that the two runs compare.
-        let states = deployed(&fleet.initial, fleet.names.len(), fleet.dispersion);
+        let states = deployed(&fleet.initial, fleet.names.len(), fleet.dispersion, &[]);
         let mut sats = Vec::with_capacity(fleet.names.len());
         for (k, (name, s)) in fleet.names.iter().zip(states).enumerate() {
             let prop = Propagator::new(forces.clone(), IntegratorSettings::default(), high, low)
