@@ -125,53 +125,84 @@ impl StructuredLp {
         self.dims().row(j, s, e)
     }
 
-    /// y = A x.
+    /// y = A x. Member by member over contiguous slices of x (u, Δa, p, q of a member are each
+    /// contiguous in time); every row is the same expression, in the same order, as the
+    /// definition of A (so A x is the same to the last bit however the loops run).
     fn apply(&self, x: &[f64], y: &mut [f64]) {
         let (m, ns) = (self.m(), self.steps);
-        for s in 0..ns {
-            let u0 = x[self.iu(0, s)];
-            for j in 0..m {
-                let du = x[self.iu(j + 1, s)] - u0;
-                let k = s + 1;
-                let mut th = x[self.ip(j, k)] - x[self.iq(j, k)] - self.cth[s] * du;
-                let mut a = -self.c3[s] * du;
+        let d = self.dims();
+        let nb = 2 * m;
+        let (c1, cth, c3) = (&self.c1[..ns], &self.cth[..ns], &self.c3[..ns]);
+        let u0 = &x[..ns];
+        for j in 0..m {
+            let uj = &x[d.iu(j + 1, 0)..][..ns];
+            let pj = &x[d.ip(j, 1)..][..ns];
+            let qj = &x[d.iq(j, 1)..][..ns];
+            // Δa_{j,k} at index k − 1, k = 1..S − 1.
+            let aj = &x[self.n * ns + j * (ns - 1)..][..ns - 1];
+            for s in 0..ns {
+                let du = uj[s] - u0[s];
+                let mut th = pj[s] - qj[s] - cth[s] * du;
+                let mut a = -c3[s] * du;
                 if s >= 1 {
-                    th -= x[self.ip(j, s)] - x[self.iq(j, s)] + self.c1[s] * x[self.ia(j, s)];
-                    a -= x[self.ia(j, s)];
+                    th -= pj[s - 1] - qj[s - 1] + c1[s] * aj[s - 1];
+                    a -= aj[s - 1];
                 }
-                if k < ns {
-                    a += x[self.ia(j, k)];
+                if s + 1 < ns {
+                    a += aj[s];
                 }
-                y[self.row(j, s, 0)] = th;
-                y[self.row(j, s, 1)] = a;
+                let row = &mut y[s * nb + 2 * j..][..2];
+                row[0] = th;
+                row[1] = a;
             }
         }
     }
 
-    /// x = Aᵀ y.
+    /// x = Aᵀ y. Each entry of x written once, as the sum of its column's terms in the order of
+    /// the rows (time), as accumulating row by row into zeros would give it.
     fn apply_t(&self, y: &[f64], x: &mut [f64]) {
         let (m, ns) = (self.m(), self.steps);
-        x.iter_mut().for_each(|v| *v = 0.0);
-        for s in 0..ns {
-            let mut u0 = 0.0;
-            for j in 0..m {
-                let (yt, ya) = (y[self.row(j, s, 0)], y[self.row(j, s, 1)]);
-                let g = self.cth[s] * yt + self.c3[s] * ya;
-                x[self.iu(j + 1, s)] -= g;
-                u0 += g;
-                let k = s + 1;
-                x[self.ip(j, k)] += yt;
-                x[self.iq(j, k)] -= yt;
-                if s >= 1 {
-                    x[self.ip(j, s)] -= yt;
-                    x[self.iq(j, s)] += yt;
-                    x[self.ia(j, s)] -= self.c1[s] * yt + ya;
+        let d = self.dims();
+        let nb = 2 * m;
+        let (c1, cth, c3) = (&self.c1[..ns], &self.cth[..ns], &self.c3[..ns]);
+        // Controls: member j's u_{j+1,s} takes −g, the chief's the sum of every member's g.
+        {
+            let (u0, rest) = x[..self.n * ns].split_at_mut(ns);
+            for s in 0..ns {
+                let ys = &y[s * nb..][..nb];
+                let mut acc = 0.0;
+                for j in 0..m {
+                    let g = cth[s] * ys[2 * j] + c3[s] * ys[2 * j + 1];
+                    rest[j * ns + s] = 0.0 - g;
+                    acc += g;
                 }
-                if k < ns {
-                    x[self.ia(j, k)] += ya;
-                }
+                u0[s] = 0.0 + acc;
             }
-            x[self.iu(0, s)] += u0;
+        }
+        for j in 0..m {
+            let yt = |s: usize| y[s * nb + 2 * j];
+            let ya = |s: usize| y[s * nb + 2 * j + 1];
+            // p_{j,k}, q_{j,k} at index k − 1: +yt, −yt from row s = k − 1 and −yt, +yt from
+            // row s = k.
+            {
+                let pj = &mut x[d.ip(j, 1)..][..ns];
+                for i in 0..ns - 1 {
+                    pj[i] = (0.0 + yt(i)) - yt(i + 1);
+                }
+                pj[ns - 1] = 0.0 + yt(ns - 1);
+            }
+            {
+                let qj = &mut x[d.iq(j, 1)..][..ns];
+                for i in 0..ns - 1 {
+                    qj[i] = (0.0 - yt(i)) + yt(i + 1);
+                }
+                qj[ns - 1] = 0.0 - yt(ns - 1);
+            }
+            // Δa_{j,k} at index k − 1: +ya from row s = k − 1, −(c1 yt + ya) from row s = k.
+            let aj = &mut x[self.n * ns + j * (ns - 1)..][..ns - 1];
+            for i in 0..ns - 1 {
+                aj[i] = (0.0 + ya(i)) - (c1[i + 1] * yt(i + 1) + ya(i + 1));
+            }
         }
     }
 }
@@ -565,6 +596,15 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// Shadows each named slice (`mut` ones mutably) by its first `n` entries, so that the loops
+/// over `0..n` that follow index them without bounds checks.
+macro_rules! fit {
+    ($n:expr; $($a:ident),* $(; $(mut $b:ident),+)?) => {
+        $(let $a = &$a[..$n];)*
+        $($(let $b = &mut $b[..$n];)+)?
+    };
+}
+
 /// Mehrotra predictor–corrector on `lp`.
 pub(super) fn solve(
     lp: &StructuredLp,
@@ -684,18 +724,30 @@ pub(super) fn solve(
 
     // Largest steps (primal, dual) ≤ 1 keeping xl, xu, z, w ≥ 0 along (dx, dz, dw). Every ratio
     // is computed and the wrong ones discarded by selects, not branches (the signs of a
-    // direction are unpredictable).
+    // direction are unpredictable), and the minima by comparisons (a minimum does not depend on
+    // how it is taken; `f64::min`'s NaN handling costs more).
     let steps = |xl: &[f64], xu: &[f64], z: &[f64], w: &[f64], dx: &[f64], dz: &[f64], dw: &[f64]| {
-        let (mut ap, mut ad) = (1.0f64, 1.0f64);
+        fit!(nv; xl, xu, z, w, dx, dz, dw, him);
         let inf = f64::INFINITY;
-        for i in 0..nv {
+        let ratio = |i: usize| {
             let (d, e, f) = (dx[i], dz[i], dw[i]);
             let to_lo = if d < 0.0 { -xl[i] / d } else { inf };
             let to_hi = if d > 0.0 && him[i] > 0.0 { xu[i] / d } else { inf };
             let to_z = if e < 0.0 { -z[i] / e } else { inf };
             let to_w = if f < 0.0 { -w[i] / f } else { inf };
-            ap = ap.min(to_lo.min(to_hi));
-            ad = ad.min(to_z.min(to_w));
+            let p = if to_hi < to_lo { to_hi } else { to_lo };
+            let q = if to_w < to_z { to_w } else { to_z };
+            (p, q)
+        };
+        let (mut ap, mut ad) = (1.0f64, 1.0f64);
+        for i in 0..nv {
+            let (p, q) = ratio(i);
+            if p < ap {
+                ap = p;
+            }
+            if q < ad {
+                ad = q;
+            }
         }
         (ap, ad)
     };
@@ -719,8 +771,10 @@ pub(super) fn solve(
                   dy: &mut [f64],
                   dz: &mut [f64],
                   dw: &mut [f64]| {
+        fit!(nv; rzl, rwu, ixl, ixu, z, w, dinv; mut rhat, mut tmp);
         match residuals {
             Some((_, rd)) => {
+                fit!(nv; rd);
                 for i in 0..nv {
                     rhat[i] = rd[i] - rzl[i] * ixl[i] + rwu[i] * ixu[i];
                     tmp[i] = dinv[i] * rhat[i];
@@ -741,6 +795,7 @@ pub(super) fn solve(
         }
         lp.solve_factored(fac, dy);
         lp.apply_t(dy, dx);
+        fit!(nv; ; mut dx, mut dz, mut dw);
         for i in 0..nv {
             let d = dinv[i] * (dx[i] - rhat[i]);
             dx[i] = d;
@@ -759,22 +814,25 @@ pub(super) fn solve(
         let mut dobj = dot(&lp.b, &y);
         let (mut compl, mut pobj) = (0.0, 0.0);
         let (mut xn, mut rdn, mut zwn) = (0.0f64, 0.0f64, 0.0f64);
-        for i in 0..nv {
-            let f = free[i];
-            let r = c[i] - rd[i] - z[i] + w[i];
-            // A fixed variable's reduced cost c − Aᵀy enters the dual objective at its bound.
-            dobj += (1.0 - f) * lo[i] * r + lo[i] * z[i] - hif[i] * w[i];
-            let rdi = f * r;
-            rd[i] = rdi;
-            let l = f * (x[i] - lo[i]) + (1.0 - f);
-            let u = him[i] * (hif[i] - x[i]) + (1.0 - him[i]);
-            xl[i] = l;
-            xu[i] = u;
-            compl += l * z[i] + u * w[i];
-            pobj += c[i] * x[i];
-            xn = xn.max(x[i].abs());
-            rdn = rdn.max(rdi.abs());
-            zwn = zwn.max(z[i].abs()).max(w[i].abs());
+        {
+            fit!(nv; free, c, z, w, lo, hif, him, x; mut rd, mut xl, mut xu);
+            for i in 0..nv {
+                let f = free[i];
+                let r = c[i] - rd[i] - z[i] + w[i];
+                // A fixed variable's reduced cost c − Aᵀy enters the dual objective at its bound.
+                dobj += (1.0 - f) * lo[i] * r + lo[i] * z[i] - hif[i] * w[i];
+                let rdi = f * r;
+                rd[i] = rdi;
+                let l = f * (x[i] - lo[i]) + (1.0 - f);
+                let u = him[i] * (hif[i] - x[i]) + (1.0 - him[i]);
+                xl[i] = l;
+                xu[i] = u;
+                compl += l * z[i] + u * w[i];
+                pobj += c[i] * x[i];
+                xn = xn.max(x[i].abs());
+                rdn = rdn.max(rdi.abs());
+                zwn = zwn.max(z[i].abs()).max(w[i].abs());
+            }
         }
         let mu = compl / n_compl as f64;
         if mu0.is_nan() {
@@ -832,14 +890,17 @@ pub(super) fn solve(
         let refine_to = 0.01 * tol * (bn + xn).max(1.0);
 
         // Barrier Hessian and the predictor's (affine scaling) right-hand sides.
-        for i in 0..nv {
-            let il = 1.0 / xl[i];
-            let iu = him[i] / xu[i];
-            ixl[i] = il;
-            ixu[i] = iu;
-            dinv[i] = free[i] / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
-            rzl[i] = -xl[i] * z[i];
-            rwu[i] = -xu[i] * w[i];
+        {
+            fit!(nv; xl, xu, him, z, w, free; mut ixl, mut ixu, mut dinv, mut rzl, mut rwu);
+            for i in 0..nv {
+                let il = 1.0 / xl[i];
+                let iu = him[i] / xu[i];
+                ixl[i] = il;
+                ixu[i] = iu;
+                dinv[i] = free[i] / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
+                rzl[i] = -xl[i] * z[i];
+                rwu[i] = -xu[i] * w[i];
+            }
         }
         lp.factor(&dinv, &mut fac);
         // `newton` with this iteration's scaling and right-hand sides, into the given direction.
@@ -855,8 +916,12 @@ pub(super) fn solve(
         newton!(Some((&rp, &rd)), dx, dy, dz, dw);
         let (ap, ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         let mut c_aff = 0.0;
-        for i in 0..nv {
-            c_aff += (xl[i] + ap * dx[i]) * (z[i] + ad * dz[i]) + (xu[i] - ap * dx[i]) * (w[i] + ad * dw[i]);
+        {
+            fit!(nv; xl, xu, z, w, dx, dz, dw);
+            for i in 0..nv {
+                c_aff +=
+                    (xl[i] + ap * dx[i]) * (z[i] + ad * dz[i]) + (xu[i] - ap * dx[i]) * (w[i] + ad * dw[i]);
+            }
         }
         let mu_aff = c_aff / n_compl as f64;
         let sigma = (mu_aff / mu).powi(3).min(1.0);
@@ -864,9 +929,12 @@ pub(super) fn solve(
         // Corrector (a fixed variable's products are 0 − 0 = 0, one without an upper bound's w
         // side too, since w = dw = 0 there).
         let smu = sigma * mu;
-        for i in 0..nv {
-            rzl[i] = free[i] * (smu - xl[i] * z[i] - dx[i] * dz[i]);
-            rwu[i] = him[i] * (smu - xu[i] * w[i] + dx[i] * dw[i]);
+        {
+            fit!(nv; free, him, xl, xu, z, w, dx, dz, dw; mut rzl, mut rwu);
+            for i in 0..nv {
+                rzl[i] = free[i] * (smu - xl[i] * z[i] - dx[i] * dz[i]);
+                rwu[i] = him[i] * (smu - xu[i] * w[i] + dx[i] * dw[i]);
+            }
         }
         newton!(Some((&rp, &rd)), dx, dy, dz, dw);
         let (mut ap, mut ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
@@ -879,15 +947,21 @@ pub(super) fn solve(
                 let t = v.clamp(0.1 * smu, 10.0 * smu) - v;
                 t.max(-10.0 * smu)
             };
-            for i in 0..nv {
-                rzl[i] = free[i] * clip((xl[i] + tp * dx[i]) * (z[i] + td * dz[i]));
-                rwu[i] = him[i] * clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]));
+            {
+                fit!(nv; free, him, xl, xu, z, w, dx, dz, dw; mut rzl, mut rwu);
+                for i in 0..nv {
+                    rzl[i] = free[i] * clip((xl[i] + tp * dx[i]) * (z[i] + td * dz[i]));
+                    rwu[i] = him[i] * clip((xu[i] - tp * dx[i]) * (w[i] + td * dw[i]));
+                }
             }
             newton!(None, cx, cy, cz, cw);
-            for i in 0..nv {
-                cx[i] += dx[i];
-                cz[i] += dz[i];
-                cw[i] += dw[i];
+            {
+                fit!(nv; dx, dz, dw; mut cx, mut cz, mut cw);
+                for i in 0..nv {
+                    cx[i] += dx[i];
+                    cz[i] += dz[i];
+                    cw[i] += dw[i];
+                }
             }
             for (a, b) in cy.iter_mut().zip(&dy) {
                 *a += b;
@@ -934,9 +1008,12 @@ pub(super) fn solve(
                     break;
                 }
                 let a = rz / pq;
-                for i in 0..nr {
-                    sy[i] += a * pdir[i];
-                    ey[i] -= a * qv[i];
+                {
+                    fit!(nr; pdir, qv; mut sy, mut ey);
+                    for i in 0..nr {
+                        sy[i] += a * pdir[i];
+                        ey[i] -= a * qv[i];
+                    }
                 }
                 en = inf_norm(&ey);
                 if verbose {
@@ -954,6 +1031,7 @@ pub(super) fn solve(
                 let rz_new = dot(&ey, &pz);
                 let beta = rz_new / rz;
                 rz = rz_new;
+                fit!(nr; pz; mut pdir);
                 for i in 0..nr {
                     pdir[i] = pz[i] + beta * pdir[i];
                 }
@@ -963,6 +1041,7 @@ pub(super) fn solve(
                     *a += b;
                 }
                 lp.apply_t(&best_sy, &mut tmp);
+                fit!(nv; dinv, tmp, z, w, ixl, ixu; mut dx, mut dz, mut dw);
                 for i in 0..nv {
                     let ddx = dinv[i] * tmp[i];
                     dx[i] += ddx;
@@ -983,10 +1062,13 @@ pub(super) fn solve(
             status = "numerical_error";
             break;
         }
-        for i in 0..nv {
-            x[i] += ap * dx[i];
-            z[i] += ad * dz[i];
-            w[i] += ad * dw[i];
+        {
+            fit!(nv; dx, dz, dw; mut x, mut z, mut w);
+            for i in 0..nv {
+                x[i] += ap * dx[i];
+                z[i] += ad * dz[i];
+                w[i] += ad * dw[i];
+            }
         }
         for (a, b) in y.iter_mut().zip(&dy) {
             *a += ad * b;
