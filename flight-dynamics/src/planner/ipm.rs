@@ -162,14 +162,16 @@ impl StructuredLp {
     /// the rows (time), as accumulating row by row into zeros would give it.
     fn apply_t(&self, y: &[f64], x: &mut [f64]) {
         let (m, ns) = (self.m(), self.steps);
-        let d = self.dims();
         let nb = 2 * m;
         let (c1, cth, c3) = (&self.c1[..ns], &self.cth[..ns], &self.c3[..ns]);
+        let (ux, rest) = x[..self.n_vars()].split_at_mut(self.n * ns);
+        let (ax, rest) = rest.split_at_mut(m * (ns - 1));
+        let (px, qx) = rest.split_at_mut(m * ns);
+        let y = &y[..ns * nb];
         // Controls: member j's u_{j+1,s} takes −g, the chief's the sum of every member's g.
         {
-            let (u0, rest) = x[..self.n * ns].split_at_mut(ns);
-            for s in 0..ns {
-                let ys = &y[s * nb..][..nb];
+            let (u0, rest) = ux.split_at_mut(ns);
+            for (s, ys) in y.chunks_exact(nb).enumerate() {
                 let mut acc = 0.0;
                 for j in 0..m {
                     let g = cth[s] * ys[2 * j] + c3[s] * ys[2 * j + 1];
@@ -179,30 +181,26 @@ impl StructuredLp {
                 u0[s] = 0.0 + acc;
             }
         }
+        let last = &y[(ns - 1) * nb..];
         for j in 0..m {
-            let yt = |s: usize| y[s * nb + 2 * j];
-            let ya = |s: usize| y[s * nb + 2 * j + 1];
+            let (t, e) = (2 * j, 2 * j + 1);
+            let pj = &mut px[j * ns..][..ns];
+            let qj = &mut qx[j * ns..][..ns];
+            let aj = &mut ax[j * (ns - 1)..][..ns - 1];
             // p_{j,k}, q_{j,k} at index k − 1: +yt, −yt from row s = k − 1 and −yt, +yt from
-            // row s = k.
+            // row s = k; Δa_{j,k}: +ya from row k − 1, −(c1 yt + ya) from row k.
+            let rows = y.chunks_exact(nb).zip(y[nb..].chunks_exact(nb));
+            for ((((r0, r1), p), q), (a, c)) in rows
+                .zip(pj.iter_mut())
+                .zip(qj.iter_mut())
+                .zip(aj.iter_mut().zip(&c1[1..]))
             {
-                let pj = &mut x[d.ip(j, 1)..][..ns];
-                for i in 0..ns - 1 {
-                    pj[i] = (0.0 + yt(i)) - yt(i + 1);
-                }
-                pj[ns - 1] = 0.0 + yt(ns - 1);
+                *p = (0.0 + r0[t]) - r1[t];
+                *q = (0.0 - r0[t]) + r1[t];
+                *a = (0.0 + r0[e]) - (c * r1[t] + r1[e]);
             }
-            {
-                let qj = &mut x[d.iq(j, 1)..][..ns];
-                for i in 0..ns - 1 {
-                    qj[i] = (0.0 - yt(i)) + yt(i + 1);
-                }
-                qj[ns - 1] = 0.0 - yt(ns - 1);
-            }
-            // Δa_{j,k} at index k − 1: +ya from row s = k − 1, −(c1 yt + ya) from row s = k.
-            let aj = &mut x[self.n * ns + j * (ns - 1)..][..ns - 1];
-            for i in 0..ns - 1 {
-                aj[i] = (0.0 + ya(i)) - (c1[i + 1] * yt(i + 1) + ya(i + 1));
-            }
+            pj[ns - 1] = 0.0 + last[t];
+            qj[ns - 1] = 0.0 - last[t];
         }
     }
 }
