@@ -729,11 +729,16 @@ pub(super) fn solve(
         let inf = f64::INFINITY;
         let ratio = |i: usize| {
             let (d, e, f) = (dx[i], dz[i], dw[i]);
-            let to_lo = if d < 0.0 { -xl[i] / d } else { inf };
-            let to_hi = if d > 0.0 && him[i] > 0.0 { xu[i] / d } else { inf };
+            // Toward the lower bound if d < 0, else the upper one: one division, not two.
+            let num = if d < 0.0 { -xl[i] } else { xu[i] };
+            let r = num / d;
+            let p = if d < 0.0 || (d > 0.0 && him[i] > 0.0) {
+                r
+            } else {
+                inf
+            };
             let to_z = if e < 0.0 { -z[i] / e } else { inf };
             let to_w = if f < 0.0 { -w[i] / f } else { inf };
-            let p = if to_hi < to_lo { to_hi } else { to_lo };
             let q = if to_w < to_z { to_w } else { to_z };
             (p, q)
         };
