@@ -832,9 +832,21 @@ pub(super) fn solve(
                 xu[i] = u;
                 compl += l * z[i] + u * w[i];
                 pobj += c[i] * x[i];
-                xn = xn.max(x[i].abs());
-                rdn = rdn.max(rdi.abs());
-                zwn = zwn.max(z[i].abs()).max(w[i].abs());
+                // Maxima by comparisons (as `f64::max` would, NaN never taken, in fewer
+                // instructions).
+                let (xa, ra, za, wa) = (x[i].abs(), rdi.abs(), z[i].abs(), w[i].abs());
+                if xa > xn {
+                    xn = xa;
+                }
+                if ra > rdn {
+                    rdn = ra;
+                }
+                if za > zwn {
+                    zwn = za;
+                }
+                if wa > zwn {
+                    zwn = wa;
+                }
             }
         }
         let mu = compl / n_compl as f64;
@@ -946,9 +958,19 @@ pub(super) fn solve(
         // lengthens the step enough.
         for _ in 0..CENTRALITY_CORRECTORS {
             let (tp, td) = ((1.5 * ap + 0.1).min(1.0), (1.5 * ad + 0.1).min(1.0));
+            // v.clamp(0.1 σμ, 10 σμ) − v, at least −10 σμ, by comparisons.
+            let (lo_c, hi_c) = (0.1 * smu, 10.0 * smu);
+            let floor = -10.0 * smu;
             let clip = |v: f64| {
-                let t = v.clamp(0.1 * smu, 10.0 * smu) - v;
-                t.max(-10.0 * smu)
+                let c = if v < lo_c {
+                    lo_c
+                } else if v > hi_c {
+                    hi_c
+                } else {
+                    v
+                };
+                let t = c - v;
+                if t > floor { t } else { floor }
             };
             {
                 fit!(nv; free, him, xl, xu, z, w, dx, dz, dw; mut rzl, mut rwu);
