@@ -263,6 +263,14 @@ const DYNAMIC_PIVOT: f64 = 2e-7;
 const REFINEMENT_STEPS: usize = 10;
 /// Gondzio centrality correctors per iteration (2: 146 → 86 iterations on 4 × 5000).
 const CENTRALITY_CORRECTORS: usize = 2;
+/// Below this fraction of the first μ, primal and dual take the same step (the shorter). In the
+/// end game of a long horizon the dual step is cut to a few percent again and again by the
+/// bound duals of a member's Δθ near where it settles (the node where its Δθ crosses the
+/// target), while the primal step runs on; equal steps keep the complementarity products
+/// moving together. Measured (iterations, §V-A / scenario 1 / scenario 2): separate steps
+/// throughout 11 / 21 / 78; equal below 1e-2 12 / 21 / 53, 1e-3 12 / 20 / 54, 1e-4 12 / 21 /
+/// 55, 1e-5 12 / 21 / 55; equal throughout 14 / 23 / 56.
+const EQUAL_STEPS_BELOW_MU: f64 = 1e-3;
 /// Which iterate to keep for a warm start: the first with μ below this fraction of the first μ.
 const KEEP_MU_FRACTION: f64 = 1e-6;
 /// A warm start's x is kept this fraction of its range inside its bounds.
@@ -1080,6 +1088,11 @@ pub(super) fn solve(
             (ap, ad) = steps(&xl, &xu, &z, &w, &dx, &dz, &dw);
         }
         let (ap, ad) = ((eta * ap).min(1.0), (eta * ad).min(1.0));
+        let (ap, ad) = if mu < EQUAL_STEPS_BELOW_MU * mu0 {
+            (ap.min(ad), ap.min(ad))
+        } else {
+            (ap, ad)
+        };
         if verbose {
             eprintln!("    step primal {ap:.3e} dual {ad:.3e} sigma {sigma:.2e}");
         }
