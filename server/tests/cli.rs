@@ -140,7 +140,7 @@ fn plan_assign_slots_gives_each_drifted_satellite_of_a_staggered_release_the_slo
         .map(|m| {
             (
                 m["satellite"].as_str().unwrap().to_owned(),
-                m["dtheta_f_deg"].as_f64().unwrap(),
+                (m["dtheta_f_deg"].as_f64().unwrap() * 1e9).round() / 1e9, // degrees through radians: to 1e-9°
             )
         })
         .collect();
@@ -158,7 +158,7 @@ fn plan_assign_slots_gives_each_drifted_satellite_of_a_staggered_release_the_slo
         .as_array()
         .unwrap()
         .iter()
-        .map(|p| p["target_dtheta_deg"].as_f64().unwrap())
+        .map(|p| (p["target_dtheta_deg"].as_f64().unwrap() * 1e9).round() / 1e9)
         .collect();
     assert_eq!(targets, [60.0, 90.0, 30.0]);
     let (chosen, given) = (

@@ -605,7 +605,7 @@ const scenarios = {
     await out.waitFor({ timeout: 120000 });
     const text = await out.textContent();
     assert(/Allocated: settles at orbit \d+/.test(text) && /sooner than the given order/.test(text), `the allocation says what it gains (${text.slice(0, 200)})`);
-    assert(/slot 2: Δθ_f 0\.000°, ℓ 1/.test(text) && /slot 1: Δθ_f 0\.000°, ℓ 2/.test(text), `the members swap slots (${text.slice(0, 400)})`);
+    assert(/slot 2: Δθ_f 0\.000 ?°, ℓ 1/.test(text) && /slot 1: Δθ_f 0\.000 ?°, ℓ 2/.test(text), `the members swap slots (${text.slice(0, 400)})`);
     log('slot allocation:', text.slice(0, 200));
     await shot(page, 'formation-slot-allocation');
     await ef.getByRole('button', { name: 'Apply to the members' }).click();
