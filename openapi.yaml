@@ -1323,7 +1323,7 @@ components:
     PlanPreview:
       type: object
       additionalProperties: false
-      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion]
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion, altitude_floor_km, lowest_altitude_km, floor_limited, lifetime_months]
       properties:
         computed_at: { $ref: "#/components/schemas/Instant" }
         oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
@@ -1341,6 +1341,10 @@ components:
         maneuver_orbits: { type: [integer, "null"], description: Orbits until every member holds its target; null when not within the horizon. }
         maneuver_days: { type: [number, "null"] }
         predicted_completion: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
+        altitude_floor_km: { type: [number, "null"], description: "The formation's altitude floor the plan is held above." }
+        lowest_altitude_km: { type: [number, "null"], description: "The lowest mean altitude any satellite reaches (at the plan's end: mean a only falls)." }
+        floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
+        lifetime_months: { type: [number, "null"], description: "The shortest time from the plan's end to re-entry (150 km) holding LOW_DRAG, in months of 30.44 days (Vallado's static atmosphere, no solar cycle)." }
     SlotAllocation:
       type: object
       additionalProperties: false
@@ -1457,6 +1461,10 @@ components:
             draan_deg: { type: array, items: { type: array, items: { type: number } } }
             lp_dtheta_deg: { type: array, items: { type: array, items: { type: number } }, description: "The LP's own Δθ (its constant-coefficient linear dynamics)." }
             lp_da_m: { type: array, items: { type: array, items: { type: number } } }
+            altitude_floor_km: { type: number, description: "The formation's altitude floor the plan was held above: every satellite's total drag within what takes it from its start down to the floor (mean a only falls, so its lowest altitude is at the plan's end)." }
+            final_altitude_km: { type: array, items: { type: number }, description: "Where each satellite's mean altitude ends (its lowest over the plan), in satellite_ids order." }
+            floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
+            lifetime_months: { type: array, items: { type: number }, description: "Months (30.44 days) from the plan's end to re-entry (150 km) holding LOW_DRAG, per satellite in satellite_ids order, in Vallado's static exponential atmosphere (no solar cycle)." }
     CommandPlan:
       type: object
       required: [id, formation_id, plan_id, state, start, end, created_at, created_by, placement, min_dwell_s, eclipse_margin_s, shadow_model, sun_model, satellites]

@@ -184,6 +184,50 @@ fn plan_assign_slots_gives_each_drifted_satellite_of_a_staggered_release_the_slo
 }
 
 #[test]
+fn plan_holds_the_paper_pair_above_an_altitude_floor_and_refuses_one_low_drag_alone_passes() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(scenario("paper-lp-2sat.toml")).unwrap();
+    let with_floor = |km: f64| {
+        let path = dir.path().join(format!("floor-{km}.toml"));
+        std::fs::write(
+            &path,
+            text.replace("[planner]", &format!("[planner]\naltitude_floor_km = {km}")),
+        )
+        .unwrap();
+        path
+    };
+    // Without a floor the plan leaves its satellites near 401.7 km; 403 km binds.
+    let out = run(bin().args(["plan", "--json"]).arg(with_floor(403.0)));
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json(&out);
+    assert!(
+        v["solver"].as_str().unwrap().contains("altitude floor"),
+        "{}",
+        v["solver"]
+    );
+    for a in v["altitudes"].as_array().unwrap() {
+        // 1 mm: the bisection that inverts the decay integral.
+        assert!(a["final_altitude_km"].as_f64().unwrap() >= 403.0 - 1e-6, "{a}");
+        assert!(a["lifetime_months"].as_f64().unwrap() > 0.0, "{a}");
+    }
+    assert!(
+        v["altitudes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|a| a["floor_limited"] == true)
+    );
+    // Holding u_min for 1499 orbits alone decays below 420 km (≈ 0.2 × 83 m an orbit).
+    let out = run(bin().arg("plan").arg(with_floor(420.0)));
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("altitude_floor_km") && err.contains("even holding u_min"),
+        "{err}"
+    );
+}
+
+#[test]
 fn plan_keeps_the_iss_line_a_kilometre_apart_at_no_less_than_the_canonical_cost() {
     let out = run(bin().args(["plan", "--json"]).arg(scenario("iss-line-4sat.toml")));
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));

@@ -550,6 +550,53 @@ async fn a_slot_allocation_of_a_bad_formation_names_the_field(store: Arc<dyn Sto
     assert_eq!(s, StatusCode::NOT_FOUND, "{v}");
 }
 
+async fn a_plan_holds_every_satellite_above_the_formations_altitude_floor(store: Arc<dyn Storage>) {
+    let (w, c, free) = planned(store, json!({"name": "floor"})).await;
+    let r = &free["result"];
+    let f = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    // The default floor (250 km) is far below a 1000-orbit plan from 440 km: it binds nothing.
+    assert_eq!(r["altitude_floor_km"], json!(250.0), "{r}");
+    assert!(r.get("floor_limited").is_none(), "{r}");
+    let ends: Vec<f64> = r["final_altitude_km"].as_array().unwrap().iter().map(f).collect();
+    // Mean a only falls: every satellite ends below its 440 km start, well above the floor.
+    assert!(ends.iter().all(|&h| (250.0..440.0).contains(&h)), "{ends:?}");
+    let lifetimes: Vec<f64> = r["lifetime_months"].as_array().unwrap().iter().map(f).collect();
+    assert!(lifetimes.iter().all(|&m| m > 0.0), "{lifetimes:?}");
+    // Half a kilometre above where the free plan leaves its lowest satellite: the floor binds.
+    let lowest = ends.iter().copied().fold(f64::INFINITY, f64::min);
+    let floor_km = lowest + 0.5;
+    let (_, mut formation) = c.get(&format!("/api/v1/formations/{}", w.formation)).await;
+    let body = json!({"name": formation["name"], "chief_id": w.ids.0,
+        "members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 0.0, "l": 1}],
+        "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 1000, "altitude_floor_km": floor_km});
+    let (s, v) = c
+        .put_json(&format!("/api/v1/formations/{}", w.formation), &body)
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    formation = v;
+    assert_eq!(formation["altitude_floor_km"], json!(floor_km));
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    let r = &p["result"];
+    assert!(!r["floor_limited"].as_array().unwrap().is_empty(), "{r}");
+    let ends: Vec<f64> = r["final_altitude_km"].as_array().unwrap().iter().map(f).collect();
+    // Held on or above it (1 m: the LP's 1e-6 relative tolerance on a ~20 km decay is 2 cm).
+    assert!(
+        ends.iter().all(|&h| h >= floor_km - 1e-3),
+        "{ends:?} under {floor_km}"
+    );
+    assert!(r["maneuver_orbits"].is_number(), "still a maneuver: {r}");
+    // The preview says the same.
+    let (s, v) = c
+        .post_json(&format!("/api/v1/formations/{}/plan-preview", w.formation), &body)
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert!(f(&v["lowest_altitude_km"]) >= floor_km - 1e-3, "{v}");
+    assert!(!v["floor_limited"].as_array().unwrap().is_empty(), "{v}");
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -571,4 +618,5 @@ on_both_backends!(
     a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_than_the_minimum,
     a_slot_allocation_uncrosses_members_given_each_others_slots_and_stores_nothing,
     a_slot_allocation_of_a_bad_formation_names_the_field,
+    a_plan_holds_every_satellite_above_the_formations_altitude_floor,
 );

@@ -378,6 +378,14 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
               `Kept at least ${num(numberOf(c.min_separation_km), 3, 'km')} apart: ${v.kept_apart.map(([a, b]) => `${byId.get(a)?.name ?? `#${a}`} – ${byId.get(b)?.name ?? `#${b}`}`).join(', ')} (held short of a place along the track they had no need to pass).`
             )
           : null,
+        v.lowest_altitude_km !== null
+          ? h(
+              'span',
+              { class: v.floor_limited.length ? 'plan-preview-floor hint-warn' : 'plan-preview-floor' },
+              h('br'),
+              `Lowest mean altitude ${num(v.lowest_altitude_km, 1, 'km')} (floor ${num(v.altitude_floor_km, 1, 'km')}${v.floor_limited.length ? ', which limits the plan' : ''}); ${num(v.lifetime_months, 1)} months to re-entry after it in LOW drag.`
+            )
+          : null,
         h('br'),
         h('span', { class: 'hint' }, mt ? `Searched in ${num(mt.search_time_ms, 0, 'ms')} (${mt.arrival_tests} arrival LPs and both plans) from tracking ${duration(v.tracking_age_s)} old; not saved until you save the formation.` : `Solved in ${num(v.solve_time_ms, 1, 'ms')} from tracking ${duration(v.tracking_age_s)} old; not saved until you save the formation.`)
       );

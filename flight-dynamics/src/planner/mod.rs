@@ -13,6 +13,7 @@
 //!
 //! The absolute values are epigraph variables t ≥ ±(Δθ − Δθ*); the node-1 term is a constant.
 
+pub mod floor;
 mod ipm;
 mod keep_apart;
 mod lp;
@@ -398,6 +399,18 @@ pub enum PlanError {
         "satellites: no assignment of the members to the slots lets every member reach its slot within planner.da_min_km / planner.da_max_km"
     )]
     NoSlotAssignment,
+    /// A satellite decays below its altitude floor within the horizon even in low drag.
+    #[error(
+        "altitude_floor_km: satellite {satellite} decays below the floor within the horizon even holding u_min (it flies at least {least_drag_orbits:.1} orbits of drag, the floor allows {budget_orbits:.1}); use a shorter horizon_orbits or a lower floor"
+    )]
+    BelowFloor {
+        /// 1-based satellite.
+        satellite: usize,
+        /// Σ h u_min over the horizon [orbits].
+        least_drag_orbits: f64,
+        /// Its budget [orbits].
+        budget_orbits: f64,
+    },
     /// No node of the horizon lets every member hold its target (a minimum-time plan).
     #[error(
         "planner.horizon_orbits = {horizon_orbits} is too short: no node of the horizon lets every member hold its target; use a longer horizon_orbits"
@@ -455,7 +468,9 @@ impl PlanError {
             | Self::Satellite { .. }
             | Self::Degenerate(_)
             | Self::NoSlotAssignment => "invalid_input",
-            Self::HorizonShorterThanMinimum { .. } | Self::NoArrival { .. } => "horizon_too_short",
+            Self::HorizonShorterThanMinimum { .. } | Self::NoArrival { .. } | Self::BelowFloor { .. } => {
+                "horizon_too_short"
+            }
             Self::SolverSetup(_) | Self::SolverFailed { .. } => "solver_failed",
             Self::ResidualTooLarge { .. } => "residual_too_large",
             Self::TooClose { .. } => "too_close",
@@ -477,6 +492,9 @@ pub struct FormationProblem {
     shape: Shape,
     /// Bounds on relative Δθ that keep pairs apart (none in the canonical LP).
     theta_bounds: Vec<ThetaBound>,
+    /// Per satellite (chief first), the most drag Σ h u it may fly above its altitude floor, where
+    /// that can bind (see [`floor`]); empty: no floor.
+    drag_budgets: Vec<Option<f64>>,
 }
 
 impl FormationProblem {
@@ -592,6 +610,7 @@ impl FormationProblem {
             u_caps: None,
             shape: Shape::default(),
             theta_bounds: Vec::new(),
+            drag_budgets: Vec::new(),
         })
     }
 
@@ -616,6 +635,7 @@ impl FormationProblem {
                 .map(|c| c.iter().map(|row| row[..steps].to_vec()).collect()),
             shape,
             theta_bounds: self.theta_bounds.clone(),
+            drag_budgets: self.drag_budgets.clone(),
         }
     }
 
@@ -666,6 +686,54 @@ impl FormationProblem {
         }
         self.u_caps = Some(caps);
         Ok(self)
+    }
+
+    /// Hold each satellite (chief first) above its altitude floor: `budgets[p]` is the most drag
+    /// Σ_k h_k u_{p,k} [orbits at u = 1] it may fly ([`floor::drag_budget_orbits`]; infinite:
+    /// no floor). A budget the satellite cannot exceed even at its upper bounds adds nothing; one
+    /// it exceeds even at u_min is refused.
+    pub fn with_drag_budgets(mut self, budgets: Vec<f64>) -> Result<Self, PlanError> {
+        let n = self.req.n_satellites;
+        if budgets.len() != n {
+            return Err(PlanError::Satellite {
+                index: budgets.len(),
+                field: "drag_budgets",
+                reason: format!("one budget per satellite: {n}"),
+            });
+        }
+        let h = &self.steps_orbits;
+        let mut rows = Vec::with_capacity(n);
+        for (p, &b) in budgets.iter().enumerate() {
+            if b.is_nan() || b < 0.0 {
+                return Err(PlanError::Satellite {
+                    index: p + 1,
+                    field: "drag_budgets",
+                    reason: format!("must be ≥ 0, got {b}"),
+                });
+            }
+            let least: f64 = h.iter().map(|hk| hk * self.req.u_min).sum();
+            if least > b {
+                return Err(PlanError::BelowFloor {
+                    satellite: p + 1,
+                    least_drag_orbits: least,
+                    budget_orbits: b,
+                });
+            }
+            let most: f64 = h.iter().enumerate().map(|(k, hk)| hk * self.u_upper(p, k)).sum();
+            rows.push((most > b).then_some(b));
+        }
+        self.drag_budgets = if rows.iter().any(Option::is_some) {
+            rows
+        } else {
+            Vec::new()
+        };
+        Ok(self)
+    }
+
+    /// The drag budgets that can bind (see [`Self::with_drag_budgets`]), per satellite.
+    #[must_use]
+    pub fn drag_budgets(&self) -> &[Option<f64>] {
+        &self.drag_budgets
     }
 
     /// The upper bound of u of satellite p (0 = chief) at step k.
@@ -787,6 +855,13 @@ impl FormationProblem {
                     vec![(th, -1.0), (sl, -1.0)],
                     -star,
                 );
+            }
+        }
+        // The altitude floor: one row of each satellite's total drag.
+        for (p, b) in self.drag_budgets.iter().enumerate() {
+            if let Some(b) = *b {
+                let row = (0..steps).map(|k| (lay.u(p, k), self.steps_orbits[k])).collect();
+                lp.add_le(format!("floor_{}", p + 1), row, b);
             }
         }
         // Bounds on relative Δθ: on the variable against the chief, two rows between members.

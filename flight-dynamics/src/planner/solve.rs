@@ -73,6 +73,11 @@ pub struct Plan {
     /// Pairs the planner kept from passing a place along the track they had no need to pass
     /// (`keep_apart`), as (a, b), 1-based; empty when none came too close.
     pub kept_apart: Vec<(usize, usize)>,
+    /// Each satellite's total drag Σ_k h_k u_{p,k} [orbits at u = 1], chief first: where its
+    /// mean altitude ends follows from it alone ([`super::floor`]).
+    pub satellite_drag_orbits: Vec<f64>,
+    /// Satellites (1-based) whose altitude floor limits the plan (their drag budget is spent).
+    pub floor_limited: Vec<usize>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [s] (the solver's own measure, setup and factorizations included).
@@ -199,6 +204,11 @@ fn solve_keeping(
             settings,
             "clarabel (separation bounds couple members)".into(),
         )),
+        Solver::Structured if !problem.drag_budgets().is_empty() => cold(solve_clarabel(
+            problem,
+            settings,
+            "clarabel (the altitude floor bounds a satellite's total drag)".into(),
+        )),
         Solver::Structured => {
             match solve_structured_from(problem, settings, warm, keep).or_else(|e| match e {
                 // Out of time: a cold start would be too.
@@ -241,6 +251,11 @@ fn solve_structured_from(
     warm: Option<(&WarmStart, f64)>,
     keep: bool,
 ) -> Result<(Plan, Option<WarmStart>), PlanError> {
+    if !problem.drag_budgets().is_empty() {
+        return Err(PlanError::SolverSetup(
+            "the structured solver does not take the altitude floor's rows; use clarabel".into(),
+        ));
+    }
     let wall = Instant::now();
     let (s_a, s_th) = scale_units(problem);
     let Some(lp) = ipm::build(problem, s_a, s_th) else {
@@ -491,6 +506,28 @@ fn finish(
         ThetaCost::LastNode => costs.terminal_rad,
     };
 
+    // Each satellite's total drag, held to its floor's budget like any other row.
+    let satellite_drag_orbits: Vec<f64> = u
+        .iter()
+        .map(|row| row.iter().zip(problem.steps_orbits()).map(|(u, h)| u * h).sum())
+        .collect();
+    let mut floor_limited = Vec::new();
+    for (p, b) in problem.drag_budgets().iter().enumerate() {
+        if let Some(b) = *b {
+            let over = (satellite_drag_orbits[p] - b) / b.max(1.0);
+            if over > settings.max_bound_violation {
+                return Err(PlanError::ResidualTooLarge {
+                    what: "altitude floor (drag over budget / budget)",
+                    value: over,
+                    tolerance: settings.max_bound_violation,
+                    status,
+                });
+            }
+            if over > -1e-6 {
+                floor_limited.push(p + 1);
+            }
+        }
+    }
     let mut plan = Plan {
         status,
         solver: out.solver,
@@ -501,6 +538,8 @@ fn finish(
         minimum_time: None,
         separations: Vec::new(),
         kept_apart: problem.theta_bounds().iter().map(|b| (b.a, b.b)).collect(),
+        satellite_drag_orbits,
+        floor_limited,
         iterations: out.iterations,
         solve_time_s: out.solve_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),

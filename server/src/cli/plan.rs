@@ -6,10 +6,11 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde::Serialize;
 
+use flight_dynamics::ExponentialAtmosphere;
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::planner::{
-    FormationProblem, MinimumTime, Plan, PlanOptions, PlannerSettings, SlotOutcome, Solver, Target,
-    choose_slots, minimum_time_from_s,
+    FormationProblem, MinimumTime, Plan, PlanOptions, PlanRequest, PlannerSettings, SlotOutcome, Solver,
+    Target, choose_slots_with, floor, minimum_time_from_s,
 };
 
 use crate::model::formation::PlanObjective;
@@ -93,6 +94,10 @@ struct PlanReport {
     /// The slot allocation (`--assign-slots`).
     #[serde(skip_serializing_if = "Option::is_none")]
     slots: Option<SlotReport>,
+    /// The scenario's `[planner] altitude_floor_km`, if any.
+    altitude_floor_km: Option<f64>,
+    /// Per satellite, chief first: where its mean altitude ends and its lifetime after.
+    altitudes: Vec<AltitudeReport>,
     /// The closest approach wanted [km]; `separations[].below_minimum` flags those closer.
     min_separation_km: f64,
     /// Every pair's closest predicted approach.
@@ -125,6 +130,17 @@ struct SeparationReport {
     crossing: bool,
     starts_together: bool,
     below_minimum: bool,
+}
+
+/// A satellite's lowest mean altitude (at the plan's end) and its lifetime after.
+#[derive(Debug, Serialize)]
+struct AltitudeReport {
+    satellite: String,
+    final_altitude_km: f64,
+    /// Months (30.44 days) to re-entry (150 km) holding u_min, Vallado's static atmosphere.
+    lifetime_months: f64,
+    /// Its altitude floor limits the plan.
+    floor_limited: bool,
 }
 
 /// `--assign-slots`: which member took which slot, and what it gained.
@@ -252,8 +268,30 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             sc.request.horizon_orbits
         ),
     );
+    // The floor under every satellite (they start level with the chief in a scenario file).
+    let atm = ExponentialAtmosphere::vallado();
+    let h0 = sc.request.orbit.altitude_m();
+    let floor_err =
+        |e: flight_dynamics::AtmosphereError| CliError::new("invalid_input", format!("altitude floor: {e}"));
+    let budgets = sc
+        .altitude_floor_m
+        .map(|f| {
+            let starts = std::iter::once(0.0).chain(sc.request.initial.iter().map(|x| x.da_m));
+            starts
+                .map(|da| floor::drag_budget_orbits(&sc.request.coefficients, &atm, h0, h0 + da, f))
+                .collect::<Result<Vec<f64>, _>>()
+        })
+        .transpose()
+        .map_err(floor_err)?;
+    let build = |r: PlanRequest| {
+        let problem = FormationProblem::with_options(r, options)?;
+        match &budgets {
+            Some(b) => problem.with_drag_budgets(b.clone()),
+            None => Ok(problem),
+        }
+    };
     let (plan, slots) = if args.assign_slots {
-        let choice = choose_slots(&sc.request, options, &settings)?;
+        let choice = choose_slots_with(&sc.request, &settings, build)?;
         let given = sc.request.targets.clone();
         sc.request = sc.request.with_assignment(&choice.assignment);
         (
@@ -261,14 +299,11 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             Some(slot_report(&sc, &given, &choice.outcome())),
         )
     } else {
-        (
-            FormationProblem::with_options(sc.request.clone(), options)?.solve(&settings)?,
-            None,
-        )
+        (build(sc.request.clone())?.solve(&settings)?, None)
     };
     drop(spinner);
     if let Some(path) = &args.mps {
-        let problem = FormationProblem::with_options(sc.request.clone(), options)?;
+        let problem = build(sc.request.clone())?;
         write_file(path, &problem.to_free_mps(&mps_name(&sc.name)))?;
     }
     if let Some(path) = &args.trajectory_csv {
@@ -276,6 +311,25 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
     }
     let mut report = report(&sc, &plan);
     report.slots = slots;
+    // Where each satellite ends (its lowest mean altitude) and its lifetime after, in LOW drag.
+    for (p, &d) in plan.satellite_drag_orbits.iter().enumerate() {
+        let start = h0
+            + if p == 0 {
+                0.0
+            } else {
+                sc.request.initial[p - 1].da_m
+            };
+        let c = &sc.request.coefficients;
+        let end = floor::end_altitude_m(c, &atm, h0, start, d).map_err(floor_err)?;
+        let life = floor::lifetime_s(c, &atm, h0, end, sc.request.u_min).map_err(floor_err)?;
+        report.altitudes.push(AltitudeReport {
+            satellite: sc.names[p].clone(),
+            final_altitude_km: end / 1e3,
+            lifetime_months: life / (DAYS_PER_MONTH * SECONDS_PER_DAY),
+            floor_limited: plan.floor_limited.contains(&(p + 1)),
+        });
+    }
+    report.altitude_floor_km = sc.altitude_floor_m.map(|f| f / 1e3);
     if args.json {
         let mut s =
             serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
@@ -335,6 +389,8 @@ fn report(sc: &ValidScenario, plan: &Plan) -> PlanReport {
         drag_orbits: plan.drag_orbits,
         minimum_time: plan.minimum_time.clone(),
         slots: None,
+        altitude_floor_km: None,
+        altitudes: Vec::new(),
         min_separation_km: sc.min_separation_m / 1e3,
         separations: plan
             .separations
@@ -457,6 +513,30 @@ fn plan_table(r: &PlanReport) -> String {
             p.max_abs_da_m / 1e3,
             p.spherical_distance_km,
             opt(p.settled_orbit)
+        );
+    }
+    if let Some(low) = r
+        .altitudes
+        .iter()
+        .min_by(|a, b| a.final_altitude_km.total_cmp(&b.final_altitude_km))
+    {
+        let limited: Vec<&str> = r
+            .altitudes
+            .iter()
+            .filter(|a| a.floor_limited)
+            .map(|a| a.satellite.as_str())
+            .collect();
+        let _ = writeln!(
+            s,
+            "\nlowest altitude {:.2} km ({}{}); lifetime after it {:.1} months in LOW drag",
+            low.final_altitude_km,
+            low.satellite,
+            match (r.altitude_floor_km, limited.is_empty()) {
+                (Some(f), true) => format!(", floor {f} km"),
+                (Some(f), false) => format!(", floor {f} km, which limits {}", limited.join(", ")),
+                (None, _) => String::new(),
+            },
+            low.lifetime_months
         );
     }
     let closest = r

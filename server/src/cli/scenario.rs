@@ -87,6 +87,9 @@ pub struct PlannerSection {
     /// Hold pairs at least `min_separation_km` apart (or refuse the plan).
     #[serde(default = "yes")]
     pub keep_apart: bool,
+    /// Lowest mean altitude any satellite may reach during the plan [km] (none by default).
+    #[serde(default)]
+    pub altitude_floor_km: Option<f64>,
 }
 
 fn yes() -> bool {
@@ -229,6 +232,8 @@ pub struct ValidScenario {
     pub min_separation_m: f64,
     /// Hold pairs that far apart.
     pub keep_apart: bool,
+    /// Lowest mean altitude any satellite may reach [m].
+    pub altitude_floor_m: Option<f64>,
 }
 
 /// The longest horizon a scenario may ask for: 100,000 orbits is 17 years at 90 minutes an orbit,
@@ -402,6 +407,18 @@ impl Scenario {
             objective: p.objective,
             min_separation_m: p.min_separation_km * 1e3,
             keep_apart: p.keep_apart,
+            altitude_floor_m: match p.altitude_floor_km {
+                Some(f) if !(f.is_finite() && (150.0..o.altitude_km).contains(&f)) => {
+                    return Err(field(
+                        "planner.altitude_floor_km",
+                        format!(
+                            "must lie between 150 km and the orbit's altitude ({} km), got {f}",
+                            o.altitude_km
+                        ),
+                    ));
+                }
+                f => f.map(|f| f * 1e3),
+            },
         })
     }
 

@@ -219,6 +219,21 @@ pub struct PlanResult {
     pub max_dynamics_residual_rad: f64,
     /// [m].
     pub max_dynamics_residual_m: f64,
+    /// The formation's altitude floor the plan was held above [km] (absent in plans made before
+    /// it was enforced).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub altitude_floor_km: Option<f64>,
+    /// Where each satellite's mean altitude ends, in `satellite_ids` order [km]: its lowest over
+    /// the plan (mean a only falls), from its start and its total drag.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub final_altitude_km: Vec<f64>,
+    /// Satellites (ids) whose altitude floor limits the plan.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub floor_limited: Vec<i64>,
+    /// Months (30.44 days) from the plan's end to re-entry (150 km) holding LOW_DRAG (u_min), per
+    /// satellite, in Vallado's static exponential atmosphere (no solar cycle).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lifetime_months: Vec<f64>,
 }
 
 impl PlanResult {

@@ -184,14 +184,16 @@ pub(super) async fn validate(
             ));
         }
         let start_m = mean.a_m - R_EARTH_M;
-        let (da_min_m, floor_m) = (input.da_min_km * 1e3, input.altitude_floor_km * 1e3);
-        let end_m = lowest_end_altitude_m(&c, start_m, input.u_min, input.horizon_orbits as f64, da_min_m);
+        // What no plan can avoid: decay at u_min for the whole horizon (the plans hold every
+        // satellite above the floor exactly; a member ends at Δa = 0, level with the chief).
+        let floor_m = input.altitude_floor_km * 1e3;
+        let end_m = lowest_end_altitude_m(&c, start_m, input.u_min, input.horizon_orbits as f64, 0.0);
         if end_m < floor_m {
-            let max_horizon = longest_horizon_above(&c, start_m, input.u_min, da_min_m, floor_m);
+            let max_horizon = longest_horizon_above(&c, start_m, input.u_min, 0.0, floor_m);
             return Err(OpsError::unprocessable(
                 "horizon_orbits",
                 format!(
-                    "the formation could end as low as {:.1} km, below altitude_floor_km = {} km; the nearest feasible horizon is {max_horizon:.0} orbits (or a smaller |da_min_km|)",
+                    "even holding u_min the formation would end as low as {:.1} km, below altitude_floor_km = {} km; the nearest feasible horizon is {max_horizon:.0} orbits",
                     end_m / 1e3,
                     input.altitude_floor_km
                 ),

@@ -8,10 +8,12 @@ use std::sync::atomic::Ordering;
 use serde::{Deserialize, Deserializer, Serialize};
 use tokio::sync::OwnedSemaphorePermit;
 
+use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
 use flight_dynamics::decay::decay_model;
 use flight_dynamics::eclipse::{CappedOrbit, EclipseCapSettings, eclipse_u_caps};
 use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, carry_through};
+use flight_dynamics::planner::floor;
 use flight_dynamics::planner::{
     FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome, Target,
     TimeGrid, choose_slots_with,
@@ -178,6 +180,14 @@ pub struct PlanPreview {
     pub maneuver_days: Option<f64>,
     /// When the maneuver would end.
     pub predicted_completion: Option<Epoch>,
+    /// The formation's altitude floor the plan is held above [km].
+    pub altitude_floor_km: Option<f64>,
+    /// The lowest mean altitude any satellite reaches (at the plan's end) [km].
+    pub lowest_altitude_km: Option<f64>,
+    /// Satellites (ids) whose floor limits the plan.
+    pub floor_limited: Vec<i64>,
+    /// The shortest lifetime after the plan, to re-entry holding LOW_DRAG [months].
+    pub lifetime_months: Option<f64>,
 }
 
 /// Preview a plan of `spec`, checked as a stored formation is (an edit of formation
@@ -343,6 +353,10 @@ async fn preview_assigning(
         maneuver_orbits: r.maneuver_orbits,
         maneuver_days: r.maneuver_orbits.map(|o| o as f64 * r.period_s / 86_400.0),
         predicted_completion: r.predicted_completion,
+        altitude_floor_km: r.altitude_floor_km,
+        lowest_altitude_km: r.final_altitude_km.iter().copied().reduce(f64::min),
+        floor_limited: r.floor_limited,
+        lifetime_months: r.lifetime_months.iter().copied().reduce(f64::min),
     };
     Ok((preview, slots))
 }
@@ -733,6 +747,12 @@ async fn compute(
         .map(|c| c.satellite.fields.name.clone())
         .collect();
     let period_s = c.period_s;
+    let start_altitudes_m: Vec<f64> = snap
+        .satellites()
+        .map(|c| c.state.elements.a_m - R_EARTH_M)
+        .collect();
+    let reference_altitude_m = orbit.altitude_m();
+    let floor_m = spec.altitude_floor_km * 1e3;
     let solved = tokio::task::spawn_blocking(move || {
         let _permit = permit;
         if let Some((who, orbit)) = decays_within(&states, hold_u, period_s, horizon_orbits) {
@@ -750,12 +770,24 @@ async fn compute(
         let lowest_cap = caps
             .as_ref()
             .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
+        // The floor under every satellite: the drag that takes it from its start down to it.
+        let atm = ExponentialAtmosphere::vallado();
+        let floor_err = |e: flight_dynamics::AtmosphereError| {
+            OpsError::unprocessable("altitude_floor_km", format!("the altitude floor's decay: {e}"))
+        };
+        let budgets = start_altitudes_m
+            .iter()
+            .map(|&h| floor::drag_budget_orbits(&c, &atm, reference_altitude_m, h, floor_m).map_err(floor_err))
+            .collect::<Result<Vec<f64>, OpsError>>()?;
         let options = PlanOptions {
             time_grid: TimeGrid::Uniform,
             enforce_minimum_horizon: false,
             objective: objective.planner(),
         };
         let could_not = |e: flight_dynamics::planner::PlanError| {
+            if let flight_dynamics::planner::PlanError::BelowFloor { .. } = e {
+                return OpsError::unprocessable("altitude_floor_km", e.to_string());
+            }
             if e.status() == Some("max_time") {
                 // Not the formation's fault: the request's deadline stopped the solve.
                 return OpsError::OutOfTime(format!("the planner was stopped at the request's deadline: {e}"));
@@ -765,10 +797,11 @@ async fn compute(
         // What does not depend on the targets (the eclipse caps) is the same for every order.
         let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
             let problem = FormationProblem::with_options(r, options)?;
-            match &caps {
-                Some(caps) => problem.with_u_caps(caps.clone()),
-                None => Ok(problem),
-            }
+            let problem = match &caps {
+                Some(caps) => problem.with_u_caps(caps.clone())?,
+                None => problem,
+            };
+            problem.with_drag_budgets(budgets.clone())
         };
         let settings = PlannerSettings {
             time_limit_s: deadline.map_or(f64::INFINITY, |d| {
@@ -785,6 +818,19 @@ async fn compute(
         } else {
             (build(request).and_then(|p| p.solve(&settings)).map_err(could_not)?, None)
         };
+        let ends = start_altitudes_m
+            .iter()
+            .zip(&plan.satellite_drag_orbits)
+            .map(|(&h, &d)| floor::end_altitude_m(&c, &atm, reference_altitude_m, h, d).map_err(floor_err))
+            .collect::<Result<Vec<f64>, OpsError>>()?;
+        let lifetimes = ends
+            .iter()
+            .map(|&h| {
+                floor::lifetime_s(&c, &atm, reference_altitude_m, h, hold_u)
+                    .map(|t| t / (DAYS_PER_MONTH * SECONDS_PER_DAY))
+                    .map_err(floor_err)
+            })
+            .collect::<Result<Vec<f64>, OpsError>>()?;
         let predicted = predict(
             &states,
             &plan.u,
@@ -793,11 +839,11 @@ async fn compute(
             &plan.node_orbits,
             &initial,
         );
-        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots))
+        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes)))
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
-    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots) =
+    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots, (ends, lifetimes)) =
         solved.map_err(|e| OpsError::Internal(format!("planner worker: {e}")))??;
     input.lowest_u_cap = lowest_cap;
     if let Some(o) = &slots {
@@ -859,6 +905,7 @@ async fn compute(
             below_minimum: s.below_minimum,
         })
         .collect();
+    let floor_limited = plan.floor_limited.iter().map(|&p| satellite_ids[p - 1]).collect();
     let result = PlanResult {
         draan_deg: to_deg(p_raan),
         dtheta_deg: to_deg(p_theta),
@@ -886,6 +933,10 @@ async fn compute(
         node_orbits: plan.node_orbits,
         max_dynamics_residual_rad: plan.residuals.max_dynamics_residual_rad,
         max_dynamics_residual_m: plan.residuals.max_dynamics_residual_m,
+        altitude_floor_km: Some(floor_m / 1e3),
+        final_altitude_km: ends.iter().map(|h| h / 1e3).collect(),
+        floor_limited,
+        lifetime_months: lifetimes,
     };
     Ok((
         NewPlan {

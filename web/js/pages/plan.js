@@ -247,6 +247,29 @@ export async function render(root, params) {
         )
       );
     }
+    // Where each satellite's mean altitude ends (its lowest over the plan: mean a only falls),
+    // against the formation's floor, and how long it lives after.
+    if (r.final_altitude_km && r.final_altitude_km.length) {
+      const limited = new Set(r.floor_limited || []);
+      detail.append(
+        h('h3', {}, 'Altitude floor and lifetime'),
+        h(
+          'p',
+          { class: limited.size ? 'hint-warn' : 'hint', id: 'plan-floor-summary' },
+          `Every satellite is held above the formation's floor of ${num(r.altitude_floor_km, 1, 'km')} (its total drag within what takes it from its start down to the floor).`,
+          limited.size ? ` The floor limits this plan: ${[...limited].map(satName).join(', ')} end on it.` : ' The floor does not limit this plan.'
+        ),
+        table(
+          [
+            { label: 'Satellite', cell: (i) => satName(r.satellite_ids[i]) },
+            { label: 'Lowest mean altitude [km]', num: true, cell: (i) => (limited.has(r.satellite_ids[i]) ? badge(num(r.final_altitude_km[i], 2), 'warn') : num(r.final_altitude_km[i], 2)) },
+            { label: 'Lifetime after the plan', num: true, cell: (i) => (r.lifetime_months ? `${num(r.lifetime_months[i], 1)} months` : '—') },
+          ],
+          r.satellite_ids.map((_, i) => i),
+          { caption: 'At the plan’s end; lifetime to re-entry (150 km) holding LOW drag, in Vallado’s static atmosphere (no solar cycle)' }
+        )
+      );
+    }
     // u per satellite per orbit: a step per orbit, held to the next node.
     const t = nodeTimes(p);
     const box = h('div', { class: 'chart-box' });
