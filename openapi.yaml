@@ -1348,9 +1348,9 @@ components:
     SlotAllocation:
       type: object
       additionalProperties: false
-      required: [taken, members, bottleneck_orbits, given_bottleneck_orbits, given_maneuver_orbits, chosen_maneuver_orbits, gain_orbits, gain_days, minimum_orbits, plan]
+      required: [taken, members, bottleneck_orbits, given_bottleneck_orbits, unchecked, given_maneuver_orbits, chosen_maneuver_orbits, gain_orbits, gain_days, minimum_orbits, plan]
       properties:
-        taken: { type: string, enum: [chosen, given], description: "chosen: the allocation; given: the given order is kept (it is the allocation, or the allocation's plan settles later)." }
+        taken: { type: string, enum: [chosen, given], description: "chosen: the allocation, whose plan settles strictly sooner; given: the given order is kept (it is the allocation, its plan settles no sooner, or it could not be planned: see unchecked)." }
         members:
           type: array
           description: Per member, in the given order.
@@ -1364,9 +1364,10 @@ components:
               slot: { type: integer, minimum: 1, description: The slot it takes. }
               dtheta_f_deg: { type: number, description: "That slot's Δθ_f." }
               l: { type: integer, description: "That slot's ℓ." }
-              minimum_orbits: { type: number, description: Its minimum time to that slot, alone against the chief. }
-        bottleneck_orbits: { type: number, description: "The latest minimum time of the assignment taken (a lower bound: the members share the chief's control)." }
-        given_bottleneck_orbits: { type: number, description: The same for the given order. }
+              minimum_orbits: { type: [number, "null"], description: "Its minimum time to that slot, alone against the chief; null when the Δa bounds forbid it." }
+        bottleneck_orbits: { type: [number, "null"], description: "The latest minimum time of the assignment taken (a lower bound: the members share the chief's control); null when a member cannot reach its slot." }
+        given_bottleneck_orbits: { type: [number, "null"], description: The same for the given order. }
+        unchecked: { type: [string, "null"], description: "Why the allocation could not be planned (out of time, refused), when it could not; the given order is then taken." }
         given_maneuver_orbits: { type: [integer, "null"], description: Where the given order's plan settles; null when not within the horizon. }
         chosen_maneuver_orbits: { type: [integer, "null"], description: "Where the allocation's plan settles." }
         gain_orbits: { type: [integer, "null"], description: "Orbits the plan taken settles before the given order's; null when either never settles." }

@@ -6,7 +6,7 @@
 use flight_dynamics::atmosphere::{Atmosphere, AtmosphereError};
 use flight_dynamics::constants::R_EARTH_M;
 use flight_dynamics::planner::floor::{
-    drag_budget_orbits, end_altitude_m, full_drag_seconds_between, lifetime_s,
+    drag_budget_orbits, end_altitude_m, full_drag_seconds_between, lifetime_s, scaled_k3,
 };
 use flight_dynamics::planner::{FormationProblem, PlanError, PlanRequest, PlannerSettings};
 use flight_dynamics::{ExponentialAtmosphere, LinearCoefficients, ReferenceOrbit, Spacecraft};
@@ -35,7 +35,8 @@ fn val_the_full_drag_time_between_two_altitudes_is_the_exponential_atmospheres_c
     let orbit = ReferenceOrbit::from_altitude(440e3, 51.5_f64.to_radians()).unwrap();
     let c = LinearCoefficients::new(&orbit, &Spacecraft::paper_cubesat(), &Layer).unwrap();
     let (h1, h2) = (440e3, 400e3);
-    let numeric = full_drag_seconds_between(&c, &Layer, 440e3, h1, h2).unwrap();
+    let k3 = scaled_k3(&c, &Layer, 440e3);
+    let numeric = full_drag_seconds_between(&k3, h1, h2).unwrap();
     // The weight e^{−x/H}, x = h1 − h on [0, L], has its mean at H − L e^{−L/H} / (1 − e^{−L/H}).
     let (l, decay) = (h1 - h2, (-(h1 - h2) / SCALE_M).exp());
     let centre = h1 - (SCALE_M - l * decay / (1.0 - decay));
@@ -46,11 +47,11 @@ fn val_the_full_drag_time_between_two_altitudes_is_the_exponential_atmospheres_c
         "{numeric} against {closed}"
     );
     // The inverse: the drag that takes it to 400 km ends it at 400 km (to a millimetre).
-    let budget = drag_budget_orbits(&c, &Layer, 440e3, h1, h2).unwrap();
-    assert!((end_altitude_m(&c, &Layer, 440e3, h1, budget).unwrap() - h2).abs() < 1e-2);
+    let budget = drag_budget_orbits(&k3, c.period_s, h1, h2).unwrap();
+    assert!((end_altitude_m(&k3, c.period_s, h1, budget).unwrap() - h2).abs() < 1e-2);
     // A lifetime at u is the full-drag time over u.
-    let full = lifetime_s(&c, &Layer, 440e3, h1, 1.0).unwrap();
-    assert!((lifetime_s(&c, &Layer, 440e3, h1, 0.2).unwrap() / full - 5.0).abs() < 1e-12);
+    let full = lifetime_s(&k3, h1, 1.0).unwrap();
+    assert!((lifetime_s(&k3, h1, 0.2).unwrap() / full - 5.0).abs() < 1e-12);
 }
 
 /// The mean a of one satellite flying `u` per step of `h` orbits, from `start_m`: RK4 in time on
@@ -81,7 +82,8 @@ fn fly(req: &PlanRequest, u: &[f64], start_m: f64) -> f64 {
 fn budgets(req: &PlanRequest, floor_m: f64) -> Vec<f64> {
     let atm = ExponentialAtmosphere::vallado();
     let h0 = req.orbit.altitude_m();
-    let b = drag_budget_orbits(&req.coefficients, &atm, h0, h0, floor_m).unwrap();
+    let k3 = scaled_k3(&req.coefficients, &atm, h0);
+    let b = drag_budget_orbits(&k3, req.coefficients.period_s, h0, floor_m).unwrap();
     vec![b; req.n_satellites]
 }
 
@@ -99,7 +101,8 @@ fn val_a_plan_under_a_binding_floor_ends_on_it_in_an_independent_decay_integrati
     // Where the unconstrained plan leaves the satellite that flies the most drag, and a floor
     // 2 km above that.
     let most = free.satellite_drag_orbits.iter().copied().fold(0.0, f64::max);
-    let lowest = end_altitude_m(&req.coefficients, &atm, h0, h0, most).unwrap();
+    let k3 = scaled_k3(&req.coefficients, &atm, h0);
+    let lowest = end_altitude_m(&k3, req.coefficients.period_s, h0, most).unwrap();
     let floor_m = lowest + 2e3;
     let problem = FormationProblem::new(req.clone())
         .unwrap()
@@ -161,4 +164,30 @@ fn a_floor_out_of_reach_adds_nothing_and_one_below_the_low_drag_decay_is_refused
         .unwrap_err();
     assert!(matches!(e, PlanError::BelowFloor { satellite: 1, .. }), "{e}");
     assert!(e.to_string().starts_with("altitude_floor_km"), "{e}");
+}
+
+#[test]
+fn a_floor_the_free_optimum_keeps_leaves_the_plan_to_the_structured_solver_unchanged() {
+    // A floor 1 km under where the free plan leaves its lowest satellite: its row can bind (the
+    // satellites could fly more drag), but the free optimum keeps it, so it is the optimum with it.
+    let req = request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2)]);
+    let settings = PlannerSettings::default();
+    let free = FormationProblem::new(req.clone())
+        .unwrap()
+        .solve(&settings)
+        .unwrap();
+    let h0 = req.orbit.altitude_m();
+    let atm = ExponentialAtmosphere::vallado();
+    let k3 = scaled_k3(&req.coefficients, &atm, h0);
+    let most = free.satellite_drag_orbits.iter().copied().fold(0.0, f64::max);
+    let lowest = end_altitude_m(&k3, req.coefficients.period_s, h0, most).unwrap();
+    let problem = FormationProblem::new(req.clone())
+        .unwrap()
+        .with_drag_budgets(budgets(&req, lowest - 1e3))
+        .unwrap();
+    assert!(!problem.drag_budgets().is_empty(), "the rows are there");
+    let plan = problem.solve(&settings).unwrap();
+    assert_eq!(plan.solver, "structured");
+    assert!(plan.floor_limited.is_empty());
+    assert!((plan.paper_cost / free.paper_cost - 1.0).abs() < 1e-12);
 }

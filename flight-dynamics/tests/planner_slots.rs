@@ -159,3 +159,26 @@ fn val_the_chosen_assignment_arrives_no_later_than_any_other_in_the_lp() {
     // The pairwise times are lower bounds of the LP's (the members share the chief's control).
     assert!(choice.allocation.bottleneck_orbits <= chosen + 1e-3);
 }
+
+#[test]
+fn an_order_that_leaves_a_member_short_of_its_slot_is_replaced_by_one_that_reaches_every_slot() {
+    // Δa ≥ 0 only (da_min = 0): Δθ can only fall (k1 < 0), so the member at −60° cannot reach
+    // −40°; the given order asks it to, the swap does not.
+    let mut req = request(
+        440.0,
+        51.5,
+        20.0,
+        1500,
+        vec![t(-70.0 / 360.0, 0), t(-40.0 / 360.0, 0)],
+    );
+    req.da_min_m = 0.0;
+    req.initial = vec![
+        at((-30.0_f64).to_radians(), 0.0),
+        at((-60.0_f64).to_radians(), 0.0),
+    ];
+    let a = allocate(&req).unwrap();
+    assert!(a.minimum_orbits[1][1].is_infinite());
+    assert!(a.given_bottleneck_orbits.is_infinite());
+    assert_eq!(a.assignment, vec![1, 0]);
+    assert!(a.bottleneck_orbits.is_finite());
+}

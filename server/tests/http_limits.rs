@@ -223,7 +223,13 @@ async fn a_request_past_its_deadline_is_a_timeout_problem(store: Arc<dyn Storage
 }
 
 async fn a_plan_past_its_deadline_stops_solving_and_frees_the_planner(store: Arc<dyn Storage>) {
-    let w = world(store, json!({"name": "deadline", "horizon_orbits": 4_500})).await;
+    // No altitude floor: this is about the deadline, and 4,500 orbits of this pair's L1 plan take
+    // its satellites below any floor (the planner would hold them above it with clarabel).
+    let w = world(
+        store,
+        json!({"name": "deadline", "horizon_orbits": 4_500, "altitude_floor_km": 0.0}),
+    )
+    .await;
     let alice = dragfleet::model::actor::Actor::Cli;
     // (The lowest-drag decay of the world's satellites leaves the model past orbit 4,880.) How
     // long this machine takes to plan it, with no deadline: the scale of what follows.

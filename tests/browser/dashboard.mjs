@@ -613,7 +613,9 @@ const scenarios = {
     await ef.locator('#ff-1-slot-allocation', { hasText: 'save the formation to keep them' }).waitFor();
     const members = await page.locator('section[aria-labelledby="s-members-now"]').textContent();
     assert(/ℓ = 2/.test(members), `nothing was saved (${members.slice(0, 200)})`);
-    expectClean(problems, [SIGNED_OUT]);
+    // The live plan and the allocation share the one planner: whichever comes second is told
+    // 503 (busy) and asks again.
+    expectClean(problems, [SIGNED_OUT, /\b503\b.*\/(plan-preview|slot-allocation)$/]);
   },
 
   /**

@@ -416,9 +416,18 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     slotsOut.dataset.state = 'solving';
     replace(slotsOut, h('span', { class: 'muted' }, 'Planning both orders…'));
     try {
-      const v = await busy(slotsButton, () =>
-        api(formation ? `/api/v1/formations/${formation.id}/slot-allocation` : '/api/v1/slot-allocation', { method: 'POST', json: body })
-      );
+      // The live plan may hold the planner (503): wait for it, a second at a time, for up to 30 s.
+      const ask = async () => {
+        for (let attempt = 0; ; attempt += 1) {
+          try {
+            return await api(formation ? `/api/v1/formations/${formation.id}/slot-allocation` : '/api/v1/slot-allocation', { method: 'POST', json: body });
+          } catch (e) {
+            if (e.status !== 503 || attempt >= 30) throw e;
+            await new Promise((resolve) => setTimeout(resolve, 1000));
+          }
+        }
+      };
+      const v = await busy(slotsButton, ask);
       slotsOut.dataset.state = v.taken;
       const settles = (o) => (o === null ? 'never within the horizon' : `at orbit ${num(o, 0)}`);
       const rows = v.members.map((m) =>
@@ -446,6 +455,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
         slotsOut,
         h('strong', {}, v.taken === 'chosen' ? `Allocated: settles ${settles(v.chosen_maneuver_orbits)}, ${num(v.gain_orbits, 0, 'orbits')} (${num(v.gain_days, 1, 'days')}) sooner than the given order (${settles(v.given_maneuver_orbits)}).` : `The given order is kept: it settles ${settles(v.given_maneuver_orbits)}${v.chosen_maneuver_orbits !== v.given_maneuver_orbits ? `, the pairwise choice ${settles(v.chosen_maneuver_orbits)}` : ''}.`),
         h('div', { class: 'table-wrap' }, h('table', {}, h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'Member'), h('th', { scope: 'col' }, 'Given'), h('th', { scope: 'col' }, 'Takes'), h('th', { scope: 'col' }, 'Minimum time alone'))), h('tbody', {}, rows))),
+        v.unchecked ? h('p', { class: 'hint-warn' }, `The allocation could not be planned (${v.unchecked}): the given order is kept.`) : null,
         h('span', { class: 'hint' }, `Latest pairwise minimum ${num(v.bottleneck_orbits, 1, 'orbits')} against ${num(v.given_bottleneck_orbits, 1, 'orbits')} in the given order (each member alone against the chief: a lower bound). From tracking ${duration(v.plan.tracking_age_s)} old; nothing is saved.`),
         v.taken === 'chosen' ? h('div', { class: 'row' }, apply) : null
       );

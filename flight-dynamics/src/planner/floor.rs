@@ -7,38 +7,50 @@
 //! reference period at u = 1) that takes it from its start down to the floor. The same integral
 //! at u_min gives the time to re-entry from where the plan leaves it.
 //!
-//! k3(a) = −ρ(h) (C_d A/m) √(μ a) is scaled from the plan's own linearization by the
-//! atmosphere's density ratio and √(a / a_ref), so the integral agrees with the LP's k3 at the
-//! reference altitude whatever density the caller linearized with (an effective one, say).
+//! k3(h) is each satellite's own (its C_d A/m): the caller gives it as a profile in altitude, for
+//! example [`scaled_k3`], which carries a linearization to other altitudes by the atmosphere's
+//! density ratio and √(a / a_ref), so the integral agrees with the LP's k3 at the reference
+//! altitude whatever density it was linearized with (an effective one, say).
+//!
+//! These are mean altitudes (a − R_E): the perigee of an orbit with eccentricity e is a e lower
+//! (35 km at e = 0.005), and J2's short-period terms move the osculating radius by kilometres.
 
 use crate::atmosphere::{Atmosphere, AtmosphereError};
 use crate::constants::R_EARTH_M;
 use crate::mean_dynamics::LinearCoefficients;
 
-/// Where a lifetime ends: the lowest altitude the atmosphere models cover [m]. Below it a
-/// CubeSat has days left, so a lifetime to here is short of the true one by about that.
+/// Where a lifetime ends [m]: the bottom of the altitude range the service plans in (150 km).
+/// Below it a CubeSat has days left, so a lifetime to here is short of the true one by about that.
 pub const REENTRY_ALTITUDE_M: f64 = 150e3;
 
-/// Seconds of flight at u = 1 (full drag) that take a mean orbit from `from_altitude_m` down to
-/// `to_altitude_m` (0 if it is already at or below), with k3 scaled from `c` (linearized at
-/// `reference_altitude_m`) by `atmosphere`'s density profile.
-pub fn full_drag_seconds_between(
-    c: &LinearCoefficients,
-    atmosphere: &dyn Atmosphere,
+/// k3 [m/s] as a function of mean altitude [m] (a' = k3 u; its sign is ignored).
+pub type K3Profile<'a> = dyn Fn(f64) -> Result<f64, AtmosphereError> + 'a;
+
+/// The k3 profile of the linearization `c` (made at `reference_altitude_m`) carried to other
+/// altitudes by `atmosphere`'s density ratio and √(a / a_ref), as k3 = −ρ (C_d A/m) √(μ a) is.
+pub fn scaled_k3<'a>(
+    c: &'a LinearCoefficients,
+    atmosphere: &'a dyn Atmosphere,
     reference_altitude_m: f64,
+) -> impl Fn(f64) -> Result<f64, AtmosphereError> + 'a {
+    move |h: f64| {
+        let rho_ref = atmosphere.density_kg_m3(reference_altitude_m)?;
+        let rho = atmosphere.density_kg_m3(h)?;
+        Ok(c.k3_m_per_s * (rho / rho_ref) * ((R_EARTH_M + h) / (R_EARTH_M + reference_altitude_m)).sqrt())
+    }
+}
+
+/// Seconds of flight at u = 1 (full drag) that take a mean orbit from `from_altitude_m` down to
+/// `to_altitude_m` (0 if it is already at or below): ∫ dh / |k3(h)|.
+pub fn full_drag_seconds_between(
+    k3: &K3Profile<'_>,
     from_altitude_m: f64,
     to_altitude_m: f64,
 ) -> Result<f64, AtmosphereError> {
     if from_altitude_m <= to_altitude_m {
         return Ok(0.0);
     }
-    let rho_ref = atmosphere.density_kg_m3(reference_altitude_m)?;
-    let k3_ref = c.k3_m_per_s.abs();
-    let inverse_rate = |h: f64| -> Result<f64, AtmosphereError> {
-        let rho = atmosphere.density_kg_m3(h)?;
-        let scale = (rho / rho_ref) * ((R_EARTH_M + h) / (R_EARTH_M + reference_altitude_m)).sqrt();
-        Ok(1.0 / (k3_ref * scale))
-    };
+    let inverse_rate = |h: f64| -> Result<f64, AtmosphereError> { Ok(1.0 / k3(h)?.abs()) };
     // Simpson's rule in altitude, 1 km or finer: the density's scale height is tens of km, so
     // the integrand (∝ e^{h/H}) changes by a few percent per step.
     let span = from_altitude_m - to_altitude_m;
@@ -52,55 +64,36 @@ pub fn full_drag_seconds_between(
     Ok(sum * dh / 3.0)
 }
 
-/// The most drag Σ h u [orbits of the reference period at u = 1] a satellite starting at
+/// The most drag Σ h u [orbits of `period_s` at u = 1] a satellite starting at
 /// `start_altitude_m` may fly before its mean altitude reaches `floor_altitude_m`.
 pub fn drag_budget_orbits(
-    c: &LinearCoefficients,
-    atmosphere: &dyn Atmosphere,
-    reference_altitude_m: f64,
+    k3: &K3Profile<'_>,
+    period_s: f64,
     start_altitude_m: f64,
     floor_altitude_m: f64,
 ) -> Result<f64, AtmosphereError> {
-    Ok(full_drag_seconds_between(
-        c,
-        atmosphere,
-        reference_altitude_m,
-        start_altitude_m,
-        floor_altitude_m,
-    )? / c.period_s)
+    Ok(full_drag_seconds_between(k3, start_altitude_m, floor_altitude_m)? / period_s)
 }
 
-/// Seconds from `altitude_m` to re-entry ([`REENTRY_ALTITUDE_M`]) holding the drag ratio `u`.
-pub fn lifetime_s(
-    c: &LinearCoefficients,
-    atmosphere: &dyn Atmosphere,
-    reference_altitude_m: f64,
-    altitude_m: f64,
-    u: f64,
-) -> Result<f64, AtmosphereError> {
-    Ok(full_drag_seconds_between(
-        c,
-        atmosphere,
-        reference_altitude_m,
-        altitude_m,
-        REENTRY_ALTITUDE_M,
-    )? / u)
+/// Seconds from mean altitude `altitude_m` to re-entry ([`REENTRY_ALTITUDE_M`]) holding the drag
+/// ratio `u`.
+pub fn lifetime_s(k3: &K3Profile<'_>, altitude_m: f64, u: f64) -> Result<f64, AtmosphereError> {
+    Ok(full_drag_seconds_between(k3, altitude_m, REENTRY_ALTITUDE_M)? / u)
 }
 
 /// Where a mean orbit starting at `start_altitude_m` ends after `drag_orbits` of drag Σ h u
-/// [orbits of the reference period at u = 1] (the inverse of [`drag_budget_orbits`], by
-/// bisection to a millimetre); [`REENTRY_ALTITUDE_M`] if it would go lower.
+/// [orbits of `period_s` at u = 1] (the inverse of [`drag_budget_orbits`], by bisection to a
+/// millimetre); [`REENTRY_ALTITUDE_M`] if it would go lower.
 pub fn end_altitude_m(
-    c: &LinearCoefficients,
-    atmosphere: &dyn Atmosphere,
-    reference_altitude_m: f64,
+    k3: &K3Profile<'_>,
+    period_s: f64,
     start_altitude_m: f64,
     drag_orbits: f64,
 ) -> Result<f64, AtmosphereError> {
-    let spent = |h: f64| drag_budget_orbits(c, atmosphere, reference_altitude_m, start_altitude_m, h);
-    if drag_orbits <= 0.0 {
+    if drag_orbits <= 0.0 || start_altitude_m <= REENTRY_ALTITUDE_M {
         return Ok(start_altitude_m);
     }
+    let spent = |h: f64| drag_budget_orbits(k3, period_s, start_altitude_m, h);
     if spent(REENTRY_ALTITUDE_M)? <= drag_orbits {
         return Ok(REENTRY_ALTITUDE_M);
     }

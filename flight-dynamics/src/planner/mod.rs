@@ -401,7 +401,7 @@ pub enum PlanError {
     NoSlotAssignment,
     /// A satellite decays below its altitude floor within the horizon even in low drag.
     #[error(
-        "altitude_floor_km: satellite {satellite} decays below the floor within the horizon even holding u_min (it flies at least {least_drag_orbits:.1} orbits of drag, the floor allows {budget_orbits:.1}); use a shorter horizon_orbits or a lower floor"
+        "altitude_floor_km: satellite {satellite} ends below the floor within the horizon even holding u_min (it flies at least {least_drag_orbits:.1} orbits of drag, the floor allows {budget_orbits:.1} from where it starts); use a shorter horizon_orbits or a lower floor"
     )]
     BelowFloor {
         /// 1-based satellite.
@@ -635,7 +635,12 @@ impl FormationProblem {
                 .map(|c| c.iter().map(|row| row[..steps].to_vec()).collect()),
             shape,
             theta_bounds: self.theta_bounds.clone(),
-            drag_budgets: self.drag_budgets.clone(),
+            // The steps cut off still fly at least u_min: what is left of each budget for the
+            // first `steps` (negative: the cut LP is infeasible, as the whole one would be).
+            drag_budgets: {
+                let tail: f64 = self.steps_orbits[steps..].iter().sum::<f64>() * self.req.u_min;
+                self.drag_budgets.iter().map(|b| b.map(|b| b - tail)).collect()
+            },
         }
     }
 
@@ -734,6 +739,34 @@ impl FormationProblem {
     #[must_use]
     pub fn drag_budgets(&self) -> &[Option<f64>] {
         &self.drag_budgets
+    }
+
+    /// This problem without its altitude floor.
+    pub(crate) fn without_drag_budgets(&self) -> Self {
+        Self {
+            drag_budgets: Vec::new(),
+            ..self.clone()
+        }
+    }
+
+    /// Whether each satellite's total drag (chief first) is within its budget, to the LP's
+    /// relative tolerance of a row (1e-9 of the budget: far inside the plan's 1e-6 bound check).
+    pub(crate) fn keeps_drag_budgets(&self, drag_orbits: &[f64]) -> bool {
+        self.drag_budgets
+            .iter()
+            .zip(drag_orbits)
+            .all(|(b, d)| b.is_none_or(|b| *d <= b * (1.0 + 1e-9)))
+    }
+
+    /// The satellites (1-based) whose total drag reaches their budget (to 1e-6 of it).
+    pub(crate) fn spent_drag_budgets(&self, drag_orbits: &[f64]) -> Vec<usize> {
+        self.drag_budgets
+            .iter()
+            .zip(drag_orbits)
+            .enumerate()
+            .filter(|(_, (b, d))| b.is_some_and(|b| **d >= b * (1.0 - 1e-6)))
+            .map(|(p, _)| p + 1)
+            .collect()
     }
 
     /// The upper bound of u of satellite p (0 = chief) at step k.

@@ -155,7 +155,10 @@ pub fn allocate(req: &PlanRequest) -> Result<SlotAllocation, PlanError> {
         .collect();
     let mut assignment = min_sum_within(&squares, threshold * threshold);
     // Keep the operator's order unless the choice is strictly better (rounding aside).
-    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
+    // (Two infinities are not close: an order that cannot reach its slots is never as good.)
+    let close = |a: f64, b: f64| {
+        a.is_finite() && b.is_finite() && (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()))
+    };
     if close(latest(&given), latest(&assignment)) && close(total(&given), total(&assignment)) {
         assignment = given.clone();
     }
@@ -300,10 +303,14 @@ pub struct SlotChoice {
     pub allocation: SlotAllocation,
     /// The plan of the given order.
     pub given: Plan,
-    /// The plan of the chosen assignment (`None` when it is the given order).
+    /// The plan of the chosen assignment (`None` when it is the given order, or could not be
+    /// planned: see `unchecked`).
     pub chosen: Option<Plan>,
-    /// The assignment taken: the chosen one, unless its plan settles later than the given
-    /// order's (or never), then the given order.
+    /// Why the chosen assignment could not be planned, when it could not (then the given order
+    /// is taken).
+    pub unchecked: Option<String>,
+    /// The assignment taken: the chosen one if its plan settles strictly sooner than the given
+    /// order's, else the given order.
     pub assignment: Vec<usize>,
 }
 
@@ -337,6 +344,7 @@ impl SlotChoice {
                 .as_ref()
                 .map_or(self.given.maneuver_orbits, |p| p.maneuver_orbits),
             gain_orbits: self.gain_orbits(),
+            unchecked: self.unchecked.clone(),
         }
     }
 }
@@ -354,6 +362,8 @@ pub struct SlotOutcome {
     pub chosen_maneuver_orbits: Option<usize>,
     /// Orbits the assignment taken settles before the given order.
     pub gain_orbits: Option<i64>,
+    /// Why the allocation could not be planned, when it could not (the given order is taken).
+    pub unchecked: Option<String>,
 }
 
 /// Allocate the slots and plan both the given order and the choice (with `options`), taking the
@@ -376,40 +386,58 @@ pub fn choose_slots_with(
     let wall = std::time::Instant::now();
     let allocation = allocate(req)?;
     let given = problem(req.clone())?.solve(settings)?;
+    let given_order: Vec<usize> = (0..req.targets.len()).collect();
     if allocation.is_given_order() {
         return Ok(SlotChoice {
-            assignment: allocation.assignment.clone(),
+            assignment: given_order,
             allocation,
             given,
             chosen: None,
+            unchecked: None,
         });
     }
     let left = PlannerSettings {
         time_limit_s: settings.time_limit_s - wall.elapsed().as_secs_f64(),
         ..*settings
     };
-    if left.time_limit_s <= 0.0 {
-        return Err(PlanError::SolverFailed {
+    // The given order's plan stands whatever becomes of the choice's: a choice that cannot be
+    // planned (out of time, refused) is reported, not an error.
+    let chosen = if left.time_limit_s > 0.0 {
+        problem(req.with_assignment(&allocation.assignment)).and_then(|p| p.solve(&left))
+    } else {
+        Err(PlanError::SolverFailed {
             status: "max_time".into(),
             iterations: 0,
-        });
-    }
-    let chosen = problem(req.with_assignment(&allocation.assignment))?.solve(&left)?;
+        })
+    };
+    let chosen = match chosen {
+        Ok(plan) => plan,
+        Err(e) => {
+            return Ok(SlotChoice {
+                assignment: given_order,
+                allocation,
+                given,
+                chosen: None,
+                unchecked: Some(e.to_string()),
+            });
+        }
+    };
+    // Strictly sooner: an operator's order is not reshuffled for nothing.
     let sooner = match (chosen.maneuver_orbits, given.maneuver_orbits) {
-        (Some(c), Some(g)) => c <= g,
+        (Some(c), Some(g)) => c < g,
         (Some(_), None) => true,
         (None, _) => false,
     };
-    let assignment = if sooner {
-        allocation.assignment.clone()
-    } else {
-        (0..req.targets.len()).collect()
-    };
     Ok(SlotChoice {
+        assignment: if sooner {
+            allocation.assignment.clone()
+        } else {
+            given_order
+        },
         allocation,
         given,
         chosen: Some(chosen),
-        assignment,
+        unchecked: None,
     })
 }
 

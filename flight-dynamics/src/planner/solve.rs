@@ -204,11 +204,24 @@ fn solve_keeping(
             settings,
             "clarabel (separation bounds couple members)".into(),
         )),
-        Solver::Structured if !problem.drag_budgets().is_empty() => cold(solve_clarabel(
-            problem,
-            settings,
-            "clarabel (the altitude floor bounds a satellite's total drag)".into(),
-        )),
+        // The floor's rows are dense, which the structured method does not take. Most plans never
+        // come near a floor, and an optimum of the LP without them that keeps every budget is an
+        // optimum with them: solve without, and only if a budget is broken solve with clarabel.
+        Solver::Structured if !problem.drag_budgets().is_empty() => {
+            let relaxed = problem.without_drag_budgets();
+            match solve_keeping(&relaxed, settings, warm, keep) {
+                Ok((mut plan, kept)) if problem.keeps_drag_budgets(&plan.satellite_drag_orbits) => {
+                    plan.floor_limited = problem.spent_drag_budgets(&plan.satellite_drag_orbits);
+                    Ok((plan, kept))
+                }
+                Err(e @ PlanError::SolverFailed { .. }) if e.status() == Some("max_time") => Err(e),
+                _ => cold(solve_clarabel(
+                    problem,
+                    settings,
+                    "clarabel (the altitude floor bounds a satellite's total drag)".into(),
+                )),
+            }
+        }
         Solver::Structured => {
             match solve_structured_from(problem, settings, warm, keep).or_else(|e| match e {
                 // Out of time: a cold start would be too.

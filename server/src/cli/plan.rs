@@ -152,9 +152,12 @@ pub(super) struct SlotReport {
     /// Per member: its slot in the given order and the one it takes (1-based slot numbers: slot
     /// k is the k-th member's target as written).
     members: Vec<SlotMember>,
-    /// Latest pairwise minimum time of the assignment taken and of the given order [orbits].
-    bottleneck_orbits: f64,
-    given_bottleneck_orbits: f64,
+    /// Latest pairwise minimum time of the assignment taken and of the given order [orbits]
+    /// (null: a member cannot reach its slot).
+    bottleneck_orbits: Option<f64>,
+    given_bottleneck_orbits: Option<f64>,
+    /// Why the allocation could not be planned, when it could not (the given order is taken).
+    unchecked: Option<String>,
     /// Where each order's plan settles [orbits].
     given_maneuver_orbits: Option<usize>,
     chosen_maneuver_orbits: Option<usize>,
@@ -172,7 +175,7 @@ struct SlotMember {
     slot: usize,
     dtheta_f_deg: f64,
     l: i64,
-    minimum_orbits: f64,
+    minimum_orbits: Option<f64>,
 }
 
 pub(super) fn slot_report(sc: &ValidScenario, given: &[Target], o: &SlotOutcome) -> SlotReport {
@@ -199,11 +202,12 @@ pub(super) fn slot_report(sc: &ValidScenario, given: &[Target], o: &SlotOutcome)
                 slot: s + 1,
                 dtheta_f_deg: given[s].dtheta_f_rad.to_degrees(),
                 l: given[s].l,
-                minimum_orbits: m[j][s],
+                minimum_orbits: m[j][s].is_finite().then_some(m[j][s]),
             })
             .collect(),
-        bottleneck_orbits: bottleneck,
-        given_bottleneck_orbits: o.allocation.given_bottleneck_orbits,
+        bottleneck_orbits: bottleneck.is_finite().then_some(bottleneck),
+        given_bottleneck_orbits: Some(o.allocation.given_bottleneck_orbits).filter(|x| x.is_finite()),
+        unchecked: o.unchecked.clone(),
         given_maneuver_orbits: o.given_maneuver_orbits,
         chosen_maneuver_orbits: o.chosen_maneuver_orbits,
         gain_orbits: o.gain_orbits,
@@ -268,9 +272,11 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             sc.request.horizon_orbits
         ),
     );
-    // The floor under every satellite (they start level with the chief in a scenario file).
+    // The floor under every satellite (all alike in a scenario file: one k3 profile).
     let atm = ExponentialAtmosphere::vallado();
     let h0 = sc.request.orbit.altitude_m();
+    let (coefficients, period_s) = (sc.request.coefficients, sc.request.coefficients.period_s);
+    let k3 = floor::scaled_k3(&coefficients, &atm, h0);
     let floor_err =
         |e: flight_dynamics::AtmosphereError| CliError::new("invalid_input", format!("altitude floor: {e}"));
     let budgets = sc
@@ -278,7 +284,7 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
         .map(|f| {
             let starts = std::iter::once(0.0).chain(sc.request.initial.iter().map(|x| x.da_m));
             starts
-                .map(|da| floor::drag_budget_orbits(&sc.request.coefficients, &atm, h0, h0 + da, f))
+                .map(|da| floor::drag_budget_orbits(&k3, period_s, h0 + da, f))
                 .collect::<Result<Vec<f64>, _>>()
         })
         .transpose()
@@ -290,6 +296,19 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             None => Ok(problem),
         }
     };
+    // A reference, shared by the MPS writer and the solves.
+    let build = &build;
+    // The LP is written before it is solved (a failing one is the one worth checking); with
+    // --assign-slots, the assignment taken's once it is known.
+    let write_mps = |r: &PlanRequest| -> Result<(), CliError> {
+        if let Some(path) = &args.mps {
+            write_file(path, &build(r.clone())?.to_free_mps(&mps_name(&sc.name)))?;
+        }
+        Ok(())
+    };
+    if !args.assign_slots {
+        write_mps(&sc.request)?;
+    }
     let (plan, slots) = if args.assign_slots {
         let choice = choose_slots_with(&sc.request, &settings, build)?;
         let given = sc.request.targets.clone();
@@ -302,9 +321,8 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
         (build(sc.request.clone())?.solve(&settings)?, None)
     };
     drop(spinner);
-    if let Some(path) = &args.mps {
-        let problem = build(sc.request.clone())?;
-        write_file(path, &problem.to_free_mps(&mps_name(&sc.name)))?;
+    if args.assign_slots {
+        write_mps(&sc.request)?;
     }
     if let Some(path) = &args.trajectory_csv {
         write_file(path, &trajectory_csv(&sc, &plan))?;
@@ -319,9 +337,8 @@ pub fn plan(args: &PlanArgs) -> Result<String, CliError> {
             } else {
                 sc.request.initial[p - 1].da_m
             };
-        let c = &sc.request.coefficients;
-        let end = floor::end_altitude_m(c, &atm, h0, start, d).map_err(floor_err)?;
-        let life = floor::lifetime_s(c, &atm, h0, end, sc.request.u_min).map_err(floor_err)?;
+        let end = floor::end_altitude_m(&k3, period_s, start, d).map_err(floor_err)?;
+        let life = floor::lifetime_s(&k3, end, sc.request.u_min).map_err(floor_err)?;
         report.altitudes.push(AltitudeReport {
             satellite: sc.names[p].clone(),
             final_altitude_km: end / 1e3,
@@ -584,15 +601,23 @@ pub(super) fn slot_table(s: &mut String, r: &SlotReport) {
         r.gain_days
             .map_or_else(String::new, |d| format!(" = {d:.1} days"))
     );
+    let orbits = |x: Option<f64>| x.map_or_else(|| "out of reach".to_owned(), |x| format!("{x:.1} orbits"));
     let _ = writeln!(
         s,
-        "                pairwise minimum: latest {:.1} orbits against {:.1} in the given order",
-        r.bottleneck_orbits, r.given_bottleneck_orbits
+        "                pairwise minimum: latest {} against {} in the given order",
+        orbits(r.bottleneck_orbits),
+        orbits(r.given_bottleneck_orbits)
     );
+    if let Some(why) = &r.unchecked {
+        let _ = writeln!(
+            s,
+            "                the allocation could not be planned ({why}): the given order is kept"
+        );
+    }
     for m in &r.members {
         let _ = writeln!(
             s,
-            "                {:<14} slot {} (Δθ_f {:.4}°, ℓ {}){}  minimum {:.1} orbits",
+            "                {:<14} slot {} (Δθ_f {:.4}°, ℓ {}){}  minimum {}",
             m.satellite,
             m.slot,
             m.dtheta_f_deg,
@@ -602,7 +627,7 @@ pub(super) fn slot_table(s: &mut String, r: &SlotReport) {
             } else {
                 format!(", given slot {}", m.given_slot)
             },
-            m.minimum_orbits
+            orbits(m.minimum_orbits)
         );
     }
 }

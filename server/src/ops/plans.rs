@@ -215,10 +215,12 @@ pub struct SlotAllocationView {
     /// Per member, in the given order: the slot it takes.
     pub members: Vec<SlotMember>,
     /// The latest pairwise minimum time of the assignment taken [orbits] (a lower bound: the
-    /// members share the chief's control).
-    pub bottleneck_orbits: f64,
+    /// members share the chief's control); null when a member cannot reach its slot.
+    pub bottleneck_orbits: Option<f64>,
     /// The same for the given order [orbits].
-    pub given_bottleneck_orbits: f64,
+    pub given_bottleneck_orbits: Option<f64>,
+    /// Why the allocation could not be planned, when it could not (the given order is taken).
+    pub unchecked: Option<String>,
     /// Where the given order's plan settles [orbits] (null: not within the horizon).
     pub given_maneuver_orbits: Option<usize>,
     /// Where the allocation's plan settles [orbits].
@@ -246,8 +248,12 @@ pub struct SlotMember {
     pub dtheta_f_deg: f64,
     /// ... and ℓ.
     pub l: i64,
-    /// Its pairwise minimum time to that slot [orbits].
-    pub minimum_orbits: f64,
+    /// Its pairwise minimum time to that slot [orbits] (null: out of its reach).
+    pub minimum_orbits: Option<f64>,
+}
+
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
 }
 
 /// Allocate the slots of `spec` (see [`SlotAllocationView`]), checked as [`preview`] checks.
@@ -274,16 +280,18 @@ pub async fn slot_allocation(
                 slot: s + 1,
                 dtheta_f_deg: given[s].dtheta_f_deg,
                 l: given[s].l,
-                minimum_orbits: m[j][s],
+                minimum_orbits: finite(m[j][s]),
             })
             .collect(),
-        bottleneck_orbits: o
-            .assignment
-            .iter()
-            .enumerate()
-            .map(|(j, &s)| m[j][s])
-            .fold(0.0, f64::max),
-        given_bottleneck_orbits: o.allocation.given_bottleneck_orbits,
+        bottleneck_orbits: finite(
+            o.assignment
+                .iter()
+                .enumerate()
+                .map(|(j, &s)| m[j][s])
+                .fold(0.0, f64::max),
+        ),
+        given_bottleneck_orbits: finite(o.allocation.given_bottleneck_orbits),
+        unchecked: o.unchecked.clone(),
         given_maneuver_orbits: o.given_maneuver_orbits,
         chosen_maneuver_orbits: o.chosen_maneuver_orbits,
         gain_orbits: o.gain_orbits,
@@ -751,7 +759,6 @@ async fn compute(
         .satellites()
         .map(|c| c.state.elements.a_m - R_EARTH_M)
         .collect();
-    let reference_altitude_m = orbit.altitude_m();
     let floor_m = spec.altitude_floor_km * 1e3;
     let solved = tokio::task::spawn_blocking(move || {
         let _permit = permit;
@@ -770,14 +777,19 @@ async fn compute(
         let lowest_cap = caps
             .as_ref()
             .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
-        // The floor under every satellite: the drag that takes it from its start down to it.
-        let atm = ExponentialAtmosphere::vallado();
+        // The floor under every satellite: the drag that takes it from its start down to it,
+        // with its own decay (its C_d A/m, k3 following the atmosphere's profile).
+        let profiles: Vec<_> = states
+            .iter()
+            .map(|(_, decay)| move |h: f64| Ok(decay.k3_at(R_EARTH_M + h)))
+            .collect();
         let floor_err = |e: flight_dynamics::AtmosphereError| {
             OpsError::unprocessable("altitude_floor_km", format!("the altitude floor's decay: {e}"))
         };
         let budgets = start_altitudes_m
             .iter()
-            .map(|&h| floor::drag_budget_orbits(&c, &atm, reference_altitude_m, h, floor_m).map_err(floor_err))
+            .zip(&profiles)
+            .map(|(&h, k3)| floor::drag_budget_orbits(k3, period_s, h, floor_m).map_err(floor_err))
             .collect::<Result<Vec<f64>, OpsError>>()?;
         let options = PlanOptions {
             time_grid: TimeGrid::Uniform,
@@ -821,12 +833,14 @@ async fn compute(
         let ends = start_altitudes_m
             .iter()
             .zip(&plan.satellite_drag_orbits)
-            .map(|(&h, &d)| floor::end_altitude_m(&c, &atm, reference_altitude_m, h, d).map_err(floor_err))
+            .zip(&profiles)
+            .map(|((&h, &d), k3)| floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err))
             .collect::<Result<Vec<f64>, OpsError>>()?;
         let lifetimes = ends
             .iter()
-            .map(|&h| {
-                floor::lifetime_s(&c, &atm, reference_altitude_m, h, hold_u)
+            .zip(&profiles)
+            .map(|(&h, k3)| {
+                floor::lifetime_s(k3, h, hold_u)
                     .map(|t| t / (DAYS_PER_MONTH * SECONDS_PER_DAY))
                     .map_err(floor_err)
             })
