@@ -87,22 +87,30 @@ fn budgets(req: &PlanRequest, floor_m: f64) -> Vec<f64> {
     vec![b; req.n_satellites]
 }
 
-#[test]
-fn val_a_plan_under_a_binding_floor_ends_on_it_in_an_independent_decay_integration() {
-    // The paper's §V-A pair (440 km, ℓ = 2, ±10 km, 1500 orbits).
+/// The §V-A pair (440 km, ℓ = 2, ±10 km, 1500 orbits), its plan without a floor, and the mean
+/// altitude at which that plan leaves the satellite flying the most drag (its lowest).
+fn free_pair() -> (PlanRequest, flight_dynamics::planner::Plan, f64) {
     let req = request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2)]);
-    let settings = PlannerSettings::default();
     let free = FormationProblem::new(req.clone())
         .unwrap()
-        .solve(&settings)
+        .solve(&PlannerSettings::default())
         .unwrap();
     let h0 = req.orbit.altitude_m();
     let atm = ExponentialAtmosphere::vallado();
-    // Where the unconstrained plan leaves the satellite that flies the most drag, and a floor
-    // 2 km above that.
     let most = free.satellite_drag_orbits.iter().copied().fold(0.0, f64::max);
-    let k3 = scaled_k3(&req.coefficients, &atm, h0);
-    let lowest = end_altitude_m(&k3, req.coefficients.period_s, h0, most).unwrap();
+    let lowest = {
+        let k3 = scaled_k3(&req.coefficients, &atm, h0);
+        end_altitude_m(&k3, req.coefficients.period_s, h0, most).unwrap()
+    };
+    (req, free, lowest)
+}
+
+#[test]
+fn val_a_plan_under_a_binding_floor_ends_on_it_in_an_independent_decay_integration() {
+    let (req, free, lowest) = free_pair();
+    let settings = PlannerSettings::default();
+    let h0 = req.orbit.altitude_m();
+    // A floor 2 km above where the free plan leaves its lowest satellite.
     let floor_m = lowest + 2e3;
     let problem = FormationProblem::new(req.clone())
         .unwrap()
@@ -170,17 +178,8 @@ fn a_floor_out_of_reach_adds_nothing_and_one_below_the_low_drag_decay_is_refused
 fn a_floor_the_free_optimum_keeps_leaves_the_plan_to_the_structured_solver_unchanged() {
     // A floor 1 km under where the free plan leaves its lowest satellite: its row can bind (the
     // satellites could fly more drag), but the free optimum keeps it, so it is the optimum with it.
-    let req = request(440.0, 51.5, 10.0, 1500, vec![t(0.0, 2)]);
+    let (req, free, lowest) = free_pair();
     let settings = PlannerSettings::default();
-    let free = FormationProblem::new(req.clone())
-        .unwrap()
-        .solve(&settings)
-        .unwrap();
-    let h0 = req.orbit.altitude_m();
-    let atm = ExponentialAtmosphere::vallado();
-    let k3 = scaled_k3(&req.coefficients, &atm, h0);
-    let most = free.satellite_drag_orbits.iter().copied().fold(0.0, f64::max);
-    let lowest = end_altitude_m(&k3, req.coefficients.period_s, h0, most).unwrap();
     let problem = FormationProblem::new(req.clone())
         .unwrap()
         .with_drag_budgets(budgets(&req, lowest - 1e3))
