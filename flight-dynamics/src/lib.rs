@@ -24,6 +24,7 @@ pub mod integrator;
 pub mod mean_dynamics;
 pub mod mean_elements;
 pub mod mean_track;
+pub mod monte_carlo;
 pub mod planner;
 pub mod propagator;
 pub mod relative;

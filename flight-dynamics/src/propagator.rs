@@ -37,7 +37,33 @@ pub enum DensityScale {
         /// Phase [rad].
         phase_rad: f64,
     },
+    /// Solar activity seen from the start of a run: the density of the solar cycle's phase at
+    /// the start, times `scale`, then changing as the cycle and the Sun's rotation move on,
+    /// s(t) = scale · exp(c (sin(ω_c t + φ_c) − sin φ_c) + r sin(ω_r t + φ_r)), with the periods
+    /// [`SOLAR_CYCLE_S`] and [`SOLAR_ROTATION_S`]. The model is taken as right at the start but
+    /// for `scale` (operators pick the table for today's activity), and wrong more and more as
+    /// the cycle moves on.
+    SolarActivity {
+        /// Density error at the start (true / model).
+        scale: f64,
+        /// c: half the natural log of the solar-maximum / solar-minimum density ratio.
+        cycle_log_amplitude: f64,
+        /// φ_c: the cycle's phase at the start [rad].
+        cycle_phase_rad: f64,
+        /// r: the 27-day rotation's log amplitude.
+        rotation_log_amplitude: f64,
+        /// φ_r: the rotation's phase at the start [rad].
+        rotation_phase_rad: f64,
+    },
 }
+
+/// The mean length of the solar (Schwabe) cycle, 11 years [s] (Hathaway, "The Solar Cycle",
+/// Living Rev. Sol. Phys. 12, 4 (2015): cycles average 11 years).
+pub const SOLAR_CYCLE_S: f64 = 11.0 * 365.25 * 86_400.0;
+
+/// The Sun's synodic rotation period seen from the Earth, 27 days [s], which modulates F10.7 and
+/// with it the thermospheric density (Hathaway 2015, §2).
+pub const SOLAR_ROTATION_S: f64 = 27.0 * 86_400.0;
 
 impl DensityScale {
     /// The factor at `t_s`.
@@ -51,6 +77,18 @@ impl DensityScale {
                 period_s,
                 phase_rad,
             } => mean + amplitude * (std::f64::consts::TAU * t_s / period_s + phase_rad).sin(),
+            Self::SolarActivity {
+                scale,
+                cycle_log_amplitude,
+                cycle_phase_rad,
+                rotation_log_amplitude,
+                rotation_phase_rad,
+            } => {
+                let tau = std::f64::consts::TAU;
+                let cycle = (tau * t_s / SOLAR_CYCLE_S + cycle_phase_rad).sin() - cycle_phase_rad.sin();
+                let rotation = (tau * t_s / SOLAR_ROTATION_S + rotation_phase_rad).sin();
+                scale * (cycle_log_amplitude * cycle + rotation_log_amplitude * rotation).exp()
+            }
         }
     }
 }

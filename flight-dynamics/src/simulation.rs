@@ -43,6 +43,18 @@ pub struct MeasurementNoise {
     pub seed: u64,
 }
 
+/// Uplinks lost at random. Each re-plan is uplinked to every satellite separately; one that
+/// does not arrive leaves the satellite flying the plan it last received, from where that plan
+/// is now (what is on board, not what the ground last computed). A satellite that has received
+/// no plan holds LOW_DRAG, its attitude at deployment.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MissedUplinks {
+    /// Probability that a satellite's uplink of a re-plan is lost, in [0, 1].
+    pub probability: f64,
+    /// Random seed.
+    pub seed: u64,
+}
+
 /// When the formation counts as established.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SettleCriteria {
@@ -102,6 +114,12 @@ pub struct SimulationConfig {
     /// Where each member starts relative to the chief (a staggered release: Δθ along the track,
     /// Δa, ΔΩ), as offsets of its osculating elements; empty: all deployed together.
     pub offsets: Vec<RelativeState>,
+    /// Each satellite's true drag area over the model's (its C_d A/m error), chief first; empty:
+    /// all 1. The controller plans with the model's spacecraft.
+    pub area_scales: Vec<f64>,
+    /// Uplinks lost at random: a satellite whose uplink is lost keeps flying the last plan it
+    /// received.
+    pub missed_uplinks: Option<MissedUplinks>,
     /// Allocate the targets (slots) to the members from the first measurement
     /// ([`crate::planner::choose_slots`]) instead of flying them in the given order.
     pub assign_slots: bool,
@@ -160,6 +178,8 @@ pub struct SimulationResult {
     /// The targets flown, satellite 2..n (the given ones, or as the slot allocation assigned
     /// them).
     pub targets: Vec<Target>,
+    /// Uplinks lost (a satellite's re-plan not received).
+    pub uplinks_missed: usize,
     /// The slot allocation made from the first measurement (`assign_slots`).
     pub slots: Option<SlotOutcome>,
 }
@@ -227,8 +247,13 @@ impl Gaussian {
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
     }
-    fn uniform(&mut self) -> f64 {
+    /// A uniform deviate in (0, 1).
+    pub fn uniform(&mut self) -> f64 {
         ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    /// A fresh 64-bit seed for another generator.
+    pub fn next_seed(&mut self) -> u64 {
+        self.next_u64()
     }
     /// A standard normal deviate.
     pub fn normal(&mut self) -> f64 {
@@ -353,9 +378,26 @@ pub fn simulate_with_progress(
             reason: "must be at least 1".into(),
         });
     }
+    if !cfg.area_scales.is_empty()
+        && (cfg.area_scales.len() != n || cfg.area_scales.iter().any(|s| !(s.is_finite() && *s > 0.0)))
+    {
+        return Err(SimulationError::Config {
+            field: "area_scales",
+            reason: format!("one positive factor per satellite ({n}), or none"),
+        });
+    }
+    if let Some(m) = cfg.missed_uplinks
+        && !(0.0..=1.0).contains(&m.probability)
+    {
+        return Err(SimulationError::Config {
+            field: "missed_uplinks.probability",
+            reason: format!("must be within [0, 1], got {}", m.probability),
+        });
+    }
     let sc = cfg.spacecraft;
     let high = sc.drag_area_per_mass_m2_kg();
     let low = high * sc.u_min() / sc.u_max();
+    let area_scale = |p: usize| cfg.area_scales.get(p).copied().unwrap_or(1.0);
     let forces = ForceModel {
         gravity: ZonalGravity::j2_to_j6(),
         drag: Some(DragModel {
@@ -365,7 +407,14 @@ pub fn simulate_with_progress(
         }),
     };
     let mut props: Vec<Propagator> = (0..n)
-        .map(|_| Propagator::new(forces.clone(), cfg.integrator, high, low))
+        .map(|p| {
+            Propagator::new(
+                forces.clone(),
+                cfg.integrator,
+                high * area_scale(p),
+                low * area_scale(p),
+            )
+        })
         .collect::<Result<_, _>>()
         .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
     let avg = AveragingSettings::default();
@@ -378,6 +427,12 @@ pub fn simulate_with_progress(
     let mut targets = cfg.targets.clone();
     let mut slots = None;
     let mut rng = cfg.noise.map(|nz| Gaussian { state: nz.seed });
+    let mut uplink_rng = cfg
+        .missed_uplinks
+        .map(|m| Gaussian::new(m.seed ^ 0x6A09_E667_F3BC_C908));
+    let mut uplinks_missed = 0usize;
+    // What each satellite flies: the plan it last received and the orbit it was planned at.
+    let mut on_board: Vec<Option<(Arc<Onboard>, usize)>> = vec![None; n];
 
     let mut t = 0.0;
     let mut orbit = 0usize;
@@ -525,18 +580,32 @@ pub fn simulate_with_progress(
         warm = next.map(|w| (w, orbit));
         planner_time_s += t_plan.elapsed().as_secs_f64();
         replans += 1;
-        // Fly the next orbits of the plan as duty cycles; orbit o lies in the step whose start node
-        // is the last one at or before it (steps may span several orbits on a graded grid).
+        // Uplink it; a satellite whose uplink is lost keeps what it has.
+        let sent = Arc::new(Onboard {
+            node_orbits: plan.node_orbits.clone(),
+            u: plan.u.clone(),
+        });
+        for slot in &mut on_board {
+            let lost = match (uplink_rng.as_mut(), cfg.missed_uplinks) {
+                (Some(g), Some(m)) => g.uniform() < m.probability,
+                _ => false,
+            };
+            if lost {
+                uplinks_missed += 1;
+            } else {
+                *slot = Some((Arc::clone(&sent), orbit));
+            }
+        }
+        // Fly the next orbits as duty cycles.
         let period = TAU * (chief.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
         let span = plan.node_orbits.last().copied().unwrap_or(0.0);
         let fly = cfg.replan_every_orbits.min(span as usize).max(1);
-        for o in 0..fly {
-            let step = plan
-                .node_orbits
-                .partition_point(|&x| x <= o as f64)
-                .saturating_sub(1);
+        for _ in 0..fly {
             for p in 0..n {
-                let u = plan.u[p][step.min(plan.u[p].len() - 1)].clamp(sc.u_min(), sc.u_max());
+                let u = on_board[p]
+                    .as_ref()
+                    .map_or(sc.u_min(), |(plan, at)| plan.u_at(p, orbit - at))
+                    .clamp(sc.u_min(), sc.u_max());
                 u_per_orbit[p].push(u);
                 let duty = (u - sc.u_min()) / (sc.u_max() - sc.u_min());
                 let t_switch = t + duty * period;
@@ -568,8 +637,30 @@ pub fn simulate_with_progress(
         planner_time_s,
         wall_time_s: wall.elapsed().as_secs_f64(),
         targets,
+        uplinks_missed,
         slots,
     })
+}
+
+/// A plan as a satellite holds it: its nodes and every satellite's u per step.
+#[derive(Debug)]
+struct Onboard {
+    node_orbits: Vec<f64>,
+    u: Vec<Vec<f64>>,
+}
+
+impl Onboard {
+    /// Satellite p's u in the orbit `o` orbits after the plan's start: the step whose start node
+    /// is the last one at or before it (steps may span several orbits on a graded grid); past
+    /// the plan's end, its last step's u, held as the last command on board.
+    fn u_at(&self, p: usize, o: usize) -> f64 {
+        let step = self
+            .node_orbits
+            .partition_point(|&x| x <= o as f64)
+            .saturating_sub(1);
+        let u = &self.u[p];
+        u[step.min(u.len() - 1)]
+    }
 }
 
 /// Spherical distance [m] between the chief and a member at their final mean relative state,

@@ -8,6 +8,7 @@
 mod accounts;
 mod demo;
 mod feasibility;
+mod monte_carlo;
 mod plan;
 mod plots;
 mod progress;

@@ -570,6 +570,8 @@ impl Scenario {
             noise,
             dispersion: (dispersion > 0.0).then_some((dispersion, sim.seed.unwrap_or(1))),
             offsets: r.initial.clone(),
+            area_scales: Vec::new(),
+            missed_uplinks: None,
             assign_slots: false,
             settle,
             overrun_orbits: overrun as usize,

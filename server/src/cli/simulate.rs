@@ -13,6 +13,7 @@ use flight_dynamics::simulation::{
     spherical_distance_m,
 };
 
+use super::monte_carlo::{self, MonteCarloArgs};
 use super::plan::{SlotReport, slot_report, slot_table};
 use super::plots::{Series, line_chart, member_minus_chief};
 use super::progress::{self, Progress};
@@ -36,6 +37,8 @@ pub struct SimulateArgs {
     /// takes the slot that makes the maneuver end soonest (checked by planning both orders).
     #[arg(long)]
     assign_slots: bool,
+    #[command(flatten)]
+    monte_carlo: MonteCarloArgs,
 }
 
 #[derive(Debug, Serialize)]
@@ -81,6 +84,16 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         .simulation_config()
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", args.scenario.display())))?;
     cfg.assign_slots = args.assign_slots;
+    if let Some(runs) = args.monte_carlo.monte_carlo {
+        return monte_carlo::run(
+            &args.monte_carlo,
+            runs,
+            &valid,
+            cfg,
+            args.json,
+            args.out.as_deref(),
+        );
+    }
     let show = progress::wanted(args.json);
     let bar = Progress::bar(show, cfg.horizon_orbits as u64, "orbit");
     let result = run_closed_loop(&cfg, &mut |p| show_progress(&bar, &p))

@@ -1,0 +1,351 @@
+//! `dragfleet simulate --monte-carlo N`: the closed loop flown N times with what the plan cannot
+//! know drawn at random, summarized as a success rate, the t_f distribution and the final Δθ and
+//! ΔΩ errors; with `--out`, every run as CSV and the distributions as SVG.
+
+use clap::Args;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::Path;
+
+use flight_dynamics::constants::SECONDS_PER_DAY;
+use flight_dynamics::monte_carlo::{
+    MonteCarlo, MonteCarloError, MonteCarloResult, MonteCarloSettings, MonteCarloSummary, Quantiles,
+};
+use flight_dynamics::simulation::SimulationConfig;
+
+use super::plots::{Series, line_chart};
+use super::progress::{self, Progress};
+use super::scenario::ValidScenario;
+use super::{CliError, write_file};
+
+/// What a campaign draws (with `--monte-carlo N`).
+#[derive(Debug, Args)]
+pub struct MonteCarloArgs {
+    /// Fly the closed loop N times with random density, area errors, tracking noise, deployment
+    /// dispersion and lost uplinks (plus once as given), and report the spread.
+    #[arg(long, value_name = "N")]
+    pub monte_carlo: Option<usize>,
+    /// Seed of the campaign (run k depends only on it and k).
+    #[arg(long, default_value_t = 1, requires = "monte_carlo")]
+    seed: u64,
+    /// Density error at the start, uniform in [1 − s, 1 + s] (0: the scenario's own).
+    #[arg(long, default_value_t = 0.3, value_name = "S", requires = "monte_carlo")]
+    density_spread: f64,
+    /// Keep the density error constant (by default it moves with the solar cycle, random phase,
+    /// and the Sun's 27-day rotation).
+    #[arg(long, requires = "monte_carlo")]
+    no_solar_activity: bool,
+    /// Each satellite's drag-area error, uniform in [1 − s, 1 + s].
+    #[arg(long, default_value_t = 0.15, value_name = "S", requires = "monte_carlo")]
+    area_spread: f64,
+    /// GPS tracking noise, 1-σ per axis [m].
+    #[arg(long, default_value_t = 5.0, value_name = "M", requires = "monte_carlo")]
+    gps_sigma_m: f64,
+    /// GPS tracking noise, 1-σ per axis [m/s].
+    #[arg(long, default_value_t = 0.005, value_name = "M_S", requires = "monte_carlo")]
+    gps_sigma_m_s: f64,
+    /// Deployment dispersion, 1-σ velocity per axis [m/s].
+    #[arg(long, default_value_t = 0.05, value_name = "M_S", requires = "monte_carlo")]
+    dispersion_m_s: f64,
+    /// Probability that a satellite's uplink of a re-plan is lost (it keeps flying the plan it
+    /// holds).
+    #[arg(long, default_value_t = 0.05, value_name = "P", requires = "monte_carlo")]
+    missed_uplinks: f64,
+    /// Worker threads (default: every core).
+    #[arg(long, requires = "monte_carlo")]
+    threads: Option<usize>,
+}
+
+impl MonteCarloArgs {
+    fn settings(&self, runs: usize) -> MonteCarloSettings {
+        MonteCarloSettings {
+            runs,
+            seed: self.seed,
+            density_spread: self.density_spread,
+            solar_activity: !self.no_solar_activity,
+            area_spread: self.area_spread,
+            position_sigma_m: self.gps_sigma_m,
+            velocity_sigma_m_s: self.gps_sigma_m_s,
+            dispersion_m_s: self.dispersion_m_s,
+            missed_uplink_probability: self.missed_uplinks,
+            threads: self
+                .threads
+                .unwrap_or_else(|| MonteCarloSettings::default().threads),
+        }
+    }
+}
+
+/// The command-line flag of a setting the campaign refused.
+fn flag(e: &MonteCarloError) -> &'static str {
+    match e.field {
+        "runs" => "--monte-carlo",
+        "threads" => "--threads",
+        "density_spread" => "--density-spread",
+        "area_spread" => "--area-spread",
+        "position_sigma_m" => "--gps-sigma-m",
+        "velocity_sigma_m_s" => "--gps-sigma-m-s",
+        "dispersion_m_s" => "--dispersion-m-s",
+        "missed_uplink_probability" => "--missed-uplinks",
+        _ => "--monte-carlo",
+    }
+}
+
+#[derive(Debug, Serialize)]
+struct QuantilesOut {
+    p5: f64,
+    p50: f64,
+    p95: f64,
+    max: f64,
+}
+
+impl QuantilesOut {
+    fn scaled(q: Option<Quantiles>, k: f64) -> Option<Self> {
+        q.map(|q| Self {
+            p5: q.p5 * k,
+            p50: q.p50 * k,
+            p95: q.p95 * k,
+            max: q.max * k,
+        })
+    }
+}
+
+#[derive(Debug, Serialize)]
+struct SummaryOut {
+    runs: usize,
+    succeeded: usize,
+    success_rate: f64,
+    window_ended: usize,
+    failed: usize,
+    t_f_days: Option<QuantilesOut>,
+    dtheta_error_deg: Option<QuantilesOut>,
+    draan_error_deg: Option<QuantilesOut>,
+}
+
+impl SummaryOut {
+    fn of(s: &MonteCarloSummary) -> Self {
+        Self {
+            runs: s.runs,
+            succeeded: s.succeeded,
+            success_rate: s.succeeded as f64 / s.runs.max(1) as f64,
+            window_ended: s.window_ended,
+            failed: s.failed,
+            t_f_days: QuantilesOut::scaled(s.t_f_s, 1.0 / SECONDS_PER_DAY),
+            dtheta_error_deg: QuantilesOut::scaled(s.dtheta_error_rad, 1.0_f64.to_degrees()),
+            draan_error_deg: QuantilesOut::scaled(s.draan_error_rad, 1.0_f64.to_degrees()),
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+struct CampaignReport<'a> {
+    scenario: String,
+    settings: &'a MonteCarloSettings,
+    nominal_t_f_days: Option<f64>,
+    nominal_stop: Option<flight_dynamics::simulation::StopReason>,
+    summary: SummaryOut,
+    wall_time_s: f64,
+    runs: &'a [flight_dynamics::monte_carlo::RunOutcome],
+}
+
+/// Run the campaign and render it (table, or JSON), writing `out` if asked.
+pub fn run(
+    args: &MonteCarloArgs,
+    runs: usize,
+    valid: &ValidScenario,
+    cfg: SimulationConfig,
+    json: bool,
+    out: Option<&Path>,
+) -> Result<String, CliError> {
+    let settings = args.settings(runs);
+    let campaign = MonteCarlo::new(cfg, settings)
+        .map_err(|e| CliError::new("invalid_input", format!("{}: {}", flag(&e), e.reason)))?;
+    let show = progress::wanted(json);
+    let bar = Progress::bar(show, runs as u64 + 1, "run");
+    let result = campaign.run(&|done, total| {
+        bar.update(done as u64, total as u64, format!("{} threads", settings.threads));
+    });
+    drop(bar);
+    if let Some(dir) = out {
+        write_outputs(dir, valid, &result)?;
+    }
+    let report = CampaignReport {
+        scenario: valid.name.clone(),
+        settings: campaign.settings(),
+        nominal_t_f_days: result.nominal.t_f_s.map(|t| t / SECONDS_PER_DAY),
+        nominal_stop: result.nominal.stop,
+        summary: SummaryOut::of(&result.summary),
+        wall_time_s: result.wall_time_s,
+        runs: &result.runs,
+    };
+    if json {
+        let mut s =
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
+        s.push('\n');
+        return Ok(s);
+    }
+    Ok(table(&report))
+}
+
+fn table(r: &CampaignReport<'_>) -> String {
+    let s0 = r.settings;
+    let mut s = String::new();
+    let _ = writeln!(s, "scenario      {}  (Monte Carlo, seed {})", r.scenario, s0.seed);
+    let _ = writeln!(
+        s,
+        "drawn         density ×[{:.2}, {:.2}]{}, area ×[{:.2}, {:.2}], GPS {} m / {} m/s,\n              dispersion {} m/s, uplinks lost {:.0}%",
+        1.0 - s0.density_spread,
+        1.0 + s0.density_spread,
+        if s0.solar_activity {
+            " moving with the solar cycle and rotation"
+        } else {
+            ""
+        },
+        1.0 - s0.area_spread,
+        1.0 + s0.area_spread,
+        s0.position_sigma_m,
+        s0.velocity_sigma_m_s,
+        s0.dispersion_m_s,
+        100.0 * s0.missed_uplink_probability
+    );
+    let _ = writeln!(
+        s,
+        "nominal       {}",
+        r.nominal_t_f_days
+            .map_or_else(|| format!("{:?}", r.nominal_stop), |d| format!("t_f {d:.1} days"))
+    );
+    let m = &r.summary;
+    let _ = writeln!(
+        s,
+        "runs          {}: {} established ({:.0}%), {} window ended, {} failed  ({:.1} s on {} threads)",
+        m.runs,
+        m.succeeded,
+        100.0 * m.success_rate,
+        m.window_ended,
+        m.failed,
+        r.wall_time_s,
+        s0.threads
+    );
+    let _ = writeln!(
+        s,
+        "\n{:<22} {:>10} {:>10} {:>10} {:>10}",
+        "", "p5", "median", "p95", "max"
+    );
+    let row = |s: &mut String, name: &str, q: &Option<QuantilesOut>, digits: usize| {
+        if let Some(q) = q {
+            let _ = writeln!(
+                s,
+                "{name:<22} {:>10.digits$} {:>10.digits$} {:>10.digits$} {:>10.digits$}",
+                q.p5, q.p50, q.p95, q.max
+            );
+        } else {
+            let _ = writeln!(s, "{name:<22} {:>10}", "—");
+        }
+    };
+    row(&mut s, "t_f [days]", &m.t_f_days, 1);
+    row(&mut s, "|Δθ − Δθ*| [deg]", &m.dtheta_error_deg, 4);
+    row(&mut s, "|ΔΩ − nominal| [deg]", &m.draan_error_deg, 4);
+    s
+}
+
+fn write_outputs(dir: &Path, v: &ValidScenario, r: &MonteCarloResult) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::new("io_error", format!("cannot create {}: {e}", dir.display())))?;
+    let mut csv =
+        String::from("run,density_scale,solar_cycle_phase_deg,stop,t_f_days,replans,uplinks_missed");
+    for name in &v.names {
+        let _ = write!(csv, ",{name}_area_scale");
+    }
+    for name in &v.names[1..] {
+        let _ = write!(csv, ",{name}_dtheta_error_deg,{name}_draan_error_deg");
+    }
+    csv.push('\n');
+    for run in &r.runs {
+        let d = &run.draw;
+        let stop = run
+            .stop
+            .map_or_else(|| "failed".to_owned(), |s| format!("{s:?}").to_lowercase());
+        let _ = write!(
+            csv,
+            "{},{:.6},{},{stop},{},{},{}",
+            d.run,
+            d.density_scale,
+            d.solar_cycle_phase_rad
+                .map_or_else(String::new, |p| format!("{:.3}", p.to_degrees())),
+            run.t_f_s
+                .map_or_else(String::new, |t| format!("{:.4}", t / SECONDS_PER_DAY)),
+            run.replans,
+            run.uplinks_missed
+        );
+        for p in 0..v.names.len() {
+            let _ = write!(
+                csv,
+                ",{}",
+                d.area_scales
+                    .get(p)
+                    .map_or_else(|| "1".to_owned(), |a| format!("{a:.6}"))
+            );
+        }
+        for j in 0..v.names.len() - 1 {
+            let cell = |x: Option<&f64>| x.map_or_else(String::new, |e| format!("{:.6}", e.to_degrees()));
+            let _ = write!(
+                csv,
+                ",{},{}",
+                cell(run.dtheta_error_rad.get(j)),
+                cell(run.draan_error_rad.get(j))
+            );
+        }
+        csv.push('\n');
+    }
+    write_file(&dir.join("runs.csv"), &csv)?;
+    let cdf = |values: Vec<f64>, label: &str| -> Series {
+        let mut v = values;
+        v.sort_by(f64::total_cmp);
+        let n = v.len().max(1) as f64;
+        Series {
+            label: label.to_owned(),
+            points: v
+                .iter()
+                .enumerate()
+                .flat_map(|(k, x)| [(*x, k as f64 / n), (*x, (k + 1) as f64 / n)])
+                .collect(),
+        }
+    };
+    let ok = r.runs.iter().filter(|x| x.succeeded());
+    let t_f: Vec<f64> = ok
+        .clone()
+        .filter_map(|x| x.t_f_s)
+        .map(|t| t / SECONDS_PER_DAY)
+        .collect();
+    let dth: Vec<f64> = ok
+        .clone()
+        .flat_map(|x| x.dtheta_error_rad.iter().map(|e| e.abs().to_degrees()))
+        .collect();
+    let dom: Vec<f64> = ok
+        .flat_map(|x| x.draan_error_rad.iter().map(|e| e.abs().to_degrees()))
+        .collect();
+    let runs = r.runs.len();
+    let figs = [
+        (
+            "t_f_cdf.svg",
+            line_chart(
+                &format!("{}: t_f over {runs} runs (fraction established by then)", v.name),
+                "t_f [days]",
+                "fraction of runs",
+                &[cdf(t_f, "established")],
+            ),
+        ),
+        (
+            "errors_cdf.svg",
+            line_chart(
+                &format!("{}: final errors over every member of {runs} runs", v.name),
+                "error [deg]",
+                "fraction",
+                &[cdf(dth, "|Δθ − Δθ*|"), cdf(dom, "|ΔΩ − nominal|")],
+            ),
+        ),
+    ];
+    for (name, svg) in figs {
+        write_file(&dir.join(name), &svg)?;
+    }
+    Ok(())
+}
