@@ -17,6 +17,7 @@ pub mod constants;
 pub mod decay;
 pub mod eclipse;
 pub mod elements;
+pub mod estimation;
 pub mod feasibility;
 pub mod forces;
 pub mod frames;
