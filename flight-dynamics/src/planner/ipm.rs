@@ -2,7 +2,9 @@
 //!
 //! The canonical LP (see the module docs of `planner`) is rewritten, in the scaled units of
 //! `solve`, as a bounded-variable LP  min c·x  s.t.  A x = b,  lo ≤ x ≤ hi  with
-//! - u_{p,s} ∈ [u_min, u_upper(p,s)], cost h_s;
+//! - u_{p,s} ∈ [u_min, u_upper(p,s)], cost h_s; with per-satellite k3 scales s_p the variable is
+//!   v_{p,s} = s_p u_{p,s} ∈ [s_p u_min, s_p u_upper(p,s)], cost h_s / s_p, so the rows keep
+//!   v_p − v_1 and nothing below depends on the scales;
 //! - Δa_{j,k}, k = 1..N−2 (Δa_{j,N−1} = 0 is substituted), within the bounds of `solver_program`;
 //! - Δθ_{j,k} − Δθ*_j = p_{j,k} − q_{j,k}, p, q ≥ 0, cost w_θ h_{k−1} each (the |·| split, so
 //!   every variable has a finite lower bound and the normal matrix exists); p and q are bounded
@@ -1164,23 +1166,28 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
     lp.cost = vec![0.0; nv];
     lp.lo = vec![0.0; nv];
     lp.hi = vec![f64::INFINITY; nv];
+    // Satellite p's variables are v_{p,s} = s_p u_{p,s} (its k3 scale): the dynamics keep their
+    // v_p − v_1 structure, the bounds and cost follow (s_p u ∈ [s_p u_min, s_p u_upper], cost
+    // h / s_p per unit of v). Unit scales leave every number as it was.
     for p in 0..n {
+        let sp = problem.k3_scale(p);
         for s in 0..ns {
             let i = lp.iu(p, s);
-            lp.cost[i] = shape.u_weight() * h[s];
-            lp.lo[i] = r.u_min;
-            lp.hi[i] = problem.u_upper(p, s);
+            lp.cost[i] = shape.u_weight() * h[s] / sp;
+            lp.lo[i] = sp * r.u_min;
+            lp.hi[i] = sp * problem.u_upper(p, s);
         }
     }
     // The Δa bounds `solver_program` adds: |Δa_k − Δa_1| ≤ ramp up to k, |Δa_k| ≤ ramp to the end.
-    let span = r.u_max - r.u_min;
     let amax = r.da_max_m.abs().max(r.da_min_m.abs());
-    let ramp: Vec<f64> = zoh.iter().map(|z| z.1.abs() * span).collect();
-    let mut to_end = vec![0.0; ns + 1];
-    for k in (0..ns).rev() {
-        to_end[k] = to_end[k + 1] + ramp[k];
-    }
+    let mut ramps = Vec::with_capacity(n - 1);
     for (j, x0) in r.initial.iter().enumerate() {
+        let span = problem.du_span(j);
+        let ramp: Vec<f64> = zoh.iter().map(|z| z.1.abs() * span).collect();
+        let mut to_end = vec![0.0; ns + 1];
+        for k in (0..ns).rev() {
+            to_end[k] = to_end[k + 1] + ramp[k];
+        }
         let mut from_start = 0.0;
         for k in 1..ns {
             from_start += ramp[k - 1];
@@ -1230,9 +1237,10 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
                 lp.hi[iq] = q_hi.clamp(0.0, band);
             }
         }
+        ramps.push(ramp[0]);
     }
     // The last step reaches Δa_N = 0 from Δa_{N−1}: unreachable if it needs more than one ramp.
-    if ns == 1 && r.initial.iter().any(|x0| x0.da_m.abs() > ramp[0]) {
+    if ns == 1 && r.initial.iter().zip(&ramps).any(|(x0, ramp)| x0.da_m.abs() > *ramp) {
         return None;
     }
     lp.b = vec![0.0; lp.n_rows()];
@@ -1287,8 +1295,12 @@ pub(super) fn trajectories(
 ) -> super::solve::Trajectories {
     let r = problem.request();
     let ns = lp.steps;
+    // The physical u: v_p / s_p.
     let u = (0..lp.n)
-        .map(|p| (0..ns).map(|s| x[lp.iu(p, s)]).collect())
+        .map(|p| {
+            let sp = problem.k3_scale(p);
+            (0..ns).map(|s| x[lp.iu(p, s)] / sp).collect()
+        })
         .collect();
     let mut dtheta = Vec::with_capacity(lp.m());
     let mut da = Vec::with_capacity(lp.m());

@@ -18,7 +18,6 @@ use serde::Serialize;
 
 use super::solve::node_orbits;
 use super::{FormationProblem, Plan, PlanError, PlannerSettings, Shape, ThetaCost};
-use crate::feasibility::minimum_maneuver;
 
 /// The share of the settling tolerance an arrival must reach: the final LP holds Δθ inside this
 /// band, so every member reads as settled (strictly inside the tolerance) from the arrival on.
@@ -90,23 +89,8 @@ pub(super) fn solve(problem: &FormationProblem, settings: &PlannerSettings) -> R
     // Nodes before `below` cannot arrive: a member starting at rest needs at least its analytic
     // bang-bang time (a lower bound of the discrete one).
     let r = problem.request();
-    let c = &r.coefficients;
-    let rest_minimum = r
-        .targets
-        .iter()
-        .zip(&r.initial)
-        .filter(|(_, x0)| x0.da_m == 0.0)
-        .map(|(t, x0)| {
-            minimum_maneuver(
-                c,
-                r.u_min,
-                r.u_max,
-                r.da_min_m,
-                r.da_max_m,
-                t.unwrapped_rad() - x0.dtheta_rad,
-            )
-            .orbits
-        })
+    let rest_minimum = (0..r.n_satellites - 1)
+        .filter_map(|j| problem.rest_minimum_orbits(j))
         .fold(0.0, f64::max);
     let below = nodes.partition_point(|&t| t < rest_minimum - 1e-9).max(1);
     // (no, yes): the latest node known not to arrive and the earliest known to.

@@ -12,6 +12,12 @@
 //! - cost w_θ Σ_{k=1..N} Σ_p |Δθ_{p,k} − Δθ*_p| + Σ_{k=1..N−1} Σ_p u_{p,k}, Δθ*_p = Δθ_f + 2πℓ.
 //!
 //! The absolute values are epigraph variables t ≥ ±(Δθ − Δθ*); the node-1 term is a constant.
+//!
+//! Satellites whose ballistic coefficients differ from the reference spacecraft's decay at
+//! a' = k3 s_p u_p, s_p the satellite's k3 scale (`FormationProblem::with_k3_scales`; 1.0 the
+//! reference, the canonical LP). A member's relative control is then s_p u_p − s_1 u_1 in place of
+//! u_p − u_1 in both rows above (and in ΔΩ's); u stays the physical drag ratio in [u_min, u_max].
+//! The structured method solves the same LP in v_p = s_p u_p (`ipm`).
 
 pub mod floor;
 mod ipm;
@@ -26,7 +32,8 @@ pub use lp::{LinearProgram, ScaledProgram, SparseRow};
 pub use min_time::MinimumTime;
 pub use separation::{PairSeparation, separations};
 pub use slots::{
-    SlotAllocation, SlotChoice, SlotOutcome, allocate, choose_slots, choose_slots_with, minimum_time_from_s,
+    DaRates, SlotAllocation, SlotChoice, SlotOutcome, allocate, allocate_with_k3_scales, choose_slots,
+    choose_slots_with, choose_slots_with_k3_scales, minimum_time_from_s, minimum_time_with_rates_s,
 };
 pub use solve::{PairResult, Plan, Residuals, WarmStart, central_angle_rad, residuals};
 
@@ -495,6 +502,9 @@ pub struct FormationProblem {
     /// Per satellite (chief first), the most drag Σ h u it may fly above its altitude floor, where
     /// that can bind (see [`floor`]); empty: no floor.
     drag_budgets: Vec<Option<f64>>,
+    /// Per satellite (chief first), its k3 scale s_p: its decay is a' = k3 s_p u_p (all 1.0: the
+    /// reference spacecraft, the canonical LP).
+    k3_scales: Vec<f64>,
 }
 
 impl FormationProblem {
@@ -505,6 +515,176 @@ impl FormationProblem {
 
     /// Validate a request with options that depart from the canonical problem.
     pub fn with_options(req: PlanRequest, options: PlanOptions) -> Result<Self, PlanError> {
+        let problem = Self::unchecked_horizon(req, options)?;
+        problem.check_minimum_horizon()?;
+        Ok(problem)
+    }
+
+    /// Validate a request with options and per-satellite k3 scales (see [`Self::with_k3_scales`]);
+    /// the minimum-horizon check uses the scales (a member faster than the reference may fit a
+    /// horizon [`Self::with_options`] refuses).
+    pub fn with_options_and_k3_scales(
+        req: PlanRequest,
+        options: PlanOptions,
+        k3_scales: Vec<f64>,
+    ) -> Result<Self, PlanError> {
+        let mut problem = Self::unchecked_horizon(req, options)?;
+        problem.k3_scales = problem.validated_k3_scales(k3_scales)?;
+        problem.check_minimum_horizon()?;
+        Ok(problem)
+    }
+
+    /// Give each satellite (chief first) its own k3 scale s_p: its mean decay is a' = k3 s_p u_p
+    /// (1.0 the reference spacecraft whose k3 the request's coefficients hold; a ballistic
+    /// coefficient 15% above it, 1.15), so a member's relative dynamics are driven by
+    /// s_p u_p − s_1 u_1 instead of u_p − u_1. Exact in every solve path; the plan's u stays the
+    /// physical drag ratio in [u_min, u_max] and its drag budgets ([`Self::with_drag_budgets`])
+    /// stay budgets of Σ h u (compute them from each satellite's own k3 profile, s_p times the
+    /// reference's). Every scale must be finite and positive, one per satellite, and each member's
+    /// ratio s_p / s_1 must lie strictly within (u_min / u_max, u_max / u_min), or the member
+    /// could move its Δa only one way against the chief. When the options enforce the minimum
+    /// horizon it is checked again with the scales.
+    pub fn with_k3_scales(mut self, k3_scales: Vec<f64>) -> Result<Self, PlanError> {
+        self.k3_scales = self.validated_k3_scales(k3_scales)?;
+        self.check_minimum_horizon()?;
+        Ok(self)
+    }
+
+    /// Each satellite's k3 scale, chief first (all 1.0 unless [`Self::with_k3_scales`] set them).
+    #[must_use]
+    pub fn k3_scales(&self) -> &[f64] {
+        &self.k3_scales
+    }
+
+    /// The k3 scale of satellite p (0 = chief).
+    #[must_use]
+    pub fn k3_scale(&self, p: usize) -> f64 {
+        self.k3_scales[p]
+    }
+
+    /// The reachable rates of change of member j's Δa against the chief (see [`DaRates`]).
+    #[must_use]
+    pub fn da_rates(&self, j: usize) -> DaRates {
+        let r = &self.req;
+        DaRates::of(
+            &r.coefficients,
+            r.u_min,
+            r.u_max,
+            self.k3_scales[j + 1],
+            self.k3_scales[0],
+        )
+    }
+
+    /// The largest |s_p u_p − s_1 u_1| member j can fly against the chief: max(s_p u_max − s_1
+    /// u_min, s_1 u_max − s_p u_min), u_max − u_min exactly for unit scales.
+    pub(crate) fn du_span(&self, j: usize) -> f64 {
+        let r = &self.req;
+        let (sp, s1) = (self.k3_scales[j + 1], self.k3_scales[0]);
+        (sp * r.u_max - s1 * r.u_min).max(s1 * r.u_max - sp * r.u_min)
+    }
+
+    fn validated_k3_scales(&self, k3_scales: Vec<f64>) -> Result<Vec<f64>, PlanError> {
+        let n = self.req.n_satellites;
+        if k3_scales.len() != n {
+            return Err(PlanError::Satellite {
+                index: k3_scales.len(),
+                field: "k3_scales",
+                reason: format!("one k3 scale per satellite, chief first: {n}, got {}", k3_scales.len()),
+            });
+        }
+        for (p, &s) in k3_scales.iter().enumerate() {
+            if !(s.is_finite() && s > 0.0) {
+                return Err(PlanError::Satellite {
+                    index: p + 1,
+                    field: "k3_scales",
+                    reason: format!("must be a positive finite number, got {s}"),
+                });
+            }
+        }
+        let (lo, hi) = (self.req.u_min / self.req.u_max, self.req.u_max / self.req.u_min);
+        for (p, &s) in k3_scales.iter().enumerate().skip(1) {
+            let ratio = s / k3_scales[0];
+            if !(ratio > lo && ratio < hi) {
+                return Err(PlanError::Satellite {
+                    index: p + 1,
+                    field: "k3_scales",
+                    reason: format!(
+                        "its k3 scale {s} is {ratio} times the chief's, outside (u_min/u_max, u_max/u_min) = ({lo}, {hi}): it could move its Δa only one way against the chief"
+                    ),
+                });
+            }
+        }
+        Ok(k3_scales)
+    }
+
+    /// The continuous rest-to-rest minimum maneuver time of member j from its initial Δθ to its
+    /// target [orbits], or `None` when it does not start at rest (Δa_1 ≠ 0). A lower bound of
+    /// the discrete time; infinite where the Δa bounds forbid the maneuver.
+    pub(crate) fn rest_minimum_orbits(&self, j: usize) -> Option<f64> {
+        let r = &self.req;
+        let (t, x0) = (&r.targets[j], &r.initial[j]);
+        if x0.da_m != 0.0 {
+            return None; // the rest-to-rest minimum does not apply to a moving start
+        }
+        let c = &r.coefficients;
+        #[allow(clippy::float_cmp)]
+        if self.k3_scales[j + 1] == 1.0 && self.k3_scales[0] == 1.0 {
+            return Some(
+                minimum_maneuver(
+                    c,
+                    r.u_min,
+                    r.u_max,
+                    r.da_min_m,
+                    r.da_max_m,
+                    t.unwrapped_rad() - x0.dtheta_rad,
+                )
+                .orbits,
+            );
+        }
+        let s = minimum_time_with_rates_s(
+            c.k1_rad_per_m_s,
+            self.da_rates(j),
+            r.da_min_m,
+            r.da_max_m,
+            x0,
+            t.unwrapped_rad(),
+        );
+        Some(s.map_or(f64::INFINITY, |s| s / c.period_s))
+    }
+
+    /// Refuse a horizon shorter than some member's analytic minimum maneuver time (when the
+    /// options ask for it).
+    fn check_minimum_horizon(&self) -> Result<(), PlanError> {
+        if !self.options.enforce_minimum_horizon {
+            return Ok(());
+        }
+        // Lower bound on the horizon: each pair, from rest, needs at least its bang-bang time.
+        let mut worst: Option<(usize, f64)> = None;
+        for j in 0..self.req.n_satellites - 1 {
+            let Some(m) = self.rest_minimum_orbits(j) else {
+                continue;
+            };
+            if worst.is_none_or(|(_, o)| m > o) {
+                worst = Some((j + 2, m));
+            }
+        }
+        if let Some((satellite, minimum_orbits)) = worst {
+            // N nodes span N − 1 orbits.
+            let minimum_horizon_orbits = minimum_orbits.ceil() as usize + 1;
+            if self.req.horizon_orbits < minimum_horizon_orbits {
+                return Err(PlanError::HorizonShorterThanMinimum {
+                    horizon_orbits: self.req.horizon_orbits,
+                    satellite,
+                    minimum_orbits,
+                    minimum_horizon_orbits,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Validate a request with options, all but the minimum-horizon check.
+    fn unchecked_horizon(req: PlanRequest, options: PlanOptions) -> Result<Self, PlanError> {
         let n = req.n_satellites;
         if n < 2 {
             return Err(PlanError::TooFewSatellites(n));
@@ -572,36 +752,6 @@ impl FormationProblem {
                 });
             }
         }
-        // Lower bound on the horizon: each pair, from rest, needs at least its bang-bang time.
-        let mut worst: Option<(usize, f64)> = None;
-        for (j, (t, x0)) in req.targets.iter().zip(&req.initial).enumerate() {
-            if x0.da_m != 0.0 {
-                continue; // the rest-to-rest minimum does not apply to a moving start
-            }
-            let m = minimum_maneuver(
-                c,
-                req.u_min,
-                req.u_max,
-                req.da_min_m,
-                req.da_max_m,
-                t.unwrapped_rad() - x0.dtheta_rad,
-            );
-            if worst.is_none_or(|(_, o)| m.orbits > o) {
-                worst = Some((j + 2, m.orbits));
-            }
-        }
-        if let Some((satellite, minimum_orbits)) = worst.filter(|_| options.enforce_minimum_horizon) {
-            // N nodes span N − 1 orbits.
-            let minimum_horizon_orbits = minimum_orbits.ceil() as usize + 1;
-            if req.horizon_orbits < minimum_horizon_orbits {
-                return Err(PlanError::HorizonShorterThanMinimum {
-                    horizon_orbits: req.horizon_orbits,
-                    satellite,
-                    minimum_orbits,
-                    minimum_horizon_orbits,
-                });
-            }
-        }
         let steps_orbits = options.time_grid.steps(req.horizon_orbits - 1);
         Ok(Self {
             req,
@@ -611,6 +761,7 @@ impl FormationProblem {
             shape: Shape::default(),
             theta_bounds: Vec::new(),
             drag_budgets: Vec::new(),
+            k3_scales: vec![1.0; n],
         })
     }
 
@@ -641,6 +792,7 @@ impl FormationProblem {
                 let tail: f64 = self.steps_orbits[steps..].iter().sum::<f64>() * self.req.u_min;
                 self.drag_budgets.iter().map(|b| b.map(|b| b - tail)).collect()
             },
+            k3_scales: self.k3_scales.clone(),
         }
     }
 
@@ -860,12 +1012,14 @@ impl FormationProblem {
             if self.shape.theta_cost == ThetaCost::EveryNode {
                 lp.cost_constant += r.w_theta * (x0.dtheta_rad - star).abs();
             }
+            // Each satellite's own k3: the relative control is s_p u_p − s_1 u_1.
+            let (sp, s1) = (self.k3_scales[j + 1], self.k3_scales[0]);
             for s in 0..steps {
                 let (k1t, k3t, ct) = zoh(s);
                 let (up, u1) = (lay.u(j + 1, s), lay.u(0, s));
-                // Δθ_{s+1} − Δθ_s − k1T Δa_s − cθ (u_p − u_1) = 0, node 1 moved to the RHS.
-                let mut row_th = vec![(lay.theta(j, s + 1), 1.0), (up, -ct), (u1, ct)];
-                let mut row_da = vec![(lay.da(j, s + 1), 1.0), (up, -k3t), (u1, k3t)];
+                // Δθ_{s+1} − Δθ_s − k1T Δa_s − cθ (s_p u_p − s_1 u_1) = 0, node 1 moved to the RHS.
+                let mut row_th = vec![(lay.theta(j, s + 1), 1.0), (up, -ct * sp), (u1, ct * s1)];
+                let mut row_da = vec![(lay.da(j, s + 1), 1.0), (up, -k3t * sp), (u1, k3t * s1)];
                 let (rhs_th, rhs_da) = if s == 0 {
                     (x0.dtheta_rad + k1t * x0.da_m, x0.da_m)
                 } else {
@@ -929,9 +1083,10 @@ impl FormationProblem {
     /// The LP handed to clarabel: the canonical LP plus bounds that the canonical constraints
     /// already imply, which leave its optimum unchanged but give the interior-point method no
     /// free or loosely bounded variables (it converged in ~40% fewer iterations on 20 satellites):
-    /// - |Δa_k − Δa_1| ≤ r (k − 1) and |Δa_k| ≤ r (N − k), with r = |k3| T (u_max − u_min) the
-    ///   largest change per orbit, since Δa_N = 0;
-    /// - |Δθ_k − Δθ_1| ≤ (|k1| T A + ½ |k1 k3| T² (u_max − u_min)) (k − 1), A the larger Δa bound;
+    /// - |Δa_k − Δa_1| ≤ r (k − 1) and |Δa_k| ≤ r (N − k), with r = |k3| T Δu_max the largest
+    ///   change per orbit, since Δa_N = 0 (Δu_max = u_max − u_min, or with k3 scales the larger
+    ///   of s_p u_max − s_1 u_min and s_1 u_max − s_p u_min);
+    /// - |Δθ_k − Δθ_1| ≤ (|k1| T A + ½ |k1 k3| T² Δu_max) (k − 1), A the larger Δa bound;
     /// - 0 ≤ t_k ≤ |Δθ_1 − Δθ*| + that bound, which no optimal t exceeds.
     #[must_use]
     pub fn solver_program(&self) -> LinearProgram {
@@ -940,23 +1095,23 @@ impl FormationProblem {
         let lay = self.layout();
         let nn = lay.n_nodes;
         let c = &r.coefficients;
-        let span = r.u_max - r.u_min;
         let amax = r.da_max_m.abs().max(r.da_min_m.abs());
-        // Largest |ΔΔa| and |ΔΔθ| over each step.
-        let ramp: Vec<f64> = (0..nn - 1)
-            .map(|s| step_coefficients(c, self.steps_orbits[s]).1.abs() * span)
-            .collect();
-        let dth: Vec<f64> = (0..nn - 1)
-            .map(|s| {
-                let (k1t, _, ct) = step_coefficients(c, self.steps_orbits[s]);
-                k1t.abs() * amax + ct.abs() * span
-            })
-            .collect();
-        let mut to_end = vec![0.0; nn];
-        for k in (0..nn - 1).rev() {
-            to_end[k] = to_end[k + 1] + ramp[k];
-        }
         for (j, (target, x0)) in r.targets.iter().zip(&r.initial).enumerate() {
+            let span = self.du_span(j);
+            // Largest |ΔΔa| and |ΔΔθ| over each step.
+            let ramp: Vec<f64> = (0..nn - 1)
+                .map(|s| step_coefficients(c, self.steps_orbits[s]).1.abs() * span)
+                .collect();
+            let dth: Vec<f64> = (0..nn - 1)
+                .map(|s| {
+                    let (k1t, _, ct) = step_coefficients(c, self.steps_orbits[s]);
+                    k1t.abs() * amax + ct.abs() * span
+                })
+                .collect();
+            let mut to_end = vec![0.0; nn];
+            for k in (0..nn - 1).rev() {
+                to_end[k] = to_end[k + 1] + ramp[k];
+            }
             let (mut from_start, mut b) = (0.0, 0.0);
             for k in 1..nn {
                 from_start += ramp[k - 1];
@@ -1030,9 +1185,21 @@ pub fn step_coefficients(c: &LinearCoefficients, orbits: f64) -> (f64, f64, f64)
 }
 
 impl Plan {
+    /// The k3 scale of satellite p (0 = chief) the plan was made with (1.0 unless set).
+    #[must_use]
+    pub fn k3_scale(&self, p: usize) -> f64 {
+        self.k3_scales.get(p).copied().unwrap_or(1.0)
+    }
+
+    /// The relative control s_p u_p − s_1 u_1 of member j at step k (u_p − u_1 for unit scales).
+    #[must_use]
+    pub fn relative_control(&self, j: usize, k: usize) -> f64 {
+        self.k3_scale(j + 1) * self.u[j + 1][k] - self.k3_scale(0) * self.u[0][k]
+    }
+
     /// ΔΩ of each member at each node [rad], from its initial ΔΩ. ΔΩ follows from Δa through k2
     /// with the same zero-order hold the LP uses for Δθ: over a step of h seconds,
-    /// ΔΩ_{k+1} = ΔΩ_k + k2 h Δa_k + ½ k2 k3 h² (u_p − u_1)_k.
+    /// ΔΩ_{k+1} = ΔΩ_k + k2 h Δa_k + ½ k2 k3 h² (s_p u_p − s_1 u_1)_k.
     #[must_use]
     pub fn predicted_draan_rad(&self, c: &LinearCoefficients, initial_draan_rad: &[f64]) -> Vec<Vec<f64>> {
         let (k2, k3) = (c.k2_rad_per_m_s, c.k3_m_per_s);
@@ -1046,7 +1213,7 @@ impl Plan {
                 out.push(om);
                 for (k, da_k) in da.iter().take(da.len().saturating_sub(1)).enumerate() {
                     let h = (self.node_orbits[k + 1] - self.node_orbits[k]) * self.period_s;
-                    let du = self.u[j + 1][k] - self.u[0][k];
+                    let du = self.relative_control(j, k);
                     om += k2 * h * da_k + 0.5 * k2 * k3 * h * h * du;
                     out.push(om);
                 }

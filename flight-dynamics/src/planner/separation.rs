@@ -68,8 +68,9 @@ fn relative(plan: &Plan, draan: &[Vec<f64>], a: usize, b: usize) -> Relative {
         dtheta: diff(&plan.dtheta_rad),
         da: diff(&plan.da_m),
         draan: diff(draan),
+        // Each satellite's own k3: the control difference is s_b u_b − s_a u_a.
         du: (0..nodes - 1)
-            .map(|k| plan.u[b - 1][k] - plan.u[a - 1][k])
+            .map(|k| plan.k3_scale(b - 1) * plan.u[b - 1][k] - plan.k3_scale(a - 1) * plan.u[a - 1][k])
             .collect(),
     }
 }

@@ -80,6 +80,99 @@ pub fn minimum_time_from_s(
         .min_by(f64::total_cmp)
 }
 
+/// How fast a member's Δa can change against the chief when the two fly their own k3 scales
+/// (s_p the member's, s_1 the chief's): Δa' = k3 (s_p u_p − s_1 u_1), k3 < 0, so it falls at
+/// most at `down` = |k3| (s_p u_max − s_1 u_min) (member high drag, chief low) and rises at most
+/// at `up` = |k3| (s_1 u_max − s_p u_min). Equal, |k3| (u_max − u_min), for equal unit scales.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DaRates {
+    /// Largest rate of fall of Δa [m/s].
+    pub down_m_per_s: f64,
+    /// Largest rate of rise of Δa [m/s].
+    pub up_m_per_s: f64,
+}
+
+impl DaRates {
+    /// The rates of a member of k3 scale `s_member` against a chief of scale `s_chief`.
+    #[must_use]
+    pub fn of(c: &super::LinearCoefficients, u_min: f64, u_max: f64, s_member: f64, s_chief: f64) -> Self {
+        let k3 = c.k3_m_per_s.abs();
+        Self {
+            down_m_per_s: k3 * (s_member * u_max - s_chief * u_min),
+            up_m_per_s: k3 * (s_chief * u_max - s_member * u_min),
+        }
+    }
+}
+
+/// [`minimum_time_from_s`] with a member and chief of different k3 scales: the relative control
+/// moves Δa down at most at `rates.down_m_per_s` and up at most at `rates.up_m_per_s` (see
+/// [`DaRates`]); `k1` [rad/(m s)] is the along-track coefficient. The same bang–coast–bang
+/// profiles, each ramp at the rate of its direction; equal rates give `minimum_time_from_s`'s
+/// numbers. `None` when the bounds forbid it or a rate is not positive.
+#[must_use]
+pub fn minimum_time_with_rates_s(
+    k1: f64,
+    rates: DaRates,
+    da_min_m: f64,
+    da_max_m: f64,
+    x0: &RelativeState,
+    target_rad: f64,
+) -> Option<f64> {
+    let (r_down, r_up) = (rates.down_m_per_s, rates.up_m_per_s);
+    let ok = |r: f64| r.is_finite() && r > 0.0;
+    if k1 == 0.0 || !ok(r_down) || !ok(r_up) {
+        return None;
+    }
+    let v0 = x0.da_m;
+    let d = -(x0.dtheta_rad - target_rad) / k1; // the z distance to cover
+    let (lo, hi) = (da_min_m.min(v0), da_max_m.max(v0));
+    #[allow(clippy::float_cmp)]
+    let symmetric = r_down == r_up;
+    // A ramp of Δa from `from` to `to`, at the rate of its direction.
+    let ramp_s = |from: f64, to: f64| (to - from).abs() / if to > from { r_up } else { r_down };
+    let scale = d.abs() + v0 * v0 / r_down.min(r_up) + 1.0;
+    let profile = |vp: f64| -> Option<f64> {
+        let t1 = ramp_s(v0, vp);
+        let d1 = 0.5 * (v0 + vp) * t1;
+        let t3 = ramp_s(vp, 0.0);
+        let d3 = 0.5 * vp * t3;
+        let rest = d - d1 - d3;
+        if rest.abs() <= 1e-12 * scale {
+            return Some(t1 + t3);
+        }
+        if vp == 0.0 {
+            return None;
+        }
+        let t2 = rest / vp;
+        (t2 >= 0.0).then_some(t1 + t2 + t3)
+    };
+    let mut candidates = vec![lo, hi, v0, 0.0];
+    // No coast, peak vp ≥ max(v0, 0): up at r_up from v0, down at r_down to 0, covering
+    // d = (vp² − v0²)/(2 r_up) + vp²/(2 r_down).
+    let up = if symmetric {
+        0.5 * (2.0 * r_up * d + v0 * v0)
+    } else {
+        (2.0 * r_up * r_down * d + r_down * v0 * v0) / (r_up + r_down)
+    };
+    if up >= 0.0 {
+        candidates.push(up.sqrt());
+    }
+    // No coast, trough vp ≤ min(v0, 0): d = (v0² − vp²)/(2 r_down) − vp²/(2 r_up).
+    let down = if symmetric {
+        0.5 * (v0 * v0 - 2.0 * r_down * d)
+    } else {
+        (r_up * v0 * v0 - 2.0 * r_up * r_down * d) / (r_up + r_down)
+    };
+    if down >= 0.0 {
+        candidates.push(-down.sqrt());
+    }
+    candidates
+        .into_iter()
+        .filter(|vp| (lo..=hi).contains(vp))
+        .filter_map(profile)
+        .min_by(f64::total_cmp)
+}
+
 /// Which member takes which slot, and what the pairwise minimum times say of it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SlotAllocation {
@@ -105,6 +198,13 @@ impl SlotAllocation {
 /// Allocate the request's slots (its targets, in the given order) to its members by their
 /// pairwise minimum times.
 pub fn allocate(req: &PlanRequest) -> Result<SlotAllocation, PlanError> {
+    allocate_with_k3_scales(req, &[])
+}
+
+/// [`allocate`] for satellites of their own k3 scales (chief first, as
+/// `FormationProblem::with_k3_scales`; empty: all 1.0): each member's minimum times use its own
+/// rates against the chief ([`DaRates`], [`minimum_time_with_rates_s`]).
+pub fn allocate_with_k3_scales(req: &PlanRequest, k3_scales: &[f64]) -> Result<SlotAllocation, PlanError> {
     let m = req.targets.len();
     if req.initial.len() != m {
         return Err(PlanError::Satellite {
@@ -113,24 +213,46 @@ pub fn allocate(req: &PlanRequest) -> Result<SlotAllocation, PlanError> {
             reason: format!("{} initial states for {m} members", req.initial.len()),
         });
     }
+    if !k3_scales.is_empty() && k3_scales.len() != m + 1 {
+        return Err(PlanError::Satellite {
+            index: k3_scales.len(),
+            field: "k3_scales",
+            reason: format!("one k3 scale per satellite, chief first: {}", m + 1),
+        });
+    }
+    let scale = |p: usize| k3_scales.get(p).copied().unwrap_or(1.0);
     let period = req.coefficients.period_s;
     let minimum_orbits: Vec<Vec<f64>> = req
         .initial
         .iter()
-        .map(|x0| {
+        .enumerate()
+        .map(|(j, x0)| {
+            let (sp, s1) = (scale(j + 1), scale(0));
             req.targets
                 .iter()
                 .map(|t| {
-                    minimum_time_from_s(
-                        &req.coefficients,
-                        req.u_min,
-                        req.u_max,
-                        req.da_min_m,
-                        req.da_max_m,
-                        x0,
-                        t.unwrapped_rad(),
-                    )
-                    .map_or(f64::INFINITY, |s| s / period)
+                    #[allow(clippy::float_cmp)]
+                    let time = if sp == 1.0 && s1 == 1.0 {
+                        minimum_time_from_s(
+                            &req.coefficients,
+                            req.u_min,
+                            req.u_max,
+                            req.da_min_m,
+                            req.da_max_m,
+                            x0,
+                            t.unwrapped_rad(),
+                        )
+                    } else {
+                        minimum_time_with_rates_s(
+                            req.coefficients.k1_rad_per_m_s,
+                            DaRates::of(&req.coefficients, req.u_min, req.u_max, sp, s1),
+                            req.da_min_m,
+                            req.da_max_m,
+                            x0,
+                            t.unwrapped_rad(),
+                        )
+                    };
+                    time.map_or(f64::INFINITY, |s| s / period)
                 })
                 .collect()
         })
@@ -383,8 +505,30 @@ pub fn choose_slots_with(
     settings: &PlannerSettings,
     problem: impl Fn(PlanRequest) -> Result<FormationProblem, PlanError>,
 ) -> Result<SlotChoice, PlanError> {
+    choose_slots_with_k3_scales(req, &[], settings, problem)
+}
+
+/// [`choose_slots_with`] for satellites of their own k3 scales (chief first; empty: all 1.0): the
+/// allocation uses each member's own rates ([`allocate_with_k3_scales`]) and each order's
+/// problem is planned with the scales (given to it here unless `problem` already did: build it
+/// with `FormationProblem::with_options_and_k3_scales` where the scales shorten the minimum
+/// horizon). A member keeps its scale whatever slot it takes.
+pub fn choose_slots_with_k3_scales(
+    req: &PlanRequest,
+    k3_scales: &[f64],
+    settings: &PlannerSettings,
+    problem: impl Fn(PlanRequest) -> Result<FormationProblem, PlanError>,
+) -> Result<SlotChoice, PlanError> {
     let wall = std::time::Instant::now();
-    let allocation = allocate(req)?;
+    let allocation = allocate_with_k3_scales(req, k3_scales)?;
+    let problem = |r: PlanRequest| -> Result<FormationProblem, PlanError> {
+        let p = problem(r)?;
+        if k3_scales.is_empty() || p.k3_scales() == k3_scales {
+            Ok(p)
+        } else {
+            p.with_k3_scales(k3_scales.to_vec())
+        }
+    };
     let given = problem(req.clone())?.solve(settings)?;
     let given_order: Vec<usize> = (0..req.targets.len()).collect();
     if allocation.is_given_order() {

@@ -15,7 +15,8 @@ const SCALE_ORBITS: f64 = 30.0;
 /// Largest residuals of a solution, evaluated in SI against the canonical dynamics and bounds.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct Residuals {
-    /// max |Δθ_{k+1} − (Δθ_k + k1 T Δa_k + ½ k1 k3 T² Δu_k)| [rad].
+    /// max |Δθ_{k+1} − (Δθ_k + k1 T Δa_k + ½ k1 k3 T² Δu_k)| [rad], Δu_k = s_p u_p − s_1 u_1
+    /// (each satellite's k3 scale).
     pub max_dynamics_residual_rad: f64,
     /// max |Δa_{k+1} − (Δa_k + k3 T Δu_k)| [m].
     pub max_dynamics_residual_m: f64,
@@ -90,8 +91,13 @@ pub struct Plan {
     pub period_s: f64,
     /// Elapsed time of each node [orbits of the reference period].
     pub node_orbits: Vec<f64>,
-    /// u[p][k], p = 0 the chief, k = 0..N−2.
+    /// u[p][k], p = 0 the chief, k = 0..N−2: the physical drag ratio, in [u_min, u_max].
     pub u: Vec<Vec<f64>>,
+    /// Each satellite's k3 scale s_p the plan was made with, chief first
+    /// (`FormationProblem::with_k3_scales`): member p's Δa is driven by s_p u_p − s_1 u_1. Left
+    /// out of the JSON when all are 1.0 (the reference spacecraft).
+    #[serde(skip_serializing_if = "all_unit")]
+    pub k3_scales: Vec<f64>,
     /// Δθ[j][k] of satellite j + 2 at nodes k = 0..N−1 [rad].
     pub dtheta_rad: Vec<Vec<f64>>,
     /// Δa[j][k] [m].
@@ -102,6 +108,12 @@ pub struct Plan {
     pub residuals: Residuals,
     /// Latest settled orbit over all pairs (`None` if some pair never settles).
     pub maneuver_orbits: Option<usize>,
+}
+
+/// Whether every k3 scale is 1.0.
+#[allow(clippy::float_cmp)]
+fn all_unit(scales: &[f64]) -> bool {
+    scales.iter().all(|&s| s == 1.0)
 }
 
 fn status_name(s: SolverStatus) -> String {
@@ -159,6 +171,8 @@ pub struct WarmStart {
     iterate: ipm::Iterate,
     /// Node times of the plan it belongs to [orbits from that plan's start].
     node_orbits: Vec<f64>,
+    /// The k3 scales of its problem: its u variables are v_p = s_p u_p.
+    k3_scales: Vec<f64>,
 }
 
 /// Node times [orbits from the start] of `problem`'s grid.
@@ -293,7 +307,26 @@ fn solve_structured_from(
                 i
             }
         };
-        w.iterate.mapped(&lp, step_of, node_of)
+        let mut it = w.iterate.mapped(&lp, step_of, node_of)?;
+        // The structured LP's u variables are v_p = s_p u_p: a point of a problem with other
+        // scales moves to the same physical u (and its bound duals to the same complementarity).
+        if w.k3_scales.len() != problem.k3_scales().len() {
+            return None;
+        }
+        for (p, (&old_s, &new_s)) in w.k3_scales.iter().zip(problem.k3_scales()).enumerate() {
+            #[allow(clippy::float_cmp)]
+            if old_s == new_s {
+                continue;
+            }
+            let ratio = new_s / old_s;
+            for s in 0..it.dims.steps {
+                let i = it.dims.iu(p, s);
+                it.x[i] *= ratio;
+                it.z[i] /= ratio;
+                it.w[i] /= ratio;
+            }
+        }
+        Some(it)
     });
     let res = ipm::solve(
         &lp,
@@ -314,6 +347,7 @@ fn solve_structured_from(
     let next = res.kept.map(|iterate| WarmStart {
         iterate,
         node_orbits: nodes,
+        k3_scales: problem.k3_scales().to_vec(),
     });
     finish(
         problem,
@@ -560,6 +594,7 @@ fn finish(
         period_s: c.period_s,
         node_orbits,
         u,
+        k3_scales: problem.k3_scales().to_vec(),
         dtheta_rad: dtheta,
         da_m: da,
         pairs,
@@ -642,7 +677,7 @@ pub fn residuals(
     for (j, (th, a)) in dtheta.iter().zip(da).enumerate() {
         for k in 0..th.len() - 1 {
             let (k1t, k3t, ct) = super::step_coefficients(c, problem.steps_orbits()[k]);
-            let du = u[j + 1][k] - u[0][k];
+            let du = problem.k3_scale(j + 1) * u[j + 1][k] - problem.k3_scale(0) * u[0][k];
             let rth = th[k + 1] - (th[k] + k1t * a[k] + ct * du);
             let ra = a[k + 1] - (a[k] + k3t * du);
             out.max_dynamics_residual_rad = out.max_dynamics_residual_rad.max(rth.abs());
