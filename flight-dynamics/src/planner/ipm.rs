@@ -1240,7 +1240,12 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
         ramps.push(ramp[0]);
     }
     // The last step reaches Δa_N = 0 from Δa_{N−1}: unreachable if it needs more than one ramp.
-    if ns == 1 && r.initial.iter().zip(&ramps).any(|(x0, ramp)| x0.da_m.abs() > *ramp) {
+    if ns == 1
+        && r.initial
+            .iter()
+            .zip(&ramps)
+            .any(|(x0, ramp)| x0.da_m.abs() > *ramp)
+    {
         return None;
     }
     lp.b = vec![0.0; lp.n_rows()];

@@ -589,7 +589,10 @@ impl FormationProblem {
             return Err(PlanError::Satellite {
                 index: k3_scales.len(),
                 field: "k3_scales",
-                reason: format!("one k3 scale per satellite, chief first: {n}, got {}", k3_scales.len()),
+                reason: format!(
+                    "one k3 scale per satellite, chief first: {n}, got {}",
+                    k3_scales.len()
+                ),
             });
         }
         for (p, &s) in k3_scales.iter().enumerate() {
