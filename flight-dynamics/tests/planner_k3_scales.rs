@@ -528,3 +528,43 @@ fn bad_scales_are_refused_naming_the_satellite() {
         assert_eq!(e.kind(), "invalid_input");
     }
 }
+
+#[test]
+fn val_slot_choice_plans_each_order_with_the_members_own_scales() {
+    // Two members deployed together, slots given crossed (the near slot to the far member): both
+    // orders are planned, each with the scales (a member keeps its own whatever slot it takes).
+    let req = request(440.0, 10.0, 700, &[(0.0, 1), (0.5, 0)]);
+    let scales = [1.0, 1.1, 0.9];
+    let choice = flight_dynamics::planner::choose_slots_with_k3_scales(
+        &req,
+        &scales,
+        &PlannerSettings::default(),
+        |r| FormationProblem::with_options(r, free_horizon()),
+    )
+    .unwrap();
+    let plans = std::iter::once(&choice.given).chain(choice.chosen.as_ref());
+    for plan in plans {
+        assert_eq!(plan.k3_scales, scales.to_vec());
+    }
+    // The allocation's times are each member's own (the closed form from rest, 1e-12 relative).
+    let c = req.coefficients;
+    let k3 = c.k3_m_per_s.abs();
+    for (j, &sp) in scales[1..].iter().enumerate() {
+        for (s, t) in req.targets.iter().enumerate() {
+            let dtheta = t.unwrapped_rad();
+            // Δθ > 0 descends first (down, then up); the bounds ±10 km are reached only if
+            // the peak exceeds them, where the coast adds (D − B² inv / 2) / B.
+            let (down, up) = (k3 * (sp - 0.2), k3 * (1.0 - sp * 0.2));
+            let inv = 1.0 / down + 1.0 / up;
+            let d = dtheta.abs() / c.k1_rad_per_m_s.abs();
+            let peak = (2.0 * d / inv).sqrt();
+            let want = if peak <= 10e3 {
+                (2.0 * d * inv).sqrt()
+            } else {
+                10e3 * inv + (d - 0.5 * 10e3 * 10e3 * inv) / 10e3
+            } / c.period_s;
+            let got = choice.allocation.minimum_orbits[j][s];
+            assert!(rel(got, want) < 1e-12, "member {j} slot {s}: {got} vs {want}");
+        }
+    }
+}

@@ -51,8 +51,9 @@ pub(super) struct StructuredLp {
     pub hi: Vec<f64>,
     /// Right-hand side, rows time-major: row (j, s, e) = s·2m + 2j + e, e = 0 Δθ, 1 Δa.
     pub b: Vec<f64>,
-    /// Primal starting point: u mid-range, so Δu = 0, Δa held at its initial value and
-    /// p − q = Δθ_0 − Δθ* (nearly primal feasible), each p, q one unit off its bound.
+    /// Primal starting point: u mid-range, so Δu = 0 (with k3 scales v mid-range, Δv near 0),
+    /// Δa held at its initial value and p − q = Δθ_0 − Δθ* (nearly primal feasible), each p, q
+    /// one unit off its bound.
     pub x0: Vec<f64>,
 }
 
