@@ -19,9 +19,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use serde::Serialize;
 use thiserror::Error;
 
+use crate::estimation::DragEstimationSettings;
 use crate::propagator::DensityScale;
 use crate::simulation::{
-    Gaussian, MeasurementNoise, MissedUplinks, SimulationConfig, SimulationResult, StopReason, simulate,
+    DragFactor, Gaussian, MeasurementNoise, MissedUplinks, SimulationConfig, SimulationResult, StopReason,
+    simulate,
 };
 
 /// Half the natural log of the density ratio between solar maximum and minimum near 400–500 km,
@@ -56,6 +58,9 @@ pub struct MonteCarloSettings {
     pub dispersion_m_s: f64,
     /// Probability that a satellite's uplink of a re-plan is lost (0: none).
     pub missed_uplink_probability: f64,
+    /// Estimate each satellite's drag factor in the loop and plan with it
+    /// ([`SimulationConfig::estimate_drag`], the default estimator settings but for σ_a).
+    pub estimate_drag: bool,
     /// Worker threads (at least 1).
     pub threads: usize,
 }
@@ -72,6 +77,7 @@ impl Default for MonteCarloSettings {
             velocity_sigma_m_s: 0.005,
             dispersion_m_s: 0.05,
             missed_uplink_probability: 0.05,
+            estimate_drag: false,
             threads: std::thread::available_parallelism().map_or(1, usize::from),
         }
     }
@@ -123,6 +129,8 @@ pub struct RunOutcome {
     pub replans: usize,
     /// Uplinks lost.
     pub uplinks_missed: usize,
+    /// Each satellite's last drag estimate, with the truth (with `estimate_drag`).
+    pub drag_estimates: Vec<Option<DragFactor>>,
     /// Wall time of the run [s].
     pub wall_time_s: f64,
 }
@@ -155,6 +163,7 @@ impl RunOutcome {
                     draan_error_rad: Vec::new(),
                     replans: r.replans,
                     uplinks_missed: r.uplinks_missed,
+                    drag_estimates: r.drag_estimates,
                     wall_time_s: r.wall_time_s,
                 }
             }
@@ -168,6 +177,7 @@ impl RunOutcome {
                 draan_error_rad: Vec::new(),
                 replans: 0,
                 uplinks_missed: 0,
+                drag_estimates: Vec::new(),
                 wall_time_s: 0.0,
             },
         }
@@ -223,6 +233,11 @@ pub struct MonteCarloSummary {
     pub dtheta_error_rad: Option<Quantiles>,
     /// |ΔΩ − ΔΩ_nominal| at the end, likewise [rad].
     pub draan_error_rad: Option<Quantiles>,
+    /// |f̂ − f| / σ of every satellite's last drag estimate in every run (with `estimate_drag`):
+    /// how well the stated uncertainty covers the truth.
+    pub drag_estimate_z: Option<Quantiles>,
+    /// |f̂ − f| of the same estimates.
+    pub drag_estimate_error: Option<Quantiles>,
 }
 
 /// A campaign's result.
@@ -346,6 +361,12 @@ impl MonteCarlo {
         } else if let Some(d) = cfg.dispersion.as_mut() {
             d.1 = dispersion_seed;
         }
+        if s.estimate_drag {
+            cfg.estimate_drag = Some(DragEstimationSettings {
+                sigma_a_m: mean_a_sigma_m(s.position_sigma_m, s.velocity_sigma_m_s),
+                ..DragEstimationSettings::default()
+            });
+        }
         if s.missed_uplink_probability > 0.0 {
             cfg.missed_uplinks = Some(MissedUplinks {
                 probability: s.missed_uplink_probability,
@@ -440,6 +461,11 @@ pub fn summarize(runs: &[RunOutcome]) -> MonteCarloSummary {
         .iter()
         .flat_map(|r| r.draan_error_rad.iter().map(|x| x.abs()))
         .collect();
+    let estimates = || runs.iter().flat_map(|r| r.drag_estimates.iter().flatten());
+    let z: Vec<f64> = estimates()
+        .map(|e| (e.factor - e.truth).abs() / e.sigma)
+        .collect();
+    let est: Vec<f64> = estimates().map(|e| (e.factor - e.truth).abs()).collect();
     MonteCarloSummary {
         runs: runs.len(),
         succeeded: ok.len(),
@@ -451,7 +477,20 @@ pub fn summarize(runs: &[RunOutcome]) -> MonteCarloSummary {
         t_f_s: Quantiles::of(&t_f),
         dtheta_error_rad: Quantiles::of(&dtheta),
         draan_error_rad: Quantiles::of(&draan),
+        drag_estimate_z: Quantiles::of(&z),
+        drag_estimate_error: Quantiles::of(&est),
     }
+}
+
+/// The 1-σ error of a mean a measured from one GPS state with `position_sigma_m` /
+/// `velocity_sigma_m_s` per axis, for the estimator: the vis-viva sensitivity of a,
+/// δa = 2a² (v δv/μ + δr/r²), at 400 km is ≈ 2.3 δr + 1780 s · δv (so 5 m / 5 mm/s gives ~15 m);
+/// taken as 2.5 δr + 1800 s δv in quadrature, with a 2 m floor for the averaging itself.
+#[must_use]
+pub fn mean_a_sigma_m(position_sigma_m: f64, velocity_sigma_m_s: f64) -> f64 {
+    (2.5 * position_sigma_m)
+        .hypot(1800.0 * velocity_sigma_m_s)
+        .max(2.0)
 }
 
 /// SplitMix64's finalizer: independent-looking seeds from consecutive integers.

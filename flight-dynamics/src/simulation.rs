@@ -20,11 +20,14 @@ use thiserror::Error;
 
 use crate::atmosphere::{Atmosphere, AtmosphereError};
 use crate::constants::{MU_EARTH_M3_S2, R_EARTH_M};
+use crate::decay::effective_density_kg_m3;
 use crate::elements::{CartesianState, KeplerianElements};
+use crate::estimation::{DragEstimationSettings, DragEstimator, MeanAMeasurement};
 use crate::forces::ZonalGravity;
 use crate::integrator::IntegratorSettings;
 use crate::mean_dynamics::{LinearCoefficients, OrbitError, ReferenceOrbit};
 use crate::mean_elements::{AveragingSettings, MeanElements, mean_elements};
+use crate::mean_track::{Decay, DragRatio};
 use crate::planner::{
     FormationProblem, PlanError, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome,
     Target, TimeGrid, central_angle_rad, choose_slots,
@@ -53,6 +56,26 @@ pub struct MissedUplinks {
     pub probability: f64,
     /// Random seed.
     pub seed: u64,
+}
+
+/// The largest 1-σ of a drag estimate the closed loop plans with: the area errors it is there
+/// to find are ~15%, so an estimate good to 5% already removes most of one.
+pub const MAX_FACTOR_SIGMA: f64 = 0.05;
+
+/// A drag factor estimated in the closed loop, and what it was.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DragFactor {
+    /// Estimated factor (true decay / model decay).
+    pub factor: f64,
+    /// Its 1-σ.
+    pub sigma: f64,
+    /// The truth the simulator flew, averaged over the estimate's window: the density scale times
+    /// the satellite's area scale times what the truth's decay is against the controller's model
+    /// with the right density (`decay::effective_density_kg_m3` over the model's density at the
+    /// chief's first mean a: co-rotation and geodetic altitude, ~0.85 at 440 km / 51.5°).
+    pub truth: f64,
+    /// When [s since deployment].
+    pub t_s: f64,
 }
 
 /// When the formation counts as established.
@@ -120,6 +143,10 @@ pub struct SimulationConfig {
     /// Uplinks lost at random: a satellite whose uplink is lost keeps flying the last plan it
     /// received.
     pub missed_uplinks: Option<MissedUplinks>,
+    /// Estimate each satellite's drag factor (true decay / model decay) from its measured mean
+    /// a and the attitude it flew, and plan with one k3 per satellite
+    /// ([`crate::estimation`]); `None`: plan with the model's k3 for all.
+    pub estimate_drag: Option<DragEstimationSettings>,
     /// Allocate the targets (slots) to the members from the first measurement
     /// ([`crate::planner::choose_slots`]) instead of flying them in the given order.
     pub assign_slots: bool,
@@ -180,6 +207,9 @@ pub struct SimulationResult {
     pub targets: Vec<Target>,
     /// Uplinks lost (a satellite's re-plan not received).
     pub uplinks_missed: usize,
+    /// Each satellite's last drag estimate (with `estimate_drag`), chief first; `None` where
+    /// there was not yet enough tracking.
+    pub drag_estimates: Vec<Option<DragFactor>>,
     /// The slot allocation made from the first measurement (`assign_slots`).
     pub slots: Option<SlotOutcome>,
 }
@@ -433,6 +463,20 @@ pub fn simulate_with_progress(
     let mut uplinks_missed = 0usize;
     // What each satellite flies: the plan it last received and the orbit it was planned at.
     let mut on_board: Vec<Option<(Arc<Onboard>, usize)>> = vec![None; n];
+    // What the estimator sees: each satellite's measured mean a, and the duty cycles flown.
+    let mut tracked: Vec<Vec<MeanAMeasurement>> = vec![Vec::new(); n];
+    let mut flown = Flown {
+        starts_s: Vec::new(),
+        periods_s: Vec::new(),
+        duty: vec![Vec::new(); n],
+        u_min: sc.u_min(),
+        u_max: sc.u_max(),
+        epoch: cfg.epoch,
+    };
+    let mut drag_estimates: Vec<Option<DragFactor>> = vec![None; n];
+    // The model's decay with altitude, about the chief's first mean a (set at the first
+    // measurement).
+    let mut model_decay: Option<(Decay, f64)> = None;
 
     let mut t = 0.0;
     let mut orbit = 0usize;
@@ -473,6 +517,38 @@ pub fn simulate_with_progress(
             );
         }
         let chief = means[0];
+        if let Some(settings) = cfg.estimate_drag {
+            let (decay, model_bias) = match &model_decay {
+                Some(d) => d.clone(),
+                None => {
+                    let reference = ReferenceOrbit::from_altitude(chief.a_m - R_EARTH_M, chief.i_rad)?;
+                    let c = LinearCoefficients::new(&reference, &sc, cfg.atmosphere.as_ref())?;
+                    let d = Decay::following(c.k3_m_per_s, chief.a_m, cfg.atmosphere.clone());
+                    // What the truth's decay is against the controller's model even with the
+                    // right density: the paper's k3 takes the density at a − R_E and the inertial
+                    // speed, the propagator flies a co-rotating atmosphere at the geodetic
+                    // altitude (decay.rs, Gauss's equation along the orbit flown).
+                    let effective = effective_density_kg_m3(&chief, cfg.atmosphere.as_ref(), &cfg.epoch)
+                        .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
+                    let bias = effective / cfg.atmosphere.density_kg_m3(chief.a_m - R_EARTH_M)?;
+                    model_decay = Some((d.clone(), bias));
+                    (d, bias)
+                }
+            };
+            let now = cfg.epoch.plus_seconds(t);
+            for (p, m) in means.iter().enumerate() {
+                let track = &mut tracked[p];
+                track.push(MeanAMeasurement {
+                    epoch: now,
+                    mean_a_m: m.a_m,
+                });
+                // Older points than the window never enter a fit again.
+                let keep_from = track.partition_point(|x| now.seconds_since(&x.epoch) > settings.window_s);
+                track.drain(..keep_from);
+            }
+            let truth_scale = |p: usize| area_scale(p) * model_bias;
+            drag_estimates = estimate_factors(&settings, decay, &tracked, &flown, cfg, &truth_scale, t);
+        }
         let mut rel = Vec::with_capacity(n - 1);
         let mut sample = Sample {
             t_s: t,
@@ -527,7 +603,20 @@ pub fn simulate_with_progress(
 
         // Re-plan about the chief's current mean orbit.
         let reference = ReferenceOrbit::from_altitude(chief.a_m - R_EARTH_M, chief.i_rad)?;
-        let coefficients = LinearCoefficients::new(&reference, &sc, cfg.atmosphere.as_ref())?;
+        let mut coefficients = LinearCoefficients::new(&reference, &sc, cfg.atmosphere.as_ref())?;
+        // With estimation, every satellite's own decay: the chief's factor scales the shared k3,
+        // each member's relative to it is its k3 scale. Only once every satellite has an estimate
+        // good to `MAX_FACTOR_SIGMA`: one satellite left at the model's k3 among estimated ones
+        // would be given a differential decay that is not there.
+        let factors: Option<Vec<f64>> = cfg.estimate_drag.and_then(|_| {
+            drag_estimates
+                .iter()
+                .map(|e| e.filter(|e| e.sigma < MAX_FACTOR_SIGMA).map(|e| e.factor))
+                .collect()
+        });
+        if let Some(f) = &factors {
+            coefficients.k3_m_per_s *= f[0];
+        }
         let ramp = (coefficients.k3_m_per_s * coefficients.period_s).abs() * (sc.u_max() - sc.u_min());
         let need = rel
             .iter()
@@ -575,6 +664,10 @@ pub fn simulate_with_progress(
             .filter(|_| cfg.warm_start)
             .map(|(w, at)| (w, (orbit - at) as f64));
         let (plan, next) = FormationProblem::with_options(request, options)
+            .and_then(|p| match &factors {
+                Some(f) => p.with_k3_scales(f.iter().map(|x| x / f[0]).collect()),
+                None => Ok(p),
+            })
             .and_then(|p| p.solve_warm(&replan_settings, start))
             .map_err(plan_err)?;
         warm = next.map(|w| (w, orbit));
@@ -601,12 +694,15 @@ pub fn simulate_with_progress(
         let span = plan.node_orbits.last().copied().unwrap_or(0.0);
         let fly = cfg.replan_every_orbits.min(span as usize).max(1);
         for _ in 0..fly {
+            flown.starts_s.push(t);
+            flown.periods_s.push(period);
             for p in 0..n {
                 let u = on_board[p]
                     .as_ref()
                     .map_or(sc.u_min(), |(plan, at)| plan.u_at(p, orbit - at))
                     .clamp(sc.u_min(), sc.u_max());
                 u_per_orbit[p].push(u);
+                flown.duty[p].push((u - sc.u_min()) / (sc.u_max() - sc.u_min()));
                 let duty = (u - sc.u_min()) / (sc.u_max() - sc.u_min());
                 let t_switch = t + duty * period;
                 let (initial, switches): (AttitudeMode, Vec<(f64, AttitudeMode)>) = if duty <= 0.0 {
@@ -638,8 +734,119 @@ pub fn simulate_with_progress(
         wall_time_s: wall.elapsed().as_secs_f64(),
         targets,
         uplinks_missed,
+        drag_estimates,
         slots,
     })
+}
+
+/// The duty cycles flown: orbit k starts at `starts_s[k]` (seconds since `epoch`), lasts
+/// `periods_s[k]`, and satellite p flies HIGH_DRAG for the fraction `duty[p][k]` of it from its
+/// start, LOW_DRAG the rest (and LOW_DRAG outside the orbits recorded).
+#[derive(Debug, Clone)]
+struct Flown {
+    starts_s: Vec<f64>,
+    periods_s: Vec<f64>,
+    duty: Vec<Vec<f64>>,
+    u_min: f64,
+    u_max: f64,
+    epoch: crate::time::Epoch,
+}
+
+/// One satellite's attitude flown, as the estimator reads it.
+struct FlownBy<'a> {
+    flown: &'a Flown,
+    p: usize,
+}
+
+impl FlownBy<'_> {
+    /// Seconds of HIGH_DRAG in [a, b] (seconds since the epoch), exactly.
+    fn high_seconds(&self, a: f64, b: f64) -> f64 {
+        let f = self.flown;
+        let Some(duty) = f.duty.get(self.p) else {
+            return 0.0;
+        };
+        let first = f.starts_s.partition_point(|&s| s <= a).saturating_sub(1);
+        let mut high = 0.0;
+        for k in first..f.starts_s.len() {
+            let s = f.starts_s[k];
+            if s >= b {
+                break;
+            }
+            let e = s + duty.get(k).copied().unwrap_or(0.0) * f.periods_s[k];
+            high += (e.min(b) - s.max(a)).max(0.0);
+        }
+        high
+    }
+
+    /// HIGH_DRAG at `x` (seconds since the epoch).
+    fn high_at(&self, x: f64) -> bool {
+        let f = self.flown;
+        let Some(duty) = f.duty.get(self.p) else {
+            return false;
+        };
+        let pp = f.starts_s.partition_point(|&s| s <= x);
+        pp.checked_sub(1).is_some_and(|k| {
+            let s = f.starts_s[k];
+            x < s + f.periods_s[k] && x < s + duty.get(k).copied().unwrap_or(0.0) * f.periods_s[k]
+        })
+    }
+}
+
+impl DragRatio for FlownBy<'_> {
+    fn u_at(&self, t: &crate::time::Epoch) -> f64 {
+        if self.high_at(t.seconds_since(&self.flown.epoch)) {
+            self.flown.u_max
+        } else {
+            self.flown.u_min
+        }
+    }
+
+    fn mean_u(&self, a: &crate::time::Epoch, b: &crate::time::Epoch) -> f64 {
+        let (x, y) = (
+            a.seconds_since(&self.flown.epoch),
+            b.seconds_since(&self.flown.epoch),
+        );
+        if y <= x {
+            return self.u_at(a);
+        }
+        let h = self.high_seconds(x, y) / (y - x);
+        self.flown.u_min + (self.flown.u_max - self.flown.u_min) * h
+    }
+}
+
+/// Each satellite's drag factor from its tracked mean a, where the window holds enough.
+fn estimate_factors(
+    settings: &DragEstimationSettings,
+    decay: Decay,
+    tracked: &[Vec<MeanAMeasurement>],
+    flown: &Flown,
+    cfg: &SimulationConfig,
+    truth_scale: &dyn Fn(usize) -> f64,
+    t_s: f64,
+) -> Vec<Option<DragFactor>> {
+    let Ok(estimator) = DragEstimator::new(*settings, decay) else {
+        return vec![None; tracked.len()];
+    };
+    tracked
+        .iter()
+        .enumerate()
+        .map(|(p, track)| {
+            let e = estimator.estimate(track, &FlownBy { flown, p }).ok()?;
+            // The truth, averaged over the window's measurements.
+            let truth = track
+                .iter()
+                .map(|m| cfg.density_scale.at(m.epoch.seconds_since(&cfg.epoch)))
+                .sum::<f64>()
+                / track.len() as f64
+                * truth_scale(p);
+            Some(DragFactor {
+                factor: e.factor,
+                sigma: e.sigma,
+                truth,
+                t_s,
+            })
+        })
+        .collect()
 }
 
 /// A plan as a satellite holds it: its nodes and every satellite's u per step.

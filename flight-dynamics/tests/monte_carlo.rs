@@ -9,6 +9,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use std::sync::Arc;
 
 use flight_dynamics::ExponentialAtmosphere;
+use flight_dynamics::estimation::DragEstimationSettings;
 use flight_dynamics::integrator::IntegratorSettings;
 use flight_dynamics::monte_carlo::{
     MonteCarlo, MonteCarloSettings, SOLAR_CYCLE_LOG_AMPLITUDE, SOLAR_ROTATION_LOG_AMPLITUDE,
@@ -16,7 +17,7 @@ use flight_dynamics::monte_carlo::{
 use flight_dynamics::planner::{Target, TimeGrid};
 use flight_dynamics::propagator::{DensityScale, SOLAR_CYCLE_S, SOLAR_ROTATION_S};
 use flight_dynamics::simulation::{
-    MissedUplinks, SettleCriteria, SimulationConfig, StopReason, deployment, simulate,
+    MeasurementNoise, MissedUplinks, SettleCriteria, SimulationConfig, StopReason, deployment, simulate,
 };
 use flight_dynamics::spacecraft::Spacecraft;
 use flight_dynamics::time::Epoch;
@@ -52,6 +53,7 @@ fn short_phasing() -> SimulationConfig {
         offsets: Vec::new(),
         area_scales: Vec::new(),
         missed_uplinks: None,
+        estimate_drag: None,
         assign_slots: false,
         settle: SettleCriteria::default(),
         overrun_orbits: 200,
@@ -74,6 +76,7 @@ fn quiet() -> MonteCarloSettings {
         velocity_sigma_m_s: 0.0,
         dispersion_m_s: 0.0,
         missed_uplink_probability: 0.0,
+        estimate_drag: false,
         threads: 2,
     }
 }
@@ -245,4 +248,46 @@ fn val_solar_activity_spans_an_order_of_magnitude_over_half_a_cycle() {
     assert!((r.at(SOLAR_ROTATION_S) - r.at(0.0)).abs() < 1e-12);
     // A quarter rotation from phase π: sin(3π/2) = −1, so exp(−ln 1.1) = 1/1.1.
     assert!((r.at(0.25 * SOLAR_ROTATION_S) - 1.0 / 1.1).abs() < 1e-12);
+}
+
+#[test]
+fn val_the_closed_loop_recovers_a_wrong_density_and_an_area_error_within_their_sigma() {
+    // The truth flies 1.3 × the model's density and the member 0.85 × its area; GPS noise of
+    // 5 m / 5 mm/s. Each satellite's factor is the density scale × its area scale × the model's
+    // own bias with the right density (decay.rs's effective density over the paper formula's,
+    // computed by the simulator and reported as the truth); the estimate must cover the truth
+    // within 3σ, and the ratio member / chief, which holds only the area error, 0.85 within
+    // 3σ of the ratio (σ's in quadrature, relative).
+    let mut cfg = short_phasing();
+    cfg.density_scale = DensityScale::Constant(1.3);
+    cfg.area_scales = vec![1.0, 0.85];
+    cfg.noise = Some(MeasurementNoise {
+        position_sigma_m: 5.0,
+        velocity_sigma_m_s: 0.005,
+        seed: 11,
+    });
+    cfg.estimate_drag = Some(DragEstimationSettings {
+        sigma_a_m: flight_dynamics::monte_carlo::mean_a_sigma_m(5.0, 0.005),
+        ..DragEstimationSettings::default()
+    });
+    let r = simulate(&cfg).unwrap();
+    assert_eq!(r.stop, StopReason::Converged);
+    let e: Vec<_> = r.drag_estimates.iter().map(|e| e.unwrap()).collect();
+    for (p, x) in e.iter().enumerate() {
+        assert!(
+            (x.factor - x.truth).abs() < 3.0 * x.sigma,
+            "satellite {p}: {:.4} ± {:.4} vs {:.4}",
+            x.factor,
+            x.sigma,
+            x.truth
+        );
+        // A useful estimate: σ under a third of the 15% area error it is there to find.
+        assert!(x.sigma < 0.05, "σ = {}", x.sigma);
+    }
+    let ratio = e[1].factor / e[0].factor;
+    let sigma = ratio * ((e[0].sigma / e[0].factor).powi(2) + (e[1].sigma / e[1].factor).powi(2)).sqrt();
+    assert!(
+        (ratio - 0.85).abs() < 3.0 * sigma,
+        "ratio {ratio:.4} ± {sigma:.4}"
+    );
 }

@@ -810,3 +810,71 @@ fn demo_names_the_flag_of_a_bad_fault_option() {
         assert!(err.contains(field), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn simulate_monte_carlo_reports_every_run_and_the_spread_the_same_on_one_thread_or_two() {
+    let dir = tempfile::tempdir().unwrap();
+    // w_θ = 10: with 1, the L1 cost leaves the last 0.2° of a short phasing uncorrected.
+    let short = short_simulation(dir.path());
+    let toml = std::fs::read_to_string(&short)
+        .unwrap()
+        .replace("w_theta = 1.0", "w_theta = 10.0");
+    std::fs::write(&short, toml).unwrap();
+    let out_dir = dir.path().join("mc");
+    let campaign = |threads: &str, out: Option<&Path>| {
+        let mut cmd = bin();
+        cmd.args([
+            "simulate",
+            "--json",
+            "--monte-carlo",
+            "3",
+            "--estimate-drag",
+            "--threads",
+            threads,
+        ])
+        .arg(&short);
+        if let Some(o) = out {
+            cmd.arg("--out").arg(o);
+        }
+        json(&run(&mut cmd))
+    };
+    let one = campaign("1", Some(&out_dir));
+    let two = campaign("2", None);
+    assert_eq!(one["summary"]["runs"], 3);
+    let runs = one["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 3);
+    for (a, b) in runs.iter().zip(two["runs"].as_array().unwrap()) {
+        assert_eq!(a["draw"], b["draw"]);
+        assert_eq!(a["t_f_s"], b["t_f_s"]);
+        assert_eq!(a["dtheta_error_rad"], b["dtheta_error_rad"]);
+    }
+    // The settings drawn are the documented defaults: density ±30 %, area ±15 %.
+    assert_eq!(one["settings"]["density_spread"], 0.3);
+    assert_eq!(one["settings"]["area_spread"], 0.15);
+    let rate = one["summary"]["success_rate"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&rate));
+    let csv = std::fs::read_to_string(out_dir.join("runs.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    assert!(csv.starts_with("run,density_scale,"));
+    for svg in ["t_f_cdf.svg", "errors_cdf.svg"] {
+        assert!(
+            std::fs::read_to_string(out_dir.join(svg))
+                .unwrap()
+                .starts_with("<svg")
+        );
+    }
+}
+
+#[test]
+fn a_monte_carlo_setting_out_of_range_names_its_flag_and_its_flags_need_the_campaign() {
+    let dir = tempfile::tempdir().unwrap();
+    let short = short_simulation(dir.path());
+    let out = run(bin()
+        .args(["simulate", "--monte-carlo", "2", "--density-spread", "1.5"])
+        .arg(&short));
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("--density-spread"), "{}", stderr(&out));
+    let out = run(bin().args(["simulate", "--missed-uplinks", "0.1"]).arg(&short));
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("--monte-carlo"), "{}", stderr(&out));
+}

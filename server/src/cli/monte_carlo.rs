@@ -57,7 +57,8 @@ pub struct MonteCarloArgs {
 }
 
 impl MonteCarloArgs {
-    fn settings(&self, runs: usize) -> MonteCarloSettings {
+    /// The campaign's settings.
+    pub fn settings(&self, runs: usize, estimate_drag: bool) -> MonteCarloSettings {
         MonteCarloSettings {
             runs,
             seed: self.seed,
@@ -68,6 +69,7 @@ impl MonteCarloArgs {
             velocity_sigma_m_s: self.gps_sigma_m_s,
             dispersion_m_s: self.dispersion_m_s,
             missed_uplink_probability: self.missed_uplinks,
+            estimate_drag,
             threads: self
                 .threads
                 .unwrap_or_else(|| MonteCarloSettings::default().threads),
@@ -119,6 +121,8 @@ struct SummaryOut {
     t_f_days: Option<QuantilesOut>,
     dtheta_error_deg: Option<QuantilesOut>,
     draan_error_deg: Option<QuantilesOut>,
+    drag_estimate_error: Option<QuantilesOut>,
+    drag_estimate_z: Option<QuantilesOut>,
 }
 
 impl SummaryOut {
@@ -132,6 +136,8 @@ impl SummaryOut {
             t_f_days: QuantilesOut::scaled(s.t_f_s, 1.0 / SECONDS_PER_DAY),
             dtheta_error_deg: QuantilesOut::scaled(s.dtheta_error_rad, 1.0_f64.to_degrees()),
             draan_error_deg: QuantilesOut::scaled(s.draan_error_rad, 1.0_f64.to_degrees()),
+            drag_estimate_error: QuantilesOut::scaled(s.drag_estimate_error, 1.0),
+            drag_estimate_z: QuantilesOut::scaled(s.drag_estimate_z, 1.0),
         }
     }
 }
@@ -149,18 +155,16 @@ struct CampaignReport<'a> {
 
 /// Run the campaign and render it (table, or JSON), writing `out` if asked.
 pub fn run(
-    args: &MonteCarloArgs,
-    runs: usize,
+    settings: MonteCarloSettings,
     valid: &ValidScenario,
     cfg: SimulationConfig,
     json: bool,
     out: Option<&Path>,
 ) -> Result<String, CliError> {
-    let settings = args.settings(runs);
     let campaign = MonteCarlo::new(cfg, settings)
         .map_err(|e| CliError::new("invalid_input", format!("{}: {}", flag(&e), e.reason)))?;
     let show = progress::wanted(json);
-    let bar = Progress::bar(show, runs as u64 + 1, "run");
+    let bar = Progress::bar(show, settings.runs as u64 + 1, "run");
     let result = campaign.run(&|done, total| {
         bar.update(done as u64, total as u64, format!("{} threads", settings.threads));
     });
@@ -192,7 +196,7 @@ fn table(r: &CampaignReport<'_>) -> String {
     let _ = writeln!(s, "scenario      {}  (Monte Carlo, seed {})", r.scenario, s0.seed);
     let _ = writeln!(
         s,
-        "drawn         density ×[{:.2}, {:.2}]{}, area ×[{:.2}, {:.2}], GPS {} m / {} m/s,\n              dispersion {} m/s, uplinks lost {:.0}%",
+        "drawn         density ×[{:.2}, {:.2}]{}, area ×[{:.2}, {:.2}], GPS {} m / {} m/s,\n              dispersion {} m/s, uplinks lost {:.0}%\nplanned with  {}",
         1.0 - s0.density_spread,
         1.0 + s0.density_spread,
         if s0.solar_activity {
@@ -205,7 +209,12 @@ fn table(r: &CampaignReport<'_>) -> String {
         s0.position_sigma_m,
         s0.velocity_sigma_m_s,
         s0.dispersion_m_s,
-        100.0 * s0.missed_uplink_probability
+        100.0 * s0.missed_uplink_probability,
+        if s0.estimate_drag {
+            "each satellite's drag factor estimated from its tracking"
+        } else {
+            "the model's k3 for every satellite"
+        }
     );
     let _ = writeln!(
         s,
@@ -244,6 +253,10 @@ fn table(r: &CampaignReport<'_>) -> String {
     row(&mut s, "t_f [days]", &m.t_f_days, 1);
     row(&mut s, "|Δθ − Δθ*| [deg]", &m.dtheta_error_deg, 4);
     row(&mut s, "|ΔΩ − nominal| [deg]", &m.draan_error_deg, 4);
+    if s0.estimate_drag {
+        row(&mut s, "|f̂ − f| (drag factor)", &m.drag_estimate_error, 4);
+        row(&mut s, "|f̂ − f| / σ", &m.drag_estimate_z, 2);
+    }
     s
 }
 

@@ -572,6 +572,7 @@ impl Scenario {
             offsets: r.initial.clone(),
             area_scales: Vec::new(),
             missed_uplinks: None,
+            estimate_drag: None,
             assign_slots: false,
             settle,
             overrun_orbits: overrun as usize,

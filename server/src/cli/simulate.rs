@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
+use flight_dynamics::estimation::DragEstimationSettings;
 use flight_dynamics::planner::{FormationProblem, PlannerSettings};
 use flight_dynamics::simulation::{
     SimProgress, SimulationResult, StopReason, simulate_with_progress as run_closed_loop,
@@ -37,6 +38,10 @@ pub struct SimulateArgs {
     /// takes the slot that makes the maneuver end soonest (checked by planning both orders).
     #[arg(long)]
     assign_slots: bool,
+    /// Estimate each satellite's drag factor (true decay / model decay) from its measured mean
+    /// semi-major axis and the attitude it flew, and plan with one k3 per satellite.
+    #[arg(long)]
+    estimate_drag: bool,
     #[command(flatten)]
     monte_carlo: MonteCarloArgs,
 }
@@ -50,6 +55,14 @@ struct PairOut {
     target_draan_deg: f64,
     final_da_m: f64,
     spherical_distance_km: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct DragOut {
+    satellite: String,
+    factor: Option<f64>,
+    sigma: Option<f64>,
+    truth: Option<f64>,
 }
 
 #[derive(Debug, Serialize)]
@@ -67,6 +80,9 @@ struct SimulateReport {
     planner_time_s: f64,
     wall_time_s: f64,
     pairs: Vec<PairOut>,
+    /// Each satellite's last drag estimate (`--estimate-drag`) and the truth flown.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    drag_estimates: Vec<DragOut>,
     /// The slot allocation (`--assign-slots`), made at the first re-plan.
     #[serde(skip_serializing_if = "Option::is_none")]
     slots: Option<SlotReport>,
@@ -84,15 +100,15 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         .simulation_config()
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", args.scenario.display())))?;
     cfg.assign_slots = args.assign_slots;
+    if args.estimate_drag {
+        cfg.estimate_drag = Some(DragEstimationSettings {
+            sigma_a_m: mean_a_sigma_m(&cfg),
+            ..DragEstimationSettings::default()
+        });
+    }
     if let Some(runs) = args.monte_carlo.monte_carlo {
-        return monte_carlo::run(
-            &args.monte_carlo,
-            runs,
-            &valid,
-            cfg,
-            args.json,
-            args.out.as_deref(),
-        );
+        let settings = args.monte_carlo.settings(runs, args.estimate_drag);
+        return monte_carlo::run(settings, &valid, cfg, args.json, args.out.as_deref());
     }
     let show = progress::wanted(args.json);
     let bar = Progress::bar(show, cfg.horizon_orbits as u64, "orbit");
@@ -188,8 +204,27 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
         planner_time_s: r.planner_time_s,
         wall_time_s: r.wall_time_s,
         pairs,
+        drag_estimates: r
+            .drag_estimates
+            .iter()
+            .zip(&valid.names)
+            .map(|(e, name)| DragOut {
+                satellite: name.clone(),
+                factor: e.map(|e| e.factor),
+                sigma: e.map(|e| e.sigma),
+                truth: e.map(|e| e.truth),
+            })
+            .collect(),
         slots: None,
     }
+}
+
+/// The 1-σ of a measured mean a for the estimator, from the scenario's GPS noise (see
+/// `monte_carlo::mean_a_sigma_m`).
+fn mean_a_sigma_m(cfg: &flight_dynamics::simulation::SimulationConfig) -> f64 {
+    cfg.noise.map_or(2.0, |nz| {
+        flight_dynamics::monte_carlo::mean_a_sigma_m(nz.position_sigma_m, nz.velocity_sigma_m_s)
+    })
 }
 
 fn table(r: &SimulateReport) -> String {
@@ -216,6 +251,23 @@ fn table(r: &SimulateReport) -> String {
     );
     if let Some(slots) = &r.slots {
         slot_table(&mut s, slots);
+    }
+    if !r.drag_estimates.is_empty() {
+        let _ = writeln!(
+            s,
+            "\n{:<12} {:>16} {:>10}",
+            "satellite", "drag factor ±1σ", "flown"
+        );
+        for d in &r.drag_estimates {
+            match (d.factor, d.sigma, d.truth) {
+                (Some(f), Some(sg), Some(t)) => {
+                    let _ = writeln!(s, "{:<12} {:>9.4} ±{:.4} {:>10.4}", d.satellite, f, sg, t);
+                }
+                _ => {
+                    let _ = writeln!(s, "{:<12} {:>16}", d.satellite, "— (too little tracking)");
+                }
+            }
+        }
     }
     let _ = writeln!(
         s,
