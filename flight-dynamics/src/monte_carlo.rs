@@ -297,6 +297,16 @@ impl MonteCarlo {
                 format!("must be within [0, 1), got {p}"),
             );
         }
+        let mut base = base;
+        // The nominal run is planned as the draws are: with estimation if they are.
+        if settings.estimate_drag && base.estimate_drag.is_none() {
+            base.estimate_drag = Some(DragEstimationSettings {
+                sigma_a_m: base.noise.map_or(mean_a_sigma_m(0.0, 0.0), |nz| {
+                    mean_a_sigma_m(nz.position_sigma_m, nz.velocity_sigma_m_s)
+                }),
+                ..DragEstimationSettings::default()
+            });
+        }
         Ok(Self { base, settings })
     }
 
@@ -361,11 +371,8 @@ impl MonteCarlo {
         } else if let Some(d) = cfg.dispersion.as_mut() {
             d.1 = dispersion_seed;
         }
-        if s.estimate_drag {
-            cfg.estimate_drag = Some(DragEstimationSettings {
-                sigma_a_m: mean_a_sigma_m(s.position_sigma_m, s.velocity_sigma_m_s),
-                ..DragEstimationSettings::default()
-            });
+        if let (Some(est), Some(nz)) = (cfg.estimate_drag.as_mut(), cfg.noise) {
+            est.sigma_a_m = mean_a_sigma_m(nz.position_sigma_m, nz.velocity_sigma_m_s);
         }
         if s.missed_uplink_probability > 0.0 {
             cfg.missed_uplinks = Some(MissedUplinks {

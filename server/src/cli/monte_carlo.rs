@@ -54,6 +54,10 @@ pub struct MonteCarloArgs {
     /// Worker threads (default: every core).
     #[arg(long, requires = "monte_carlo")]
     threads: Option<usize>,
+    /// Fly every draw twice, planned with the model's k3 and with each satellite's estimated drag
+    /// factor, and report both.
+    #[arg(long, requires = "monte_carlo")]
+    pub compare_estimation: bool,
 }
 
 impl MonteCarloArgs {
@@ -153,41 +157,82 @@ struct CampaignReport<'a> {
     runs: &'a [flight_dynamics::monte_carlo::RunOutcome],
 }
 
-/// Run the campaign and render it (table, or JSON), writing `out` if asked.
+/// Run the campaign (twice, without and with drag estimation, if `compare`) and render it
+/// (table, or JSON), writing `out` if asked.
 pub fn run(
     settings: MonteCarloSettings,
+    compare: bool,
     valid: &ValidScenario,
-    cfg: SimulationConfig,
+    cfg: &SimulationConfig,
     json: bool,
     out: Option<&Path>,
 ) -> Result<String, CliError> {
-    let campaign = MonteCarlo::new(cfg, settings)
-        .map_err(|e| CliError::new("invalid_input", format!("{}: {}", flag(&e), e.reason)))?;
-    let show = progress::wanted(json);
-    let bar = Progress::bar(show, settings.runs as u64 + 1, "run");
-    let result = campaign.run(&|done, total| {
-        bar.update(done as u64, total as u64, format!("{} threads", settings.threads));
-    });
-    drop(bar);
-    if let Some(dir) = out {
-        write_outputs(dir, valid, &result)?;
-    }
-    let report = CampaignReport {
-        scenario: valid.name.clone(),
-        settings: campaign.settings(),
-        nominal_t_f_days: result.nominal.t_f_s.map(|t| t / SECONDS_PER_DAY),
-        nominal_stop: result.nominal.stop,
-        summary: SummaryOut::of(&result.summary),
-        wall_time_s: result.wall_time_s,
-        runs: &result.runs,
+    let variants = if compare {
+        vec![false, true]
+    } else {
+        vec![settings.estimate_drag]
     };
+    let show = progress::wanted(json);
+    let mut results = Vec::with_capacity(variants.len());
+    for estimate_drag in variants {
+        let s = MonteCarloSettings {
+            estimate_drag,
+            ..settings
+        };
+        let campaign = MonteCarlo::new(cfg.clone(), s)
+            .map_err(|e| CliError::new("invalid_input", format!("{}: {}", flag(&e), e.reason)))?;
+        let what = if estimate_drag {
+            "run (estimated drag)"
+        } else {
+            "run"
+        };
+        let bar = Progress::bar(show, s.runs as u64 + 1, what);
+        let result = campaign.run(&|done, total| {
+            bar.update(done as u64, total as u64, format!("{} threads", s.threads));
+        });
+        drop(bar);
+        results.push((s, result));
+    }
+    if let Some(dir) = out {
+        write_outputs(dir, valid, &results)?;
+    }
+    let reports: Vec<CampaignReport<'_>> = results
+        .iter()
+        .map(|(s, result)| CampaignReport {
+            scenario: valid.name.clone(),
+            settings: s,
+            nominal_t_f_days: result.nominal.t_f_s.map(|t| t / SECONDS_PER_DAY),
+            nominal_stop: result.nominal.stop,
+            summary: SummaryOut::of(&result.summary),
+            wall_time_s: result.wall_time_s,
+            runs: &result.runs,
+        })
+        .collect();
     if json {
-        let mut s =
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::new("internal", e.to_string()))?;
+        let value = match reports.as_slice() {
+            [one] => serde_json::to_value(one),
+            [without, with] => serde_json::to_value(Comparison {
+                scenario: valid.name.clone(),
+                without_estimation: without,
+                with_estimation: with,
+            }),
+            _ => unreachable!("one or two campaigns"),
+        };
+        let mut s = value
+            .and_then(|v| serde_json::to_string_pretty(&v))
+            .map_err(|e| CliError::new("internal", e.to_string()))?;
         s.push('\n');
         return Ok(s);
     }
-    Ok(table(&report))
+    Ok(reports.iter().map(table).collect::<Vec<_>>().join("\n"))
+}
+
+/// `--compare-estimation`: the same draws planned both ways.
+#[derive(Debug, Serialize)]
+struct Comparison<'a> {
+    scenario: String,
+    without_estimation: &'a CampaignReport<'a>,
+    with_estimation: &'a CampaignReport<'a>,
 }
 
 fn table(r: &CampaignReport<'_>) -> String {
@@ -260,62 +305,85 @@ fn table(r: &CampaignReport<'_>) -> String {
     s
 }
 
-fn write_outputs(dir: &Path, v: &ValidScenario, r: &MonteCarloResult) -> Result<(), CliError> {
+fn write_outputs(
+    dir: &Path,
+    v: &ValidScenario,
+    campaigns: &[(MonteCarloSettings, MonteCarloResult)],
+) -> Result<(), CliError> {
     std::fs::create_dir_all(dir)
         .map_err(|e| CliError::new("io_error", format!("cannot create {}: {e}", dir.display())))?;
-    let mut csv =
-        String::from("run,density_scale,solar_cycle_phase_deg,stop,t_f_days,replans,uplinks_missed");
+    let mut csv = String::from(
+        "estimate_drag,run,density_scale,solar_cycle_phase_deg,stop,t_f_days,replans,uplinks_missed",
+    );
     for name in &v.names {
         let _ = write!(csv, ",{name}_area_scale");
     }
     for name in &v.names[1..] {
         let _ = write!(csv, ",{name}_dtheta_error_deg,{name}_draan_error_deg");
     }
+    for name in &v.names {
+        let _ = write!(csv, ",{name}_drag_factor,{name}_drag_sigma,{name}_drag_truth");
+    }
     csv.push('\n');
-    for run in &r.runs {
-        let d = &run.draw;
-        let stop = run
-            .stop
-            .map_or_else(|| "failed".to_owned(), |s| format!("{s:?}").to_lowercase());
-        let _ = write!(
-            csv,
-            "{},{:.6},{},{stop},{},{},{}",
-            d.run,
-            d.density_scale,
-            d.solar_cycle_phase_rad
-                .map_or_else(String::new, |p| format!("{:.3}", p.to_degrees())),
-            run.t_f_s
-                .map_or_else(String::new, |t| format!("{:.4}", t / SECONDS_PER_DAY)),
-            run.replans,
-            run.uplinks_missed
-        );
-        for p in 0..v.names.len() {
+    for (settings, r) in campaigns {
+        for run in &r.runs {
+            let d = &run.draw;
+            let stop = run
+                .stop
+                .map_or_else(|| "failed".to_owned(), |s| format!("{s:?}").to_lowercase());
             let _ = write!(
                 csv,
-                ",{}",
-                d.area_scales
-                    .get(p)
-                    .map_or_else(|| "1".to_owned(), |a| format!("{a:.6}"))
+                "{},{},{:.6},{},{stop},{},{},{}",
+                settings.estimate_drag,
+                d.run,
+                d.density_scale,
+                d.solar_cycle_phase_rad
+                    .map_or_else(String::new, |p| format!("{:.3}", p.to_degrees())),
+                run.t_f_s
+                    .map_or_else(String::new, |t| format!("{:.4}", t / SECONDS_PER_DAY)),
+                run.replans,
+                run.uplinks_missed
             );
+            for p in 0..v.names.len() {
+                let _ = write!(
+                    csv,
+                    ",{}",
+                    d.area_scales
+                        .get(p)
+                        .map_or_else(|| "1".to_owned(), |a| format!("{a:.6}"))
+                );
+            }
+            let cell = |x: Option<f64>| x.map_or_else(String::new, |e| format!("{e:.6}"));
+            for j in 0..v.names.len() - 1 {
+                let _ = write!(
+                    csv,
+                    ",{},{}",
+                    cell(run.dtheta_error_rad.get(j).map(|e| e.to_degrees())),
+                    cell(run.draan_error_rad.get(j).map(|e| e.to_degrees()))
+                );
+            }
+            for p in 0..v.names.len() {
+                let e = run.drag_estimates.get(p).copied().flatten();
+                let _ = write!(
+                    csv,
+                    ",{},{},{}",
+                    cell(e.map(|e| e.factor)),
+                    cell(e.map(|e| e.sigma)),
+                    cell(e.map(|e| e.truth))
+                );
+            }
+            csv.push('\n');
         }
-        for j in 0..v.names.len() - 1 {
-            let cell = |x: Option<&f64>| x.map_or_else(String::new, |e| format!("{:.6}", e.to_degrees()));
-            let _ = write!(
-                csv,
-                ",{},{}",
-                cell(run.dtheta_error_rad.get(j)),
-                cell(run.draan_error_rad.get(j))
-            );
-        }
-        csv.push('\n');
     }
     write_file(&dir.join("runs.csv"), &csv)?;
-    let cdf = |values: Vec<f64>, label: &str| -> Series {
+    // Empirical CDFs over `of` values: the fraction of `of` at or below each (so runs that never
+    // got there keep a curve below 1).
+    let cdf = |values: Vec<f64>, of: usize, label: String| -> Series {
         let mut v = values;
         v.sort_by(f64::total_cmp);
-        let n = v.len().max(1) as f64;
+        let n = of.max(1) as f64;
         Series {
-            label: label.to_owned(),
+            label,
             points: v
                 .iter()
                 .enumerate()
@@ -323,37 +391,55 @@ fn write_outputs(dir: &Path, v: &ValidScenario, r: &MonteCarloResult) -> Result<
                 .collect(),
         }
     };
-    let ok = r.runs.iter().filter(|x| x.succeeded());
-    let t_f: Vec<f64> = ok
-        .clone()
-        .filter_map(|x| x.t_f_s)
-        .map(|t| t / SECONDS_PER_DAY)
-        .collect();
-    let dth: Vec<f64> = ok
-        .clone()
-        .flat_map(|x| x.dtheta_error_rad.iter().map(|e| e.abs().to_degrees()))
-        .collect();
-    let dom: Vec<f64> = ok
-        .flat_map(|x| x.draan_error_rad.iter().map(|e| e.abs().to_degrees()))
-        .collect();
-    let runs = r.runs.len();
+    let label = |s: &MonteCarloSettings, what: &str| {
+        if campaigns.len() == 1 {
+            what.to_owned()
+        } else if s.estimate_drag {
+            format!("{what}, est. drag")
+        } else {
+            format!("{what}, model k3")
+        }
+    };
+    let mut t_f_series = Vec::new();
+    let mut error_series = Vec::new();
+    let runs = campaigns.first().map_or(0, |(_, r)| r.runs.len());
+    for (s, r) in campaigns {
+        let ok: Vec<_> = r.runs.iter().filter(|x| x.succeeded()).collect();
+        let t_f: Vec<f64> = ok
+            .iter()
+            .filter_map(|x| x.t_f_s)
+            .map(|t| t / SECONDS_PER_DAY)
+            .collect();
+        t_f_series.push(cdf(t_f, r.runs.len(), label(s, "established")));
+        let dth: Vec<f64> = ok
+            .iter()
+            .flat_map(|x| x.dtheta_error_rad.iter().map(|e| e.abs().to_degrees()))
+            .collect();
+        let dom: Vec<f64> = ok
+            .iter()
+            .flat_map(|x| x.draan_error_rad.iter().map(|e| e.abs().to_degrees()))
+            .collect();
+        let (nth, nom) = (dth.len(), dom.len());
+        error_series.push(cdf(dth, nth, label(s, "|Δθ − Δθ*|")));
+        error_series.push(cdf(dom, nom, label(s, "|ΔΩ − nom.|")));
+    }
     let figs = [
         (
             "t_f_cdf.svg",
             line_chart(
-                &format!("{}: t_f over {runs} runs (fraction established by then)", v.name),
+                &format!("{}: fraction of {runs} runs established by t_f", v.name),
                 "t_f [days]",
                 "fraction of runs",
-                &[cdf(t_f, "established")],
+                &t_f_series,
             ),
         ),
         (
             "errors_cdf.svg",
             line_chart(
-                &format!("{}: final errors over every member of {runs} runs", v.name),
+                &format!("{}: final errors of every member of the runs established", v.name),
                 "error [deg]",
                 "fraction",
-                &[cdf(dth, "|Δθ − Δθ*|"), cdf(dom, "|ΔΩ − nominal|")],
+                &error_series,
             ),
         ),
     ];

@@ -108,7 +108,14 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
     }
     if let Some(runs) = args.monte_carlo.monte_carlo {
         let settings = args.monte_carlo.settings(runs, args.estimate_drag);
-        return monte_carlo::run(settings, &valid, cfg, args.json, args.out.as_deref());
+        return monte_carlo::run(
+            settings,
+            args.monte_carlo.compare_estimation,
+            &valid,
+            &cfg,
+            args.json,
+            args.out.as_deref(),
+        );
     }
     let show = progress::wanted(args.json);
     let bar = Progress::bar(show, cfg.horizon_orbits as u64, "orbit");
