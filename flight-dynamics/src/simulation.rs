@@ -62,6 +62,9 @@ pub struct MissedUplinks {
 /// to find are ~15%, so an estimate good to 5% already removes most of one.
 pub const MAX_FACTOR_SIGMA: f64 = 0.05;
 
+/// How often the closed loop fits the drag factors again [s].
+const REESTIMATE_EVERY_S: f64 = 6.0 * 3600.0;
+
 /// A drag factor estimated in the closed loop, and what it was.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DragFactor {
@@ -476,7 +479,10 @@ pub fn simulate_with_progress(
     let mut drag_estimates: Vec<Option<DragFactor>> = vec![None; n];
     // The model's decay with altitude, about the chief's first mean a (set at the first
     // measurement).
-    let mut model_decay: Option<(Decay, f64)> = None;
+    let mut model_decay: Option<Decay> = None;
+    // The truth's decay over the model's with the right density, and the chief's mean a it was
+    // computed at (again every kilometre of descent: it follows the density scale height).
+    let mut model_bias: Option<(f64, f64)> = None;
 
     let mut t = 0.0;
     let mut orbit = 0usize;
@@ -518,21 +524,32 @@ pub fn simulate_with_progress(
         }
         let chief = means[0];
         if let Some(settings) = cfg.estimate_drag {
-            let (decay, model_bias) = match &model_decay {
+            let decay = match &model_decay {
                 Some(d) => d.clone(),
                 None => {
                     let reference = ReferenceOrbit::from_altitude(chief.a_m - R_EARTH_M, chief.i_rad)?;
                     let c = LinearCoefficients::new(&reference, &sc, cfg.atmosphere.as_ref())?;
                     let d = Decay::following(c.k3_m_per_s, chief.a_m, cfg.atmosphere.clone());
-                    // What the truth's decay is against the controller's model even with the
-                    // right density: the paper's k3 takes the density at a − R_E and the inertial
-                    // speed, the propagator flies a co-rotating atmosphere at the geodetic
-                    // altitude (decay.rs, Gauss's equation along the orbit flown).
+                    model_decay = Some(d.clone());
+                    d
+                }
+            };
+            // What the truth's decay is against the controller's model even with the right
+            // density: the paper's k3 takes the density at a − R_E and the inertial speed, the
+            // propagator flies a co-rotating atmosphere at the geodetic altitude along the
+            // eccentric orbit (decay.rs, Gauss's equation along the orbit flown). Only to report
+            // the truth beside the estimate; the controller does not see it.
+            let bias = match model_bias {
+                Some((b, at)) if (at - chief.a_m).abs() < 1e3 => b,
+                _ => {
                     let effective = effective_density_kg_m3(&chief, cfg.atmosphere.as_ref(), &cfg.epoch)
-                        .map_err(|source| SimulationError::Propagation { t_days: 0.0, source })?;
-                    let bias = effective / cfg.atmosphere.density_kg_m3(chief.a_m - R_EARTH_M)?;
-                    model_decay = Some((d.clone(), bias));
-                    (d, bias)
+                        .map_err(|source| SimulationError::Propagation {
+                            t_days: t / 86_400.0,
+                            source,
+                        })?;
+                    let b = effective / cfg.atmosphere.density_kg_m3(chief.a_m - R_EARTH_M)?;
+                    model_bias = Some((b, chief.a_m));
+                    b
                 }
             };
             let now = cfg.epoch.plus_seconds(t);
@@ -546,8 +563,17 @@ pub fn simulate_with_progress(
                 let keep_from = track.partition_point(|x| now.seconds_since(&x.epoch) > settings.window_s);
                 track.drain(..keep_from);
             }
-            let truth_scale = |p: usize| area_scale(p) * model_bias;
-            drag_estimates = estimate_factors(&settings, decay, &tracked, &flown, cfg, &truth_scale, t);
+            // The factor moves with the density over days: a fit every few hours is as good as one
+            // at every re-plan, at a fraction of the cost (scenario 1 re-plans every orbit).
+            if drag_estimates.iter().any(Option::is_none)
+                || drag_estimates
+                    .iter()
+                    .flatten()
+                    .any(|e| t - e.t_s >= REESTIMATE_EVERY_S)
+            {
+                let truth_scale = |p: usize| area_scale(p) * bias;
+                drag_estimates = estimate_factors(&settings, decay, &tracked, &flown, cfg, &truth_scale, t);
+            }
         }
         let mut rel = Vec::with_capacity(n - 1);
         let mut sample = Sample {

@@ -279,6 +279,22 @@ fn table(r: &CampaignReport<'_>) -> String {
         r.wall_time_s,
         s0.threads
     );
+    // Why runs failed, most common first (the same failure at different instants counts once
+    // per cause: the text after the time).
+    let mut causes: Vec<(String, usize)> = Vec::new();
+    for run in r.runs {
+        if let Some(e) = &run.error {
+            let cause = e.split_once(": ").map_or(e.as_str(), |(_, c)| c).to_owned();
+            match causes.iter_mut().find(|(c, _)| *c == cause) {
+                Some((_, k)) => *k += 1,
+                None => causes.push((cause, 1)),
+            }
+        }
+    }
+    causes.sort_by(|a, b| b.1.cmp(&a.1));
+    for (cause, k) in &causes {
+        let _ = writeln!(s, "failed ×{k:<5}  {cause}");
+    }
     let _ = writeln!(
         s,
         "\n{:<22} {:>10} {:>10} {:>10} {:>10}",
