@@ -644,11 +644,11 @@ pub fn simulate_with_progress(
             coefficients.k3_m_per_s *= f[0];
         }
         let ramp = (coefficients.k3_m_per_s * coefficients.period_s).abs() * (sc.u_max() - sc.u_min());
-        let need = rel
-            .iter()
-            .map(|r| (r.da_m.abs() / ramp).ceil() as usize)
-            .max()
-            .unwrap_or(0);
+        // Members above the chief need it at LOW drag, members below it at HIGH: they take turns,
+        // so the time to bring every Δa to zero is the largest one above plus the largest below.
+        let above = rel.iter().map(|r| r.da_m).fold(0.0, f64::max);
+        let below = rel.iter().map(|r| -r.da_m).fold(0.0, f64::max);
+        let need = ((above + below) / ramp).ceil() as usize;
         let remaining = cfg
             .horizon_orbits
             .saturating_sub(orbit)
@@ -689,13 +689,35 @@ pub fn simulate_with_progress(
             .as_ref()
             .filter(|_| cfg.warm_start)
             .map(|(w, at)| (w, (orbit - at) as f64));
-        let (plan, next) = FormationProblem::with_options(request, options)
-            .and_then(|p| match &factors {
-                Some(f) => p.with_k3_scales(f.iter().map(|x| x / f[0]).collect()),
-                None => Ok(p),
-            })
-            .and_then(|p| p.solve_warm(&replan_settings, start))
-            .map_err(plan_err)?;
+        let solve = |request: PlanRequest, start| {
+            FormationProblem::with_options(request, options)
+                .and_then(|p| match &factors {
+                    Some(f) => p.with_k3_scales(f.iter().map(|x| x / f[0]).collect()),
+                    None => Ok(p),
+                })
+                .and_then(|p| p.solve_warm(&replan_settings, start))
+        };
+        // A window the current state cannot be brought back in (a member's own k3, a Δa bound
+        // in the way, lost uplinks late in the window) is lengthened, twice at most: the loop
+        // flies on, later than planned, rather than stop.
+        let mut result = solve(request.clone(), start);
+        let mut horizon = request.horizon_orbits;
+        for _ in 0..2 {
+            match &result {
+                Err(PlanError::SolverFailed { status, .. }) if status.contains("infeasible") => {
+                    horizon *= 2;
+                    result = solve(
+                        PlanRequest {
+                            horizon_orbits: horizon,
+                            ..request.clone()
+                        },
+                        None,
+                    );
+                }
+                _ => break,
+            }
+        }
+        let (plan, next) = result.map_err(plan_err)?;
         warm = next.map(|w| (w, orbit));
         planner_time_s += t_plan.elapsed().as_secs_f64();
         replans += 1;
