@@ -3,7 +3,9 @@
 //! (`cargo bench -p flight-dynamics --bench planner`; criterion prints "time: [low median high]"),
 //! each solved by the structured interior-point method (`<case>/structured`, no clarabel
 //! fallback) and by clarabel (`<case>/clarabel`). `DRAGFLEET_BENCH_ONLY=<text>` keeps the
-//! benchmarks whose name contains it.
+//! benchmarks whose name contains it. `DRAGFLEET_BENCH_REPORT=<n>` first solves each structured
+//! case n times and prints its status, iterations, objective (all digits) and median CPU time,
+//! to compare runs (`--test` then skips the timing).
 //! 100 satellites take minutes per solve, too long for criterion's ten samples: `benches/fleet.rs`
 //! times them.
 
@@ -55,6 +57,27 @@ fn bench(c: &mut Criterion) {
             if only.as_deref().is_some_and(|o| !id.contains(o)) {
                 continue;
             }
+            if run && let Some(rep) = std::env::var_os("DRAGFLEET_BENCH_REPORT") {
+                // Repeated that many times, with the median of the thread's own CPU time per
+                // solve (from /proc: on a shared machine it varies far less than wall time).
+                let reps: usize = rep.to_str().and_then(|r| r.parse().ok()).unwrap_or(1).max(1);
+                let mut cpu = Vec::with_capacity(reps);
+                let mut plan = None;
+                for _ in 0..reps {
+                    let t = thread_cpu_ns();
+                    plan = Some(problem.solve_structured(&structured).expect("solves"));
+                    cpu.push(thread_cpu_ns().saturating_sub(t));
+                }
+                cpu.sort_unstable();
+                let plan = plan.expect("solved once");
+                eprintln!(
+                    "{id}: {} after {} iterations, objective {:.17e}, CPU median {:.3} ms of {reps}",
+                    plan.status,
+                    plan.iterations,
+                    plan.objective,
+                    cpu[reps / 2] as f64 * 1e-6
+                );
+            }
             g.bench_function(&id, |b| {
                 b.iter(|| {
                     black_box(if run {
@@ -67,6 +90,14 @@ fn bench(c: &mut Criterion) {
         }
     }
     g.finish();
+}
+
+/// This thread's CPU time [ns] (Linux's schedstat; 0 where it cannot be read).
+fn thread_cpu_ns() -> u64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse().ok()))
+        .unwrap_or(0)
 }
 
 criterion_group!(benches, bench);
