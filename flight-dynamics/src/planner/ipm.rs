@@ -266,6 +266,8 @@ const DYNAMIC_PIVOT: f64 = 2e-7;
 const REFINEMENT_STEPS: usize = 10;
 /// Gondzio centrality correctors per iteration (2: 146 → 86 iterations on 4 × 5000).
 const CENTRALITY_CORRECTORS: usize = 2;
+/// A centrality corrector is kept if it lengthens the shorter step by at least this factor.
+const GONDZIO_GAIN: f64 = 1.01;
 /// Below this fraction of the first μ, primal and dual take the same step (the shorter). In the
 /// end game of a long horizon the dual step is cut to a few percent again and again by the
 /// bound duals of a member's Δθ near where it settles (the node where its Δθ crosses the
@@ -968,6 +970,12 @@ pub(super) fn solve(
         // complementarity products there back into [0.1, 10]·σμ; keep the correction if it
         // lengthens the step enough.
         for _ in 0..CENTRALITY_CORRECTORS {
+            // A corrector is kept only if it lengthens the shorter step by `GONDZIO_GAIN`, and no
+            // step exceeds 1: from 1 / `GONDZIO_GAIN` on none can be kept (on §V-A the last
+            // iterations take full steps, and their correctors were computed and dropped).
+            if GONDZIO_GAIN * ap.min(ad) > 1.0 {
+                break;
+            }
             let (tp, td) = ((1.5 * ap + 0.1).min(1.0), (1.5 * ad + 0.1).min(1.0));
             // v.clamp(0.1 σμ, 10 σμ) − v, at least −10 σμ, by comparisons.
             let (lo_c, hi_c) = (0.1 * smu, 10.0 * smu);
@@ -1003,7 +1011,7 @@ pub(super) fn solve(
                 *a += b;
             }
             let (np, nd) = steps(&xl, &xu, &z, &w, &cx, &cz, &cw);
-            if np.min(nd) >= 1.01 * ap.min(ad) {
+            if np.min(nd) >= GONDZIO_GAIN * ap.min(ad) {
                 std::mem::swap(&mut dx, &mut cx);
                 std::mem::swap(&mut dy, &mut cy);
                 std::mem::swap(&mut dz, &mut cz);
