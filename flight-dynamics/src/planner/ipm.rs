@@ -472,8 +472,48 @@ impl StructuredLp {
     /// Solve A D Aᵀ y = r with the factor, in place.
     fn solve_factored(&self, fac: &Factor, r: &mut [f64]) {
         match fac {
+            Factor::Block(fac) if fac.nb == 2 => Self::solve_2(fac, &mut r[..2 * self.steps]),
             Factor::Block(fac) => by_block_size!(fac.nb, self.solve_nb(fac, r)),
             Factor::Chain(fac) => fac.solve(self, r),
+        }
+    }
+
+    /// `solve_factored` for one member (blocks of 2 rows): `solve_nb::<2>` written out, each
+    /// value the same expression in the same order (so the same to the last bit: `dotp` of two
+    /// terms is (0 + a₀b₀) + a₁b₁), with the previous step's values kept in registers.
+    fn solve_2(fac: &BlockFactor, r: &mut [f64]) {
+        let (l, f) = (&fac.l[..], &fac.f[..]);
+        let mut prev = (0.0, 0.0);
+        for (s, (rs, ls)) in r.chunks_exact_mut(2).zip(l.chunks_exact(4)).enumerate() {
+            let (mut x0, mut x1) = (rs[0], rs[1]);
+            if s >= 1 {
+                let fs = &f[4 * (s - 1)..4 * s];
+                let (z0, z1) = prev;
+                x0 -= (0.0 + fs[0] * z0) + fs[1] * z1;
+                x1 -= (0.0 + fs[2] * z0) + fs[3] * z1;
+            }
+            x0 /= ls[0];
+            x1 = (x1 - (0.0 + ls[2] * x0)) / ls[3];
+            (rs[0], rs[1]) = (x0, x1);
+            prev = (x0, x1);
+        }
+        let ns = r.len() / 2;
+        let mut next = (0.0, 0.0);
+        for (s, (rs, ls)) in r.chunks_exact_mut(2).zip(l.chunks_exact(4)).enumerate().rev() {
+            let (mut x0, mut x1) = (rs[0], rs[1]);
+            if s + 1 < ns {
+                let fs = &f[4 * s..4 * s + 4];
+                let (y0, y1) = next;
+                x0 -= fs[0] * y0;
+                x1 -= fs[1] * y0;
+                x0 -= fs[2] * y1;
+                x1 -= fs[3] * y1;
+            }
+            x1 /= ls[3];
+            x0 -= ls[2] * x1;
+            x0 /= ls[0];
+            (rs[0], rs[1]) = (x0, x1);
+            next = (x0, x1);
         }
     }
 
