@@ -374,8 +374,66 @@ impl StructuredLp {
     /// Factor A diag(d) Aᵀ (+ δ I).
     fn factor(&self, d: &[f64], fac: &mut Factor) {
         match fac {
+            Factor::Block(fac) if fac.nb == 2 => self.factor_2(d, fac),
             Factor::Block(fac) => by_block_size!(fac.nb, self.factor_nb(d, fac)),
             Factor::Chain(fac) => fac.factor(self, d),
+        }
+    }
+
+    /// `factor` for one member (blocks of 2 rows): `factor_nb::<2>` written out, each entry the
+    /// same expression in the same order (so the same to the last bit; `dotp` of two terms is
+    /// (0 + a₀b₀) + a₁b₁, of none 0), with the previous step's F kept in registers.
+    fn factor_2(&self, d: &[f64], fac: &mut BlockFactor) {
+        let ns = self.steps;
+        let dm = self.dims();
+        let (u0, u1) = (&d[dm.iu(0, 0)..][..ns], &d[dm.iu(1, 0)..][..ns]);
+        // Δa, p, q of node k at index k − 1.
+        let da = &d[dm.ia(0, 1)..][..ns - 1];
+        let (dp, dq) = (&d[dm.ip(0, 1)..][..ns], &d[dm.iq(0, 1)..][..ns]);
+        let (c1, cth, c3) = (&self.c1[..ns], &self.cth[..ns], &self.c3[..ns]);
+        let pivot = |orig: f64, d: f64| {
+            if d > 1e-13 * orig.abs().max(f64::MIN_POSITIVE) {
+                d.sqrt()
+            } else {
+                DYNAMIC_PIVOT.sqrt()
+            }
+        };
+        let mut fp = [0.0f64; 4];
+        for (s, ls) in fac.l.chunks_exact_mut(4).enumerate().take(ns) {
+            let (ct, c3s) = (cth[s], c3[s]);
+            let (d0, du) = (u0[s], u1[s]);
+            let mut b00 = d0 * ct * ct;
+            let mut b10 = d0 * c3s * ct;
+            let mut b11 = d0 * c3s * c3s;
+            b00 += du * ct * ct;
+            b10 += du * ct * c3s;
+            b11 += du * c3s * c3s;
+            b00 += dp[s] + dq[s];
+            if s + 1 < ns {
+                b11 += da[s];
+            }
+            if s >= 1 {
+                let (c, das) = (c1[s], da[s - 1]);
+                b00 += dp[s - 1] + dq[s - 1] + c * c * das;
+                b10 += c * das;
+                b11 += das;
+                b00 -= (0.0 + fp[0] * fp[0]) + fp[1] * fp[1];
+                b10 -= (0.0 + fp[2] * fp[0]) + fp[3] * fp[1];
+                b11 -= (0.0 + fp[2] * fp[2]) + fp[3] * fp[3];
+            }
+            b00 += DUAL_REGULARIZATION;
+            b11 += DUAL_REGULARIZATION;
+            let l00 = pivot(b00, b00);
+            let l10 = b10 / l00;
+            let l11 = pivot(b11, b11 - (0.0 + l10 * l10));
+            ls.copy_from_slice(&[l00, 0.0, l10, l11]);
+            if s + 1 < ns {
+                let (c, dak) = (c1[s + 1], da[s]);
+                let (e0, e1, e2) = (-(dp[s] + dq[s]), -c * dak, -dak);
+                let f0 = e0 / l00;
+                fp = [f0, (e1 - (0.0 + l10 * f0)) / l11, 0.0, e2 / l11];
+                fac.f[4 * s..4 * s + 4].copy_from_slice(&fp);
+            }
         }
     }
 
