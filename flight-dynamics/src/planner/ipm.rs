@@ -930,6 +930,7 @@ pub(super) fn solve(
         let (mut xn, mut rdn, mut zwn) = (0.0f64, 0.0f64, 0.0f64);
         {
             fit!(nv; free, c, z, w, lo, hif, him, x; mut rd, mut xl, mut xu);
+            fit!(nv; ; mut ixl, mut ixu, mut dinv, mut rzl, mut rwu);
             for i in 0..nv {
                 let f = free[i];
                 let r = c[i] - rd[i] - z[i] + w[i];
@@ -941,6 +942,15 @@ pub(super) fn solve(
                 let u = him[i] * (hif[i] - x[i]) + (1.0 - him[i]);
                 xl[i] = l;
                 xu[i] = u;
+                // The barrier Hessian and the predictor's (affine scaling) right-hand sides, in
+                // the same pass (computed once more than used, on the iteration that stops).
+                let il = 1.0 / l;
+                let iu = him[i] / u;
+                ixl[i] = il;
+                ixu[i] = iu;
+                dinv[i] = f / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
+                rzl[i] = -l * z[i];
+                rwu[i] = -u * w[i];
                 compl += l * z[i] + u * w[i];
                 pobj += c[i] * x[i];
                 // Maxima by comparisons (as `f64::max` would, NaN never taken, in fewer
@@ -1015,19 +1025,6 @@ pub(super) fn solve(
         // residual the stopping test allows), so the step never breaks primal feasibility more.
         let refine_to = 0.01 * tol * (bn + xn).max(1.0);
 
-        // Barrier Hessian and the predictor's (affine scaling) right-hand sides.
-        {
-            fit!(nv; xl, xu, him, z, w, free; mut ixl, mut ixu, mut dinv, mut rzl, mut rwu);
-            for i in 0..nv {
-                let il = 1.0 / xl[i];
-                let iu = him[i] / xu[i];
-                ixl[i] = il;
-                ixu[i] = iu;
-                dinv[i] = free[i] / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
-                rzl[i] = -xl[i] * z[i];
-                rwu[i] = -xu[i] * w[i];
-            }
-        }
         lp.factor(&dinv, &mut fac);
         // `newton` with this iteration's scaling and right-hand sides, into the given direction.
         macro_rules! newton {
