@@ -621,57 +621,6 @@ impl StructuredLp {
         let ns = self.steps;
         let nb = if NB == 0 { fac.nb } else { NB };
         let sq = nb * nb;
-        if NB > 0 {
-            // A block of known size: each step's values in a local array (registers), the same
-            // operations in the same order as below.
-            let r = &mut r[..ns * NB];
-            let mut z = [0.0f64; NB];
-            for (s, rs) in r.chunks_exact_mut(NB).enumerate() {
-                let mut x = [0.0f64; NB];
-                x.copy_from_slice(rs);
-                if s >= 1 {
-                    let f = &fac.f[(s - 1) * sq..s * sq];
-                    for c in 0..NB {
-                        let fc = &f[c * NB..(c + 1) * NB];
-                        let st = 2 * (c / 2);
-                        x[c] -= dot_short(&fc[st..], &z[st..]);
-                    }
-                }
-                let l = &fac.l[s * sq..(s + 1) * sq];
-                for i in 0..NB {
-                    let t = dot_short(&l[i * NB..i * NB + i], &x[..i]);
-                    x[i] = (x[i] - t) / l[i * NB + i];
-                }
-                rs.copy_from_slice(&x);
-                z = x;
-            }
-            let mut y = [0.0f64; NB];
-            for (s, rs) in r.chunks_exact_mut(NB).enumerate().rev() {
-                let mut x = [0.0f64; NB];
-                x.copy_from_slice(rs);
-                if s + 1 < ns {
-                    let f = &fac.f[s * sq..(s + 1) * sq];
-                    for c in 0..NB {
-                        let fc = &f[c * NB..(c + 1) * NB];
-                        let yc = y[c];
-                        for k in 2 * (c / 2)..NB {
-                            x[k] -= fc[k] * yc;
-                        }
-                    }
-                }
-                let l = &fac.l[s * sq..(s + 1) * sq];
-                for i in (0..NB).rev() {
-                    let xi = x[i] / l[i * NB + i];
-                    x[i] = xi;
-                    for k in 0..i {
-                        x[k] -= l[i * NB + k] * xi;
-                    }
-                }
-                rs.copy_from_slice(&x);
-                y = x;
-            }
-            return;
-        }
         for s in 0..ns {
             if s >= 1 {
                 let (prev, cur) = r.split_at_mut(s * nb);
