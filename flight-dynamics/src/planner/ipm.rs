@@ -309,46 +309,6 @@ fn dotp(a: &[f64], b: &[f64]) -> f64 {
     s
 }
 
-/// `dotp` of n ≤ 7 terms, the same sums in the same order ((0 + a₀b₀) + a₁b₁ + … below four
-/// terms; the four lanes, then the rest, below eight) unrolled for its length.
-#[inline(always)]
-fn dot_n<const N: usize>(a: &[f64], b: &[f64]) -> f64 {
-    let (a, b) = (&a[..N], &b[..N]);
-    if N < 4 {
-        let mut s = 0.0;
-        for k in 0..N {
-            s += a[k] * b[k];
-        }
-        s
-    } else {
-        let mut acc = [0.0f64; 4];
-        for k in 0..4 {
-            acc[k] += a[k] * b[k];
-        }
-        let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-        for k in 4..N {
-            s += a[k] * b[k];
-        }
-        s
-    }
-}
-
-/// `dotp` for the short products of the small dense blocks: by length, each unrolled (`dot_n`).
-#[inline(always)]
-fn dot_short(a: &[f64], b: &[f64]) -> f64 {
-    match a.len().min(b.len()) {
-        0 => 0.0,
-        1 => dot_n::<1>(a, b),
-        2 => dot_n::<2>(a, b),
-        3 => dot_n::<3>(a, b),
-        4 => dot_n::<4>(a, b),
-        5 => dot_n::<5>(a, b),
-        6 => dot_n::<6>(a, b),
-        7 => dot_n::<7>(a, b),
-        _ => dotp(a, b),
-    }
-}
-
 /// Dense in-place Cholesky of a row-major nb×nb symmetric matrix (lower triangle used). A pivot
 /// that has lost all but 1e-13 of its size to cancellation is replaced by `DYNAMIC_PIVOT`
 /// (clarabel's dynamic regularization).
@@ -357,7 +317,7 @@ fn cholesky(a: &mut [f64], nb: usize) {
     for i in 0..nb {
         let orig = a[i * nb + i];
         let row = &a[i * nb..i * nb + i];
-        let d = orig - dot_short(row, row);
+        let d = orig - dotp(row, row);
         let d = if d > 1e-13 * orig.abs().max(f64::MIN_POSITIVE) {
             d.sqrt()
         } else {
@@ -367,7 +327,7 @@ fn cholesky(a: &mut [f64], nb: usize) {
         for r in i + 1..nb {
             let mut v = a[r * nb + i];
             let (ri, ii) = (&a[r * nb..r * nb + i], &a[i * nb..i * nb + i]);
-            v -= dot_short(ri, ii);
+            v -= dotp(ri, ii);
             a[r * nb + i] = v / d;
         }
     }
@@ -378,7 +338,7 @@ fn cholesky(a: &mut [f64], nb: usize) {
 fn forward(l: &[f64], nb: usize, x: &mut [f64], start: usize) {
     for i in start..nb {
         let row = &l[i * nb..i * nb + i];
-        let s = dot_short(&row[start..], &x[start..i]);
+        let s = dotp(&row[start..], &x[start..i]);
         x[i] = (x[i] - s) / l[i * nb + i];
     }
 }
@@ -528,7 +488,7 @@ impl StructuredLp {
                     for c in 0..=r {
                         let fc = &f[c * nb..(c + 1) * nb];
                         let st = 2 * (r / 2);
-                        let v = dot_short(&fr[st..], &fc[st..]);
+                        let v = dotp(&fr[st..], &fc[st..]);
                         blk[r * nb + c] -= v;
                     }
                 }
@@ -629,7 +589,7 @@ impl StructuredLp {
                 for (c, rc) in cur[..nb].iter_mut().enumerate() {
                     let fc = &f[c * nb..(c + 1) * nb];
                     let st = 2 * (c / 2);
-                    *rc -= dot_short(&fc[st..], &z[st..]);
+                    *rc -= dotp(&fc[st..], &z[st..]);
                 }
             }
             forward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb], 0);
