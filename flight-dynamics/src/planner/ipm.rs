@@ -233,6 +233,7 @@ impl Factor {
                 nb,
                 l: vec![0.0; lp.steps * nb * nb],
                 f: vec![0.0; lp.steps.saturating_sub(1) * nb * nb],
+                dinv: vec![0.0; lp.steps * nb],
             })
         }
     }
@@ -246,6 +247,11 @@ struct BlockFactor {
     l: Vec<f64>,
     /// F_s = L_s⁻¹ E_s column-major, nb² each (S − 1 of them).
     f: Vec<f64>,
+    /// 1 / the diagonal of each L_s, nb each: the solves multiply by it. Their sweeps are one
+    /// chain of dependent operations from the first step to the last and back, in which a
+    /// division costs several times a multiplication's latency (§V-A: ~50 solves of 2 × 1500
+    /// steps per plan).
+    dinv: Vec<f64>,
 }
 
 // Regularization, as clarabel's (static 1e-8, dynamic pivots below 1e-13 of their size raised
@@ -343,18 +349,6 @@ fn forward(l: &[f64], nb: usize, x: &mut [f64], start: usize) {
     }
 }
 
-/// x ← L⁻ᵀ x.
-#[inline(always)]
-fn backward(l: &[f64], nb: usize, x: &mut [f64]) {
-    for i in (0..nb).rev() {
-        let xi = x[i] / l[i * nb + i];
-        x[i] = xi;
-        for k in 0..i {
-            x[k] -= l[i * nb + k] * xi;
-        }
-    }
-}
-
 /// Calls `$lp.$f::<NB>(args)` with NB the block size when small blocks have code specialized to
 /// their size (unrolled loops, no bounds checks), NB = 0 (any size) otherwise.
 macro_rules! by_block_size {
@@ -427,6 +421,7 @@ impl StructuredLp {
             let l10 = b10 / l00;
             let l11 = pivot(b11, b11 - (0.0 + l10 * l10));
             ls.copy_from_slice(&[l00, 0.0, l10, l11]);
+            fac.dinv[2 * s..2 * s + 2].copy_from_slice(&[1.0 / l00, 1.0 / l11]);
             if s + 1 < ns {
                 let (c, dak) = (c1[s + 1], da[s]);
                 let (e0, e1, e2) = (-(dp[s] + dq[s]), -c * dak, -dak);
@@ -498,6 +493,9 @@ impl StructuredLp {
             }
             cholesky(blk, nb);
             fac.l[s * sq..(s + 1) * sq].copy_from_slice(blk);
+            for i in 0..nb {
+                fac.dinv[s * nb + i] = 1.0 / blk[i * nb + i];
+            }
             if s + 1 < ns {
                 // E_s: rows step s, columns step s + 1, per member
                 // θ_s·θ_{s+1}: −(d_p + d_q) of node s + 1; a_s·θ_{s+1}: −c1 d_a; a_s·a_{s+1}: −d_a.
@@ -536,13 +534,13 @@ impl StructuredLp {
         }
     }
 
-    /// `solve_factored` for one member (blocks of 2 rows): `solve_nb::<2>` written out, each
-    /// value the same expression in the same order (so the same to the last bit: `dotp` of two
-    /// terms is (0 + a₀b₀) + a₁b₁), with the previous step's values kept in registers.
+    /// `solve_factored` for one member (blocks of 2 rows): `solve_nb::<2>` written out, with the
+    /// previous step's values kept in registers.
     fn solve_2(fac: &BlockFactor, r: &mut [f64]) {
         let (l, f) = (&fac.l[..], &fac.f[..]);
         let mut prev = (0.0, 0.0);
-        for (s, (rs, ls)) in r.chunks_exact_mut(2).zip(l.chunks_exact(4)).enumerate() {
+        let lsd = l.chunks_exact(4).zip(fac.dinv.chunks_exact(2));
+        for (s, (rs, (ls, di))) in r.chunks_exact_mut(2).zip(lsd).enumerate() {
             let (mut x0, mut x1) = (rs[0], rs[1]);
             if s >= 1 {
                 let fs = &f[4 * (s - 1)..4 * s];
@@ -550,14 +548,15 @@ impl StructuredLp {
                 x0 -= (0.0 + fs[0] * z0) + fs[1] * z1;
                 x1 -= (0.0 + fs[2] * z0) + fs[3] * z1;
             }
-            x0 /= ls[0];
-            x1 = (x1 - (0.0 + ls[2] * x0)) / ls[3];
+            x0 *= di[0];
+            x1 = (x1 - ls[2] * x0) * di[1];
             (rs[0], rs[1]) = (x0, x1);
             prev = (x0, x1);
         }
         let ns = r.len() / 2;
         let mut next = (0.0, 0.0);
-        for (s, (rs, ls)) in r.chunks_exact_mut(2).zip(l.chunks_exact(4)).enumerate().rev() {
+        let lsd = l.chunks_exact(4).zip(fac.dinv.chunks_exact(2));
+        for (s, (rs, (ls, di))) in r.chunks_exact_mut(2).zip(lsd).enumerate().rev() {
             let (mut x0, mut x1) = (rs[0], rs[1]);
             if s + 1 < ns {
                 let fs = &f[4 * s..4 * s + 4];
@@ -567,9 +566,9 @@ impl StructuredLp {
                 x0 -= fs[2] * y1;
                 x1 -= fs[3] * y1;
             }
-            x1 /= ls[3];
+            x1 *= di[1];
             x0 -= ls[2] * x1;
-            x0 /= ls[0];
+            x0 *= di[0];
             (rs[0], rs[1]) = (x0, x1);
             next = (x0, x1);
         }
@@ -592,7 +591,12 @@ impl StructuredLp {
                     *rc -= dotp(&fc[st..], &z[st..]);
                 }
             }
-            forward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb], 0);
+            let (l, di) = (&fac.l[s * sq..(s + 1) * sq], &fac.dinv[s * nb..(s + 1) * nb]);
+            let x = &mut r[s * nb..(s + 1) * nb];
+            for i in 0..nb {
+                let t = dotp(&l[i * nb..i * nb + i], &x[..i]);
+                x[i] = (x[i] - t) * di[i];
+            }
         }
         for s in (0..ns).rev() {
             if s + 1 < ns {
@@ -608,7 +612,15 @@ impl StructuredLp {
                     }
                 }
             }
-            backward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb]);
+            let (l, di) = (&fac.l[s * sq..(s + 1) * sq], &fac.dinv[s * nb..(s + 1) * nb]);
+            let x = &mut r[s * nb..(s + 1) * nb];
+            for i in (0..nb).rev() {
+                let xi = x[i] * di[i];
+                x[i] = xi;
+                for k in 0..i {
+                    x[k] -= l[i * nb + k] * xi;
+                }
+            }
         }
     }
 }
@@ -1532,6 +1544,7 @@ mod tests {
             nb,
             l: vec![0.0; lp.steps * nb * nb],
             f: vec![0.0; (lp.steps - 1) * nb * nb],
+            dinv: vec![0.0; lp.steps * nb],
         });
         assert_solves(&lp, block, 1e-12);
         assert_solves(&lp, Factor::Chain(Box::new(chain::ChainFactor::new(&lp))), 1e-12);
