@@ -233,6 +233,7 @@ impl Factor {
                 nb,
                 l: vec![0.0; lp.steps * nb * nb],
                 f: vec![0.0; lp.steps.saturating_sub(1) * nb * nb],
+                dinv: vec![0.0; lp.steps * nb],
             })
         }
     }
@@ -246,6 +247,11 @@ struct BlockFactor {
     l: Vec<f64>,
     /// F_s = L_s⁻¹ E_s column-major, nb² each (S − 1 of them).
     f: Vec<f64>,
+    /// 1 / the diagonal of each L_s, nb each: the solves multiply by it. Their sweeps are one
+    /// chain of dependent operations from the first step to the last and back, in which a
+    /// division costs several times a multiplication's latency (§V-A: ~50 solves of 2 × 1500
+    /// steps per plan).
+    dinv: Vec<f64>,
 }
 
 // Regularization, as clarabel's (static 1e-8, dynamic pivots below 1e-13 of their size raised
@@ -266,6 +272,8 @@ const DYNAMIC_PIVOT: f64 = 2e-7;
 const REFINEMENT_STEPS: usize = 10;
 /// Gondzio centrality correctors per iteration (2: 146 → 86 iterations on 4 × 5000).
 const CENTRALITY_CORRECTORS: usize = 2;
+/// A centrality corrector is kept if it lengthens the shorter step by at least this factor.
+const GONDZIO_GAIN: f64 = 1.01;
 /// Below this fraction of the first μ, primal and dual take the same step (the shorter). In the
 /// end game of a long horizon the dual step is cut to a few percent again and again by the
 /// bound duals of a member's Δθ near where it settles (the node where its Δθ crosses the
@@ -341,18 +349,6 @@ fn forward(l: &[f64], nb: usize, x: &mut [f64], start: usize) {
     }
 }
 
-/// x ← L⁻ᵀ x.
-#[inline(always)]
-fn backward(l: &[f64], nb: usize, x: &mut [f64]) {
-    for i in (0..nb).rev() {
-        let xi = x[i] / l[i * nb + i];
-        x[i] = xi;
-        for k in 0..i {
-            x[k] -= l[i * nb + k] * xi;
-        }
-    }
-}
-
 /// Calls `$lp.$f::<NB>(args)` with NB the block size when small blocks have code specialized to
 /// their size (unrolled loops, no bounds checks), NB = 0 (any size) otherwise.
 macro_rules! by_block_size {
@@ -372,8 +368,67 @@ impl StructuredLp {
     /// Factor A diag(d) Aᵀ (+ δ I).
     fn factor(&self, d: &[f64], fac: &mut Factor) {
         match fac {
+            Factor::Block(fac) if fac.nb == 2 => self.factor_2(d, fac),
             Factor::Block(fac) => by_block_size!(fac.nb, self.factor_nb(d, fac)),
             Factor::Chain(fac) => fac.factor(self, d),
+        }
+    }
+
+    /// `factor` for one member (blocks of 2 rows): `factor_nb::<2>` written out, each entry the
+    /// same expression in the same order (so the same to the last bit; `dotp` of two terms is
+    /// (0 + a₀b₀) + a₁b₁, of none 0), with the previous step's F kept in registers.
+    fn factor_2(&self, d: &[f64], fac: &mut BlockFactor) {
+        let ns = self.steps;
+        let dm = self.dims();
+        let (u0, u1) = (&d[dm.iu(0, 0)..][..ns], &d[dm.iu(1, 0)..][..ns]);
+        // Δa, p, q of node k at index k − 1.
+        let da = &d[dm.ia(0, 1)..][..ns - 1];
+        let (dp, dq) = (&d[dm.ip(0, 1)..][..ns], &d[dm.iq(0, 1)..][..ns]);
+        let (c1, cth, c3) = (&self.c1[..ns], &self.cth[..ns], &self.c3[..ns]);
+        let pivot = |orig: f64, d: f64| {
+            if d > 1e-13 * orig.abs().max(f64::MIN_POSITIVE) {
+                d.sqrt()
+            } else {
+                DYNAMIC_PIVOT.sqrt()
+            }
+        };
+        let mut fp = [0.0f64; 4];
+        for (s, ls) in fac.l.chunks_exact_mut(4).enumerate().take(ns) {
+            let (ct, c3s) = (cth[s], c3[s]);
+            let (d0, du) = (u0[s], u1[s]);
+            let mut b00 = d0 * ct * ct;
+            let mut b10 = d0 * c3s * ct;
+            let mut b11 = d0 * c3s * c3s;
+            b00 += du * ct * ct;
+            b10 += du * ct * c3s;
+            b11 += du * c3s * c3s;
+            b00 += dp[s] + dq[s];
+            if s + 1 < ns {
+                b11 += da[s];
+            }
+            if s >= 1 {
+                let (c, das) = (c1[s], da[s - 1]);
+                b00 += dp[s - 1] + dq[s - 1] + c * c * das;
+                b10 += c * das;
+                b11 += das;
+                b00 -= (0.0 + fp[0] * fp[0]) + fp[1] * fp[1];
+                b10 -= (0.0 + fp[2] * fp[0]) + fp[3] * fp[1];
+                b11 -= (0.0 + fp[2] * fp[2]) + fp[3] * fp[3];
+            }
+            b00 += DUAL_REGULARIZATION;
+            b11 += DUAL_REGULARIZATION;
+            let l00 = pivot(b00, b00);
+            let l10 = b10 / l00;
+            let l11 = pivot(b11, b11 - (0.0 + l10 * l10));
+            ls.copy_from_slice(&[l00, 0.0, l10, l11]);
+            fac.dinv[2 * s..2 * s + 2].copy_from_slice(&[1.0 / l00, 1.0 / l11]);
+            if s + 1 < ns {
+                let (c, dak) = (c1[s + 1], da[s]);
+                let (e0, e1, e2) = (-(dp[s] + dq[s]), -c * dak, -dak);
+                let f0 = e0 / l00;
+                fp = [f0, (e1 - (0.0 + l10 * f0)) / l11, 0.0, e2 / l11];
+                fac.f[4 * s..4 * s + 4].copy_from_slice(&fp);
+            }
         }
     }
 
@@ -438,6 +493,9 @@ impl StructuredLp {
             }
             cholesky(blk, nb);
             fac.l[s * sq..(s + 1) * sq].copy_from_slice(blk);
+            for i in 0..nb {
+                fac.dinv[s * nb + i] = 1.0 / blk[i * nb + i];
+            }
             if s + 1 < ns {
                 // E_s: rows step s, columns step s + 1, per member
                 // θ_s·θ_{s+1}: −(d_p + d_q) of node s + 1; a_s·θ_{s+1}: −c1 d_a; a_s·a_{s+1}: −d_a.
@@ -470,8 +528,49 @@ impl StructuredLp {
     /// Solve A D Aᵀ y = r with the factor, in place.
     fn solve_factored(&self, fac: &Factor, r: &mut [f64]) {
         match fac {
+            Factor::Block(fac) if fac.nb == 2 => Self::solve_2(fac, &mut r[..2 * self.steps]),
             Factor::Block(fac) => by_block_size!(fac.nb, self.solve_nb(fac, r)),
             Factor::Chain(fac) => fac.solve(self, r),
+        }
+    }
+
+    /// `solve_factored` for one member (blocks of 2 rows): `solve_nb::<2>` written out, with the
+    /// previous step's values kept in registers.
+    fn solve_2(fac: &BlockFactor, r: &mut [f64]) {
+        let (l, f) = (&fac.l[..], &fac.f[..]);
+        let mut prev = (0.0, 0.0);
+        let lsd = l.chunks_exact(4).zip(fac.dinv.chunks_exact(2));
+        for (s, (rs, (ls, di))) in r.chunks_exact_mut(2).zip(lsd).enumerate() {
+            let (mut x0, mut x1) = (rs[0], rs[1]);
+            if s >= 1 {
+                let fs = &f[4 * (s - 1)..4 * s];
+                let (z0, z1) = prev;
+                x0 -= (0.0 + fs[0] * z0) + fs[1] * z1;
+                x1 -= (0.0 + fs[2] * z0) + fs[3] * z1;
+            }
+            x0 *= di[0];
+            x1 = (x1 - ls[2] * x0) * di[1];
+            (rs[0], rs[1]) = (x0, x1);
+            prev = (x0, x1);
+        }
+        let ns = r.len() / 2;
+        let mut next = (0.0, 0.0);
+        let lsd = l.chunks_exact(4).zip(fac.dinv.chunks_exact(2));
+        for (s, (rs, (ls, di))) in r.chunks_exact_mut(2).zip(lsd).enumerate().rev() {
+            let (mut x0, mut x1) = (rs[0], rs[1]);
+            if s + 1 < ns {
+                let fs = &f[4 * s..4 * s + 4];
+                let (y0, y1) = next;
+                x0 -= fs[0] * y0;
+                x1 -= fs[1] * y0;
+                x0 -= fs[2] * y1;
+                x1 -= fs[3] * y1;
+            }
+            x1 *= di[1];
+            x0 -= ls[2] * x1;
+            x0 *= di[0];
+            (rs[0], rs[1]) = (x0, x1);
+            next = (x0, x1);
         }
     }
 
@@ -492,7 +591,12 @@ impl StructuredLp {
                     *rc -= dotp(&fc[st..], &z[st..]);
                 }
             }
-            forward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb], 0);
+            let (l, di) = (&fac.l[s * sq..(s + 1) * sq], &fac.dinv[s * nb..(s + 1) * nb]);
+            let x = &mut r[s * nb..(s + 1) * nb];
+            for i in 0..nb {
+                let t = dotp(&l[i * nb..i * nb + i], &x[..i]);
+                x[i] = (x[i] - t) * di[i];
+            }
         }
         for s in (0..ns).rev() {
             if s + 1 < ns {
@@ -508,7 +612,15 @@ impl StructuredLp {
                     }
                 }
             }
-            backward(&fac.l[s * sq..(s + 1) * sq], nb, &mut r[s * nb..(s + 1) * nb]);
+            let (l, di) = (&fac.l[s * sq..(s + 1) * sq], &fac.dinv[s * nb..(s + 1) * nb]);
+            let x = &mut r[s * nb..(s + 1) * nb];
+            for i in (0..nb).rev() {
+                let xi = x[i] * di[i];
+                x[i] = xi;
+                for k in 0..i {
+                    x[k] -= l[i * nb + k] * xi;
+                }
+            }
         }
     }
 }
@@ -830,6 +942,7 @@ pub(super) fn solve(
         let (mut xn, mut rdn, mut zwn) = (0.0f64, 0.0f64, 0.0f64);
         {
             fit!(nv; free, c, z, w, lo, hif, him, x; mut rd, mut xl, mut xu);
+            fit!(nv; ; mut ixl, mut ixu, mut dinv, mut rzl, mut rwu);
             for i in 0..nv {
                 let f = free[i];
                 let r = c[i] - rd[i] - z[i] + w[i];
@@ -841,6 +954,15 @@ pub(super) fn solve(
                 let u = him[i] * (hif[i] - x[i]) + (1.0 - him[i]);
                 xl[i] = l;
                 xu[i] = u;
+                // The barrier Hessian and the predictor's (affine scaling) right-hand sides, in
+                // the same pass (computed once more than used, on the iteration that stops).
+                let il = 1.0 / l;
+                let iu = him[i] / u;
+                ixl[i] = il;
+                ixu[i] = iu;
+                dinv[i] = f / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
+                rzl[i] = -l * z[i];
+                rwu[i] = -u * w[i];
                 compl += l * z[i] + u * w[i];
                 pobj += c[i] * x[i];
                 // Maxima by comparisons (as `f64::max` would, NaN never taken, in fewer
@@ -915,19 +1037,6 @@ pub(super) fn solve(
         // residual the stopping test allows), so the step never breaks primal feasibility more.
         let refine_to = 0.01 * tol * (bn + xn).max(1.0);
 
-        // Barrier Hessian and the predictor's (affine scaling) right-hand sides.
-        {
-            fit!(nv; xl, xu, him, z, w, free; mut ixl, mut ixu, mut dinv, mut rzl, mut rwu);
-            for i in 0..nv {
-                let il = 1.0 / xl[i];
-                let iu = him[i] / xu[i];
-                ixl[i] = il;
-                ixu[i] = iu;
-                dinv[i] = free[i] / (z[i] * il + w[i] * iu + PRIMAL_REGULARIZATION);
-                rzl[i] = -xl[i] * z[i];
-                rwu[i] = -xu[i] * w[i];
-            }
-        }
         lp.factor(&dinv, &mut fac);
         // `newton` with this iteration's scaling and right-hand sides, into the given direction.
         macro_rules! newton {
@@ -968,6 +1077,12 @@ pub(super) fn solve(
         // complementarity products there back into [0.1, 10]·σμ; keep the correction if it
         // lengthens the step enough.
         for _ in 0..CENTRALITY_CORRECTORS {
+            // A corrector is kept only if it lengthens the shorter step by `GONDZIO_GAIN`, and no
+            // step exceeds 1: from 1 / `GONDZIO_GAIN` on none can be kept (on §V-A the last
+            // iterations take full steps, and their correctors were computed and dropped).
+            if GONDZIO_GAIN * ap.min(ad) > 1.0 {
+                break;
+            }
             let (tp, td) = ((1.5 * ap + 0.1).min(1.0), (1.5 * ad + 0.1).min(1.0));
             // v.clamp(0.1 σμ, 10 σμ) − v, at least −10 σμ, by comparisons.
             let (lo_c, hi_c) = (0.1 * smu, 10.0 * smu);
@@ -1003,7 +1118,7 @@ pub(super) fn solve(
                 *a += b;
             }
             let (np, nd) = steps(&xl, &xu, &z, &w, &cx, &cz, &cw);
-            if np.min(nd) >= 1.01 * ap.min(ad) {
+            if np.min(nd) >= GONDZIO_GAIN * ap.min(ad) {
                 std::mem::swap(&mut dx, &mut cx);
                 std::mem::swap(&mut dy, &mut cy);
                 std::mem::swap(&mut dz, &mut cz);
@@ -1429,6 +1544,7 @@ mod tests {
             nb,
             l: vec![0.0; lp.steps * nb * nb],
             f: vec![0.0; (lp.steps - 1) * nb * nb],
+            dinv: vec![0.0; lp.steps * nb],
         });
         assert_solves(&lp, block, 1e-12);
         assert_solves(&lp, Factor::Chain(Box::new(chain::ChainFactor::new(&lp))), 1e-12);
