@@ -14,7 +14,7 @@ use flight_dynamics::integrator::IntegratorSettings;
 use flight_dynamics::monte_carlo::{
     MonteCarlo, MonteCarloSettings, SOLAR_CYCLE_LOG_AMPLITUDE, SOLAR_ROTATION_LOG_AMPLITUDE,
 };
-use flight_dynamics::planner::{Target, TimeGrid};
+use flight_dynamics::planner::{RelativeState, Target, TimeGrid};
 use flight_dynamics::propagator::{DensityScale, SOLAR_CYCLE_S, SOLAR_ROTATION_S};
 use flight_dynamics::simulation::{
     MeasurementNoise, MissedUplinks, SettleCriteria, SimulationConfig, StopReason, deployment, simulate,
@@ -290,4 +290,45 @@ fn val_the_closed_loop_recovers_a_wrong_density_and_an_area_error_within_their_s
         (ratio - 0.85).abs() < 3.0 * sigma,
         "ratio {ratio:.4} ± {sigma:.4}"
     );
+}
+
+#[test]
+fn val_members_above_and_below_the_chief_are_given_the_window_they_need_in_turn() {
+    // One member 2 km above the chief, one 2 km below, a 10-orbit window. Bringing the upper one
+    // down needs the chief at LOW drag, the lower one up needs it at HIGH: they take turns, so
+    // bringing both back takes (2 + 2) km at the differential rate |k3| T (u_max − u_min),
+    // 48.3 m per orbit at 440 km (the design notes' figure), ≈ 83 orbits, not the ≈ 42 of either
+    // alone. The loop must plan that long, not fail, and end with every Δa within the settling
+    // tolerance (100 m).
+    let mut cfg = short_phasing();
+    cfg.targets = vec![
+        Target {
+            dtheta_f_rad: 10_f64.to_radians(),
+            l: 0,
+        },
+        Target {
+            dtheta_f_rad: -10_f64.to_radians(),
+            l: 0,
+        },
+    ];
+    cfg.offsets = vec![
+        RelativeState {
+            dtheta_rad: 10_f64.to_radians(),
+            da_m: 2e3,
+            draan_rad: 0.0,
+        },
+        RelativeState {
+            dtheta_rad: -10_f64.to_radians(),
+            da_m: -2e3,
+            draan_rad: 0.0,
+        },
+    ];
+    cfg.horizon_orbits = 10;
+    cfg.replan_every_orbits = 1;
+    cfg.overrun_orbits = 300;
+    let r = simulate(&cfg).unwrap();
+    let last = r.samples.last().unwrap();
+    for da in &last.da_m {
+        assert!(da.abs() < 100.0, "Δa = {da} m");
+    }
 }
