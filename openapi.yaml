@@ -350,6 +350,47 @@ paths:
             application/json:
               schema: { type: array, items: { $ref: "#/components/schemas/State" } }
         default: { $ref: "#/components/responses/Problem" }
+  /api/v1/satellites/{id}/drag-estimates:
+    parameters:
+      - { name: id, in: path, required: true, schema: { type: integer, minimum: 1 } }
+    get:
+      x-dragfleet-role: viewer
+      summary: The satellite's drag-factor estimates, by epoch (the newest last).
+      operationId: listDragEstimates
+      parameters:
+        - { name: limit, in: query, schema: { type: integer, minimum: 1, maximum: 1000, default: 200 }, description: The newest this many. }
+      responses:
+        "200":
+          description: Estimates, oldest epoch first.
+          content:
+            application/json:
+              schema: { type: array, items: { $ref: "#/components/schemas/DragEstimate" } }
+        default: { $ref: "#/components/responses/Problem" }
+    post:
+      x-dragfleet-role: operator
+      summary: Estimate the satellite's drag factor now from its tracking, store it and return it.
+      description: |
+        The factor f = true decay / model decay of mean a: a weighted least-squares fit of the
+        mean a of the satellite's tracking records in use over the 3 days before its latest one
+        (at least 5 epochs) against the decay the model predicts (the propagator's effective
+        density at its latest record, following Vallado's profile with altitude) for the attitude
+        on board: the exported command plans of its formations, the formation's
+        `default_attitude` where none covered it (what the spacecraft holds there). σ is the
+        formal 1-σ from σ_a = 10 m per mean a, inflated by √(χ²/ν) when the residuals are larger.
+        Plans and command plans scale each satellite's decay by its latest estimate when its
+        epoch is within 3 days of their start (`drag_factor` in their carried states and
+        command documents). Audited on the satellite (`satellite.drag_estimate`). 422 naming
+        `tracking` (no tracking, too few epochs in the window) or `attitude` (the satellite flies
+        in no formation, its formations disagree on the default attitude, or the model predicts
+        no decay).
+      operationId: createDragEstimate
+      responses:
+        "201":
+          description: The stored estimate.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/DragEstimate" }
+        default: { $ref: "#/components/responses/Problem" }
   /api/v1/tracking:
     post:
       x-dragfleet-role: operator
@@ -1107,6 +1148,33 @@ components:
                 by: { type: string }
                 reason: { type: string }
                 at: { $ref: "#/components/schemas/Instant" }
+    DragEstimate:
+      type: object
+      required: [id, satellite_id, epoch, window_start, factor, sigma, points_used, span_s, residual_rms_m, chi2_reduced, predicted_decay_m, created_at, created_by]
+      properties:
+        id: { type: integer }
+        satellite_id: { type: integer }
+        epoch: { $ref: "#/components/schemas/Instant", description: "The last measurement of the fit: the estimate holds up to then." }
+        window_start: { $ref: "#/components/schemas/Instant", description: The first measurement of the fit. }
+        factor: { type: number, description: "f = true decay / model decay of mean a." }
+        sigma: { type: number, description: "1-σ of f (formal, inflated by √(χ²/ν) when above 1)." }
+        points_used: { type: integer }
+        span_s: { type: number }
+        residual_rms_m: { type: number }
+        chi2_reduced: { type: number, description: "χ²/ν of the residuals with σ_a = 10 m." }
+        predicted_decay_m: { type: number, description: "The model's decay over the span at f = 1 (negative)." }
+        created_at: { $ref: "#/components/schemas/Instant" }
+        created_by: { type: string }
+    DragFactorUsed:
+      type: object
+      description: The drag factor a carry was scaled by (the satellite's latest estimate, recent at the start).
+      required: [estimate_id, factor, sigma, epoch, age_s]
+      properties:
+        estimate_id: { type: integer }
+        factor: { type: number }
+        sigma: { type: number }
+        epoch: { $ref: "#/components/schemas/Instant" }
+        age_s: { type: number, description: "The estimate's age at the plan's start." }
     GpsState:
       type: object
       required: [epoch, position_m, velocity_m_s]
@@ -1426,8 +1494,9 @@ components:
                   raan_deg: { type: number }
                   arg_latitude_deg: { type: number }
                   flown_command_plan_ids: { type: array, items: { type: integer }, description: "The exported command plans whose commands it was carried with (elsewhere: the formation's default_attitude)." }
-                  effective_density_kg_m3: { type: number, description: "The density with which the paper's k3 is the propagator's decay, at the carried a." }
-                  k3_m_per_s: { type: number }
+                  effective_density_kg_m3: { type: number, description: "The density with which the paper's k3 is the propagator's decay, at the carried a (times drag_factor when there is one)." }
+                  k3_m_per_s: { type: number, description: "ȧ at u = 1 there; the model's times drag_factor when there is one." }
+                  drag_factor: { $ref: "#/components/schemas/DragFactorUsed" }
             chief_tracking_record_id: { type: integer }
             tracking_record_ids: { type: array, items: { type: integer } }
             reference_altitude_km: { type: number }
@@ -1508,6 +1577,7 @@ components:
               tracking_epoch: { $ref: "#/components/schemas/Instant" }
               tracking_age_s: { type: number, description: Age of that tracking when the command plan was made. }
               low_drag_ratio: { type: number, description: "area_low/area_high: the u LOW_DRAG flies (HIGH_DRAG: 1); duty = (u − it)/(1 − it)." }
+              drag_factor: { $ref: "#/components/schemas/DragFactorUsed" }
               commands:
                 type: array
                 items:
@@ -1571,7 +1641,7 @@ components:
         id: { type: integer }
         at: { $ref: "#/components/schemas/Instant" }
         actor: { type: string }
-        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke, session.open / close, alarm.acknowledge (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
+        action: { type: string, description: "satellite.create / update, tracking.ingest / quarantine / release, formation.create / update / drift, plan.create, command_plan.create / approve / export / replace, job.queue, account.create / update, token.create / revoke, session.open / close, alarm.acknowledge, satellite.drag_estimate (entries of earlier releases keep their words, e.g. command_plan.supersede)" }
         subject_kind: { type: string, enum: [command_plan, plan, formation, satellite, account] }
         subject_id: { type: integer }
         detail: {}

@@ -10,6 +10,7 @@ mod alarms;
 mod audit;
 mod auth;
 mod command_plans;
+mod drag;
 mod error;
 mod extract;
 mod feasibility;
@@ -109,6 +110,11 @@ pub fn routes() -> Vec<Route> {
             "/api/v1/satellites/{id}/states",
             &[("GET", VIEWER)],
             get(tracking::states),
+        ),
+        (
+            "/api/v1/satellites/{id}/drag-estimates",
+            &[("GET", VIEWER), ("POST", OPERATOR)],
+            get(drag::list).post(drag::create),
         ),
         ("/api/v1/tracking", &[("POST", OPERATOR)], post(tracking::ingest)),
         (

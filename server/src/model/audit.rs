@@ -76,6 +76,8 @@ pub enum AuditAction {
     SessionClose,
     /// An occurrence of an alarm was acknowledged by an operator.
     AlarmAcknowledge,
+    /// A satellite's drag factor was estimated from its tracking and stored.
+    DragEstimate,
 }
 
 super::named_enum!(AuditAction {
@@ -100,6 +102,7 @@ super::named_enum!(AuditAction {
     SessionOpen => "session.open",
     SessionClose => "session.close",
     AlarmAcknowledge => "alarm.acknowledge",
+    DragEstimate => "satellite.drag_estimate",
 });
 
 /// What was done, with its details as stored (each kind its own fields).
@@ -219,6 +222,19 @@ pub enum AuditDetail {
         /// The operator's comment.
         comment: Option<String>,
     },
+    /// The satellite's drag factor was estimated and stored.
+    DragEstimated {
+        /// The stored estimate.
+        estimate_id: i64,
+        /// Its epoch (the last measurement of the fit).
+        epoch: Epoch,
+        /// The factor.
+        factor: f64,
+        /// Its 1-σ.
+        sigma: f64,
+        /// Measurements in the fit.
+        points_used: i64,
+    },
 }
 
 impl AuditDetail {
@@ -242,6 +258,7 @@ impl AuditDetail {
             Self::Session { closed: false, .. } => AuditAction::SessionOpen,
             Self::Session { closed: true, .. } => AuditAction::SessionClose,
             Self::AlarmAcknowledged { .. } => AuditAction::AlarmAcknowledge,
+            Self::DragEstimated { .. } => AuditAction::DragEstimate,
         }
     }
 }

@@ -135,6 +135,10 @@ pub struct SatelliteCommands {
     /// The LOW_DRAG drag ratio A_low/A_high the duty was computed with (HIGH_DRAG: 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub low_drag_ratio: Option<f64>,
+    /// The drag factor the week's mean orbit was carried with (the plan's: the satellite's latest
+    /// drag estimate when it was recent at the plan's start; absent: the model's decay).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_factor: Option<crate::model::drag::DragFactorUsed>,
     /// The commands, the first at the window's start.
     pub commands: Vec<CommandEntry>,
     /// How many.

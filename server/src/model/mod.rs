@@ -12,6 +12,7 @@ pub mod alarm;
 pub mod audit;
 pub mod cadence;
 pub mod command_plan;
+pub mod drag;
 pub mod drift;
 pub mod formation;
 pub mod job;

@@ -67,8 +67,13 @@ pub struct CarriedState {
     /// The effective density at the start [kg/m³]: the density with which the paper's k3 is the
     /// decay the high-fidelity propagator flies.
     pub effective_density_kg_m3: f64,
-    /// ȧ at u = 1 there [m/s] (negative); the command plan's week carries from it.
+    /// ȧ at u = 1 there [m/s] (negative); the command plan's week carries from it. With a
+    /// `drag_factor`, the model's k3 times it (and `effective_density_kg_m3` with it).
     pub k3_m_per_s: f64,
+    /// The satellite's drag factor the carry and its k3 were scaled by: its latest drag estimate,
+    /// when recent at the start (absent: the model's decay, f = 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_factor: Option<crate::model::drag::DragFactorUsed>,
 }
 
 /// What the plan was computed from.

@@ -59,6 +59,7 @@ struct SatelliteInput {
     tracking_epoch: Epoch,
     tracking_age_s: f64,
     low_drag_ratio: f64,
+    drag_factor: Option<crate::model::drag::DragFactorUsed>,
     initial: MeanState,
     decay: Decay,
     schedule: DragSchedule,
@@ -162,7 +163,9 @@ async fn compute(
             tracking_epoch: carried.tracking_epoch,
             tracking_age_s: now.seconds_since(&carried.tracking_epoch),
             low_drag_ratio: sat.fields.area_ratio(),
+            drag_factor: carried.drag_factor,
             initial,
+            // The plan's k3 at its start: the model's times the drag factor it recorded.
             decay: Decay::following(
                 carried.k3_m_per_s,
                 carried.a_m,
@@ -260,6 +263,7 @@ fn satellite_commands(s: &SatelliteInput, tl: &Timeline) -> SatelliteCommands {
         tracking_epoch: Some(s.tracking_epoch),
         tracking_age_s: Some(s.tracking_age_s),
         low_drag_ratio: Some(s.low_drag_ratio),
+        drag_factor: s.drag_factor,
         commands: tl
             .commands
             .iter()

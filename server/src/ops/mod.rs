@@ -15,6 +15,7 @@ pub mod alarms;
 pub mod audit;
 pub mod clock;
 pub mod command_plans;
+pub mod drag;
 pub mod drift;
 pub mod error;
 pub mod feasibility;

@@ -22,6 +22,7 @@ use flight_dynamics::{Atmosphere, ExponentialAtmosphere, LinearCoefficients, Ref
 use super::{Context, OpsError};
 use crate::model::Epoch;
 use crate::model::command_plan::CommandPlan;
+use crate::model::drag::DragFactorUsed;
 use crate::model::formation::{FormationSpec, MemberTarget};
 use crate::model::plan::CarriedState;
 use crate::model::satellite::Satellite;
@@ -81,6 +82,20 @@ fn spacecraft(sat: &Satellite, u_min: f64, u_max: f64) -> Result<Spacecraft, Ops
     .map_err(|e| OpsError::invalid("u_min", e.to_string()))
 }
 
+/// A satellite's model decay (f = 1) from its own tracking record: k3 = −ρ_eff (C_d A/m) √(μ a)
+/// at the record's mean a, ρ_eff the density with which it is the propagator's decay there,
+/// following the atmosphere's profile elsewhere (as the snapshot's carries, there from the
+/// chief's record).
+pub(crate) fn model_decay(sat: &Satellite, tracking: &TrackingRecord) -> Result<Decay, OpsError> {
+    let atm = atmosphere();
+    let mean = tracking.record.mean;
+    let rho = effective_density_memo(&mean, atm.as_ref(), &tracking.record.epoch).map_err(|e| {
+        OpsError::unprocessable("tracking", format!("satellite {}'s decay: {e}", sat.fields.name))
+    })?;
+    let k3_ref = -rho * sat.fields.ballistic_m2_kg() * (MU_EARTH_M3_S2 * mean.a_m).sqrt();
+    Ok(Decay::following(k3_ref, mean.a_m, atm))
+}
+
 /// A satellite's latest tracking carried to the snapshot epoch.
 #[derive(Debug, Clone)]
 pub struct Carried {
@@ -94,6 +109,8 @@ pub struct Carried {
     pub state: MeanState,
     /// The exported command plans whose commands it flew on the way.
     pub flown_command_plan_ids: Vec<i64>,
+    /// Its drag factor, when a recent estimate scaled `decay` (`ops::drag::factors_at`).
+    pub drag_factor: Option<DragFactorUsed>,
 }
 
 impl Carried {
@@ -128,6 +145,7 @@ impl Carried {
             flown_command_plan_ids: self.flown_command_plan_ids.clone(),
             effective_density_kg_m3: self.effective_density_kg_m3(),
             k3_m_per_s: self.k3_m_per_s(),
+            drag_factor: self.drag_factor,
         }
     }
 }
@@ -173,6 +191,20 @@ impl Snapshot {
     pub fn satellites(&self) -> impl Iterator<Item = &Carried> {
         std::iter::once(&self.chief_carried).chain(self.members.iter().map(|m| &m.carried))
     }
+
+    /// THE PER-SATELLITE DRAG FACTORS FOR THE PLAN, in the planner's row order (the chief first):
+    /// each satellite's k3 over the model's (its latest drag estimate's factor when recent, else
+    /// 1). [`Self::coefficients`] keep the model's k3 (f = 1, the chief's density unscaled), so
+    /// these are the absolute scales an LP with one k3 per satellite takes
+    /// (`FormationProblem::with_k3_scales`, not in this planner yet). The carries to the
+    /// snapshot, each satellite's `decay` (the altitude floor's k3 profiles) and the command
+    /// plan's week already fly them.
+    #[must_use]
+    pub fn k3_scales(&self) -> Vec<f64> {
+        self.satellites()
+            .map(|c| c.drag_factor.map_or(1.0, |f| f.factor))
+            .collect()
+    }
 }
 
 /// A snapshot, or why there is none yet.
@@ -187,7 +219,7 @@ pub enum Snapshotted {
 
 /// The attitude a satellite flew, from the formation's exported command plans (by export time:
 /// a later export takes over from its window's start) and the default attitude elsewhere.
-fn flown_attitude(
+pub(crate) fn flown_attitude(
     satellite_id: i64,
     flown: &[CommandPlan],
     default_mode: AttitudeMode,
@@ -277,6 +309,8 @@ pub async fn snapshot_of_spec(
         Vec::new()
     };
     let default_mode = spec.default_attitude;
+    // Each satellite's drag factor, where a recent estimate gives one: its decay is scaled by it.
+    let factors = super::drag::factors_at(ctx, &tracked.iter().map(|(s, _)| s.id).collect::<Vec<_>>(), &epoch).await?;
     let chief_mean = tracked[0].1.record.mean;
     let chief_epoch = tracked[0].1.record.epoch;
     // The effective density (a few orbits of the J2..J6 propagator) and the carries: CPU work.
@@ -287,9 +321,11 @@ pub async fn snapshot_of_spec(
             .map_err(|e| OpsError::unprocessable("tracking", format!("the chief's decay: {e}")))?;
         tracked
             .into_iter()
-            .map(|(satellite, tracking)| {
+            .zip(factors)
+            .map(|((satellite, tracking), drag_factor)| {
                 let f = &satellite.fields;
-                let k3_ref = -rho_ref * f.ballistic_m2_kg() * (MU_EARTH_M3_S2 * a_ref).sqrt();
+                let scale = drag_factor.map_or(1.0, |d| d.factor);
+                let k3_ref = -rho_ref * scale * f.ballistic_m2_kg() * (MU_EARTH_M3_S2 * a_ref).sqrt();
                 let decay = Decay::following(k3_ref, a_ref, atm.clone());
                 let (history, ids) = flown_attitude(satellite.id, &flown, default_mode, f.area_ratio());
                 let initial = tracking.mean_state();
@@ -323,6 +359,7 @@ pub async fn snapshot_of_spec(
                     decay,
                     state,
                     flown_command_plan_ids: ids,
+                    drag_factor,
                 })
             })
             .collect()
@@ -334,10 +371,12 @@ pub async fn snapshot_of_spec(
         .next()
         .ok_or_else(|| OpsError::Internal("empty formation".into()))?;
     let orbit = reference_orbit(&chief.satellite, &chief.state.elements)?;
+    // The model's density (f = 1): the drag factors reach the plan per satellite
+    // ([`Snapshot::k3_scales`]), not through the chief's.
     let coefficients = LinearCoefficients::with_density(
         &orbit,
         &spacecraft(&chief.satellite, spec.u_min, spec.u_max)?,
-        chief.effective_density_kg_m3(),
+        chief.effective_density_kg_m3() / chief.drag_factor.map_or(1.0, |d| d.factor),
     );
     let members = spec
         .members

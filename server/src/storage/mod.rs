@@ -18,6 +18,7 @@ use crate::model::Epoch;
 use crate::model::alarm::{AlarmAck, DriftRaised, NewAlarmAck};
 use crate::model::audit::{AuditEntry, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, ExportFormat, NewCommandPlan};
+use crate::model::drag::{DragEstimateRecord, NewDragEstimate};
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobTally, NewJob};
@@ -298,6 +299,21 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
     /// The acknowledgements of the alarms of `keys` (every occurrence), in one query, in no
     /// particular order.
     async fn alarm_acks(&self, keys: &[String]) -> Result<Vec<AlarmAck>, StoreError>;
+
+    /// Store a satellite's drag estimate with its audit entry (on the satellite, as `actor`'s),
+    /// in one transaction. `NotFound` without the satellite.
+    async fn create_drag_estimate(
+        &self,
+        estimate: &NewDragEstimate,
+        actor: &str,
+        at: Epoch,
+    ) -> Result<DragEstimateRecord, StoreError>;
+    /// The newest `limit` drag estimates of a satellite, by epoch (the newest last).
+    async fn list_drag_estimates(&self, satellite_id: i64, limit: i64)
+    -> Result<Vec<DragEstimateRecord>, StoreError>;
+    /// The latest drag estimate (by epoch, then by id) of each of `satellite_ids`, in one query,
+    /// in no particular order (a satellite without estimates has none).
+    async fn latest_drag_estimates(&self, satellite_ids: &[i64]) -> Result<Vec<DragEstimateRecord>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

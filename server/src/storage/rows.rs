@@ -12,6 +12,7 @@ use crate::model::Epoch;
 use crate::model::alarm::AlarmAck;
 use crate::model::audit::AuditEntry;
 use crate::model::command_plan::{CommandDocument, CommandPlan};
+use crate::model::drag::DragEstimateRecord;
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::Job;
@@ -420,6 +421,43 @@ impl From<AlarmAckRow> for AlarmAck {
             by: r.acknowledged_by,
             at: at(r.acknowledged_at_us),
             comment: r.comment,
+        }
+    }
+}
+
+#[derive(sqlx::FromRow)]
+pub(super) struct DragEstimateRow {
+    id: i64,
+    satellite_id: i64,
+    epoch_us: i64,
+    window_start_us: i64,
+    factor: f64,
+    sigma: f64,
+    points_used: i64,
+    span_s: f64,
+    residual_rms_m: f64,
+    chi2_reduced: f64,
+    predicted_decay_m: f64,
+    created_at_us: i64,
+    created_by: String,
+}
+
+impl From<DragEstimateRow> for DragEstimateRecord {
+    fn from(r: DragEstimateRow) -> Self {
+        Self {
+            id: r.id,
+            satellite_id: r.satellite_id,
+            epoch: at(r.epoch_us),
+            window_start: at(r.window_start_us),
+            factor: r.factor,
+            sigma: r.sigma,
+            points_used: r.points_used,
+            span_s: r.span_s,
+            residual_rms_m: r.residual_rms_m,
+            chi2_reduced: r.chi2_reduced,
+            predicted_decay_m: r.predicted_decay_m,
+            created_at: at(r.created_at_us),
+            created_by: r.created_by,
         }
     }
 }

@@ -16,7 +16,7 @@ use super::accounts::{
     impl_account_store,
 };
 use super::rows::{
-    AlarmAckRow, AuditRow, CommandPlanRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingEntryRow,
+    AlarmAckRow, AuditRow, CommandPlanRow, DragEstimateRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingEntryRow,
     TrackingRow, convert, convert_readable, formation_document, to_json,
 };
 use super::{Storage, StoreError};
@@ -27,6 +27,7 @@ use crate::model::account::{
 use crate::model::alarm::{AlarmAck, DriftRaised, NewAlarmAck};
 use crate::model::audit::{AuditAction, AuditDetail, AuditEntry, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, CommandPlanState, ExportFormat, Freshness, NewCommandPlan};
+use crate::model::drag::{DragEstimateRecord, NewDragEstimate};
 use crate::model::drift::DriftFlag;
 use crate::model::formation::{Formation, FormationSpec, MemberTarget};
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobState, JobTally, NewJob};
@@ -152,6 +153,7 @@ const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, 
 const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
 const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
 const AUDIT_COLS: &str = "id, at_us, actor, action, subject_kind, subject_id, detail";
+const DRAG_COLS: &str = "id, satellite_id, epoch_us, window_start_us, factor, sigma, points_used, span_s, residual_rms_m, chi2_reduced, predicted_decay_m, created_at_us, created_by";
 const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
@@ -1429,6 +1431,83 @@ macro_rules! impl_storage {
                 let mut q = sqlx::query_as::<_, AlarmAckRow>(&sql);
                 for k in keys {
                     q = q.bind(k);
+                }
+                Ok(q.fetch_all(&self.pool).await?.into_iter().map(Into::into).collect())
+            }
+
+            async fn create_drag_estimate(
+                &self,
+                e: &NewDragEstimate,
+                actor: &str,
+                at: Epoch,
+            ) -> Result<DragEstimateRecord, StoreError> {
+                let sql = $sql(&format!(
+                    "INSERT INTO drag_estimates (satellite_id, epoch_us, window_start_us, factor, sigma, points_used, span_s, \
+                     residual_rms_m, chi2_reduced, predicted_decay_m, created_at_us, created_by) \
+                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12) RETURNING {DRAG_COLS}"
+                ));
+                let mut tx = self.pool.begin().await?;
+                let row: DragEstimateRow = sqlx::query_as(&sql)
+                    .bind(e.satellite_id)
+                    .bind(us(&e.epoch))
+                    .bind(us(&e.window_start))
+                    .bind(e.factor)
+                    .bind(e.sigma)
+                    .bind(e.points_used)
+                    .bind(e.span_s)
+                    .bind(e.residual_rms_m)
+                    .bind(e.chi2_reduced)
+                    .bind(e.predicted_decay_m)
+                    .bind(us(&at))
+                    .bind(actor)
+                    .fetch_one(&mut *tx)
+                    .await
+                    .map_err(|err| map_write(err, "a drag estimate"))?;
+                let stored = DragEstimateRecord::from(row);
+                let audit = NewAudit {
+                    actor: actor.to_owned(),
+                    subject_kind: SubjectKind::Satellite,
+                    subject_id: stored.satellite_id,
+                    detail: AuditDetail::DragEstimated {
+                        estimate_id: stored.id,
+                        epoch: stored.epoch,
+                        factor: stored.factor,
+                        sigma: stored.sigma,
+                        points_used: stored.points_used,
+                    },
+                };
+                Self::audit_in(&mut tx, &audit, &at).await?;
+                tx.commit().await?;
+                Ok(stored)
+            }
+
+            async fn list_drag_estimates(&self, satellite_id: i64, limit: i64) -> Result<Vec<DragEstimateRecord>, StoreError> {
+                let sql = $sql(&format!(
+                    "SELECT {DRAG_COLS} FROM (SELECT {DRAG_COLS} FROM drag_estimates WHERE satellite_id = $1 \
+                     ORDER BY epoch_us DESC, id DESC LIMIT $2) AS newest ORDER BY epoch_us, id"
+                ));
+                let rows: Vec<DragEstimateRow> = sqlx::query_as(&sql)
+                    .bind(satellite_id)
+                    .bind(limit)
+                    .fetch_all(&self.pool)
+                    .await?;
+                Ok(rows.into_iter().map(Into::into).collect())
+            }
+
+            async fn latest_drag_estimates(&self, satellite_ids: &[i64]) -> Result<Vec<DragEstimateRecord>, StoreError> {
+                if satellite_ids.is_empty() {
+                    return Ok(Vec::new());
+                }
+                // Per satellite, the row no other row of it follows (by epoch, then id).
+                let sql = $sql(&format!(
+                    "SELECT {DRAG_COLS} FROM drag_estimates AS d WHERE d.satellite_id IN ({}) AND NOT EXISTS (\
+                     SELECT 1 FROM drag_estimates AS n WHERE n.satellite_id = d.satellite_id \
+                     AND (n.epoch_us > d.epoch_us OR (n.epoch_us = d.epoch_us AND n.id > d.id)))",
+                    placeholders(satellite_ids.len())
+                ));
+                let mut q = sqlx::query_as::<_, DragEstimateRow>(&sql);
+                for id in satellite_ids {
+                    q = q.bind(*id);
                 }
                 Ok(q.fetch_all(&self.pool).await?.into_iter().map(Into::into).collect())
             }
