@@ -23,8 +23,8 @@
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobReason, MAX_ATTEMPTS, NewJob};
 use crate::model::actor::Actor;
+use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobReason, MAX_ATTEMPTS, NewJob};
 use crate::ops::{Clock, Context, SystemClock, command_plans, drag, plans};
 use crate::storage::StoreError;
 

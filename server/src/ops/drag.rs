@@ -17,9 +17,7 @@
 //! of the plan's start ([`factors_at`]): the estimator takes f as constant over its window, and
 //! the density follows solar activity over days, so an older factor is not known to still hold.
 
-use flight_dynamics::estimation::{
-    DragEstimationSettings, DragEstimator, EstimationError, MeanAMeasurement,
-};
+use flight_dynamics::estimation::{DragEstimationSettings, DragEstimator, EstimationError, MeanAMeasurement};
 use flight_dynamics::propagator::AttitudeMode;
 
 use super::snapshot::{flown_attitude, model_decay};
@@ -42,7 +40,11 @@ pub fn settings() -> DragEstimationSettings {
 
 /// Estimate a satellite's drag factor now from its tracking, store it (audited as `actor`'s) and
 /// return it. Unprocessable (naming `tracking` or `attitude`) when the data cannot give one.
-pub async fn estimate(ctx: &Context, satellite_id: i64, actor: &Actor) -> Result<DragEstimateRecord, OpsError> {
+pub async fn estimate(
+    ctx: &Context,
+    satellite_id: i64,
+    actor: &Actor,
+) -> Result<DragEstimateRecord, OpsError> {
     let sat = super::satellites::get(ctx, satellite_id).await?;
     let new = compute(ctx, &sat).await?;
     Ok(ctx
@@ -58,12 +60,18 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
     let latest = ctx.store.latest_tracking(sat.id).await?.ok_or_else(|| {
         OpsError::unprocessable(
             "tracking",
-            format!("satellite {name} (id {}) has no tracking; post tracking data first", sat.id),
+            format!(
+                "satellite {name} (id {}) has no tracking; post tracking data first",
+                sat.id
+            ),
         )
     })?;
     let last = latest.record.epoch;
     let first = last.plus_seconds(-settings.window_s);
-    let records = ctx.store.tracking_between(sat.id, Some(first), Some(last)).await?;
+    let records = ctx
+        .store
+        .tracking_between(sat.id, Some(first), Some(last))
+        .await?;
     // Strictly increasing epochs: of records sharing an epoch, the first.
     let mut measurements: Vec<MeanAMeasurement> = Vec::with_capacity(records.len());
     for r in &records {
@@ -143,7 +151,10 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
     if !(fit.factor.is_finite() && fit.sigma.is_finite()) {
         return Err(OpsError::unprocessable(
             "tracking",
-            format!("satellite {name}'s tracking gives no finite drag factor (f = {}, σ = {})", fit.factor, fit.sigma),
+            format!(
+                "satellite {name}'s tracking gives no finite drag factor (f = {}, σ = {})",
+                fit.factor, fit.sigma
+            ),
         ));
     }
     Ok(NewDragEstimate {
@@ -168,7 +179,11 @@ fn mode_name(m: AttitudeMode) -> &'static str {
 }
 
 /// A satellite's estimates, by epoch, the newest last (`limit` newest: default 200, at most 1000).
-pub async fn list(ctx: &Context, satellite_id: i64, limit: Option<i64>) -> Result<Vec<DragEstimateRecord>, OpsError> {
+pub async fn list(
+    ctx: &Context,
+    satellite_id: i64,
+    limit: Option<i64>,
+) -> Result<Vec<DragEstimateRecord>, OpsError> {
     let n = page_limit(limit, 200, 1000)?;
     super::satellites::get(ctx, satellite_id).await?;
     Ok(ctx.store.list_drag_estimates(satellite_id, n).await?)
@@ -204,9 +219,15 @@ pub async fn factors_at(
 /// What the nightly re-plan estimates first: each satellite of the formation whose tracking moved
 /// on since its latest estimate. A satellite that cannot be estimated (too little tracking) is
 /// logged and skipped: the plan then uses the model's decay for it. The estimates stored.
-pub async fn estimate_formation(ctx: &Context, formation_id: i64, actor: &Actor) -> Result<Vec<DragEstimateRecord>, OpsError> {
+pub async fn estimate_formation(
+    ctx: &Context,
+    formation_id: i64,
+    actor: &Actor,
+) -> Result<Vec<DragEstimateRecord>, OpsError> {
     let f = ctx.formation(formation_id).await?;
-    let ids: Vec<i64> = std::iter::once(f.spec.chief_id).chain(f.spec.member_ids()).collect();
+    let ids: Vec<i64> = std::iter::once(f.spec.chief_id)
+        .chain(f.spec.member_ids())
+        .collect();
     let latest_tracking = ctx.store.latest_tracking_of(&ids).await?;
     let latest_estimates = ctx.store.latest_drag_estimates(&ids).await?;
     let mut out = Vec::new();

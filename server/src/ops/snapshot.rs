@@ -310,7 +310,12 @@ pub async fn snapshot_of_spec(
     };
     let default_mode = spec.default_attitude;
     // Each satellite's drag factor, where a recent estimate gives one: its decay is scaled by it.
-    let factors = super::drag::factors_at(ctx, &tracked.iter().map(|(s, _)| s.id).collect::<Vec<_>>(), &epoch).await?;
+    let factors = super::drag::factors_at(
+        ctx,
+        &tracked.iter().map(|(s, _)| s.id).collect::<Vec<_>>(),
+        &epoch,
+    )
+    .await?;
     let chief_mean = tracked[0].1.record.mean;
     let chief_epoch = tracked[0].1.record.epoch;
     // The effective density (a few orbits of the J2..J6 propagator) and the carries: CPU work.

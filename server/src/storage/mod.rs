@@ -309,11 +309,17 @@ pub trait Storage: AccountStore + Send + Sync + std::fmt::Debug {
         at: Epoch,
     ) -> Result<DragEstimateRecord, StoreError>;
     /// The newest `limit` drag estimates of a satellite, by epoch (the newest last).
-    async fn list_drag_estimates(&self, satellite_id: i64, limit: i64)
-    -> Result<Vec<DragEstimateRecord>, StoreError>;
+    async fn list_drag_estimates(
+        &self,
+        satellite_id: i64,
+        limit: i64,
+    ) -> Result<Vec<DragEstimateRecord>, StoreError>;
     /// The latest drag estimate (by epoch, then by id) of each of `satellite_ids`, in one query,
     /// in no particular order (a satellite without estimates has none).
-    async fn latest_drag_estimates(&self, satellite_ids: &[i64]) -> Result<Vec<DragEstimateRecord>, StoreError>;
+    async fn latest_drag_estimates(
+        &self,
+        satellite_ids: &[i64],
+    ) -> Result<Vec<DragEstimateRecord>, StoreError>;
 }
 
 /// Open the store a URL names: `postgres://…` or `postgresql://…` selects PostgreSQL, anything

@@ -16,8 +16,8 @@ use super::accounts::{
     impl_account_store,
 };
 use super::rows::{
-    AlarmAckRow, AuditRow, CommandPlanRow, DragEstimateRow, FormationRow, JobRow, PlanRow, SatelliteRow, TrackingEntryRow,
-    TrackingRow, convert, convert_readable, formation_document, to_json,
+    AlarmAckRow, AuditRow, CommandPlanRow, DragEstimateRow, FormationRow, JobRow, PlanRow, SatelliteRow,
+    TrackingEntryRow, TrackingRow, convert, convert_readable, formation_document, to_json,
 };
 use super::{Storage, StoreError};
 use crate::model::Epoch;

@@ -1,0 +1,420 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+//! Drag estimation through the operations and the API, on both backends: a pair flown by the
+//! high-fidelity propagator with known wrong densities (the chief 0.7 times the model's, the
+//! member 1.3 times) through the command plan exported to them, tracked every 2 hours for 3 days;
+//! the estimates recover each factor within their stated 3σ, are stored, listed and audited, and
+//! the next plan and command plan carry each satellite with its own factor. Too little tracking,
+//! no known attitude, bad ids and roles are refused with a problem naming the reason.
+//!
+//! The truth is the propagator's density scale: the service's model decay is the effective
+//! density of the same propagator at scale 1 (`flight_dynamics::decay`), so the decay the
+//! satellites fly over the model's is the scale by construction (the extra descent into denser
+//! air is in the model's altitude profile). No asserted number comes from the estimator.
+
+mod common;
+
+use std::sync::Arc;
+
+use axum::http::StatusCode;
+use serde_json::{Value, json};
+
+use common::Client;
+use common::world::{E0, MU, R0, World, at, operator, post_gps, world};
+use dragfleet::model::account::Role;
+use dragfleet::model::audit::SubjectKind;
+use dragfleet::model::drag::NewDragEstimate;
+use dragfleet::ops::command_plans::{self, CommandPlanRequest, ExportFormat};
+use dragfleet::ops::{OpsError, drag, plans};
+use dragfleet::storage::{Storage, StoreError};
+use dragfleet::twin::sky::SkySatellite;
+use flight_dynamics::elements::CartesianState;
+use flight_dynamics::forces::ZonalGravity;
+use flight_dynamics::integrator::IntegratorSettings;
+use flight_dynamics::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, Propagator};
+use flight_dynamics::{ExponentialAtmosphere, Vector3};
+
+/// The true density over the model's: the chief's and the member's.
+const TRUTH: [f64; 2] = [0.7, 1.3];
+/// Tracking every 2 hours for 3 days (the estimator's window).
+const EVERY_S: f64 = 7200.0;
+const FIXES: usize = 36;
+
+/// The world's circular 51.5° state (as `common::world::gps` posts it) at radius r.
+fn circular(r: f64) -> CartesianState {
+    let v = (MU / r).sqrt();
+    let i = 51.5_f64.to_radians();
+    CartesianState {
+        r_m: Vector3::new(r, 0.0, 0.0),
+        v_m_s: Vector3::new(0.0, v * i.cos(), v * i.sin()),
+    }
+}
+
+fn gps_json(norad: i64, epoch: &str, s: &CartesianState) -> Value {
+    json!({"norad_id": norad, "epoch": epoch, "frame": "GCRF",
+           "position_m": [s.r_m.x, s.r_m.y, s.r_m.z],
+           "velocity_m_s": [s.v_m_s.x, s.v_m_s.y, s.v_m_s.z]})
+}
+
+/// The world, planned and its week's command plan exported at E0; the pair flown through it with
+/// the true densities and tracked for 3 days; the clock at the last fix.
+async fn flown(store: Arc<dyn Storage>) -> World {
+    let w = world(store, json!({"name": "drag"})).await;
+    let alice = operator("alice");
+    plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
+        .await
+        .unwrap();
+    command_plans::approve(&w.ctx, cp.id, &operator("bob"))
+        .await
+        .unwrap();
+    command_plans::export(&w.ctx, cp.id, &operator("carol"), ExportFormat::Json)
+        .await
+        .unwrap();
+    let cp = command_plans::get(&w.ctx, cp.id).await.unwrap();
+    let e0 = at(E0);
+    let s = |t: &dragfleet::model::Epoch| t.seconds_since(&e0);
+    // The paper's CubeSat: C_d A/m = 2.2 · 0.075 / 1.5 (HIGH), 2.2 · 0.015 / 1.5 (LOW).
+    let (high, low) = (2.2 * 0.075 / 1.5, 2.2 * 0.015 / 1.5);
+    let mut sky: Vec<SkySatellite> = [(70001, R0), (70002, R0 - 100.0)]
+        .iter()
+        .zip(TRUTH)
+        .map(|(&(norad, r), scale)| {
+            let forces = ForceModel {
+                gravity: ZonalGravity::j2_to_j6(),
+                drag: Some(DragModel {
+                    atmosphere: Arc::new(ExponentialAtmosphere::vallado()),
+                    density_scale: DensityScale::Constant(scale),
+                    epoch: e0,
+                }),
+            };
+            let prop = Propagator::new(forces, IntegratorSettings::default(), high, low).unwrap();
+            SkySatellite::new(
+                format!("{norad}"),
+                norad,
+                prop,
+                circular(r),
+                AttitudeMode::LowDrag,
+            )
+        })
+        .collect();
+    // On board: the exported commands, from the later of the window's start and the export.
+    for (sat, id) in sky.iter_mut().zip([w.ids.0, w.ids.1]) {
+        let cmds = cp
+            .document
+            .satellites
+            .iter()
+            .find(|c| c.satellite_id == id)
+            .unwrap();
+        sat.on_board.uplink(
+            s(&cp.start),
+            s(&cp.end),
+            s(&cp.exported_at.unwrap()),
+            cmds.commands.iter().map(|c| (s(&c.time), c.command)).collect(),
+        );
+    }
+    for k in 1..=FIXES {
+        let t = k as f64 * EVERY_S;
+        let epoch = e0.plus_seconds(t);
+        w.clock.set(&epoch);
+        let es = epoch.to_string();
+        let mut states = Vec::new();
+        for sat in &mut sky {
+            sat.fly_to(t).unwrap();
+            states.push(gps_json(sat.norad_id, &es, &sat.fix(&ZERO_NOISE, &mut rng())));
+        }
+        let r = post_gps(&w.ctx, states).await;
+        assert_eq!(r.accepted, 2, "{r:?}");
+    }
+    w
+}
+
+const ZERO_NOISE: dragfleet::twin::sky::GpsNoise = dragfleet::twin::sky::GpsNoise {
+    position_sigma_m: 0.0,
+    velocity_sigma_m_s: 0.0,
+};
+
+fn rng() -> flight_dynamics::simulation::Gaussian {
+    flight_dynamics::simulation::Gaussian::new(1)
+}
+
+async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_with(
+    store: Arc<dyn Storage>,
+) {
+    let w = flown(store).await;
+    let alice = operator("alice");
+    let client = Client::new(&w.ctx);
+    let mut ids = Vec::new();
+    for (sid, truth) in [w.ids.0, w.ids.1].into_iter().zip(TRUTH) {
+        let (status, e) = client
+            .as_role("olga", Role::Operator)
+            .post_json(&format!("/api/v1/satellites/{sid}/drag-estimates"), &json!({}))
+            .await;
+        assert_eq!(status, StatusCode::CREATED, "{e}");
+        let (f, sigma) = (e["factor"].as_f64().unwrap(), e["sigma"].as_f64().unwrap());
+        eprintln!(
+            "satellite {sid}: f = {f:.5} ± {sigma:.5} (truth {truth}), {} points over {} s, rms {:.2} m, χ²/ν {:.2}",
+            e["points_used"],
+            e["span_s"],
+            e["residual_rms_m"].as_f64().unwrap(),
+            e["chi2_reduced"].as_f64().unwrap()
+        );
+        assert!(
+            (f - truth).abs() <= 3.0 * sigma,
+            "f = {f} ± {sigma} against the true {truth}"
+        );
+        // Informative: 3 days of decay at 440 km is kilometres in HIGH_DRAG and hundreds of
+        // metres in LOW_DRAG (k3 ≈ −ρ C_d A/m √(μa) ≈ −3e−12 · 0.11 · 5.2e10 m/s ≈ −1.5 km/day)
+        // against σ_a = 10 m per point: f to within a few percent at most.
+        assert!(sigma > 0.0 && sigma < 0.05, "σ = {sigma}");
+        // Every fix of the window, the record at E0 included (36 fixes + 1).
+        assert_eq!(e["points_used"], FIXES + 1);
+        assert_eq!(e["span_s"].as_f64().unwrap(), FIXES as f64 * EVERY_S);
+        let last = at(E0).plus_seconds(FIXES as f64 * EVERY_S);
+        assert_eq!(e["epoch"], json!(last.to_string()));
+        assert!(e["epoch"].as_str().unwrap().ends_with('Z'));
+        assert_eq!(e["created_by"], "olga");
+        ids.push(e["id"].as_i64().unwrap());
+        // Audited on the satellite, as the caller's, in the same transaction.
+        let audit = w
+            .ctx
+            .store
+            .list_audit(Some(SubjectKind::Satellite), Some(sid), 1)
+            .await
+            .unwrap();
+        assert_eq!(audit[0].action, "satellite.drag_estimate");
+        assert_eq!(audit[0].actor, "olga");
+        assert_eq!(audit[0].detail["estimate_id"], e["id"]);
+    }
+    // A second estimate from the same tracking: the history lists both, by epoch, newest last.
+    let again = drag::estimate(&w.ctx, w.ids.1, &alice).await.unwrap();
+    let (status, list) = client
+        .as_role("vic", Role::Viewer)
+        .get(&format!("/api/v1/satellites/{}/drag-estimates", w.ids.1))
+        .await;
+    assert_eq!(status, StatusCode::OK);
+    let listed: Vec<i64> = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["id"].as_i64().unwrap())
+        .collect();
+    assert_eq!(listed, vec![ids[1], again.id]);
+    // The next plan carries each satellite with its own factor, and its command plan's week too.
+    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    let factors: Vec<_> = plan
+        .input
+        .carried
+        .iter()
+        .map(|c| c.drag_factor.unwrap().estimate_id)
+        .collect();
+    assert_eq!(factors, vec![ids[0], again.id]);
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
+        .await
+        .unwrap();
+    for (s, c) in cp.document.satellites.iter().zip(&plan.input.carried) {
+        assert_eq!(s.drag_factor, c.drag_factor);
+    }
+    // The snapshot at the last fix flies both factors; 3.5 days later (past the 3-day age) it
+    // goes back to the model's decay.
+    let last = at(E0).plus_seconds(FIXES as f64 * EVERY_S);
+    let snap = dragfleet::ops::snapshot::snapshot(&w.ctx, w.formation, Some(last))
+        .await
+        .unwrap();
+    let stored: Vec<f64> = plan
+        .input
+        .carried
+        .iter()
+        .map(|c| c.drag_factor.unwrap().factor)
+        .collect();
+    assert_eq!(snap.k3_scales(), stored);
+    let later = last.plus_seconds(3.5 * 86_400.0);
+    w.clock.set(&later);
+    let snap = dragfleet::ops::snapshot::snapshot(&w.ctx, w.formation, Some(later))
+        .await
+        .unwrap();
+    assert_eq!(snap.k3_scales(), vec![1.0, 1.0]);
+}
+
+async fn too_little_tracking_or_no_known_attitude_is_refused_naming_it(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "few"})).await;
+    let client = Client::new(&w.ctx);
+    let op = client.as_role("olga", Role::Operator);
+    // One record each: nothing to fit.
+    let (status, ct, body) = op
+        .request(
+            "POST",
+            &format!("/api/v1/satellites/{}/drag-estimates", w.ids.1),
+            &[],
+            None,
+        )
+        .await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{body}");
+    assert!(ct.starts_with("application/problem+json"), "{ct}");
+    let p: Value = serde_json::from_str(&body).unwrap();
+    assert_eq!(p["field"], "tracking", "{p}");
+    assert!(p["detail"].as_str().unwrap().contains("at least 5"), "{p}");
+    match drag::estimate(&w.ctx, w.ids.0, &operator("alice")).await {
+        Err(OpsError::Unprocessable { field, .. }) => assert_eq!(field, "tracking"),
+        other => panic!("{other:?}"),
+    }
+    // A satellite in no formation: its attitude is not known, however much tracking it has.
+    let (status, _) = op
+        .post_json(
+            "/api/v1/satellites",
+            &json!({ "name": "loner", "norad_id": 70003, "mass_kg": 1.5, "drag_coefficient": 2.2, "area_high_m2": 0.075, "area_low_m2": 0.015 }),
+        )
+        .await;
+    assert_eq!(status, StatusCode::CREATED);
+    let loner = w.ctx.store.satellite_by_norad(70003).await.unwrap().unwrap().id;
+    let states: Vec<Value> = (0..6)
+        .map(|k| {
+            gps_json(
+                70003,
+                &at(E0).plus_seconds(-3600.0 * k as f64).to_string(),
+                &circular(R0),
+            )
+        })
+        .collect();
+    post_gps(&w.ctx, states).await;
+    let (status, p) = op
+        .post_json(&format!("/api/v1/satellites/{loner}/drag-estimates"), &json!({}))
+        .await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{p}");
+    assert_eq!(p["field"], "attitude", "{p}");
+    // Nothing was stored or audited by the refusals.
+    for sid in [w.ids.0, w.ids.1, loner] {
+        assert!(w.ctx.store.list_drag_estimates(sid, 10).await.unwrap().is_empty());
+    }
+    let audit = w.ctx.store.list_audit(None, None, 1000).await.unwrap();
+    assert!(audit.iter().all(|a| a.action != "satellite.drag_estimate"));
+    // No such satellite, a bad limit, a viewer's POST.
+    let (status, _) = op
+        .post_json("/api/v1/satellites/999/drag-estimates", &json!({}))
+        .await;
+    assert_eq!(status, StatusCode::NOT_FOUND);
+    let (status, _) = op.get("/api/v1/satellites/999/drag-estimates").await;
+    assert_eq!(status, StatusCode::NOT_FOUND);
+    // An id that is not one names no satellite (the service's rule for every path id).
+    let (status, _) = op.get("/api/v1/satellites/abc/drag-estimates").await;
+    assert_eq!(status, StatusCode::NOT_FOUND);
+    let (status, _) = op
+        .get(&format!("/api/v1/satellites/{}/drag-estimates?limit=0", w.ids.0))
+        .await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    let (status, _) = client
+        .as_role("vic", Role::Viewer)
+        .post_json(
+            &format!("/api/v1/satellites/{}/drag-estimates", w.ids.0),
+            &json!({}),
+        )
+        .await;
+    assert_eq!(status, StatusCode::FORBIDDEN);
+}
+
+fn estimate(satellite_id: i64, epoch_s: f64, factor: f64) -> NewDragEstimate {
+    let e0 = at(E0);
+    NewDragEstimate {
+        satellite_id,
+        epoch: e0.plus_seconds(epoch_s),
+        window_start: e0,
+        factor,
+        sigma: 0.01,
+        points_used: 10,
+        span_s: epoch_s,
+        residual_rms_m: 3.0,
+        chi2_reduced: 1.1,
+        predicted_decay_m: -1000.0,
+    }
+}
+
+async fn the_store_keeps_estimates_by_epoch_and_the_latest_per_satellite(store: Arc<dyn Storage>) {
+    let w = world(store, json!({"name": "store"})).await;
+    let s = &w.ctx.store;
+    let (a, b) = w.ids;
+    let t = w.ctx.now();
+    // Stored out of epoch order: listed by epoch, the newest last; the latest is by epoch.
+    let late = s
+        .create_drag_estimate(&estimate(a, 7200.0, 1.2), "alice", t)
+        .await
+        .unwrap();
+    let early = s
+        .create_drag_estimate(&estimate(a, 3600.0, 1.1), "alice", t)
+        .await
+        .unwrap();
+    let other = s
+        .create_drag_estimate(&estimate(b, 3600.0, 0.9), "bob", t)
+        .await
+        .unwrap();
+    assert_eq!(late.factor, 1.2);
+    assert_eq!(late.created_by, "alice");
+    let listed: Vec<i64> = s
+        .list_drag_estimates(a, 10)
+        .await
+        .unwrap()
+        .iter()
+        .map(|e| e.id)
+        .collect();
+    assert_eq!(listed, vec![early.id, late.id]);
+    let newest: Vec<i64> = s
+        .list_drag_estimates(a, 1)
+        .await
+        .unwrap()
+        .iter()
+        .map(|e| e.id)
+        .collect();
+    assert_eq!(newest, vec![late.id]);
+    let mut latest: Vec<i64> = s
+        .latest_drag_estimates(&[a, b, 999])
+        .await
+        .unwrap()
+        .iter()
+        .map(|e| e.id)
+        .collect();
+    latest.sort_unstable();
+    assert_eq!(latest, vec![late.id, other.id]);
+    assert!(s.latest_drag_estimates(&[]).await.unwrap().is_empty());
+    // Each audited on its satellite.
+    let audit = s
+        .list_audit(Some(SubjectKind::Satellite), Some(a), 2)
+        .await
+        .unwrap();
+    assert!(
+        audit
+            .iter()
+            .all(|e| e.action == "satellite.drag_estimate" && e.actor == "alice")
+    );
+    // An estimate of no satellite is refused, and nothing is audited for it.
+    match s
+        .create_drag_estimate(&estimate(999, 60.0, 1.0), "alice", t)
+        .await
+    {
+        Err(StoreError::NotFound(_)) => {}
+        other => panic!("{other:?}"),
+    }
+    assert!(
+        s.list_audit(Some(SubjectKind::Satellite), Some(999), 5)
+            .await
+            .unwrap()
+            .is_empty()
+    );
+    // The factors a plan at t uses: within 3 days of the estimate's epoch.
+    let f = drag::factors_at(&w.ctx, &[a, b], &at(E0).plus_seconds(7200.0 + 86_400.0))
+        .await
+        .unwrap();
+    assert_eq!(f[0].map(|d| d.estimate_id), Some(late.id));
+    assert_eq!(f[1].map(|d| d.estimate_id), Some(other.id));
+    let f = drag::factors_at(&w.ctx, &[a, b], &at(E0).plus_seconds(7200.0 + 3.5 * 86_400.0))
+        .await
+        .unwrap();
+    assert_eq!(f, vec![None, None]);
+}
+
+on_both_backends!(
+    a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_with,
+    too_little_tracking_or_no_known_attitude_is_refused_naming_it,
+    the_store_keeps_estimates_by_epoch_and_the_latest_per_satellite,
+);
