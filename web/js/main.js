@@ -14,6 +14,7 @@ import { hasRole, loadSession, onSessionChange, session, signIn, signOut } from 
 const PAGES = {
   fleet: () => import('./pages/fleet.js'),
   week: () => import('./pages/week.js'),
+  satellite: () => import('./pages/satellite.js'),
   formation: () => import('./pages/formation.js'),
   plan: () => import('./pages/plan.js'),
   tracking: () => import('./pages/tracking.js'),

@@ -6,6 +6,7 @@
 export const ROUTES = {
   fleet: 'Fleet',
   week: 'Week view',
+  satellite: 'Satellite',
   formation: 'Formation',
   plan: 'Plan',
   tracking: 'Tracking upload',

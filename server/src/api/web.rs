@@ -66,6 +66,7 @@ const ASSETS: &[Asset] = &[
     asset!("js/alarms.js", JS),
     asset!("js/pages/fleet.js", JS),
     asset!("js/pages/week.js", JS),
+    asset!("js/pages/satellite.js", JS),
     asset!("js/pages/formation.js", JS),
     asset!("js/pages/plan.js", JS),
     asset!("js/pages/tracking.js", JS),

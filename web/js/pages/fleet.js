@@ -23,7 +23,7 @@ export async function render(root, params = {}) {
   root.append(
     section(
       'Satellites',
-      h('p', { class: 'hint' }, `Tracking older than ${STALE_TEXT} is marked stale (plans refuse it unless accepted). ${DECAY_RATE.label}: ${DECAY_RATE.definition}, as the server computes it. Attitude: the mode commanded now by the command plan on board; `, h('a', { href: href('week') }, 'the week view'), ' shows every satellite’s commands over the current and next command window.'),
+      h('p', { class: 'hint' }, `Tracking older than ${STALE_TEXT} is marked stale (plans refuse it unless accepted). ${DECAY_RATE.label}: ${DECAY_RATE.definition}, as the server computes it. Attitude: the mode commanded now by the command plan on board; `, h('a', { href: href('week') }, 'the week view'), ' shows every satellite’s commands over the current and next command window. A satellite’s name opens its page: its drag-factor estimates, and Estimate now.'),
       summary,
       tableBox
     ),
@@ -78,7 +78,7 @@ export async function render(root, params = {}) {
     const stale = rows.filter((r) => isStale(r.tracking_age_s));
     summary.textContent = `${plural(rows.length, 'satellite')}; ${stale.length} with stale or no tracking; ${plural(formations.length, 'formation')}.`;
     const columns = [
-      { label: 'Satellite', cell: (r) => h('span', {}, h('strong', {}, r.name), r.norad_id ? h('span', { class: 'muted' }, ` · NORAD ${r.norad_id}`) : null) },
+      { label: 'Satellite', cell: (r) => h('span', {}, h('a', { href: href('satellite', { id: r.satellite_id }) }, h('strong', {}, r.name)), r.norad_id ? h('span', { class: 'muted' }, ` · NORAD ${r.norad_id}`) : null) },
       {
         label: 'Formation',
         cell: (r) =>
