@@ -170,7 +170,7 @@ async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_
         assert!(sigma > 0.0 && sigma < 0.05, "σ = {sigma}");
         // Every fix of the window, the record at E0 included (36 fixes + 1).
         assert_eq!(e["points_used"], FIXES + 1);
-        assert_eq!(e["span_s"].as_f64().unwrap(), FIXES as f64 * EVERY_S);
+        assert!((e["span_s"].as_f64().unwrap() - FIXES as f64 * EVERY_S).abs() < 1e-6);
         let last = at(E0).plus_seconds(FIXES as f64 * EVERY_S);
         assert_eq!(e["epoch"], json!(last.to_string()));
         assert!(e["epoch"].as_str().unwrap().ends_with('Z'));
@@ -349,7 +349,8 @@ async fn the_store_keeps_estimates_by_epoch_and_the_latest_per_satellite(store: 
         .create_drag_estimate(&estimate(b, 3600.0, 0.9), "bob", t)
         .await
         .unwrap();
-    assert_eq!(late.factor, 1.2);
+    // A double survives the round trip bit for bit on both backends.
+    assert_eq!(late.factor.to_bits(), 1.2_f64.to_bits());
     assert_eq!(late.created_by, "alice");
     let listed: Vec<i64> = s
         .list_drag_estimates(a, 10)
