@@ -806,10 +806,11 @@ async fn compute(
             }
             OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
         };
-        // PER-SATELLITE k3 (issue 15): each satellite's drag factor is `snap.k3_scales()` (the
-        // chief first; 1 without a recent estimate; `request.coefficients` keep the model's k3).
-        // The carries and the floor's profiles above already fly it; an LP with one k3 per
-        // satellite takes it here (`FormationProblem::with_k3_scales`, not in this planner yet).
+        // PER-SATELLITE k3 (issue 15): each satellite's drag factor is `snap.k3_scales()` (take
+        // it before this closure; the chief first, 1 without a recent estimate), while
+        // `request.coefficients` keep the model's k3. The carries and the floor's profiles above
+        // already fly it; an LP with one k3 per satellite takes it here, in `build`
+        // (`FormationProblem::with_k3_scales`, not in this planner yet).
         // What does not depend on the targets (the eclipse caps) is the same for every order.
         let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
             let problem = FormationProblem::with_options(r, options)?;
