@@ -5,6 +5,10 @@ use serde::Serialize;
 
 use super::Epoch;
 
+/// How far from a plan's start a drag estimate's epoch may be for the plan to use it [s]: the
+/// estimator's window, over which f is taken as constant.
+pub const DRAG_FACTOR_MAX_AGE_S: f64 = 3.0 * 86_400.0;
+
 /// A drag estimate to store.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewDragEstimate {

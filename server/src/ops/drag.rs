@@ -22,14 +22,12 @@ use flight_dynamics::propagator::AttitudeMode;
 
 use super::snapshot::{flown_attitude, model_decay};
 use super::{Context, OpsError, age_text, page_limit};
-use crate::model::Epoch;
 use crate::model::actor::Actor;
-use crate::model::drag::{DragEstimateRecord, DragFactorUsed, NewDragEstimate};
+use crate::model::drag::{DragEstimateRecord, NewDragEstimate};
 use crate::model::satellite::Satellite;
 
-/// How far from a plan's start a drag estimate's epoch may be for the plan to use it [s]: the
-/// estimator's window, over which f is taken as constant.
-pub const DRAG_FACTOR_MAX_AGE_S: f64 = 3.0 * 86_400.0;
+pub use super::snapshot::drag_factors_at as factors_at;
+pub use crate::model::drag::DRAG_FACTOR_MAX_AGE_S;
 
 /// The estimator's settings: σ_a = 10 m per mean a, a 3-day window, at least 5 points, 10-minute
 /// steps (the estimator's defaults; σ is inflated by the residuals when they are larger).
@@ -187,33 +185,6 @@ pub async fn list(
     let n = page_limit(limit, 200, 1000)?;
     super::satellites::get(ctx, satellite_id).await?;
     Ok(ctx.store.list_drag_estimates(satellite_id, n).await?)
-}
-
-/// The drag factor each of `satellite_ids` (in order) flies at `at`: its latest estimate when
-/// that estimate's epoch is within [`DRAG_FACTOR_MAX_AGE_S`] of `at`, else none (the model's
-/// decay). One query.
-pub async fn factors_at(
-    ctx: &Context,
-    satellite_ids: &[i64],
-    at: &Epoch,
-) -> Result<Vec<Option<DragFactorUsed>>, OpsError> {
-    let latest = ctx.store.latest_drag_estimates(satellite_ids).await?;
-    Ok(satellite_ids
-        .iter()
-        .map(|sid| {
-            latest
-                .iter()
-                .find(|e| e.satellite_id == *sid)
-                .map(|e| DragFactorUsed {
-                    estimate_id: e.id,
-                    factor: e.factor,
-                    sigma: e.sigma,
-                    epoch: e.epoch,
-                    age_s: at.seconds_since(&e.epoch),
-                })
-                .filter(|d| d.age_s.abs() <= DRAG_FACTOR_MAX_AGE_S)
-        })
-        .collect())
 }
 
 /// What the nightly re-plan estimates first: each satellite of the formation whose tracking moved

@@ -22,7 +22,7 @@ use flight_dynamics::{Atmosphere, ExponentialAtmosphere, LinearCoefficients, Ref
 use super::{Context, OpsError};
 use crate::model::Epoch;
 use crate::model::command_plan::CommandPlan;
-use crate::model::drag::DragFactorUsed;
+use crate::model::drag::{DRAG_FACTOR_MAX_AGE_S, DragFactorUsed};
 use crate::model::formation::{FormationSpec, MemberTarget};
 use crate::model::plan::CarriedState;
 use crate::model::satellite::Satellite;
@@ -109,7 +109,7 @@ pub struct Carried {
     pub state: MeanState,
     /// The exported command plans whose commands it flew on the way.
     pub flown_command_plan_ids: Vec<i64>,
-    /// Its drag factor, when a recent estimate scaled `decay` (`ops::drag::factors_at`).
+    /// Its drag factor, when a recent estimate scaled `decay` ([`drag_factors_at`]).
     pub drag_factor: Option<DragFactorUsed>,
 }
 
@@ -417,6 +417,33 @@ pub async fn snapshot(ctx: &Context, id: i64, at: Option<Epoch>) -> Result<Snaps
             format!("satellite {sid} has no tracking yet; post tracking data first"),
         )),
     }
+}
+
+/// The drag factor each of `satellite_ids` (in order) flies at `at`: its latest estimate when
+/// that estimate's epoch is within [`DRAG_FACTOR_MAX_AGE_S`] of `at`, else none (the model's
+/// decay). One query. `ops::drag` makes the estimates; this is the one read of them plans use.
+pub async fn drag_factors_at(
+    ctx: &Context,
+    satellite_ids: &[i64],
+    at: &Epoch,
+) -> Result<Vec<Option<DragFactorUsed>>, OpsError> {
+    let latest = ctx.store.latest_drag_estimates(satellite_ids).await?;
+    Ok(satellite_ids
+        .iter()
+        .map(|sid| {
+            latest
+                .iter()
+                .find(|e| e.satellite_id == *sid)
+                .map(|e| DragFactorUsed {
+                    estimate_id: e.id,
+                    factor: e.factor,
+                    sigma: e.sigma,
+                    epoch: e.epoch,
+                    age_s: at.seconds_since(&e.epoch),
+                })
+                .filter(|d| d.age_s.abs() <= DRAG_FACTOR_MAX_AGE_S)
+        })
+        .collect())
 }
 
 /// Effective densities computed, by the chief's mean elements and epoch (bit for bit).
