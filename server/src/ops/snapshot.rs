@@ -310,7 +310,7 @@ pub async fn snapshot_of_spec(
     };
     let default_mode = spec.default_attitude;
     // Each satellite's drag factor, where a recent estimate gives one: its decay is scaled by it.
-    let factors = super::drag::factors_at(
+    let factors = drag_factors_at(
         ctx,
         &tracked.iter().map(|(s, _)| s.id).collect::<Vec<_>>(),
         &epoch,
