@@ -10,8 +10,9 @@
 //!   spacecraft holds wherever no uplinked window covers the time (model::formation,
 //!   `default_attitude`; the twin's sky flies exactly that). A satellite in no formation has no
 //!   known attitude and is refused; so is one whose formations disagree on the default.
-//! - The model decay is the snapshot's (`snapshot::model_decay`): the propagator's effective
-//!   density at the satellite's latest record, following Vallado's profile with altitude.
+//! - The model decay is `snapshot::model_decay`, the snapshot's formula at the satellite's own
+//!   latest record: the propagator's effective density there times its C_d A/m, following
+//!   Vallado's profile with altitude.
 //!
 //! A plan uses a satellite's latest estimate when its epoch is within [`DRAG_FACTOR_MAX_AGE_S`]
 //! of the plan's start ([`factors_at`]): the estimator takes f as constant over its window, and
