@@ -13,9 +13,6 @@
 //! rows and formations are all on the service clock, so a drill clock started in the past or the
 //! future schedules on itself.
 //!
-//! Before a re-plan, the job estimates the drag factor of each of the formation's satellites whose
-//! tracking moved on since its latest estimate (`ops::drag`), so that the plan flies it.
-//!
 //! A new kind of job is a `model::job::JobKind` variant, its cadence (if scheduled) in
 //! `enqueue_due`, and its operation in `run_next`'s dispatch; the job's result is stored by the
 //! operation under the job's fence.
@@ -23,9 +20,8 @@
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::model::actor::Actor;
 use crate::model::job::{Job, JobFence, JobKind, JobOutcome, JobReason, MAX_ATTEMPTS, NewJob};
-use crate::ops::{Clock, Context, SystemClock, command_plans, drag, plans};
+use crate::ops::{Clock, Context, SystemClock, command_plans, plans};
 use crate::storage::StoreError;
 
 /// How the scheduler runs.
@@ -160,15 +156,9 @@ impl Scheduler {
         tracing::info!(job = job.id, kind = %job.kind, formation = job.formation_id, attempt = job.attempts, "job started");
         let heartbeat = AbortOnDrop(self.heartbeat(fence.clone()));
         let result = match job.kind {
-            JobKind::Replan => {
-                // Each satellite's drag factor from its tracking first, so that the plan flies it.
-                match drag::estimate_formation(&self.ctx, job.formation_id, &Actor::Scheduler).await {
-                    Ok(_) => plans::plan_for_job(&self.ctx, job.formation_id, now, Some(&fence))
-                        .await
-                        .map(|p| p.is_some()),
-                    Err(e) => Err(e),
-                }
-            }
+            JobKind::Replan => plans::plan_for_job(&self.ctx, job.formation_id, now, Some(&fence))
+                .await
+                .map(|p| p.is_some()),
             JobKind::CommandPlan => command_plans::for_job(&self.ctx, job.formation_id, job.slot, &fence)
                 .await
                 .map(|p| p.is_some()),

@@ -188,9 +188,10 @@ pub async fn list(
     Ok(ctx.store.list_drag_estimates(satellite_id, n).await?)
 }
 
-/// What the nightly re-plan estimates first: each satellite of the formation whose tracking moved
-/// on since its latest estimate. A satellite that cannot be estimated (too little tracking) is
-/// logged and skipped: the plan then uses the model's decay for it. The estimates stored.
+/// What a re-plan could estimate first (not scheduled: README, Drag estimation): each satellite
+/// of the formation whose tracking moved on since its latest estimate. A satellite that cannot be
+/// estimated (too little tracking) is logged and skipped: the plan then uses the model's decay
+/// for it. The estimates stored.
 pub async fn estimate_formation(
     ctx: &Context,
     formation_id: i64,

@@ -55,7 +55,7 @@ export async function render(root, params = {}) {
         'p',
         { class: 'hint' },
         'f = the decay of mean a the tracking measured over the decay the model predicts for the attitude on board (the exported command plans; the formation’s default attitude where none covered it), fitted over the 3 days before the latest tracking. f > 1: the satellite decays faster than modelled (denser air, or more drag area). ',
-        `Plans and command plans scale the satellite’s decay by its latest estimate while that is within ${duration(USED_WITHIN_S)} of their start; the nightly re-plan estimates first.`
+        `Plans and command plans scale the satellite’s decay by its latest estimate while that is within ${duration(USED_WITHIN_S)} of their start; estimates are made here (or by POST), not by the nightly re-plan.`
       ),
       h('div', { class: 'row' }, estimate),
       status,
