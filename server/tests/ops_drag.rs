@@ -212,6 +212,16 @@ async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_
         .map(|c| c.drag_factor.unwrap().estimate_id)
         .collect();
     assert_eq!(factors, vec![ids[0], again.id]);
+    // The LP plans with the same factors, one k3 per satellite: flown by the mean-element model
+    // with each satellite's own decay (0.7 and 1.3 times the model's), the member ends level with
+    // the chief, within 3% of the largest |Δa| on the way (the LP's k3 is constant at the start
+    // altitude, the model's follows the density down: ~1% of the differential decay). Planned
+    // with the model's k3 for both (measured while writing this test: −18.1 km at the end), the
+    // chief's 0.7 against the member's 1.3 leaves them kilometres apart.
+    let r = &plan.result;
+    let end_da = *r.da_m[0].last().unwrap();
+    let span = r.da_m[0].iter().fold(0.0_f64, |m, d| m.max(d.abs()));
+    assert!(end_da.abs() < 0.03 * span, "end Δa {end_da} m of {span} m");
     let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
         .await
         .unwrap();

@@ -745,6 +745,11 @@ async fn compute(
     };
     // The chief first, then the members in order: the rows of `u`.
     let satellite_ids: Vec<i64> = snap.satellites().map(|c| c.satellite.id).collect();
+    // One k3 per satellite (issue 15): each satellite's drag factor, its latest estimate when
+    // recent (1 without), against `coefficients`' model k3, so the absolute scales; the carries and
+    // the floor's profiles below fly the same factors. All 1 leaves the LP the model's.
+    let k3_scales = snap.k3_scales();
+    let scaled = k3_scales.iter().any(|s| (s - 1.0).abs() > 0.0);
     let states: Vec<(MeanState, Decay)> = snap.satellites().map(|c| (c.state, c.decay.clone())).collect();
     let hold_u = spec.u_min;
     let (min_separation_km, keep_apart) = (spec.min_separation_km, spec.keep_apart);
@@ -806,14 +811,14 @@ async fn compute(
             }
             OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
         };
-        // PER-SATELLITE k3 (issue 15): each satellite's drag factor is `snap.k3_scales()` (take
-        // it before this closure; the chief first, 1 without a recent estimate), while
-        // `request.coefficients` keep the model's k3. The carries and the floor's profiles above
-        // already fly it; an LP with one k3 per satellite takes it here, in `build`
-        // (`FormationProblem::with_k3_scales`, not in this planner yet).
         // What does not depend on the targets (the eclipse caps) is the same for every order.
         let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
             let problem = FormationProblem::with_options(r, options)?;
+            let problem = if scaled {
+                problem.with_k3_scales(k3_scales.clone())?
+            } else {
+                problem
+            };
             let problem = match &caps {
                 Some(caps) => problem.with_u_caps(caps.clone())?,
                 None => problem,

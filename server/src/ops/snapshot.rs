@@ -195,8 +195,8 @@ impl Snapshot {
     /// THE PER-SATELLITE DRAG FACTORS FOR THE PLAN, in the planner's row order (the chief first):
     /// each satellite's k3 over the model's (its latest drag estimate's factor when recent, else
     /// 1). [`Self::coefficients`] keep the model's k3 (f = 1, the chief's density unscaled), so
-    /// these are the absolute scales an LP with one k3 per satellite takes
-    /// (`FormationProblem::with_k3_scales`, not in this planner yet). The carries to the
+    /// these are the absolute scales the plan's LP takes
+    /// (`FormationProblem::with_k3_scales`, in `ops::plans`). The carries to the
     /// snapshot, each satellite's `decay` (the altitude floor's k3 profiles) and the command
     /// plan's week already fly them.
     #[must_use]
