@@ -210,8 +210,8 @@ pub struct SimulationResult {
     pub targets: Vec<Target>,
     /// Uplinks lost (a satellite's re-plan not received).
     pub uplinks_missed: usize,
-    /// Each satellite's last drag estimate (with `estimate_drag`), chief first; `None` where
-    /// there was not yet enough tracking.
+    /// Each satellite's last drag estimate (with `estimate_drag`; empty without), chief first;
+    /// `None` where there was not yet enough tracking.
     pub drag_estimates: Vec<Option<DragFactor>>,
     /// The slot allocation made from the first measurement (`assign_slots`).
     pub slots: Option<SlotOutcome>,
@@ -476,7 +476,11 @@ pub fn simulate_with_progress(
         u_max: sc.u_max(),
         epoch: cfg.epoch,
     };
-    let mut drag_estimates: Vec<Option<DragFactor>> = vec![None; n];
+    let mut drag_estimates: Vec<Option<DragFactor>> = if cfg.estimate_drag.is_some() {
+        vec![None; n]
+    } else {
+        Vec::new()
+    };
     // The model's decay with altitude, about the chief's first mean a (set at the first
     // measurement).
     let mut model_decay: Option<Decay> = None;

@@ -855,7 +855,7 @@ fn simulate_monte_carlo_reports_every_run_and_the_spread_the_same_on_one_thread_
     assert!((0.0..=1.0).contains(&rate));
     let csv = std::fs::read_to_string(out_dir.join("runs.csv")).unwrap();
     assert_eq!(csv.lines().count(), 4, "{csv}");
-    assert!(csv.starts_with("run,density_scale,"));
+    assert!(csv.starts_with("estimate_drag,run,density_scale,"), "{csv}");
     for svg in ["t_f_cdf.svg", "errors_cdf.svg"] {
         assert!(
             std::fs::read_to_string(out_dir.join(svg))

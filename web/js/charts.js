@@ -44,7 +44,9 @@ export function joinSeries(parts) {
  * spec: {title, x: [...], series: [{label, y: [...], color, dash, points, line, stepped, fill, unit, digits}],
  *        xTime (default true), xLabel, yLabel, unit, digits, height, group (zoom/cursor sync key),
  *        yRange [min, max], yTicks [[value, text]...], bands [[start, end]...], bandColor,
- *        tableRows (max rows in the data table)}
+ *        yLines [{y, label, color, dash}] (horizontal reference lines across the whole plot, kept
+ *        inside the y range), fillBetween [{upper, lower, color}] (indices into series: the area
+ *        between two series filled, e.g. a ±1σ band), tableRows (max rows in the data table)}
  */
 export function chart(container, spec) {
   const uPlot = lib();
@@ -66,6 +68,8 @@ export function chart(container, spec) {
     bands,
     bandColor = 'rgba(60, 60, 110, 0.16)',
     markers = [],
+    yLines = [],
+    fillBetween = [],
     tableRows = 300,
     xRange,
   } = spec;
@@ -121,6 +125,40 @@ export function chart(container, spec) {
     }
     ctx.restore();
   };
+  // Horizontal reference lines (e.g. a model's value), labelled at the plot's left end.
+  const yLinesHook = (u) => {
+    if (!yLines.length) return;
+    const { ctx, bbox } = u;
+    const dpr = window.devicePixelRatio || 1;
+    ctx.save();
+    for (const l of yLines) {
+      const y = u.valToPos(l.y, 'y', true);
+      if (y < bbox.top || y > bbox.top + bbox.height) continue;
+      ctx.strokeStyle = l.color || '#25822f';
+      ctx.lineWidth = 1.5 * dpr;
+      ctx.setLineDash((l.dash || [6, 4]).map((d) => d * dpr));
+      ctx.beginPath();
+      ctx.moveTo(bbox.left, y);
+      ctx.lineTo(bbox.left + bbox.width, y);
+      ctx.stroke();
+      if (l.label) {
+        ctx.setLineDash([]);
+        ctx.textAlign = 'left';
+        ctx.textBaseline = 'alphabetic';
+        ctx.fillStyle = l.color || '#25822f';
+        ctx.font = `${Math.round(11 * dpr)}px system-ui, sans-serif`;
+        ctx.fillText(l.label, bbox.left + 4 * dpr, y - 4 * dpr);
+      }
+    }
+    ctx.restore();
+  };
+  // The y range of the data widened to the reference lines (uPlot's own padding otherwise).
+  const yLineValues = yLines.map((l) => l.y).filter(Number.isFinite);
+  const yScale = yRange
+    ? { range: yRange }
+    : yLineValues.length
+      ? { range: (u, min, max) => uPlot.rangeNum(Math.min(min ?? yLineValues[0], ...yLineValues), Math.max(max ?? yLineValues[0], ...yLineValues), 0.1, true) }
+      : {};
   let syncing = false;
   let built = false;
   // How each series answers the cursor: measurements only where one was taken, steps hold until
@@ -135,8 +173,9 @@ export function chart(container, spec) {
     padding: [12, xTime ? 56 : 24, 0, 0],
     scales: {
       x: { time: xTime },
-      y: yRange ? { range: yRange } : {},
+      y: yScale,
     },
+    bands: fillBetween.map((b) => ({ series: [b.upper + 1, b.lower + 1], fill: b.color || 'rgba(31, 99, 180, 0.12)' })),
     series: [
       { label: xLabel, value: (u, v) => fmtX(v) },
       ...series.map((s, i) => {
@@ -196,7 +235,7 @@ export function chart(container, spec) {
     legend: { live: true },
     hooks: {
       drawClear: [bandsHook],
-      draw: [markersHook],
+      draw: [yLinesHook, markersHook],
       setScale: [
         (u, key) => {
           if (key !== 'x' || !group || syncing || !built) return;

@@ -36,48 +36,16 @@ pub fn minimum_time_from_s(
     x0: &RelativeState,
     target_rad: f64,
 ) -> Option<f64> {
-    // z = (Δθ − Δθ*) / k1 [m s]: z' = Δa, Δa' = k3 (u_p − u_1), |Δa'| ≤ r. Drive (z, Δa) to 0.
-    let k1 = c.k1_rad_per_m_s;
-    let r = (c.k3_m_per_s * (u_max - u_min)).abs();
-    if k1 == 0.0 || !r.is_finite() || r <= 0.0 {
-        return None;
-    }
-    let v0 = x0.da_m;
-    let d = -(x0.dtheta_rad - target_rad) / k1; // the z distance to cover
-    let (lo, hi) = (da_min_m.min(v0), da_max_m.max(v0));
-    // The profiles: ramp Δa from v0 to a peak vp, coast at vp, ramp to 0. The optimum is one of
-    // them with either no coast (vp a root of the distance equation) or vp at a bound; vp = v0
-    // and vp = 0 cover the degenerate cases.
-    let scale = d.abs() + v0 * v0 / r + 1.0;
-    let profile = |vp: f64| -> Option<f64> {
-        let t1 = (vp - v0).abs() / r;
-        let d1 = 0.5 * (v0 + vp) * t1;
-        let t3 = vp.abs() / r;
-        let d3 = 0.5 * vp * t3;
-        let rest = d - d1 - d3;
-        if rest.abs() <= 1e-12 * scale {
-            return Some(t1 + t3);
-        }
-        if vp == 0.0 {
-            return None;
-        }
-        let t2 = rest / vp;
-        (t2 >= 0.0).then_some(t1 + t2 + t3)
-    };
-    let mut candidates = vec![lo, hi, v0, 0.0];
-    let up = 0.5 * (2.0 * r * d + v0 * v0);
-    if up >= 0.0 {
-        candidates.push(up.sqrt());
-    }
-    let down = 0.5 * (v0 * v0 - 2.0 * r * d);
-    if down >= 0.0 {
-        candidates.push(-down.sqrt());
-    }
-    candidates
-        .into_iter()
-        .filter(|vp| (lo..=hi).contains(vp))
-        .filter_map(profile)
-        .min_by(f64::total_cmp)
+    // z = (Δθ − Δθ*) / k1 [m s]: z' = Δa, Δa' = k3 (u_p − u_1), |Δa'| ≤ r = |k3| (u_max − u_min)
+    // both ways: the two-rate profiles with equal rates.
+    minimum_time_with_rates_s(
+        c.k1_rad_per_m_s,
+        DaRates::of(c, u_min, u_max, 1.0, 1.0),
+        da_min_m,
+        da_max_m,
+        x0,
+        target_rad,
+    )
 }
 
 /// How fast a member's Δa can change against the chief when the two fly their own k3 scales

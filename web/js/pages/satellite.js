@@ -18,18 +18,36 @@ export async function render(root, params = {}) {
     root.append(h('p', { class: 'empty', id: 'no-satellites' }, 'No satellites yet: create one on the ', h('a', { href: href('fleet') }, 'Fleet page'), '.'));
     return;
   }
-  const wanted = Number(params.id);
-  const sat = satellites.find((s) => s.id === wanted) || satellites[0];
-  setParams({ id: sat.id });
+  // No id: the first satellite. An id that names none: said so, never another satellite's page.
+  const asked = params.id === undefined || params.id === '' ? null : String(params.id);
+  const wanted = asked === null ? satellites[0].id : /^[1-9][0-9]*$/.test(asked) ? Number(asked) : NaN;
+  const sat = satellites.find((s) => s.id === wanted) || null;
+  if (sat) setParams({ id: sat.id });
   const select = h(
     'select',
     { id: 'satellite-picker', name: 'satellite' },
-    satellites.map((s) => h('option', { value: String(s.id), selected: s.id === sat.id }, `${s.name} (#${s.id})`))
+    sat ? null : h('option', { value: '', selected: true, disabled: true }, 'Choose a satellite'),
+    satellites.map((s) => h('option', { value: String(s.id), selected: !!sat && s.id === sat.id }, `${s.name} (#${s.id})`))
   );
   select.addEventListener('change', () => {
     location.hash = href('satellite', { id: select.value });
   });
   root.append(h('div', { class: 'row picker' }, field('Satellite', select)));
+  if (!sat) {
+    root.append(
+      errorBox(
+        {
+          title: Number.isNaN(wanted) ? 'Not a satellite id' : 'No such satellite',
+          detail: Number.isNaN(wanted)
+            ? `“${asked}” in the address is not a satellite id (a whole number such as 1). Choose a satellite above, or open one from the Fleet page.`
+            : `There is no satellite #${wanted}: it may have been deleted. Choose a satellite above, or open one from the Fleet page.`,
+        },
+        'Satellite'
+      ),
+      h('p', {}, h('a', { href: href('fleet') }, 'Back to the Fleet page'))
+    );
+    return;
+  }
 
   root.append(
     section(
@@ -89,12 +107,14 @@ export async function render(root, params = {}) {
       x,
       yLabel: 'f (true / model decay)',
       digits: 4,
+      // The ±1σ band filled between its edges; its edges' points show it at a lone estimate too.
       series: [
         { label: 'f', y: list.map((e) => e.factor), points: true },
-        { label: 'f + 1σ', y: list.map((e) => e.factor + e.sigma), color: '#7a8ca3', dash: [6, 4], width: 1 },
-        { label: 'f − 1σ', y: list.map((e) => e.factor - e.sigma), color: '#7a8ca3', dash: [6, 4], width: 1 },
-        { label: 'model (f = 1)', y: list.map(() => 1), color: '#25822f', dash: [2, 4], width: 1 },
+        { label: 'f + 1σ', y: list.map((e) => e.factor + e.sigma), color: '#7a8ca3', width: 1, points: true, pointSize: 5 },
+        { label: 'f − 1σ', y: list.map((e) => e.factor - e.sigma), color: '#7a8ca3', width: 1, points: true, pointSize: 5 },
       ],
+      fillBetween: [{ upper: 1, lower: 2, color: 'rgba(31, 99, 180, 0.12)' }],
+      yLines: [{ y: 1, label: 'model (f = 1)', color: '#25822f', dash: [2, 4] }],
     });
     tableBox.append(
       table(
