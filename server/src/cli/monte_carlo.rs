@@ -291,7 +291,7 @@ fn table(r: &CampaignReport<'_>) -> String {
             }
         }
     }
-    causes.sort_by(|a, b| b.1.cmp(&a.1));
+    causes.sort_by_key(|c| std::cmp::Reverse(c.1));
     for (cause, k) in &causes {
         let _ = writeln!(s, "failed ×{k:<5}  {cause}");
     }
