@@ -123,7 +123,7 @@ export async function render(root, params) {
   if (history.error) plots.append(errorBox(history.error, 'The measured history could not be loaded'));
   const measured = new Map((history.members || []).map((m) => [m.satellite_id, m.points]));
   plots.append(
-    h('p', { class: 'hint' }, 'Points: measured (tracking). Dashed: the latest plan’s prediction from its epoch. Dotted: the target. The four charts zoom together.')
+    h('p', { class: 'hint' }, 'Points: measured (tracking). Dashed: the latest plan’s prediction from its epoch. Dotted: the target. Red lines on the Δθ chart: where the plan has a pair pass the same place along the track (Δθ between them through a whole revolution), when only Δa and the cross-track offset keep them apart; the plan page lists each pair’s closest approach. The four charts zoom together.')
   );
   const times = plan ? nodeTimes(plan) : [];
   const rowOf = (sid) => (plan ? plan.result.satellite_ids.indexOf(sid) - 1 : -1);
@@ -132,6 +132,7 @@ export async function render(root, params) {
   // One time range for the four charts: the measurements and the plan's nodes.
   const allTimes = [...[...measured.values()].flat().map((p) => toSeconds(p.epoch)), ...(times.length ? [times[0], times[times.length - 1]] : [])].filter(Number.isFinite);
   const xRange = allTimes.length ? [Math.min(...allTimes), Math.max(...allTimes)] : undefined;
+  const crossings = plan && times.length ? predictedCrossings(plan, formation, times, rowOf, satName) : [];
   const quantities = [
     { key: 'dtheta_deg', title: 'Δθ (along-track)', axis: 'Δθ', unit: 'deg', digits: 3, predicted: (r) => plan.result.dtheta_deg[r], target: (m) => m.target_dtheta_deg },
     {
@@ -196,8 +197,19 @@ export async function render(root, params) {
       group: `formation-${id}`,
       height: 250,
       xRange,
+      // Unlabelled on the plot (crossings of several pairs fall close together); listed below.
+      markers: q.key === 'dtheta_deg' ? crossings.map(({ x, color }) => ({ x, color })) : [],
       series: series.map((s, i) => ({ ...s, y: j.ys[i] })),
     });
+    if (q.key === 'dtheta_deg' && crossings.length) {
+      box.append(
+        h(
+          'p',
+          { class: 'hint', id: 'formation-crossings' },
+          `Predicted crossings (red): ${crossings.map((c) => `${c.label} ${utc(c.x, { seconds: false })}`).join('; ')}.`
+        )
+      );
+    }
   }
 
   // The achievable set.
@@ -279,4 +291,35 @@ function driftFlag(formation, satName, state, plan) {
     return h('p', { class: 'flag', id: 'drift-flag' }, badge('no plan yet', 'neutral'), ' The drift watch compares new tracking with the plan flown (that of the commands on board, else the latest): run the planner on the Plan page.');
   }
   return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the plan flown${limits}.`);
+}
+
+// Where the plan has two satellites pass the same place along the track: the Δθ between them
+// (a member's own against the chief, or the difference of two members') through a multiple of
+// 360°, linearly between the plan's nodes. Starting exactly on one (deployed together) is not a
+// crossing.
+function predictedCrossings(plan, formation, times, rowOf, satName) {
+  const rows = formation.members
+    .map((m) => ({ id: m.satellite_id, y: rowOf(m.satellite_id) >= 0 ? plan.result.dtheta_deg[rowOf(m.satellite_id)] : null }))
+    .filter((r) => r.y && r.y.length === times.length);
+  const pairs = rows.map((r) => ({ a: formation.chief_id, b: r.id, d: r.y }));
+  for (let i = 0; i < rows.length; i += 1) {
+    for (let j = i + 1; j < rows.length; j += 1) {
+      pairs.push({ a: rows[i].id, b: rows[j].id, d: rows[i].y.map((v, k) => v - rows[j].y[k]) });
+    }
+  }
+  const out = [];
+  for (const { a, b, d } of pairs) {
+    for (let k = 1; k < d.length; k += 1) {
+      const [d0, d1] = [d[k - 1], d[k]];
+      const lo = Math.ceil(Math.min(d0, d1) / 360);
+      const hi = Math.floor(Math.max(d0, d1) / 360);
+      for (let n = lo; n <= hi; n += 1) {
+        const c = 360 * n;
+        if ((d0 - c) * (d1 - c) >= 0 && !(d1 === c && d0 !== c)) continue;
+        const t = times[k - 1] + ((c - d0) / (d1 - d0)) * (times[k] - times[k - 1]);
+        out.push({ x: t, color: '#b00020', label: `${satName(a)} × ${satName(b)}` });
+      }
+    }
+  }
+  return out.sort((p, q) => p.x - q.x);
 }

@@ -102,16 +102,18 @@ export async function render(root, params = {}) {
       ])
     );
     const x = list.map((e) => toSeconds(e.epoch));
+    // Estimates at one epoch only: no band to fill, so the band's edges are drawn as points.
+    const lone = new Set(x).size === 1;
     chart(chartBox, {
       title: `Drag factor of ${sat.name}`,
       x,
       yLabel: 'f (true / model decay)',
       digits: 4,
-      // The ±1σ band filled between its edges; its edges' points show it at a lone estimate too.
+      // The ±1σ band filled between its edges.
       series: [
         { label: 'f', y: list.map((e) => e.factor), points: true },
-        { label: 'f + 1σ', y: list.map((e) => e.factor + e.sigma), color: '#7a8ca3', width: 1, points: true, pointSize: 5 },
-        { label: 'f − 1σ', y: list.map((e) => e.factor - e.sigma), color: '#7a8ca3', width: 1, points: true, pointSize: 5 },
+        { label: 'f + 1σ', y: list.map((e) => e.factor + e.sigma), color: '#7a8ca3', width: 1, points: lone, pointSize: 5 },
+        { label: 'f − 1σ', y: list.map((e) => e.factor - e.sigma), color: '#7a8ca3', width: 1, points: lone, pointSize: 5 },
       ],
       fillBetween: [{ upper: 1, lower: 2, color: 'rgba(31, 99, 180, 0.12)' }],
       yLines: [{ y: 1, label: 'model (f = 1)', color: '#25822f', dash: [2, 4] }],
