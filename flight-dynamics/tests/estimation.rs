@@ -341,9 +341,10 @@ fn fly(density_scale: f64, area_factor: f64, days: usize) -> Flown {
 
 fn recovers(density_scale: f64, area_factor: f64, truth: f64) {
     // Achieved: 0.6978 ± 0.0063 for 0.7 (−0.35σ), 0.8475 ± 0.0063 for 0.85 (−0.40σ).
-    // Four days flown; the first three fitted with σ_a = 20 m of tracking noise added to each
-    // mean a (seeded), the fourth predicted from the fit and compared with the noise-free truth.
-    let days = 4;
+    // Ten days flown; the first three fitted with σ_a = 20 m of tracking noise added to each
+    // mean a (seeded), the next week predicted from the fit (what a command plan's mean-orbit
+    // carry does) and compared with the noise-free truth.
+    let days = 10;
     let flown = fly(density_scale, area_factor, days);
     let att = attitude(days);
     let fit_end = 3.0 * 86_400.0;
@@ -399,8 +400,8 @@ fn recovers(density_scale: f64, area_factor: f64, truth: f64) {
         clean.residual_rms_m
     );
     assert!((clean.factor / truth - 1.0).abs() < 5e-3, "{}", clean.factor);
-    // The fourth day predicted: with f̂ from the fit's start, and with the model as it stands
-    // (f = 1) from the fitted a at the fit's last epoch.
+    // The week after the fit predicted: with f̂ from the fit's start, and with the model as it
+    // stands (f = 1) from the fitted a at the fit's last epoch.
     let times: Vec<Epoch> = later.iter().map(|m| m.epoch).collect();
     let with_f = est.predict(&e, &att, &times);
     let unit = DragEstimate {
@@ -419,13 +420,13 @@ fn recovers(density_scale: f64, area_factor: f64, truth: f64) {
     let (err_f, err_1) = (worst(&with_f), worst(&unit));
     let sigma_end = with_f.iter().map(|p| p.sigma_m).fold(0.0, f64::max);
     eprintln!(
-        "day 4 worst error: {err_f:.1} m with f̂ (predicted 1-σ up to {sigma_end:.1} m), {err_1:.1} m with f = 1"
+        "the week's worst error: {err_f:.1} m with f̂ (predicted 1-σ up to {sigma_end:.1} m), {err_1:.1} m with f = 1"
     );
-    // Achieved: 0.7 m with f̂ (predicted 1-σ up to 8.3 m) in both cases; with f = 1, 160 m
-    // (f = 0.7) and 82 m (f = 0.85).
+    // Achieved: 2.1 m (f = 0.7) and 2.7 m (f = 0.85) with f̂, predicted 1-σ up to 29 m; with
+    // f = 1, 1185 m and 605 m.
     // With f̂ the error stays within 3 predicted σ plus 3 m of the model's own error (0.3% of
-    // four days' ~1.5 km decay is 5 m; the fit takes most of it into f̂); with f = 1 it is
-    // |1 − f| of a day's decay at f (~350 m/day at f = 0.7).
+    // the week's decay, which the fit takes mostly into f̂); with f = 1 it is |1 − f| / f of the
+    // week's decay (~0.43 × 2.8 km at f = 0.7).
     assert!(err_f < 3.0 * sigma_end + 3.0, "{err_f}");
     assert!(err_f < 0.25 * err_1, "{err_f} vs {err_1}");
 }
