@@ -385,6 +385,13 @@ paths:
         no decay).
       operationId: createDragEstimate
       responses:
+        "200":
+          description: >-
+            The same fit as the latest stored estimate (no new tracking, the same attitude on
+            board): that estimate, nothing stored or audited.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/DragEstimate" }
         "201":
           description: The stored estimate.
           content:

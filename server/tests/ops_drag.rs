@@ -187,8 +187,32 @@ async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_
         assert_eq!(audit[0].actor, "olga");
         assert_eq!(audit[0].detail["estimate_id"], e["id"]);
     }
-    // A second estimate from the same tracking: the history lists both, by epoch, newest last.
+    // A second request on the same tracking and attitude is the same fit: the stored estimate
+    // again (200, not 201), nothing stored or audited twice, the history one point per fit.
+    let (status, repeat) = client
+        .as_role("olga", Role::Operator)
+        .post_json(
+            &format!("/api/v1/satellites/{}/drag-estimates", w.ids.1),
+            &json!({}),
+        )
+        .await;
+    assert_eq!(status, StatusCode::OK, "{repeat}");
+    assert_eq!(repeat["id"], json!(ids[1]));
     let again = drag::estimate(&w.ctx, w.ids.1, &alice).await.unwrap();
+    assert_eq!(again.id, ids[1]);
+    let audit = w
+        .ctx
+        .store
+        .list_audit(Some(SubjectKind::Satellite), Some(w.ids.1), 10)
+        .await
+        .unwrap();
+    assert_eq!(
+        audit
+            .iter()
+            .filter(|a| a.action == "satellite.drag_estimate")
+            .count(),
+        1
+    );
     let (status, list) = client
         .as_role("vic", Role::Viewer)
         .get(&format!("/api/v1/satellites/{}/drag-estimates", w.ids.1))
@@ -200,7 +224,7 @@ async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_
         .iter()
         .map(|e| e["id"].as_i64().unwrap())
         .collect();
-    assert_eq!(listed, vec![ids[1], again.id]);
+    assert_eq!(listed, vec![ids[1]]);
     // The next plan carries each satellite with its own factor, and its command plan's week too.
     let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
         .await

@@ -34,5 +34,11 @@ pub async fn create(
 ) -> Result<(StatusCode, Json<DragEstimateRecord>), ApiError> {
     let actor = caller.actor();
     let id = parse_id(&id, "satellite")?;
-    Ok((StatusCode::CREATED, Json(drag::estimate(&ctx, id, &actor).await?)))
+    let (estimate, stored) = drag::estimate_once(&ctx, id, &actor).await?;
+    let status = if stored {
+        StatusCode::CREATED
+    } else {
+        StatusCode::OK
+    };
+    Ok((status, Json(estimate)))
 }

@@ -44,12 +44,40 @@ pub async fn estimate(
     satellite_id: i64,
     actor: &Actor,
 ) -> Result<DragEstimateRecord, OpsError> {
+    estimate_once(ctx, satellite_id, actor).await.map(|(e, _)| e)
+}
+
+/// [`estimate`], saying whether it stored a new estimate: the same fit again (no new tracking,
+/// the same attitude on board) is the latest stored estimate, not a copy of it, so a satellite's
+/// history holds one point per fit and repeated requests change nothing (nothing is written or
+/// audited).
+pub async fn estimate_once(
+    ctx: &Context,
+    satellite_id: i64,
+    actor: &Actor,
+) -> Result<(DragEstimateRecord, bool), OpsError> {
     let sat = super::satellites::get(ctx, satellite_id).await?;
     let new = compute(ctx, &sat).await?;
-    Ok(ctx
+    let latest = ctx.store.latest_drag_estimates(&[sat.id]).await?;
+    if let Some(same) = latest.into_iter().find(|e| same_fit(e, &new)) {
+        return Ok((same, false));
+    }
+    let stored = ctx
         .store
         .create_drag_estimate(&new, actor.as_str(), ctx.now())
-        .await?)
+        .await?;
+    Ok((stored, true))
+}
+
+/// A stored estimate of the same measurements and attitude: the same window and points, and
+/// (the fit being deterministic) the same factor and σ.
+fn same_fit(e: &DragEstimateRecord, new: &NewDragEstimate) -> bool {
+    e.satellite_id == new.satellite_id
+        && e.epoch == new.epoch
+        && e.window_start == new.window_start
+        && e.points_used == new.points_used
+        && e.factor.to_bits() == new.factor.to_bits()
+        && e.sigma.to_bits() == new.sigma.to_bits()
 }
 
 /// The estimate from the stored tracking and command plans (not stored).

@@ -83,7 +83,10 @@ export async function render(root, params = {}) {
     )
   );
 
+  // The newest stored estimate's id: a request that finds the same fit gets it back (nothing new).
+  let latestId = null;
   const show = (list) => {
+    latestId = list.length ? list[list.length - 1].id : null;
     replace(latestBox);
     replace(chartBox);
     replace(tableBox);
@@ -145,8 +148,14 @@ export async function render(root, params = {}) {
     busy(estimate, async () => {
       try {
         requireRole('estimating the drag factor', 'operator');
+        const before = latestId;
         const e = await api(`/api/v1/satellites/${sat.id}/drag-estimates`, { method: 'POST' });
-        flash(status, `Estimated f = ${num(e.factor, 4)} ± ${num(e.sigma, 4)} from ${e.points_used} tracking epochs up to ${utc(e.epoch)}.`);
+        flash(
+          status,
+          e.id === before
+            ? `No new tracking or attitude since estimate #${e.id}: the same fit, f = ${num(e.factor, 4)} ± ${num(e.sigma, 4)} up to ${utc(e.epoch)}; nothing stored.`
+            : `Estimated f = ${num(e.factor, 4)} ± ${num(e.sigma, 4)} from ${e.points_used} tracking epochs up to ${utc(e.epoch)}.`
+        );
         await load();
       } catch (err) {
         replace(status, errorBox(err, 'No estimate'));
