@@ -320,7 +320,9 @@ impl MonteCarlo {
     #[must_use]
     pub fn draw(&self, run: usize) -> (SimulationConfig, Draw) {
         let s = &self.settings;
-        let seed = splitmix(s.seed ^ splitmix(run as u64 + 1));
+        // SplitMix64 of the seed and the run: independent-looking seeds from consecutive runs.
+        let mix = |x: u64| Gaussian::new(x).next_seed();
+        let seed = mix(s.seed ^ mix(run as u64 + 1));
         let mut g = Gaussian::new(seed);
         let mut cfg = self.base.clone();
         let n = cfg.targets.len() + 1;
@@ -498,14 +500,6 @@ pub fn mean_a_sigma_m(position_sigma_m: f64, velocity_sigma_m_s: f64) -> f64 {
     (2.5 * position_sigma_m)
         .hypot(1800.0 * velocity_sigma_m_s)
         .max(2.0)
-}
-
-/// SplitMix64's finalizer: independent-looking seeds from consecutive integers.
-fn splitmix(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }
 
 #[cfg(test)]
