@@ -404,6 +404,16 @@ const scenarios = {
     assert(/Internal error/.test(internal) && /cause is in its log/.test(internal), `a 500 problem is shown in words (${internal})`);
     await page.unroute('**/api/v1/formations');
     await shot(page, 'error');
+    // An address naming no formation says so, never showing another formation's page.
+    await page.goto(`${base}/#/formation?id=424242`);
+    await ready(page, 'formation');
+    const unknown = await page.locator('main').textContent();
+    assert(/No such formation/.test(unknown) && /#424242/.test(unknown), `an unknown formation id is named (${unknown.slice(0, 200)})`);
+    assert((await page.locator('#s-status').count()) === 0, 'no formation is shown for an unknown id');
+    await page.goto(`${base}/#/plan?formation=abc`);
+    await ready(page, 'plan');
+    const notId = await page.locator('main').textContent();
+    assert(/Not a formation id/.test(notId), `a formation id that is not a number is named (${notId.slice(0, 200)})`);
     // A page that does not exist falls back to the fleet.
     await page.goto(`${base}/#/nowhere`);
     await ready(page, 'fleet');

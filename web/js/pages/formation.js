@@ -15,6 +15,7 @@ import { STALE_TEXT, isStale } from '../thresholds.js';
 export async function render(root, params) {
   const picked = await formationPicker(root, params, 'formation');
   const [sats, fleet] = await Promise.all([api('/api/v1/satellites').catch(() => []), api('/api/v1/fleet').catch(() => [])]);
+  if (picked && !picked.formation) return;
   if (!picked) {
     if (sats.length >= 2) {
       root.append(section('New formation', formationForm({ satellites: sats, fleet, onSaved: (f) => { location.hash = href('formation', { id: f.id }); } })));
