@@ -1178,8 +1178,9 @@ components:
       required: [estimate_id, factor, sigma, epoch, age_s]
       properties:
         estimate_id: { type: integer }
-        factor: { type: number }
-        sigma: { type: number }
+        factor: { type: number, description: "The factor the decay was scaled by: the estimate's, pooled with the formation's other recent estimates (random effects, DerSimonian–Laird: factors that differ by no more than their noise all take their weighted mean)." }
+        estimated_factor: { type: number, description: "The estimate's own factor (absent in plans made before pooling: then factor)." }
+        sigma: { type: number, description: "The estimate's 1σ." }
         epoch: { $ref: "#/components/schemas/Instant" }
         age_s: { type: number, description: "The estimate's age at the plan's start." }
     GpsState:
@@ -1383,6 +1384,28 @@ components:
         da_m: { type: number, description: "Δa between them then (other − satellite)." }
         crossing: { type: boolean, description: "At the same place along the track: Δa alone separates them." }
         below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km (never, in a plan made with keep_apart)." }
+    HorizonCut:
+      type: object
+      additionalProperties: false
+      description: "The formation's horizon cut short: a satellite holding LOW_DRAG (u_min, the least drag any plan gives it) leaves the atmosphere model's range (150 km) before it ends, where the mean-element prediction ends; the plan stops 10 orbits before (checked every 10)."
+      required: [formation_horizon_orbits, horizon_orbits, satellite_id, floor_km, floor_reached_at]
+      properties:
+        formation_horizon_orbits: { type: integer, description: "The formation's horizon_orbits." }
+        horizon_orbits: { type: integer, description: "The horizon planned." }
+        satellite_id: { type: integer, description: "The satellite that reaches 150 km first holding u_min." }
+        floor_km: { type: number, description: "150." }
+        floor_reached_at: { $ref: "#/components/schemas/Instant" }
+    FloorUntil:
+      type: object
+      additionalProperties: false
+      description: "The altitude floor held to the maneuver's end. A satellite holding LOW_DRAG (u_min) reaches altitude_floor_km within the plan whatever it commands (mean a only falls), so the floor is held to where the maneuver ends: every satellite's drag to there within what takes it to the floor. After it, in formation, the satellites reach the floor holding u_min."
+      required: [until_orbits, until, satellite_id, floor_reached_at, altitude_km]
+      properties:
+        until_orbits: { type: integer, description: "Orbits from the plan's start the floor is held over: the maneuver's end, or where the first satellite reaches the floor holding u_min if the maneuver does not end before." }
+        until: { $ref: "#/components/schemas/Instant" }
+        satellite_id: { type: integer, description: "The satellite that reaches the floor first holding u_min." }
+        floor_reached_at: { $ref: "#/components/schemas/Instant" }
+        altitude_km: { type: array, items: { type: number }, description: "Each satellite's mean altitude at until, in satellite_ids order." }
     MinimumTime:
       type: object
       additionalProperties: false
@@ -1398,7 +1421,7 @@ components:
     PlanPreview:
       type: object
       additionalProperties: false
-      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion, altitude_floor_km, lowest_altitude_km, floor_limited, lifetime_months]
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion, altitude_floor_km, lowest_altitude_km, floor_limited, lifetime_months, horizon_cut, floor_until]
       properties:
         computed_at: { $ref: "#/components/schemas/Instant" }
         oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
@@ -1420,6 +1443,8 @@ components:
         lowest_altitude_km: { type: [number, "null"], description: "The lowest mean altitude any satellite reaches (at the plan's end: mean a only falls)." }
         floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
         lifetime_months: { type: [number, "null"], description: "The shortest time from the plan's end to re-entry (150 km) holding LOW_DRAG, in months of 30.44 days (Vallado's static atmosphere, no solar cycle)." }
+        horizon_cut: { oneOf: [{ $ref: "#/components/schemas/HorizonCut" }, { type: "null" }], description: "When the atmosphere model's range cut the formation's horizon short (horizon_orbits is then the horizon planned)." }
+        floor_until: { oneOf: [{ $ref: "#/components/schemas/FloorUntil" }, { type: "null" }], description: "When the altitude floor is held to the maneuver's end rather than the plan's." }
     SlotAllocation:
       type: object
       additionalProperties: false
@@ -1542,6 +1567,8 @@ components:
             final_altitude_km: { type: array, items: { type: number }, description: "Where each satellite's mean altitude ends (its lowest over the plan), in satellite_ids order." }
             floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
             lifetime_months: { type: array, items: { type: number }, description: "Months (30.44 days) from the plan's end to re-entry (150 km) holding LOW_DRAG, per satellite in satellite_ids order, in Vallado's static exponential atmosphere (no solar cycle)." }
+            horizon_cut: { $ref: "#/components/schemas/HorizonCut" }
+            floor_until: { $ref: "#/components/schemas/FloorUntil" }
     CommandPlan:
       type: object
       required: [id, formation_id, plan_id, state, start, end, created_at, created_by, placement, min_dwell_s, eclipse_margin_s, shadow_model, sun_model, satellites]

@@ -11,7 +11,8 @@ use axum::http::StatusCode;
 use serde_json::{Value, json};
 
 use common::Client;
-use common::world::{R0, World, world};
+use common::world::{E0, R0, World, at, world};
+use dragfleet::model::Epoch;
 use dragfleet::storage::Storage;
 
 /// The world (member 100 m below the chief) and a plan made over HTTP.
@@ -196,31 +197,63 @@ async fn an_eclipse_only_plan_says_its_u_was_capped_by_eclipse(store: Arc<dyn St
     }
 }
 
-async fn a_horizon_longer_than_the_orbit_lasts_is_refused_before_the_solve(store: Arc<dyn Storage>) {
+async fn past_where_low_drag_reaches_the_floor_the_floor_is_held_to_the_maneuvers_end(
+    store: Arc<dyn Storage>,
+) {
     // Physics: the paper's CubeSat at LOW drag (C_d A/m = 2.2 · 0.015 / 1.5) decays from 440 km
-    // to 150 km in ≈ 296 days ≈ 4,570 orbits (ȧ = −ρ C_d (A/m) √(μa) integrated hourly through
-    // Vallado's exponential table, Fundamentals of Astrodynamics Table 8-4). No plan can last
-    // 6,000 orbits; 10% either side for the propagator's density at the geodetic altitude.
+    // to the default floor, 250 km, in ≈ 4,545 orbits (292 days) and to 150 km, where the
+    // atmosphere model ends, in ≈ 4,622 (ȧ = −ρ C_d (A/m) √(μa) integrated each minute through
+    // Vallado's exponential table, Fundamentals of Astrodynamics Table 8-4). No plan of 6,000
+    // orbits keeps it above the floor to its end whatever it commands: the horizon stops before
+    // 150 km and the floor is held to the maneuver's end. 10% either side for the propagator's
+    // density at the geodetic altitude, which the service's decay follows.
     let w = world(store, json!({"name": "long", "horizon_orbits": 6000})).await;
     let c = Client::new(&w.ctx);
     let (s, p) = c
         .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
         .await;
-    assert_eq!(
-        (s, p["field"].as_str()),
-        (StatusCode::UNPROCESSABLE_ENTITY, Some("horizon_orbits")),
-        "{p}"
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    let r = &p["result"];
+    eprintln!(
+        "horizon cut {}; floor until {}",
+        r["horizon_cut"], r["floor_until"]
     );
-    let detail = p["detail"].as_str().unwrap();
-    let orbit: f64 = detail
-        .split("by orbit ")
-        .nth(1)
-        .and_then(|r| r.split_whitespace().next())
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("{detail}"));
-    assert!((orbit - 4570.0).abs() < 457.0, "{detail}");
-    let (_, plans) = c.get(&format!("/api/v1/formations/{}/plans", w.formation)).await;
-    assert_eq!(plans.as_array().map(Vec::len), Some(0), "nothing stored: {plans}");
+    let f = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    let period_s = f(&r["period_s"]);
+    let orbits_to = |v: &Value| Epoch::parse(v.as_str().unwrap()).unwrap().seconds_since(&at(E0)) / period_s;
+    let cut = &r["horizon_cut"];
+    assert_eq!(cut["formation_horizon_orbits"], json!(6000), "{cut}");
+    assert_eq!(cut["floor_km"], json!(150.0), "{cut}");
+    let to_150 = orbits_to(&cut["floor_reached_at"]);
+    assert!((to_150 - 4622.0).abs() < 462.2, "{cut}");
+    let n = cut["horizon_orbits"].as_u64().unwrap() as usize;
+    assert!(n as f64 <= to_150 - 10.0 + 1e-9, "{cut}");
+    assert_eq!(
+        r["u"][0].as_array().unwrap().len(),
+        n - 1,
+        "one control per orbit of the horizon"
+    );
+    let until = &r["floor_until"];
+    let to_floor = orbits_to(&until["floor_reached_at"]);
+    assert!((to_floor - 4545.0).abs() < 454.5, "{until}");
+    // Held to where the maneuver (ℓ = 1, hundreds of orbits) ends, every satellite above it there.
+    let maneuver = r["maneuver_orbits"].as_u64().unwrap();
+    assert_eq!(until["until_orbits"], json!(maneuver), "{until}");
+    let there: Vec<f64> = until["altitude_km"].as_array().unwrap().iter().map(f).collect();
+    assert!(there.iter().all(|&h| (250.0..440.0).contains(&h)), "{there:?}");
+    // The plan's end is where holding u_min took them, below the floor, and says so.
+    let ends: Vec<f64> = r["final_altitude_km"].as_array().unwrap().iter().map(f).collect();
+    assert!(ends.iter().all(|&h| h < 250.0), "{ends:?}");
+    // The preview says the same, and names the horizon it planned.
+    let (s, v) = c
+        .post_json(
+            &format!("/api/v1/formations/{}/plan-preview", w.formation),
+            &pair_body(&w, 1, 6000),
+        )
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["horizon_orbits"], json!(n), "{v}");
+    assert_eq!(v["floor_until"]["until_orbits"], json!(maneuver), "{v}");
 }
 
 /// The world's formation as its body (`common::world::world` with no overrides), with `l` and
@@ -332,8 +365,8 @@ async fn a_min_time_plan_arrives_no_later_than_the_papers_plan_and_reports_both(
     // What it minimized is its drag.
     assert_eq!(r["objective"], r["drag_orbits"]);
     // The arrival instant: the start plus that many periods, in UTC.
-    let epoch = dragfleet::model::Epoch::parse(input["epoch"].as_str().unwrap()).unwrap();
-    let at = dragfleet::model::Epoch::parse(mt["arrival"].as_str().unwrap()).unwrap();
+    let epoch = Epoch::parse(input["epoch"].as_str().unwrap()).unwrap();
+    let at = Epoch::parse(mt["arrival"].as_str().unwrap()).unwrap();
     assert!(
         (at.seconds_since(&epoch) - arrival * f(&r["period_s"])).abs() < 1e-3,
         "{mt}"
@@ -461,13 +494,13 @@ async fn crossed(store: Arc<dyn Storage>) -> (World, Client, i64, Value) {
         .unwrap()
         .id;
     let back = w.ctx.now();
-    w.clock.set(&common::world::at(common::world::E0));
+    w.clock.set(&at(E0));
     let (m, p) = (-10f64.to_radians(), 10f64.to_radians());
     let r = common::world::post_gps(
         &w.ctx,
         vec![
-            common::world::gps(70002, common::world::E0, R0, m),
-            common::world::gps(70003, common::world::E0, R0, p),
+            common::world::gps(70002, E0, R0, m),
+            common::world::gps(70003, E0, R0, p),
         ],
     )
     .await;
@@ -608,7 +641,7 @@ on_both_backends!(
     a_stored_plan_is_read_back_by_its_id,
     planning_an_unknown_formation_is_not_found,
     plans_are_immutable,
-    a_horizon_longer_than_the_orbit_lasts_is_refused_before_the_solve,
+    past_where_low_drag_reaches_the_floor_the_floor_is_held_to_the_maneuvers_end,
     an_eclipse_only_plan_says_its_u_was_capped_by_eclipse,
     a_preview_is_the_plan_the_formation_would_make_now_and_stores_nothing,
     a_preview_of_an_edit_moves_with_the_target_and_leaves_the_formation_as_it_was,

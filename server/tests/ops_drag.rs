@@ -273,6 +273,58 @@ async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_
     assert_eq!(snap.k3_scales(), vec![1.0, 1.0]);
 }
 
+async fn the_scheduled_replan_estimates_each_satellites_drag_first_and_plans_with_it(
+    store: Arc<dyn Storage>,
+) {
+    let w = flown(store).await;
+    let now = w.ctx.now();
+    let plan = plans::plan_for_job(&w.ctx, w.formation, now, None)
+        .await
+        .unwrap()
+        .unwrap();
+    let (a, b) = w.ids;
+    let estimates = w.ctx.store.latest_drag_estimates(&[a, b]).await.unwrap();
+    assert_eq!(estimates.len(), 2, "{estimates:?}");
+    for (sid, truth) in [a, b].into_iter().zip(TRUTH) {
+        let e = estimates.iter().find(|e| e.satellite_id == sid).unwrap();
+        // The same truth as the operator's estimate (the propagator's density scale), by the
+        // scheduler, and audited as its.
+        assert!((e.factor - truth).abs() <= 3.0 * e.sigma, "{e:?} against {truth}");
+        assert_eq!(e.created_by, "scheduler");
+        let audit = w
+            .ctx
+            .store
+            .list_audit(Some(SubjectKind::Satellite), Some(sid), 1)
+            .await
+            .unwrap();
+        assert_eq!(
+            (audit[0].action.as_str(), audit[0].actor.as_str()),
+            ("satellite.drag_estimate", "scheduler")
+        );
+    }
+    // The plan flies them.
+    let used: Vec<i64> = plan
+        .input
+        .carried
+        .iter()
+        .map(|c| c.drag_factor.unwrap().estimate_id)
+        .collect();
+    let want: Vec<i64> = [a, b]
+        .iter()
+        .map(|sid| estimates.iter().find(|e| e.satellite_id == *sid).unwrap().id)
+        .collect();
+    assert_eq!(used, want);
+    // The next night without new tracking estimates nothing again.
+    plans::plan_for_job(&w.ctx, w.formation, now, None)
+        .await
+        .unwrap()
+        .unwrap();
+    for sid in [a, b] {
+        let all = w.ctx.store.list_drag_estimates(sid, 10).await.unwrap();
+        assert_eq!(all.len(), 1, "{all:?}");
+    }
+}
+
 async fn too_little_tracking_or_no_known_attitude_is_refused_naming_it(store: Arc<dyn Storage>) {
     let w = world(store, json!({"name": "few"})).await;
     let client = Client::new(&w.ctx);
@@ -450,6 +502,30 @@ async fn the_store_keeps_estimates_by_epoch_and_the_latest_per_satellite(store: 
 
 on_both_backends!(
     a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_with,
+    the_scheduled_replan_estimates_each_satellites_drag_first_and_plans_with_it,
     too_little_tracking_or_no_known_attitude_is_refused_naming_it,
     the_store_keeps_estimates_by_epoch_and_the_latest_per_satellite,
 );
+
+#[test]
+fn val_factors_that_differ_by_no_more_than_their_noise_pool_to_their_weighted_mean() {
+    use dragfleet::model::drag::pooled_factors;
+    // DerSimonian–Laird (1986): Q = Σ w (f − f̄)² ≤ n − 1 gives τ² = 0, every factor f̄. Here
+    // w = (1e4, 2.5e3, 1e4), f̄ = (1e4·1.00 + 2.5e3·1.02 + 1e4·0.99) / 2.25e4 = 0.99556, and
+    // Q = 1e4·(0.00444)² + 2.5e3·(0.02444)² + 1e4·(0.00556)² = 2.0 − a little ≤ 2.
+    let pooled = pooled_factors(&[(1.00, 0.01), (1.02, 0.02), (0.99, 0.01)]);
+    let mean = (1e4 * 1.00 + 2.5e3 * 1.02 + 1e4 * 0.99) / 2.25e4;
+    assert!(
+        pooled.iter().all(|f| (f - mean).abs() < 1e-12),
+        "{pooled:?} against {mean}"
+    );
+    // Factors far apart against their σ (0.7 ± 0.03 and 1.3 ± 0.006: Q ≈ 385) keep their own to
+    // within a tenth of their σ: τ² ≈ 0.09 ≫ σ².
+    let pooled = pooled_factors(&[(0.7, 0.03), (1.3, 0.006)]);
+    assert!(
+        (pooled[0] - 0.7).abs() < 0.003 && (pooled[1] - 1.3).abs() < 0.0006,
+        "{pooled:?}"
+    );
+    // One estimate is itself.
+    assert_eq!(pooled_factors(&[(0.85, 0.01)]), vec![0.85]);
+}

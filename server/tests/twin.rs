@@ -17,6 +17,8 @@ use std::collections::BTreeSet;
 
 use dragfleet::cli::Scenario;
 use dragfleet::model::audit::AuditEntry;
+use dragfleet::model::drag::{DRAG_FACTOR_MAX_SIGMA, DragEstimateRecord};
+use dragfleet::model::plan::Plan;
 use dragfleet::twin::{Faults, TwinReport, TwinSettings};
 use flight_dynamics::simulation::simulate;
 
@@ -25,7 +27,7 @@ use common::twin::SCENARIO_1;
 /// The longest the twin may fly: the direct simulation forms scenario 1 in 73 days (README).
 const MAX_DAYS: f64 = 110.0;
 
-async fn fly(faults: Faults, density: Option<f64>) -> (TwinReport, Vec<AuditEntry>) {
+async fn fly(faults: Faults, density: Option<f64>) -> (TwinReport, Flown) {
     let settings = TwinSettings {
         stop_when_settled: true,
         ..TwinSettings::default()
@@ -44,13 +46,124 @@ async fn fly(faults: Faults, density: Option<f64>) -> (TwinReport, Vec<AuditEntr
                     )
                 })
                 .collect();
-            eprintln!("day {:.0}: {}", s.t_days, e.join(", "));
+            eprintln!(
+                "day {:.0}: {} chief {:.1} km da {:?}",
+                s.t_days,
+                e.join(", "),
+                s.chief_altitude_km,
+                s.pairs.iter().map(|p| p.da_m.round()).collect::<Vec<_>>()
+            );
         }
     };
     let report = twin.run(&service, MAX_DAYS, &mut show).await.unwrap();
     let audit = db.store.list_audit(None, None, 10_000).await.unwrap();
+    let ids: Vec<i64> = db
+        .store
+        .list_satellites()
+        .await
+        .unwrap()
+        .iter()
+        .map(|s| s.id)
+        .collect();
+    let estimates = db.store.latest_drag_estimates(&ids).await.unwrap();
+    let mut history = Vec::new();
+    for &sid in &ids {
+        history.extend(db.store.list_drag_estimates(sid, 1000).await.unwrap());
+    }
+    let formation = db.store.list_formations().await.unwrap()[0].id;
+    let plans = db.store.list_plans(formation, 1000).await.unwrap();
     service.stop().await;
-    (report, audit)
+    (
+        report,
+        Flown {
+            audit,
+            estimates,
+            history,
+            plans,
+        },
+    )
+}
+
+/// What the service stored while the twin flew.
+struct Flown {
+    audit: Vec<AuditEntry>,
+    /// Each satellite's latest drag estimate.
+    estimates: Vec<DragEstimateRecord>,
+    /// Every drag estimate.
+    history: Vec<DragEstimateRecord>,
+    /// The formation's plans, newest first.
+    plans: Vec<Plan>,
+}
+
+/// The nightly re-plans estimated every satellite's drag from its tracking (issue 15): the
+/// latest estimates within 3σ of the true density scale (the twin's sky flies the propagator
+/// at `truth` times the model's density), and every plan after the first days planned with a factor
+/// per satellite.
+fn estimated(flown: &Flown, truth: f64) {
+    assert_eq!(flown.estimates.len(), 4, "{:?}", flown.estimates);
+    for e in &flown.estimates {
+        eprintln!(
+            "satellite {}: f = {:.4} ± {:.4} (truth {truth}), χ²/ν {:.2}, by {}",
+            e.satellite_id, e.factor, e.sigma, e.chi2_reduced, e.created_by
+        );
+        assert!((e.factor - truth).abs() <= 3.0 * e.sigma, "{e:?} against {truth}");
+        assert_eq!(e.created_by, "scheduler");
+    }
+    let with_factors = flown
+        .plans
+        .iter()
+        .filter(|p| p.input.carried.iter().all(|c| c.drag_factor.is_some()))
+        .count();
+    let held = flown
+        .plans
+        .iter()
+        .filter(|p| p.result.floor_until.is_some())
+        .count();
+    // Where a satellite holding LOW drag reaches the floor within the plan, the floor is held
+    // to the maneuver's end: every satellite there above the formation's 250 km (1 m: the LP's
+    // 1e-6 relative tolerance on its drag).
+    for p in &flown.plans {
+        if let Some(u) = &p.result.floor_until {
+            let floor_km = p.result.altitude_floor_km.unwrap();
+            assert!(
+                u.altitude_km.iter().all(|&h| h >= floor_km - 1e-3),
+                "plan {}: {u:?} under {floor_km} km",
+                p.id
+            );
+        }
+    }
+    eprintln!(
+        "{with_factors} of {} plans flew a drag factor per satellite; {held} held the floor to the maneuver's end",
+        flown.plans.len()
+    );
+    // Estimates need 5 tracking epochs within 3 days (the twin posts every 6 h): from day 2 on,
+    // a plan flies the model's decay for a satellite only where its latest estimate then was
+    // too uncertain to plan with (σ above 0.05, `DRAG_FACTOR_MAX_SIGMA`).
+    let start = flown.plans.iter().map(|p| p.epoch).min().unwrap();
+    for p in flown
+        .plans
+        .iter()
+        .filter(|p| p.epoch.seconds_since(&start) >= 2.0 * 86_400.0)
+    {
+        for c in p.input.carried.iter().filter(|c| c.drag_factor.is_none()) {
+            let latest = flown
+                .history
+                .iter()
+                .filter(|e| e.satellite_id == c.satellite_id && e.created_at <= p.created_at)
+                .max_by_key(|e| e.id)
+                .unwrap_or_else(|| {
+                    panic!(
+                        "plan {} on {}: satellite {} never estimated",
+                        p.id, p.epoch, c.satellite_id
+                    )
+                });
+            eprintln!(
+                "plan {} on {}: satellite {} flew the model's decay, its estimate then {latest:?}",
+                p.id, p.epoch, c.satellite_id
+            );
+            assert!(latest.sigma > DRAG_FACTOR_MAX_SIGMA, "plan {}: {latest:?}", p.id);
+        }
+    }
 }
 
 fn settled_within_tolerances(r: &TwinReport) {
@@ -97,7 +210,7 @@ async fn val_the_twin_forms_scenario_1_through_the_service_as_the_direct_closed_
         .simulation_config()
         .unwrap();
     let direct = tokio::task::spawn_blocking(move || simulate(&cfg).unwrap());
-    let (twin, audit) = fly(Faults::default(), None).await;
+    let (twin, flown) = fly(Faults::default(), None).await;
     let direct = direct.await.unwrap();
     let w = twin.wall;
     eprintln!(
@@ -130,8 +243,10 @@ async fn val_the_twin_forms_scenario_1_through_the_service_as_the_direct_closed_
         twin_tf <= 1.25 * direct_tf_days,
         "twin t_f {twin_tf} d against the direct closed loop's {direct_tf_days} d"
     );
+    estimated(&flown, 1.0);
     // Every uplinked plan was approved by the demo operator, and the audit log says so.
-    let demo_approvals = audit
+    let demo_approvals = flown
+        .audit
         .iter()
         .filter(|a| {
             a.action == "command_plan.approve" && a.actor == "demo-operator" && a.detail["demo"] == true
@@ -146,7 +261,7 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
         skipped_uplinks: BTreeSet::from([3]),
         ..Faults::default()
     };
-    let (twin, _) = fly(faults, Some(1.3)).await;
+    let (twin, flown) = fly(faults, Some(1.3)).await;
     eprintln!(
         "twin, density × 1.3, the 3rd command plan never uplinked: formed on day {:?} after {} uplinks\n{}",
         twin.t_f_days,
@@ -159,4 +274,5 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
         twin.events
     );
     settled_within_tolerances(&twin);
+    estimated(&flown, 1.3);
 }

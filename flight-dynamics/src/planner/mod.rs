@@ -502,6 +502,8 @@ pub struct FormationProblem {
     /// Per satellite (chief first), the most drag Σ h u it may fly above its altitude floor, where
     /// that can bind (see [`floor`]); empty: no floor.
     drag_budgets: Vec<Option<f64>>,
+    /// The steps the budgets hold over, from the start ([`Self::with_drag_budgets_until`]).
+    budget_steps: usize,
     /// Per satellite (chief first), its k3 scale s_p: its decay is a' = k3 s_p u_p (all 1.0: the
     /// reference spacecraft, the canonical LP).
     k3_scales: Vec<f64>,
@@ -764,6 +766,7 @@ impl FormationProblem {
             shape: Shape::default(),
             theta_bounds: Vec::new(),
             drag_budgets: Vec::new(),
+            budget_steps: usize::MAX,
             k3_scales: vec![1.0; n],
         })
     }
@@ -789,12 +792,15 @@ impl FormationProblem {
                 .map(|c| c.iter().map(|row| row[..steps].to_vec()).collect()),
             shape,
             theta_bounds: self.theta_bounds.clone(),
-            // The steps cut off still fly at least u_min: what is left of each budget for the
-            // first `steps` (negative: the cut LP is infeasible, as the whole one would be).
+            // The steps cut off within the budgets' span still fly at least u_min: what is left of
+            // each budget for the first `steps` (negative: the cut LP is infeasible, as the whole
+            // one would be).
             drag_budgets: {
-                let tail: f64 = self.steps_orbits[steps..].iter().sum::<f64>() * self.req.u_min;
+                let span = self.budget_steps.min(self.steps_orbits.len());
+                let tail: f64 = self.steps_orbits[steps.min(span)..span].iter().sum::<f64>() * self.req.u_min;
                 self.drag_budgets.iter().map(|b| b.map(|b| b - tail)).collect()
             },
+            budget_steps: self.budget_steps.min(steps),
             k3_scales: self.k3_scales.clone(),
         }
     }
@@ -852,8 +858,18 @@ impl FormationProblem {
     /// Σ_k h_k u_{p,k} [orbits at u = 1] it may fly ([`floor::drag_budget_orbits`]; infinite:
     /// no floor). A budget the satellite cannot exceed even at its upper bounds adds nothing; one
     /// it exceeds even at u_min is refused.
-    pub fn with_drag_budgets(mut self, budgets: Vec<f64>) -> Result<Self, PlanError> {
+    pub fn with_drag_budgets(self, budgets: Vec<f64>) -> Result<Self, PlanError> {
+        let steps = self.steps_orbits.len();
+        self.with_drag_budgets_until(budgets, steps)
+    }
+
+    /// [`Self::with_drag_budgets`] over the first `steps` steps only: Σ_{k < steps} h_k u_{p,k} ≤
+    /// B_p, the floor held until the end of step `steps` (where a maneuver ends, when the
+    /// satellites reach the floor later whatever they fly: mean a only falls, so a satellite
+    /// above the floor there was above it before).
+    pub fn with_drag_budgets_until(mut self, budgets: Vec<f64>, steps: usize) -> Result<Self, PlanError> {
         let n = self.req.n_satellites;
+        let steps = steps.clamp(1, self.steps_orbits.len());
         if budgets.len() != n {
             return Err(PlanError::Satellite {
                 index: budgets.len(),
@@ -861,7 +877,7 @@ impl FormationProblem {
                 reason: format!("one budget per satellite: {n}"),
             });
         }
-        let h = &self.steps_orbits;
+        let h = &self.steps_orbits[..steps];
         let mut rows = Vec::with_capacity(n);
         for (p, &b) in budgets.iter().enumerate() {
             if b.is_nan() || b < 0.0 {
@@ -887,6 +903,7 @@ impl FormationProblem {
         } else {
             Vec::new()
         };
+        self.budget_steps = steps;
         Ok(self)
     }
 
@@ -904,20 +921,45 @@ impl FormationProblem {
         }
     }
 
-    /// Whether each satellite's total drag (chief first) is within its budget, to the LP's
-    /// relative tolerance of a row (1e-9 of the budget: far inside the plan's 1e-6 bound check).
-    pub(crate) fn keeps_drag_budgets(&self, drag_orbits: &[f64]) -> bool {
-        self.drag_budgets
-            .iter()
-            .zip(drag_orbits)
-            .all(|(b, d)| b.is_none_or(|b| *d <= b * (1.0 + 1e-9)))
+    /// The steps the budgets hold over, from the start (all of them unless
+    /// [`Self::with_drag_budgets_until`] said fewer).
+    #[must_use]
+    pub fn budget_steps(&self) -> usize {
+        self.budget_steps.min(self.steps_orbits.len())
     }
 
-    /// The satellites (1-based) whose total drag reaches their budget (to 1e-6 of it).
-    pub(crate) fn spent_drag_budgets(&self, drag_orbits: &[f64]) -> Vec<usize> {
+    /// Each satellite's drag Σ h u [orbits] over the steps its budget holds over, from `u`
+    /// (chief first, one row per satellite).
+    #[must_use]
+    pub fn budgeted_drag_orbits(&self, u: &[Vec<f64>]) -> Vec<f64> {
+        let span = self.budget_steps();
+        u.iter()
+            .map(|row| {
+                row.iter()
+                    .zip(&self.steps_orbits[..span])
+                    .map(|(u, h)| u * h)
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// Whether each satellite's drag over the budgets' steps (chief first) is within its
+    /// budget, to the LP's relative tolerance of a row (1e-9 of the budget: far inside the
+    /// plan's 1e-6 bound check).
+    pub(crate) fn keeps_drag_budgets(&self, u: &[Vec<f64>]) -> bool {
         self.drag_budgets
             .iter()
-            .zip(drag_orbits)
+            .zip(self.budgeted_drag_orbits(u))
+            .all(|(b, d)| b.is_none_or(|b| d <= b * (1.0 + 1e-9)))
+    }
+
+    /// The satellites (1-based) whose drag over the budgets' steps reaches their budget (to
+    /// 1e-6 of it).
+    pub(crate) fn spent_drag_budgets(&self, u: &[Vec<f64>]) -> Vec<usize> {
+        let drag_orbits = self.budgeted_drag_orbits(u);
+        self.drag_budgets
+            .iter()
+            .zip(&drag_orbits)
             .enumerate()
             .filter(|(_, (b, d))| b.is_some_and(|b| **d >= b * (1.0 - 1e-6)))
             .map(|(p, _)| p + 1)
@@ -1047,10 +1089,12 @@ impl FormationProblem {
                 );
             }
         }
-        // The altitude floor: one row of each satellite's total drag.
+        // The altitude floor: one row of each satellite's drag over the budgets' steps.
         for (p, b) in self.drag_budgets.iter().enumerate() {
             if let Some(b) = *b {
-                let row = (0..steps).map(|k| (lay.u(p, k), self.steps_orbits[k])).collect();
+                let row = (0..self.budget_steps())
+                    .map(|k| (lay.u(p, k), self.steps_orbits[k]))
+                    .collect();
                 lp.add_le(format!("floor_{}", p + 1), row, b);
             }
         }

@@ -224,8 +224,8 @@ fn solve_keeping(
         Solver::Structured if !problem.drag_budgets().is_empty() => {
             let relaxed = problem.without_drag_budgets();
             match solve_keeping(&relaxed, settings, warm, keep) {
-                Ok((mut plan, kept)) if problem.keeps_drag_budgets(&plan.satellite_drag_orbits) => {
-                    plan.floor_limited = problem.spent_drag_budgets(&plan.satellite_drag_orbits);
+                Ok((mut plan, kept)) if problem.keeps_drag_budgets(&plan.u) => {
+                    plan.floor_limited = problem.spent_drag_budgets(&plan.u);
                     Ok((plan, kept))
                 }
                 Err(e @ PlanError::SolverFailed { .. }) if e.status() == Some("max_time") => Err(e),
@@ -553,15 +553,17 @@ fn finish(
         ThetaCost::LastNode => costs.terminal_rad,
     };
 
-    // Each satellite's total drag, held to its floor's budget like any other row.
+    // Each satellite's total drag; over the budgets' steps it is held to its floor's budget like
+    // any other row.
     let satellite_drag_orbits: Vec<f64> = u
         .iter()
         .map(|row| row.iter().zip(problem.steps_orbits()).map(|(u, h)| u * h).sum())
         .collect();
+    let budgeted = problem.budgeted_drag_orbits(&u);
     let mut floor_limited = Vec::new();
     for (p, b) in problem.drag_budgets().iter().enumerate() {
         if let Some(b) = *b {
-            let over = (satellite_drag_orbits[p] - b) / b.max(1.0);
+            let over = (budgeted[p] - b) / b.max(1.0);
             if over > settings.max_bound_violation {
                 return Err(PlanError::ResidualTooLarge {
                     what: "altitude floor (drag over budget / budget)",

@@ -9,6 +9,11 @@ use super::Epoch;
 /// estimator's window, over which f is taken as constant.
 pub const DRAG_FACTOR_MAX_AGE_S: f64 = 3.0 * 86_400.0;
 
+/// The largest 1-σ of a drag estimate a plan uses: the closed loop's
+/// (`flight_dynamics::simulation`'s `MAX_FACTOR_SIGMA`), 5% of the decay. A looser estimate
+/// (little tracking, or residuals that inflate its σ) is shown but not planned with.
+pub const DRAG_FACTOR_MAX_SIGMA: f64 = 0.05;
+
 /// A drag estimate to store.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewDragEstimate {
@@ -71,7 +76,8 @@ pub struct DragEstimateRecord {
 pub struct DragFactorUsed {
     /// The estimate.
     pub estimate_id: i64,
-    /// Its factor (the model's decay was scaled by it).
+    /// The factor the model's decay was scaled by: the estimate's, pooled with the formation's
+    /// other estimates (`estimated_factor`).
     pub factor: f64,
     /// Its 1-σ.
     pub sigma: f64,
@@ -79,4 +85,41 @@ pub struct DragFactorUsed {
     pub epoch: Epoch,
     /// Its age at the plan's start [s].
     pub age_s: f64,
+    /// The estimate's own factor, where `factor` pools it with the formation's other
+    /// estimates ([`pooled_factors`]); absent in plans made before the pooling (then `factor`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub estimated_factor: Option<f64>,
+}
+
+/// Each satellite's factor pooled with the others' (estimates (f_p, σ_p) of one formation, in
+/// order): a random-effects estimate, the satellites' factors scattered about a common one
+/// (the density's error, which they share) by τ (their own areas and attitudes).
+/// τ² is DerSimonian and Laird's moment estimate (Controlled Clinical Trials 7, 177–188, 1986):
+/// with w_p = 1/σ_p², f̄ = Σ w f / Σ w and Q = Σ w (f − f̄)², τ² = max(0, (Q − (n − 1)) /
+/// (Σ w − Σ w² / Σ w)); each factor is shrunk towards f̄ by σ_p² / (σ_p² + τ²). Factors that
+/// differ by no more than their noise (Q ≤ n − 1) are all f̄: a planner given them apart would
+/// steer against a differential drag that is not there. One estimate is itself.
+#[must_use]
+pub fn pooled_factors(estimates: &[(f64, f64)]) -> Vec<f64> {
+    if estimates.len() < 2
+        || estimates
+            .iter()
+            .any(|&(f, s)| !(f.is_finite() && s.is_finite() && s > 0.0))
+    {
+        return estimates.iter().map(|&(f, _)| f).collect();
+    }
+    let w: Vec<f64> = estimates.iter().map(|&(_, s)| 1.0 / (s * s)).collect();
+    let sw: f64 = w.iter().sum();
+    let mean = estimates.iter().zip(&w).map(|(&(f, _), w)| w * f).sum::<f64>() / sw;
+    let q: f64 = estimates
+        .iter()
+        .zip(&w)
+        .map(|(&(f, _), w)| w * (f - mean).powi(2))
+        .sum();
+    let c = sw - w.iter().map(|w| w * w).sum::<f64>() / sw;
+    let tau2 = ((q - (estimates.len() - 1) as f64) / c).max(0.0);
+    estimates
+        .iter()
+        .map(|&(f, s)| mean + tau2 / (tau2 + s * s) * (f - mean))
+        .collect()
 }

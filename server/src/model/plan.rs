@@ -239,6 +239,50 @@ pub struct PlanResult {
     /// satellite, in Vallado's static exponential atmosphere (no solar cycle).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub lifetime_months: Vec<f64>,
+    /// When the atmosphere model's range cut the formation's horizon short.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub horizon_cut: Option<HorizonCut>,
+    /// When a satellite holding u_min reaches the altitude floor within the plan: the floor is
+    /// held to the maneuver's end instead of the plan's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub floor_until: Option<FloorUntil>,
+}
+
+/// A horizon cut short where a satellite holding u_min (the least drag any plan gives it) leaves
+/// the atmosphere model (150 km): the mean-element prediction ends there, so the plan does.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HorizonCut {
+    /// The formation's `horizon_orbits`.
+    pub formation_horizon_orbits: usize,
+    /// The horizon planned [orbits].
+    pub horizon_orbits: usize,
+    /// The satellite that reaches 150 km first holding u_min.
+    pub satellite_id: i64,
+    /// The floor it reaches [km] (150).
+    pub floor_km: f64,
+    /// When, holding u_min (checked every 10 orbits).
+    pub floor_reached_at: Epoch,
+}
+
+/// The altitude floor held to the maneuver's end. Mean a only falls, so a satellite holding u_min
+/// reaches the floor at a time no plan can move; where that is within the plan, no plan keeps it
+/// above the floor to the plan's end whatever it commands. The floor is then held to where the
+/// maneuver ends (every satellite's drag to there within its budget), and the satellites reach
+/// it afterwards, in formation, holding u_min: the lifetime the plan reports.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FloorUntil {
+    /// Orbits from the plan's start to where the floor is held: the maneuver's end, or where
+    /// the first satellite reaches the floor holding u_min when it does not end before (or,
+    /// when held to its end four times it ended later each time, the last end it was held to).
+    pub until_orbits: usize,
+    /// That instant.
+    pub until: Epoch,
+    /// The satellite that reaches the floor first holding u_min.
+    pub satellite_id: i64,
+    /// When it reaches it holding u_min from the plan's start.
+    pub floor_reached_at: Epoch,
+    /// Each satellite's mean altitude at `until` [km], in `satellite_ids` order.
+    pub altitude_km: Vec<f64>,
 }
 
 impl PlanResult {

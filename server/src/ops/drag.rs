@@ -28,7 +28,7 @@ use crate::model::drag::{DragEstimateRecord, NewDragEstimate};
 use crate::model::satellite::Satellite;
 
 pub use super::snapshot::drag_factors_at as factors_at;
-pub use crate::model::drag::DRAG_FACTOR_MAX_AGE_S;
+pub use crate::model::drag::{DRAG_FACTOR_MAX_AGE_S, DRAG_FACTOR_MAX_SIGMA};
 
 /// The estimator's settings: σ_a = 10 m per mean a, a 3-day window, at least 5 points, 10-minute
 /// steps (the estimator's defaults; σ is inflated by the residuals when they are larger).
@@ -56,7 +56,7 @@ pub async fn estimate_once(
     satellite_id: i64,
     actor: &Actor,
 ) -> Result<(DragEstimateRecord, bool), OpsError> {
-    let sat = super::satellites::get(ctx, satellite_id).await?;
+    let sat = ctx.satellite(satellite_id).await?;
     let new = compute(ctx, &sat).await?;
     let latest = ctx.store.latest_drag_estimates(&[sat.id]).await?;
     if let Some(same) = latest.into_iter().find(|e| same_fit(e, &new)) {
@@ -212,11 +212,11 @@ pub async fn list(
     limit: Option<i64>,
 ) -> Result<Vec<DragEstimateRecord>, OpsError> {
     let n = page_limit(limit, 200, 1000)?;
-    super::satellites::get(ctx, satellite_id).await?;
+    ctx.satellite(satellite_id).await?;
     Ok(ctx.store.list_drag_estimates(satellite_id, n).await?)
 }
 
-/// What a re-plan could estimate first (not scheduled: README, Drag estimation): each satellite
+/// What the scheduled re-plan estimates first ([`super::plans::plan_for_job`]): each satellite
 /// of the formation whose tracking moved on since its latest estimate. A satellite that cannot be
 /// estimated (too little tracking) is logged and skipped: the plan then uses the model's decay
 /// for it. The estimates stored.

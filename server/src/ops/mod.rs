@@ -37,6 +37,7 @@ pub use error::OpsError;
 use crate::metrics::Metrics;
 use crate::model::Epoch;
 use crate::model::formation::Formation;
+use crate::model::satellite::Satellite;
 use crate::storage::Storage;
 
 /// What operations run against.
@@ -123,6 +124,14 @@ impl Context {
             .get_formation(id)
             .await?
             .ok_or_else(|| OpsError::NotFound(format!("formation {id} does not exist")))
+    }
+
+    /// A satellite, or `NotFound`.
+    pub async fn satellite(&self, id: i64) -> Result<Satellite, OpsError> {
+        self.store
+            .get_satellite(id)
+            .await?
+            .ok_or_else(|| OpsError::NotFound(format!("satellite {id} does not exist")))
     }
 }
 

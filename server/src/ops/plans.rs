@@ -15,8 +15,8 @@ use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, carry_through};
 use flight_dynamics::planner::floor;
 use flight_dynamics::planner::{
-    FormationProblem, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome, Target,
-    TimeGrid, choose_slots_with,
+    FormationProblem, Plan as LpPlan, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome,
+    Target, TimeGrid, choose_slots_with,
 };
 use flight_dynamics::{ExponentialAtmosphere, ReferenceOrbit, constants::R_EARTH_M};
 
@@ -27,7 +27,8 @@ use crate::model::actor::Actor;
 use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode, PlanObjective};
 use crate::model::job::JobFence;
 use crate::model::plan::{
-    InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput, PlanResult, SeparationResult, UCaps,
+    FloorUntil, HorizonCut, InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput, PlanResult,
+    SeparationResult, UCaps,
 };
 use crate::model::satellite::Satellite;
 
@@ -188,6 +189,11 @@ pub struct PlanPreview {
     pub floor_limited: Vec<i64>,
     /// The shortest lifetime after the plan, to re-entry holding LOW_DRAG [months].
     pub lifetime_months: Option<f64>,
+    /// When the atmosphere model's range cut the formation's horizon short (`horizon_orbits`
+    /// is then the horizon planned).
+    pub horizon_cut: Option<HorizonCut>,
+    /// When the floor is held to the maneuver's end rather than the plan's.
+    pub floor_until: Option<FloorUntil>,
 }
 
 /// Preview a plan of `spec`, checked as a stored formation is (an edit of formation
@@ -356,7 +362,10 @@ async fn preview_assigning(
         kept_apart: r.kept_apart,
         iterations: r.iterations,
         solve_time_ms: r.solve_time_ms,
-        horizon_orbits,
+        horizon_orbits: r
+            .horizon_cut
+            .as_ref()
+            .map_or(horizon_orbits, |c| c.horizon_orbits as i64),
         period_s: r.period_s,
         maneuver_orbits: r.maneuver_orbits,
         maneuver_days: r.maneuver_orbits.map(|o| o as f64 * r.period_s / 86_400.0),
@@ -365,6 +374,8 @@ async fn preview_assigning(
         lowest_altitude_km: r.final_altitude_km.iter().copied().reduce(f64::min),
         floor_limited: r.floor_limited,
         lifetime_months: r.lifetime_months.iter().copied().reduce(f64::min),
+        horizon_cut: r.horizon_cut,
+        floor_until: r.floor_until,
     };
     Ok((preview, slots))
 }
@@ -377,6 +388,10 @@ pub async fn plan_for_job(
     start: Epoch,
     fence: Option<&JobFence>,
 ) -> Result<Option<Plan>, OpsError> {
+    // Each satellite's drag from the tracking since its latest estimate first (issue 15), so the
+    // plan flies the decay measured (estimates it cannot make are logged and the model's decay
+    // used); audited as the scheduler's.
+    super::drag::estimate_formation(ctx, formation_id, &Actor::Scheduler).await?;
     let permit = ctx
         .planner
         .clone()
@@ -584,6 +599,69 @@ fn decays_within(
     })
 }
 
+/// Where a satellite holding u_min (the least drag any plan gives it) reaches a floor: the
+/// formation's (its drag budget spent, exactly) or the atmosphere model's 150 km (checked every
+/// 10 orbits).
+#[derive(Debug, Clone, Copy)]
+struct FloorReach {
+    /// The satellite (0-based, chief first).
+    satellite: usize,
+    /// The floor [m].
+    floor_m: f64,
+    /// Orbits from the start until it reaches it holding u_min.
+    orbits: f64,
+}
+
+/// The first satellite to reach the formation's floor holding u_min, within `steps` orbits.
+fn floor_reached(budgets: &[f64], u_min: f64, steps: usize, floor_m: f64) -> Option<FloorReach> {
+    budgets
+        .iter()
+        .enumerate()
+        .map(|(p, &b)| FloorReach {
+            satellite: p,
+            floor_m,
+            orbits: b / u_min,
+        })
+        .filter(|r| r.orbits < steps as f64)
+        .min_by(|a, b| a.orbits.total_cmp(&b.orbits))
+}
+
+/// Most plans [`hold_floor_to_maneuver_end`] solves with the floor's rows.
+const FLOOR_ROUNDS: usize = 4;
+
+/// A plan that holds the floor to the maneuver's end, where the satellites reach it later
+/// holding u_min whatever they fly: with the floor's rows over the first `k` steps, `k` the
+/// maneuver's end (at most `k_max`, where u_min alone spends the first budget). From the plan
+/// without the rows (`free`): if its drag to its own end keeps every budget it is the plan;
+/// else the plan with rows over that end, and if that plan ends later, over its end, up to
+/// [`FLOOR_ROUNDS`] times. The plan and the `k` it keeps the floor to: its end, `k_max`, or
+/// after the last round the end the rows were last held to.
+fn hold_floor_to_maneuver_end<T>(
+    free: (LpPlan, T),
+    k_max: usize,
+    keeps_until: &impl Fn(&LpPlan, usize) -> bool,
+    held_until: &impl Fn(usize) -> Result<(LpPlan, T), OpsError>,
+) -> Result<((LpPlan, T), usize), OpsError> {
+    let end = |p: &LpPlan| p.maneuver_orbits.map_or(k_max, |m| m.clamp(1, k_max));
+    let mut k = end(&free.0);
+    let mut solved = free;
+    for _ in 0..FLOOR_ROUNDS {
+        if !keeps_until(&solved.0, k) {
+            solved = held_until(k)?;
+        }
+        let done = end(&solved.0);
+        if done <= k || k == k_max {
+            return Ok((solved, k));
+        }
+        // Held to k, it ends later: hold it to where it ends.
+        k = done;
+    }
+    if !keeps_until(&solved.0, k) {
+        solved = held_until(k)?;
+    }
+    Ok((solved, k))
+}
+
 /// The planned u flown by the mean-element model: (Δθ [rad], Δa [m], ΔΩ [rad]) of each member
 /// per node, from the carried states with each satellite's own decay.
 fn predict(
@@ -767,21 +845,6 @@ async fn compute(
     let floor_m = spec.altitude_floor_km * 1e3;
     let solved = tokio::task::spawn_blocking(move || {
         let _permit = permit;
-        if let Some((who, orbit)) = decays_within(&states, hold_u, period_s, horizon_orbits) {
-            return Err(OpsError::unprocessable(
-                "horizon_orbits",
-                format!(
-                    "{} decays below 150 km (the atmosphere model's floor) by orbit {orbit} even at u_min = {hold_u}: no plan can last {horizon_orbits} orbits; use a shorter horizon_orbits",
-                    names.get(who).map_or("a satellite", String::as_str)
-                ),
-            ));
-        }
-        let caps = cap_inputs
-            .map(|c| eclipse_caps(&c, &epoch, horizon_orbits - 1, bounds))
-            .transpose()?;
-        let lowest_cap = caps
-            .as_ref()
-            .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
         // The floor under every satellite: the drag that takes it from its start down to it,
         // with its own decay (its C_d A/m, k3 following the atmosphere's profile).
         let profiles: Vec<_> = states
@@ -796,6 +859,34 @@ async fn compute(
             .zip(&profiles)
             .map(|(&h, k3)| floor::drag_budget_orbits(k3, period_s, h, floor_m).map_err(floor_err))
             .collect::<Result<Vec<f64>, OpsError>>()?;
+        // Past 150 km the atmosphere model ends: a plan reaching there holding u_min stops
+        // where it last checked above it (`HorizonCut`).
+        let model_cut = decays_within(&states, hold_u, period_s, horizon_orbits).map(|(p, orbit)| FloorReach {
+            satellite: p,
+            floor_m: 150e3,
+            orbits: orbit as f64,
+        });
+        let longest = model_cut.map_or(horizon_orbits, |r| (r.orbits as usize).saturating_sub(10));
+        if longest < 2 {
+            let who = model_cut.map_or(0, |r| r.satellite);
+            return Err(OpsError::unprocessable(
+                "horizon_orbits",
+                format!(
+                    "{} decays below 150 km (the atmosphere model's floor) within 10 orbits even at u_min = {hold_u}: no plan can be made",
+                    names.get(who).map_or("a satellite", String::as_str)
+                ),
+            ));
+        }
+        // Where holding u_min takes a satellite to the formation's floor within the plan,
+        // no plan keeps it above the floor to the plan's end: the floor is held to the
+        // maneuver's end instead (`FloorUntil`).
+        let reach = floor_reached(&budgets, hold_u, longest - 1, floor_m);
+        let caps = cap_inputs
+            .map(|c| eclipse_caps(&c, &epoch, longest - 1, bounds))
+            .transpose()?;
+        let lowest_cap = caps
+            .as_ref()
+            .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
         let options = PlanOptions {
             time_grid: TimeGrid::Uniform,
             enforce_minimum_horizon: false,
@@ -811,20 +902,6 @@ async fn compute(
             }
             OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
         };
-        // What does not depend on the targets (the eclipse caps) is the same for every order.
-        let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
-            let problem = FormationProblem::with_options(r, options)?;
-            let problem = if scaled {
-                problem.with_k3_scales(k3_scales.clone())?
-            } else {
-                problem
-            };
-            let problem = match &caps {
-                Some(caps) => problem.with_u_caps(caps.clone())?,
-                None => problem,
-            };
-            problem.with_drag_budgets(budgets.clone())
-        };
         let settings = PlannerSettings {
             time_limit_s: deadline.map_or(f64::INFINITY, |d| {
                 d.saturating_duration_since(std::time::Instant::now())
@@ -834,12 +911,71 @@ async fn compute(
             keep_apart,
             ..PlannerSettings::default()
         };
-        let (plan, slots) = if assign_slots {
-            let choice = choose_slots_with(&request, &settings, build).map_err(could_not)?;
-            (choice.plan().clone(), Some(choice.outcome()))
-        } else {
-            (build(request).and_then(|p| p.solve(&settings)).map_err(could_not)?, None)
+        // The plan over `n` orbits (at most `longest`), with the floor's rows over its first
+        // steps (all: `usize::MAX`) or without (`None`). What does not depend on the targets
+        // (the eclipse caps) is the same for every order.
+        let plan_over = |n: usize, floor_rows: Option<usize>| -> Result<(LpPlan, Option<SlotOutcome>), OpsError> {
+            let steps = n - 1;
+            let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
+                let problem = FormationProblem::with_options(r, options)?;
+                let problem = if scaled {
+                    problem.with_k3_scales(k3_scales.clone())?
+                } else {
+                    problem
+                };
+                let problem = match &caps {
+                    Some(caps) => problem.with_u_caps(caps.iter().map(|c| c[..steps].to_vec()).collect())?,
+                    None => problem,
+                };
+                match floor_rows {
+                    Some(k) => problem.with_drag_budgets_until(budgets.clone(), k),
+                    None => Ok(problem),
+                }
+            };
+            let request = PlanRequest {
+                horizon_orbits: n,
+                ..request.clone()
+            };
+            if assign_slots {
+                let choice = choose_slots_with(&request, &settings, build).map_err(could_not)?;
+                Ok((choice.plan().clone(), Some(choice.outcome())))
+            } else {
+                Ok((build(request).and_then(|p| p.solve(&settings)).map_err(could_not)?, None))
+            }
         };
+        // Above the floor at node k: every satellite's drag over the first k steps (of one orbit
+        // each: the uniform grid) within its budget (the LP's own tolerance, 1e-6 relative).
+        let keeps_until = |p: &LpPlan, k: usize| {
+            p.u.iter().zip(&budgets).all(|(row, &b)| {
+                let d: f64 = row.iter().take(k).sum();
+                d <= b * (1.0 + 1e-6)
+            })
+        };
+        let ((plan, slots), until) = match reach {
+            None => (plan_over(longest, Some(usize::MAX))?, None),
+            Some(r) => {
+                let k_max = ((r.orbits * (1.0 + 1e-12)).floor() as usize).clamp(1, longest - 1);
+                let (solved, k) = hold_floor_to_maneuver_end(plan_over(longest, None)?, k_max, &keeps_until, &|k| {
+                    plan_over(longest, Some(k))
+                })?;
+                (solved, Some((r, k)))
+            }
+        };
+        // Where the floor is held to the maneuver's end: each satellite's altitude there.
+        let until = until
+            .map(|(r, k)| {
+                let at_k = start_altitudes_m
+                    .iter()
+                    .zip(&plan.u)
+                    .zip(&profiles)
+                    .map(|((&h, row), k3)| {
+                        let d: f64 = row.iter().take(k).sum();
+                        floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err)
+                    })
+                    .collect::<Result<Vec<f64>, OpsError>>()?;
+                Ok::<_, OpsError>((r, k, at_k))
+            })
+            .transpose()?;
         let ends = start_altitudes_m
             .iter()
             .zip(&plan.satellite_drag_orbits)
@@ -863,12 +999,28 @@ async fn compute(
             &plan.node_orbits,
             &initial,
         );
-        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes)))
+        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes), (model_cut, until)))
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
-    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots, (ends, lifetimes)) =
+    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots, (ends, lifetimes), (model_cut, until)) =
         solved.map_err(|e| OpsError::Internal(format!("planner worker: {e}")))??;
+    let at_orbits = |o: f64| snap.epoch.plus_seconds(o * period_s).round_to_us();
+    let horizon_cut = model_cut.map(|r| HorizonCut {
+        formation_horizon_orbits: horizon_orbits,
+        horizon_orbits: (r.orbits as usize).saturating_sub(10),
+        satellite_id: satellite_ids[r.satellite],
+        floor_km: r.floor_m / 1e3,
+        floor_reached_at: at_orbits(r.orbits),
+    });
+    let floor_until = until.map(|(r, k, at_k)| FloorUntil {
+        until_orbits: k,
+        until: at_orbits(k as f64),
+        satellite_id: satellite_ids[r.satellite],
+        floor_reached_at: at_orbits(r.orbits),
+        altitude_km: at_k.iter().map(|h| h / 1e3).collect(),
+    });
+    let horizon_orbits = horizon_cut.as_ref().map_or(horizon_orbits, |c| c.horizon_orbits);
     input.lowest_u_cap = lowest_cap;
     if let Some(o) = &slots {
         for (state, &s) in input.initial.iter_mut().zip(&o.assignment) {
@@ -961,6 +1113,8 @@ async fn compute(
         final_altitude_km: ends.iter().map(|h| h / 1e3).collect(),
         floor_limited,
         lifetime_months: lifetimes,
+        horizon_cut,
+        floor_until,
     };
     Ok((
         NewPlan {

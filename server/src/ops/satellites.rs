@@ -21,10 +21,7 @@ pub async fn list(ctx: &Context) -> Result<Vec<Satellite>, OpsError> {
 
 /// One satellite, or `NotFound`.
 pub async fn get(ctx: &Context, id: i64) -> Result<Satellite, OpsError> {
-    ctx.store
-        .get_satellite(id)
-        .await?
-        .ok_or_else(|| OpsError::NotFound(format!("satellite {id} does not exist")))
+    ctx.satellite(id).await
 }
 
 /// Replace a satellite's fields, as `actor`. Its new drag ratios must still contain the bounds of

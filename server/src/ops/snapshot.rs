@@ -22,7 +22,7 @@ use flight_dynamics::{Atmosphere, ExponentialAtmosphere, LinearCoefficients, Ref
 use super::{Context, OpsError};
 use crate::model::Epoch;
 use crate::model::command_plan::CommandPlan;
-use crate::model::drag::{DRAG_FACTOR_MAX_AGE_S, DragFactorUsed};
+use crate::model::drag::{DRAG_FACTOR_MAX_AGE_S, DRAG_FACTOR_MAX_SIGMA, DragFactorUsed, pooled_factors};
 use crate::model::formation::{FormationSpec, MemberTarget};
 use crate::model::plan::CarriedState;
 use crate::model::satellite::Satellite;
@@ -240,12 +240,14 @@ pub(crate) fn flown_attitude(
             continue;
         };
         // Replaced: its commands run until its successor's take over (the successor's window
-        // start, once uplinked), or until it was replaced when the successor is not known here.
+        // start, once uplinked), not from the successor's uplink: on board, a window waits for
+        // its start (the week's plan is uplinked half a day ahead). A successor not among
+        // `flown` (the plans whose windows overlap the span asked about) starts after that span,
+        // so within it this plan ran to its end.
         let successor = cp.replaced_by.and_then(|id| flown.iter().find(|c| c.id == id));
-        let to = match (successor.and_then(opens), cp.replaced_at) {
-            (Some(next), _) => cp.end.min(next),
-            (None, Some(at)) => cp.end.min(at),
-            (None, None) => cp.end,
+        let to = match successor.and_then(opens) {
+            Some(next) => cp.end.min(next),
+            None => cp.end,
         };
         if to > from {
             ids.push(cp.id);
@@ -419,16 +421,18 @@ pub async fn snapshot(ctx: &Context, id: i64, at: Option<Epoch>) -> Result<Snaps
     }
 }
 
-/// The drag factor each of `satellite_ids` (in order) flies at `at`: its latest estimate when
-/// that estimate's epoch is within [`DRAG_FACTOR_MAX_AGE_S`] of `at`, else none (the model's
-/// decay). One query. `ops::drag` makes the estimates; this is the one read of them plans use.
+/// The drag factor each of `satellite_ids` (in order, one formation's) flies at `at`: its latest
+/// estimate when that estimate's epoch is within [`DRAG_FACTOR_MAX_AGE_S`] of `at` and its σ at
+/// most [`DRAG_FACTOR_MAX_SIGMA`], pooled with the others' so used ([`pooled_factors`]), else
+/// none (the model's decay). One query. `ops::drag` makes the estimates; this is the one read of
+/// them plans use.
 pub async fn drag_factors_at(
     ctx: &Context,
     satellite_ids: &[i64],
     at: &Epoch,
 ) -> Result<Vec<Option<DragFactorUsed>>, OpsError> {
     let latest = ctx.store.latest_drag_estimates(satellite_ids).await?;
-    Ok(satellite_ids
+    let mut used: Vec<Option<DragFactorUsed>> = satellite_ids
         .iter()
         .map(|sid| {
             latest
@@ -440,10 +444,22 @@ pub async fn drag_factors_at(
                     sigma: e.sigma,
                     epoch: e.epoch,
                     age_s: at.seconds_since(&e.epoch),
+                    estimated_factor: Some(e.factor),
                 })
-                .filter(|d| d.age_s.abs() <= DRAG_FACTOR_MAX_AGE_S)
+                .filter(|d| d.age_s.abs() <= DRAG_FACTOR_MAX_AGE_S && d.sigma <= DRAG_FACTOR_MAX_SIGMA)
         })
-        .collect())
+        .collect();
+    let pooled = pooled_factors(
+        &used
+            .iter()
+            .flatten()
+            .map(|d| (d.factor, d.sigma))
+            .collect::<Vec<_>>(),
+    );
+    for (d, f) in used.iter_mut().flatten().zip(pooled) {
+        d.factor = f;
+    }
+    Ok(used)
 }
 
 /// Effective densities computed, by the chief's mean elements and epoch (bit for bit).

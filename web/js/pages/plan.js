@@ -71,7 +71,7 @@ export async function render(root, params) {
     }
   }
   const picked = await formationPicker(root, params, 'plan', 'formation');
-  if (!picked) return;
+  if (!picked || !picked.formation) return;
   const formation = picked.formation;
   const fid = formation.id;
   const sats = await api('/api/v1/satellites').catch(() => []);
@@ -251,14 +251,25 @@ export async function render(root, params) {
     // against the formation's floor, and how long it lives after.
     if (r.final_altitude_km && r.final_altitude_km.length) {
       const limited = new Set(r.floor_limited || []);
+      const until = r.floor_until || null;
+      const cut = r.horizon_cut || null;
       detail.append(
         h('h3', {}, 'Altitude floor and lifetime'),
         h(
           'p',
           { class: limited.size ? 'hint-warn' : 'hint', id: 'plan-floor-summary' },
-          `Every satellite is held above the formation's floor of ${num(r.altitude_floor_km, 1, 'km')} (its total drag within what takes it from its start down to the floor).`,
-          limited.size ? ` The floor limits this plan: ${[...limited].map(satName).join(', ')} end on it.` : ' The floor does not limit this plan.'
+          until
+            ? `${satName(until.satellite_id)} reaches the formation's floor of ${num(r.altitude_floor_km, 1, 'km')} on ${utc(until.floor_reached_at, { seconds: false })} even in LOW drag, within this plan: the floor is held to the maneuver's end instead, orbit ${until.until_orbits} (${utc(until.until, { seconds: false })}), where every satellite is above it (${until.altitude_km.map((a) => num(a, 1)).join(' / ')} km).`
+            : `Every satellite is held above the formation's floor of ${num(r.altitude_floor_km, 1, 'km')} (its total drag within what takes it from its start down to the floor).`,
+          limited.size ? ` The floor limits this plan: ${[...limited].map(satName).join(', ')} ${until ? 'reach it there' : 'end on it'}.` : ' The floor does not limit this plan.'
         ),
+        cut
+          ? h(
+              'p',
+              { class: 'hint-warn', id: 'plan-horizon-cut' },
+              `Planned over ${cut.horizon_orbits} orbits, not the formation's ${cut.formation_horizon_orbits}: ${satName(cut.satellite_id)} leaves the atmosphere model (150 km) on ${utc(cut.floor_reached_at, { seconds: false })} even in LOW drag.`
+            )
+          : null,
         table(
           [
             { label: 'Satellite', cell: (i) => satName(r.satellite_ids[i]) },

@@ -11,6 +11,8 @@ import { guard, requireRole } from '../session.js';
 
 /** How far from a plan's start an estimate is used (the server's ops::drag::DRAG_FACTOR_MAX_AGE_S). */
 const USED_WITHIN_S = 3 * 86400;
+/** The loosest estimate plans use, 1σ (the server's ops::drag::DRAG_FACTOR_MAX_SIGMA). */
+const USED_UP_TO_SIGMA = 0.05;
 
 export async function render(root, params = {}) {
   const satellites = await api('/api/v1/satellites');
@@ -100,7 +102,14 @@ export async function render(root, params = {}) {
       facts([
         ['Latest', `f = ${num(last.factor, 4)} ± ${num(last.sigma, 4)} (1σ)`],
         ['Its epoch (UTC)', `${utc(last.epoch)} (${relative(last.epoch)})`],
-        ['Used by plans', age <= USED_WITHIN_S ? badge('recent', 'ok') : badge('too old', 'warn', `older than ${duration(USED_WITHIN_S)}: plans use the model's decay`)],
+        [
+          'Used by plans',
+          age > USED_WITHIN_S
+            ? badge('too old', 'warn', `older than ${duration(USED_WITHIN_S)}: plans use the model's decay`)
+            : last.sigma > USED_UP_TO_SIGMA
+              ? badge('too uncertain', 'warn', `1σ above ${num(USED_UP_TO_SIGMA, 2)}: plans use the model's decay`)
+              : badge('recent', 'ok'),
+        ],
         ['Fit', `${last.points_used} epochs over ${duration(last.span_s)}, residual RMS ${num(last.residual_rms_m, 1, 'm')}, χ²/ν ${num(last.chi2_reduced, 2)}`],
       ])
     );
