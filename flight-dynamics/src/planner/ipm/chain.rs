@@ -36,11 +36,12 @@ use super::{DUAL_REGULARIZATION, DYNAMIC_PIVOT, StructuredLp};
 pub(super) struct ChainFactor {
     m: usize,
     steps: usize,
-    /// Λ_{j,s} = [[l00, 0], [l10, l11]]: at s·3m + c·m + j, c = 0 l00, 1 l10, 2 l11.
+    /// Λ_{j,s} = [[l00, 0], [l10, l11]] and Γ_{j,s} = [[g00, g01], [0, g11]] (block (s, s−1)
+    /// of L_j, zero at s = 0; its g10 is always 0), together since every sweep reads both: at
+    /// s·6m + c·m + j, c = 0 1/l00, 1 l10, 2 1/l11, 3 g00, 4 g01, 5 g11. The reciprocals, as in
+    /// the block factor: the sweeps multiply, and their divisions had dominated the chains'
+    /// arithmetic.
     lam: Vec<f64>,
-    /// Γ_{j,s} (block (s, s−1) of L_j, row-major): at s·4m + c·m + j, c = 0 g00, 1 g01, 2 g10,
-    /// 3 g11; zero at s = 0.
-    gam: Vec<f64>,
     /// F_{j,s} = −Λ⁻¹ Γ, the same layout; zero at s = 0.
     f: Vec<f64>,
     /// g_s = Λ_s⁻¹ a_s, split layout, 2m per step.
@@ -89,8 +90,7 @@ impl ChainFactor {
         ChainFactor {
             m,
             steps,
-            lam: vec![0.0; steps * 3 * m],
-            gam: vec![0.0; steps * 4 * m],
+            lam: vec![0.0; steps * 6 * m],
             f: vec![0.0; steps * 4 * m],
             g: vec![0.0; steps * r],
             k: vec![0.0; steps * r],
@@ -137,38 +137,38 @@ impl ChainFactor {
                     // Eᵀ of the coupling to step s − 1 (rows θ_s, a_s; columns θ_{s−1}, a_{s−1}):
                     // [[−(d_p + d_q), −c1 d_a], [0, −d_a]] of node s; Γ = Eᵀ Λ_{s−1}⁻ᵀ.
                     let (e00, e01, e11) = (-(d[lp.ip(j, s)] + d[lp.iq(j, s)]), -c1 * da, -da);
-                    let b = (s - 1) * 3 * m;
-                    let (l00, l10, l11) = (self.lam[b + j], self.lam[b + m + j], self.lam[b + 2 * m + j]);
-                    g00 = e00 / l00;
-                    g01 = (e01 - g00 * l10) / l11;
+                    let b = (s - 1) * 6 * m;
+                    let (i00, l10, i11) = (self.lam[b + j], self.lam[b + m + j], self.lam[b + 2 * m + j]);
+                    g00 = e00 * i00;
+                    g01 = (e01 - g00 * l10) * i11;
                     g10 = 0.0;
-                    g11 = e11 / l11;
+                    g11 = e11 * i11;
                     btt -= g00 * g00 + g01 * g01;
                     bat -= g10 * g00 + g11 * g01;
                     baa -= g10 * g10 + g11 * g11;
                 }
                 let (l00, l10, l11) = chol2(btt, bat, baa);
-                let b = s * 3 * m;
-                self.lam[b + j] = l00;
+                let (i00, i11) = (1.0 / l00, 1.0 / l11);
+                let b = s * 6 * m;
+                self.lam[b + j] = i00;
                 self.lam[b + m + j] = l10;
-                self.lam[b + 2 * m + j] = l11;
+                self.lam[b + 2 * m + j] = i11;
+                self.lam[b + 3 * m + j] = g00;
+                self.lam[b + 4 * m + j] = g01;
+                self.lam[b + 5 * m + j] = g11;
                 let b = s * 4 * m;
-                self.gam[b + j] = g00;
-                self.gam[b + m + j] = g01;
-                self.gam[b + 2 * m + j] = g10;
-                self.gam[b + 3 * m + j] = g11;
                 // F = −Λ⁻¹ Γ, column by column.
-                let f00 = -g00 / l00;
-                let f01 = -g01 / l00;
-                let f10 = (-g10 - l10 * f00) / l11;
-                let f11 = (-g11 - l10 * f01) / l11;
+                let f00 = -g00 * i00;
+                let f01 = -g01 * i00;
+                let f10 = (-g10 - l10 * f00) * i11;
+                let f11 = (-g11 - l10 * f01) * i11;
                 self.f[b + j] = f00;
                 self.f[b + m + j] = f01;
                 self.f[b + 2 * m + j] = f10;
                 self.f[b + 3 * m + j] = f11;
                 // g = Λ⁻¹ a, a = (cth, c3).
-                let gt = cth / l00;
-                let ga = (c3 - l10 * gt) / l11;
+                let gt = cth * i00;
+                let ga = (c3 - l10 * gt) * i11;
                 let b = s * 2 * m;
                 self.g[b + j] = gt;
                 self.g[b + m + j] = ga;
@@ -230,7 +230,6 @@ impl ChainFactor {
             m,
             steps: self.steps,
             lam: &self.lam,
-            gam: &self.gam,
         };
         if half == m {
             chains.run(0, &mut first);
@@ -336,7 +335,6 @@ struct Chains<'a> {
     m: usize,
     steps: usize,
     lam: &'a [f64],
-    gam: &'a [f64],
 }
 
 impl Chains<'_> {
@@ -346,54 +344,44 @@ impl Chains<'_> {
         let Some(len) = parts.first().map(|p| p.0.len()) else {
             return;
         };
-        // Component c of this half's members in the per-step arrays starting at `base`.
-        let at = |base: usize, c: usize| base + c * m + j0..base + c * m + j0 + len;
-        let lam3 = |b: usize| (&self.lam[at(b, 0)], &self.lam[at(b, 1)], &self.lam[at(b, 2)]);
-        let gam4 = |b: usize| {
-            (
-                &self.gam[at(b, 0)],
-                &self.gam[at(b, 1)],
-                &self.gam[at(b, 2)],
-                &self.gam[at(b, 3)],
-            )
-        };
+        // Component c of this half's members in step s's Λ, Γ.
+        let at = |s: usize, c: usize| s * 6 * m + c * m + j0..s * 6 * m + c * m + j0 + len;
+        let lam3 = |s: usize| (&self.lam[at(s, 0)], &self.lam[at(s, 1)], &self.lam[at(s, 2)]);
+        let gam3 = |s: usize| (&self.lam[at(s, 3)], &self.lam[at(s, 4)], &self.lam[at(s, 5)]);
         // Forward: Λ_s w_s = x_s − Γ_s w_{s−1}.
         for s in 0..ns {
-            let (lb, gb) = (s * 3 * m, s * 4 * m);
-            let (l00, l10, l11) = lam3(lb);
+            let (i00, l10, i11) = lam3(s);
             let (prev, cur) = parts.split_at_mut(s);
             let (ct, ca) = (&mut *cur[0].0, &mut *cur[0].1);
             if let Some((pt, pa)) = prev.last() {
-                let (g00, g01, g10, g11) = gam4(gb);
+                let (g00, g01, g11) = gam3(s);
                 for j in 0..len {
                     ct[j] -= g00[j] * pt[j] + g01[j] * pa[j];
-                    ca[j] -= g10[j] * pt[j] + g11[j] * pa[j];
+                    ca[j] -= g11[j] * pa[j];
                 }
             }
             for j in 0..len {
-                let wt = ct[j] / l00[j];
+                let wt = ct[j] * i00[j];
                 ct[j] = wt;
-                ca[j] = (ca[j] - l10[j] * wt) / l11[j];
+                ca[j] = (ca[j] - l10[j] * wt) * i11[j];
             }
         }
         // Backward: Λ_sᵀ y_s = w_s − Γ_{s+1}ᵀ y_{s+1}.
         for s in (0..ns).rev() {
-            let lb = s * 3 * m;
-            let (l00, l10, l11) = lam3(lb);
+            let (i00, l10, i11) = lam3(s);
             let (cur, next) = parts.split_at_mut(s + 1);
             let (ct, ca) = (&mut *cur[s].0, &mut *cur[s].1);
             if let Some((nt, na)) = next.first() {
-                let gb = (s + 1) * 4 * m;
-                let (g00, g01, g10, g11) = gam4(gb);
+                let (g00, g01, g11) = gam3(s + 1);
                 for j in 0..len {
-                    ct[j] -= g00[j] * nt[j] + g10[j] * na[j];
+                    ct[j] -= g00[j] * nt[j];
                     ca[j] -= g01[j] * nt[j] + g11[j] * na[j];
                 }
             }
             for j in 0..len {
-                let ya = ca[j] / l11[j];
+                let ya = ca[j] * i11[j];
                 ca[j] = ya;
-                ct[j] = (ct[j] - l10[j] * ya) / l00[j];
+                ct[j] = (ct[j] - l10[j] * ya) * i00[j];
             }
         }
     }
