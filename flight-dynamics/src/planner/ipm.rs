@@ -292,6 +292,8 @@ const WARM_MARGIN: f64 = 1e-3;
 /// 7-member fleet: gap 1.03e-10 at μ = 2e-16, then a breakdown). 1e-8 relative is still far inside
 /// the planner's 1e-6 acceptance against clarabel, whose own reduced tolerance is 5e-5.
 const ALMOST_FACTOR: f64 = 100.0;
+/// Variables screened together for the step lengths (`solve`'s `steps`).
+const STEP_BLOCK: usize = 64;
 /// Iterations without halving the largest relative residual before giving up.
 const STALL_ITERATIONS: u32 = 30;
 
@@ -846,7 +848,11 @@ pub(super) fn solve(
     // Largest steps (primal, dual) ≤ 1 keeping xl, xu, z, w ≥ 0 along (dx, dz, dw). Every ratio
     // is computed and the wrong ones discarded by selects, not branches (the signs of a
     // direction are unpredictable), and the minima by comparisons (a minimum does not depend on
-    // how it is taken; `f64::min`'s NaN handling costs more).
+    // how it is taken; `f64::min`'s NaN handling costs more). The divisions only where they can
+    // matter: a block of `STEP_BLOCK` variables is first screened with multiplications (does any
+    // of them leave its bounds within the current steps, stretched by 1e-9, far more than the
+    // rounding of either test?), and only a block that may shorten a step takes its ratios. Every
+    // ratio below the current step is in a screened block, so the minima are those of all ratios.
     let steps = |xl: &[f64], xu: &[f64], z: &[f64], w: &[f64], dx: &[f64], dz: &[f64], dw: &[f64]| {
         fit!(nv; xl, xu, z, w, dx, dz, dw, him);
         let inf = f64::INFINITY;
@@ -866,14 +872,31 @@ pub(super) fn solve(
             (p, q)
         };
         let (mut ap, mut ad) = (1.0f64, 1.0f64);
-        for i in 0..nv {
-            let (p, q) = ratio(i);
-            if p < ap {
-                ap = p;
+        let mut i0 = 0;
+        while i0 < nv {
+            let i1 = (i0 + STEP_BLOCK).min(nv);
+            let (sp, sd) = (ap * (1.0 + 1e-9), ad * (1.0 + 1e-9));
+            let mut hit = false;
+            for i in i0..i1 {
+                let (d, e, f) = (dx[i], dz[i], dw[i]);
+                let lo_out = xl[i] + sp * d < 0.0;
+                let hi_out = him[i] > 0.0 && xu[i] - sp * d < 0.0;
+                let z_out = z[i] + sd * e < 0.0;
+                let w_out = w[i] + sd * f < 0.0;
+                hit |= lo_out | hi_out | z_out | w_out;
             }
-            if q < ad {
-                ad = q;
+            if hit {
+                for i in i0..i1 {
+                    let (p, q) = ratio(i);
+                    if p < ap {
+                        ap = p;
+                    }
+                    if q < ad {
+                        ad = q;
+                    }
+                }
             }
+            i0 = i1;
         }
         (ap, ad)
     };
