@@ -2,7 +2,8 @@
 //! 1500 orbits (criterion's ten samples would take most of an hour at 100 satellites).
 //! `cargo bench -p flight-dynamics --bench fleet [-- RUNS]`, RUNS = 3 by default;
 //! `DRAGFLEET_BENCH_SATELLITES=20,100` picks the fleet sizes, `DRAGFLEET_BENCH_SOLVERS=structured,clarabel`
-//! the solvers (default both; structured: `solve_structured`, no clarabel fallback).
+//! the solvers (default both; structured: `solve_structured`, no clarabel fallback). Each line
+//! gives the last run's status, iterations, objective (all digits, to compare builds) and residuals.
 #![allow(clippy::expect_used)]
 
 mod common;
@@ -47,12 +48,13 @@ fn main() {
         walls.sort_by(f64::total_cmp);
         let plan = last.expect("at least one run");
         println!(
-            "fleet-{n}sat-1500/{solver}: median {:.2} s over {runs} runs (min {:.2}, max {:.2}); status {}, {} iterations, residuals {:.1e} rad {:.1e} m {:.1e}",
+            "fleet-{n}sat-1500/{solver}: median {:.2} s over {runs} runs (min {:.2}, max {:.2}); status {}, {} iterations, objective {:.17e}, residuals {:.1e} rad {:.1e} m {:.1e}",
             walls[walls.len() / 2],
             walls[0],
             walls[walls.len() - 1],
             plan.status,
             plan.iterations,
+            plan.objective,
             plan.residuals.max_dynamics_residual_rad,
             plan.residuals.max_dynamics_residual_m,
             plan.residuals.max_bound_violation
