@@ -351,6 +351,9 @@ fn forward(l: &[f64], nb: usize, x: &mut [f64], start: usize) {
     }
 }
 
+/// The largest block `solve_nb` works on in local arrays (the block factor's are at most 10).
+const LOCAL_BLOCK: usize = 10;
+
 /// Calls `$lp.$f::<NB>(args)` with NB the block size when small blocks have code specialized to
 /// their size (unrolled loops, no bounds checks), NB = 0 (any size) otherwise.
 macro_rules! by_block_size {
@@ -576,9 +579,67 @@ impl StructuredLp {
         }
     }
 
-    /// `solve_factored` for blocks of NB rows (0: any).
+    /// `solve_factored` for blocks of NB rows (0: any). Each step's block is worked on in a local
+    /// array and its neighbour's kept in another (as `solve_2` keeps them in registers): the
+    /// sweeps are one chain of dependent operations, and a store to `r` read back by the next
+    /// operation had put a store-to-load round trip on it at every entry.
     #[inline(always)]
     fn solve_nb<const NB: usize>(&self, fac: &BlockFactor, r: &mut [f64]) {
+        let ns = self.steps;
+        let nb = if NB == 0 { fac.nb } else { NB };
+        if nb > LOCAL_BLOCK {
+            return self.solve_nb_in_place::<NB>(fac, r);
+        }
+        let sq = nb * nb;
+        let mut near = [0.0f64; LOCAL_BLOCK];
+        for s in 0..ns {
+            let mut x = [0.0f64; LOCAL_BLOCK];
+            x[..nb].copy_from_slice(&r[s * nb..(s + 1) * nb]);
+            if s >= 1 {
+                let f = &fac.f[(s - 1) * sq..s * sq];
+                for c in 0..nb {
+                    let fc = &f[c * nb..(c + 1) * nb];
+                    let st = 2 * (c / 2);
+                    x[c] -= dotp(&fc[st..], &near[st..nb]);
+                }
+            }
+            let (l, di) = (&fac.l[s * sq..(s + 1) * sq], &fac.dinv[s * nb..(s + 1) * nb]);
+            for i in 0..nb {
+                let t = dotp(&l[i * nb..i * nb + i], &x[..i]);
+                x[i] = (x[i] - t) * di[i];
+            }
+            r[s * nb..(s + 1) * nb].copy_from_slice(&x[..nb]);
+            near = x;
+        }
+        for s in (0..ns).rev() {
+            let mut x = [0.0f64; LOCAL_BLOCK];
+            x[..nb].copy_from_slice(&r[s * nb..(s + 1) * nb]);
+            if s + 1 < ns {
+                let f = &fac.f[s * sq..(s + 1) * sq];
+                for c in 0..nb {
+                    let yc = near[c];
+                    let fc = &f[c * nb..(c + 1) * nb];
+                    let st = 2 * (c / 2);
+                    for (zr, fr) in x[st..nb].iter_mut().zip(&fc[st..]) {
+                        *zr -= fr * yc;
+                    }
+                }
+            }
+            let (l, di) = (&fac.l[s * sq..(s + 1) * sq], &fac.dinv[s * nb..(s + 1) * nb]);
+            for i in (0..nb).rev() {
+                let xi = x[i] * di[i];
+                x[i] = xi;
+                for k in 0..i {
+                    x[k] -= l[i * nb + k] * xi;
+                }
+            }
+            r[s * nb..(s + 1) * nb].copy_from_slice(&x[..nb]);
+            near = x;
+        }
+    }
+
+    /// `solve_nb` in place in `r`, for blocks larger than `LOCAL_BLOCK`.
+    fn solve_nb_in_place<const NB: usize>(&self, fac: &BlockFactor, r: &mut [f64]) {
         let ns = self.steps;
         let nb = if NB == 0 { fac.nb } else { NB };
         let sq = nb * nb;
