@@ -139,6 +139,16 @@ fn rng() -> flight_dynamics::simulation::Gaussian {
     flight_dynamics::simulation::Gaussian::new(1)
 }
 
+/// The newest audit entry on a satellite.
+async fn last_audit(w: &World, satellite_id: i64) -> dragfleet::model::audit::AuditEntry {
+    w.ctx
+        .store
+        .list_audit(Some(SubjectKind::Satellite), Some(satellite_id), 1)
+        .await
+        .unwrap()
+        .remove(0)
+}
+
 async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_with(
     store: Arc<dyn Storage>,
 ) {
@@ -177,15 +187,10 @@ async fn a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_
         assert_eq!(e["created_by"], "olga");
         ids.push(e["id"].as_i64().unwrap());
         // Audited on the satellite, as the caller's, in the same transaction.
-        let audit = w
-            .ctx
-            .store
-            .list_audit(Some(SubjectKind::Satellite), Some(sid), 1)
-            .await
-            .unwrap();
-        assert_eq!(audit[0].action, "satellite.drag_estimate");
-        assert_eq!(audit[0].actor, "olga");
-        assert_eq!(audit[0].detail["estimate_id"], e["id"]);
+        let audit = last_audit(&w, sid).await;
+        assert_eq!(audit.action, "satellite.drag_estimate");
+        assert_eq!(audit.actor, "olga");
+        assert_eq!(audit.detail["estimate_id"], e["id"]);
     }
     // A second request on the same tracking and attitude is the same fit: the stored estimate
     // again (200, not 201), nothing stored or audited twice, the history one point per fit.
@@ -291,14 +296,9 @@ async fn the_scheduled_replan_estimates_each_satellites_drag_first_and_plans_wit
         // scheduler, and audited as its.
         assert!((e.factor - truth).abs() <= 3.0 * e.sigma, "{e:?} against {truth}");
         assert_eq!(e.created_by, "scheduler");
-        let audit = w
-            .ctx
-            .store
-            .list_audit(Some(SubjectKind::Satellite), Some(sid), 1)
-            .await
-            .unwrap();
+        let audit = last_audit(&w, sid).await;
         assert_eq!(
-            (audit[0].action.as_str(), audit[0].actor.as_str()),
+            (audit.action.as_str(), audit.actor.as_str()),
             ("satellite.drag_estimate", "scheduler")
         );
     }
