@@ -511,8 +511,8 @@ on_both_backends!(
 fn val_factors_that_differ_by_no_more_than_their_noise_pool_to_their_weighted_mean() {
     use dragfleet::model::drag::pooled_factors;
     // DerSimonian–Laird (1986): Q = Σ w (f − f̄)² ≤ n − 1 gives τ² = 0, every factor f̄. Here
-    // w = (1e4, 2.5e3, 1e4), f̄ = (1e4·1.00 + 2.5e3·1.02 + 1e4·0.99) / 2.25e4 = 0.99556, and
-    // Q = 1e4·(0.00444)² + 2.5e3·(0.02444)² + 1e4·(0.00556)² = 2.0 − a little ≤ 2.
+    // w = (1e4, 2.5e3, 1e4), f̄ = (1e4·1.00 + 2.5e3·1.02 + 1e4·0.99) / 2.25e4 = 0.99778, and
+    // Q = 1e4·(0.00222)² + 2.5e3·(0.02222)² + 1e4·(0.00778)² = 1.889 ≤ 2.
     let pooled = pooled_factors(&[(1.00, 0.01), (1.02, 0.02), (0.99, 0.01)]);
     let mean = (1e4 * 1.00 + 2.5e3 * 1.02 + 1e4 * 0.99) / 2.25e4;
     assert!(

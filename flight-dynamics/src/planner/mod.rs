@@ -796,7 +796,7 @@ impl FormationProblem {
             // each budget for the first `steps` (negative: the cut LP is infeasible, as the whole
             // one would be).
             drag_budgets: {
-                let span = self.budget_steps.min(self.steps_orbits.len());
+                let span = self.budget_steps();
                 let tail: f64 = self.steps_orbits[steps.min(span)..span].iter().sum::<f64>() * self.req.u_min;
                 self.drag_budgets.iter().map(|b| b.map(|b| b - tail)).collect()
             },

@@ -9,10 +9,9 @@ use super::Epoch;
 /// estimator's window, over which f is taken as constant.
 pub const DRAG_FACTOR_MAX_AGE_S: f64 = 3.0 * 86_400.0;
 
-/// The largest 1-σ of a drag estimate a plan uses: the closed loop's
-/// (`flight_dynamics::simulation`'s `MAX_FACTOR_SIGMA`), 5% of the decay. A looser estimate
-/// (little tracking, or residuals that inflate its σ) is shown but not planned with.
-pub const DRAG_FACTOR_MAX_SIGMA: f64 = 0.05;
+/// The largest 1-σ of a drag estimate a plan uses: the closed loop's, 5% of the decay. A looser
+/// estimate (little tracking, or residuals that inflate its σ) is shown but not planned with.
+pub const DRAG_FACTOR_MAX_SIGMA: f64 = flight_dynamics::simulation::MAX_FACTOR_SIGMA;
 
 /// A drag estimate to store.
 #[derive(Debug, Clone, PartialEq)]

@@ -576,7 +576,7 @@ fn decays_within(
     period_s: f64,
     horizon_orbits: usize,
 ) -> Option<(usize, usize)> {
-    const FLOOR_M: f64 = R_EARTH_M + 150e3;
+    const FLOOR_M: f64 = R_EARTH_M + floor::REENTRY_ALTITUDE_M;
     states.iter().enumerate().find_map(|(k, (s, decay))| {
         let schedule = DragSchedule {
             start: s.epoch,
@@ -606,24 +606,27 @@ fn decays_within(
 struct FloorReach {
     /// The satellite (0-based, chief first).
     satellite: usize,
-    /// The floor [m].
-    floor_m: f64,
     /// Orbits from the start until it reaches it holding u_min.
     orbits: f64,
 }
 
 /// The first satellite to reach the formation's floor holding u_min, within `steps` orbits.
-fn floor_reached(budgets: &[f64], u_min: f64, steps: usize, floor_m: f64) -> Option<FloorReach> {
+fn floor_reached(budgets: &[f64], u_min: f64, steps: usize) -> Option<FloorReach> {
     budgets
         .iter()
         .enumerate()
         .map(|(p, &b)| FloorReach {
             satellite: p,
-            floor_m,
             orbits: b / u_min,
         })
         .filter(|r| r.orbits < steps as f64)
         .min_by(|a, b| a.orbits.total_cmp(&b.orbits))
+}
+
+/// A satellite's drag [orbits at u = 1] over the first `k` steps of its row of u (one orbit
+/// each: the service plans on the uniform grid).
+fn drag_orbits_until(u: &[f64], k: usize) -> f64 {
+    u.iter().take(k).sum()
 }
 
 /// Most plans [`hold_floor_to_maneuver_end`] solves with the floor's rows.
@@ -863,7 +866,6 @@ async fn compute(
         // where it last checked above it (`HorizonCut`).
         let model_cut = decays_within(&states, hold_u, period_s, horizon_orbits).map(|(p, orbit)| FloorReach {
             satellite: p,
-            floor_m: 150e3,
             orbits: orbit as f64,
         });
         let longest = model_cut.map_or(horizon_orbits, |r| (r.orbits as usize).saturating_sub(10));
@@ -880,7 +882,7 @@ async fn compute(
         // Where holding u_min takes a satellite to the formation's floor within the plan,
         // no plan keeps it above the floor to the plan's end: the floor is held to the
         // maneuver's end instead (`FloorUntil`).
-        let reach = floor_reached(&budgets, hold_u, longest - 1, floor_m);
+        let reach = floor_reached(&budgets, hold_u, longest - 1);
         let caps = cap_inputs
             .map(|c| eclipse_caps(&c, &epoch, longest - 1, bounds))
             .transpose()?;
@@ -911,11 +913,14 @@ async fn compute(
             keep_apart,
             ..PlannerSettings::default()
         };
-        // The plan over `n` orbits (at most `longest`), with the floor's rows over its first
-        // steps (all: `usize::MAX`) or without (`None`). What does not depend on the targets
-        // (the eclipse caps) is the same for every order.
-        let plan_over = |n: usize, floor_rows: Option<usize>| -> Result<(LpPlan, Option<SlotOutcome>), OpsError> {
-            let steps = n - 1;
+        // The plan over `longest` orbits, with the floor's rows over its first steps (all:
+        // `usize::MAX`) or without (`None`). What does not depend on the targets (the eclipse
+        // caps) is the same for every order.
+        let request = PlanRequest {
+            horizon_orbits: longest,
+            ..request
+        };
+        let plan_over = |floor_rows: Option<usize>| -> Result<(LpPlan, Option<SlotOutcome>), OpsError> {
             let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
                 let problem = FormationProblem::with_options(r, options)?;
                 let problem = if scaled {
@@ -924,7 +929,7 @@ async fn compute(
                     problem
                 };
                 let problem = match &caps {
-                    Some(caps) => problem.with_u_caps(caps.iter().map(|c| c[..steps].to_vec()).collect())?,
+                    Some(caps) => problem.with_u_caps(caps.clone())?,
                     None => problem,
                 };
                 match floor_rows {
@@ -932,32 +937,31 @@ async fn compute(
                     None => Ok(problem),
                 }
             };
-            let request = PlanRequest {
-                horizon_orbits: n,
-                ..request.clone()
-            };
             if assign_slots {
                 let choice = choose_slots_with(&request, &settings, build).map_err(could_not)?;
                 Ok((choice.plan().clone(), Some(choice.outcome())))
             } else {
-                Ok((build(request).and_then(|p| p.solve(&settings)).map_err(could_not)?, None))
+                Ok((
+                    build(request.clone())
+                        .and_then(|p| p.solve(&settings))
+                        .map_err(could_not)?,
+                    None,
+                ))
             }
         };
         // Above the floor at node k: every satellite's drag over the first k steps (of one orbit
         // each: the uniform grid) within its budget (the LP's own tolerance, 1e-6 relative).
         let keeps_until = |p: &LpPlan, k: usize| {
-            p.u.iter().zip(&budgets).all(|(row, &b)| {
-                let d: f64 = row.iter().take(k).sum();
-                d <= b * (1.0 + 1e-6)
-            })
+            p.u.iter()
+                .zip(&budgets)
+                .all(|(row, &b)| drag_orbits_until(row, k) <= b * (1.0 + 1e-6))
         };
         let ((plan, slots), until) = match reach {
-            None => (plan_over(longest, Some(usize::MAX))?, None),
+            None => (plan_over(Some(usize::MAX))?, None),
             Some(r) => {
                 let k_max = ((r.orbits * (1.0 + 1e-12)).floor() as usize).clamp(1, longest - 1);
-                let (solved, k) = hold_floor_to_maneuver_end(plan_over(longest, None)?, k_max, &keeps_until, &|k| {
-                    plan_over(longest, Some(k))
-                })?;
+                let (solved, k) =
+                    hold_floor_to_maneuver_end(plan_over(None)?, k_max, &keeps_until, &|k| plan_over(Some(k)))?;
                 (solved, Some((r, k)))
             }
         };
@@ -969,8 +973,7 @@ async fn compute(
                     .zip(&plan.u)
                     .zip(&profiles)
                     .map(|((&h, row), k3)| {
-                        let d: f64 = row.iter().take(k).sum();
-                        floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err)
+                        floor::end_altitude_m(k3, period_s, h, drag_orbits_until(row, k)).map_err(floor_err)
                     })
                     .collect::<Result<Vec<f64>, OpsError>>()?;
                 Ok::<_, OpsError>((r, k, at_k))
@@ -999,18 +1002,18 @@ async fn compute(
             &plan.node_orbits,
             &initial,
         );
-        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes), (model_cut, until)))
+        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes), (model_cut, longest, until)))
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);
-    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots, (ends, lifetimes), (model_cut, until)) =
+    let (plan, [p_theta, p_da, p_raan], lowest_cap, slots, (ends, lifetimes), (model_cut, longest, until)) =
         solved.map_err(|e| OpsError::Internal(format!("planner worker: {e}")))??;
     let at_orbits = |o: f64| snap.epoch.plus_seconds(o * period_s).round_to_us();
     let horizon_cut = model_cut.map(|r| HorizonCut {
         formation_horizon_orbits: horizon_orbits,
-        horizon_orbits: (r.orbits as usize).saturating_sub(10),
+        horizon_orbits: longest,
         satellite_id: satellite_ids[r.satellite],
-        floor_km: r.floor_m / 1e3,
+        floor_km: floor::REENTRY_ALTITUDE_M / 1e3,
         floor_reached_at: at_orbits(r.orbits),
     });
     let floor_until = until.map(|(r, k, at_k)| FloorUntil {
@@ -1020,7 +1023,7 @@ async fn compute(
         floor_reached_at: at_orbits(r.orbits),
         altitude_km: at_k.iter().map(|h| h / 1e3).collect(),
     });
-    let horizon_orbits = horizon_cut.as_ref().map_or(horizon_orbits, |c| c.horizon_orbits);
+    let horizon_orbits = longest;
     input.lowest_u_cap = lowest_cap;
     if let Some(o) = &slots {
         for (state, &s) in input.initial.iter_mut().zip(&o.assignment) {
