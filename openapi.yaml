@@ -1254,7 +1254,7 @@ components:
         w_theta: { type: number, default: 1.0 }
         objective: { $ref: "#/components/schemas/PlanObjective" }
         min_separation_km: { type: number, minimum: 0, maximum: 1000, default: 1, description: "Closest approach wanted between any two of its satellites once apart: plans flag the pairs that come closer (result.separations[].below_minimum)." }
-        keep_apart: { type: boolean, default: false, description: "Hold pairs at least min_separation_km apart: the planner holds them short of places along the track they have no need to pass (result.kept_apart), and refuses (422) a plan whose targets need a closer pass, naming the pair and the orbit. Off by default until it has flown the receding horizon." }
+        keep_apart: { type: boolean, default: true, description: "Hold pairs at least min_separation_km apart: the planner holds them short of places along the track they have no need to pass (result.kept_apart, result.separation_bounds), each re-plan starting from the last plan's bounds, and refuses (422) a plan whose targets need a closer pass, naming the pair and the orbit. false: the paper's LP, closer pairs flagged only." }
         replan_every_hours: { type: number, default: 24 }
         replan_at_utc: { type: string, default: "02:00", pattern: "^[0-2][0-9]:[0-5][0-9]$" }
         altitude_floor_km: { type: number, default: 250 }
@@ -1384,6 +1384,25 @@ components:
         da_m: { type: number, description: "Δa between them then (other − satellite)." }
         crossing: { type: boolean, description: "At the same place along the track: Δa alone separates them." }
         below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km (never, in a plan made with keep_apart)." }
+    SeparationBound:
+      type: object
+      additionalProperties: false
+      required: [satellite_id, other_satellite_id, dtheta_min_deg, dtheta_max_deg, carried_from_plan_id]
+      description: |
+        A bound the planner held a pair's relative Δθ(other) − Δθ(satellite) within (unwrapped,
+        so the same place along the track from plan to plan): the pair stays short of a place it
+        has no need to pass (keep_apart). Each re-plan of the formation starts from its last
+        plan's bounds when the satellites and targets are the same, so a pair held back stays
+        held back; a bound the pair is already past, or that no plan from the new start keeps,
+        is dropped and listed with why.
+      properties:
+        satellite_id: { type: integer }
+        other_satellite_id: { type: integer }
+        dtheta_min_deg: { type: [number, "null"], description: "Least Δθ(other) − Δθ(satellite) [deg]; null for none." }
+        dtheta_max_deg: { type: [number, "null"], description: "Greatest [deg]; null for none." }
+        holds_from: { $ref: "#/components/schemas/Instant", description: "When it starts to hold (a pair deployed together is held out of the other's place once the plan has taken it out); absent: from the plan's start." }
+        carried_from_plan_id: { type: [integer, "null"], description: "The plan it was carried from; null for a bound this plan added." }
+        dropped_because: { type: string, description: "In separation_bounds_dropped: why this plan did not keep it." }
     HorizonCut:
       type: object
       additionalProperties: false
@@ -1550,6 +1569,22 @@ components:
             minimum_time: { $ref: "#/components/schemas/MinimumTime" }
             separations: { type: array, items: { $ref: "#/components/schemas/Separation" }, description: "Every pair's closest predicted approach." }
             kept_apart: { type: array, items: { type: array, items: { type: integer }, minItems: 2, maxItems: 2 }, description: "Pairs (satellite ids) held short of a place along the track they had no need to pass, to keep min_separation_km." }
+            separation_bounds: { type: array, items: { $ref: "#/components/schemas/SeparationBound" }, description: "The bounds on pairs' relative Δθ the plan was made with (keep_apart): those carried from the formation's previous plan (carried_from_plan_id) and those it added. The next re-plan starts from them." }
+            separation_bounds_dropped: { type: array, items: { $ref: "#/components/schemas/SeparationBound" }, description: "Bounds of the previous plan this plan did not carry, each with dropped_because." }
+            pairs_too_close: { type: integer, minimum: 0, description: "Made to keep pairs apart, the pairs it still brings closer than min_separation_km: a scheduled re-plan plans with the bounds that fit rather than leave the fleet uncommanded (an alarm, DragfleetPlanPairsTooClose, says so); an operator's plan is refused instead. 0 otherwise." }
+            crossing_gates:
+              type: array
+              description: "Crossings the targets need, held fast (keep_apart): the pair passes the other's place along the track between from and to, at least min_abs_da_m of Δa apart throughout (a pair deployed together leaves its shared place the same way)."
+              items:
+                type: object
+                additionalProperties: false
+                required: [satellite_id, other_satellite_id, from, to, min_abs_da_m]
+                properties:
+                  satellite_id: { type: integer }
+                  other_satellite_id: { type: integer }
+                  from: { $ref: "#/components/schemas/Instant" }
+                  to: { $ref: "#/components/schemas/Instant" }
+                  min_abs_da_m: { type: number }
             iterations: { type: integer }
             solve_time_ms: { type: number }
             period_s: { type: number }

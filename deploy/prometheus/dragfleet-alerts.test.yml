@@ -117,6 +117,23 @@ tests:
               summary: "uplink of pair's next command plan is overdue"
               description: "The next command plan of formation pair was due on board an hour ago or more (the end of the plan on board, or the start of the approved plan waiting): commands before its uplink are lost. Approve and export it."
 
+  - name: a newest plan that brings pairs too close warns at once
+    interval: 1m
+    input_series:
+      - series: 'dragfleet_formation_plan_pairs_too_close{job="dragfleet", instance="a:8080", formation="pair", formation_id="1"}'
+        values: '0x10 2x10'
+    alert_rule_test:
+      - eval_time: 9m
+        alertname: DragfleetPlanPairsTooClose
+        exp_alerts: []
+      - eval_time: 15m
+        alertname: DragfleetPlanPairsTooClose
+        exp_alerts:
+          - exp_labels: { severity: warning, job: dragfleet, instance: "a:8080", formation: pair, formation_id: "1" }
+            exp_annotations:
+              summary: "the newest plan of pair brings 2 pair(s) too close"
+              description: "No plan from where the satellites of formation pair are kept every pair apart (keep_apart), so the scheduled re-plan planned with the bounds that fit: its closest approaches name the pairs and orbits under min_separation_km. Change the targets or widen da_min_km / da_max_km before approving its commands."
+
   - name: a raised drift flag warns after 30 minutes
     interval: 1m
     input_series:

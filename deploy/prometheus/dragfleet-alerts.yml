@@ -95,6 +95,16 @@ groups:
           summary: "{{ $labels.kind }} jobs of {{ $labels.formation }} are overdue"
           description: "{{ $value }} queued {{ $labels.kind }} job(s) of formation {{ $labels.formation }} have been overdue (past their run_after by more than 15 minutes' grace) for another 15 minutes and no worker ran them: the scheduler is off (DRAGFLEET_SCHEDULER), stuck, or starved of planner slots."
 
+      - alert: DragfleetPlanPairsTooClose
+        expr: dragfleet_formation_plan_pairs_too_close > 0
+        # A stored plan does not change: nothing to wait out.
+        for: 1m
+        labels:
+          severity: warning
+        annotations:
+          summary: "the newest plan of {{ $labels.formation }} brings {{ $value }} pair(s) too close"
+          description: "No plan from where the satellites of formation {{ $labels.formation }} are kept every pair apart (keep_apart), so the scheduled re-plan planned with the bounds that fit: its closest approaches name the pairs and orbits under min_separation_km. Change the targets or widen da_min_km / da_max_km before approving its commands."
+
   - name: dragfleet-commands
     rules:
       - alert: DragfleetCommandPlanRunningOut

@@ -4,7 +4,9 @@
 //! the LP's own bound on Δa, which caps the radial separation at every crossing.
 
 use flight_dynamics::LinearCoefficients;
-use flight_dynamics::planner::{FormationProblem, Plan, PlanRequest, PlannerSettings, separations};
+use flight_dynamics::planner::{
+    FormationProblem, Plan, PlanRequest, PlannerSettings, RelativeState, ThetaBound, separations,
+};
 
 #[path = "../benches/common/mod.rs"]
 mod common;
@@ -224,4 +226,133 @@ fn two_members_a_short_horizon_keeps_together_are_refused_as_never_separating() 
     assert_eq!(err.kind(), "too_close");
     let text = err.to_string();
     assert!(text.contains("never get farther apart"), "{text}");
+}
+
+fn kept_apart_settings() -> PlannerSettings {
+    PlannerSettings {
+        min_separation_m: 1000.0,
+        keep_apart: true,
+        ..PlannerSettings::default()
+    }
+}
+
+/// The plan's state at node `k` as the start of a re-plan over the rest of its horizon.
+fn from_node(req: &PlanRequest, plan: &Plan, k: usize) -> PlanRequest {
+    let draan = plan.predicted_draan_rad(&req.coefficients, &vec![0.0; req.n_satellites - 1]);
+    PlanRequest {
+        horizon_orbits: req.horizon_orbits - k,
+        initial: (0..req.n_satellites - 1)
+            .map(|j| RelativeState {
+                dtheta_rad: plan.dtheta_rad[j][k],
+                da_m: plan.da_m[j][k],
+                draan_rad: draan[j][k],
+            })
+            .collect(),
+        ..req.clone()
+    }
+}
+
+/// The paper's cost of a plan's nodes from `k` on: drag over its steps from k, and the tracking
+/// term over its nodes from k (the first of them unweighted by a step, as the LP counts node 1).
+fn tail_cost(req: &PlanRequest, plan: &Plan, k: usize) -> f64 {
+    let drag: f64 = plan.u.iter().map(|row| row[k..].iter().sum::<f64>()).sum();
+    let tracking: f64 = req
+        .targets
+        .iter()
+        .zip(&plan.dtheta_rad)
+        .map(|(t, th)| th[k..].iter().map(|v| (v - t.unwrapped_rad()).abs()).sum::<f64>())
+        .sum();
+    drag + req.w_theta * tracking
+}
+
+#[test]
+fn val_a_replan_that_carries_the_plans_bounds_flies_the_rest_of_that_plan() {
+    // Scenario 1 kept a kilometre apart, re-planned from its own state at orbit 300 with the
+    // bounds it was made with. By the principle of optimality the rest of an optimal plan is
+    // optimal from there under the same constraints: the re-plan's cost is the original's cost
+    // from orbit 300 on (1e-6 relative: the solvers' gaps), and every bound holds it again.
+    let settings = kept_apart_settings();
+    let req = scenario_1();
+    let plan = FormationProblem::new(req.clone())
+        .unwrap()
+        .solve(&settings)
+        .unwrap();
+    assert!(!plan.separation_bounds.is_empty());
+    let k = 300;
+    let rest = from_node(&req, &plan, k);
+    let (problem, broken) = FormationProblem::new(rest.clone())
+        .unwrap()
+        .with_separation_bounds(&plan.separation_bounds)
+        .unwrap();
+    assert!(broken.is_empty(), "{broken:?}");
+    let again = problem.solve(&settings).unwrap();
+    let expected = tail_cost(&req, &plan, k);
+    assert!(
+        (again.paper_cost / expected - 1.0).abs() < 1e-6,
+        "{} vs {expected}",
+        again.paper_cost
+    );
+    assert_eq!(again.separation_bounds, plan.separation_bounds);
+    for s in &again.separations {
+        assert!(!s.below_minimum, "{s:?}");
+    }
+}
+
+#[test]
+fn a_carried_bound_the_start_is_past_is_dropped_and_one_naming_no_pair_is_refused() {
+    let req = scenario_1();
+    let problem = FormationProblem::new(req).unwrap();
+    // The members all start at Δθ = 0: a bound holding sat-3 at least 1 mrad ahead of sat-2 is
+    // broken at the start (and the targets, 2π apart, keep it: only the start breaks it).
+    let past = ThetaBound {
+        a: 2,
+        b: 3,
+        lower_rad: 1e-3,
+        upper_rad: f64::INFINITY,
+        from_node: 1,
+    };
+    let (kept, broken) = problem.with_separation_bounds(&[past]).unwrap();
+    assert_eq!(broken, vec![past]);
+    assert_eq!(kept, problem);
+    let none = ThetaBound {
+        a: 3,
+        b: 5,
+        lower_rad: 0.0,
+        upper_rad: 1.0,
+        from_node: 1,
+    };
+    let err = problem.with_separation_bounds(&[none]).unwrap_err();
+    assert_eq!(err.kind(), "invalid_input");
+    assert!(err.to_string().contains("separation_bounds[0]"), "{err}");
+}
+
+#[test]
+fn carried_bounds_that_leave_no_plan_from_the_new_start_are_dropped_for_a_fresh_plan() {
+    // One member 20 km above the chief: Δθ falls at once (k1 < 0), so a bound holding Δθ at
+    // least its start (1 µrad below) leaves no plan, while its target (ℓ = 1, ahead) keeps it.
+    let mut req = request(440.0, 51.5, 100.0, 1500, vec![t(0.0, 1)]);
+    req.initial[0].da_m = 20_000.0;
+    let wall = ThetaBound {
+        a: 1,
+        b: 2,
+        lower_rad: -1e-6,
+        upper_rad: f64::INFINITY,
+        from_node: 1,
+    };
+    let (problem, broken) = FormationProblem::new(req.clone())
+        .unwrap()
+        .with_separation_bounds(&[wall])
+        .unwrap();
+    assert!(broken.is_empty());
+    let plan = problem.solve(&kept_apart_settings()).unwrap();
+    assert!(
+        !plan.separation_bounds.contains(&wall),
+        "{:?}",
+        plan.separation_bounds
+    );
+    let fresh = FormationProblem::new(req)
+        .unwrap()
+        .solve(&kept_apart_settings())
+        .unwrap();
+    assert!((plan.paper_cost / fresh.paper_cost - 1.0).abs() < 1e-9);
 }

@@ -454,14 +454,15 @@ async fn a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_th
     assert!(sep["at"].as_str().unwrap().ends_with('Z'));
 
     // A minimum past that end separation cannot be held by any plan to these targets: flagged
-    // only by default, refused naming both satellites when the formation keeps pairs apart; a bad
-    // value is named.
+    // only with keep_apart off, refused naming both satellites when the formation keeps pairs
+    // apart (the default); a bad value is named.
     let path = format!("/api/v1/formations/{}/plan-preview", w.formation);
     let mut body = pair_body(&w, 1, 1000);
     body["min_separation_km"] = json!(2.0 * end_km);
+    body["keep_apart"] = json!(false);
     let (s, v) = c.post_json(&path, &body).await;
     assert_eq!(s, StatusCode::OK, "flag only: {v}");
-    body["keep_apart"] = json!(true);
+    body.as_object_mut().unwrap().remove("keep_apart");
     let (s, v) = c.post_json(&path, &body).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     let detail = v["detail"].as_str().unwrap();

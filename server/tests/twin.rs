@@ -27,9 +27,14 @@ use common::twin::SCENARIO_1;
 /// The longest the twin may fly: the direct simulation forms scenario 1 in 73 days (README).
 const MAX_DAYS: f64 = 110.0;
 
-async fn fly(faults: Faults, density: Option<f64>) -> (TwinReport, Flown) {
+async fn fly(faults: Faults, density: Option<f64>, keep_apart: Option<bool>) -> (TwinReport, Flown) {
+    // The service's warnings (a refused re-plan, say) when asked for.
+    if std::env::var_os("RUST_LOG").is_some() {
+        dragfleet::server::init_logging("warn");
+    }
     let settings = TwinSettings {
         stop_when_settled: true,
+        keep_apart,
         ..TwinSettings::default()
     };
     let (db, service, mut twin) = common::twin::scenario_1(faults, density, settings).await;
@@ -210,7 +215,8 @@ async fn val_the_twin_forms_scenario_1_through_the_service_as_the_direct_closed_
         .simulation_config()
         .unwrap();
     let direct = tokio::task::spawn_blocking(move || simulate(&cfg).unwrap());
-    let (twin, flown) = fly(Faults::default(), None).await;
+    // The service's default formation keeps pairs apart (keep_apart).
+    let (twin, flown) = fly(Faults::default(), None, None).await;
     let direct = direct.await.unwrap();
     let w = twin.wall;
     eprintln!(
@@ -244,6 +250,7 @@ async fn val_the_twin_forms_scenario_1_through_the_service_as_the_direct_closed_
         "twin t_f {twin_tf} d against the direct closed loop's {direct_tf_days} d"
     );
     estimated(&flown, 1.0);
+    kept_apart(&flown);
     // Every uplinked plan was approved by the demo operator, and the audit log says so.
     let demo_approvals = flown
         .audit
@@ -261,7 +268,9 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
         skipped_uplinks: BTreeSet::from([3]),
         ..Faults::default()
     };
-    let (twin, flown) = fly(faults, Some(1.3)).await;
+    // Flown with the paper's LP (closer pairs flagged only): kept apart, this run's re-plans are
+    // refused from day 23 on, for the altitude floor (README, "Keeping them apart").
+    let (twin, flown) = fly(faults, Some(1.3), Some(false)).await;
     eprintln!(
         "twin, density × 1.3, the 3rd command plan never uplinked: formed on day {:?} after {} uplinks\n{}",
         twin.t_f_days,
@@ -275,4 +284,40 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
     );
     settled_within_tolerances(&twin);
     estimated(&flown, 1.3);
+}
+
+/// Every plan of a formation that keeps pairs apart was made to, the re-plans started from the
+/// bounds of the plan before them, and those that could not keep every pair apart (a scheduled
+/// re-plan plans with the bounds that fit) say how many pairs they bring too close.
+fn kept_apart(flown: &Flown) {
+    let plans = &flown.plans;
+    assert!(plans.iter().all(|p| p.input.keep_apart), "a plan not kept apart");
+    let carried = plans
+        .iter()
+        .filter(|p| {
+            p.result
+                .separation_bounds
+                .iter()
+                .any(|b| b.carried_from_plan_id.is_some())
+        })
+        .count();
+    let short: Vec<(i64, usize)> = plans
+        .iter()
+        .filter(|p| p.result.pairs_too_close > 0)
+        .map(|p| (p.id, p.result.pairs_too_close))
+        .collect();
+    let gated = plans
+        .iter()
+        .filter(|p| !p.result.crossing_gates.is_empty())
+        .count();
+    eprintln!(
+        "kept apart: {} plans, {carried} carried bounds from the plan before, {gated} held a crossing fast, {} brought pairs too close {short:?}",
+        plans.len(),
+        short.len()
+    );
+    assert!(carried > 0, "no plan carried its predecessor's bounds");
+    for p in plans {
+        let below = p.result.separations.iter().filter(|s| s.below_minimum).count();
+        assert_eq!(below, p.result.pairs_too_close, "plan {}", p.id);
+    }
 }

@@ -220,8 +220,8 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
     keep_apart: h(
       'select',
       { id: `${p}-keep-apart`, name: 'keep_apart' },
-      h('option', { value: 'false', selected: !f.keep_apart }, 'flag closer pairs only'),
-      h('option', { value: 'true', selected: Boolean(f.keep_apart) }, 'hold pairs apart (or refuse)')
+      h('option', { value: 'true', selected: f.keep_apart ?? true }, 'hold pairs apart (or refuse)'),
+      h('option', { value: 'false', selected: f.keep_apart === false }, 'flag closer pairs only')
     ),
   };
   // The orbit the feasibility preview is computed at: the chief's latest tracking when it has one.

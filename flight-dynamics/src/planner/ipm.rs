@@ -1425,10 +1425,10 @@ pub(super) fn build(problem: &super::FormationProblem, s_a: f64, s_th: f64) -> O
             for tb in problem
                 .theta_bounds()
                 .iter()
-                .filter(|tb| tb.a == 1 && tb.b == j + 2)
+                .filter(|tb| tb.a == 1 && tb.b == j + 2 && tb.applies_at(k))
             {
-                lp.hi[ip] = lp.hi[ip].min(((tb.upper - star) / s_th).max(0.0));
-                lp.hi[iq] = lp.hi[iq].min(((star - tb.lower) / s_th).max(0.0));
+                lp.hi[ip] = lp.hi[ip].min(((tb.upper_rad - star) / s_th).max(0.0));
+                lp.hi[iq] = lp.hi[iq].min(((star - tb.lower_rad) / s_th).max(0.0));
             }
             if shape.arrived(k) {
                 // Held inside the arrival band: a thin box, but never a fixed Δθ, which the

@@ -180,13 +180,66 @@ pub(crate) enum ThetaCost {
 
 /// A bound on a pair's relative Δθ_b − Δθ_a [rad] at every node after the first, a and b
 /// 1-based satellites (1 the chief), a < b: how `keep_apart` stops a pair passing a place along
-/// the track it has no need to pass.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct ThetaBound {
+/// the track it has no need to pass. A plan lists the bounds it was made with
+/// (`Plan::separation_bounds`), and the next re-plan of the same formation starts from them
+/// (`FormationProblem::with_separation_bounds`): Δθ is unwrapped, so a bound stays the same place
+/// along the track from night to night, and a pair held back stays held back while the commands
+/// of the plan that held it fly.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ThetaBound {
+    /// The first satellite, 1-based (1 the chief).
     pub a: usize,
+    /// The second, a < b.
     pub b: usize,
-    pub lower: f64,
-    pub upper: f64,
+    /// Least Δθ_b − Δθ_a [rad] (−∞ for none).
+    pub lower_rad: f64,
+    /// Greatest Δθ_b − Δθ_a [rad] (+∞ for none).
+    pub upper_rad: f64,
+    /// First node it holds at (1: every node after the first). A pair that starts together
+    /// is held out of the other's place only once the plan has taken it out.
+    pub from_node: usize,
+}
+
+impl ThetaBound {
+    /// Whether relative Δθ `rel_rad` keeps the bound.
+    #[must_use]
+    pub fn holds(&self, rel_rad: f64) -> bool {
+        self.lower_rad <= rel_rad && rel_rad <= self.upper_rad
+    }
+
+    /// Whether it holds at node `k`.
+    #[must_use]
+    pub fn applies_at(&self, k: usize) -> bool {
+        k >= self.from_node
+    }
+}
+
+/// A crossing a pair's targets need, held fast (`keep_apart`): the pair passes the place along
+/// the track it shares with the other within a window of nodes, its relative Δθ short of the
+/// place's zone at the window's first node and past it at the last, and its relative
+/// Δa_b − Δa_a at least `da_min_m` in the direction of travel at every node of the window
+/// (Δa is linear over each step, so between them too). At a crossing Δa alone separates the pair.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CrossingGate {
+    /// The first satellite, 1-based (1 the chief).
+    pub a: usize,
+    /// The second, a < b.
+    pub b: usize,
+    /// First node of the window (≥ 1).
+    pub from_node: usize,
+    /// Last node of the window (< N − 1: Δa is 0 at the last).
+    pub to_node: usize,
+    /// Relative Δθ rises through the crossing (else falls).
+    pub rising: bool,
+    /// Relative Δθ at `from_node`: at most this when rising, at least when falling [rad].
+    pub theta_before_rad: f64,
+    /// Relative Δθ at `to_node`: at least this when rising, at most when falling [rad].
+    pub theta_after_rad: f64,
+    /// Sign of the relative Δa that moves the pair in the direction of travel (k1 < 0: −1 when
+    /// rising).
+    pub da_sign: f64,
+    /// Least |Δa_b − Δa_a| over the window [m].
+    pub da_min_m: f64,
 }
 
 /// How an internal LP departs from the canonical one (the minimum-time search builds these).
@@ -291,6 +344,11 @@ pub struct PlannerSettings {
     /// Keep pairs at least `min_separation_m` apart: `solve` holds them short of places along the
     /// track they have no need to pass (`keep_apart`) or refuses (`PlanError::TooClose`).
     pub keep_apart: bool,
+    /// Keeping pairs apart, where no plan keeps every pair apart, return the plan with the bounds
+    /// that fit and the closer pairs flagged (`PairSeparation::below_minimum`) instead of
+    /// refusing: for a scheduled re-plan whose commands the fleet flies next, where a refusal
+    /// would leave it flying the last week's. A solve that fails for its numbers still fails.
+    pub keep_apart_best_effort: bool,
     /// The solver's feasibility and gap tolerances (relative, in scaled units). Tighter than its
     /// default 1e-8 so that the SI residual checks pass with margin on 5000-orbit horizons.
     pub solver_tolerance: f64,
@@ -315,6 +373,7 @@ impl Default for PlannerSettings {
             // The canonical LP keeps nobody apart (formations and scenarios default to 1 km).
             min_separation_m: 0.0,
             keep_apart: false,
+            keep_apart_best_effort: false,
             solver_tolerance: 1e-10,
             max_iter: 400,
             time_limit_s: f64::INFINITY,
@@ -401,6 +460,14 @@ pub enum PlanError {
         /// Why they could not be kept apart, and what to change.
         why: String,
     },
+    /// A carried separation bound that is not one (`FormationProblem::with_separation_bounds`).
+    #[error("separation_bounds[{index}] is invalid: {reason}")]
+    SeparationBound {
+        /// 0-based index in the list.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
     /// No assignment of members to slots lets every member reach its slot (slot allocation).
     #[error(
         "satellites: no assignment of the members to the slots lets every member reach its slot within planner.da_min_km / planner.da_max_km"
@@ -474,6 +541,7 @@ impl PlanError {
             | Self::HorizonTooSmall(_)
             | Self::Satellite { .. }
             | Self::Degenerate(_)
+            | Self::SeparationBound { .. }
             | Self::NoSlotAssignment => "invalid_input",
             Self::HorizonShorterThanMinimum { .. } | Self::NoArrival { .. } | Self::BelowFloor { .. } => {
                 "horizon_too_short"
@@ -499,6 +567,8 @@ pub struct FormationProblem {
     shape: Shape,
     /// Bounds on relative Δθ that keep pairs apart (none in the canonical LP).
     theta_bounds: Vec<ThetaBound>,
+    /// Crossings held fast (none in the canonical LP).
+    crossing_gates: Vec<CrossingGate>,
     /// Per satellite (chief first), the most drag Σ h u it may fly above its altitude floor, where
     /// that can bind (see [`floor`]); empty: no floor.
     drag_budgets: Vec<Option<f64>>,
@@ -765,6 +835,7 @@ impl FormationProblem {
             u_caps: None,
             shape: Shape::default(),
             theta_bounds: Vec::new(),
+            crossing_gates: Vec::new(),
             drag_budgets: Vec::new(),
             budget_steps: usize::MAX,
             k3_scales: vec![1.0; n],
@@ -792,6 +863,13 @@ impl FormationProblem {
                 .map(|c| c.iter().map(|row| row[..steps].to_vec()).collect()),
             shape,
             theta_bounds: self.theta_bounds.clone(),
+            // A gate whose window the cut ends within cannot close: only whole windows stay.
+            crossing_gates: self
+                .crossing_gates
+                .iter()
+                .copied()
+                .filter(|g| g.to_node < steps)
+                .collect(),
             // The steps cut off within the budgets' span still fly at least u_min: what is left of
             // each budget for the first `steps` (negative: the cut LP is infeasible, as the whole
             // one would be).
@@ -810,9 +888,22 @@ impl FormationProblem {
         &self.theta_bounds
     }
 
-    /// Whether some bound couples two members (rows the structured method does not take).
+    /// Whether some bound couples two members or holds a crossing fast (rows the structured
+    /// method does not take).
     pub(crate) fn bounds_couple_members(&self) -> bool {
-        self.theta_bounds.iter().any(|b| b.a != 1)
+        self.theta_bounds.iter().any(|b| b.a != 1) || !self.crossing_gates.is_empty()
+    }
+
+    /// The crossings held fast.
+    pub(crate) fn crossing_gates(&self) -> &[CrossingGate] {
+        &self.crossing_gates
+    }
+
+    /// This problem with more crossings held fast.
+    pub(crate) fn with_crossing_gates(&self, more: &[CrossingGate]) -> Self {
+        let mut p = self.clone();
+        p.crossing_gates.extend_from_slice(more);
+        p
     }
 
     /// This problem with more bounds on relative Δθ.
@@ -820,6 +911,74 @@ impl FormationProblem {
         let mut p = self.clone();
         p.theta_bounds.extend_from_slice(more);
         p
+    }
+
+    /// This problem without bounds on relative Δθ or crossings held fast.
+    pub(crate) fn without_theta_bounds(&self) -> Self {
+        let mut p = self.clone();
+        p.theta_bounds.clear();
+        p.crossing_gates.clear();
+        p
+    }
+
+    /// Pair (a, b)'s relative Δθ_b − Δθ_a at the start [rad], a < b 1-based (1 the chief).
+    pub(crate) fn start_relative_rad(&self, a: usize, b: usize) -> f64 {
+        let of = |p: usize| {
+            if p == 1 {
+                0.0
+            } else {
+                self.req.initial[p - 2].dtheta_rad
+            }
+        };
+        of(b) - of(a)
+    }
+
+    /// This problem holding pairs' relative Δθ within `bounds` from its first step: a previous
+    /// plan's `Plan::separation_bounds`, carried into the re-plan so that a pair the planner held
+    /// back stays held back (`PlannerSettings::keep_apart` then adds what the new start needs).
+    /// A bound the start already breaks (the pair is past it: the satellites did not fly the plan
+    /// that made it exactly), or that the pair's targets lie outside (they changed), cannot hold
+    /// and is left out; those are returned beside the problem.
+    ///
+    /// # Errors
+    /// `PlanError::SeparationBound` for a bound naming no pair of this problem (1 ≤ a < b ≤ n)
+    /// or with an empty or NaN range.
+    pub fn with_separation_bounds(
+        &self,
+        bounds: &[ThetaBound],
+    ) -> Result<(Self, Vec<ThetaBound>), PlanError> {
+        let n = self.req.n_satellites;
+        let mut kept = Vec::new();
+        let mut broken = Vec::new();
+        for (index, b) in bounds.iter().enumerate() {
+            let bad = |reason: String| PlanError::SeparationBound { index, reason };
+            if !(1 <= b.a && b.a < b.b && b.b <= n) {
+                return Err(bad(format!(
+                    "satellites {} and {} are not a pair of this formation's {n} (1 ≤ a < b ≤ {n})",
+                    b.a, b.b
+                )));
+            }
+            if b.lower_rad.is_nan() || b.upper_rad.is_nan() || b.lower_rad >= b.upper_rad {
+                return Err(bad(format!(
+                    "the range [{}, {}] rad is empty",
+                    b.lower_rad, b.upper_rad
+                )));
+            }
+            let target = |p: usize| {
+                if p == 1 {
+                    0.0
+                } else {
+                    self.req.targets[p - 2].unwrapped_rad()
+                }
+            };
+            let start_breaks = b.from_node <= 1 && !b.holds(self.start_relative_rad(b.a, b.b));
+            if start_breaks || !b.holds(target(b.b) - target(b.a)) {
+                broken.push(*b);
+            } else if !self.theta_bounds.contains(b) && !kept.contains(b) {
+                kept.push(*b);
+            }
+        }
+        Ok((self.with_theta_bounds(&kept), broken))
     }
 
     /// How this LP departs from the canonical one.
@@ -1098,28 +1257,63 @@ impl FormationProblem {
                 lp.add_le(format!("floor_{}", p + 1), row, b);
             }
         }
+        // Crossings held fast: rows on relative Δθ at the window's ends, on relative Δa over it.
+        for (i, g) in self.crossing_gates.iter().enumerate() {
+            let pair = |k: usize, of: &dyn Fn(usize, usize) -> usize| {
+                let mut row = vec![(of(g.b - 2, k), 1.0)];
+                if g.a != 1 {
+                    row.push((of(g.a - 2, k), -1.0));
+                }
+                row
+            };
+            let neg = |row: Vec<(usize, f64)>| row.into_iter().map(|(v, c)| (v, -c)).collect::<Vec<_>>();
+            let theta = |j: usize, k: usize| lay.theta(j, k);
+            let da = |j: usize, k: usize| lay.da(j, k);
+            let (before, after) = (pair(g.from_node, &theta), pair(g.to_node, &theta));
+            // (A departure has no before: its bound is infinite.)
+            let has_before = g.theta_before_rad.is_finite();
+            if g.rising {
+                if has_before {
+                    lp.add_le(format!("gate_in_{i}"), before, g.theta_before_rad);
+                }
+                lp.add_le(format!("gate_out_{i}"), neg(after), -g.theta_after_rad);
+            } else {
+                if has_before {
+                    lp.add_le(format!("gate_in_{i}"), neg(before), -g.theta_before_rad);
+                }
+                lp.add_le(format!("gate_out_{i}"), after, g.theta_after_rad);
+            }
+            // da_sign (Δa_b − Δa_a) ≥ da_min.
+            for k in g.from_node..=g.to_node {
+                let row = pair(k, &da)
+                    .into_iter()
+                    .map(|(v, c)| (v, -g.da_sign * c))
+                    .collect();
+                lp.add_le(format!("gate_da_{i}_{k}"), row, -g.da_min_m);
+            }
+        }
         // Bounds on relative Δθ: on the variable against the chief, two rows between members.
         for tb in &self.theta_bounds {
-            for k in 1..nn {
+            for k in tb.from_node.max(1)..nn {
                 let ib = lay.theta(tb.b - 2, k);
                 if tb.a == 1 {
-                    lp.lower[ib] = lp.lower[ib].max(tb.lower);
-                    lp.upper[ib] = lp.upper[ib].min(tb.upper);
+                    lp.lower[ib] = lp.lower[ib].max(tb.lower_rad);
+                    lp.upper[ib] = lp.upper[ib].min(tb.upper_rad);
                     continue;
                 }
                 let ia = lay.theta(tb.a - 2, k);
-                if tb.upper.is_finite() {
+                if tb.upper_rad.is_finite() {
                     lp.add_le(
                         format!("apart_hi_{}_{}_{}", tb.a, tb.b, k + 1),
                         vec![(ib, 1.0), (ia, -1.0)],
-                        tb.upper,
+                        tb.upper_rad,
                     );
                 }
-                if tb.lower.is_finite() {
+                if tb.lower_rad.is_finite() {
                     lp.add_le(
                         format!("apart_lo_{}_{}_{}", tb.a, tb.b, k + 1),
                         vec![(ib, -1.0), (ia, 1.0)],
-                        -tb.lower,
+                        -tb.lower_rad,
                     );
                 }
             }

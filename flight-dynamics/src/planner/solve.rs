@@ -71,9 +71,17 @@ pub struct Plan {
     /// Every pair's closest predicted approach (`separation`), counted once the pair is farther
     /// apart than `PlannerSettings::min_separation_m`.
     pub separations: Vec<super::PairSeparation>,
-    /// Pairs the planner kept from passing a place along the track they had no need to pass
-    /// (`keep_apart`), as (a, b), 1-based; empty when none came too close.
+    /// Pairs the planner kept from passing a place along the track they had no need to pass, or
+    /// held fast through one they need to pass (`keep_apart`), as (a, b), 1-based; empty when
+    /// none came too close.
     pub kept_apart: Vec<(usize, usize)>,
+    /// The bounds on pairs' relative Δθ the plan was made with, those carried into it
+    /// (`FormationProblem::with_separation_bounds`) and those `keep_apart` added: what the next
+    /// re-plan of the formation starts from.
+    pub separation_bounds: Vec<super::ThetaBound>,
+    /// Crossings the targets need, held fast (`keep_apart`): passed within a window of nodes at
+    /// least the minimum separation of Δa apart.
+    pub crossing_gates: Vec<super::CrossingGate>,
     /// Each satellite's total drag Σ_k h_k u_{p,k} [orbits at u = 1], chief first: where its
     /// mean altitude ends follows from it alone ([`super::floor`]).
     pub satellite_drag_orbits: Vec<f64>,
@@ -370,6 +378,27 @@ pub(super) fn solve_clarabel(
     settings: &PlannerSettings,
     solver_name: String,
 ) -> Result<Plan, PlanError> {
+    match solve_clarabel_at(problem, settings, solver_name.clone(), settings.solver_tolerance) {
+        // clarabel's feasibility tolerance is relative to the problem's norms (hundreds of km of
+        // Δa bounds, thousands of rows): its "solved" can still miss a step's dynamics by half a
+        // millimetre where bounds hold a pair tight from the first node (keep_apart). Once more,
+        // 100 times tighter, before the solution is refused.
+        Err(PlanError::ResidualTooLarge { .. }) => solve_clarabel_at(
+            problem,
+            settings,
+            format!("{solver_name}, feasibility tolerance tightened"),
+            settings.solver_tolerance * 1e-2,
+        ),
+        other => other,
+    }
+}
+
+fn solve_clarabel_at(
+    problem: &FormationProblem,
+    settings: &PlannerSettings,
+    solver_name: String,
+    tol_feas: f64,
+) -> Result<Plan, PlanError> {
     let wall = Instant::now();
     let lay = problem.layout();
     let (n, nn) = (lay.n_satellites, lay.n_nodes);
@@ -400,7 +429,7 @@ pub(super) fn solve_clarabel(
         .verbose(settings.verbose)
         .max_iter(settings.max_iter)
         .time_limit(settings.time_limit_s)
-        .tol_feas(settings.solver_tolerance)
+        .tol_feas(tol_feas)
         .tol_gap_abs(settings.solver_tolerance)
         .tol_gap_rel(settings.solver_tolerance)
         .build()
@@ -586,7 +615,14 @@ fn finish(
         drag_orbits: costs.drag_orbits,
         minimum_time: None,
         separations: Vec::new(),
-        kept_apart: problem.theta_bounds().iter().map(|b| (b.a, b.b)).collect(),
+        kept_apart: problem
+            .theta_bounds()
+            .iter()
+            .map(|b| (b.a, b.b))
+            .chain(problem.crossing_gates().iter().map(|g| (g.a, g.b)))
+            .collect(),
+        separation_bounds: problem.theta_bounds().to_vec(),
+        crossing_gates: problem.crossing_gates().to_vec(),
         satellite_drag_orbits,
         floor_limited,
         iterations: out.iterations,

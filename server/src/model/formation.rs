@@ -86,9 +86,8 @@ pub struct FormationSpec<M> {
     /// that come closer once apart.
     #[serde(default = "defaults::one")]
     pub min_separation_km: f64,
-    /// Hold pairs at least `min_separation_km` apart (or refuse the plan); off: flag only. Off by
-    /// default until it has flown the receding horizon (the twin's nightly re-plans).
-    #[serde(default)]
+    /// Hold pairs at least `min_separation_km` apart (or refuse the plan); off: flag only.
+    #[serde(default = "defaults::yes")]
     pub keep_apart: bool,
     /// Re-plan cadence [hours] (nightly: 24).
     #[serde(default = "defaults::day")]
@@ -145,6 +144,9 @@ mod defaults {
     }
     pub fn u_max() -> f64 {
         1.0
+    }
+    pub fn yes() -> bool {
+        true
     }
     pub fn one() -> f64 {
         1.0

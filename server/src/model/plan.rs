@@ -147,6 +147,49 @@ pub struct SeparationResult {
     pub below_minimum: bool,
 }
 
+/// A bound the planner held a pair's relative Δθ within to keep it apart (`keep_apart`): the pair
+/// stays short of a place along the track it has no need to pass. Δθ is unwrapped, so a bound is
+/// the same place from plan to plan, and each re-plan of the formation starts from its last
+/// plan's bounds (a pair held back stays held back while that plan's commands fly).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SeparationBound {
+    /// One satellite.
+    pub satellite_id: i64,
+    /// The other (after the first in the formation's order).
+    pub other_satellite_id: i64,
+    /// Least Δθ(other) − Δθ(satellite) [deg], unwrapped; absent for none.
+    pub dtheta_min_deg: Option<f64>,
+    /// Greatest [deg]; absent for none.
+    pub dtheta_max_deg: Option<f64>,
+    /// When it starts to hold (a pair deployed together is held out of the other's place once
+    /// the plan has taken it out); absent: from the plan's first step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub holds_from: Option<Epoch>,
+    /// The plan it was carried from; absent for a bound this plan added.
+    pub carried_from_plan_id: Option<i64>,
+    /// For a carried bound this plan could not keep: why.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dropped_because: Option<String>,
+}
+
+/// A crossing a pair's targets need, held fast (`keep_apart`): the pair passes the other's place
+/// along the track within a window, at least the minimum separation of Δa apart throughout
+/// (at a crossing Δa alone separates them). A pair deployed together leaves its shared place the
+/// same way.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CrossingGate {
+    /// One satellite.
+    pub satellite_id: i64,
+    /// The other.
+    pub other_satellite_id: i64,
+    /// The window's start.
+    pub from: Epoch,
+    /// Its end.
+    pub to: Epoch,
+    /// The least |Δa| between them over it [m].
+    pub min_abs_da_m: f64,
+}
+
 /// A minimum-time plan's search, and the paper's plan of the same problem beside it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MinimumTimeResult {
@@ -189,6 +232,22 @@ pub struct PlanResult {
     /// need to pass, to hold the formation's `min_separation_km`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub kept_apart: Vec<[i64; 2]>,
+    /// The bounds on pairs' relative Δθ the plan was made with: those carried from the
+    /// formation's previous plan and those this plan added (`keep_apart`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub separation_bounds: Vec<SeparationBound>,
+    /// Bounds of the previous plan this plan could not carry, each with why (the pair is already
+    /// past it, or no plan from where the pairs are now keeps it).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub separation_bounds_dropped: Vec<SeparationBound>,
+    /// Made to keep pairs apart (`keep_apart`), the pairs it still brings closer than the
+    /// minimum: a scheduled re-plan plans with the bounds that fit rather than leave the fleet
+    /// uncommanded, and says so here (and in an alarm). 0 otherwise.
+    #[serde(default)]
+    pub pairs_too_close: usize,
+    /// Crossings the targets need, held fast (`keep_apart`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub crossing_gates: Vec<CrossingGate>,
     /// Interior-point iterations.
     pub iterations: u32,
     /// Solver time [ms].
@@ -338,6 +397,11 @@ pub struct LatestSolve {
     pub plan_id: i64,
     /// The plan's solver time [s].
     pub solve_time_s: f64,
+    /// Pairs it was made to keep apart that it brings closer than the minimum (0 when none, or
+    /// not asked to keep them apart).
+    pub pairs_too_close: i64,
+    /// When it was made.
+    pub created_at: Epoch,
 }
 
 /// A plan in a list: what it is and what it predicts, without its body (the full plan is

@@ -246,6 +246,21 @@ pub fn judge(facts: &Facts) -> Vec<Alarm> {
                 );
             }
         }
+        if let Some((plan_id, pairs, made)) = f.plan_too_close
+            && pairs > 0
+        {
+            raise(
+                format!("plan_pairs_too_close:formation:{}", f.id),
+                "DragfleetPlanPairsTooClose",
+                Severity::Warning,
+                formation_subject(f),
+                format!(
+                    "Plan #{plan_id} of formation {} brings {pairs} pair(s) closer than its minimum separation: no plan from where the satellites are kept every pair apart, so the scheduled re-plan planned with the bounds that fit. Its Closest approaches name the pairs and orbits; change the targets or widen da_min_km / da_max_km before approving its commands.",
+                    f.name
+                ),
+                made,
+            );
+        }
         if let Some(end) = &f.on_board_end {
             let left_s = end.seconds_since(&now);
             if left_s <= 0.0 {

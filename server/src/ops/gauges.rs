@@ -78,6 +78,10 @@ pub const FAMILIES: &[(&str, &str)] = &[
         "dragfleet_formation_plan_solve_seconds",
         "LP solver time of the formation's newest plan; absent without a plan.",
     ),
+    (
+        "dragfleet_formation_plan_pairs_too_close",
+        "Pairs the formation's newest plan was made to keep apart (keep_apart) and still brings closer than its min_separation_km: a scheduled re-plan plans with the bounds that fit rather than leave the fleet uncommanded. Absent without a plan.",
+    ),
 ];
 
 /// Unix seconds of an instant.
@@ -141,6 +145,9 @@ pub struct FormationFacts {
     pub next_uplink_due: Option<Epoch>,
     /// The LP solver time of its newest plan [s].
     pub plan_solve_s: Option<f64>,
+    /// Its newest plan: (id, pairs it was made to keep apart and brings closer than the minimum,
+    /// when it was made).
+    pub plan_too_close: Option<(i64, i64, Epoch)>,
 }
 
 /// A formation's jobs of one kind.
@@ -253,6 +260,10 @@ pub async fn facts(ctx: &Context) -> Result<Facts, OpsError> {
                     .iter()
                     .find(|s| s.formation_id == f.id)
                     .map(|s| s.solve_time_s),
+                plan_too_close: solves
+                    .iter()
+                    .find(|s| s.formation_id == f.id)
+                    .map(|s| (s.plan_id, s.pairs_too_close, s.created_at)),
             }
         })
         .collect();
@@ -361,6 +372,9 @@ pub fn render(facts: &Facts) -> Gauges {
         }
         if let Some(s) = f.plan_solve_s {
             g.set("dragfleet_formation_plan_solve_seconds", &fl, s);
+        }
+        if let Some((_, pairs, _)) = f.plan_too_close {
+            g.set("dragfleet_formation_plan_pairs_too_close", &fl, pairs as f64);
         }
     }
     g

@@ -16,7 +16,7 @@ use flight_dynamics::mean_track::{Decay, DragSchedule, MeanState, carry_through}
 use flight_dynamics::planner::floor;
 use flight_dynamics::planner::{
     FormationProblem, Plan as LpPlan, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome,
-    Target, TimeGrid, choose_slots_with,
+    Target, ThetaBound, TimeGrid, choose_slots_with,
 };
 use flight_dynamics::{ExponentialAtmosphere, ReferenceOrbit, constants::R_EARTH_M};
 
@@ -27,8 +27,8 @@ use crate::model::actor::Actor;
 use crate::model::formation::{FormationSpec, MemberTarget, PlacementMode, PlanObjective};
 use crate::model::job::JobFence;
 use crate::model::plan::{
-    FloorUntil, HorizonCut, InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput, PlanResult,
-    SeparationResult, UCaps,
+    CrossingGate, FloorUntil, HorizonCut, InitialState, MinimumTimeResult, NewPlan, Plan, PlanInput,
+    PlanResult, SeparationBound, SeparationResult, UCaps,
 };
 use crate::model::satellite::Satellite;
 
@@ -133,6 +133,7 @@ pub async fn plan_formation_until(
             accept_stale: request.accept_stale_tracking,
             objective,
             assign_slots: false,
+            best_effort: false,
         },
         permit,
         deadline,
@@ -344,6 +345,7 @@ async fn preview_assigning(
             accept_stale: false,
             objective,
             assign_slots,
+            best_effort: false,
         },
         permit,
         deadline,
@@ -410,6 +412,7 @@ pub async fn plan_for_job(
         accept_stale: false,
         objective,
         assign_slots: false,
+        best_effort: true,
     };
     let (plan, _) = compute(ctx, snap, formation_id, asked, permit, None).await?;
     Ok(ctx
@@ -724,6 +727,9 @@ struct Asked {
     objective: PlanObjective,
     /// Allocate the slots (the members' targets) before planning.
     assign_slots: bool,
+    /// Keeping pairs apart, plan with the bounds that fit and flag the pairs they cannot keep
+    /// rather than refuse (the scheduled re-plan, whose commands the fleet flies next).
+    best_effort: bool,
 }
 
 /// Plan a formation from its state at `start` (not stored yet), holding a planner slot.
@@ -740,6 +746,7 @@ async fn compute(
         accept_stale,
         objective,
         assign_slots,
+        best_effort,
     } = asked;
     check_tracking_age(
         ctx,
@@ -834,6 +841,28 @@ async fn compute(
     let states: Vec<(MeanState, Decay)> = snap.satellites().map(|c| (c.state, c.decay.clone())).collect();
     let hold_u = spec.u_min;
     let (min_separation_km, keep_apart) = (spec.min_separation_km, spec.keep_apart);
+    // Keeping pairs apart, the plan starts from its predecessor's bounds; those the start or the
+    // targets already break cannot hold, and are dropped here with why.
+    let carried = if keep_apart && !assign_slots {
+        carried_bounds(ctx, formation_id, &snap).await?
+    } else {
+        None
+    };
+    let unchecked = PlanOptions {
+        enforce_minimum_horizon: false,
+        ..PlanOptions::default()
+    };
+    let split = carried.and_then(|(id, bounds)| {
+        let (_, broken) = FormationProblem::with_options(request.clone(), unchecked)
+            .and_then(|p| p.with_separation_bounds(&bounds))
+            .ok()?;
+        let kept: Vec<ThetaBound> = bounds.into_iter().filter(|b| !broken.contains(b)).collect();
+        Some((id, kept, broken))
+    });
+    let (carried_from, carried, broken) = match split {
+        Some((id, kept, broken)) => (Some(id), kept, broken),
+        None => (None, Vec::new(), Vec::new()),
+    };
     // CPU work off the async runtime; the permit is held until the solve ends.
     let (epoch, bounds) = (snap.epoch, (spec.u_min, spec.u_max));
     let names: Vec<String> = snap
@@ -846,7 +875,9 @@ async fn compute(
         .map(|c| c.state.elements.a_m - R_EARTH_M)
         .collect();
     let floor_m = spec.altitude_floor_km * 1e3;
+    let carried_in = carried.clone();
     let solved = tokio::task::spawn_blocking(move || {
+        let carried = carried_in;
         let _permit = permit;
         // The floor under every satellite: the drag that takes it from its start down to it,
         // with its own decay (its C_d A/m, k3 following the atmosphere's profile).
@@ -911,6 +942,7 @@ async fn compute(
             }),
             min_separation_m: min_separation_km * 1e3,
             keep_apart,
+            keep_apart_best_effort: best_effort,
             ..PlannerSettings::default()
         };
         // The plan over `longest` orbits, with the floor's rows over its first steps (all:
@@ -932,6 +964,7 @@ async fn compute(
                     Some(caps) => problem.with_u_caps(caps.clone())?,
                     None => problem,
                 };
+                let (problem, _) = problem.with_separation_bounds(&carried)?;
                 match floor_rows {
                     Some(k) => problem.with_drag_budgets_until(budgets.clone(), k),
                     None => Ok(problem),
@@ -1085,6 +1118,11 @@ async fn compute(
         })
         .collect();
     let floor_limited = plan.floor_limited.iter().map(|&p| satellite_ids[p - 1]).collect();
+    let pairs_too_close = if keep_apart {
+        plan.separations.iter().filter(|s| s.below_minimum).count()
+    } else {
+        0
+    };
     let result = PlanResult {
         draan_deg: to_deg(p_raan),
         dtheta_deg: to_deg(p_theta),
@@ -1101,6 +1139,51 @@ async fn compute(
             .kept_apart
             .iter()
             .map(|&(a, b)| [satellite_ids[a - 1], satellite_ids[b - 1]])
+            .collect(),
+        separation_bounds: plan
+            .separation_bounds
+            .iter()
+            .map(|b| {
+                let from = carried.contains(b).then_some(carried_from).flatten();
+                bound_record(b, &satellite_ids, (snap.epoch, plan.period_s), from, None)
+            })
+            .collect(),
+        pairs_too_close,
+        crossing_gates: plan
+            .crossing_gates
+            .iter()
+            .map(|g| CrossingGate {
+                satellite_id: satellite_ids[g.a - 1],
+                other_satellite_id: satellite_ids[g.b - 1],
+                from: snap
+                    .epoch
+                    .plus_seconds(g.from_node as f64 * plan.period_s)
+                    .round_to_us(),
+                to: snap
+                    .epoch
+                    .plus_seconds(g.to_node as f64 * plan.period_s)
+                    .round_to_us(),
+                min_abs_da_m: g.da_min_m,
+            })
+            .collect(),
+        separation_bounds_dropped: broken
+            .iter()
+            .map(|b| (b, "the pair is already past it, or its targets changed"))
+            .chain(
+                carried
+                    .iter()
+                    .filter(|b| !plan.separation_bounds.contains(b))
+                    .map(|b| (b, "no plan from where the pairs are now keeps it: planned afresh")),
+            )
+            .map(|(b, why)| {
+                bound_record(
+                    b,
+                    &satellite_ids,
+                    (snap.epoch, plan.period_s),
+                    carried_from,
+                    Some(why.to_owned()),
+                )
+            })
             .collect(),
         iterations: plan.iterations,
         solve_time_ms: plan.solve_time_s * 1e3,
@@ -1128,6 +1211,85 @@ async fn compute(
         },
         slots,
     ))
+}
+
+/// The bounds of the formation's latest plan, as bounds of this snapshot's problem, when that
+/// plan was of the same satellites in the same order with the same targets (the bounds were made
+/// for those targets).
+async fn carried_bounds(
+    ctx: &Context,
+    formation_id: i64,
+    snap: &Snapshot,
+) -> Result<Option<(i64, Vec<ThetaBound>)>, OpsError> {
+    let Some(last) = ctx.store.list_plans(formation_id, 1).await?.into_iter().next() else {
+        return Ok(None);
+    };
+    let ids: Vec<i64> = snap.satellites().map(|c| c.satellite.id).collect();
+    let same_targets = last.input.initial.len() == snap.members.len()
+        && last.input.initial.iter().zip(&snap.members).all(|(was, m)| {
+            was.satellite_id == m.target.satellite_id
+                && (was.target_dtheta_deg - m.target.target_dtheta_deg()).abs() < 1e-9
+        });
+    if last.result.satellite_ids != ids || !same_targets {
+        return Ok(None);
+    }
+    let position = |id: i64| ids.iter().position(|&x| x == id).map(|p| p + 1);
+    let bounds = last
+        .result
+        .separation_bounds
+        .iter()
+        .filter_map(|b| {
+            let (a, c) = (position(b.satellite_id)?, position(b.other_satellite_id)?);
+            let lower = b.dtheta_min_deg.map_or(f64::NEG_INFINITY, f64::to_radians);
+            let upper = b.dtheta_max_deg.map_or(f64::INFINITY, f64::to_radians);
+            // The node of this plan's grid it starts to hold at (one orbit a step).
+            let from_node = b.holds_from.map_or(1, |t| {
+                (t.seconds_since(&snap.epoch) / snap.coefficients.period_s)
+                    .ceil()
+                    .max(1.0) as usize
+            });
+            // Stored the other way round: the same bound on the negated difference.
+            Some(if a < c {
+                ThetaBound {
+                    a,
+                    b: c,
+                    lower_rad: lower,
+                    upper_rad: upper,
+                    from_node,
+                }
+            } else {
+                ThetaBound {
+                    a: c,
+                    b: a,
+                    lower_rad: -upper,
+                    upper_rad: -lower,
+                    from_node,
+                }
+            })
+        })
+        .collect();
+    Ok(Some((last.id, bounds)))
+}
+
+/// A bound as the service reports it, of a plan starting at `epoch` with steps of `period_s`.
+fn bound_record(
+    b: &ThetaBound,
+    ids: &[i64],
+    (epoch, period_s): (Epoch, f64),
+    carried_from: Option<i64>,
+    dropped: Option<String>,
+) -> SeparationBound {
+    let deg = |x: f64| x.is_finite().then(|| x.to_degrees());
+    SeparationBound {
+        satellite_id: ids[b.a - 1],
+        other_satellite_id: ids[b.b - 1],
+        dtheta_min_deg: deg(b.lower_rad),
+        dtheta_max_deg: deg(b.upper_rad),
+        holds_from: (b.from_node > 1)
+            .then(|| epoch.plus_seconds(b.from_node as f64 * period_s).round_to_us()),
+        carried_from_plan_id: carried_from,
+        dropped_because: dropped,
+    }
 }
 
 pub use crate::model::plan::PlanSummary;

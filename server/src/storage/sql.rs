@@ -1334,10 +1334,11 @@ macro_rules! impl_storage {
 
             async fn latest_solve_times(&self) -> Result<Vec<LatestSolve>, StoreError> {
                 let sql = format!(
-                    "SELECT p.formation_id, p.id, {} AS solve_time_ms FROM plans AS p \
+                    "SELECT p.formation_id, p.id, p.created_at_us, {} AS solve_time_ms, {} AS pairs_too_close FROM plans AS p \
                      WHERE p.id = (SELECT MAX(q.id) FROM plans AS q WHERE q.formation_id = p.formation_id) \
                      ORDER BY p.formation_id",
-                    json_field($backend, "result", "solve_time_ms")
+                    json_field($backend, "result", "solve_time_ms"),
+                    json_field($backend, "result", "pairs_too_close")
                 );
                 let rows = sqlx::query(&sql).fetch_all(&self.pool).await?;
                 let mut out = Vec::with_capacity(rows.len());
@@ -1353,10 +1354,19 @@ macro_rules! impl_storage {
                         tracing::warn!(plan = id, "plan without a readable solver time");
                         continue;
                     };
+                    // Absent in plans made before it was reported: none.
+                    let close: Option<String> = r.try_get("pairs_too_close")?;
+                    let pairs_too_close = close
+                        .as_deref()
+                        .and_then(|t| serde_json::from_str::<serde_json::Value>(t).ok())
+                        .and_then(|v| v.as_i64())
+                        .unwrap_or(0);
                     out.push(LatestSolve {
                         formation_id: r.try_get("formation_id")?,
                         plan_id: id,
                         solve_time_s: ms / 1e3,
+                        pairs_too_close,
+                        created_at: Epoch::from_unix_us(r.try_get("created_at_us")?),
                     });
                 }
                 Ok(out)

@@ -121,6 +121,8 @@ pub struct TwinSettings {
     pub draan_tolerance_deg: f64,
     /// Faults.
     pub faults: Faults,
+    /// The formation's `keep_apart`; `None`: the service's default (on).
+    pub keep_apart: Option<bool>,
 }
 
 impl Default for TwinSettings {
@@ -146,6 +148,7 @@ impl Default for TwinSettings {
             dtheta_tolerance_deg: 0.25,
             draan_tolerance_deg: 0.05,
             faults: Faults::default(),
+            keep_apart: None,
         }
     }
 }
@@ -377,7 +380,7 @@ impl Twin {
             .zip(&self.fleet.targets)
             .map(|(id, t)| json!({"satellite_id": id, "dtheta_f_deg": t.dtheta_f_deg, "l": t.l}))
             .collect();
-        let body = json!({
+        let mut body = json!({
             "name": self.fleet.name,
             "chief_id": ids[0],
             "members": members,
@@ -388,6 +391,9 @@ impl Twin {
             "u_min": sc.u_min(),
             "u_max": sc.u_max(),
         });
+        if let Some(keep) = self.settings.keep_apart {
+            body["keep_apart"] = json!(keep);
+        }
         let v = self.operator.post("/api/v1/formations", &body).await?;
         let fid = id_of(&v)?;
         self.formation_id = Some(fid);

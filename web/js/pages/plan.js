@@ -232,7 +232,8 @@ export async function render(root, params) {
           flagged
             ? `${flagged} pair${flagged === 1 ? '' : 's'} come closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart: this plan was not held to it (the formation's "Closer pairs" is "flag only"). Change the targets, or have the planner hold pairs apart, before exporting commands.`
             : `No pair comes closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart.`,
-          kept.length ? ` Kept apart: ${kept.join(', ')} (held short of a place along the track they had no need to pass).` : ''
+          kept.length ? ` Kept apart: ${kept.join(', ')} (held short of a place along the track they had no need to pass).` : '',
+          carriedText(r, satName)
         ),
         table(
           [
@@ -632,4 +633,20 @@ function download(blob, name) {
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
+
+/**
+ * What a plan says of the separation bounds it carried from the formation's previous plan: how
+ * many it kept, and each it dropped with why ('' when it carried none).
+ */
+function carriedText(r, satName) {
+  const carried = (r.separation_bounds || []).filter((b) => b.carried_from_plan_id != null);
+  const dropped = r.separation_bounds_dropped || [];
+  const from = (carried[0] || dropped[0])?.carried_from_plan_id;
+  if (from == null) return '';
+  const parts = [` ${carried.length} bound${carried.length === 1 ? '' : 's'} carried from plan #${from} (a pair held back stays held back).`];
+  if (dropped.length) {
+    parts.push(` Not carried: ${dropped.map((b) => `${satName(b.satellite_id)} – ${satName(b.other_satellite_id)} (${b.dropped_because})`).join('; ')}.`);
+  }
+  return parts.join('');
 }
