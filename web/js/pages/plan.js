@@ -229,7 +229,9 @@ export async function render(root, params) {
         h(
           'p',
           { class: flagged ? 'hint-warn' : 'hint', id: 'plan-separation-summary' },
-          flagged
+          flagged && inp.keep_apart
+            ? `${flagged} pair${flagged === 1 ? '' : 's'} come closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart: no plan from where the satellites were kept every pair apart, so this scheduled re-plan kept the bounds that fit. Change the targets or widen the Δa bounds before exporting commands.`
+            : flagged
             ? `${flagged} pair${flagged === 1 ? '' : 's'} come closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart: this plan was not held to it (the formation's "Closer pairs" is "flag only"). Change the targets, or have the planner hold pairs apart, before exporting commands.`
             : `No pair comes closer than ${num(inp.min_separation_km ?? formation.min_separation_km, 3, 'km')} once apart.`,
           kept.length ? ` Kept apart: ${kept.join(', ')} (held short of a place along the track they had no need to pass).` : '',
