@@ -255,6 +255,9 @@ async fn the_state_gauges_follow_tracking_drift_jobs_and_command_plans(store: Ar
     assert_eq!(s, StatusCode::OK, "{plan}");
     let ms = plan["result"]["solve_time_ms"].as_f64().unwrap();
     assert!((e.value("dragfleet_formation_plan_solve_seconds", &fl) - ms / 1e3).abs() <= 1e-12 * ms.max(1.0));
+    // And how many pairs it brings too close, as the plan records it.
+    let close = plan["result"]["pairs_too_close"].as_f64().unwrap();
+    assert_eq!(e.value("dragfleet_formation_plan_pairs_too_close", &fl), close);
     assert_eq!(e.value("dragfleet_state_readable", &[]), 1.0);
 }
 
@@ -269,6 +272,7 @@ async fn a_formation_without_plans_or_command_plans_has_no_such_series(store: Ar
         "dragfleet_formation_command_plan_end_timestamp_seconds",
         "dragfleet_formation_next_uplink_due_timestamp_seconds",
         "dragfleet_formation_plan_solve_seconds",
+        "dragfleet_formation_plan_pairs_too_close",
     ] {
         assert!(e.find(name, &fl).is_empty(), "{name}: {text}");
         // Declared all the same, so that a rule over it names something real.

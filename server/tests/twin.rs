@@ -316,8 +316,23 @@ fn kept_apart(flown: &Flown) {
         short.len()
     );
     assert!(carried > 0, "no plan carried its predecessor's bounds");
-    for p in plans {
-        let below = p.result.separations.iter().filter(|s| s.below_minimum).count();
-        assert_eq!(below, p.result.pairs_too_close, "plan {}", p.id);
+    // What a plan carries is the formation's plan just before it, never an older one.
+    let mut by_id: Vec<&Plan> = plans.iter().collect();
+    by_id.sort_by_key(|p| p.id);
+    for w in by_id.windows(2) {
+        let from: BTreeSet<Option<i64>> = w[1]
+            .result
+            .separation_bounds
+            .iter()
+            .chain(&w[1].result.separation_bounds_dropped)
+            .map(|b| b.carried_from_plan_id)
+            .filter(Option::is_some)
+            .collect();
+        assert!(
+            from.iter().all(|&f| f == Some(w[0].id)),
+            "plan {} carried from {from:?}, its predecessor is {}",
+            w[1].id,
+            w[0].id
+        );
     }
 }

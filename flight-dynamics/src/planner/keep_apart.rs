@@ -88,29 +88,25 @@ fn rounds_from(
         }
         let (mut walls, mut gates) = (Vec::new(), Vec::new());
         for s in &close {
-            let fix = fix(&current, settings, &plan, s)?;
-            match fix {
-                Fix::Wall(wall) => {
-                    if current.theta_bounds().contains(&wall) || walls.contains(&wall) {
-                        return Err(too_close(s, settings, "the bound that should keep them apart did not: lower min_separation_km or change the targets".into()));
-                    }
-                    walls.push(wall);
+            let (wall, gate) = match fix(&current, settings, &plan, s)? {
+                Fix::Wall(w) => (Some(w), None),
+                Fix::Gate(g) => (None, Some(g)),
+                Fix::Depart(g, w) => (Some(w), Some(g)),
+            };
+            if let Some(gate) = gate {
+                let same = |g: &CrossingGate| {
+                    g.a == gate.a && g.b == gate.b && (g.theta_after_rad - gate.theta_after_rad).abs() < 1e-9
+                };
+                if current.crossing_gates().iter().any(same) || gates.iter().any(same) {
+                    return Err(too_close(s, settings, "holding their passage fast did not keep them apart: widen da_min_km / da_max_km, or change the targets".into()));
                 }
-                Fix::Gate(gate) | Fix::Depart(gate, _) => {
-                    let same = |g: &CrossingGate| {
-                        g.a == gate.a
-                            && g.b == gate.b
-                            && (g.theta_after_rad - gate.theta_after_rad).abs() < 1e-9
-                    };
-                    if current.crossing_gates().iter().any(same) || gates.iter().any(same) {
-                        return Err(too_close(s, settings, "their targets need them to pass each other there, and holding the crossing fast did not keep them apart: widen da_min_km / da_max_km, or change the targets".into()));
-                    }
-                    gates.push(gate);
-                    if let Fix::Depart(_, wall) = fix {
-                        walls.push(wall);
-                    }
-                }
+                gates.push(gate);
+            } else if let Some(wall) = wall
+                && (current.theta_bounds().contains(&wall) || walls.contains(&wall))
+            {
+                return Err(too_close(s, settings, "the bound that should keep them apart did not: lower min_separation_km or change the targets".into()));
             }
+            walls.extend(wall);
         }
         current = current.with_theta_bounds(&walls).with_crossing_gates(&gates);
         let worst = close
@@ -211,10 +207,42 @@ fn fix(
         && (multiple - psi_star).abs() >= delta;
     let (a, b) = (s.a, s.b);
     let up = psi_star > psi0;
+    let last = problem.steps_orbits().len().saturating_sub(1);
+    let d = settings.min_separation_m;
+    // The sign of relative Δa that moves ψ towards the target (Δθ' = k1 Δa), and the most Δa
+    // the bounds give the pair that way: a gate asks for at least the minimum of it.
+    let k1_sign = r.coefficients.k1_rad_per_m_s.signum();
+    let da_sign = if up { k1_sign } else { -k1_sign };
+    let room = if a != 1 {
+        r.da_max_m - r.da_min_m
+    } else if da_sign > 0.0 {
+        r.da_max_m
+    } else {
+        -r.da_min_m
+    };
+    let gate = |from_node: usize, to_node: usize, before: f64, after: f64| CrossingGate {
+        a,
+        b,
+        from_node,
+        to_node,
+        rising: up,
+        theta_before_rad: before,
+        theta_after_rad: theta_at(after),
+        da_sign,
+        da_min_m: d,
+    };
+    let no_room = |what: &str| {
+        too_close(
+            s,
+            settings,
+            format!(
+                "{what}, and the Δa bounds do not let them do it that far apart: widen da_min_km / da_max_km, or change the targets"
+            ),
+        )
+    };
     if needed {
         // Passed within a window about where the plan passes it, at least the minimum of Δa
-        // apart throughout (Δθ' = k1 Δa: the sign that moves ψ towards the target).
-        let last = problem.steps_orbits().len().saturating_sub(1);
+        // apart throughout.
         let node = s.at_orbits.floor() as usize;
         let from = node.saturating_sub(GATE_HALF_WIDTH_NODES).max(1);
         let to = (node + 1 + GATE_HALF_WIDTH_NODES).min(last);
@@ -230,32 +258,10 @@ fn fix(
         } else {
             (multiple + delta, multiple - delta)
         };
-        let k1_sign = r.coefficients.k1_rad_per_m_s.signum();
-        let da_sign = if up { k1_sign } else { -k1_sign };
-        // The most Δa the bounds give the pair that way.
-        let room = if a == 1 {
-            if da_sign > 0.0 { r.da_max_m } else { -r.da_min_m }
-        } else {
-            r.da_max_m - r.da_min_m
-        };
-        if room < settings.min_separation_m {
-            return Err(too_close(
-                s,
-                settings,
-                "their targets need them to pass each other there, and the Δa bounds do not let them pass that far apart: widen da_min_km / da_max_km, or change the targets".into(),
-            ));
+        if room < d {
+            return Err(no_room("their targets need them to pass each other there"));
         }
-        return Ok(Fix::Gate(CrossingGate {
-            a,
-            b,
-            from_node: from,
-            to_node: to,
-            rising: up,
-            theta_before_rad: theta_at(before),
-            theta_after_rad: theta_at(after),
-            da_sign,
-            da_min_m: settings.min_separation_m,
-        }));
+        return Ok(Fix::Gate(gate(from, to, theta_at(before), after)));
     }
     let bound_from = |at: f64, keep_above: bool, from_node: usize| {
         let theta = theta_at(at);
@@ -286,14 +292,17 @@ fn fix(
             let of = |p: usize| if p == 1 { 0.0 } else { rows[p - 2][k] };
             of(b) - of(a)
         };
+        if room < d {
+            return Err(no_room(
+                "they start within the minimum of each other and must part",
+            ));
+        }
         let c = &r.coefficients;
-        let d = settings.min_separation_m;
         let ramp = (c.k3_m_per_s * c.period_s * (r.u_max - r.u_min)).abs();
         let build = ((d + rel(&plan.da_m, 0).abs()) / ramp).ceil() as usize + 1;
         let parted = (1..plan.node_orbits.len()).find(|&k| {
             rel(&plan.da_m, k).abs() >= d || (psi(rel(&plan.dtheta_rad, k)) - multiple).abs() >= delta
         });
-        let last = problem.steps_orbits().len().saturating_sub(1);
         let from = parted.map(|k| k.max(build));
         let Some(from) = from.filter(|&k| k + GATE_HALF_WIDTH_NODES <= last) else {
             return Err(too_close(
@@ -304,19 +313,11 @@ fn fix(
         };
         let to = from + GATE_HALF_WIDTH_NODES;
         let edge = if up { multiple + delta } else { multiple - delta };
-        let k1_sign = r.coefficients.k1_rad_per_m_s.signum();
-        let gate = CrossingGate {
-            a,
-            b,
-            from_node: from,
-            to_node: to,
-            rising: up,
-            theta_before_rad: if up { f64::INFINITY } else { f64::NEG_INFINITY },
-            theta_after_rad: theta_at(edge),
-            da_sign: if up { k1_sign } else { -k1_sign },
-            da_min_m: d,
-        };
-        return Ok(Fix::Depart(gate, bound_from(edge, up, to)));
+        let no_before = if up { f64::INFINITY } else { f64::NEG_INFINITY };
+        return Ok(Fix::Depart(
+            gate(from, to, no_before, edge),
+            bound_from(edge, up, to),
+        ));
     }
     // Behind the start: the pair went the wrong way first and came back: held short of the
     // place.

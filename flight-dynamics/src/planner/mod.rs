@@ -99,6 +99,33 @@ pub struct PlanRequest {
     pub initial: Vec<RelativeState>,
 }
 
+impl PlanRequest {
+    /// Whether a separation bound carried from an earlier plan can hold in this problem: its pair
+    /// is one of this problem's, its targets lie inside it, and, when it holds from the first
+    /// step, so does the start (else the pair is already past it: the satellites did not fly the
+    /// plan that made it exactly).
+    #[must_use]
+    pub fn separation_bound_can_hold(&self, b: &ThetaBound) -> bool {
+        // Δθ_b − Δθ_a of a per-member quantity (the chief's is 0); none for a member it lacks.
+        let rel = |x: &dyn Fn(usize) -> Option<f64>| {
+            let at = |p: usize| {
+                if p == 1 {
+                    Some(0.0)
+                } else {
+                    p.checked_sub(2).and_then(x)
+                }
+            };
+            Some(at(b.b)? - at(b.a)?)
+        };
+        let start = |j: usize| self.initial.get(j).map(|s| s.dtheta_rad);
+        let target = |j: usize| self.targets.get(j).map(Target::unwrapped_rad);
+        let (Some(rel_start), Some(rel_target)) = (rel(&start), rel(&target)) else {
+            return false;
+        };
+        b.holds(rel_target) && (b.from_node > 1 || b.holds(rel_start))
+    }
+}
+
 /// The time grid of the LP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum TimeGrid {
@@ -231,7 +258,8 @@ pub struct CrossingGate {
     pub to_node: usize,
     /// Relative Δθ rises through the crossing (else falls).
     pub rising: bool,
-    /// Relative Δθ at `from_node`: at most this when rising, at least when falling [rad].
+    /// Relative Δθ at `from_node`: at most this when rising, at least when falling [rad]; ±∞
+    /// (no condition) for a pair that starts at the place and leaves it.
     pub theta_before_rad: f64,
     /// Relative Δθ at `to_node`: at least this when rising, at most when falling [rad].
     pub theta_after_rad: f64,
@@ -921,18 +949,6 @@ impl FormationProblem {
         p
     }
 
-    /// Pair (a, b)'s relative Δθ_b − Δθ_a at the start [rad], a < b 1-based (1 the chief).
-    pub(crate) fn start_relative_rad(&self, a: usize, b: usize) -> f64 {
-        let of = |p: usize| {
-            if p == 1 {
-                0.0
-            } else {
-                self.req.initial[p - 2].dtheta_rad
-            }
-        };
-        of(b) - of(a)
-    }
-
     /// This problem holding pairs' relative Δθ within `bounds` from its first step: a previous
     /// plan's `Plan::separation_bounds`, carried into the re-plan so that a pair the planner held
     /// back stays held back (`PlannerSettings::keep_apart` then adds what the new start needs).
@@ -964,15 +980,7 @@ impl FormationProblem {
                     b.lower_rad, b.upper_rad
                 )));
             }
-            let target = |p: usize| {
-                if p == 1 {
-                    0.0
-                } else {
-                    self.req.targets[p - 2].unwrapped_rad()
-                }
-            };
-            let start_breaks = b.from_node <= 1 && !b.holds(self.start_relative_rad(b.a, b.b));
-            if start_breaks || !b.holds(target(b.b) - target(b.a)) {
+            if !self.req.separation_bound_can_hold(b) {
                 broken.push(*b);
             } else if !self.theta_bounds.contains(b) && !kept.contains(b) {
                 kept.push(*b);

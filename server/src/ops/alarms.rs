@@ -397,7 +397,47 @@ pub async fn acknowledge(
 
 #[cfg(test)]
 mod tests {
-    use super::{Severity, comment};
+    use super::{Facts, FormationFacts, Severity, comment, judge};
+    use crate::model::Epoch;
+
+    #[test]
+    fn a_newest_plan_that_brings_pairs_too_close_raises_a_warning_since_it_was_made() {
+        let made = Epoch::from_unix_us(1_735_700_000_000_000);
+        let facts = |pairs: i64| Facts {
+            now: made.plus_seconds(3600.0),
+            tracking_age_limit_s: 72.0 * 3600.0,
+            satellites: Vec::new(),
+            formations: vec![FormationFacts {
+                id: 3,
+                name: "line".into(),
+                drift: None,
+                drift_raised_since: None,
+                jobs: Vec::new(),
+                on_board_end: None,
+                next_uplink_due: None,
+                plan_solve_s: Some(1.0),
+                plan_too_close: Some((7, pairs, made)),
+            }],
+        };
+        assert!(judge(&facts(0)).is_empty());
+        let alarms = judge(&facts(2));
+        assert_eq!(alarms.len(), 1, "{alarms:?}");
+        let a = &alarms[0];
+        assert_eq!(
+            (a.key.as_str(), a.rule, a.severity, a.since),
+            (
+                "plan_pairs_too_close:formation:3",
+                "DragfleetPlanPairsTooClose",
+                Severity::Warning,
+                made
+            )
+        );
+        assert!(
+            a.message.contains("Plan #7") && a.message.contains("2 pair(s)"),
+            "{}",
+            a.message
+        );
+    }
 
     #[test]
     fn critical_sorts_before_warning() {

@@ -848,20 +848,14 @@ async fn compute(
     } else {
         None
     };
-    let unchecked = PlanOptions {
-        enforce_minimum_horizon: false,
-        ..PlanOptions::default()
-    };
-    let split = carried.and_then(|(id, bounds)| {
-        let (_, broken) = FormationProblem::with_options(request.clone(), unchecked)
-            .and_then(|p| p.with_separation_bounds(&bounds))
-            .ok()?;
-        let kept: Vec<ThetaBound> = bounds.into_iter().filter(|b| !broken.contains(b)).collect();
-        Some((id, kept, broken))
-    });
-    let (carried_from, carried, broken) = match split {
-        Some((id, kept, broken)) => (Some(id), kept, broken),
-        None => (None, Vec::new(), Vec::new()),
+    let (carried_from, (carried, broken)): (_, (Vec<ThetaBound>, Vec<ThetaBound>)) = match carried {
+        Some((id, bounds)) => (
+            Some(id),
+            bounds
+                .into_iter()
+                .partition(|b| request.separation_bound_can_hold(b)),
+        ),
+        None => (None, (Vec::new(), Vec::new())),
     };
     // CPU work off the async runtime; the permit is held until the solve ends.
     let (epoch, bounds) = (snap.epoch, (spec.u_min, spec.u_max));
