@@ -1367,14 +1367,16 @@ components:
     Separation:
       type: object
       additionalProperties: false
-      required: [satellite_id, other_satellite_id, min_separation_km, at_orbits, at, da_m, crossing, below_minimum]
+      required: [satellite_id, other_satellite_id, min_separation_km, at_orbits, at, da_m, crossing, below_minimum, eccentricity_m]
       description: |
         A pair's closest predicted approach over a plan, counted once the pair has been farther
         apart than the formation's min_separation_km (a common deployment starts them together):
-        √(Δa² + c²), c the chord of the along-track angle Δθ + ΔΩ cos i, with the cross-track term
-        (−a ΔΩ sin i cos u) at its zero, which it reaches twice an orbit for equal inclinations: a
-        bound below the true separation whatever the argument of latitude. Evaluated along the
-        exact zero-order hold of every step, at its ends and at each crossing.
+        √(max(|Δa| − ε, 0)² + max(c − 2ε, 0)²), c the chord of the along-track angle
+        Δθ + ΔΩ cos i and ε = a|Δe| the difference of their mean eccentricity vectors (about the
+        mean separations the pair moves ±ε radially and ±2ε along the track over an orbit), with
+        the cross-track term (−a ΔΩ sin i cos u) at its zero, which it reaches twice an orbit for
+        equal inclinations: a bound below the true separation whatever the argument of latitude.
+        Evaluated along the exact zero-order hold of every step, at its ends and at each crossing.
       properties:
         satellite_id: { type: integer }
         other_satellite_id: { type: integer }
@@ -1384,6 +1386,7 @@ components:
         da_m: { type: number, description: "Δa between them then (other − satellite)." }
         crossing: { type: boolean, description: "At the same place along the track: Δa alone separates them." }
         below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km (never, in a plan made with keep_apart)." }
+        eccentricity_m: { type: number, minimum: 0, description: "ε = a|Δe| between them at the plan's start [m], from their tracked mean eccentricity vectors: a crossing kept apart is passed at |Δa| ≥ min_separation_km + ε (0 in plans made before it was counted)." }
     SeparationBound:
       type: object
       additionalProperties: false

@@ -28,6 +28,13 @@ pub struct RelativeMeanState {
     pub da_m: f64,
     /// Central angle between the two, times the chief's mean a [m].
     pub distance_m: f64,
+    /// The relative eccentricity vector times the chief's mean a, a (e_m − e_c) with e = e (cos ω,
+    /// sin ω) [m]: over an orbit the two are |Δa| ± a|Δe| apart radially and ±2a|Δe| along the
+    /// track about their mean separations (the linearized relative motion of near-circular orbits,
+    /// e.g. D'Amico, Autonomous Formation Flying in Low Earth Orbit, 2010, §2.2). Where either
+    /// argument of perigee is unknown (tracking stored before it was recorded), the largest it
+    /// can be, a (e_c + e_m), along the first axis.
+    pub de_m: [f64; 2],
 }
 
 impl RelativeMeanState {
@@ -51,7 +58,20 @@ impl RelativeMeanState {
             draan_rad: draan,
             da_m: member.a_m - chief.a_m,
             distance_m: central_angle_rad(draan, wrapped, chief.i_rad) * chief.a_m,
+            de_m: relative_eccentricity_m(chief, member),
         }
+    }
+}
+
+/// a (e_m − e_c), the relative eccentricity vector times the chief's a (`RelativeMeanState::de_m`).
+#[must_use]
+pub fn relative_eccentricity_m(chief: &MeanElements, member: &MeanElements) -> [f64; 2] {
+    match (chief.argp_rad, member.argp_rad) {
+        (Some(wc), Some(wm)) => [
+            chief.a_m * (member.e * wm.cos() - chief.e * wc.cos()),
+            chief.a_m * (member.e * wm.sin() - chief.e * wc.sin()),
+        ],
+        _ => [chief.a_m * (chief.e + member.e), 0.0],
     }
 }
 
@@ -94,5 +114,20 @@ mod tests {
         assert!((r.distance_m - chief.a_m * angle).abs() < 1e-6, "{r:?}");
         assert!((angle.to_degrees() - 4.569).abs() < 0.001);
         assert!((wrap_pi(3.0 * PI) - PI).abs() < 1e-12 && (wrap_pi(-PI) - PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_relative_eccentricity_is_the_difference_of_the_vectors_or_at_most_their_sum() {
+        // e (cos ω, sin ω): the chief's (0, 0.001), the member's (0.002, 0): a (0.002, −0.001).
+        let mut chief = elements(6_818_137.0, 10.0, 0.0);
+        let mut member = elements(6_818_137.0, 10.0, 0.0);
+        (chief.e, chief.argp_rad) = (0.001, Some(PI / 2.0));
+        (member.e, member.argp_rad) = (0.002, Some(0.0));
+        let [x, y] = relative_eccentricity_m(&chief, &member);
+        assert!((x - 0.002 * chief.a_m).abs() < 1e-6 && (y + 0.001 * chief.a_m).abs() < 1e-6);
+        // A perigee not recorded: the largest the difference can be, a (e_c + e_m).
+        member.argp_rad = None;
+        let d = relative_eccentricity_m(&chief, &member);
+        assert!((d[0].hypot(d[1]) - 0.003 * chief.a_m).abs() < 1e-6);
     }
 }

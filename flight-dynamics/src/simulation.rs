@@ -601,6 +601,7 @@ pub fn simulate_with_progress(
                 dtheta_rad: dtheta,
                 da_m: da,
                 draan_rad: draan,
+                de_m: crate::relative::relative_eccentricity_m(&chief, &m),
             });
         }
         let on_target = rel.iter().zip(&targets).all(|(r, tg)| {

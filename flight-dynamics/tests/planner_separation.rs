@@ -93,15 +93,130 @@ fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_un
     // 2 km and a 3 km minimum flags it. (The canonical LP keeps nobody apart: judged afterwards.)
     let req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
     let (c, r0, inc, plan) = canonical(req);
-    let s = separations(&plan, &c, r0, inc, &[0.0], 3000.0)[0];
+    let s = separations(&plan, &c, r0, inc, &[RelativeState::default()], 3000.0)[0];
     assert!(s.crossing, "{s:?}");
     assert!(s.da_m.abs() <= 2000.0 + 1e-3, "{s:?}");
     assert!((s.min_separation_m - s.da_m.abs()).abs() < 1e-6, "{s:?}");
     assert!(s.below_minimum && s.starts_together, "{s:?}");
     // Judged against 1 km the crossing is clear: the single pair's optimum is bang-bang (paper
     // §IV), drifting at the Δa bound through the crossing.
-    let s = separations(&plan, &c, r0, inc, &[0.0], 1000.0)[0];
+    let s = separations(&plan, &c, r0, inc, &[RelativeState::default()], 1000.0)[0];
     assert!(!s.below_minimum, "{s:?}");
+}
+
+/// The position [m] at time t [s] of an orbit of semi-major axis a, eccentricity e, perigee
+/// ω = 0, node 0, inclination i, at perigee at t = 0 (two-body, Kepler's equation by Newton).
+fn kepler_position(a: f64, e: f64, inc: f64, t: f64) -> [f64; 3] {
+    let n = (flight_dynamics::constants::MU_EARTH_M3_S2 / a.powi(3)).sqrt();
+    let m = n * t;
+    let mut ea = m;
+    for _ in 0..30 {
+        ea -= (ea - e * ea.sin() - m) / (1.0 - e * ea.cos());
+    }
+    let nu = 2.0 * ((1.0 + e).sqrt() * (0.5 * ea).sin()).atan2((1.0 - e).sqrt() * (0.5 * ea).cos());
+    position(a * (1.0 - e * ea.cos()), 0.0, inc, nu)
+}
+
+#[test]
+fn val_a_crossing_is_lowered_by_the_pairs_eccentricity_difference_as_two_body_orbits_pass() {
+    // As above, with the member's mean eccentricity vector 500 m / a off the chief's (drag and J2
+    // turn them apart over a maneuver): about the mean separation the member moves ±ε = 500 m
+    // radially over an orbit, so a crossing at Δa is as close as |Δa| − ε where its perigee falls.
+    let req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
+    let (c, r0, inc, plan) = canonical(req);
+    let eps = 500.0;
+    let initial = [RelativeState {
+        de_m: [eps, 0.0],
+        ..RelativeState::default()
+    }];
+    let s = separations(&plan, &c, r0, inc, &initial, 1000.0)[0];
+    assert!(s.crossing, "{s:?}");
+    assert!((s.eccentricity_m - eps).abs() < 1e-9, "{s:?}");
+    assert!((s.min_separation_m - (s.da_m.abs() - eps)).abs() < 1e-6, "{s:?}");
+    // Independent: a circular chief (radius r0) and a member of a = r0 + Δa, e = ε / r0, both on
+    // one plane and at one mean argument of latitude when the member is at perigee, their 3-D
+    // distance minimized over a tenth of an orbit about it (two-body positions, 1 ms samples
+    // refined by golden section). Second-order terms (e Δa, e² a) are below a metre.
+    let da = s.da_m.abs();
+    let n0 = (flight_dynamics::constants::MU_EARTH_M3_S2 / r0.powi(3)).sqrt();
+    let dist = |t: f64| {
+        let p = position(r0, 0.0, inc, n0 * t);
+        let q = kepler_position(r0 + da, eps / r0, inc, t);
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    };
+    let span = 0.1 * std::f64::consts::TAU / n0;
+    let mut t_best = -span / 2.0;
+    let mut tt = t_best;
+    while tt < span / 2.0 {
+        if dist(tt) < dist(t_best) {
+            t_best = tt;
+        }
+        tt += 1e-3 * span;
+    }
+    let (mut lo, mut hi) = (t_best - 1e-3 * span, t_best + 1e-3 * span);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    while hi - lo > 1e-6 {
+        let (x, y) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if dist(x) < dist(y) {
+            hi = y;
+        } else {
+            lo = x;
+        }
+    }
+    let reference = dist(0.5 * (lo + hi));
+    assert!(
+        (reference - s.min_separation_m).abs() < 1.0,
+        "two-body least distance {reference} m against the plan's {} m",
+        s.min_separation_m
+    );
+    // Flagged against 1 km now (|Δa| ≤ 2 km less 0.5 km may still clear it: judged as computed).
+    assert_eq!(s.below_minimum, s.min_separation_m < 1000.0 - 1e-3);
+}
+
+#[test]
+fn each_pairs_eccentricity_is_the_difference_of_its_members_vectors() {
+    // Against the chief 300 m each; among the members 300√2, 600 and 300√2 (plane geometry).
+    let mut req = scenario_1();
+    req.initial[0].de_m = [300.0, 0.0];
+    req.initial[1].de_m = [0.0, 300.0];
+    req.initial[2].de_m = [-300.0, 0.0];
+    let (c, r0, inc, plan) = canonical(req.clone());
+    let expected = |a: usize, b: usize| match (a, b) {
+        (1, _) => 300.0,
+        (2, 4) => 600.0,
+        _ => 300.0 * 2f64.sqrt(),
+    };
+    let all = separations(&plan, &c, r0, inc, &req.initial, 1000.0);
+    assert_eq!(all.len(), 6);
+    for s in &all {
+        assert!((s.eccentricity_m - expected(s.a, s.b)).abs() < 1e-9, "{s:?}");
+    }
+}
+
+#[test]
+fn val_a_crossing_kept_apart_is_passed_at_the_minimum_plus_the_pairs_eccentricity_or_refused() {
+    // The 2 km pair above must cross the chief's place. With ε = 500 m a crossing is 1 km apart
+    // at the worst phase only at |Δa| ≥ 1.5 km, within the 2 km bound: kept apart, it passes
+    // there. With ε = 1200 m it would need 2.2 km: refused, naming the Δa bounds.
+    let with = |eps: f64| {
+        let mut req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
+        req.initial[0].de_m = [0.0, eps];
+        FormationProblem::new(req).unwrap().solve(&kept_apart_settings())
+    };
+    let plan = with(500.0).unwrap();
+    let s = plan.separations[0];
+    assert!(s.crossing && s.da_m.abs() >= 1500.0 - 1e-3, "{s:?}");
+    assert!(!s.below_minimum, "{s:?}");
+    for g in &plan.crossing_gates {
+        assert!((g.da_min_m - 1500.0).abs() < 1e-9, "{g:?}");
+    }
+    let err = with(1200.0).unwrap_err();
+    assert_eq!(err.kind(), "too_close");
+    let text = err.to_string();
+    assert!(
+        text.contains("satellites 1 and 2") && text.contains("da_min_km"),
+        "{text}"
+    );
 }
 
 fn scenario_1() -> PlanRequest {
@@ -138,11 +253,12 @@ fn val_scenario_1_is_kept_a_kilometre_apart_at_no_less_than_the_canonical_cost()
             r.orbit.inclination_rad(),
         )
     };
-    let flagged: Vec<(usize, usize)> = separations(&canonical, &c, r0, inc, &[0.0; 3], 1000.0)
-        .iter()
-        .filter(|s| s.below_minimum)
-        .map(|s| (s.a, s.b))
-        .collect();
+    let flagged: Vec<(usize, usize)> =
+        separations(&canonical, &c, r0, inc, &[RelativeState::default(); 3], 1000.0)
+            .iter()
+            .filter(|s| s.below_minimum)
+            .map(|s| (s.a, s.b))
+            .collect();
     assert!(!flagged.is_empty());
     for pair in &flagged {
         assert!(
@@ -246,6 +362,7 @@ fn from_node(req: &PlanRequest, plan: &Plan, k: usize) -> PlanRequest {
                 dtheta_rad: plan.dtheta_rad[j][k],
                 da_m: plan.da_m[j][k],
                 draan_rad: draan[j][k],
+                de_m: [0.0, 0.0],
             })
             .collect(),
         ..req.clone()

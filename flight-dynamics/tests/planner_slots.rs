@@ -27,6 +27,7 @@ fn at(dtheta_rad: f64, da_m: f64) -> RelativeState {
         dtheta_rad,
         da_m,
         draan_rad: 0.0,
+        de_m: [0.0, 0.0],
     }
 }
 

@@ -130,6 +130,7 @@ fn replanned(grid: TimeGrid) -> (FormationProblem, Plan, FormationProblem) {
             dtheta_rad: plan.dtheta_rad[j][k] * (1.0 + 1e-4),
             da_m: plan.da_m[j][k] + 30.0,
             draan_rad: 0.0,
+            de_m: [0.0, 0.0],
         })
         .collect();
     (

@@ -61,6 +61,23 @@ async fn fly(faults: Faults, density: Option<f64>, keep_apart: Option<bool>) -> 
         }
     };
     let report = twin.run(&service, MAX_DAYS, &mut show).await.unwrap();
+    for a in &report.approaches {
+        match (a.parted_days, a.least) {
+            (Some(p), Some(e)) => eprintln!(
+                "truth: pair {}–{}: parted on day {p:.2}, closest {:.3} km on day {:.2} (radial {:+.3}, along {:+.3}, cross {:+.3} km; Δa {:+.3} km, a|Δe| {:.3} km)",
+                a.a,
+                a.b,
+                e.distance_m / 1e3,
+                e.at_days,
+                e.radial_m / 1e3,
+                e.along_track_m / 1e3,
+                e.cross_track_m / 1e3,
+                e.da_m / 1e3,
+                e.de_m / 1e3
+            ),
+            _ => eprintln!("truth: pair {}–{}: {a:?}", a.a, a.b),
+        }
+    }
     let audit = db.store.list_audit(None, None, 10_000).await.unwrap();
     let ids: Vec<i64> = db
         .store
@@ -242,13 +259,16 @@ async fn val_the_twin_forms_scenario_1_through_the_service_as_the_direct_closed_
         );
     }
     settled_within_tolerances(&twin);
-    // Weekly uplinked commands against a re-plan every orbit: the service path may take longer,
-    // but not by more than the drift of a week's commands (a bound chosen here, not derived).
+    // Weekly uplinked commands against a re-plan every orbit, and pairs kept apart (each crossing
+    // passed at 1 km + a|Δe| of Δa, up to 2.5 km here) against the paper's LP: the service path
+    // takes longer, but not by more than half again (a bound chosen here, not derived; 1.25×
+    // before crossings counted the eccentricity difference, README "Keeping them apart").
     let twin_tf = twin.t_f_days.unwrap();
     assert!(
-        twin_tf <= 1.25 * direct_tf_days,
+        twin_tf <= 1.5 * direct_tf_days,
         "twin t_f {twin_tf} d against the direct closed loop's {direct_tf_days} d"
     );
+    truth_watched(&twin);
     estimated(&flown, 1.0);
     kept_apart(&flown);
     // Every uplinked plan was approved by the demo operator, and the audit log says so.
@@ -284,6 +304,19 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
     );
     settled_within_tolerances(&twin);
     estimated(&flown, 1.3);
+}
+
+/// The truth's closest approaches were watched: every pair of the four parted (they deploy within
+/// metres and drift apart within days) and came back to a closest approach after.
+fn truth_watched(twin: &TwinReport) {
+    assert_eq!(twin.approaches.len(), 6, "{:?}", twin.approaches);
+    for a in &twin.approaches {
+        assert!(a.parted_days.is_some_and(|d| d < 10.0), "{a:?}");
+        let e = a.least.expect("an approach after parting");
+        // Its parts in the Hill frame add up to it (the frame is orthonormal).
+        let parts = (e.radial_m.powi(2) + e.along_track_m.powi(2) + e.cross_track_m.powi(2)).sqrt();
+        assert!((parts - e.distance_m).abs() <= 1e-6 * e.distance_m, "{e:?}");
+    }
 }
 
 /// Every plan of a formation that keeps pairs apart was made to, the re-plans started from the

@@ -181,9 +181,16 @@ fn fix(
     let theta_at = |psi: f64| (psi - (draan0 - k4 * theta0) * cos_i) / (1.0 + k4 * cos_i);
     let (psi0, psi_star) = (psi(theta0), psi(star));
     let multiple = TAU * (s.along_track_rad / TAU).round();
-    // The angle along the track whose chord is the minimum separation.
+    // Their eccentricity vectors differ by ε = a|Δe|: about the mean separations they move ±ε
+    // radially and ±2ε along the track over an orbit (`separation`). The angle along the track
+    // whose chord is the minimum separation and 2ε: held that far short of a place, they stay
+    // the minimum apart along the track whatever the orbit's phase.
+    let ecc = s.eccentricity_m;
     let sma = r.orbit.semi_major_axis_m();
-    let delta = 2.0 * (settings.min_separation_m / (2.0 * sma)).min(1.0).asin();
+    let delta = 2.0
+        * ((settings.min_separation_m + 2.0 * ecc) / (2.0 * sma))
+            .min(1.0)
+            .asin();
     #[allow(clippy::float_cmp)]
     if psi_star == psi0 {
         return Err(too_close(
@@ -208,7 +215,8 @@ fn fix(
     let (a, b) = (s.a, s.b);
     let up = psi_star > psi0;
     let last = problem.steps_orbits().len().saturating_sub(1);
-    let d = settings.min_separation_m;
+    // The Δa that keeps them the minimum apart radially at a crossing whatever the phase.
+    let d = settings.min_separation_m + ecc;
     // The sign of relative Δa that moves ψ towards the target (Δθ' = k1 Δa), and the most Δa
     // the bounds give the pair that way: a gate asks for at least the minimum of it.
     let k1_sign = r.coefficients.k1_rad_per_m_s.signum();

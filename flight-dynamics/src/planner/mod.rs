@@ -70,6 +70,21 @@ pub struct RelativeState {
     pub da_m: f64,
     /// ΔΩ [rad]; it does not enter the LP, it offsets the reported final ΔΩ.
     pub draan_rad: f64,
+    /// The relative eccentricity vector times a [m] (`relative::RelativeMeanState::de_m`); it does
+    /// not enter the LP: it widens what keeping pairs apart asks of a crossing (the pair is only
+    /// |Δa| − a|Δe| apart radially at worst) and lowers the predicted separations. Zero for orbits
+    /// of one eccentricity vector (a scenario's common deployment).
+    pub de_m: [f64; 2],
+}
+
+impl RelativeState {
+    /// a|Δe| between satellites a and b of `initial` (1-based, 1 the chief) [m].
+    #[must_use]
+    pub fn eccentricity_between_m(initial: &[Self], a: usize, b: usize) -> f64 {
+        let of = |p: usize| if p == 1 { [0.0, 0.0] } else { initial[p - 2].de_m };
+        let (x, y) = (of(a), of(b));
+        (y[0] - x[0]).hypot(y[1] - x[1])
+    }
 }
 
 /// What to plan. Satellite 1 is the chief; `targets[j]` and `initial[j]` belong to satellite j + 2.

@@ -9,16 +9,23 @@
 //! - cross-track: −a ΔΩ sin i cos u, which vanishes twice an orbit (u = ±90°, where the two
 //!   planes cross).
 //!
-//! The LP does not carry the argument of latitude u, so the cross-track term is taken at its
-//! zero: the separation used is √(Δa² + c²), c the chord 2a sin(ψ/2) of the along-track angle
-//! ψ = Δθ + ΔΩ cos i, a bound below the true one that holds whatever u is. It is evaluated along
-//! the plan's exact zero-order hold within every step (Δa linear, Δθ and ΔΩ quadratic in time), at
-//! the step's ends and wherever ψ crosses a multiple of 2π inside it.
+//! Their eccentricity vectors differ too (drag and J2 turn them apart over a maneuver; a|Δe| grew
+//! to 0.4–1.5 km in the twin of scenario 1, as large as the Δa of a crossing): about the mean
+//! separations above, the pair moves on an ellipse, ±a|Δe| radially and ±2a|Δe| along the track
+//! over an orbit (D'Amico, Autonomous Formation Flying in Low Earth Orbit, 2010, §2.2).
+//!
+//! The LP carries neither u nor the eccentricities, so each term is taken at its least: the
+//! separation used is √(max(|Δa| − ε, 0)² + max(c − 2ε, 0)²), c the chord 2a sin(ψ/2) of the
+//! along-track angle ψ = Δθ + ΔΩ cos i and ε = a|Δe| at the plan's start, a bound below the true
+//! one that holds whatever u is (at a crossing, max(|Δa| − ε, 0): the ellipse's nearest point to
+//! the other satellite). It is evaluated along the plan's exact zero-order hold within every step
+//! (Δa linear, Δθ and ΔΩ quadratic in time), at the step's ends and wherever ψ crosses a multiple
+//! of 2π inside it.
 
 use serde::Serialize;
 use std::f64::consts::TAU;
 
-use super::Plan;
+use super::{Plan, RelativeState};
 use crate::mean_dynamics::LinearCoefficients;
 
 /// A pair's closest predicted approach over a plan.
@@ -48,6 +55,9 @@ pub struct PairSeparation {
     pub below_minimum: bool,
     /// The along-track angle ψ = Δθ + ΔΩ cos i then, unwrapped [rad].
     pub along_track_rad: f64,
+    /// a|Δe| between them at the start [m], taken off the radial and (twice) the along-track
+    /// separation.
+    pub eccentricity_m: f64,
 }
 
 /// Relative state of satellite b with respect to a at the nodes: Δθ, Δa, ΔΩ and the control
@@ -87,10 +97,12 @@ struct Point {
 
 /// The instants of a pair to evaluate, in time order: the nodes, and inside each step wherever
 /// the along-track angle ψ = p0 + p1 τ + p2 τ² crosses a multiple of 2π.
-fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f64) -> Vec<Point> {
+fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f64, ecc_m: f64) -> Vec<Point> {
     let (k1, k2, k3) = (c.k1_rad_per_m_s, c.k2_rad_per_m_s, c.k3_m_per_s);
     let kp = k1 + k2 * cos_i;
-    let distance = |psi: f64, da: f64| da.hypot(2.0 * sma * (0.5 * psi).sin().abs());
+    let radial = |da: f64| (da.abs() - ecc_m).max(0.0);
+    let distance =
+        |psi: f64, da: f64| radial(da).hypot((2.0 * sma * (0.5 * psi).sin().abs() - 2.0 * ecc_m).max(0.0));
     let mut out = Vec::with_capacity(plan.node_orbits.len());
     let psi0 = r.dtheta[0] + r.draan[0] * cos_i;
     out.push(Point {
@@ -146,7 +158,7 @@ fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f6
             out.push(Point {
                 t_orbits: t0 + tau / plan.period_s,
                 psi: psi(tau),
-                d_m: da(tau).abs(),
+                d_m: radial(da(tau)),
                 da_m: da(tau),
                 crossing: true,
             });
@@ -163,23 +175,32 @@ fn points(r: &Relative, plan: &Plan, c: &LinearCoefficients, sma: f64, cos_i: f6
 }
 
 /// Every pair's closest approach over `plan` (see `PairSeparation`), with `min_separation_m` the
-/// separation wanted. `initial_draan_rad`: each member's ΔΩ at the start.
+/// separation wanted. `initial`: each member's state at the start (its ΔΩ and Δe are used).
 #[must_use]
 pub fn separations(
     plan: &Plan,
     c: &LinearCoefficients,
     semi_major_axis_m: f64,
     inclination_rad: f64,
-    initial_draan_rad: &[f64],
+    initial: &[RelativeState],
     min_separation_m: f64,
 ) -> Vec<PairSeparation> {
     let n = plan.u.len();
-    let draan = plan.predicted_draan_rad(c, initial_draan_rad);
+    let initial_draan_rad: Vec<f64> = initial.iter().map(|x| x.draan_rad).collect();
+    let draan = plan.predicted_draan_rad(c, &initial_draan_rad);
     let cos_i = inclination_rad.cos();
     let mut out = Vec::with_capacity(n * (n - 1) / 2);
     for a in 1..=n {
         for b in a + 1..=n {
-            let pts = points(&relative(plan, &draan, a, b), plan, c, semi_major_axis_m, cos_i);
+            let ecc_m = RelativeState::eccentricity_between_m(initial, a, b);
+            let pts = points(
+                &relative(plan, &draan, a, b),
+                plan,
+                c,
+                semi_major_axis_m,
+                cos_i,
+                ecc_m,
+            );
             let starts_together = pts[0].d_m <= min_separation_m;
             let apart = pts.iter().position(|p| p.d_m > min_separation_m);
             let closest = match apart {
@@ -211,6 +232,7 @@ pub fn separations(
                 separates: apart.is_some(),
                 below_minimum: p.d_m < min_separation_m - 1e-3,
                 along_track_rad: p.psi,
+                eccentricity_m: ecc_m,
             });
         }
     }

@@ -639,13 +639,12 @@ fn finish(
         residuals,
         maneuver_orbits,
     };
-    let initial_draan: Vec<f64> = r.initial.iter().map(|x| x.draan_rad).collect();
     plan.separations = super::separations(
         &plan,
         c,
         r.orbit.semi_major_axis_m(),
         inc,
-        &initial_draan,
+        &r.initial,
         settings.min_separation_m,
     );
     Ok(plan)

@@ -358,6 +358,8 @@ impl Scenario {
                 // Within the planner's Δa bounds, which hold at every node.
                 da_m: offset("initial_da_km", sat.initial_da_km, p.da_min_km, p.da_max_km)? * 1e3,
                 draan_rad: offset("initial_draan_deg", sat.initial_draan_deg, -180.0, 180.0)?.to_radians(),
+                // A scenario deploys every satellite on one eccentricity vector.
+                de_m: [0.0, 0.0],
             });
             let dtheta_f_rad = match (sat.dtheta_f_deg, sat.dtheta_f_rev) {
                 (Some(_), Some(_)) => {

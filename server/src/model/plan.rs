@@ -123,8 +123,9 @@ pub struct PlanInput {
     pub lowest_u_cap: Option<f64>,
 }
 
-/// A pair's closest predicted approach over a plan: √(Δa² + chord²) of the along-track angle
-/// Δθ + ΔΩ cos i, with the cross-track term at its zero (it vanishes twice an orbit for equal
+/// A pair's closest predicted approach over a plan: √(max(|Δa| − ε, 0)² + max(c − 2ε, 0)²), c the
+/// chord of the along-track angle Δθ + ΔΩ cos i and ε = a|Δe| (their eccentricity vectors'
+/// difference), with the cross-track term at its zero (it vanishes twice an orbit for equal
 /// inclinations), counted once the pair has been farther apart than the formation's
 /// `min_separation_km`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -145,6 +146,9 @@ pub struct SeparationResult {
     pub crossing: bool,
     /// Closer than the formation's `min_separation_km`.
     pub below_minimum: bool,
+    /// a|Δe| between them at the plan's start [m] (0 in plans made before it was counted).
+    #[serde(default)]
+    pub eccentricity_m: f64,
 }
 
 /// A bound the planner held a pair's relative Δθ within to keep it apart (`keep_apart`): the pair

@@ -782,6 +782,7 @@ async fn compute(
             dtheta_rad: m.relative.dtheta_rad,
             da_m: m.relative.da_m,
             draan_rad: m.relative.draan_rad,
+            de_m: m.relative.de_m,
         })
         .collect();
     let horizon_orbits = spec.horizon_orbits.max(2) as usize;
@@ -1109,6 +1110,7 @@ async fn compute(
             da_m: s.da_m,
             crossing: s.crossing,
             below_minimum: s.below_minimum,
+            eccentricity_m: s.eccentricity_m,
         })
         .collect();
     let floor_limited = plan.floor_limited.iter().map(|&p| satellite_ids[p - 1]).collect();

@@ -15,6 +15,7 @@
 //! day against the formation's targets: that is what the twin reports, and what says whether the
 //! service path reached the formation.
 
+pub mod approach;
 pub mod client;
 pub mod sky;
 
@@ -35,6 +36,7 @@ use flight_dynamics::simulation::{Gaussian, deployed};
 use flight_dynamics::spacecraft::Spacecraft;
 use flight_dynamics::time::Epoch;
 
+use approach::{ApproachWatch, ClosestApproach};
 pub use client::{Client, ClientError};
 use sky::{GpsNoise, SkySatellite, gps_body};
 
@@ -245,6 +247,8 @@ pub struct TwinReport {
     pub events: Vec<String>,
     /// Wall time.
     pub wall: WallTime,
+    /// Every pair's closest approach in the truth since the start (not only in this run).
+    pub approaches: Vec<ClosestApproach>,
 }
 
 impl TwinReport {
@@ -289,6 +293,8 @@ pub struct Twin {
     next_operator_s: f64,
     next_sample_s: f64,
     settled_since_days: Option<f64>,
+    /// The pairs' closest approaches in the truth, from the formation's registration.
+    watch: Option<ApproachWatch>,
 }
 
 impl Twin {
@@ -351,6 +357,7 @@ impl Twin {
             next_operator_s: settings_step,
             next_sample_s: 0.0,
             settled_since_days: None,
+            watch: None,
         })
     }
 
@@ -396,6 +403,11 @@ impl Twin {
         }
         let v = self.operator.post("/api/v1/formations", &body).await?;
         let fid = id_of(&v)?;
+        let min_separation_km = v
+            .get("min_separation_km")
+            .and_then(Value::as_f64)
+            .ok_or_else(|| TwinError::Answer(format!("no min_separation_km in {v}")))?;
+        self.watch = Some(ApproachWatch::new(self.sats.len(), min_separation_km * 1e3));
         self.formation_id = Some(fid);
         // The mission's first commands, as its operator would draft them at once rather than
         // wait for the scheduler's first weekly slot: a plan from now and a week of commands
@@ -615,6 +627,7 @@ impl Twin {
             uplinks: 0,
             events: Vec::new(),
             wall: WallTime::default(),
+            approaches: Vec::new(),
         };
         ground.set_clock(&self.epoch_at(self.t_s));
         if self.formation_id.is_none() {
@@ -630,11 +643,35 @@ impl Twin {
             // Fly.
             let clock = Instant::now();
             let mut sats = std::mem::take(&mut self.sats);
+            let mut watch = self.watch.take();
+            let near = watch.as_mut().map_or_else(Vec::new, |w| {
+                let states: Vec<_> = sats.iter().map(|s| *s.state()).collect();
+                w.screen(t, &states, t_next - t)
+            });
+            // Pairs near each other are sampled finely on a copy of the fleet, so that the truth
+            // flies exactly as it does unwatched.
+            let probe = (!near.is_empty()).then(|| sats.clone());
             let flown = tokio::task::spawn_blocking(move || {
                 let r: Result<(), String> = sats
                     .iter_mut()
                     .try_for_each(|s| s.fly_to(t_next).map_err(|e| e.to_string()));
-                (sats, r)
+                let r = r.and_then(|()| match (probe, watch.as_mut()) {
+                    (Some(mut probe), Some(w)) => {
+                        let mut tk = t;
+                        while tk < t_next - 1e-9 {
+                            let dt = approach::SAMPLE_S.min(t_next - tk);
+                            let states: Vec<_> = probe.iter().map(|s| *s.state()).collect();
+                            w.observe(tk, dt, &states, &near);
+                            tk += dt;
+                            probe
+                                .iter_mut()
+                                .try_for_each(|s| s.fly_to(tk).map_err(|e| e.to_string()))?;
+                        }
+                        Ok(())
+                    }
+                    _ => Ok(()),
+                });
+                (sats, watch, r)
             })
             .await
             .map_err(|e| TwinError::Sky {
@@ -642,7 +679,8 @@ impl Twin {
                 reason: e.to_string(),
             })?;
             self.sats = flown.0;
-            flown.1.map_err(|reason| TwinError::Sky {
+            self.watch = flown.1;
+            flown.2.map_err(|reason| TwinError::Sky {
                 t_days: t_next / 86_400.0,
                 reason,
             })?;
@@ -718,6 +756,7 @@ impl Twin {
             }
         }
         report.days = t / 86_400.0;
+        report.approaches = self.watch.as_ref().map_or_else(Vec::new, |w| w.pairs().to_vec());
         report.wall.total_s = wall.elapsed().as_secs_f64();
         Ok(report)
     }

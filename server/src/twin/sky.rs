@@ -164,6 +164,12 @@ impl SkySatellite {
         Ok(())
     }
 
+    /// The true state now.
+    #[must_use]
+    pub fn state(&self) -> &CartesianState {
+        &self.state
+    }
+
     /// The true mean elements now (one-orbit averaging in the zonal field).
     pub fn mean(&self) -> Result<MeanElements, String> {
         mean_elements(&self.state, &AveragingSettings::default()).map_err(|e| e.to_string())

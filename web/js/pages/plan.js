@@ -243,10 +243,11 @@ export async function render(root, params) {
             { label: 'Closest [km]', num: true, cell: (x) => (x.below_minimum ? badge(num(x.min_separation_km, 3), 'bad') : num(x.min_separation_km, 3)) },
             { label: 'When', cell: (x) => `orbit ${num(x.at_orbits, 1)} (${utc(x.at, { seconds: false })})` },
             { label: 'Δa then [km]', num: true, cell: (x) => num(x.da_m / 1e3, 3) },
+            { label: 'a|Δe| [km]', num: true, cell: (x) => num((x.eccentricity_m ?? 0) / 1e3, 3) },
             { label: 'Kind', cell: (x) => (x.crossing ? 'crossing (same place along the track)' : 'closest in-plane distance') },
           ],
           seps,
-          { caption: 'Closest predicted approach of every pair: √(Δa² + along-track chord²), the cross-track term at its zero (twice an orbit)' }
+          { caption: 'Closest predicted approach of every pair: √((|Δa| − a|Δe|)² + (along-track chord − 2a|Δe|)²), each term at its least over the orbit (their eccentricity vectors differ by Δe), the cross-track term at its zero (twice an orbit)' }
         )
       );
     }
