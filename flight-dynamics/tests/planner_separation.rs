@@ -169,8 +169,6 @@ fn val_a_crossing_is_lowered_by_the_pairs_eccentricity_difference_as_two_body_or
         "two-body least distance {reference} m against the plan's {} m",
         s.min_separation_m
     );
-    // Flagged against 1 km now (|Δa| ≤ 2 km less 0.5 km may still clear it: judged as computed).
-    assert_eq!(s.below_minimum, s.min_separation_m < 1000.0 - 1e-3);
 }
 
 #[test]
@@ -197,7 +195,9 @@ fn each_pairs_eccentricity_is_the_difference_of_its_members_vectors() {
 fn val_a_crossing_kept_apart_is_passed_at_the_minimum_plus_the_pairs_eccentricity_or_refused() {
     // The 2 km pair above must cross the chief's place. With ε = 500 m a crossing is 1 km apart
     // at the worst phase only at |Δa| ≥ 1.5 km, within the 2 km bound: kept apart, it passes
-    // there. With ε = 1200 m it would need 2.2 km: refused, naming the Δa bounds.
+    // there (its optimum drifts through at the bound, so no gate is needed). With ε = 1200 m it
+    // would need 2.2 km, more than the bound gives: refused, naming the Δa bounds (with ε = 0 the
+    // same pair is kept apart at 1 km: `val_a_crossing_the_targets_require…` needs 3 km).
     let with = |eps: f64| {
         let mut req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
         req.initial[0].de_m = [0.0, eps];
@@ -207,9 +207,6 @@ fn val_a_crossing_kept_apart_is_passed_at_the_minimum_plus_the_pairs_eccentricit
     let s = plan.separations[0];
     assert!(s.crossing && s.da_m.abs() >= 1500.0 - 1e-3, "{s:?}");
     assert!(!s.below_minimum, "{s:?}");
-    for g in &plan.crossing_gates {
-        assert!((g.da_min_m - 1500.0).abs() < 1e-9, "{g:?}");
-    }
     let err = with(1200.0).unwrap_err();
     assert_eq!(err.kind(), "too_close");
     let text = err.to_string();

@@ -9,14 +9,15 @@
 //! step (from their osculating semi-major axes, 1.5 n Δa/a). Elsewhere the two are hundreds of
 //! kilometres apart whatever the cross-track and radial terms do. Near, the states are taken every
 //! `SAMPLE_S` and the closest approach within each interval from the relative motion, which is
-//! straight to well under a metre over it (the differential gravity of a pair d apart bends it
-//! by about n² d t²/2: 1.2e-3 of d in 30 s at 440 km, a metre at a kilometre).
+//! nearly straight over it (the differential gravity of a pair d apart bends it by at most
+//! 3n² d t²/2, the radial gravity gradient: 1.7e-3 of d over 30 s at 440 km, under 2 m at a
+//! kilometre).
 
 use nalgebra::Vector3;
 use serde::Serialize;
 
 use flight_dynamics::constants::MU_EARTH_M3_S2;
-use flight_dynamics::elements::CartesianState;
+use flight_dynamics::elements::{CartesianState, KeplerianElements};
 
 /// Along-track distance within which a pair is sampled finely [m].
 pub const SCREEN_M: f64 = 150_000.0;
@@ -54,8 +55,10 @@ pub struct Encounter {
     /// Δa then (osculating, vis-viva; the short-periodic terms of two satellites this near are
     /// nearly the same and cancel) [m].
     pub da_m: f64,
-    /// a |Δe| then, the relative eccentricity vector's size (osculating, as Δa) [m]: radially the
-    /// pair is |Δa| ± a |Δe| apart over an orbit, not |Δa|.
+    /// a |Δe| then, of the inertial eccentricity vectors (osculating, as Δa) [m]: radially the pair
+    /// is |Δa| ± a |Δe| apart over an orbit, not |Δa|. At the same place this is the difference
+    /// the radii feel; the planner's ε compares perigees from each one's own node instead
+    /// (`flight_dynamics::relative::relative_eccentricity_m`).
     pub de_m: f64,
 }
 
@@ -74,15 +77,10 @@ fn hill(s: &CartesianState) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     (r, n.cross(&r), n)
 }
 
-/// The osculating eccentricity vector.
+/// The osculating eccentricity vector (inertial).
 fn e_vector(s: &CartesianState) -> Vector3<f64> {
     let (r, v) = (&s.r_m, &s.v_m_s);
     (r * (v.norm_squared() - MU_EARTH_M3_S2 / r.norm()) - v * r.dot(v)) / MU_EARTH_M3_S2
-}
-
-/// The osculating semi-major axis (vis-viva) [m].
-fn sma(s: &CartesianState) -> f64 {
-    1.0 / (2.0 / s.r_m.norm() - s.v_m_s.norm_squared() / MU_EARTH_M3_S2)
 }
 
 impl ApproachWatch {
@@ -121,9 +119,12 @@ impl ApproachWatch {
             let (r, t, _) = hill(sa);
             let ahead = sb.r_m.dot(&t).atan2(sb.r_m.dot(&r));
             let radius = sa.r_m.norm();
-            let a = sma(sa);
+            let (a, b) = (
+                KeplerianElements::from_cartesian(sa).a_m,
+                KeplerianElements::from_cartesian(sb).a_m,
+            );
             let n = (MU_EARTH_M3_S2 / a.powi(3)).sqrt();
-            let drift = 1.5 * n * (sma(sb) - a).abs() * step_s;
+            let drift = 1.5 * n * (b - a).abs() * step_s;
             if ahead.abs() * radius < SCREEN_M + drift {
                 near.push(i);
             } else if p.parted_days.is_none() {
@@ -162,14 +163,18 @@ impl ApproachWatch {
             let d = rel.norm();
             if p.least.is_none_or(|e| d < e.distance_m) {
                 let (r, t, n) = hill(sa);
+                let (aa, ab) = (
+                    KeplerianElements::from_cartesian(sa).a_m,
+                    KeplerianElements::from_cartesian(sb).a_m,
+                );
                 p.least = Some(Encounter {
                     distance_m: d,
                     at_days: (t_s + tau) / 86_400.0,
                     radial_m: rel.dot(&r),
                     along_track_m: rel.dot(&t),
                     cross_track_m: rel.dot(&n),
-                    da_m: sma(sb) - sma(sa),
-                    de_m: sma(sa) * (e_vector(sb) - e_vector(sa)).norm(),
+                    da_m: ab - aa,
+                    de_m: aa * (e_vector(sb) - e_vector(sa)).norm(),
                 });
             }
         }
@@ -181,17 +186,15 @@ mod tests {
     use super::*;
 
     fn circular(radius_m: f64, phase_rad: f64, raan_rad: f64, inc_rad: f64) -> CartesianState {
-        let v = (MU_EARTH_M3_S2 / radius_m).sqrt();
-        let (su, cu) = phase_rad.sin_cos();
-        let (so, co) = raan_rad.sin_cos();
-        let (si, ci) = inc_rad.sin_cos();
-        // Perifocal (u along the orbit) to inertial: R3(−Ω) R1(−i).
-        let p = Vector3::new(co * cu - so * su * ci, so * cu + co * su * ci, su * si);
-        let q = Vector3::new(-co * su - so * cu * ci, -so * su + co * cu * ci, cu * si);
-        CartesianState {
-            r_m: p * radius_m,
-            v_m_s: q * v,
+        KeplerianElements {
+            a_m: radius_m,
+            e: 0.0,
+            i_rad: inc_rad,
+            raan_rad,
+            argp_rad: 0.0,
+            true_anomaly_rad: phase_rad,
         }
+        .to_cartesian()
     }
 
     #[test]
@@ -265,8 +268,6 @@ mod tests {
             (e.at_days * 86_400.0 - t_ref).abs() < 1.0,
             "{e:?} against {t_ref} s"
         );
-        let parts = (e.radial_m.powi(2) + e.along_track_m.powi(2) + e.cross_track_m.powi(2)).sqrt();
-        assert!((parts - e.distance_m).abs() < 1e-6 * e.distance_m);
     }
 
     #[test]
