@@ -379,7 +379,9 @@ paths:
         formal 1-σ from σ_a = 10 m per mean a, inflated by √(χ²/ν) when the residuals are larger.
         Plans and command plans scale each satellite's decay by its latest estimate when its
         epoch is within 3 days of their start (`drag_factor` in their carried states and
-        command documents). Audited on the satellite (`satellite.drag_estimate`). 422 naming
+        command documents), and start from its fitted mean a at that record (`fitted_a_m`) when
+        the estimate fitted their latest tracking record (`fitted_a` in their carried states).
+        Audited on the satellite (`satellite.drag_estimate`). 422 naming
         `tracking` (no tracking, too few epochs in the window) or `attitude` (the satellite flies
         in no formation, its formations disagree on the default attitude, or the model predicts
         no decay).
@@ -1170,6 +1172,8 @@ components:
         residual_rms_m: { type: number }
         chi2_reduced: { type: number, description: "χ²/ν of the residuals with σ_a = 10 m." }
         predicted_decay_m: { type: number, description: "The model's decay over the span at f = 1 (negative)." }
+        fitted_a_m: { type: [number, "null"], description: "The fitted mean a at epoch: the fit's curve through the window, which plans start from instead of the last record alone (null in estimates stored before it was kept)." }
+        fitted_a_sigma_m: { type: [number, "null"], description: Its 1-σ (inflated as sigma). }
         created_at: { $ref: "#/components/schemas/Instant" }
         created_by: { type: string }
     DragFactorUsed:
@@ -1409,18 +1413,18 @@ components:
     HorizonCut:
       type: object
       additionalProperties: false
-      description: "The formation's horizon cut short: a satellite holding LOW_DRAG (u_min, the least drag any plan gives it) leaves the atmosphere model's range (150 km) before it ends, where the mean-element prediction ends; the plan stops 10 orbits before (checked every 10)."
+      description: "The formation's horizon cut short: a satellite leaves the atmosphere model's range (150 km) before it ends, where the mean-element prediction ends; the plan stops 10 orbits before the first to leave it, holding LOW_DRAG (u_min, the least drag any plan gives it; checked every 10 orbits) or, where the plan's own drag takes one there sooner, flying that plan (up to three times)."
       required: [formation_horizon_orbits, horizon_orbits, satellite_id, floor_km, floor_reached_at]
       properties:
         formation_horizon_orbits: { type: integer, description: "The formation's horizon_orbits." }
         horizon_orbits: { type: integer, description: "The horizon planned." }
-        satellite_id: { type: integer, description: "The satellite that reaches 150 km first holding u_min." }
+        satellite_id: { type: integer, description: "The satellite that reaches 150 km first, holding u_min or flying the plan cut last." }
         floor_km: { type: number, description: "150." }
         floor_reached_at: { $ref: "#/components/schemas/Instant" }
     FloorUntil:
       type: object
       additionalProperties: false
-      description: "The altitude floor held to the maneuver's end. A satellite holding LOW_DRAG (u_min) reaches altitude_floor_km within the plan whatever it commands (mean a only falls), so the floor is held to where the maneuver ends: every satellite's drag to there within what takes it to the floor. After it, in formation, the satellites reach the floor holding u_min."
+      description: "The altitude floor held to the maneuver's end. A satellite holding LOW_DRAG (u_min) reaches altitude_floor_km within the plan whatever it commands (mean a only falls), so the floor is held to where the maneuver ends: every satellite's drag to there within what takes it to the floor. After it, in formation, the satellites reach the floor holding u_min. So too where no plan holds the floor to the plan's end though u_min alone would within it (levelling the formation at the end over a long descent asks more drag of the highest satellite than its budget; the LP's k3 is the start's): floor_reached_at is then after the plan's end."
       required: [until_orbits, until, satellite_id, floor_reached_at, altitude_km]
       properties:
         until_orbits: { type: integer, description: "Orbits from the plan's start the floor is held over: the maneuver's end, or where the first satellite reaches the floor holding u_min if the maneuver does not end before." }
@@ -1551,6 +1555,16 @@ components:
                   effective_density_kg_m3: { type: number, description: "The density with which the paper's k3 is the propagator's decay, at the carried a (times drag_factor when there is one)." }
                   k3_m_per_s: { type: number, description: "ȧ at u = 1 there; the model's times drag_factor when there is one." }
                   drag_factor: { $ref: "#/components/schemas/DragFactorUsed" }
+                  fitted_a:
+                    type: object
+                    description: "The mean a the carry started from instead of the record's own: its latest drag estimate's fitted curve at the record's epoch, when that estimate fitted this record and is better than one measurement (σ ≤ 10 m). Absent: the record's a."
+                    required: [estimate_id, tracked_a_m, fitted_a_m, sigma_m, points_used]
+                    properties:
+                      estimate_id: { type: integer }
+                      tracked_a_m: { type: number, description: The record's own mean a. }
+                      fitted_a_m: { type: number, description: "The fitted mean a at the record's epoch, the carry's start." }
+                      sigma_m: { type: number, description: Its 1-σ. }
+                      points_used: { type: integer, description: The measurements of the fit. }
             chief_tracking_record_id: { type: integer }
             tracking_record_ids: { type: array, items: { type: integer } }
             reference_altitude_km: { type: number }

@@ -13,6 +13,8 @@ fn main() {
     println!("cargo::rerun-if-env-changed=DRAGFLEET_TEST_POSTGRES_URL");
     println!("cargo::rerun-if-env-changed=DRAGFLEET_TEST_BROWSER");
     println!("cargo::rerun-if-changed=build.rs");
+    // `sqlx::migrate!` embeds the migrations: a new one must rebuild the crate.
+    println!("cargo::rerun-if-changed=../migrations");
     if std::env::var("DRAGFLEET_TEST_POSTGRES_URL").is_ok_and(|v| !v.trim().is_empty()) {
         println!("cargo::rustc-cfg=dragfleet_postgres");
     }

@@ -173,6 +173,9 @@ pub struct DragEstimate {
     pub a_start_m: f64,
     /// Fitted mean a at `epoch` [m] (better than the last measurement alone).
     pub a_end_m: f64,
+    /// Its 1-σ from the reported covariance [m]: for N points evenly spread along a linear
+    /// decay, σ_a √((4N − 2)/(N(N + 1))), about 2σ_a/√N (the end point of a fitted line).
+    pub a_end_sigma_m: f64,
     /// Reported covariance of (a_start [m], f), inflated as `sigma`.
     pub covariance: [[f64; 2]; 2],
 }
@@ -392,6 +395,9 @@ impl DragEstimator {
             [-sigma2 * normal[0][1] / det, sigma2 * normal[0][0] / det],
         ];
         let covariance = formal.map(|row| row.map(|c| c * inflation));
+        let [a_end_m, s0, sf] = track.last().copied().unwrap_or([a0, 1.0, 0.0]);
+        let a_end_var =
+            s0 * s0 * covariance[0][0] + 2.0 * s0 * sf * covariance[0][1] + sf * sf * covariance[1][1];
         Ok(DragEstimate {
             epoch: last.epoch,
             factor: f,
@@ -404,7 +410,8 @@ impl DragEstimator {
             predicted_decay_m,
             window_start: start,
             a_start_m: a0,
-            a_end_m: track.last().map_or(a0, |s| s[0]),
+            a_end_m,
+            a_end_sigma_m: a_end_var.max(0.0).sqrt(),
             covariance,
         })
     }

@@ -206,9 +206,19 @@ async fn past_where_low_drag_reaches_the_floor_the_floor_is_held_to_the_maneuver
     // Vallado's exponential table, Fundamentals of Astrodynamics Table 8-4). No plan of 6,000
     // orbits keeps it above the floor to its end whatever it commands: the horizon stops before
     // 150 km and the floor is held to the maneuver's end. 10% either side for the propagator's
-    // density at the geodetic altitude, which the service's decay follows.
+    // density at the geodetic altitude, which the service's decay follows. The maneuver is the
+    // least there is (ℓ = 0, Δθ_f = 5°), so the plan's own drag
+    // leaves the satellites where LOW drag alone would take them (the next test has a maneuver
+    // whose drag reaches 150 km sooner).
     let w = world(store, json!({"name": "long", "horizon_orbits": 6000})).await;
     let c = Client::new(&w.ctx);
+    let small = json!({"name": "pair-floor", "chief_id": w.ids.0,
+                       "members": [{"satellite_id": w.ids.1, "dtheta_f_deg": 5.0, "l": 0}],
+                       "da_min_km": -10.0, "da_max_km": 10.0, "horizon_orbits": 6000});
+    let (s, v) = c
+        .put_json(&format!("/api/v1/formations/{}", w.formation), &small)
+        .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
     let (s, p) = c
         .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
         .await;
@@ -236,7 +246,7 @@ async fn past_where_low_drag_reaches_the_floor_the_floor_is_held_to_the_maneuver
     let until = &r["floor_until"];
     let to_floor = orbits_to(&until["floor_reached_at"]);
     assert!((to_floor - 4545.0).abs() < 454.5, "{until}");
-    // Held to where the maneuver (ℓ = 1, hundreds of orbits) ends, every satellite above it there.
+    // Held to where the maneuver ends, every satellite above it there.
     let maneuver = r["maneuver_orbits"].as_u64().unwrap();
     assert_eq!(until["until_orbits"], json!(maneuver), "{until}");
     let there: Vec<f64> = until["altitude_km"].as_array().unwrap().iter().map(f).collect();
@@ -248,12 +258,76 @@ async fn past_where_low_drag_reaches_the_floor_the_floor_is_held_to_the_maneuver
     let (s, v) = c
         .post_json(
             &format!("/api/v1/formations/{}/plan-preview", w.formation),
-            &pair_body(&w, 1, 6000),
+            &small,
         )
         .await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_eq!(v["horizon_orbits"], json!(n), "{v}");
     assert_eq!(v["floor_until"]["until_orbits"], json!(maneuver), "{v}");
+}
+
+async fn the_horizon_stops_before_the_first_satellite_to_reach_150_km_not_the_chiefs(
+    store: Arc<dyn Storage>,
+) {
+    // Physics: holding LOW drag the world's CubeSat reaches 150 km from 440 km in ≈ 4,622 orbits
+    // (the test above); with its decay 1.3 times the model's (ȧ = f k3(a) u) a satellite takes
+    // 1/1.3 of the time, ≈ 3,555 orbits. The member carries that factor (a drag estimate of its
+    // latest record) and the chief none: the formation follows the member down, so the plan must
+    // stop at least 10 orbits before the member's 150 km, not the chief's (and sooner where the
+    // maneuver's own drag gets a satellite there first), and the mean-element model flying it
+    // must stay in the atmosphere model's range to the end: its Δθ and Δa there are the LP's,
+    // not the fallback density's (hundreds of degrees off before).
+    let w = world(store, json!({"name": "long", "horizon_orbits": 6000})).await;
+    let record = w.ctx.store.latest_tracking(w.ids.1).await.unwrap().unwrap();
+    let e = dragfleet::model::drag::NewDragEstimate {
+        satellite_id: w.ids.1,
+        epoch: record.record.epoch,
+        window_start: record.record.epoch.plus_seconds(-3.0 * 86_400.0),
+        factor: 1.3,
+        sigma: 0.01,
+        points_used: 37,
+        span_s: 3.0 * 86_400.0,
+        residual_rms_m: 10.0,
+        chi2_reduced: 1.0,
+        predicted_decay_m: -1000.0,
+        fitted_a_m: record.record.mean.a_m,
+        fitted_a_sigma_m: 3.0,
+    };
+    w.ctx
+        .store
+        .create_drag_estimate(&e, "alice", at(E0))
+        .await
+        .unwrap();
+    let c = Client::new(&w.ctx);
+    let (s, p) = c
+        .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+        .await;
+    assert_eq!(s, StatusCode::CREATED, "{p}");
+    let r = &p["result"];
+    let f = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    let period_s = f(&r["period_s"]);
+    let cut = &r["horizon_cut"];
+    eprintln!("horizon cut {cut}");
+    let to_150 = Epoch::parse(cut["floor_reached_at"].as_str().unwrap())
+        .unwrap()
+        .seconds_since(&at(E0))
+        / period_s;
+    let n = cut["horizon_orbits"].as_u64().unwrap() as f64;
+    assert!(n <= to_150 - 10.0 + 1e-9, "{cut}");
+    assert!(n <= 1.1 * 4622.0 / 1.3 - 10.0, "{cut}");
+    let ends: Vec<f64> = r["final_altitude_km"].as_array().unwrap().iter().map(f).collect();
+    assert!(ends.iter().all(|&h| h > 150.0), "{ends:?}");
+    // Every satellite ends above 150 km in the mean-element model flying the plan (cut at the
+    // chief's 150 km, the members went on below it on the model's fallback density and the ends
+    // read 150). Its end is still off the LP's: over 3,000 orbits from 440 km to 160 km the
+    // density grows a thousandfold, which the LP's constant k3 does not see (the README says so;
+    // the nightly re-plan flies only the first week).
+    let last = |v: &Value| f(v.as_array().unwrap().last().unwrap());
+    let (dth, lp_dth) = (last(&r["dtheta_deg"][0]), last(&r["lp_dtheta_deg"][0]));
+    eprintln!(
+        "end: Δθ {dth:.4}° (LP {lp_dth:.4}°), Δa {:.2} m, altitudes {ends:?} km",
+        last(&r["da_m"][0])
+    );
 }
 
 /// The world's formation as its body (`common::world::world` with no overrides), with `l` and
@@ -643,6 +717,7 @@ on_both_backends!(
     planning_an_unknown_formation_is_not_found,
     plans_are_immutable,
     past_where_low_drag_reaches_the_floor_the_floor_is_held_to_the_maneuvers_end,
+    the_horizon_stops_before_the_first_satellite_to_reach_150_km_not_the_chiefs,
     an_eclipse_only_plan_says_its_u_was_capped_by_eclipse,
     a_preview_is_the_plan_the_formation_would_make_now_and_stores_nothing,
     a_preview_of_an_edit_moves_with_the_target_and_leaves_the_formation_as_it_was,

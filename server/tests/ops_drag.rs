@@ -58,6 +58,12 @@ fn gps_json(norad: i64, epoch: &str, s: &CartesianState) -> Value {
 /// The world, planned and its week's command plan exported at E0; the pair flown through it with
 /// the true densities and tracked for 3 days; the clock at the last fix.
 async fn flown(store: Arc<dyn Storage>) -> World {
+    flown_with(store, &ZERO_NOISE).await.0
+}
+
+/// [`flown`] with GPS fixes of `noise` (one seeded draw sequence over the flight), and each
+/// satellite's true mean a at the last fix (its noiseless state's mean elements).
+async fn flown_with(store: Arc<dyn Storage>, noise: &dragfleet::twin::sky::GpsNoise) -> (World, Vec<f64>) {
     let w = world(store, json!({"name": "drag"})).await;
     let alice = operator("alice");
     plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
@@ -114,6 +120,7 @@ async fn flown(store: Arc<dyn Storage>) -> World {
             cmds.commands.iter().map(|c| (s(&c.time), c.command)).collect(),
         );
     }
+    let mut draws = rng();
     for k in 1..=FIXES {
         let t = k as f64 * EVERY_S;
         let epoch = e0.plus_seconds(t);
@@ -122,12 +129,13 @@ async fn flown(store: Arc<dyn Storage>) -> World {
         let mut states = Vec::new();
         for sat in &mut sky {
             sat.fly_to(t).unwrap();
-            states.push(gps_json(sat.norad_id, &es, &sat.fix(&ZERO_NOISE, &mut rng())));
+            states.push(gps_json(sat.norad_id, &es, &sat.fix(noise, &mut draws)));
         }
         let r = post_gps(&w.ctx, states).await;
         assert_eq!(r.accepted, 2, "{r:?}");
     }
-    w
+    let truth = sky.iter().map(|s| s.mean().unwrap().a_m).collect();
+    (w, truth)
 }
 
 const ZERO_NOISE: dragfleet::twin::sky::GpsNoise = dragfleet::twin::sky::GpsNoise {
@@ -414,6 +422,8 @@ fn estimate(satellite_id: i64, epoch_s: f64, factor: f64) -> NewDragEstimate {
         residual_rms_m: 3.0,
         chi2_reduced: 1.1,
         predicted_decay_m: -1000.0,
+        fitted_a_m: 6.8e6,
+        fitted_a_sigma_m: 3.0,
     }
 }
 
@@ -500,7 +510,96 @@ async fn the_store_keeps_estimates_by_epoch_and_the_latest_per_satellite(store: 
     assert_eq!(f, vec![None, None]);
 }
 
+/// GPS fixes as the twin's sky draws them: 5 m and 5 mm/s per axis.
+const GPS_NOISE: dragfleet::twin::sky::GpsNoise = dragfleet::twin::sky::GpsNoise {
+    position_sigma_m: 5.0,
+    velocity_sigma_m_s: 5e-3,
+};
+
+async fn a_plan_starts_from_the_fitted_mean_a_where_the_estimate_fitted_the_latest_record(
+    store: Arc<dyn Storage>,
+) {
+    let (w, truth) = flown_with(store, &GPS_NOISE).await;
+    let alice = operator("alice");
+    let mut estimates = Vec::new();
+    for sid in [w.ids.0, w.ids.1] {
+        estimates.push(drag::estimate(&w.ctx, sid, &alice).await.unwrap());
+    }
+    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    let last = at(E0).plus_seconds(FIXES as f64 * EVERY_S);
+    assert_eq!(plan.input.epoch, last);
+    for ((c, e), truth) in plan.input.carried.iter().zip(&estimates).zip(&truth) {
+        let record = w
+            .ctx
+            .store
+            .latest_tracking(c.satellite_id)
+            .await
+            .unwrap()
+            .unwrap();
+        let fitted = c.fitted_a.expect("the estimate fitted the latest record");
+        assert_eq!(fitted.estimate_id, e.id);
+        // Copies, bit for bit.
+        assert_eq!(Some(fitted.fitted_a_m.to_bits()), e.fitted_a_m.map(f64::to_bits));
+        assert_eq!(
+            Some(fitted.sigma_m.to_bits()),
+            e.fitted_a_sigma_m.map(f64::to_bits)
+        );
+        assert_eq!(fitted.points_used, e.points_used);
+        assert_eq!(fitted.tracked_a_m.to_bits(), record.record.mean.a_m.to_bits());
+        // The plan starts at the last fix: no carry, its a is the fitted one.
+        assert!(
+            (c.a_m - fitted.fitted_a_m).abs() < 1e-6,
+            "{} vs {}",
+            c.a_m,
+            fitted.fitted_a_m
+        );
+        let (raw_err, fit_err) = (fitted.tracked_a_m - truth, fitted.fitted_a_m - truth);
+        eprintln!(
+            "satellite {}: the last record's mean a {raw_err:+.1} m from the truth, the fit's {fit_err:+.1} m (σ {:.1} m, {} points, χ²/ν {:.2})",
+            c.satellite_id, fitted.sigma_m, fitted.points_used, e.chi2_reduced
+        );
+        // The truth is the noiseless state's mean a (the same one-orbit averaging ingest
+        // applies, without the GPS noise): within 3 of the fit's σ. For N evenly spaced points
+        // on a line the end point's σ is s √((4N − 2)/(N(N + 1))), s one point's scatter, which
+        // the residuals measure as s √((N − 2)/N): for N = 37, σ/rms = 0.33, below half of
+        // one record's scatter. (This world's residuals are about 30 m, χ²/ν ≈ 10 at the stated
+        // 10 m, noiseless too: its commands switch attitude part-way round the orbit, where the
+        // orbit-averaged k3 is not the decay of that arc.)
+        assert!(
+            fit_err.abs() <= 3.0 * fitted.sigma_m,
+            "{fit_err} m against σ {}",
+            fitted.sigma_m
+        );
+        assert!(
+            fitted.sigma_m < 0.5 * e.residual_rms_m,
+            "σ {} against rms {}",
+            fitted.sigma_m,
+            e.residual_rms_m
+        );
+    }
+    // A record after the estimate: the fit no longer ends at the latest record, so the next
+    // snapshot (what a plan starts from) carries the record's own a, and the chief still its fit.
+    let later = last.plus_seconds(EVERY_S);
+    w.clock.set(&later);
+    let s = circular(R0 - 2000.0);
+    let r = post_gps(&w.ctx, vec![gps_json(70002, &later.to_string(), &s)]).await;
+    assert_eq!(r.accepted, 1, "{r:?}");
+    let snap = dragfleet::ops::snapshot::snapshot(&w.ctx, w.formation, Some(later))
+        .await
+        .unwrap();
+    assert_eq!(
+        snap.chief_carried.fitted_a.map(|f| f.estimate_id),
+        Some(estimates[0].id)
+    );
+    let member = &snap.members[0].carried;
+    assert!(member.fitted_a.is_none());
+    assert_eq!(member.tracking.record.epoch, later);
+}
+
 on_both_backends!(
+    a_plan_starts_from_the_fitted_mean_a_where_the_estimate_fitted_the_latest_record,
     a_wrong_density_is_recovered_within_3_sigma_stored_audited_and_planned_with,
     the_scheduled_replan_estimates_each_satellites_drag_first_and_plans_with_it,
     too_little_tracking_or_no_known_attitude_is_refused_naming_it,

@@ -36,6 +36,11 @@ pub struct NewDragEstimate {
     pub chi2_reduced: f64,
     /// The model's decay of mean a over the span at f = 1 [m] (negative).
     pub predicted_decay_m: f64,
+    /// The fitted mean a at `epoch` [m]: the fit's curve through the window's measurements,
+    /// where the last measurement alone has the tracking's whole noise.
+    pub fitted_a_m: f64,
+    /// Its 1-σ [m] (inflated as `sigma`).
+    pub fitted_a_sigma_m: f64,
 }
 
 /// A stored drag estimate.
@@ -63,6 +68,10 @@ pub struct DragEstimateRecord {
     pub chi2_reduced: f64,
     /// The model's decay over the span at f = 1 [m] (negative).
     pub predicted_decay_m: f64,
+    /// The fitted mean a at `epoch` [m] (absent in estimates stored before it was kept).
+    pub fitted_a_m: Option<f64>,
+    /// Its 1-σ [m].
+    pub fitted_a_sigma_m: Option<f64>,
     /// When it was stored.
     pub created_at: Epoch,
     /// Who asked for it.
@@ -121,4 +130,20 @@ pub fn pooled_factors(estimates: &[(f64, f64)]) -> Vec<f64> {
         .iter()
         .map(|&(f, s)| mean + tau2 / (tau2 + s * s) * (f - mean))
         .collect()
+}
+
+/// The fitted mean a a plan's carry started from instead of the tracking record's own
+/// (`ops::snapshot`): the satellite's latest drag estimate's curve at that record's epoch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+pub struct FittedA {
+    /// The estimate.
+    pub estimate_id: i64,
+    /// The record's own mean a [m].
+    pub tracked_a_m: f64,
+    /// The fitted mean a at the record's epoch [m], the start of the carry.
+    pub fitted_a_m: f64,
+    /// Its 1-σ [m].
+    pub sigma_m: f64,
+    /// The measurements of the fit.
+    pub points_used: i64,
 }

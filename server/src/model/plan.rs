@@ -74,6 +74,10 @@ pub struct CarriedState {
     /// when recent at the start (absent: the model's decay, f = 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub drag_factor: Option<crate::model::drag::DragFactorUsed>,
+    /// The fitted mean a the carry started from instead of the record's own: the latest drag
+    /// estimate's curve at the record's epoch (absent: the record's a).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fitted_a: Option<crate::model::drag::FittedA>,
 }
 
 /// What the plan was computed from.
@@ -311,19 +315,22 @@ pub struct PlanResult {
     pub floor_until: Option<FloorUntil>,
 }
 
-/// A horizon cut short where a satellite holding u_min (the least drag any plan gives it) leaves
-/// the atmosphere model (150 km): the mean-element prediction ends there, so the plan does.
+/// A horizon cut short where a satellite leaves the atmosphere model (150 km): the mean-element
+/// prediction ends there, so the plan does. First where the earliest satellite holding u_min (the
+/// least drag any plan gives it) leaves it; then, where the plan's own drag takes one there
+/// sooner (the formation follows its fastest-decaying satellite, a maneuver flies high drag),
+/// where that plan does, up to three times.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HorizonCut {
     /// The formation's `horizon_orbits`.
     pub formation_horizon_orbits: usize,
     /// The horizon planned [orbits].
     pub horizon_orbits: usize,
-    /// The satellite that reaches 150 km first holding u_min.
+    /// The satellite that reaches 150 km first: holding u_min, or flying the plan cut last.
     pub satellite_id: i64,
     /// The floor it reaches [km] (150).
     pub floor_km: f64,
-    /// When, holding u_min (checked every 10 orbits).
+    /// When (holding u_min checked every 10 orbits; in the plan, at its nodes).
     pub floor_reached_at: Epoch,
 }
 
@@ -331,7 +338,10 @@ pub struct HorizonCut {
 /// reaches the floor at a time no plan can move; where that is within the plan, no plan keeps it
 /// above the floor to the plan's end whatever it commands. The floor is then held to where the
 /// maneuver ends (every satellite's drag to there within its budget), and the satellites reach
-/// it afterwards, in formation, holding u_min: the lifetime the plan reports.
+/// it afterwards, in formation, holding u_min: the lifetime the plan reports. So too where no plan
+/// holds the floor to the plan's end though u_min alone would (levelling the formation at the end
+/// over a long descent asks more drag of the highest satellite than its budget, the LP's k3 being
+/// the start's): `floor_reached_at` is then after the plan's end.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FloorUntil {
     /// Orbits from the plan's start to where the floor is held: the maneuver's end, or where

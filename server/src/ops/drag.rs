@@ -195,6 +195,8 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
         residual_rms_m: fit.residual_rms_m,
         chi2_reduced: fit.chi2_reduced,
         predicted_decay_m: fit.predicted_decay_m,
+        fitted_a_m: fit.a_end_m,
+        fitted_a_sigma_m: fit.a_end_sigma_m,
     })
 }
 

@@ -580,7 +580,8 @@ fn decays_within(
     horizon_orbits: usize,
 ) -> Option<(usize, usize)> {
     const FLOOR_M: f64 = R_EARTH_M + floor::REENTRY_ALTITUDE_M;
-    states.iter().enumerate().find_map(|(k, (s, decay))| {
+    // The earliest of them: the formation follows whichever decays fastest.
+    let arrivals = states.iter().enumerate().filter_map(|(k, (s, decay))| {
         let schedule = DragSchedule {
             start: s.epoch,
             period_s,
@@ -599,7 +600,8 @@ fn decays_within(
             .zip(&orbits)
             .find(|(p, _)| !(p[0].is_finite() && p[0] > FLOOR_M))
             .map(|(_, &o)| (k, o))
-    })
+    });
+    arrivals.min_by_key(|&(_, o)| o)
 }
 
 /// Where a satellite holding u_min (the least drag any plan gives it) reaches a floor: the
@@ -631,6 +633,9 @@ fn floor_reached(budgets: &[f64], u_min: f64, steps: usize) -> Option<FloorReach
 fn drag_orbits_until(u: &[f64], k: usize) -> f64 {
     u.iter().take(k).sum()
 }
+
+/// Most times a plan is cut again where its own drag takes a satellite below 150 km.
+const RECUTS: usize = 3;
 
 /// Most plans [`hold_floor_to_maneuver_end`] solves with the floor's rows.
 const FLOOR_ROUNDS: usize = 4;
@@ -668,8 +673,12 @@ fn hold_floor_to_maneuver_end<T>(
     Ok((solved, k))
 }
 
+/// Per member and node: Δθ [rad], Δa [m], ΔΩ [rad].
+type Predicted = [Vec<Vec<f64>>; 3];
+
 /// The planned u flown by the mean-element model: (Δθ [rad], Δa [m], ΔΩ [rad]) of each member
-/// per node, from the carried states with each satellite's own decay.
+/// per node, from the carried states with each satellite's own decay; and the first node where a
+/// satellite is below the atmosphere model's range (150 km), with which (0-based, chief first).
 fn predict(
     states: &[(MeanState, Decay)],
     u: &[Vec<f64>],
@@ -677,9 +686,9 @@ fn predict(
     period_s: f64,
     nodes: &[f64],
     initial: &[RelativeState],
-) -> [Vec<Vec<f64>>; 3] {
+) -> (Predicted, Option<(usize, usize)>) {
     let Some((chief0, _)) = states.first() else {
-        return [Vec::new(), Vec::new(), Vec::new()];
+        return ([Vec::new(), Vec::new(), Vec::new()], None);
     };
     let start = chief0.epoch;
     let times: Vec<Epoch> = nodes.iter().map(|k| start.plus_seconds(k * period_s)).collect();
@@ -697,6 +706,16 @@ fn predict(
             carry_through(s, decay, &schedule, &times, period_s / 8.0)
         })
         .collect();
+    // Below 150 km the model's density is its constant fallback: the path there is not physics.
+    let reentry = paths
+        .iter()
+        .enumerate()
+        .filter_map(|(p, path)| {
+            path.iter()
+                .position(|x| !(x[0].is_finite() && x[0] > R_EARTH_M + floor::REENTRY_ALTITUDE_M))
+                .map(|k| (p, k))
+        })
+        .min_by_key(|&(_, k)| k);
     let chief = &paths[0];
     let (mut th, mut da, mut dr) = (Vec::new(), Vec::new(), Vec::new());
     for (m, init) in paths.iter().skip(1).zip(initial) {
@@ -714,7 +733,7 @@ fn predict(
                 .collect(),
         );
     }
-    [th, da, dr]
+    ([th, da, dr], reentry)
 }
 
 /// What a plan was asked for.
@@ -890,147 +909,197 @@ async fn compute(
             .collect::<Result<Vec<f64>, OpsError>>()?;
         // Past 150 km the atmosphere model ends: a plan reaching there holding u_min stops
         // where it last checked above it (`HorizonCut`).
-        let model_cut = decays_within(&states, hold_u, period_s, horizon_orbits).map(|(p, orbit)| FloorReach {
+        let first_cut = decays_within(&states, hold_u, period_s, horizon_orbits).map(|(p, orbit)| FloorReach {
             satellite: p,
             orbits: orbit as f64,
         });
-        let longest = model_cut.map_or(horizon_orbits, |r| (r.orbits as usize).saturating_sub(10));
-        if longest < 2 {
-            let who = model_cut.map_or(0, |r| r.satellite);
-            return Err(OpsError::unprocessable(
-                "horizon_orbits",
-                format!(
-                    "{} decays below 150 km (the atmosphere model's floor) within 10 orbits even at u_min = {hold_u}: no plan can be made",
-                    names.get(who).map_or("a satellite", String::as_str)
-                ),
-            ));
-        }
-        // Where holding u_min takes a satellite to the formation's floor within the plan,
-        // no plan keeps it above the floor to the plan's end: the floor is held to the
-        // maneuver's end instead (`FloorUntil`).
-        let reach = floor_reached(&budgets, hold_u, longest - 1);
-        let caps = cap_inputs
-            .map(|c| eclipse_caps(&c, &epoch, longest - 1, bounds))
-            .transpose()?;
-        let lowest_cap = caps
-            .as_ref()
-            .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
-        let options = PlanOptions {
-            time_grid: TimeGrid::Uniform,
-            enforce_minimum_horizon: false,
-            objective: objective.planner(),
-        };
-        let could_not = |e: flight_dynamics::planner::PlanError| {
-            if let flight_dynamics::planner::PlanError::BelowFloor { .. } = e {
-                return OpsError::unprocessable("altitude_floor_km", e.to_string());
+        let mut model_cut = first_cut;
+        let mut longest = first_cut.map_or(horizon_orbits, |r| (r.orbits as usize).saturating_sub(10));
+        // Holding u_min bounds only the first satellite's own descent: a plan's drag (all of the
+        // formation following its fastest-decaying satellite, a maneuver's high drag) can take one
+        // below the model's range sooner. The plan flown by the mean-element model says where; it is
+        // cut again 10 orbits before, at most `RECUTS` times.
+        let mut recuts = 0;
+        let first_longest = longest;
+        loop {
+            if longest < 2 {
+                let who = model_cut.map_or(0, |r| r.satellite);
+                return Err(OpsError::unprocessable(
+                    "horizon_orbits",
+                    format!(
+                        "{} decays below 150 km (the atmosphere model's floor) within 10 orbits even at u_min = {hold_u}: no plan can be made",
+                        names.get(who).map_or("a satellite", String::as_str)
+                    ),
+                ));
             }
-            if e.status() == Some("max_time") {
-                // Not the formation's fault: the request's deadline stopped the solve.
-                return OpsError::OutOfTime(format!("the planner was stopped at the request's deadline: {e}"));
-            }
-            OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
-        };
-        let settings = PlannerSettings {
-            time_limit_s: deadline.map_or(f64::INFINITY, |d| {
-                d.saturating_duration_since(std::time::Instant::now())
-                    .as_secs_f64()
-            }),
-            min_separation_m: min_separation_km * 1e3,
-            keep_apart,
-            keep_apart_best_effort: best_effort,
-            ..PlannerSettings::default()
-        };
-        // The plan over `longest` orbits, with the floor's rows over its first steps (all:
-        // `usize::MAX`) or without (`None`). What does not depend on the targets (the eclipse
-        // caps) is the same for every order.
-        let request = PlanRequest {
-            horizon_orbits: longest,
-            ..request
-        };
-        let plan_over = |floor_rows: Option<usize>| -> Result<(LpPlan, Option<SlotOutcome>), OpsError> {
-            let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
-                let problem = FormationProblem::with_options(r, options)?;
-                let problem = if scaled {
-                    problem.with_k3_scales(k3_scales.clone())?
+            // Where holding u_min takes a satellite to the formation's floor within the plan,
+            // no plan keeps it above the floor to the plan's end: the floor is held to the
+            // maneuver's end instead (`FloorUntil`).
+            // Over the horizon first cut (the formation's, or where holding u_min leaves the
+            // model): cut again for the plan's own drag, it still reaches the floor whatever it
+            // commands, so the floor is still held to the maneuver's end, not to the shorter end.
+            let reach = floor_reached(&budgets, hold_u, first_longest - 1);
+            let caps = cap_inputs
+                .as_ref().map(|c| eclipse_caps(c, &epoch, longest - 1, bounds))
+                .transpose()?;
+            let lowest_cap = caps
+                .as_ref()
+                .map(|c| c.iter().flatten().copied().fold(f64::INFINITY, f64::min));
+            let options = PlanOptions {
+                time_grid: TimeGrid::Uniform,
+                enforce_minimum_horizon: false,
+                objective: objective.planner(),
+            };
+            let could_not = |e: flight_dynamics::planner::PlanError| {
+                if let flight_dynamics::planner::PlanError::BelowFloor { .. } = e {
+                    return OpsError::unprocessable("altitude_floor_km", e.to_string());
+                }
+                if e.status() == Some("max_time") {
+                    // Not the formation's fault: the request's deadline stopped the solve.
+                    return OpsError::OutOfTime(format!("the planner was stopped at the request's deadline: {e}"));
+                }
+                OpsError::unprocessable("formation", format!("the planner could not plan: {e}"))
+            };
+            let settings = PlannerSettings {
+                time_limit_s: deadline.map_or(f64::INFINITY, |d| {
+                    d.saturating_duration_since(std::time::Instant::now())
+                        .as_secs_f64()
+                }),
+                min_separation_m: min_separation_km * 1e3,
+                keep_apart,
+                keep_apart_best_effort: best_effort,
+                ..PlannerSettings::default()
+            };
+            // The plan over `longest` orbits, with the floor's rows over its first steps (all:
+            // `usize::MAX`) or without (`None`). What does not depend on the targets (the eclipse
+            // caps) is the same for every order.
+            let request = PlanRequest {
+                horizon_orbits: longest,
+                ..request.clone()
+            };
+            let plan_over_raw = |floor_rows: Option<usize>| -> Result<
+                (LpPlan, Option<SlotOutcome>),
+                flight_dynamics::planner::PlanError,
+            > {
+                let build = |r: PlanRequest| -> Result<FormationProblem, flight_dynamics::planner::PlanError> {
+                    let problem = FormationProblem::with_options(r, options)?;
+                    let problem = if scaled {
+                        problem.with_k3_scales(k3_scales.clone())?
+                    } else {
+                        problem
+                    };
+                    let problem = match &caps {
+                        Some(caps) => problem.with_u_caps(caps.clone())?,
+                        None => problem,
+                    };
+                    let (problem, _) = problem.with_separation_bounds(&carried)?;
+                    match floor_rows {
+                        Some(k) => problem.with_drag_budgets_until(budgets.clone(), k),
+                        None => Ok(problem),
+                    }
+                };
+                if assign_slots {
+                    let choice = choose_slots_with(&request, &settings, build)?;
+                    Ok((choice.plan().clone(), Some(choice.outcome())))
                 } else {
-                    problem
-                };
-                let problem = match &caps {
-                    Some(caps) => problem.with_u_caps(caps.clone())?,
-                    None => problem,
-                };
-                let (problem, _) = problem.with_separation_bounds(&carried)?;
-                match floor_rows {
-                    Some(k) => problem.with_drag_budgets_until(budgets.clone(), k),
-                    None => Ok(problem),
+                    Ok((build(request.clone()).and_then(|p| p.solve(&settings))?, None))
                 }
             };
-            if assign_slots {
-                let choice = choose_slots_with(&request, &settings, build).map_err(could_not)?;
-                Ok((choice.plan().clone(), Some(choice.outcome())))
-            } else {
-                Ok((
-                    build(request.clone())
-                        .and_then(|p| p.solve(&settings))
-                        .map_err(could_not)?,
-                    None,
-                ))
+            let plan_over = |floor_rows: Option<usize>| plan_over_raw(floor_rows).map_err(could_not);
+            // Above the floor at node k: every satellite's drag over the first k steps (of one orbit
+            // each: the uniform grid) within its budget (the LP's own tolerance, 1e-6 relative).
+            let keeps_until = |p: &LpPlan, k: usize| {
+                p.u.iter()
+                    .zip(&budgets)
+                    .all(|(row, &b)| drag_orbits_until(row, k) <= b * (1.0 + 1e-6))
+            };
+            let ((plan, slots), until) = match reach {
+                None => match plan_over_raw(Some(usize::MAX)) {
+                    Ok(solved) => (solved, None),
+                    // No plan keeps every satellite above the floor to the plan's end though none
+                    // reaches it holding u_min within the plan: levelling the formation at the
+                    // end takes one below it (the LP's k3 is the start's, where the air is
+                    // thinnest: over a long descent it asks more drag of the highest satellite
+                    // than the floor's budget, which follows the density down). As where one
+                    // reaches the floor holding u_min, the floor is held to the maneuver's end;
+                    // `floor_until` names the satellite that reaches it first holding u_min.
+                    Err(e) if e.status() == Some("primal_infeasible") => {
+                        let Some(first) = floor_reached(&budgets, hold_u, usize::MAX) else {
+                            return Err(could_not(e));
+                        };
+                        let (solved, k) = hold_floor_to_maneuver_end(
+                            plan_over(None)?,
+                            longest - 1,
+                            &keeps_until,
+                            &|k| plan_over(Some(k)),
+                        )?;
+                        (solved, Some((first, k)))
+                    }
+                    Err(e) => return Err(could_not(e)),
+                },
+                Some(r) => {
+                    let k_max = ((r.orbits * (1.0 + 1e-12)).floor() as usize).clamp(1, longest - 1);
+                    let (solved, k) =
+                        hold_floor_to_maneuver_end(plan_over(None)?, k_max, &keeps_until, &|k| plan_over(Some(k)))?;
+                    (solved, Some((r, k)))
+                }
+            };
+            // Where the floor is held to the maneuver's end: each satellite's altitude there.
+            let until = until
+                .map(|(r, k)| {
+                    let at_k = start_altitudes_m
+                        .iter()
+                        .zip(&plan.u)
+                        .zip(&profiles)
+                        .map(|((&h, row), k3)| {
+                            floor::end_altitude_m(k3, period_s, h, drag_orbits_until(row, k)).map_err(floor_err)
+                        })
+                        .collect::<Result<Vec<f64>, OpsError>>()?;
+                    Ok::<_, OpsError>((r, k, at_k))
+                })
+                .transpose()?;
+            let ends = start_altitudes_m
+                .iter()
+                .zip(&plan.satellite_drag_orbits)
+                .zip(&profiles)
+                .map(|((&h, &d), k3)| floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err))
+                .collect::<Result<Vec<f64>, OpsError>>()?;
+            let lifetimes = ends
+                .iter()
+                .zip(&profiles)
+                .map(|(&h, k3)| {
+                    floor::lifetime_s(k3, h, hold_u)
+                        .map(|t| t / (DAYS_PER_MONTH * SECONDS_PER_DAY))
+                        .map_err(floor_err)
+                })
+                .collect::<Result<Vec<f64>, OpsError>>()?;
+            let (predicted, reentry) = predict(
+                &states,
+                &plan.u,
+                hold_u,
+                plan.period_s,
+                &plan.node_orbits,
+                &initial,
+            );
+            if let Some((who, node)) = reentry {
+                let orbit = plan.node_orbits.get(node).copied().unwrap_or(longest as f64);
+                let shorter = (orbit as usize).saturating_sub(10);
+                if recuts < RECUTS && shorter >= 2 && shorter < longest {
+                    recuts += 1;
+                    model_cut = Some(FloorReach { satellite: who, orbits: orbit });
+                    longest = shorter;
+                    continue;
+                }
+                return Err(OpsError::unprocessable(
+                    "horizon_orbits",
+                    format!(
+                        "{} decays below 150 km (the atmosphere model's floor) by orbit {orbit:.0} of the {longest} planned: use a shorter horizon_orbits",
+                        names.get(who).map_or("a satellite", String::as_str)
+                    ),
+                ));
             }
-        };
-        // Above the floor at node k: every satellite's drag over the first k steps (of one orbit
-        // each: the uniform grid) within its budget (the LP's own tolerance, 1e-6 relative).
-        let keeps_until = |p: &LpPlan, k: usize| {
-            p.u.iter()
-                .zip(&budgets)
-                .all(|(row, &b)| drag_orbits_until(row, k) <= b * (1.0 + 1e-6))
-        };
-        let ((plan, slots), until) = match reach {
-            None => (plan_over(Some(usize::MAX))?, None),
-            Some(r) => {
-                let k_max = ((r.orbits * (1.0 + 1e-12)).floor() as usize).clamp(1, longest - 1);
-                let (solved, k) =
-                    hold_floor_to_maneuver_end(plan_over(None)?, k_max, &keeps_until, &|k| plan_over(Some(k)))?;
-                (solved, Some((r, k)))
-            }
-        };
-        // Where the floor is held to the maneuver's end: each satellite's altitude there.
-        let until = until
-            .map(|(r, k)| {
-                let at_k = start_altitudes_m
-                    .iter()
-                    .zip(&plan.u)
-                    .zip(&profiles)
-                    .map(|((&h, row), k3)| {
-                        floor::end_altitude_m(k3, period_s, h, drag_orbits_until(row, k)).map_err(floor_err)
-                    })
-                    .collect::<Result<Vec<f64>, OpsError>>()?;
-                Ok::<_, OpsError>((r, k, at_k))
-            })
-            .transpose()?;
-        let ends = start_altitudes_m
-            .iter()
-            .zip(&plan.satellite_drag_orbits)
-            .zip(&profiles)
-            .map(|((&h, &d), k3)| floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err))
-            .collect::<Result<Vec<f64>, OpsError>>()?;
-        let lifetimes = ends
-            .iter()
-            .zip(&profiles)
-            .map(|(&h, k3)| {
-                floor::lifetime_s(k3, h, hold_u)
-                    .map(|t| t / (DAYS_PER_MONTH * SECONDS_PER_DAY))
-                    .map_err(floor_err)
-            })
-            .collect::<Result<Vec<f64>, OpsError>>()?;
-        let predicted = predict(
-            &states,
-            &plan.u,
-            hold_u,
-            plan.period_s,
-            &plan.node_orbits,
-            &initial,
-        );
-        Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes), (model_cut, longest, until)))
+            break Ok::<_, OpsError>((plan, predicted, lowest_cap, slots, (ends, lifetimes), (model_cut, longest, until)));
+        }
     })
     .await;
     ctx.metrics.planner_runs.fetch_add(1, Ordering::Relaxed);

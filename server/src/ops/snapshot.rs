@@ -22,7 +22,9 @@ use flight_dynamics::{Atmosphere, ExponentialAtmosphere, LinearCoefficients, Ref
 use super::{Context, OpsError};
 use crate::model::Epoch;
 use crate::model::command_plan::CommandPlan;
-use crate::model::drag::{DRAG_FACTOR_MAX_AGE_S, DRAG_FACTOR_MAX_SIGMA, DragFactorUsed, pooled_factors};
+use crate::model::drag::{
+    DRAG_FACTOR_MAX_AGE_S, DRAG_FACTOR_MAX_SIGMA, DragEstimateRecord, DragFactorUsed, FittedA, pooled_factors,
+};
 use crate::model::formation::{FormationSpec, MemberTarget};
 use crate::model::plan::CarriedState;
 use crate::model::satellite::Satellite;
@@ -111,6 +113,8 @@ pub struct Carried {
     pub flown_command_plan_ids: Vec<i64>,
     /// Its drag factor, when a recent estimate scaled `decay` ([`drag_factors_at`]).
     pub drag_factor: Option<DragFactorUsed>,
+    /// The fitted mean a it was carried from instead of its latest record's ([`fitted_start`]).
+    pub fitted_a: Option<FittedA>,
 }
 
 impl Carried {
@@ -146,6 +150,7 @@ impl Carried {
             effective_density_kg_m3: self.effective_density_kg_m3(),
             k3_m_per_s: self.k3_m_per_s(),
             drag_factor: self.drag_factor,
+            fitted_a: self.fitted_a,
         }
     }
 }
@@ -311,13 +316,12 @@ pub async fn snapshot_of_spec(
         Vec::new()
     };
     let default_mode = spec.default_attitude;
-    // Each satellite's drag factor, where a recent estimate gives one: its decay is scaled by it.
-    let factors = drag_factors_at(
-        ctx,
-        &tracked.iter().map(|(s, _)| s.id).collect::<Vec<_>>(),
-        &epoch,
-    )
-    .await?;
+    // Each satellite's drag factor, where a recent estimate gives one: its decay is scaled by it;
+    // and the fitted a it starts from, where its latest estimate fitted its latest record.
+    let sids: Vec<i64> = tracked.iter().map(|(s, _)| s.id).collect();
+    let estimates = ctx.store.latest_drag_estimates(&sids).await?;
+    let factors = factors_from(&estimates, &sids, &epoch);
+    let fitted: Vec<Option<FittedA>> = tracked.iter().map(|(_, t)| fitted_start(&estimates, t)).collect();
     let chief_mean = tracked[0].1.record.mean;
     let chief_epoch = tracked[0].1.record.epoch;
     // The effective density (a few orbits of the J2..J6 propagator) and the carries: CPU work.
@@ -329,13 +333,17 @@ pub async fn snapshot_of_spec(
         tracked
             .into_iter()
             .zip(factors)
-            .map(|((satellite, tracking), drag_factor)| {
+            .zip(fitted)
+            .map(|(((satellite, tracking), drag_factor), fitted_a)| {
                 let f = &satellite.fields;
                 let scale = drag_factor.map_or(1.0, |d| d.factor);
                 let k3_ref = -rho_ref * scale * f.ballistic_m2_kg() * (MU_EARTH_M3_S2 * a_ref).sqrt();
                 let decay = Decay::following(k3_ref, a_ref, atm.clone());
                 let (history, ids) = flown_attitude(satellite.id, &flown, default_mode, f.area_ratio());
-                let initial = tracking.mean_state();
+                let mut initial = tracking.mean_state();
+                if let Some(f) = fitted_a {
+                    initial.elements.a_m = f.fitted_a_m;
+                }
                 let state = if epoch >= initial.epoch {
                     let [a_m, raan, theta] =
                         carry_through(&initial, &decay, &history, &[epoch], CARRY_STEP_S)[0];
@@ -367,6 +375,7 @@ pub async fn snapshot_of_spec(
                     state,
                     flown_command_plan_ids: ids,
                     drag_factor,
+                    fitted_a,
                 })
             })
             .collect()
@@ -432,6 +441,15 @@ pub async fn drag_factors_at(
     at: &Epoch,
 ) -> Result<Vec<Option<DragFactorUsed>>, OpsError> {
     let latest = ctx.store.latest_drag_estimates(satellite_ids).await?;
+    Ok(factors_from(&latest, satellite_ids, at))
+}
+
+/// [`drag_factors_at`] from the satellites' latest estimates.
+fn factors_from(
+    latest: &[DragEstimateRecord],
+    satellite_ids: &[i64],
+    at: &Epoch,
+) -> Vec<Option<DragFactorUsed>> {
     let mut used: Vec<Option<DragFactorUsed>> = satellite_ids
         .iter()
         .map(|sid| {
@@ -459,7 +477,36 @@ pub async fn drag_factors_at(
     for (d, f) in used.iter_mut().flatten().zip(pooled) {
         d.factor = f;
     }
-    Ok(used)
+    used
+}
+
+/// The mean a a satellite starts from when its latest drag estimate fitted its latest tracking
+/// record: the fit's curve at that record's epoch, through the window's measurements (issue 15).
+/// One record's mean a carries the tracking's whole noise (GPS fixes of 5 m and 5 mm/s put
+/// about 10 m on it), which a weekly command plan would fly for a week; the fit's end point has
+/// about 2/√N of it. Only an estimate that saw this very record (its epoch, stored after the
+/// record was received) and that a plan would fly the factor of (σ_f within
+/// [`DRAG_FACTOR_MAX_SIGMA`]: a fit whose model does not describe the tracking, an attitude on
+/// board other than the service's, inflates σ_f past it); otherwise the record's own a.
+fn fitted_start(latest: &[DragEstimateRecord], tracking: &TrackingRecord) -> Option<FittedA> {
+    latest
+        .iter()
+        .find(|e| e.satellite_id == tracking.record.satellite_id)
+        .filter(|e| {
+            e.epoch == tracking.record.epoch
+                && e.created_at >= tracking.received_at
+                && e.sigma <= DRAG_FACTOR_MAX_SIGMA
+        })
+        .and_then(|e| match (e.fitted_a_m, e.fitted_a_sigma_m) {
+            (Some(a), Some(s)) if a.is_finite() && s.is_finite() => Some(FittedA {
+                estimate_id: e.id,
+                tracked_a_m: tracking.record.mean.a_m,
+                fitted_a_m: a,
+                sigma_m: s,
+                points_used: e.points_used,
+            }),
+            _ => None,
+        })
 }
 
 /// Effective densities computed, by the chief's mean elements and epoch (bit for bit).

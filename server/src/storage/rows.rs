@@ -438,6 +438,8 @@ pub(super) struct DragEstimateRow {
     residual_rms_m: f64,
     chi2_reduced: f64,
     predicted_decay_m: f64,
+    fitted_a_m: Option<f64>,
+    fitted_a_sigma_m: Option<f64>,
     created_at_us: i64,
     created_by: String,
 }
@@ -456,6 +458,8 @@ impl From<DragEstimateRow> for DragEstimateRecord {
             residual_rms_m: r.residual_rms_m,
             chi2_reduced: r.chi2_reduced,
             predicted_decay_m: r.predicted_decay_m,
+            fitted_a_m: r.fitted_a_m,
+            fitted_a_sigma_m: r.fitted_a_sigma_m,
             created_at: at(r.created_at_us),
             created_by: r.created_by,
         }
