@@ -1327,6 +1327,18 @@ components:
                 plan_id: { type: integer }
                 command_plan_id: { type: integer, description: "The command plan in force whose commands departed; absent when none was." }
                 replan_job_id: { type: [integer, "null"] }
+                conjunction:
+                  type: object
+                  description: "A pair the commands on board bring closer than min_separation_km before they end, flown from where tracking has the pair now, though the plan they fly kept it apart; raises the flag whatever the departures' size. Absent: none."
+                  required: [satellite_id, other_satellite_id, predicted_km, at, da_m, min_separation_km, planned_km]
+                  properties:
+                    satellite_id: { type: integer }
+                    other_satellite_id: { type: integer }
+                    predicted_km: { type: number, description: The predicted closest approach. }
+                    at: { $ref: "#/components/schemas/Instant" }
+                    da_m: { type: number, description: "Their Δa there (other − one)." }
+                    min_separation_km: { type: number }
+                    planned_km: { type: number, description: The closest the plan flown predicted for the pair over the same span. }
         schedule:
           type: object
           required: [next_replan, next_command_plan]

@@ -339,6 +339,7 @@ async fn drift_and_jobs_raise_formation_alarms_since_their_first_instant(store: 
             plan_id: 1,
             command_plan_id: None,
             replan_job_id: None,
+            conjunction: None,
         };
         let audit = NewAudit {
             actor: "drift-watch".into(),

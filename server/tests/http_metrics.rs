@@ -155,6 +155,7 @@ async fn the_state_gauges_follow_tracking_drift_jobs_and_command_plans(store: Ar
         plan_id,
         command_plan_id: None,
         replan_job_id: None,
+        conjunction: None,
     };
     let audit = NewAudit {
         actor: seeder().as_str().to_owned(),

@@ -528,6 +528,7 @@ async fn a_raised_drift_flag_is_dated_by_its_first_raise_since_the_newest_plan(s
             plan_id: 1,
             command_plan_id: None,
             replan_job_id: None,
+            conjunction: None,
         };
         let audit = NewAudit {
             actor: "drift-watch".into(),

@@ -299,6 +299,7 @@ async fn val_the_twin_forms_scenario_1_through_the_service_as_the_direct_closed_
     truth_watched(&twin);
     estimated(&flown, 1.0);
     kept_apart(&flown);
+    apart_in_truth(&twin);
     // Every uplinked plan was approved by the demo operator, and the audit log says so.
     let demo_approvals = flown
         .audit
@@ -316,9 +317,10 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
         skipped_uplinks: BTreeSet::from([3]),
         ..Faults::default()
     };
-    // Flown with the paper's LP (closer pairs flagged only): kept apart, this run's re-plans are
-    // refused from day 23 on, for the altitude floor (README, "Keeping them apart").
-    let (twin, flown) = fly(faults, Some(1.3), Some(false)).await;
+    // Kept apart (the service's default). Its re-plans were refused from day 23 on for the
+    // altitude floor until the floor was held to the maneuver's end where no plan holds it to the
+    // plan's end (README, "Keeping them apart"); flown with the paper's LP, see the README.
+    let (twin, flown) = fly(faults, Some(1.3), None).await;
     eprintln!(
         "twin, density × 1.3, the 3rd command plan never uplinked: formed on day {:?} after {} uplinks\n{}",
         twin.t_f_days,
@@ -332,6 +334,17 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
     );
     settled_within_tolerances(&twin);
     estimated(&flown, 1.3);
+    apart_in_truth(&twin);
+}
+
+/// Kept apart, every pair's closest approach in the truth once parted is at least the formation's
+/// minimum separation (1 km, the scenario's default): what keeping them apart is for.
+fn apart_in_truth(twin: &TwinReport) {
+    for a in &twin.approaches {
+        if let Some(e) = a.least {
+            assert!(e.distance_m >= 1e3, "pair {}–{}: {e:?}", a.a, a.b);
+        }
+    }
 }
 
 /// The truth's closest approaches were watched: every pair of the four parted (they deploy within

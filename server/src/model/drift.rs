@@ -33,6 +33,31 @@ pub struct DriftFlag {
     /// plans first); none when one was already pending, or a command plan awaits approval.
     #[serde(default)]
     pub replan_job_id: Option<i64>,
+    /// A pair the commands on board bring closer than the formation's minimum separation from
+    /// where tracking has them now, though the plan they fly kept it apart: raised whatever the
+    /// departures' size (`ops::drift`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub conjunction: Option<Conjunction>,
+}
+
+/// A pass below the formation's minimum separation ahead, predicted from tracking flying the
+/// commands on board.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Conjunction {
+    /// One satellite of the pair (the lower-numbered row: the chief first).
+    pub satellite_id: i64,
+    /// The other.
+    pub other_satellite_id: i64,
+    /// The predicted closest approach [km].
+    pub predicted_km: f64,
+    /// When.
+    pub at: Epoch,
+    /// Their Δa there [m] (other − one).
+    pub da_m: f64,
+    /// The formation's minimum separation [km].
+    pub min_separation_km: f64,
+    /// The closest the plan flown predicted for the pair over the same span [km].
+    pub planned_km: f64,
 }
 
 impl DriftFlag {

@@ -4,6 +4,15 @@
 //! commands are on board, a corrective command plan for approval (it plans first). The next stored
 //! plan clears the flag (it re-baselines the prediction), except one raised against commands on
 //! board: a plan changes nothing flown, and the next export of commands clears it.
+//!
+//! With commands on board it also screens every pair for a pass below the formation's minimum
+//! separation before the command plan ends, flying those commands from where tracking has the
+//! pair now ([`closest_ahead`]): a departure well within the thresholds can still be one. A slot
+//! ℓ revolutions round with Δθ_f = 0 lies only a(ΔΩ cos i) along the track from the chief's
+//! conjunction point (the pair's along-track angle ψ = Δθ + ΔΩ cos i is zero there): 55 km for
+//! ℓ = 1 at 440 km and 51.5°, less than the default Δθ threshold (0.5°, 59 km). Such a pass,
+//! where the plan flown kept the pair apart, raises the flag ([`DriftFlag::conjunction`]) and
+//! queues a corrective command plan, which plans (and keeps the pair apart) from where it is.
 
 use std::collections::BTreeSet;
 
@@ -14,8 +23,9 @@ use crate::model::Epoch;
 use crate::model::actor::Actor;
 use crate::model::audit::{AuditDetail, NewAudit, SubjectKind};
 use crate::model::command_plan::{CommandPlan, CommandPlanState};
-use crate::model::drift::DriftFlag;
+use crate::model::drift::{Conjunction, DriftFlag};
 use crate::model::job::{JobKind, JobReason, MAX_ATTEMPTS, NewJob};
+use crate::model::plan::PlanResult;
 
 /// What a check found.
 #[derive(Debug, Clone, PartialEq)]
@@ -61,6 +71,167 @@ fn interpolate(nodes: &[f64], values: &[f64], x: f64) -> Option<f64> {
     let (x0, x1) = (nodes[k], nodes[k + 1]);
     let (y0, y1) = (*values.get(k)?, *values.get(k + 1)?);
     Some(y0 + (y1 - y0) * (x - x0) / (x1 - x0))
+}
+
+/// A pair's relative track at the plan's nodes: along-track angle ψ = Δθ + ΔΩ cos i [rad] and
+/// Δa [m], b relative to a.
+#[derive(Debug, Clone, PartialEq)]
+struct PairPath {
+    psi_rad: Vec<f64>,
+    da_m: Vec<f64>,
+}
+
+/// The closest a pair comes over orbits [`from`, `to`] of the plan's `nodes` (one orbit of
+/// `period_s` apart or so): the plan's ψ and Δa offset by a departure (`offset` = (δψ, δΔa) at
+/// `from`), which persists in Δa and so drifts ψ by `kp` δΔa per second (kp = k1 + k2 cos i,
+/// the along-track rate per metre of Δa). Between evaluated instants ψ and Δa are linear (a
+/// step's ψ is quadratic in time, its curvature below a metre over an orbit for the drag
+/// differences of a formation); where ψ passes a multiple of 2π the satellites are abreast and
+/// only Δa parts them. The distance is the planner's (`planner::separation`): the radial
+/// max(|Δa| − ε, 0) and the chord 2a|sin(ψ/2)| − 2ε, ε = a|Δe| the pair's eccentricity
+/// difference. (distance [m], at [orbits], Δa there [m]).
+#[allow(clippy::too_many_arguments)]
+fn closest_ahead(
+    nodes: &[f64],
+    path: &PairPath,
+    (from, to): (f64, f64),
+    period_s: f64,
+    offset: (f64, f64),
+    kp: f64,
+    sma_m: f64,
+    ecc_m: f64,
+) -> Option<(f64, f64, f64)> {
+    let at = |x: f64| -> Option<(f64, f64)> {
+        let psi = interpolate(nodes, &path.psi_rad, x)? + offset.0 + kp * offset.1 * (x - from) * period_s;
+        let da = interpolate(nodes, &path.da_m, x)? + offset.1;
+        Some((psi, da))
+    };
+    let radial = |da: f64| (da.abs() - ecc_m).max(0.0);
+    let distance =
+        |psi: f64, da: f64| radial(da).hypot((2.0 * sma_m * (0.5 * psi).sin().abs() - 2.0 * ecc_m).max(0.0));
+    if to.partial_cmp(&from) != Some(std::cmp::Ordering::Greater) {
+        return None;
+    }
+    let mut times = vec![from];
+    times.extend(nodes.iter().copied().filter(|&n| n > from && n < to));
+    times.push(to);
+    let mut best: Option<(f64, f64, f64)> = None;
+    let mut keep = |d: f64, t: f64, da: f64| {
+        if best.is_none_or(|(b, _, _)| d < b) {
+            best = Some((d, t, da));
+        }
+    };
+    let mut prev = at(from)?;
+    keep(distance(prev.0, prev.1), from, prev.1);
+    for w in times.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        let next = at(t1)?;
+        let (lo, hi) = (prev.0.min(next.0), prev.0.max(next.0));
+        let mut m = (lo / std::f64::consts::TAU).ceil();
+        while m * std::f64::consts::TAU <= hi && (next.0 - prev.0).abs() > 0.0 {
+            let f = (m * std::f64::consts::TAU - prev.0) / (next.0 - prev.0);
+            let da = prev.1 + f * (next.1 - prev.1);
+            keep(radial(da), t0 + f * (t1 - t0), da);
+            m += 1.0;
+        }
+        keep(distance(next.0, next.1), t1, next.1);
+        prev = next;
+    }
+    best
+}
+
+/// The pair the commands on board bring below the formation's minimum separation before they
+/// end, flying them from the snapshot's tracking, where the plan they fly kept it apart and it is
+/// apart now: the closest such pass.
+fn conjunction_ahead(
+    snap: &super::snapshot::Snapshot,
+    plan: &crate::model::plan::Plan,
+    until: Epoch,
+) -> Option<Conjunction> {
+    let result: &PlanResult = &plan.result;
+    let period_s = result.period_s;
+    let from = snap.epoch.seconds_since(&plan.epoch) / period_s;
+    let to = (until.seconds_since(&plan.epoch) / period_s).min(*result.node_orbits.last()?);
+    let c = &snap.coefficients;
+    let cos_i = snap.chief.elements.i_rad.cos();
+    let kp = c.k1_rad_per_m_s + c.k2_rad_per_m_s * cos_i;
+    let sma_m = snap.chief.elements.a_m;
+    let min_m = snap.spec.min_separation_km * 1e3;
+    // Row 0 the chief (all zeros), then the members in the plan's order.
+    let n = result.satellite_ids.len();
+    let nodes = &result.node_orbits;
+    let plan_row = |p: usize| -> Option<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+        if p == 0 {
+            let z = vec![0.0; nodes.len()];
+            return Some((z.clone(), z.clone(), z));
+        }
+        let r = p - 1;
+        Some((
+            result.dtheta_deg.get(r)?.iter().map(|d| d.to_radians()).collect(),
+            result.da_m.get(r)?.clone(),
+            result.draan_deg.get(r)?.iter().map(|d| d.to_radians()).collect(),
+        ))
+    };
+    // Each satellite now: (Δθ, Δa, ΔΩ, a Δe) relative to the chief, in the plan's row order.
+    let now = |p: usize| -> Option<(f64, f64, f64, [f64; 2])> {
+        if p == 0 {
+            return Some((0.0, 0.0, 0.0, [0.0, 0.0]));
+        }
+        let sid = result.satellite_ids[p];
+        let m = snap.members.iter().find(|m| m.target.satellite_id == sid)?;
+        let r = &m.relative;
+        Some((r.dtheta_rad, r.da_m, r.draan_rad, r.de_m))
+    };
+    let mut worst: Option<Conjunction> = None;
+    for a in 0..n {
+        for b in a + 1..n {
+            let (Some((tha, daa, dra)), Some((thb, dab, drb)), Some(na), Some(nb)) =
+                (plan_row(a), plan_row(b), now(a), now(b))
+            else {
+                continue;
+            };
+            let path = PairPath {
+                psi_rad: (0..nodes.len())
+                    .map(|k| (thb[k] - tha[k]) + (drb[k] - dra[k]) * cos_i)
+                    .collect(),
+                da_m: (0..nodes.len()).map(|k| dab[k] - daa[k]).collect(),
+            };
+            let (Some(psi_plan), Some(da_plan)) = (
+                interpolate(nodes, &path.psi_rad, from),
+                interpolate(nodes, &path.da_m, from),
+            ) else {
+                continue;
+            };
+            let psi_now = (nb.0 - na.0) + (nb.2 - na.2) * cos_i;
+            let tau = std::f64::consts::TAU;
+            let dpsi = (psi_now - psi_plan + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
+            let offset = (dpsi, (nb.1 - na.1) - da_plan);
+            let ecc_m = (nb.3[0] - na.3[0]).hypot(nb.3[1] - na.3[1]);
+            // A pair closer than the minimum now has not parted yet (released together, say):
+            // what is ahead of it is its parting, not a pass.
+            let chord_now = (2.0 * sma_m * (0.5 * psi_now).sin().abs() - 2.0 * ecc_m).max(0.0);
+            if ((nb.1 - na.1).abs() - ecc_m).max(0.0).hypot(chord_now) < min_m {
+                continue;
+            }
+            let ahead = closest_ahead(nodes, &path, (from, to), period_s, offset, kp, sma_m, ecc_m);
+            let planned = closest_ahead(nodes, &path, (from, to), period_s, (0.0, 0.0), kp, sma_m, ecc_m);
+            let (Some((d, at_orbits, da)), Some((p, _, _))) = (ahead, planned) else {
+                continue;
+            };
+            if d < min_m && p >= min_m && worst.is_none_or(|w| d < w.predicted_km * 1e3) {
+                worst = Some(Conjunction {
+                    satellite_id: result.satellite_ids[a],
+                    other_satellite_id: result.satellite_ids[b],
+                    predicted_km: d / 1e3,
+                    at: plan.epoch.plus_seconds(at_orbits * period_s).round_to_us(),
+                    da_m: da,
+                    min_separation_km: snap.spec.min_separation_km,
+                    planned_km: p / 1e3,
+                });
+            }
+        }
+    }
+    worst
 }
 
 /// The command plan in force at `epoch` (the latest exported whose window had opened by then:
@@ -118,15 +289,25 @@ pub async fn check(ctx: &Context, formation_id: i64) -> Result<DriftCheck, OpsEr
             plan_id: plan.id,
             command_plan_id: on_board.as_ref().map(|cp| cp.id),
             replan_job_id: None,
+            conjunction: None,
         };
         let score = flag.departure_ratio();
-        if score > 1.0 && worst.as_ref().is_none_or(|(s, _)| score > *s) {
+        if worst.as_ref().is_none_or(|(s, _)| score > *s) {
             worst = Some((score, flag));
         }
     }
-    let Some((_, mut flag)) = worst else {
+    // A pass below the minimum ahead flags the formation whatever the departures' size (named
+    // with the member that departed most).
+    let conjunction = on_board
+        .as_ref()
+        .and_then(|cp| conjunction_ahead(&snap, &plan, cp.end));
+    let Some((score, mut flag)) = worst else {
         return Ok(DriftCheck::OnPlan);
     };
+    if score <= 1.0 && conjunction.is_none() {
+        return Ok(DriftCheck::OnPlan);
+    }
+    flag.conjunction = conjunction;
     if on_board.is_some() {
         // The commands on board are what departed: only new ones correct it (the job plans first).
         flag.replan_job_id = correct(ctx, formation_id, now).await?;
@@ -206,7 +387,7 @@ async fn correct(ctx: &Context, formation_id: i64, now: Epoch) -> Result<Option<
 
 #[cfg(test)]
 mod tests {
-    use super::interpolate;
+    use super::{PairPath, closest_ahead, interpolate};
 
     #[test]
     fn interpolation_is_linear_and_clamped() {
@@ -216,5 +397,32 @@ mod tests {
         assert_eq!(interpolate(&n, &v, -1.0), Some(0.0));
         assert_eq!(interpolate(&n, &v, 9.0), Some(30.0));
         assert_eq!(interpolate(&[], &[], 1.0), None);
+    }
+
+    /// A pair the plan holds 0.5° apart along the track at Δa = 0, found 0.1° apart with 100 m of
+    /// Δa: ψ = 0.1° + kp · 100 m · t reaches 0 at t* = 0.1° / (|kp| · 100 m) (analytic), where
+    /// only Δa parts them: 100 m − ε. The plan alone keeps the chord 2a sin(0.25°) − 2ε.
+    #[test]
+    fn val_a_pair_drifting_through_its_conjunction_is_found_abreast_at_its_radial_separation() {
+        let (sma, period, ecc) = (6_818_137.0, 5_560.0, 30.0);
+        // k1 + k2 cos i ≈ −3n/(2a) (the paper's k1 dominates; its value is not the point here).
+        let kp = -1.5 * (std::f64::consts::TAU / period) / sma;
+        let nodes: Vec<f64> = (0..=100).map(f64::from).collect();
+        let path = PairPath {
+            psi_rad: vec![0.5_f64.to_radians(); nodes.len()],
+            da_m: vec![0.0; nodes.len()],
+        };
+        let offset = ((0.1_f64 - 0.5).to_radians(), 100.0);
+        let (d, at, da) = closest_ahead(&nodes, &path, (3.5, 80.0), period, offset, kp, sma, ecc).unwrap();
+        let t_star = 3.5 + 0.1_f64.to_radians() / (-kp * 100.0) / period;
+        assert!((d - 70.0).abs() < 1e-9, "{d}");
+        assert!((at - t_star).abs() < 1e-9, "{at} vs {t_star}");
+        assert!((da - 100.0).abs() < 1e-9);
+        let (p, _, _) = closest_ahead(&nodes, &path, (3.5, 80.0), period, (0.0, 0.0), kp, sma, ecc).unwrap();
+        let chord = 2.0 * sma * 0.25_f64.to_radians().sin() - 2.0 * ecc;
+        assert!((p - chord).abs() < 1e-6, "{p} vs {chord}");
+        // Over a span that ends before t*, no crossing: the closest is at its end.
+        let (d, at, _) = closest_ahead(&nodes, &path, (3.5, 10.0), period, offset, kp, sma, ecc).unwrap();
+        assert!(d > 1e3 && (at - 10.0).abs() < 1e-12, "{d} at {at}");
     }
 }

@@ -634,6 +634,9 @@ fn drag_orbits_until(u: &[f64], k: usize) -> f64 {
     u.iter().take(k).sum()
 }
 
+/// How far above the atmosphere model's end (150 km) every plan's floor is at least [m].
+const MODEL_FLOOR_MARGIN_M: f64 = 1e3;
+
 /// Most times a plan is cut again where its own drag takes a satellite below 150 km.
 const RECUTS: usize = 3;
 
@@ -888,7 +891,10 @@ async fn compute(
         .satellites()
         .map(|c| c.state.elements.a_m - R_EARTH_M)
         .collect();
-    let floor_m = spec.altitude_floor_km * 1e3;
+    // Below 150 km the atmosphere model ends and the mean-element prediction with it: whatever the
+    // formation's floor, no plan takes a satellite there (1 km above, so a plan held to it is
+    // checked inside the model).
+    let floor_m = (spec.altitude_floor_km * 1e3).max(floor::REENTRY_ALTITUDE_M + MODEL_FLOOR_MARGIN_M);
     let carried_in = carried.clone();
     let solved = tokio::task::spawn_blocking(move || {
         let carried = carried_in;

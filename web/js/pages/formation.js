@@ -267,6 +267,13 @@ function driftFlag(formation, satName, state, plan) {
       { class: 'flag flag-bad', role: 'alert', id: 'drift-flag' },
       badge('DRIFT', 'bad'),
       ` Detected ${utc(d.detected_at)}: ${satName(d.satellite_id)}${d.tracking_epoch ? ` (tracking of ${utc(d.tracking_epoch)})` : ''} departed from plan #${d.plan_id}${d.command_plan_id ? ` (flown by command plan #${d.command_plan_id})` : ''} by ${signed(d.dtheta_departure_deg, 3, 'deg')} in Δθ and ${signed(d.da_departure_m, 0, 'm')} in Δa${limits}. `,
+      d.conjunction
+        ? h(
+            'strong',
+            { id: 'drift-conjunction' },
+            `Flying the commands on board from here, ${satName(d.conjunction.satellite_id)} and ${satName(d.conjunction.other_satellite_id)} pass ${num(d.conjunction.predicted_km, 3, 'km')} apart at ${utc(d.conjunction.at)} (Δa ${signed(d.conjunction.da_m, 0, 'm')}), under the formation's ${num(d.conjunction.min_separation_km, 1, 'km')}; the plan they fly kept them ${num(d.conjunction.planned_km, 1, 'km')} apart. `
+          )
+        : null,
       d.command_plan_id
         ? d.replan_job_id
           ? h('a', { href: href('jobs', { formation_id: formation.id }) }, `Corrective command plan job #${d.replan_job_id} queued; the flag clears when new commands are exported.`)
