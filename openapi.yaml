@@ -1174,6 +1174,7 @@ components:
         predicted_decay_m: { type: number, description: "The model's decay over the span at f = 1 (negative)." }
         fitted_a_m: { type: [number, "null"], description: "The fitted mean a at epoch: the fit's curve through the window, which plans start from instead of the last record alone (null in estimates stored before it was kept)." }
         fitted_a_sigma_m: { type: [number, "null"], description: Its 1-σ (inflated as sigma). }
+        fitted_record_id: { type: [integer, "null"], description: "The tracking record of the fit's last measurement, where fitted_a_m is." }
         created_at: { $ref: "#/components/schemas/Instant" }
         created_by: { type: string }
     DragFactorUsed:
@@ -1436,7 +1437,7 @@ components:
     FloorUntil:
       type: object
       additionalProperties: false
-      description: "The altitude floor held to the maneuver's end. A satellite holding LOW_DRAG (u_min) reaches altitude_floor_km within the plan whatever it commands (mean a only falls), so the floor is held to where the maneuver ends: every satellite's drag to there within what takes it to the floor. After it, in formation, the satellites reach the floor holding u_min. So too where no plan holds the floor to the plan's end though u_min alone would within it (levelling the formation at the end over a long descent asks more drag of the highest satellite than its budget; the LP's k3 is the start's): floor_reached_at is then after the plan's end."
+      description: "The altitude floor held to the maneuver's end. A satellite holding LOW_DRAG (u_min) reaches altitude_floor_km within the plan whatever it commands (mean a only falls), so the floor is held to where the maneuver ends: every satellite's drag to there within what takes it to the floor. After it, in formation, the satellites reach the floor holding u_min. So too where no plan holds the floor to the plan's end though u_min alone would within it (levelling the formation at the end over a long descent asks more drag of the highest satellite than its budget; the LP's k3 is the start's): floor_reached_at is then after the plan's end; so it may be too in a plan cut again where its own drag would take a satellite below 150 km (horizon_cut), where u_min reaches the floor within the horizon first cut."
       required: [until_orbits, until, satellite_id, floor_reached_at, altitude_km]
       properties:
         until_orbits: { type: integer, description: "Orbits from the plan's start the floor is held over: the maneuver's end, or where the first satellite reaches the floor holding u_min if the maneuver does not end before." }
@@ -1477,7 +1478,7 @@ components:
         maneuver_orbits: { type: [integer, "null"], description: Orbits until every member holds its target; null when not within the horizon. }
         maneuver_days: { type: [number, "null"] }
         predicted_completion: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }
-        altitude_floor_km: { type: [number, "null"], description: "The formation's altitude floor the plan is held above." }
+        altitude_floor_km: { type: [number, "null"], description: "The altitude floor the plan is held above: the formation's, at least 151 km (1 km above where the atmosphere model ends)." }
         lowest_altitude_km: { type: [number, "null"], description: "The lowest mean altitude any satellite reaches (at the plan's end: mean a only falls)." }
         floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
         lifetime_months: { type: [number, "null"], description: "The shortest time from the plan's end to re-entry (150 km) holding LOW_DRAG, in months of 30.44 days (Vallado's static atmosphere, no solar cycle)." }
@@ -1569,7 +1570,7 @@ components:
                   drag_factor: { $ref: "#/components/schemas/DragFactorUsed" }
                   fitted_a:
                     type: object
-                    description: "The mean a the carry started from instead of the record's own: its latest drag estimate's fitted curve at the record's epoch, when that estimate fitted this record and is better than one measurement (σ ≤ 10 m). Absent: the record's a."
+                    description: "The mean a the carry started from instead of the record's own: its latest drag estimate's fitted curve at the record's epoch, when that estimate's last measurement was this record and its drag factor is one plans fly (σ of f ≤ 0.05). Absent: the record's a."
                     required: [estimate_id, tracked_a_m, fitted_a_m, sigma_m, points_used]
                     properties:
                       estimate_id: { type: integer }
@@ -1627,7 +1628,7 @@ components:
             draan_deg: { type: array, items: { type: array, items: { type: number } } }
             lp_dtheta_deg: { type: array, items: { type: array, items: { type: number } }, description: "The LP's own Δθ (its constant-coefficient linear dynamics)." }
             lp_da_m: { type: array, items: { type: array, items: { type: number } } }
-            altitude_floor_km: { type: number, description: "The formation's altitude floor the plan was held above: every satellite's total drag within what takes it from its start down to the floor (mean a only falls, so its lowest altitude is at the plan's end)." }
+            altitude_floor_km: { type: number, description: "The altitude floor the plan was held above (the formation's, at least 151 km: 1 km above where the atmosphere model ends): every satellite's total drag within what takes it from its start down to the floor (mean a only falls, so its lowest altitude is at the plan's end)." }
             final_altitude_km: { type: array, items: { type: number }, description: "Where each satellite's mean altitude ends (its lowest over the plan), in satellite_ids order." }
             floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
             lifetime_months: { type: array, items: { type: number }, description: "Months (30.44 days) from the plan's end to re-entry (150 km) holding LOW_DRAG, per satellite in satellite_ids order, in Vallado's static exponential atmosphere (no solar cycle)." }

@@ -292,6 +292,7 @@ async fn the_horizon_stops_before_the_first_satellite_to_reach_150_km_not_the_ch
         predicted_decay_m: -1000.0,
         fitted_a_m: record.record.mean.a_m,
         fitted_a_sigma_m: 3.0,
+        fitted_record_id: record.id,
     };
     w.ctx
         .store
@@ -317,9 +318,9 @@ async fn the_horizon_stops_before_the_first_satellite_to_reach_150_km_not_the_ch
     assert!(n <= 1.1 * 4622.0 / 1.3 - 10.0, "{cut}");
     let ends: Vec<f64> = r["final_altitude_km"].as_array().unwrap().iter().map(f).collect();
     assert!(ends.iter().all(|&h| h > 150.0), "{ends:?}");
-    // Every satellite ends above 150 km in the mean-element model flying the plan (cut at the
-    // chief's 150 km, the members went on below it on the model's fallback density and the ends
-    // read 150). Its end is still off the LP's: over 3,000 orbits from 440 km to 160 km the
+    // Every satellite ends above 150 km (now also the floor every plan keeps, 151 km; cut at the
+    // chief's 150 km, the member went on below it on the model's fallback density and the ends
+    // read 150). The mean-element model's end is still off the LP's: over 3,000 orbits from 440 km to 160 km the
     // density grows a thousandfold, which the LP's constant k3 does not see (the README says so;
     // the nightly re-plan flies only the first week).
     let last = |v: &Value| f(v.as_array().unwrap().last().unwrap());

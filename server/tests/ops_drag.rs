@@ -424,6 +424,7 @@ fn estimate(satellite_id: i64, epoch_s: f64, factor: f64) -> NewDragEstimate {
         predicted_decay_m: -1000.0,
         fitted_a_m: 6.8e6,
         fitted_a_sigma_m: 3.0,
+        fitted_record_id: 1,
     }
 }
 
@@ -561,22 +562,15 @@ async fn a_plan_starts_from_the_fitted_mean_a_where_the_estimate_fitted_the_late
             c.satellite_id, fitted.sigma_m, fitted.points_used, e.chi2_reduced
         );
         // The truth is the noiseless state's mean a (the same one-orbit averaging ingest
-        // applies, without the GPS noise): within 3 of the fit's σ. For N evenly spaced points
-        // on a line the end point's σ is s √((4N − 2)/(N(N + 1))), s one point's scatter, which
-        // the residuals measure as s √((N − 2)/N): for N = 37, σ/rms = 0.33, below half of
-        // one record's scatter. (This world's residuals are about 30 m, χ²/ν ≈ 10 at the stated
-        // 10 m, noiseless too: its commands switch attitude part-way round the orbit, where the
-        // orbit-averaged k3 is not the decay of that arc.)
+        // applies, without the GPS noise): within 3 of the fit's σ. (This world's residuals are
+        // about 30 m, χ²/ν ≈ 10 at the stated 10 m, noiseless too: its commands switch attitude
+        // part-way round the orbit, where the orbit-averaged k3 is not the decay of that arc; the
+        // σ is inflated by √(χ²/ν), and the end point's σ against the least-squares formula is
+        // flight-dynamics/tests/estimation.rs's.)
         assert!(
             fit_err.abs() <= 3.0 * fitted.sigma_m,
             "{fit_err} m against σ {}",
             fitted.sigma_m
-        );
-        assert!(
-            fitted.sigma_m < 0.5 * e.residual_rms_m,
-            "σ {} against rms {}",
-            fitted.sigma_m,
-            e.residual_rms_m
         );
     }
     // A record after the estimate: the fit no longer ends at the latest record, so the next

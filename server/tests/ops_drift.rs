@@ -1,7 +1,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 //! The drift watch through the operations, on both backends: tracking on the plan's prediction
 //! raises nothing; 600 m off flags the formation, queues one re-plan, and the re-plan clears it;
-//! with commands on board, the departure is from their plan, and one correction is drafted.
+//! with commands on board, the departure is from their plan, and one correction is drafted; a
+//! pass below the minimum separation ahead of the commands on board flags it within the
+//! thresholds.
 
 mod common;
 
@@ -194,6 +196,70 @@ async fn with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_on
     );
 }
 
+async fn a_pass_below_the_minimum_ahead_of_the_commands_on_board_flags_the_formation_within_the_thresholds(
+    store: Arc<dyn Storage>,
+) {
+    // Thresholds too wide for this departure to be drift: only the pass ahead can raise the flag.
+    let w = world(
+        store,
+        json!({"name": "conjunction", "drift_dtheta_deg": 10.0, "drift_da_m": 5000.0}),
+    )
+    .await;
+    let (alice, bob) = (operator("alice"), operator("bob"));
+    let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
+        .await
+        .unwrap();
+    command_plans::approve(&w.ctx, cp.id, &bob).await.unwrap();
+    command_plans::export(&w.ctx, cp.id, &bob, ExportFormat::Json)
+        .await
+        .unwrap();
+    // A day on, tracking has the member 0.02° (2.4 km) behind the chief and 50 m below it, where
+    // the plan has it 0.5° ahead and 780 m below: flying the same commands its Δa keeps that 730 m
+    // offset from the plan's (which falls further), it gains on the chief at 1.5 n |Δa| / a
+    // (Kepler's third law, the paper's k1), and draws level with it within hours (5 orbits at
+    // a constant 50 m), where only |Δa| − a|Δe| parts them: under the 1 km minimum. The plan kept
+    // them tens of kilometres apart over the week.
+    let period = plan.result.period_s;
+    let e1 = plan
+        .epoch
+        .plus_seconds((86_400.0 / period).round() * period)
+        .round_to_us();
+    w.clock.set(&e1.plus_seconds(120.0));
+    let e1s = e1.to_string();
+    post_gps(
+        &w.ctx,
+        vec![
+            gps(70001, &e1s, R0, 0.0),
+            gps(70002, &e1s, R0 - 50.0, -0.02_f64.to_radians()),
+        ],
+    )
+    .await;
+    let flag = formations::get(&w.ctx, w.formation)
+        .await
+        .unwrap()
+        .drift
+        .expect("the pass ahead flags the formation");
+    eprintln!("{flag:?}");
+    assert!(flag.departure_ratio() <= 1.0, "within the thresholds: {flag:?}");
+    let c = flag.conjunction.expect("the pass ahead");
+    assert_eq!((c.satellite_id, c.other_satellite_id), (w.ids.0, w.ids.1));
+    assert!(c.predicted_km < 1.0 && c.planned_km >= 1.0, "{c:?}");
+    // Abreast, the distance is the radial one: |Δa| less a|Δe|, which for two near-circular
+    // states is metres.
+    assert!(((c.predicted_km * 1e3) - c.da_m.abs()).abs() < 20.0, "{c:?}");
+    let n = std::f64::consts::TAU / period;
+    let at_50_m = 0.02_f64.to_radians() / (1.5 * n * 50.0 / R0);
+    let ahead = c.at.seconds_since(&e1);
+    assert!(ahead > 0.0 && ahead < at_50_m && c.at < cp.end, "{c:?}");
+    assert_eq!(flag.command_plan_id, Some(cp.id));
+    let queued = drift_jobs(&w).await;
+    assert_eq!(queued.len(), 1, "{queued:?}");
+    assert_eq!(queued[0].kind, JobKind::CommandPlan);
+}
+
 async fn without_a_plan_there_is_nothing_to_compare(store: Arc<dyn Storage>) {
     let w = world(store, json!({"name": "drift"})).await;
     assert_eq!(
@@ -206,5 +272,6 @@ on_both_backends!(
     tracking_on_the_prediction_raises_nothing,
     a_departure_past_the_threshold_flags_drift_and_queues_one_replan,
     with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_one_correction,
+    a_pass_below_the_minimum_ahead_of_the_commands_on_board_flags_the_formation_within_the_thresholds,
     without_a_plan_there_is_nothing_to_compare,
 );

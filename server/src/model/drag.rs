@@ -41,6 +41,8 @@ pub struct NewDragEstimate {
     pub fitted_a_m: f64,
     /// Its 1-σ [m] (inflated as `sigma`).
     pub fitted_a_sigma_m: f64,
+    /// The tracking record of the last measurement (the one `fitted_a_m` is at).
+    pub fitted_record_id: i64,
 }
 
 /// A stored drag estimate.
@@ -72,6 +74,8 @@ pub struct DragEstimateRecord {
     pub fitted_a_m: Option<f64>,
     /// Its 1-σ [m].
     pub fitted_a_sigma_m: Option<f64>,
+    /// The tracking record of the last measurement (absent as `fitted_a_m`).
+    pub fitted_record_id: Option<i64>,
     /// When it was stored.
     pub created_at: Epoch,
     /// Who asked for it.

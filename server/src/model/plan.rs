@@ -291,8 +291,8 @@ pub struct PlanResult {
     pub max_dynamics_residual_rad: f64,
     /// [m].
     pub max_dynamics_residual_m: f64,
-    /// The formation's altitude floor the plan was held above [km] (absent in plans made before
-    /// it was enforced).
+    /// The altitude floor the plan was held above [km]: the formation's, at least 151 km (1 km
+    /// above where the atmosphere model ends); absent in plans made before it was enforced.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitude_floor_km: Option<f64>,
     /// Where each satellite's mean altitude ends, in `satellite_ids` order [km]: its lowest over
@@ -341,7 +341,8 @@ pub struct HorizonCut {
 /// it afterwards, in formation, holding u_min: the lifetime the plan reports. So too where no plan
 /// holds the floor to the plan's end though u_min alone would (levelling the formation at the end
 /// over a long descent asks more drag of the highest satellite than its budget, the LP's k3 being
-/// the start's): `floor_reached_at` is then after the plan's end.
+/// the start's): `floor_reached_at` is then after the plan's end; so it may be in a plan cut again
+/// for its own drag (`HorizonCut`), where u_min reaches the floor within the horizon first cut.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FloorUntil {
     /// Orbits from the plan's start to where the floor is held: the maneuver's end, or where

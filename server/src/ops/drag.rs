@@ -70,9 +70,11 @@ pub async fn estimate_once(
 }
 
 /// A stored estimate of the same measurements and attitude: the same window and points, and
-/// (the fit being deterministic) the same factor and σ.
+/// (the fit being deterministic) the same factor and σ; one stored before estimates kept their
+/// fitted a is not (the fit again stores it).
 fn same_fit(e: &DragEstimateRecord, new: &NewDragEstimate) -> bool {
-    e.satellite_id == new.satellite_id
+    e.fitted_record_id == Some(new.fitted_record_id)
+        && e.satellite_id == new.satellite_id
         && e.epoch == new.epoch
         && e.window_start == new.window_start
         && e.points_used == new.points_used
@@ -99,14 +101,17 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
         .store
         .tracking_between(sat.id, Some(first), Some(last))
         .await?;
-    // Strictly increasing epochs: of records sharing an epoch, the first.
+    // Strictly increasing epochs: of records sharing an epoch, the first; and the record of the
+    // last measurement, which a plan starting from the fitted a must be carrying.
     let mut measurements: Vec<MeanAMeasurement> = Vec::with_capacity(records.len());
+    let mut last_record_id = latest.id;
     for r in &records {
         if measurements.last().is_none_or(|m| m.epoch < r.record.epoch) {
             measurements.push(MeanAMeasurement {
                 epoch: r.record.epoch,
                 mean_a_m: r.record.mean.a_m,
             });
+            last_record_id = r.id;
         }
     }
     if measurements.len() < settings.min_points {
@@ -197,6 +202,7 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
         predicted_decay_m: fit.predicted_decay_m,
         fitted_a_m: fit.a_end_m,
         fitted_a_sigma_m: fit.a_end_sigma_m,
+        fitted_record_id: last_record_id,
     })
 }
 

@@ -6,13 +6,15 @@
 //! board: a plan changes nothing flown, and the next export of commands clears it.
 //!
 //! With commands on board it also screens every pair for a pass below the formation's minimum
-//! separation before the command plan ends, flying those commands from where tracking has the
-//! pair now ([`closest_ahead`]): a departure well within the thresholds can still be one. A slot
+//! separation before the command plan ends: the prediction of the plan those commands fly,
+//! offset by where tracking has the pair now ([`closest_ahead`]). A departure well within the
+//! thresholds can still be one. A slot
 //! ℓ revolutions round with Δθ_f = 0 lies only a(ΔΩ cos i) along the track from the chief's
 //! conjunction point (the pair's along-track angle ψ = Δθ + ΔΩ cos i is zero there): 55 km for
 //! ℓ = 1 at 440 km and 51.5°, less than the default Δθ threshold (0.5°, 59 km). Such a pass,
 //! where the plan flown kept the pair apart, raises the flag ([`DriftFlag::conjunction`]) and
-//! queues a corrective command plan, which plans (and keeps the pair apart) from where it is.
+//! queues a corrective command plan, which plans from where the pair is (and, keeping pairs
+//! apart, the formation's default, keeps it apart).
 
 use std::collections::BTreeSet;
 
@@ -141,8 +143,8 @@ fn closest_ahead(
 }
 
 /// The pair the commands on board bring below the formation's minimum separation before they
-/// end, flying them from the snapshot's tracking, where the plan they fly kept it apart and it is
-/// apart now: the closest such pass.
+/// end (the prediction of the plan they fly, offset by the pair's departure now), where that
+/// plan kept it apart and the pair has parted: the closest such pass.
 fn conjunction_ahead(
     snap: &super::snapshot::Snapshot,
     plan: &crate::model::plan::Plan,
@@ -157,7 +159,11 @@ fn conjunction_ahead(
     let kp = c.k1_rad_per_m_s + c.k2_rad_per_m_s * cos_i;
     let sma_m = snap.chief.elements.a_m;
     let min_m = snap.spec.min_separation_km * 1e3;
-    // Row 0 the chief (all zeros), then the members in the plan's order.
+    // Row 0 the chief (all zeros), then the members in the plan's order; a plan of another chief
+    // is in another frame.
+    if result.satellite_ids.first() != Some(&snap.chief_carried.satellite.id) {
+        return None;
+    }
     let n = result.satellite_ids.len();
     let nodes = &result.node_orbits;
     let plan_row = |p: usize| -> Option<(Vec<f64>, Vec<f64>, Vec<f64>)> {
@@ -190,12 +196,16 @@ fn conjunction_ahead(
             else {
                 continue;
             };
+            let at = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(f64::NAN);
             let path = PairPath {
                 psi_rad: (0..nodes.len())
-                    .map(|k| (thb[k] - tha[k]) + (drb[k] - dra[k]) * cos_i)
+                    .map(|k| (at(&thb, k) - at(&tha, k)) + (at(&drb, k) - at(&dra, k)) * cos_i)
                     .collect(),
-                da_m: (0..nodes.len()).map(|k| dab[k] - daa[k]).collect(),
+                da_m: (0..nodes.len()).map(|k| at(&dab, k) - at(&daa, k)).collect(),
             };
+            if path.psi_rad.iter().chain(&path.da_m).any(|x| !x.is_finite()) {
+                continue;
+            }
             let (Some(psi_plan), Some(da_plan)) = (
                 interpolate(nodes, &path.psi_rad, from),
                 interpolate(nodes, &path.da_m, from),
@@ -207,10 +217,15 @@ fn conjunction_ahead(
             let dpsi = (psi_now - psi_plan + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
             let offset = (dpsi, (nb.1 - na.1) - da_plan);
             let ecc_m = (nb.3[0] - na.3[0]).hypot(nb.3[1] - na.3[1]);
-            // A pair closer than the minimum now has not parted yet (released together, say):
-            // what is ahead of it is its parting, not a pass.
-            let chord_now = (2.0 * sma_m * (0.5 * psi_now).sin().abs() - 2.0 * ecc_m).max(0.0);
-            if ((nb.1 - na.1).abs() - ecc_m).max(0.0).hypot(chord_now) < min_m {
+            // A pair closer than the minimum now that the plan had closer than it at its start
+            // has not parted yet (released together, say): what is ahead of it is its parting,
+            // not a pass.
+            let distance = |psi: f64, da: f64| {
+                (da.abs() - ecc_m)
+                    .max(0.0)
+                    .hypot((2.0 * sma_m * (0.5 * psi).sin().abs() - 2.0 * ecc_m).max(0.0))
+            };
+            if distance(psi_now, nb.1 - na.1) < min_m && distance(path.psi_rad[0], path.da_m[0]) < min_m {
                 continue;
             }
             let ahead = closest_ahead(nodes, &path, (from, to), period_s, offset, kp, sma_m, ecc_m);
@@ -218,7 +233,20 @@ fn conjunction_ahead(
             let (Some((d, at_orbits, da)), Some((p, _, _))) = (ahead, planned) else {
                 continue;
             };
-            if d < min_m && p >= min_m && worst.is_none_or(|w| d < w.predicted_km * 1e3) {
+            // Whether the plan kept the pair apart is its own verdict (its separations, with the
+            // eccentricity difference it planned with) where it gave one: recomputing it from the
+            // prediction would put a crossing held at its gate a few metres either side of the
+            // minimum.
+            let (ida, idb) = (result.satellite_ids[a], result.satellite_ids[b]);
+            let kept_apart = result
+                .separations
+                .iter()
+                .find(|s| {
+                    (s.satellite_id, s.other_satellite_id) == (ida, idb)
+                        || (s.satellite_id, s.other_satellite_id) == (idb, ida)
+                })
+                .map_or(p >= min_m, |s| !s.below_minimum);
+            if d < min_m && kept_apart && worst.is_none_or(|w| d < w.predicted_km * 1e3) {
                 worst = Some(Conjunction {
                     satellite_id: result.satellite_ids[a],
                     other_satellite_id: result.satellite_ids[b],

@@ -942,8 +942,10 @@ async fn compute(
             // no plan keeps it above the floor to the plan's end: the floor is held to the
             // maneuver's end instead (`FloorUntil`).
             // Over the horizon first cut (the formation's, or where holding u_min leaves the
-            // model): cut again for the plan's own drag, it still reaches the floor whatever it
-            // commands, so the floor is still held to the maneuver's end, not to the shorter end.
+            // model): a plan cut again for its own drag is the same plan made shorter, and where
+            // holding u_min reaches the floor within the horizon first asked for, the floor is
+            // still held to the maneuver's end, not to the shorter end (`floor_reached_at` may
+            // then fall after the plan's end).
             let reach = floor_reached(&budgets, hold_u, first_longest - 1);
             let caps = cap_inputs
                 .as_ref().map(|c| eclipse_caps(c, &epoch, longest - 1, bounds))
@@ -1029,16 +1031,30 @@ async fn compute(
                     // than the floor's budget, which follows the density down). As where one
                     // reaches the floor holding u_min, the floor is held to the maneuver's end;
                     // `floor_until` names the satellite that reaches it first holding u_min.
-                    Err(e) if e.status() == Some("primal_infeasible") => {
+                    Err(e) if e.status().is_some_and(|s| s.contains("infeasible")) => {
                         let Some(first) = floor_reached(&budgets, hold_u, usize::MAX) else {
                             return Err(could_not(e));
+                        };
+                        // Held to every step (the maneuver not ending before), it is the plan that
+                        // just failed: the floor is what refuses it.
+                        let floor_refuses = |e: OpsError| match e {
+                            OpsError::Invalid { .. } | OpsError::Unprocessable { .. } => OpsError::unprocessable(
+                                "altitude_floor_km",
+                                format!(
+                                    "no plan keeps every satellite above the {:.0} km floor to the maneuver's end: {}",
+                                    floor_m / 1e3,
+                                    e.operator_message()
+                                ),
+                            ),
+                            other => other,
                         };
                         let (solved, k) = hold_floor_to_maneuver_end(
                             plan_over(None)?,
                             longest - 1,
                             &keeps_until,
                             &|k| plan_over(Some(k)),
-                        )?;
+                        )
+                        .map_err(floor_refuses)?;
                         (solved, Some((first, k)))
                     }
                     Err(e) => return Err(could_not(e)),

@@ -484,19 +484,15 @@ fn factors_from(
 /// record: the fit's curve at that record's epoch, through the window's measurements (issue 15).
 /// One record's mean a carries the tracking's whole noise (GPS fixes of 5 m and 5 mm/s put
 /// about 10 m on it), which a weekly command plan would fly for a week; the fit's end point has
-/// about 2/√N of it. Only an estimate that saw this very record (its epoch, stored after the
-/// record was received) and that a plan would fly the factor of (σ_f within
+/// about 2/√N of it. Only an estimate whose last measurement was this very record and that a
+/// plan would fly the factor of (σ_f within
 /// [`DRAG_FACTOR_MAX_SIGMA`]: a fit whose model does not describe the tracking, an attitude on
 /// board other than the service's, inflates σ_f past it); otherwise the record's own a.
 fn fitted_start(latest: &[DragEstimateRecord], tracking: &TrackingRecord) -> Option<FittedA> {
     latest
         .iter()
         .find(|e| e.satellite_id == tracking.record.satellite_id)
-        .filter(|e| {
-            e.epoch == tracking.record.epoch
-                && e.created_at >= tracking.received_at
-                && e.sigma <= DRAG_FACTOR_MAX_SIGMA
-        })
+        .filter(|e| e.fitted_record_id == Some(tracking.id) && e.sigma <= DRAG_FACTOR_MAX_SIGMA)
         .and_then(|e| match (e.fitted_a_m, e.fitted_a_sigma_m) {
             (Some(a), Some(s)) if a.is_finite() && s.is_finite() => Some(FittedA {
                 estimate_id: e.id,

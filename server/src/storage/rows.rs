@@ -440,6 +440,7 @@ pub(super) struct DragEstimateRow {
     predicted_decay_m: f64,
     fitted_a_m: Option<f64>,
     fitted_a_sigma_m: Option<f64>,
+    fitted_record_id: Option<i64>,
     created_at_us: i64,
     created_by: String,
 }
@@ -460,6 +461,7 @@ impl From<DragEstimateRow> for DragEstimateRecord {
             predicted_decay_m: r.predicted_decay_m,
             fitted_a_m: r.fitted_a_m,
             fitted_a_sigma_m: r.fitted_a_sigma_m,
+            fitted_record_id: r.fitted_record_id,
             created_at: at(r.created_at_us),
             created_by: r.created_by,
         }

@@ -153,7 +153,7 @@ const FRM_COLS: &str = "id, name, chief_id, spec, created_at_us, updated_at_us, 
 const CP_COLS: &str = "id, formation_id, plan_id, state, start_us, end_us, document, created_at_us, created_by, approved_by, approved_at_us, exported_by, exported_at_us, superseded_by, superseded_at_us";
 const JOB_COLS: &str = "id, formation_id, kind, slot_us, reason, state, attempts, max_attempts, run_after_us, lease_owner, lease_expires_us, error, plan_id, command_plan_id, created_at_us, started_at_us, finished_at_us";
 const AUDIT_COLS: &str = "id, at_us, actor, action, subject_kind, subject_id, detail";
-const DRAG_COLS: &str = "id, satellite_id, epoch_us, window_start_us, factor, sigma, points_used, span_s, residual_rms_m, chi2_reduced, predicted_decay_m, fitted_a_m, fitted_a_sigma_m, created_at_us, created_by";
+const DRAG_COLS: &str = "id, satellite_id, epoch_us, window_start_us, factor, sigma, points_used, span_s, residual_rms_m, chi2_reduced, predicted_decay_m, fitted_a_m, fitted_a_sigma_m, fitted_record_id, created_at_us, created_by";
 const PLAN_COLS: &str = "id, formation_id, created_at_us, epoch_us, status, input, result";
 
 macro_rules! impl_storage {
@@ -1453,8 +1453,9 @@ macro_rules! impl_storage {
             ) -> Result<DragEstimateRecord, StoreError> {
                 let sql = $sql(&format!(
                     "INSERT INTO drag_estimates (satellite_id, epoch_us, window_start_us, factor, sigma, points_used, span_s, \
-                     residual_rms_m, chi2_reduced, predicted_decay_m, fitted_a_m, fitted_a_sigma_m, created_at_us, created_by) \
-                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14) RETURNING {DRAG_COLS}"
+                     residual_rms_m, chi2_reduced, predicted_decay_m, fitted_a_m, fitted_a_sigma_m, fitted_record_id, \
+                     created_at_us, created_by) \
+                     VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15) RETURNING {DRAG_COLS}"
                 ));
                 let mut tx = self.pool.begin().await?;
                 let row: DragEstimateRow = sqlx::query_as(&sql)
@@ -1470,6 +1471,7 @@ macro_rules! impl_storage {
                     .bind(e.predicted_decay_m)
                     .bind(e.fitted_a_m)
                     .bind(e.fitted_a_sigma_m)
+                    .bind(e.fitted_record_id)
                     .bind(us(&at))
                     .bind(actor)
                     .fetch_one(&mut *tx)
