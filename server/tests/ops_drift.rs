@@ -37,6 +37,19 @@ async fn planned(store: Arc<dyn Storage>) -> (World, Plan, dragfleet::model::Epo
     (w, plan, e1, da, dth)
 }
 
+/// The formation's latest plan drafted into commands (alice), approved and exported (bob): on board.
+async fn on_board(w: &World) -> dragfleet::model::command_plan::CommandPlan {
+    let (alice, bob) = (operator("alice"), operator("bob"));
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
+        .await
+        .unwrap();
+    command_plans::approve(&w.ctx, cp.id, &bob).await.unwrap();
+    command_plans::export(&w.ctx, cp.id, &bob, ExportFormat::Json)
+        .await
+        .unwrap();
+    cp
+}
+
 /// The jobs the drift watch queued.
 async fn drift_jobs(w: &World) -> Vec<Job> {
     jobs::list(&w.ctx, Some(w.formation), None)
@@ -124,13 +137,7 @@ async fn with_commands_on_board_the_watch_compares_with_their_plan_and_drafts_on
     let (w, p1, e1, da, dth) = planned(store).await;
     let (alice, bob) = (operator("alice"), operator("bob"));
     // P1's commands go up; a later plan (a nightly re-plan) changes nothing on board.
-    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
-        .await
-        .unwrap();
-    command_plans::approve(&w.ctx, cp.id, &bob).await.unwrap();
-    command_plans::export(&w.ctx, cp.id, &bob, ExportFormat::Json)
-        .await
-        .unwrap();
+    let cp = on_board(&w).await;
     let p2 = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
         .await
         .unwrap();
@@ -205,17 +212,11 @@ async fn a_pass_below_the_minimum_ahead_of_the_commands_on_board_flags_the_forma
         json!({"name": "conjunction", "drift_dtheta_deg": 10.0, "drift_da_m": 5000.0}),
     )
     .await;
-    let (alice, bob) = (operator("alice"), operator("bob"));
+    let alice = operator("alice");
     let plan = plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
         .await
         .unwrap();
-    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
-        .await
-        .unwrap();
-    command_plans::approve(&w.ctx, cp.id, &bob).await.unwrap();
-    command_plans::export(&w.ctx, cp.id, &bob, ExportFormat::Json)
-        .await
-        .unwrap();
+    let cp = on_board(&w).await;
     // A day on, tracking has the member 0.02° (2.4 km) behind the chief and 50 m below it, where
     // the plan has it 0.5° ahead and 780 m below: flying the same commands its Δa keeps that 730 m
     // offset from the plan's (which falls further), it gains on the chief at 1.5 n |Δa| / a

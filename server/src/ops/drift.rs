@@ -83,15 +83,22 @@ struct PairPath {
     da_m: Vec<f64>,
 }
 
+/// The planner's distance of a pair (`planner::separation`): the radial max(|Δa| − ε, 0) and the
+/// chord 2a|sin(ψ/2)| − 2ε, ε = a|Δe| the pair's eccentricity difference [m].
+fn pair_distance_m(psi_rad: f64, da_m: f64, sma_m: f64, ecc_m: f64) -> f64 {
+    (da_m.abs() - ecc_m)
+        .max(0.0)
+        .hypot((2.0 * sma_m * (0.5 * psi_rad).sin().abs() - 2.0 * ecc_m).max(0.0))
+}
+
 /// The closest a pair comes over orbits [`from`, `to`] of the plan's `nodes` (one orbit of
 /// `period_s` apart or so): the plan's ψ and Δa offset by a departure (`offset` = (δψ, δΔa) at
 /// `from`), which persists in Δa and so drifts ψ by `kp` δΔa per second (kp = k1 + k2 cos i,
 /// the along-track rate per metre of Δa). Between evaluated instants ψ and Δa are linear (a
 /// step's ψ is quadratic in time, its curvature below a metre over an orbit for the drag
 /// differences of a formation); where ψ passes a multiple of 2π the satellites are abreast and
-/// only Δa parts them. The distance is the planner's (`planner::separation`): the radial
-/// max(|Δa| − ε, 0) and the chord 2a|sin(ψ/2)| − 2ε, ε = a|Δe| the pair's eccentricity
-/// difference. (distance [m], at [orbits], Δa there [m]).
+/// only Δa parts them. The distance is [`pair_distance_m`]. (distance [m], at [orbits], Δa
+/// there [m]).
 #[allow(clippy::too_many_arguments)]
 fn closest_ahead(
     nodes: &[f64],
@@ -108,9 +115,8 @@ fn closest_ahead(
         let da = interpolate(nodes, &path.da_m, x)? + offset.1;
         Some((psi, da))
     };
-    let radial = |da: f64| (da.abs() - ecc_m).max(0.0);
-    let distance =
-        |psi: f64, da: f64| radial(da).hypot((2.0 * sma_m * (0.5 * psi).sin().abs() - 2.0 * ecc_m).max(0.0));
+    let radial = |da: f64| pair_distance_m(0.0, da, sma_m, ecc_m);
+    let distance = |psi: f64, da: f64| pair_distance_m(psi, da, sma_m, ecc_m);
     if to.partial_cmp(&from) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
@@ -220,11 +226,7 @@ fn conjunction_ahead(
             // A pair closer than the minimum now that the plan had closer than it at its start
             // has not parted yet (released together, say): what is ahead of it is its parting,
             // not a pass.
-            let distance = |psi: f64, da: f64| {
-                (da.abs() - ecc_m)
-                    .max(0.0)
-                    .hypot((2.0 * sma_m * (0.5 * psi).sin().abs() - 2.0 * ecc_m).max(0.0))
-            };
+            let distance = |psi: f64, da: f64| pair_distance_m(psi, da, sma_m, ecc_m);
             if distance(psi_now, nb.1 - na.1) < min_m && distance(path.psi_rad[0], path.da_m[0]) < min_m {
                 continue;
             }
