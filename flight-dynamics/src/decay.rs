@@ -26,6 +26,7 @@ use crate::elements::{CartesianState, KeplerianElements};
 use crate::forces::{ZonalGravity, geodetic_altitude_m, velocity_relative_to_atmosphere};
 use crate::integrator::IntegratorSettings;
 use crate::mean_elements::{AveragingSettings, MeanElements, mean_elements};
+use crate::mean_track::{AttitudeHistory, Decay, DragRatio, MeanState, MeanTrack};
 use crate::propagator::{AttitudeMode, ForceModel, PropagationError, Propagator};
 use crate::time::Epoch;
 
@@ -120,6 +121,213 @@ impl DragProfile {
     }
 }
 
+/// The cumulative drag of a mean track, ∫ profile(θ(t)) dt on a grid: seconds of flight at the
+/// orbit's mean drag (the command timeline's measure of a window). The profile's eccentric term
+/// counts from the track's epoch, so the profile is the one made for its initial mean state.
+pub(crate) struct DragClock {
+    t0: f64,
+    step: f64,
+    cumulative: Vec<f64>,
+}
+
+impl DragClock {
+    /// Grid step [s]: the profile's fourth harmonic has a period of a quarter orbit (~23 min).
+    const STEP_S: f64 = 5.0;
+
+    pub(crate) fn new(track: &MeanTrack, profile: &DragProfile, t0: f64, t1: f64) -> Self {
+        let n = ((t1 - t0) / Self::STEP_S).ceil().max(1.0) as usize;
+        let step = (t1 - t0) / n as f64;
+        let w = |t: f64| profile.at(track.state_at_s(t).2, t);
+        let mut cumulative = Vec::with_capacity(n + 1);
+        let mut total = 0.0;
+        let mut prev = w(t0);
+        cumulative.push(0.0);
+        for k in 1..=n {
+            let next = w(t0 + k as f64 * step);
+            total += 0.5 * (prev + next) * step;
+            cumulative.push(total);
+            prev = next;
+        }
+        Self { t0, step, cumulative }
+    }
+
+    fn at(&self, t: f64) -> f64 {
+        let x = ((t - self.t0) / self.step).clamp(0.0, (self.cumulative.len() - 1) as f64);
+        let k = (x.floor() as usize).min(self.cumulative.len().saturating_sub(2));
+        let f = x - k as f64;
+        self.cumulative[k]
+            + f * (self.cumulative.get(k + 1).copied().unwrap_or(self.cumulative[k]) - self.cumulative[k])
+    }
+
+    /// The drag clock's seconds in [a, b] (0 when b ≤ a).
+    pub(crate) fn between(&self, a: f64, b: f64) -> f64 {
+        if b <= a { 0.0 } else { self.at(b) - self.at(a) }
+    }
+}
+
+/// An attitude history as the decay of *mean* a feels it, for the carries and the drag estimate:
+/// - each piece's u weighted by where on the orbit it is flown ([`DragProfile`]), so a HIGH_DRAG
+///   window contributes its share of the passes' drag, not of their time. The command timeline
+///   sizes its windows by the same profile; counted by time, a window at perigee (e = 0.005:
+///   ~1.5× the orbit's mean drag) and one at apogee (~0.5×) would be the same;
+/// - then averaged over one orbit centred on each instant, as mean a is (dragfleet's averaging
+///   is centred on the epoch): a switch moves mean a over the orbit around it, and a span's ends
+///   take whole orbits' drag, not the profile's value where they fall (up to ±0.3 of a
+///   half-orbit's decay at e = 0.005, metres at high drag).
+///
+/// Built on a grid of [`Self::STEP_S`] over the span asked for and half an orbit either side;
+/// outside it, the history's own time-weighted u.
+#[derive(Debug, Clone)]
+pub struct DragWeighted<'a> {
+    history: &'a AttitudeHistory,
+    /// The grid's first instant.
+    start: Epoch,
+    step_s: f64,
+    period_s: f64,
+    /// ∫ u × profile dt from `start` at each grid point [s], and its integral [s²].
+    cumulative: Vec<f64>,
+    double: Vec<f64>,
+}
+
+impl<'a> DragWeighted<'a> {
+    /// Grid step [s]: the profile's fourth harmonic has a period of a quarter orbit (~23 min).
+    const STEP_S: f64 = 5.0;
+    /// Step of the mean track that says where the satellite is [s].
+    const TRACK_STEP_S: f64 = 30.0;
+
+    /// `history` weighted over [`initial`'s epoch, `end`] (and half an orbit either side) along
+    /// the mean track of `initial` carried with `decay` and the history's time-weighted u (where
+    /// on the orbit it is: the weighting itself moves θ by a small fraction of a window), with
+    /// `profile` made for `initial` ([`decay_model`]).
+    #[must_use]
+    pub fn new(
+        history: &'a AttitudeHistory,
+        initial: &MeanState,
+        decay: &Decay,
+        profile: &DragProfile,
+        end: &Epoch,
+    ) -> Self {
+        let el = &initial.elements;
+        let period_s = TAU * (el.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
+        let half = 0.5 * period_s;
+        let start = initial.epoch.plus_seconds(-half);
+        let stop = end.max(&initial.epoch).plus_seconds(half);
+        // Half an orbit before the initial state, on its decay at the attitude flown then.
+        let early = initial.carried(
+            &start,
+            -decay.k3_at(el.a_m) * history.mean_u(&start, &initial.epoch),
+        );
+        let track = MeanTrack::propagate(&early, decay, history, &stop, Self::TRACK_STEP_S);
+        let span = stop.seconds_since(&start);
+        let n = (span / Self::STEP_S).ceil().max(1.0) as usize;
+        let step_s = span / n as f64;
+        // The profile's eccentric term counts from `initial`'s epoch.
+        let w = |t: f64| profile.at(track.state_at_s(t).2, t - half);
+        // The pieces of constant attitude, in seconds since `start`, walked once with the grid.
+        let mut pieces: Vec<(f64, f64, f64)> = Vec::new();
+        history.integrate_u(&start, &stop, &mut |p, q| {
+            pieces.push((p.seconds_since(&start), q.seconds_since(&start), 0.0));
+            0.0
+        });
+        for piece in &mut pieces {
+            piece.2 = history.u_at(&start.plus_seconds(0.5 * (piece.0 + piece.1)));
+        }
+        let mut cumulative = Vec::with_capacity(n + 1);
+        let mut double = Vec::with_capacity(n + 1);
+        let (mut c, mut d) = (0.0, 0.0);
+        cumulative.push(c);
+        double.push(d);
+        let (mut next_piece, mut w0) = (0, w(0.0));
+        for k in 0..n {
+            let (t0, t1) = (k as f64 * step_s, (k + 1) as f64 * step_s);
+            let w1 = w(t1);
+            // u × the profile, linear across the cell, over the pieces within it.
+            let mut cell = 0.0;
+            while let Some(&(x0, x1, u)) = pieces.get(next_piece) {
+                let (x, y) = (x0.max(t0), x1.min(t1));
+                if y > x {
+                    let wx = w0 + (w1 - w0) * (x - t0) / step_s;
+                    let wy = w0 + (w1 - w0) * (y - t0) / step_s;
+                    cell += u * 0.5 * (wx + wy) * (y - x);
+                }
+                if x1 > t1 {
+                    break;
+                }
+                next_piece += 1;
+            }
+            let next = c + cell;
+            d += 0.5 * (c + next) * step_s;
+            c = next;
+            cumulative.push(c);
+            double.push(d);
+            w0 = w1;
+        }
+        Self {
+            history,
+            start,
+            step_s,
+            period_s,
+            cumulative,
+            double,
+        }
+    }
+
+    /// Seconds since the grid's start, if within it.
+    fn grid_s(&self, t: &Epoch) -> Option<f64> {
+        let x = t.seconds_since(&self.start);
+        let end = self.step_s * (self.cumulative.len() - 1) as f64;
+        (0.0..=end).contains(&x).then_some(x)
+    }
+
+    /// (C, D) at x seconds into the grid: C linear between grid points, D its exact integral.
+    fn at(&self, x: f64) -> (f64, f64) {
+        let last = self.cumulative.len() - 1;
+        let k = ((x / self.step_s).floor() as usize).min(last.saturating_sub(1));
+        let tau = x - k as f64 * self.step_s;
+        let (c0, c1) = (self.cumulative[k], self.cumulative[(k + 1).min(last)]);
+        let slope = (c1 - c0) / self.step_s;
+        (
+            c0 + slope * tau,
+            self.double[k] + c0 * tau + 0.5 * slope * tau * tau,
+        )
+    }
+}
+
+impl DragRatio for DragWeighted<'_> {
+    fn u_at(&self, t: &Epoch) -> f64 {
+        let half = 0.5 * self.period_s;
+        match (
+            self.grid_s(&t.plus_seconds(-half)),
+            self.grid_s(&t.plus_seconds(half)),
+        ) {
+            (Some(a), Some(b)) => (self.at(b).0 - self.at(a).0) / self.period_s,
+            _ => self.history.u_at(t),
+        }
+    }
+
+    fn mean_u(&self, a: &Epoch, b: &Epoch) -> f64 {
+        let span = b.seconds_since(a);
+        if span <= 0.0 {
+            return self.u_at(a);
+        }
+        let half = 0.5 * self.period_s;
+        let ends = [
+            a.plus_seconds(-half),
+            a.plus_seconds(half),
+            b.plus_seconds(-half),
+            b.plus_seconds(half),
+        ]
+        .map(|t| self.grid_s(&t));
+        match ends {
+            // ∫_a^b (C(t + T/2) − C(t − T/2)) / T dt.
+            [Some(a0), Some(a1), Some(b0), Some(b1)] => {
+                (self.at(b1).1 - self.at(a1).1 - self.at(b0).1 + self.at(a0).1) / (self.period_s * span)
+            }
+            _ => self.history.mean_u(a, b),
+        }
+    }
+}
+
 /// What the high-fidelity model's decay is for a mean orbit: its orbit average as the density of
 /// the paper's k3, and how it is spread around the orbit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -211,4 +419,63 @@ pub fn decay_model(
         effective_density_kg_m3: -mean_rate / (MU_EARTH_M3_S2 * mean.a_m).sqrt(),
         profile: DragProfile { harmonics, eccentric },
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::constants::R_EARTH_M;
+
+    #[test]
+    fn val_mean_a_takes_a_switch_over_the_orbit_centred_on_it_and_keeps_its_drag() {
+        // Analytic: with the same drag everywhere on the orbit, the one-orbit centred average of
+        // u through a switch at t_s from u_low to 1 is a ramp, (u_low + 1)/2 at t_s, u_low a half
+        // orbit before and 1 a half orbit after; over a span holding the whole ramp, ∫u is the
+        // history's own (the averaging moves drag, it does not make or lose any).
+        let t0 = Epoch::parse("2027-01-04T00:00:00Z").unwrap();
+        let u_low = 0.2;
+        let initial = MeanState {
+            epoch: t0,
+            elements: MeanElements {
+                a_m: R_EARTH_M + 440e3,
+                e: 0.0,
+                i_rad: 51.5_f64.to_radians(),
+                raan_rad: 0.3,
+                theta_rad: 0.0,
+                argp_rad: None,
+            },
+        };
+        let period = TAU * (initial.elements.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
+        let ts = t0.plus_seconds(3.3 * period);
+        let end = t0.plus_seconds(8.0 * period);
+        let mut h = AttitudeHistory::new(AttitudeMode::LowDrag, u_low);
+        h.add_window(t0, end, vec![(ts, AttitudeMode::HighDrag)]);
+        let w = DragWeighted::new(
+            &h,
+            &initial,
+            &Decay::constant(-1e-2),
+            &DragProfile::uniform(),
+            &end,
+        );
+        let at = |dt: f64| w.u_at(&ts.plus_seconds(dt * period));
+        // To the grid's resolution: a switch inside a 5 s cell is spread over it, (1 − u_low)
+        // × 5 s / T ≈ 7e-4 at most.
+        let tol = 1e-3;
+        assert!((at(0.0) - 0.6).abs() < tol, "{}", at(0.0));
+        assert!(
+            (at(-0.5) - u_low).abs() < tol && (at(0.5) - 1.0).abs() < tol,
+            "{} {}",
+            at(-0.5),
+            at(0.5)
+        );
+        assert!((at(-0.25) - 0.4).abs() < tol, "{}", at(-0.25));
+        let (a, b) = (ts.plus_seconds(-1.5 * period), ts.plus_seconds(2.0 * period));
+        let exact = (u_low * 1.5 + 2.0) / 3.5;
+        assert!(
+            (w.mean_u(&a, &b) - exact).abs() < 1e-6,
+            "{} vs {exact}",
+            w.mean_u(&a, &b)
+        );
+        assert!((h.mean_u(&a, &b) - exact).abs() < 1e-12);
+    }
 }

@@ -457,6 +457,24 @@ impl AttitudeHistory {
         (self.default_mode, until)
     }
 
+    /// Σ u · `measure`(piece) over the pieces of constant attitude in [a, b] (`measure` the
+    /// piece's seconds: ∫ u dt; its drag clock's: ∫ u × profile dt).
+    pub(crate) fn integrate_u(
+        &self,
+        a: &Epoch,
+        b: &Epoch,
+        measure: &mut dyn FnMut(&Epoch, &Epoch) -> f64,
+    ) -> f64 {
+        let (mut t, mut sum) = (*a, 0.0);
+        while t < *b {
+            let (mode, until) = self.piece_at(&t);
+            let end = until.map_or(*b, |u| u.min(*b));
+            sum += self.u_of(mode) * measure(&t, &end);
+            t = end;
+        }
+        sum
+    }
+
     fn u_of(&self, mode: AttitudeMode) -> f64 {
         match mode {
             AttitudeMode::HighDrag => 1.0,
@@ -475,14 +493,7 @@ impl DragRatio for AttitudeHistory {
         if span <= 0.0 {
             return self.u_at(a);
         }
-        let (mut t, mut sum) = (*a, 0.0);
-        while t < *b {
-            let (mode, until) = self.piece_at(&t);
-            let end = until.map_or(*b, |u| u.min(*b));
-            sum += self.u_of(mode) * end.seconds_since(&t);
-            t = end;
-        }
-        sum / span
+        self.integrate_u(a, b, &mut |p, q| q.seconds_since(p)) / span
     }
 }
 

@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::decay::DragProfile;
+use crate::decay::{DragClock, DragProfile};
 use crate::eclipse::{anti_solar_argument_of_latitude, in_cylindrical_shadow, shadow_intervals};
 use crate::mean_track::{DragSchedule, MeanTrack};
 use crate::propagator::AttitudeMode;
@@ -147,50 +147,6 @@ struct RawCommand {
     mode: AttitudeMode,
     orbit: i64,
     duty: f64,
-}
-
-/// The cumulative drag of a mean track, ∫ profile(θ(t)) dt on a grid: seconds of flight at the
-/// orbit's mean drag.
-struct DragClock {
-    t0: f64,
-    step: f64,
-    cumulative: Vec<f64>,
-}
-
-impl DragClock {
-    /// Grid step [s]: the profile's fourth harmonic has a period of a quarter orbit (~23 min).
-    const STEP_S: f64 = 5.0;
-
-    fn new(track: &MeanTrack, profile: &DragProfile, t0: f64, t1: f64) -> Self {
-        let n = ((t1 - t0) / Self::STEP_S).ceil().max(1.0) as usize;
-        let step = (t1 - t0) / n as f64;
-        // The profile's eccentric term counts from the track's epoch (its initial mean state).
-        let w = |t: f64| profile.at(track.state_at_s(t).2, t);
-        let mut cumulative = Vec::with_capacity(n + 1);
-        let mut total = 0.0;
-        let mut prev = w(t0);
-        cumulative.push(0.0);
-        for k in 1..=n {
-            let next = w(t0 + k as f64 * step);
-            total += 0.5 * (prev + next) * step;
-            cumulative.push(total);
-            prev = next;
-        }
-        Self { t0, step, cumulative }
-    }
-
-    fn at(&self, t: f64) -> f64 {
-        let x = ((t - self.t0) / self.step).clamp(0.0, (self.cumulative.len() - 1) as f64);
-        let k = (x.floor() as usize).min(self.cumulative.len().saturating_sub(2));
-        let f = x - k as f64;
-        self.cumulative[k]
-            + f * (self.cumulative.get(k + 1).copied().unwrap_or(self.cumulative[k]) - self.cumulative[k])
-    }
-
-    /// The drag clock's seconds in [a, b] (0 when b ≤ a).
-    fn between(&self, a: f64, b: f64) -> f64 {
-        if b <= a { 0.0 } else { self.at(b) - self.at(a) }
-    }
 }
 
 /// Turn a satellite's planned drag ratios over [start, end] into attitude commands. The numerics

@@ -32,9 +32,16 @@ async fn fly(faults: Faults, density: Option<f64>, keep_apart: Option<bool>) -> 
     if std::env::var_os("RUST_LOG").is_some() {
         dragfleet::server::init_logging("warn");
     }
+    // Another draw of the tracking noise and deployment, to study a run's spread
+    // (`DRAGFLEET_TWIN_SEED=N`; the assertions below hold for the default).
+    let seed = std::env::var("DRAGFLEET_TWIN_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(TwinSettings::default().seed);
     let settings = TwinSettings {
         stop_when_settled: true,
         keep_apart,
+        seed,
         ..TwinSettings::default()
     };
     let (db, service, mut twin) = common::twin::scenario_1(faults, density, settings).await;
@@ -131,13 +138,13 @@ struct Flown {
 /// factor per satellite.
 fn estimated(flown: &Flown, truth: f64) {
     assert_eq!(flown.estimates.len(), 4, "{:?}", flown.estimates);
-    // The latest are held to 4σ, not 3: the reported σ understates the estimates' scatter while
-    // the fleet maneuvers. Over a whole run (f − truth)/σ spreads with std 1.69 (default twin)
-    // and 2.80 (1.3×, a skipped uplink), 7–11% of the estimates beyond 3σ, where a run with few
-    // uplinks spread as 1.05 (measured while writing this test). The estimator, as the carry,
-    // spreads each attitude arc's decay evenly over its time, but at e = 0.005 the perigee is
-    // 34 km lower than the apogee and takes most of the drag: an arc shorter than an orbit
-    // decays by where it lies on it. Known and open (README, Drag estimation).
+    // The latest are held to 4σ, not 3: the reported σ is still somewhat short while the fleet
+    // maneuvers. Over a whole run (f − truth)/σ spreads with std 1.41 (default twin) and 1.59
+    // (1.3×, a skipped uplink), 4–7% of the estimates beyond 3σ, where a run with few uplinks
+    // spreads as 1.05 (measured while writing this test). Before the estimator counted the
+    // attitude by its drag (each window weighted by where on the eccentric orbit it was flown,
+    // `decay::DragWeighted`) they were 1.75 and 2.1–3.4, 7–14% beyond 3σ (README, Drag
+    // estimation).
     for e in &flown.estimates {
         eprintln!(
             "satellite {}: f = {:.4} ± {:.4} (truth {truth}), χ²/ν {:.2}, by {}",

@@ -10,6 +10,12 @@
 //!   spacecraft holds wherever no uplinked window covers the time (model::formation,
 //!   `default_attitude`; the twin's sky flies exactly that). A satellite in no formation has no
 //!   known attitude and is refused; so is one whose formations disagree on the default.
+//! - That attitude enters as mean a feels it ([`super::snapshot::flown_drag`]): each window
+//!   weighted by where on the orbit it was flown (the decay's profile from the window's first
+//!   record), averaged over the orbit centred on each instant. The command timeline sized the
+//!   windows by their share of the drag, not of the time; counted by time, a quarter orbit at
+//!   perigee of an e = 0.005 orbit is 22% short of its decay, at apogee 22% over
+//!   (`flight-dynamics/tests/decay.rs`), and the fit took the difference for a change of f.
 //! - The model decay is `snapshot::model_decay`, the snapshot's formula at the satellite's own
 //!   latest record: the propagator's effective density there times its C_d A/m, following
 //!   Vallado's profile with altitude.
@@ -21,11 +27,12 @@
 use flight_dynamics::estimation::{DragEstimationSettings, DragEstimator, EstimationError, MeanAMeasurement};
 use flight_dynamics::propagator::AttitudeMode;
 
-use super::snapshot::{flown_attitude, model_decay};
+use super::snapshot::{flown_attitude, flown_drag, model_decay};
 use super::{Context, OpsError, age_text, page_limit};
 use crate::model::actor::Actor;
 use crate::model::drag::{DragEstimateRecord, NewDragEstimate};
 use crate::model::satellite::Satellite;
+use crate::model::tracking::TrackingRecord;
 
 pub use super::snapshot::drag_factors_at as factors_at;
 pub use crate::model::drag::{DRAG_FACTOR_MAX_AGE_S, DRAG_FACTOR_MAX_SIGMA};
@@ -163,12 +170,17 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
     let decay = model_decay(sat, &latest)?;
     let u_low = sat.fields.area_ratio();
     let sid = sat.id;
+    // Where on the orbit the attitude was flown, along the window's first record.
+    let first_state = records
+        .first()
+        .map_or_else(|| latest.mean_state(), TrackingRecord::mean_state);
     let fit = tokio::task::spawn_blocking(move || {
         let (history, _) = flown_attitude(sid, &flown, default_mode, u_low);
-        DragEstimator::new(settings, decay).and_then(|e| e.estimate(&measurements, &history))
+        let drag = flown_drag(&history, &first_state, &decay, &last)?;
+        Ok::<_, OpsError>(DragEstimator::new(settings, decay).and_then(|e| e.estimate(&measurements, &drag)))
     })
     .await
-    .map_err(|e| OpsError::Internal(format!("drag estimation worker: {e}")))?
+    .map_err(|e| OpsError::Internal(format!("drag estimation worker: {e}")))??
     .map_err(|e| match e {
         EstimationError::TooFewPoints { got, need } => OpsError::unprocessable(
             "tracking",

@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 use flight_dynamics::atmosphere::outside_planning_range;
 use flight_dynamics::constants::{MU_EARTH_M3_S2, R_EARTH_M};
-use flight_dynamics::decay::effective_density_kg_m3;
+use flight_dynamics::decay::{DecayModel, DragWeighted, decay_model};
 use flight_dynamics::mean_elements::MeanElements;
 use flight_dynamics::mean_track::{AttitudeHistory, Decay, MeanState, carry_through};
 use flight_dynamics::propagator::AttitudeMode;
@@ -345,6 +345,8 @@ pub async fn snapshot_of_spec(
                     initial.elements.a_m = f.fitted_a_m;
                 }
                 let state = if epoch >= initial.epoch {
+                    // By the attitude's time, not yet by its drag as the drag estimate counts it
+                    // (`flown_drag`): README, "Where on the orbit the drag was flown".
                     let [a_m, raan, theta] =
                         carry_through(&initial, &decay, &history, &[epoch], CARRY_STEP_S)[0];
                     let (e, argp_rad) = initial.elements.e_argp_after(epoch.seconds_since(&initial.epoch));
@@ -505,21 +507,30 @@ fn fitted_start(latest: &[DragEstimateRecord], tracking: &TrackingRecord) -> Opt
         })
 }
 
-/// Effective densities computed, by the chief's mean elements and epoch (bit for bit).
+/// Decay models computed, by the mean elements and epoch (bit for bit).
 type DensityKey = ([u64; 6], Option<u64>, i64);
 
-/// [`effective_density_kg_m3`] in the service's atmosphere, remembered: a pure function of the
-/// chief's latest tracking (four orbits of the J2..J6 propagator, milliseconds), which every read
-/// of the formation's state, every drift check and every plan until the next tracking would
-/// otherwise compute again. At most [`DENSITY_MEMO_ENTRIES`] are kept.
+/// [`effective_density_kg_m3`] in the service's atmosphere, remembered ([`decay_model_memo`]).
 fn effective_density_memo(
     mean: &MeanElements,
     atmosphere: &dyn Atmosphere,
     at: &Epoch,
 ) -> Result<f64, flight_dynamics::propagator::PropagationError> {
+    decay_model_memo(mean, atmosphere, at).map(|d| d.effective_density_kg_m3)
+}
+
+/// [`decay_model`] in the service's atmosphere, remembered: a pure function of a satellite's
+/// tracking record (four orbits of the J2..J6 propagator, milliseconds), which every read of the
+/// formation's state, every drift check, every drag estimate and every plan until the next
+/// tracking would otherwise compute again. At most [`DENSITY_MEMO_ENTRIES`] are kept.
+fn decay_model_memo(
+    mean: &MeanElements,
+    atmosphere: &dyn Atmosphere,
+    at: &Epoch,
+) -> Result<DecayModel, flight_dynamics::propagator::PropagationError> {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock, PoisonError};
-    static MEMO: OnceLock<Mutex<HashMap<DensityKey, f64>>> = OnceLock::new();
+    static MEMO: OnceLock<Mutex<HashMap<DensityKey, DecayModel>>> = OnceLock::new();
     let key: DensityKey = (
         [
             mean.a_m,
@@ -534,17 +545,32 @@ fn effective_density_memo(
         at.unix_us(),
     );
     let memo = MEMO.get_or_init(Mutex::default);
-    if let Some(rho) = memo.lock().unwrap_or_else(PoisonError::into_inner).get(&key) {
-        return Ok(*rho);
+    if let Some(model) = memo.lock().unwrap_or_else(PoisonError::into_inner).get(&key) {
+        return Ok(*model);
     }
-    let rho = effective_density_kg_m3(mean, atmosphere, at)?;
+    let model = decay_model(mean, atmosphere, at)?;
     let mut m = memo.lock().unwrap_or_else(PoisonError::into_inner);
     if m.len() >= DENSITY_MEMO_ENTRIES {
         m.clear();
     }
-    m.insert(key, rho);
-    Ok(rho)
+    m.insert(key, model);
+    Ok(model)
 }
 
-/// Densities remembered at once (some 300 kB at most).
+/// The attitude `history` as the decay of mean a feels it from `initial` to `end`: weighted by
+/// where on the orbit each window was flown, with the profile the service's atmosphere gives
+/// `initial` ([`DragWeighted`]). The command timeline sized the windows on the same profile, so
+/// a carry or an estimate that counted their time would be tens of per cent off at e = 0.005.
+pub(crate) fn flown_drag<'a>(
+    history: &'a AttitudeHistory,
+    initial: &MeanState,
+    decay: &Decay,
+    end: &Epoch,
+) -> Result<DragWeighted<'a>, OpsError> {
+    let model = decay_model_memo(&initial.elements, atmosphere().as_ref(), &initial.epoch)
+        .map_err(|e| OpsError::unprocessable("tracking", format!("the decay profile: {e}")))?;
+    Ok(DragWeighted::new(history, initial, decay, &model.profile, end))
+}
+
+/// Decay models remembered at once (about 1 MB at most).
 const DENSITY_MEMO_ENTRIES: usize = 4096;
