@@ -165,28 +165,26 @@ impl DragClock {
     }
 }
 
-/// An attitude history as the decay of *mean* a feels it, for the carries and the drag estimate:
-/// - each piece's u weighted by where on the orbit it is flown ([`DragProfile`]), so a HIGH_DRAG
-///   window contributes its share of the passes' drag, not of their time. The command timeline
-///   sizes its windows by the same profile; counted by time, a window at perigee (e = 0.005:
-///   ~1.5× the orbit's mean drag) and one at apogee (~0.5×) would be the same;
-/// - then averaged over one orbit centred on each instant, as mean a is (dragfleet's averaging
-///   is centred on the epoch): a switch moves mean a over the orbit around it, and a span's ends
-///   take whole orbits' drag, not the profile's value where they fall (up to ±0.3 of a
-///   half-orbit's decay at e = 0.005, metres at high drag).
+/// An attitude history as the decay of mean a feels it, for the drag estimate: each piece's u
+/// weighted by where on the orbit it is flown ([`DragProfile`]), so a HIGH_DRAG window contributes
+/// its share of the passes' drag, not of their time. The command timeline sizes its windows by the
+/// same profile; counted by time, a window at perigee (e = 0.005: ~1.5× the orbit's mean drag) and
+/// one at apogee (~0.5×) would be the same. dragfleet's mean a of a state is an average along a
+/// drag-free propagation of that state (`mean_elements`), so it holds exactly the drag flown up to
+/// its epoch, where on the orbit it was flown: the weighting is causal, instant by instant.
 ///
-/// Built on a grid of [`Self::STEP_S`] over the span asked for and half an orbit either side;
-/// outside it, the history's own time-weighted u.
+/// Built on a grid of [`Self::STEP_S`] over the span asked for (and a few steps beyond); outside
+/// it, the history's own time-weighted u.
 #[derive(Debug, Clone)]
 pub struct DragWeighted<'a> {
     history: &'a AttitudeHistory,
-    /// The grid's first instant.
+    /// The grid's first instant (the initial state's epoch).
     start: Epoch,
     step_s: f64,
-    period_s: f64,
-    /// ∫ u × profile dt from `start` at each grid point [s], and its integral [s²].
+    profile: DragProfile,
+    track: MeanTrack,
+    /// ∫ u × profile dt from `start` at each grid point [s].
     cumulative: Vec<f64>,
-    double: Vec<f64>,
 }
 
 impl<'a> DragWeighted<'a> {
@@ -194,11 +192,14 @@ impl<'a> DragWeighted<'a> {
     const STEP_S: f64 = 5.0;
     /// Step of the mean track that says where the satellite is [s].
     const TRACK_STEP_S: f64 = 30.0;
+    /// Grid steps beyond `end`, so that an integration step ending on `end` (rounded to the
+    /// nanosecond) stays on the grid.
+    const PAD_STEPS: usize = 4;
 
-    /// `history` weighted over [`initial`'s epoch, `end`] (and half an orbit either side) along
-    /// the mean track of `initial` carried with `decay` and the history's time-weighted u (where
-    /// on the orbit it is: the weighting itself moves θ by a small fraction of a window), with
-    /// `profile` made for `initial` ([`decay_model`]).
+    /// `history` weighted over [`initial`'s epoch, `end`] along the mean track of `initial`
+    /// carried with `decay` and the history's time-weighted u (where on the orbit it is: the
+    /// weighting itself moves θ by a small fraction of a window), with `profile` made for
+    /// `initial` ([`decay_model`]).
     #[must_use]
     pub fn new(
         history: &'a AttitudeHistory,
@@ -207,22 +208,13 @@ impl<'a> DragWeighted<'a> {
         profile: &DragProfile,
         end: &Epoch,
     ) -> Self {
-        let el = &initial.elements;
-        let period_s = TAU * (el.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
-        let half = 0.5 * period_s;
-        let start = initial.epoch.plus_seconds(-half);
-        let stop = end.max(&initial.epoch).plus_seconds(half);
-        // Half an orbit before the initial state, on its decay at the attitude flown then.
-        let early = initial.carried(
-            &start,
-            -decay.k3_at(el.a_m) * history.mean_u(&start, &initial.epoch),
-        );
-        let track = MeanTrack::propagate(&early, decay, history, &stop, Self::TRACK_STEP_S);
-        let span = stop.seconds_since(&start);
-        let n = (span / Self::STEP_S).ceil().max(1.0) as usize;
-        let step_s = span / n as f64;
-        // The profile's eccentric term counts from `initial`'s epoch.
-        let w = |t: f64| profile.at(track.state_at_s(t).2, t - half);
+        let start = initial.epoch;
+        let n = (end.seconds_since(&start).max(0.0) / Self::STEP_S).ceil() as usize + Self::PAD_STEPS;
+        let step_s = Self::STEP_S;
+        let stop = start.plus_seconds(n as f64 * step_s);
+        let track = MeanTrack::propagate(initial, decay, history, &stop, Self::TRACK_STEP_S);
+        // The profile's eccentric term counts from `initial`'s epoch, the track's too.
+        let w = |t: f64| profile.at(track.state_at_s(t).2, t);
         // The pieces of constant attitude, in seconds since `start`, walked once with the grid.
         let mut pieces: Vec<(f64, f64, f64)> = Vec::new();
         history.integrate_u(&start, &stop, &mut |p, q| {
@@ -233,10 +225,8 @@ impl<'a> DragWeighted<'a> {
             piece.2 = history.u_at(&start.plus_seconds(0.5 * (piece.0 + piece.1)));
         }
         let mut cumulative = Vec::with_capacity(n + 1);
-        let mut double = Vec::with_capacity(n + 1);
-        let (mut c, mut d) = (0.0, 0.0);
+        let mut c = 0.0;
         cumulative.push(c);
-        double.push(d);
         let (mut next_piece, mut w0) = (0, w(0.0));
         for k in 0..n {
             let (t0, t1) = (k as f64 * step_s, (k + 1) as f64 * step_s);
@@ -255,53 +245,42 @@ impl<'a> DragWeighted<'a> {
                 }
                 next_piece += 1;
             }
-            let next = c + cell;
-            d += 0.5 * (c + next) * step_s;
-            c = next;
+            c += cell;
             cumulative.push(c);
-            double.push(d);
             w0 = w1;
         }
         Self {
             history,
             start,
             step_s,
-            period_s,
+            profile: *profile,
+            track,
             cumulative,
-            double,
         }
     }
 
-    /// Seconds since the grid's start, if within it.
-    fn grid_s(&self, t: &Epoch) -> Option<f64> {
+    /// ∫ u × profile dt from the grid's start to `t`, if `t` is on the grid.
+    fn cumulative_at(&self, t: &Epoch) -> Option<f64> {
         let x = t.seconds_since(&self.start);
-        let end = self.step_s * (self.cumulative.len() - 1) as f64;
-        (0.0..=end).contains(&x).then_some(x)
-    }
-
-    /// (C, D) at x seconds into the grid: C linear between grid points, D its exact integral.
-    fn at(&self, x: f64) -> (f64, f64) {
         let last = self.cumulative.len() - 1;
+        if !(0.0..=self.step_s * last as f64).contains(&x) {
+            return None;
+        }
         let k = ((x / self.step_s).floor() as usize).min(last.saturating_sub(1));
-        let tau = x - k as f64 * self.step_s;
+        let f = x / self.step_s - k as f64;
         let (c0, c1) = (self.cumulative[k], self.cumulative[(k + 1).min(last)]);
-        let slope = (c1 - c0) / self.step_s;
-        (
-            c0 + slope * tau,
-            self.double[k] + c0 * tau + 0.5 * slope * tau * tau,
-        )
+        Some(c0 + f * (c1 - c0))
     }
 }
 
 impl DragRatio for DragWeighted<'_> {
     fn u_at(&self, t: &Epoch) -> f64 {
-        let half = 0.5 * self.period_s;
-        match (
-            self.grid_s(&t.plus_seconds(-half)),
-            self.grid_s(&t.plus_seconds(half)),
-        ) {
-            (Some(a), Some(b)) => (self.at(b).0 - self.at(a).0) / self.period_s,
-            _ => self.history.u_at(t),
+        let x = t.seconds_since(&self.start);
+        let u = self.history.u_at(t);
+        if self.cumulative_at(t).is_some() {
+            u * self.profile.at(self.track.state_at_s(x).2, x)
+        } else {
+            u
         }
     }
 
@@ -310,19 +289,8 @@ impl DragRatio for DragWeighted<'_> {
         if span <= 0.0 {
             return self.u_at(a);
         }
-        let half = 0.5 * self.period_s;
-        let ends = [
-            a.plus_seconds(-half),
-            a.plus_seconds(half),
-            b.plus_seconds(-half),
-            b.plus_seconds(half),
-        ]
-        .map(|t| self.grid_s(&t));
-        match ends {
-            // ∫_a^b (C(t + T/2) − C(t − T/2)) / T dt.
-            [Some(a0), Some(a1), Some(b0), Some(b1)] => {
-                (self.at(b1).1 - self.at(a1).1 - self.at(b0).1 + self.at(a0).1) / (self.period_s * span)
-            }
+        match (self.cumulative_at(a), self.cumulative_at(b)) {
+            (Some(ca), Some(cb)) => (cb - ca) / span,
             _ => self.history.mean_u(a, b),
         }
     }
@@ -427,11 +395,11 @@ mod tests {
     use crate::constants::R_EARTH_M;
 
     #[test]
-    fn val_mean_a_takes_a_switch_over_the_orbit_centred_on_it_and_keeps_its_drag() {
-        // Analytic: with the same drag everywhere on the orbit, the one-orbit centred average of
-        // u through a switch at t_s from u_low to 1 is a ramp, (u_low + 1)/2 at t_s, u_low a half
-        // orbit before and 1 a half orbit after; over a span holding the whole ramp, ∫u is the
-        // history's own (the averaging moves drag, it does not make or lose any).
+    fn val_the_weighting_is_the_histories_own_where_the_drag_is_the_same_all_round() {
+        // Analytic: with the same drag everywhere on the orbit (a uniform profile), counting by
+        // drag is counting by time: ∫u over any span, switches inside it or not, is the history's
+        // own (to the grid's linear interpolation inside a 5 s cell holding a switch, exact here
+        // because the span's ends fall on no switch cell).
         let t0 = Epoch::parse("2027-01-04T00:00:00Z").unwrap();
         let u_low = 0.2;
         let initial = MeanState {
@@ -457,25 +425,19 @@ mod tests {
             &DragProfile::uniform(),
             &end,
         );
-        let at = |dt: f64| w.u_at(&ts.plus_seconds(dt * period));
-        // To the grid's resolution: a switch inside a 5 s cell is spread over it, (1 − u_low)
-        // × 5 s / T ≈ 7e-4 at most.
-        let tol = 1e-3;
-        assert!((at(0.0) - 0.6).abs() < tol, "{}", at(0.0));
-        assert!(
-            (at(-0.5) - u_low).abs() < tol && (at(0.5) - 1.0).abs() < tol,
-            "{} {}",
-            at(-0.5),
-            at(0.5)
-        );
-        assert!((at(-0.25) - 0.4).abs() < tol, "{}", at(-0.25));
         let (a, b) = (ts.plus_seconds(-1.5 * period), ts.plus_seconds(2.0 * period));
         let exact = (u_low * 1.5 + 2.0) / 3.5;
         assert!(
-            (w.mean_u(&a, &b) - exact).abs() < 1e-6,
+            (w.mean_u(&a, &b) - exact).abs() < 1e-9,
             "{} vs {exact}",
             w.mean_u(&a, &b)
         );
         assert!((h.mean_u(&a, &b) - exact).abs() < 1e-12);
+        // Causal: the span before the switch is all LOW_DRAG, the one after all HIGH_DRAG.
+        assert!((w.mean_u(&a, &ts.plus_seconds(-10.0)) - u_low).abs() < 1e-9);
+        assert!((w.mean_u(&ts.plus_seconds(10.0), &b) - 1.0).abs() < 1e-9);
+        // The end asked for, and an integration step's end rounded a nanosecond past it, are on
+        // the grid (not the time-weighted fallback).
+        assert!(w.cumulative_at(&end).is_some() && w.cumulative_at(&end.plus_seconds(1e-6)).is_some());
     }
 }

@@ -5,8 +5,8 @@
 //!
 //! Mean a obeys ȧ = f · k3(a) · u(t) ([`Decay`] the model's k3 with altitude, u the drag ratio
 //! actually flown, from the attitude history; the service hands it the history as mean a feels
-//! it, [`crate::decay::DragWeighted`]: each window weighted by where on the orbit it was flown,
-//! averaged over the orbit centred on each instant). f absorbs everything the model does not know and
+//! it, [`crate::decay::DragWeighted`]: each window weighted by where on the orbit it was
+//! flown). f absorbs everything the model does not know and
 //! that scales the whole decay: the density model's error (solar and geomagnetic activity) and the
 //! satellite's own C_d A/m error. Both enter ȧ as one product, so tracking of a alone cannot tell
 //! them apart; the planner only needs the product.

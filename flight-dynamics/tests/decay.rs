@@ -154,8 +154,9 @@ fn val_windows_at_perigee_decay_by_where_they_are_flown_not_by_their_time() {
     // The propagator is the reference. A quarter orbit at perigee of an e = 0.005 orbit meets
     // air ~1.5× the orbit's mean (a/H · e ≈ 0.58 at the peak, less over ±45°), at apogee ~0.5×:
     // counted by time, the carry misses the decay by tens of per cent either way; counted on
-    // the drag profile it is within the effective density's own few per cent (1% for a
-    // constant attitude, above; here the profile's first-order eccentric term adds its share).
+    // the drag profile it is within a few per cent: the effective density's own 1% (above) and
+    // the profile's eccentric term, kept to first order in x = a e / H ≈ 0.58 where the density
+    // exp(x cos ψ) also has a second harmonic (2 I₂(x) / I₀(x) ≈ 0.08) that both windows miss.
     for (centre, label) in [(0.0, "perigee"), (180.0, "apogee")] {
         let (measured, by_time, by_drag) = perigee_windows(0.0, centre);
         eprintln!(

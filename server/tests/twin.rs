@@ -139,8 +139,8 @@ struct Flown {
 fn estimated(flown: &Flown, truth: f64) {
     assert_eq!(flown.estimates.len(), 4, "{:?}", flown.estimates);
     // The latest are held to 4σ, not 3: the reported σ is still somewhat short while the fleet
-    // maneuvers. Over a whole run (f − truth)/σ spreads with std 1.41 (default twin) and 1.59
-    // (1.3×, a skipped uplink), 4–7% of the estimates beyond 3σ, where a run with few uplinks
+    // maneuvers. Over a whole run (f − truth)/σ spreads with std 1.46 (default twin) and 1.54
+    // (1.3×, a skipped uplink), 5–6% of the estimates beyond 3σ, where a run with few uplinks
     // spreads as 1.05 (measured while writing this test). Before the estimator counted the
     // attitude by its drag (each window weighted by where on the eccentric orbit it was flown,
     // `decay::DragWeighted`) they were 1.75 and 2.1–3.4, 7–14% beyond 3σ (README, Drag

@@ -12,7 +12,7 @@
 //!   known attitude and is refused; so is one whose formations disagree on the default.
 //! - That attitude enters as mean a feels it ([`super::snapshot::flown_drag`]): each window
 //!   weighted by where on the orbit it was flown (the decay's profile from the window's first
-//!   record), averaged over the orbit centred on each instant. The command timeline sized the
+//!   record; a record's mean a holds the drag flown up to its epoch). The command timeline sized the
 //!   windows by their share of the drag, not of the time; counted by time, a quarter orbit at
 //!   perigee of an e = 0.005 orbit is 22% short of its decay, at apogee 22% over
 //!   (`flight-dynamics/tests/decay.rs`), and the fit took the difference for a change of f.
@@ -174,9 +174,10 @@ async fn compute(ctx: &Context, sat: &Satellite) -> Result<NewDragEstimate, OpsE
     let first_state = records
         .first()
         .map_or_else(|| latest.mean_state(), TrackingRecord::mean_state);
+    let who = name.to_string();
     let fit = tokio::task::spawn_blocking(move || {
         let (history, _) = flown_attitude(sid, &flown, default_mode, u_low);
-        let drag = flown_drag(&history, &first_state, &decay, &last)?;
+        let drag = flown_drag(&who, &history, &first_state, &decay, &last)?;
         Ok::<_, OpsError>(DragEstimator::new(settings, decay).and_then(|e| e.estimate(&measurements, &drag)))
     })
     .await

@@ -562,13 +562,15 @@ fn decay_model_memo(
 /// `initial` ([`DragWeighted`]). The command timeline sized the windows on the same profile, so
 /// a carry or an estimate that counted their time would be tens of per cent off at e = 0.005.
 pub(crate) fn flown_drag<'a>(
+    satellite: &str,
     history: &'a AttitudeHistory,
     initial: &MeanState,
     decay: &Decay,
     end: &Epoch,
 ) -> Result<DragWeighted<'a>, OpsError> {
-    let model = decay_model_memo(&initial.elements, atmosphere().as_ref(), &initial.epoch)
-        .map_err(|e| OpsError::unprocessable("tracking", format!("the decay profile: {e}")))?;
+    let model = decay_model_memo(&initial.elements, atmosphere().as_ref(), &initial.epoch).map_err(|e| {
+        OpsError::unprocessable("tracking", format!("satellite {satellite}'s decay profile: {e}"))
+    })?;
     Ok(DragWeighted::new(history, initial, decay, &model.profile, end))
 }
 
