@@ -124,6 +124,7 @@ impl DragProfile {
 /// The cumulative drag of a mean track, ∫ profile(θ(t)) dt on a grid: seconds of flight at the
 /// orbit's mean drag (the command timeline's measure of a window). The profile's eccentric term
 /// counts from the track's epoch, so the profile is the one made for its initial mean state.
+#[derive(Debug, Clone)]
 pub(crate) struct DragClock {
     t0: f64,
     step: f64,
@@ -173,28 +174,26 @@ impl DragClock {
 /// drag-free propagation of that state (`mean_elements`), so it holds exactly the drag flown up to
 /// its epoch, where on the orbit it was flown: the weighting is causal, instant by instant.
 ///
-/// Built on a grid of [`Self::STEP_S`] over the span asked for (and a few steps beyond); outside
-/// it, the history's own time-weighted u.
+/// Measured on the command timeline's own [`DragClock`] over the span asked for (and a few steps
+/// beyond); outside it, the history's own time-weighted u.
 #[derive(Debug, Clone)]
 pub struct DragWeighted<'a> {
     history: &'a AttitudeHistory,
-    /// The grid's first instant (the initial state's epoch).
+    /// The clock's and the track's first instant (the initial state's epoch).
     start: Epoch,
-    step_s: f64,
+    /// Where the clock ends [s since `start`].
+    end_s: f64,
     profile: DragProfile,
     track: MeanTrack,
-    /// ∫ u × profile dt from `start` at each grid point [s].
-    cumulative: Vec<f64>,
+    clock: DragClock,
 }
 
 impl<'a> DragWeighted<'a> {
-    /// Grid step [s]: the profile's fourth harmonic has a period of a quarter orbit (~23 min).
-    const STEP_S: f64 = 5.0;
     /// Step of the mean track that says where the satellite is [s].
     const TRACK_STEP_S: f64 = 30.0;
-    /// Grid steps beyond `end`, so that an integration step ending on `end` (rounded to the
-    /// nanosecond) stays on the grid.
-    const PAD_STEPS: usize = 4;
+    /// Seconds beyond `end`, so that an integration step ending on `end` (rounded to the
+    /// nanosecond) stays on the clock.
+    const PAD_S: f64 = 20.0;
 
     /// `history` weighted over [`initial`'s epoch, `end`] along the mean track of `initial`
     /// carried with `decay` and the history's time-weighted u (where on the orbit it is: the
@@ -209,79 +208,38 @@ impl<'a> DragWeighted<'a> {
         end: &Epoch,
     ) -> Self {
         let start = initial.epoch;
-        let n = (end.seconds_since(&start).max(0.0) / Self::STEP_S).ceil() as usize + Self::PAD_STEPS;
-        let step_s = Self::STEP_S;
-        let stop = start.plus_seconds(n as f64 * step_s);
-        let track = MeanTrack::propagate(initial, decay, history, &stop, Self::TRACK_STEP_S);
+        let end_s = end.seconds_since(&start).max(0.0) + Self::PAD_S;
+        let track = MeanTrack::propagate(
+            initial,
+            decay,
+            history,
+            &start.plus_seconds(end_s),
+            Self::TRACK_STEP_S,
+        );
         // The profile's eccentric term counts from `initial`'s epoch, the track's too.
-        let w = |t: f64| profile.at(track.state_at_s(t).2, t);
-        // The pieces of constant attitude, in seconds since `start`, walked once with the grid.
-        let mut pieces: Vec<(f64, f64, f64)> = Vec::new();
-        history.integrate_u(&start, &stop, &mut |p, q| {
-            pieces.push((p.seconds_since(&start), q.seconds_since(&start), 0.0));
-            0.0
-        });
-        for piece in &mut pieces {
-            piece.2 = history.u_at(&start.plus_seconds(0.5 * (piece.0 + piece.1)));
-        }
-        let mut cumulative = Vec::with_capacity(n + 1);
-        let mut c = 0.0;
-        cumulative.push(c);
-        let (mut next_piece, mut w0) = (0, w(0.0));
-        for k in 0..n {
-            let (t0, t1) = (k as f64 * step_s, (k + 1) as f64 * step_s);
-            let w1 = w(t1);
-            // u × the profile, linear across the cell, over the pieces within it.
-            let mut cell = 0.0;
-            while let Some(&(x0, x1, u)) = pieces.get(next_piece) {
-                let (x, y) = (x0.max(t0), x1.min(t1));
-                if y > x {
-                    let wx = w0 + (w1 - w0) * (x - t0) / step_s;
-                    let wy = w0 + (w1 - w0) * (y - t0) / step_s;
-                    cell += u * 0.5 * (wx + wy) * (y - x);
-                }
-                if x1 > t1 {
-                    break;
-                }
-                next_piece += 1;
-            }
-            c += cell;
-            cumulative.push(c);
-            w0 = w1;
-        }
+        let clock = DragClock::new(&track, profile, 0.0, end_s);
         Self {
             history,
             start,
-            step_s,
+            end_s,
             profile: *profile,
             track,
-            cumulative,
+            clock,
         }
     }
 
-    /// ∫ u × profile dt from the grid's start to `t`, if `t` is on the grid.
-    fn cumulative_at(&self, t: &Epoch) -> Option<f64> {
+    /// Seconds since the clock's start, if `t` is on it.
+    fn on_clock(&self, t: &Epoch) -> Option<f64> {
         let x = t.seconds_since(&self.start);
-        let last = self.cumulative.len() - 1;
-        if !(0.0..=self.step_s * last as f64).contains(&x) {
-            return None;
-        }
-        let k = ((x / self.step_s).floor() as usize).min(last.saturating_sub(1));
-        let f = x / self.step_s - k as f64;
-        let (c0, c1) = (self.cumulative[k], self.cumulative[(k + 1).min(last)]);
-        Some(c0 + f * (c1 - c0))
+        (0.0..=self.end_s).contains(&x).then_some(x)
     }
 }
 
 impl DragRatio for DragWeighted<'_> {
     fn u_at(&self, t: &Epoch) -> f64 {
-        let x = t.seconds_since(&self.start);
         let u = self.history.u_at(t);
-        if self.cumulative_at(t).is_some() {
-            u * self.profile.at(self.track.state_at_s(x).2, x)
-        } else {
-            u
-        }
+        self.on_clock(t)
+            .map_or(u, |x| u * self.profile.at(self.track.state_at_s(x).2, x))
     }
 
     fn mean_u(&self, a: &Epoch, b: &Epoch) -> f64 {
@@ -289,10 +247,13 @@ impl DragRatio for DragWeighted<'_> {
         if span <= 0.0 {
             return self.u_at(a);
         }
-        match (self.cumulative_at(a), self.cumulative_at(b)) {
-            (Some(ca), Some(cb)) => (cb - ca) / span,
-            _ => self.history.mean_u(a, b),
+        if self.on_clock(a).is_none() || self.on_clock(b).is_none() {
+            return self.history.mean_u(a, b);
         }
+        let s = self.start;
+        self.history.integrate_u(a, b, &mut |p, q| {
+            self.clock.between(p.seconds_since(&s), q.seconds_since(&s))
+        }) / span
     }
 }
 
@@ -438,6 +399,6 @@ mod tests {
         assert!((w.mean_u(&ts.plus_seconds(10.0), &b) - 1.0).abs() < 1e-9);
         // The end asked for, and an integration step's end rounded a nanosecond past it, are on
         // the grid (not the time-weighted fallback).
-        assert!(w.cumulative_at(&end).is_some() && w.cumulative_at(&end.plus_seconds(1e-6)).is_some());
+        assert!(w.on_clock(&end).is_some() && w.on_clock(&end.plus_seconds(1e-6)).is_some());
     }
 }
