@@ -93,14 +93,14 @@ fn val_the_effective_density_puts_the_linear_decay_on_the_propagator_within_one_
 /// Two days flown HIGH_DRAG a quarter orbit around perigee (e = 0.005, ω = 0, so θ ∈ [−45°, 45°])
 /// and LOW_DRAG elsewhere, the switches placed on the mean track; the decay of mean a measured by
 /// dragfleet's averaging. Returns (measured, carried by time, carried by drag) decays [m].
-fn perigee_windows(argp_deg: f64, centre_deg: f64) -> (f64, f64, f64) {
+fn perigee_windows(centre_deg: f64) -> (f64, f64, f64) {
     let (atm, sc, b, epoch, mut prop) = high_fidelity();
     let s0 = KeplerianElements {
         a_m: R_EARTH_M + 440e3,
         e: 0.005,
         i_rad: 51.5_f64.to_radians(),
         raan_rad: 0.3,
-        argp_rad: argp_deg.to_radians(),
+        argp_rad: 0.0,
         true_anomaly_rad: 0.0,
     }
     .to_cartesian();
@@ -158,7 +158,7 @@ fn val_windows_at_perigee_decay_by_where_they_are_flown_not_by_their_time() {
     // the profile's eccentric term, kept to first order in x = a e / H ≈ 0.58 where the density
     // exp(x cos ψ) also has a second harmonic (2 I₂(x) / I₀(x) ≈ 0.08) that both windows miss.
     for (centre, label) in [(0.0, "perigee"), (180.0, "apogee")] {
-        let (measured, by_time, by_drag) = perigee_windows(0.0, centre);
+        let (measured, by_time, by_drag) = perigee_windows(centre);
         eprintln!(
             "windows at {label}: measured {measured:.1} m, carried by time {by_time:.1} m ({:+.1}%), by drag {by_drag:.1} m ({:+.1}%)",
             100.0 * (by_time / measured - 1.0),

@@ -510,7 +510,8 @@ fn fitted_start(latest: &[DragEstimateRecord], tracking: &TrackingRecord) -> Opt
 /// Decay models computed, by the mean elements and epoch (bit for bit).
 type DensityKey = ([u64; 6], Option<u64>, i64);
 
-/// [`effective_density_kg_m3`] in the service's atmosphere, remembered ([`decay_model_memo`]).
+/// [`flight_dynamics::decay::effective_density_kg_m3`] in the service's atmosphere, remembered
+/// ([`decay_model_memo`]).
 fn effective_density_memo(
     mean: &MeanElements,
     atmosphere: &dyn Atmosphere,
@@ -560,7 +561,8 @@ fn decay_model_memo(
 /// The attitude `history` as the decay of mean a feels it from `initial` to `end`: weighted by
 /// where on the orbit each window was flown, with the profile the service's atmosphere gives
 /// `initial` ([`DragWeighted`]). The command timeline sized the windows on the same profile, so
-/// a carry or an estimate that counted their time would be tens of per cent off at e = 0.005.
+/// an estimate that counted their time would be tens of per cent off at e = 0.005 (the carry to a
+/// plan's start still counts by time: see `snapshot_of_spec`).
 pub(crate) fn flown_drag<'a>(
     satellite: &str,
     history: &'a AttitudeHistory,
