@@ -35,6 +35,10 @@ pub struct RelativeMeanState {
     /// argument of perigee is unknown (tracking stored before it was recorded), the largest it
     /// can be, a (e_c + e_m), along the first axis.
     pub de_m: [f64; 2],
+    /// The member's own mean eccentricity vector times the chief's mean a, a e_m (cos ω_m,
+    /// sin ω_m) [m]; `None` where either argument of perigee is unknown (then `de_m` is the
+    /// worst case and the phase unknown).
+    pub e_m: Option<[f64; 2]>,
 }
 
 impl RelativeMeanState {
@@ -59,8 +63,18 @@ impl RelativeMeanState {
             da_m: member.a_m - chief.a_m,
             distance_m: central_angle_rad(draan, wrapped, chief.i_rad) * chief.a_m,
             de_m: relative_eccentricity_m(chief, member),
+            e_m: own_eccentricity_m(chief, member),
         }
     }
+}
+
+/// a e_m (cos ω_m, sin ω_m), the member's own eccentricity vector times the chief's a
+/// (`RelativeMeanState::e_m`), where both perigees are known.
+#[must_use]
+pub fn own_eccentricity_m(chief: &MeanElements, member: &MeanElements) -> Option<[f64; 2]> {
+    chief.argp_rad?;
+    let w = member.argp_rad?;
+    Some([chief.a_m * member.e * w.cos(), chief.a_m * member.e * w.sin()])
 }
 
 /// a (e_m − e_c), the relative eccentricity vector times the chief's a (`RelativeMeanState::de_m`).

@@ -602,6 +602,7 @@ pub fn simulate_with_progress(
                 da_m: da,
                 draan_rad: draan,
                 de_m: crate::relative::relative_eccentricity_m(&chief, &m),
+                e_m: crate::relative::own_eccentricity_m(&chief, &m),
             });
         }
         let on_target = rel.iter().zip(&targets).all(|(r, tg)| {

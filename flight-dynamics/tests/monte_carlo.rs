@@ -317,12 +317,14 @@ fn val_members_above_and_below_the_chief_are_given_the_window_they_need_in_turn(
             da_m: 2e3,
             draan_rad: 0.0,
             de_m: [0.0, 0.0],
+            e_m: None,
         },
         RelativeState {
             dtheta_rad: -10_f64.to_radians(),
             da_m: -2e3,
             draan_rad: 0.0,
             de_m: [0.0, 0.0],
+            e_m: None,
         },
     ];
     cfg.horizon_orbits = 10;

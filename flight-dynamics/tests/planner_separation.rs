@@ -5,7 +5,8 @@
 
 use flight_dynamics::LinearCoefficients;
 use flight_dynamics::planner::{
-    FormationProblem, Plan, PlanRequest, PlannerSettings, RelativeState, ThetaBound, separations,
+    FormationProblem, PairEccentricity, Plan, PlanRequest, PlannerSettings, RelativeState, ThetaBound,
+    crossing_separation_m, phase_separation_m, separations, worst_phase_separation_m,
 };
 
 #[path = "../benches/common/mod.rs"]
@@ -104,70 +105,243 @@ fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_un
     assert!(!s.below_minimum, "{s:?}");
 }
 
-/// The position [m] at time t [s] of an orbit of semi-major axis a, eccentricity e, perigee
-/// ω = 0, node 0, inclination i, at perigee at t = 0 (two-body, Kepler's equation by Newton).
-fn kepler_position(a: f64, e: f64, inc: f64, t: f64) -> [f64; 3] {
-    let n = (flight_dynamics::constants::MU_EARTH_M3_S2 / a.powi(3)).sqrt();
-    let m = n * t;
-    let mut ea = m;
-    for _ in 0..30 {
-        ea -= (ea - e * ea.sin() - m) / (1.0 - e * ea.cos());
-    }
-    let nu = 2.0 * ((1.0 + e).sqrt() * (0.5 * ea).sin()).atan2((1.0 - e).sqrt() * (0.5 * ea).cos());
-    position(a * (1.0 - e * ea.cos()), 0.0, inc, nu)
+/// The least distance [m] of a pass between a circular chief (radius r0, node 0) and a member of
+/// a = r0 + Δa whose eccentricity vector a·(e cos ω, e sin ω) is `de_m`, node ΔΩ, both at
+/// inclination `inc`, exact two-body geometry (Kepler's equation, positions in 3-D): as the pair
+/// passes, its along-track angle sweeps through zero, so the least over the chief's argument of
+/// latitude λ and over the member's mean along-track offset δ about ψ = 0 (20,000 samples of λ,
+/// each minimized over |δ| ≤ 0.002 rad by golden section, the best sample refined the same way).
+fn two_body_pass_m(r0: f64, inc: f64, da: f64, de_m: [f64; 2], draan: f64) -> f64 {
+    two_body_least_m(r0, inc, da, [0.0, 0.0], de_m, draan, None)
+}
+
+/// As `two_body_pass_m`, the chief on an orbit of eccentricity vector `chief_m` (times r0, ω from
+/// its node) and the member's `chief_m` + `de_m`, with the member's mean along-track offset δ
+/// fixed at `along_rad` where given (the least over λ alone).
+fn two_body_least_m(
+    r0: f64,
+    inc: f64,
+    da: f64,
+    chief_m: [f64; 2],
+    de_m: [f64; 2],
+    draan: f64,
+    along_rad: Option<f64>,
+) -> f64 {
+    // A Kepler orbit's position at mean argument of latitude λ: M = λ − ω, Kepler's equation for E.
+    let kepler = |a: f64, ev: [f64; 2], raan: f64, lambda: f64| {
+        let e = ev[0].hypot(ev[1]) / r0;
+        let w = ev[1].atan2(ev[0]);
+        let m = lambda - w;
+        let mut ea = m;
+        for _ in 0..30 {
+            ea -= (ea - e * ea.sin() - m) / (1.0 - e * ea.cos());
+        }
+        let nu = 2.0 * ((1.0 + e).sqrt() * (0.5 * ea).sin()).atan2((1.0 - e).sqrt() * (0.5 * ea).cos());
+        position(a * (1.0 - e * ea.cos()), raan, inc, nu + w)
+    };
+    let member_m = [chief_m[0] + de_m[0], chief_m[1] + de_m[1]];
+    let golden = |lo: f64, hi: f64, f: &dyn Fn(f64) -> f64| {
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut lo, mut hi) = (lo, hi);
+        for _ in 0..80 {
+            let (x, y) = (hi - g * (hi - lo), lo + g * (hi - lo));
+            if f(x) < f(y) {
+                hi = y;
+            } else {
+                lo = x;
+            }
+        }
+        f(0.5 * (lo + hi))
+    };
+    let at = |lambda: f64| {
+        let p = kepler(r0, chief_m, 0.0, lambda);
+        // ψ = Δλ + ΔΩ cos i = δ.
+        let d = |delta: f64| {
+            let q = kepler(r0 + da, member_m, draan, lambda - draan * inc.cos() + delta);
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+        };
+        along_rad.map_or_else(|| golden(-0.002, 0.002, &d), d)
+    };
+    let n = 20_000;
+    let step = std::f64::consts::TAU / f64::from(n);
+    let best = (0..n)
+        .map(|k| f64::from(k) * step)
+        .min_by(|x, y| at(*x).total_cmp(&at(*y)))
+        .unwrap();
+    golden(best - step, best + step, &at)
 }
 
 #[test]
-fn val_a_crossing_is_lowered_by_the_pairs_eccentricity_difference_as_two_body_orbits_pass() {
-    // As above, with the member's mean eccentricity vector 500 m / a off the chief's (drag and J2
-    // turn them apart over a maneuver): about the mean separation the member moves ±ε = 500 m
-    // radially over an orbit, so a crossing at Δa is as close as |Δa| − ε where its perigee falls.
+fn val_a_crossing_between_planes_apart_is_as_close_as_two_body_orbits_come_where_the_planes_cross() {
+    // A pass at Δa = 1.4 km, a|Δe| = 700 m, the planes 0.74° apart (one lap at 440 km / 51.5°,
+    // 69 km across the track at most): the two can meet only near u = ±90°, where the planes
+    // cross, so only the part of Δe radial there counts: |Δa| − a|Δe| with Δe along ω = 90°,
+    // nearly |Δa| along the line of nodes. Against exact two-body geometry; the first-order model
+    // leaves out terms of a·e·ΔΩ (~9 m here) and e·Δa: within 15 m.
+    let (r0, inc, da, draan) = (
+        6_818_137.0,
+        51.5_f64.to_radians(),
+        1400.0,
+        -0.743_f64.to_radians(),
+    );
+    for w_deg in [0.0_f64, 45.0, 90.0, 135.0, 200.0] {
+        let w = w_deg.to_radians();
+        let de = [700.0 * w.cos(), 700.0 * w.sin()];
+        let model = phase_separation_m(da, None, de, r0 * draan * inc.sin());
+        let reference = two_body_pass_m(r0, inc, da, de, draan);
+        assert!(
+            (model - reference).abs() < 15.0,
+            "ω = {w_deg}°: model {model:.1} m, two-body {reference:.1} m"
+        );
+    }
+    // The same planes, no node difference: the worst phase, |Δa| − a|Δe|, whatever ω.
+    for w_deg in [0.0_f64, 90.0] {
+        let w = w_deg.to_radians();
+        let de = [700.0 * w.cos(), 700.0 * w.sin()];
+        let model = phase_separation_m(da, None, de, 0.0);
+        assert!((model - 700.0).abs() < 1e-6, "ω = {w_deg}°: {model}");
+        let reference = two_body_pass_m(r0, inc, da, de, 0.0);
+        assert!(
+            (model - reference).abs() < 15.0,
+            "ω = {w_deg}°: model {model:.1} m, two-body {reference:.1} m"
+        );
+    }
+}
+
+#[test]
+fn val_on_eccentric_orbits_the_one_ahead_in_node_counts_its_eccentricity_turned_by_dnode_cos_i() {
+    // Both on orbits of the frozen eccentricity's size (a e = 5.86 km, 0.00086 at 440 km), 700 m
+    // of a|Δe| apart, the planes 2.23° apart (three laps): abreast, the member is ΔΩ cos i
+    // behind in its own argument of latitude, so its eccentricity vector counts turned by that
+    // (`PairEccentricity::effective_m`): a e ΔΩ cos i ≈ 140 m more or less than the plain
+    // difference would say, by the perigee's place. Against exact two-body geometry, abreast and
+    // 1.4 km along the track: within 25 m (measured 0.3–23 m; the model is first order, and
+    // a ΔΩ², a e ΔΩ² are tens of metres here), where the plain difference is off by up to 158 m.
+    let (r0, inc, da, draan) = (
+        6_818_137.0,
+        51.5_f64.to_radians(),
+        1400.0,
+        -2.229_f64.to_radians(),
+    );
+    let mut worst_plain = 0.0_f64;
+    for (wc_deg, wd_deg) in [(90.0_f64, 45.0_f64), (0.0, 90.0), (180.0, 200.0), (300.0, 10.0)] {
+        let (wc, wd) = (wc_deg.to_radians(), wd_deg.to_radians());
+        let chief = [5860.0 * wc.cos(), 5860.0 * wc.sin()];
+        let de = [700.0 * wd.cos(), 700.0 * wd.sin()];
+        let pair = PairEccentricity {
+            a_m: chief,
+            b_m: [chief[0] + de[0], chief[1] + de[1]],
+        };
+        let cross = r0 * draan * inc.sin();
+        for psi in [None, Some(2e-4_f64)] {
+            let phase = draan * inc.cos() - psi.unwrap_or(0.0);
+            let model = phase_separation_m(
+                da,
+                psi.map(|p| 2.0 * r0 * (0.5 * p).sin()),
+                pair.effective_m(phase),
+                cross,
+            );
+            let plain = phase_separation_m(da, psi.map(|p| 2.0 * r0 * (0.5 * p).sin()), de, cross);
+            let reference = two_body_least_m(r0, inc, da, chief, de, draan, psi);
+            assert!(
+                (model - reference).abs() < 25.0,
+                "ω_c {wc_deg}°, Δe at {wd_deg}°, ψ {psi:?}: model {model:.1} m, plain {plain:.1} m, two-body {reference:.1} m"
+            );
+            worst_plain = worst_plain.max((plain - reference).abs());
+        }
+    }
+    assert!(worst_plain > 100.0, "the turn matters here: {worst_plain} m");
+}
+
+#[test]
+fn val_a_pair_near_a_crossing_is_as_close_as_two_body_orbits_come_at_its_along_track_offset() {
+    // The pair above 1.36 km ahead or behind in the mean (ψ = ±0.0002 rad) instead of abreast:
+    // the along-track part of the eccentricity ellipse (±2a|Δe|, its sign by the phase) now
+    // counts too (`phase_separation_m`, the signed chord as the offset). Against exact two-body
+    // geometry at that offset, the least over the argument of latitude: within 15 m.
+    let (r0, inc, da, draan) = (
+        6_818_137.0,
+        51.5_f64.to_radians(),
+        1400.0,
+        -0.743_f64.to_radians(),
+    );
+    for (w_deg, psi) in [
+        (45.0_f64, 2e-4_f64),
+        (45.0, -2e-4),
+        (200.0, 2e-4),
+        (200.0, -2e-4),
+        (300.0, 5e-4),
+    ] {
+        let w = w_deg.to_radians();
+        let de = [700.0 * w.cos(), 700.0 * w.sin()];
+        let chord = 2.0 * r0 * (0.5 * psi).sin();
+        let model = phase_separation_m(da, Some(chord), de, r0 * draan * inc.sin());
+        let reference = two_body_least_m(r0, inc, da, [0.0, 0.0], de, draan, Some(psi));
+        assert!(
+            (model - reference).abs() < 15.0,
+            "ω = {w_deg}°, ψ = {psi}: model {model:.1} m, two-body {reference:.1} m"
+        );
+        // Never below the worst-phase bound, never below the pass itself.
+        assert!(model >= worst_phase_separation_m(psi, da, r0, 700.0) - 1e-9);
+        assert!(model >= phase_separation_m(da, None, de, r0 * draan * inc.sin()) - 1e-9);
+        assert!(model >= crossing_separation_m(da, de, r0 * draan * inc.sin()) - 1e-9);
+    }
+}
+
+#[test]
+fn val_a_crossing_is_lowered_by_the_pairs_eccentricity_difference_and_expected_as_two_body_orbits_pass() {
+    // The 2 km pair of the test above laps the chief once (ΔΩ = k4 Δθ at the crossing, the
+    // fundamental limit), its mean eccentricity vector 500 m / a off the circular chief's at the
+    // start: about the mean separation the member moves ±ε = 500 m radially over an orbit, so the
+    // crossing is kept as |Δa| − ε, the worst phase. Its expected separation counts the phase:
+    // the vector turned by J2 at ω̇ = ¾ n J2 (R/a)² (5 cos² i − 1) until the pass (Vallado,
+    // eq. 9-41), the planes ΔΩ apart there, it is the two-body pass of those orbits within 15 m.
     let req = request(440.0, 51.5, 2.0, 6000, vec![t(0.5, 1)]);
     let (c, r0, inc, plan) = canonical(req);
     let eps = 500.0;
+    // A circular chief: the member's own eccentricity vector is the difference.
     let initial = [RelativeState {
         de_m: [eps, 0.0],
+        e_m: Some([eps, 0.0]),
         ..RelativeState::default()
     }];
     let s = separations(&plan, &c, r0, inc, &initial, 1000.0)[0];
     assert!(s.crossing, "{s:?}");
     assert!((s.eccentricity_m - eps).abs() < 1e-9, "{s:?}");
     assert!((s.min_separation_m - (s.da_m.abs() - eps)).abs() < 1e-6, "{s:?}");
-    // Independent: a circular chief (radius r0) and a member of a = r0 + Δa, e = ε / r0, both on
-    // one plane and at one mean argument of latitude when the member is at perigee, their 3-D
-    // distance minimized over a tenth of an orbit about it (two-body positions, 1 ms samples
-    // refined by golden section). Second-order terms (e Δa, e² a) are below a metre.
-    let da = s.da_m.abs();
-    let n0 = (flight_dynamics::constants::MU_EARTH_M3_S2 / r0.powi(3)).sqrt();
-    let dist = |t: f64| {
-        let p = position(r0, 0.0, inc, n0 * t);
-        let q = kepler_position(r0 + da, eps / r0, inc, t);
-        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-    };
-    let span = 0.1 * std::f64::consts::TAU / n0;
-    let mut t_best = -span / 2.0;
-    let mut tt = t_best;
-    while tt < span / 2.0 {
-        if dist(tt) < dist(t_best) {
-            t_best = tt;
-        }
-        tt += 1e-3 * span;
-    }
-    let (mut lo, mut hi) = (t_best - 1e-3 * span, t_best + 1e-3 * span);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    while hi - lo > 1e-6 {
-        let (x, y) = (hi - g * (hi - lo), lo + g * (hi - lo));
-        if dist(x) < dist(y) {
-            hi = y;
-        } else {
-            lo = x;
-        }
-    }
-    let reference = dist(0.5 * (lo + hi));
+    let k4 = c.k4;
+    let draan = k4 * s.along_track_rad / (1.0 + k4 * inc.cos());
+    let mu = flight_dynamics::constants::MU_EARTH_M3_S2;
+    let n0 = (mu / r0.powi(3)).sqrt();
+    let wdot = 0.75
+        * n0
+        * flight_dynamics::constants::J2
+        * (flight_dynamics::constants::R_EARTH_M / r0).powi(2)
+        * (5.0 * inc.cos().powi(2) - 1.0);
+    let turn = wdot * s.at_orbits * c.period_s;
+    let de = [eps * turn.cos(), eps * turn.sin()];
+    let reference = two_body_pass_m(r0, inc, s.da_m.abs(), de, draan);
     assert!(
-        (reference - s.min_separation_m).abs() < 1.0,
-        "two-body least distance {reference} m against the plan's {} m",
-        s.min_separation_m
+        (reference - s.expected_separation_m).abs() < 15.0,
+        "two-body pass {reference} m against the plan's expected {} m (Δa {} m, ΔΩ {}°)",
+        s.expected_separation_m,
+        s.da_m,
+        draan.to_degrees()
+    );
+    // Lower than Δa alone, higher than the worst phase (Δe is not all radial where the planes cross).
+    assert!(
+        s.expected_separation_m < s.da_m.abs() && s.expected_separation_m > s.min_separation_m,
+        "{s:?}"
+    );
+    // Unknown perigees: the expected separation is the bound.
+    let unknown = [RelativeState {
+        de_m: [eps, 0.0],
+        ..RelativeState::default()
+    }];
+    let s = separations(&plan, &c, r0, inc, &unknown, 1000.0)[0];
+    assert!(
+        (s.expected_separation_m - s.min_separation_m).abs() < 1e-9,
+        "{s:?}"
     );
 }
 
@@ -360,6 +534,7 @@ fn from_node(req: &PlanRequest, plan: &Plan, k: usize) -> PlanRequest {
                 da_m: plan.da_m[j][k],
                 draan_rad: draan[j][k],
                 de_m: [0.0, 0.0],
+                e_m: None,
             })
             .collect(),
         ..req.clone()

@@ -28,6 +28,7 @@ fn at(dtheta_rad: f64, da_m: f64) -> RelativeState {
         da_m,
         draan_rad: 0.0,
         de_m: [0.0, 0.0],
+        e_m: None,
     }
 }
 

@@ -131,6 +131,7 @@ fn replanned(grid: TimeGrid) -> (FormationProblem, Plan, FormationProblem) {
             da_m: plan.da_m[j][k] + 30.0,
             draan_rad: 0.0,
             de_m: [0.0, 0.0],
+            e_m: None,
         })
         .collect();
     (

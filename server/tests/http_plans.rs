@@ -527,6 +527,8 @@ async fn a_plan_reports_every_pairs_closest_approach_and_refuses_slots_closer_th
     // 2%: the measured initial ΔΩ and Δa, and the chief's a against the reference's.
     assert!((got / end_km - 1.0).abs() < 0.02, "{got} km vs {end_km} km");
     assert!(sep["at"].as_str().unwrap().ends_with('Z'));
+    // Far apart (over three times the minimum), the expected separation is the bound itself.
+    assert_eq!(sep["expected_km"].as_f64(), Some(got), "{sep}");
 
     // A minimum past that end separation cannot be held by any plan to these targets: flagged
     // only with keep_apart off, refused naming both satellites when the formation keeps pairs

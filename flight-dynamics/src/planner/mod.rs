@@ -30,7 +30,10 @@ mod solve;
 
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
 pub use min_time::MinimumTime;
-pub use separation::{PairSeparation, separations};
+pub use separation::{
+    PairEccentricity, PairSeparation, crossing_separation_m, frozen_eccentricity_m, phase_separation_m,
+    separations, worst_phase_separation_m,
+};
 pub use slots::{
     DaRates, SlotAllocation, SlotChoice, SlotOutcome, allocate, allocate_with_k3_scales, choose_slots,
     choose_slots_with, choose_slots_with_k3_scales, minimum_time_from_s, minimum_time_with_rates_s,
@@ -75,6 +78,16 @@ pub struct RelativeState {
     /// |Δa| − a|Δe| apart radially at worst) and lowers the predicted separations. Zero for orbits
     /// of one eccentricity vector (a scenario's common deployment).
     pub de_m: [f64; 2],
+    /// This member's own mean eccentricity vector times the chief's a, a e (cos ω, sin ω) [m]
+    /// (`relative::RelativeMeanState::e_m`); `None` where its or the chief's perigee is unknown
+    /// (a scenario file's, or tracking stored before it was recorded): then its pairs' expected
+    /// separations (`PairSeparation::expected_separation_m`) are the worst phase's bound. It
+    /// does not enter the LP or what keeping pairs apart asks. Where the planes of a pair are
+    /// apart, the one ahead in node is ΔΩ cos i behind in its own argument of latitude when the
+    /// two are abreast, so its eccentricity vector counts turned by that
+    /// (`separation::PairEccentricity`): a e ΔΩ cos i, 140 m for the frozen e (0.00086) and the
+    /// 2.2° of three laps, as much as a Δe.
+    pub e_m: Option<[f64; 2]>,
 }
 
 impl RelativeState {
@@ -84,6 +97,21 @@ impl RelativeState {
         let of = |p: usize| if p == 1 { [0.0, 0.0] } else { initial[p - 2].de_m };
         let (x, y) = (of(a), of(b));
         (y[0] - x[0]).hypot(y[1] - x[1])
+    }
+
+    /// The mean eccentricity vectors of satellites a and b of `initial` (1-based, 1 the chief),
+    /// each times the chief's a [m], where every one needed is known (the chief's is a member's
+    /// own less its difference from the chief's).
+    #[must_use]
+    pub fn eccentricities_m(initial: &[Self], a: usize, b: usize) -> Option<PairEccentricity> {
+        let chief = initial
+            .iter()
+            .find_map(|s| s.e_m.map(|e| [e[0] - s.de_m[0], e[1] - s.de_m[1]]));
+        let of = |p: usize| if p == 1 { chief } else { initial[p - 2].e_m };
+        Some(PairEccentricity {
+            a_m: of(a)?,
+            b_m: of(b)?,
+        })
     }
 }
 

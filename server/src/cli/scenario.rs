@@ -360,6 +360,7 @@ impl Scenario {
                 draan_rad: offset("initial_draan_deg", sat.initial_draan_deg, -180.0, 180.0)?.to_radians(),
                 // A scenario deploys every satellite on one eccentricity vector.
                 de_m: [0.0, 0.0],
+                e_m: None,
             });
             let dtheta_f_rad = match (sat.dtheta_f_deg, sat.dtheta_f_rev) {
                 (Some(_), Some(_)) => {

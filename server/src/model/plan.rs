@@ -131,7 +131,7 @@ pub struct PlanInput {
 /// chord of the along-track angle Δθ + ΔΩ cos i and ε = a|Δe| (their eccentricity vectors'
 /// difference), with the cross-track term at its zero (it vanishes twice an orbit for equal
 /// inclinations), counted once the pair has been farther apart than the formation's
-/// `min_separation_km`.
+/// `min_separation_km`; beside it, the separation with the orbit's phase counted (`expected_km`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SeparationResult {
     /// One satellite.
@@ -153,6 +153,11 @@ pub struct SeparationResult {
     /// a|Δe| between them at the plan's start [m] (0 in plans made before it was counted).
     #[serde(default)]
     pub eccentricity_m: f64,
+    /// The separation then with the orbit's phase counted [km] (`PairSeparation::
+    /// expected_separation_m`): a prediction reported beside the bound the planner keeps, not
+    /// kept itself. Absent in plans made before it was reported.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expected_km: Option<f64>,
 }
 
 /// A bound the planner held a pair's relative Δθ within to keep it apart (`keep_apart`): the pair

@@ -805,6 +805,7 @@ async fn compute(
             da_m: m.relative.da_m,
             draan_rad: m.relative.draan_rad,
             de_m: m.relative.de_m,
+            e_m: m.relative.e_m,
         })
         .collect();
     let horizon_orbits = spec.horizon_orbits.max(2) as usize;
@@ -1202,6 +1203,7 @@ async fn compute(
             crossing: s.crossing,
             below_minimum: s.below_minimum,
             eccentricity_m: s.eccentricity_m,
+            expected_km: Some(s.expected_separation_m / 1e3),
         })
         .collect();
     let floor_limited = plan.floor_limited.iter().map(|&p| satellite_ids[p - 1]).collect();
