@@ -38,14 +38,29 @@ pub struct MeanElements {
     pub argp_rad: Option<f64>,
 }
 
+/// J3's frozen eccentricity e_f = −(J3 / 2 J2)(R_E / a) sin i of a mean orbit (`MeanElements::frozen_e`).
+#[must_use]
+pub fn frozen_e(a_m: f64, i_rad: f64) -> f64 {
+    use crate::constants::{J2, J3, R_EARTH_M};
+    -(J3 / (2.0 * J2)) * (R_EARTH_M / a_m) * i_rad.sin()
+}
+
+/// An eccentricity vector (x, y) turned by `angle_rad` about the frozen point (0, `frozen`), as J2
+/// turns it (at ω̇). Linear, so it holds for vectors scaled by a length too.
+#[must_use]
+pub fn turned_about_frozen((x, y): (f64, f64), frozen: f64, angle_rad: f64) -> (f64, f64) {
+    let (s, c) = angle_rad.sin_cos();
+    let y = y - frozen;
+    (c * x - s * y, s * x + c * y + frozen)
+}
+
 impl MeanElements {
     /// J3's frozen eccentricity e_f = −(J3 / 2 J2)(R_E / a) sin i, at ω = 90°: the point the mean
     /// eccentricity vector turns about (Chobotov, Orbital Mechanics, 3rd ed., §14.7: frozen orbits;
     /// 0.00086 at 440 km / 51.5°, as large as a CubeSat's e).
     #[must_use]
     pub fn frozen_e(&self) -> f64 {
-        use crate::constants::{J2, J3, R_EARTH_M};
-        -(J3 / (2.0 * J2)) * (R_EARTH_M / self.a_m) * self.i_rad.sin()
+        frozen_e(self.a_m, self.i_rad)
     }
 
     /// The mean eccentricity vector (e cos ω, e sin ω) `dt_s` later: J2 turns it at ω̇ about J3's
@@ -53,10 +68,12 @@ impl MeanElements {
     #[must_use]
     pub fn e_vector_after(&self, dt_s: f64) -> Option<(f64, f64)> {
         let w = self.argp_rad?;
-        let ef = self.frozen_e();
-        let (x, y) = (self.e * w.cos(), self.e * w.sin() - ef);
-        let (s, c) = (crate::mean_dynamics::j2_argp_rate(self.a_m, self.e, self.i_rad) * dt_s).sin_cos();
-        Some((c * x - s * y, s * x + c * y + ef))
+        let turn = crate::mean_dynamics::j2_argp_rate(self.a_m, self.e, self.i_rad) * dt_s;
+        Some(turned_about_frozen(
+            (self.e * w.cos(), self.e * w.sin()),
+            self.frozen_e(),
+            turn,
+        ))
     }
 
     /// The mean e and argument of perigee `dt_s` later (e unchanged when the perigee is unknown).

@@ -31,8 +31,8 @@ mod solve;
 pub use lp::{LinearProgram, ScaledProgram, SparseRow};
 pub use min_time::MinimumTime;
 pub use separation::{
-    PairEccentricity, PairSeparation, crossing_separation_m, frozen_eccentricity_m, phase_separation_m,
-    separations, worst_phase_separation_m,
+    PairEccentricity, PairSeparation, crossing_separation_m, phase_separation_m, separations,
+    worst_phase_separation_m,
 };
 pub use slots::{
     DaRates, SlotAllocation, SlotChoice, SlotOutcome, allocate, allocate_with_k3_scales, choose_slots,

@@ -37,6 +37,8 @@ use std::f64::consts::TAU;
 
 use super::{Plan, RelativeState};
 use crate::mean_dynamics::{LinearCoefficients, j2_argp_rate};
+use crate::mean_elements::{frozen_e, turned_about_frozen};
+use crate::relative::wrap_pi;
 
 /// The reference orbit as the separations use it.
 struct Orbit {
@@ -44,7 +46,7 @@ struct Orbit {
     inclination_rad: f64,
     /// J2's ω̇ (the eccentricity vectors turn at it).
     argp_rate_rad_s: f64,
-    /// a e_f (`frozen_eccentricity_m`).
+    /// a e_f (`mean_elements::frozen_e`), in the units of the eccentricity vectors.
     frozen_m: f64,
     /// Below this worst-phase separation the least over the phase is searched too.
     exact_below_m: f64,
@@ -118,13 +120,6 @@ fn relative(plan: &Plan, draan: &[Vec<f64>], a: usize, b: usize) -> Relative {
     }
 }
 
-/// A vector (x, y) turned by ω̇ over `dt_s` (J2's turn of an eccentricity vector about its
-/// centre: J3's frozen point for one satellite's, zero for a difference).
-fn eccentricity_vector_after_m(de_m: [f64; 2], argp_rate_rad_s: f64, dt_s: f64) -> [f64; 2] {
-    let (s, c) = (argp_rate_rad_s * dt_s).sin_cos();
-    [c * de_m[0] - s * de_m[1], s * de_m[0] + c * de_m[1]]
-}
-
 /// The mean eccentricity vectors of a pair's two satellites, each times the chief's a,
 /// a e (cos ω, sin ω) with ω from each one's own node [m].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -137,12 +132,13 @@ pub struct PairEccentricity {
 
 impl PairEccentricity {
     /// Both `dt_s` later: J2 turns each at ω̇ (`argp_rate_rad_s`) about J3's frozen point
-    /// (0, a e_f) (`MeanElements::e_vector_after`; `frozen_m` = a e_f).
+    /// (0, a e_f) (`mean_elements::turned_about_frozen`, as `MeanElements::e_vector_after`;
+    /// `frozen_m` = a e_f).
     #[must_use]
     pub fn after(&self, argp_rate_rad_s: f64, frozen_m: f64, dt_s: f64) -> Self {
         let turn = |e: [f64; 2]| {
-            let r = eccentricity_vector_after_m([e[0], e[1] - frozen_m], argp_rate_rad_s, dt_s);
-            [r[0], r[1] + frozen_m]
+            let (x, y) = turned_about_frozen((e[0], e[1]), frozen_m, argp_rate_rad_s * dt_s);
+            [x, y]
         };
         Self {
             a_m: turn(self.a_m),
@@ -162,14 +158,6 @@ impl PairEccentricity {
         let [x, y] = self.b_m;
         [c * x - s * y - self.a_m[0], s * x + c * y - self.a_m[1]]
     }
-}
-
-/// a e_f, J3's frozen eccentricity times a, of an orbit of inclination i (`MeanElements::frozen_e`:
-/// e_f = −(J3 / 2 J2)(R_E / a) sin i, so a e_f does not depend on a) [m].
-#[must_use]
-pub fn frozen_eccentricity_m(inclination_rad: f64) -> f64 {
-    use crate::constants::{J2, J3, R_EARTH_M};
-    -(J3 / (2.0 * J2)) * R_EARTH_M * inclination_rad.sin()
 }
 
 /// Samples of the orbit's phase over which `crossing_separation_m` looks for its minima before
@@ -269,8 +257,7 @@ pub fn crossing_separation_m(da_m: f64, de_m: [f64; 2], cross_track_m: f64) -> f
 /// The chord 2a sin(ψ/2) of ψ wrapped to (−π, π], signed (the along-track part of Δe adds to it
 /// or takes from it by the phase) [m].
 fn signed_chord_m(psi_rad: f64, sma_m: f64) -> f64 {
-    let wrapped = (psi_rad + std::f64::consts::PI).rem_euclid(TAU) - std::f64::consts::PI;
-    2.0 * sma_m * (0.5 * wrapped).sin()
+    2.0 * sma_m * (0.5 * wrap_pi(psi_rad)).sin()
 }
 
 /// √(max(|Δa| − ε, 0)² + max(c − 2ε, 0)²), c = 2a|sin(ψ/2)|: the separation whatever the phase
@@ -337,8 +324,7 @@ fn points(
     let distance = |psi: f64, da: f64, draan: f64, t_orbits: f64| {
         let bound = worst_phase_separation_m(psi, da, sma, ecc_m);
         let along = signed_chord_m(psi, sma);
-        let wrapped = (psi + std::f64::consts::PI).rem_euclid(TAU) - std::f64::consts::PI;
-        let phase = match de_at(t_orbits, draan * cos_i - wrapped) {
+        let phase = match de_at(t_orbits, draan * cos_i - wrap_pi(psi)) {
             Some(de) if bound < orbit.exact_below_m => {
                 phase_separation_m(da, Some(along), de, sma * draan * sin_i)
             }
@@ -348,11 +334,12 @@ fn points(
     };
     let mut out = Vec::with_capacity(plan.node_orbits.len());
     let psi0 = r.dtheta[0] + r.draan[0] * cos_i;
+    let (d_m, phase_m) = distance(psi0, r.da[0], r.draan[0], plan.node_orbits[0]);
     out.push(Point {
         t_orbits: plan.node_orbits[0],
         psi: psi0,
-        d_m: distance(psi0, r.da[0], r.draan[0], plan.node_orbits[0]).0,
-        phase_m: distance(psi0, r.da[0], r.draan[0], plan.node_orbits[0]).1,
+        d_m,
+        phase_m,
         da_m: r.da[0],
         crossing: false,
     });
@@ -401,20 +388,22 @@ fn points(
         for tau in roots {
             let t = t0 + tau / plan.period_s;
             let draan = r.draan[k] + (r.draan[k + 1] - r.draan[k]) * tau / h;
+            let (d_m, phase_m) = crossing(da(tau), draan, t);
             out.push(Point {
                 t_orbits: t,
                 psi: psi(tau),
-                d_m: crossing(da(tau), draan, t).0,
-                phase_m: crossing(da(tau), draan, t).1,
+                d_m,
+                phase_m,
                 da_m: da(tau),
                 crossing: true,
             });
         }
+        let (d_m, phase_m) = distance(psi(h), da(h), r.draan[k + 1], t1);
         out.push(Point {
             t_orbits: t1,
             psi: psi(h),
-            d_m: distance(psi(h), da(h), r.draan[k + 1], t1).0,
-            phase_m: distance(psi(h), da(h), r.draan[k + 1], t1).1,
+            d_m,
+            phase_m,
             da_m: da(h),
             crossing: false,
         });
@@ -440,7 +429,7 @@ pub fn separations(
         semi_major_axis_m,
         inclination_rad,
         argp_rate_rad_s: j2_argp_rate(semi_major_axis_m, 0.0, inclination_rad),
-        frozen_m: frozen_eccentricity_m(inclination_rad),
+        frozen_m: semi_major_axis_m * frozen_e(semi_major_axis_m, inclination_rad),
         exact_below_m: EXACT_BELOW_MINIMUMS * min_separation_m,
     };
     let mut out = Vec::with_capacity(n * (n - 1) / 2);
