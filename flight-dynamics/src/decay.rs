@@ -119,6 +119,73 @@ impl DragProfile {
         });
         1.0 + symmetric + eccentric
     }
+
+    /// The same profile with its perigee's term carried from `mean` instead: tracking measures
+    /// the eccentricity vector (drag moves it, beyond J2's turn), while the term's scale and the
+    /// harmonics follow the density's scale height, which changes only over kilometres of
+    /// descent. Without a perigee (in `mean` or in the profile), the profile is unchanged.
+    #[must_use]
+    pub fn with_eccentricity_of(&self, mean: &MeanElements) -> Self {
+        match (self.eccentric, mean.argp_rad) {
+            (Some(ecc), Some(_)) => Self {
+                eccentric: Some(Eccentric { mean: *mean, ..ecc }),
+                ..*self
+            },
+            _ => *self,
+        }
+    }
+
+    /// ∫ profile dt over `duration_s` flown from argument of latitude `theta0_rad` at the
+    /// constant rate `rate_rad_s`, starting `dt_s` after the mean state the profile was made for
+    /// [s of flight at the orbit's mean drag]. The harmonics integrate exactly; the eccentricity
+    /// vector is taken at the span's middle (J2 turns it by ~3° a day at 51.5°, a fraction of a
+    /// degree over the orbit or less the closed loop asks for).
+    #[must_use]
+    pub fn integral_s(&self, theta0_rad: f64, rate_rad_s: f64, duration_s: f64, dt_s: f64) -> f64 {
+        if duration_s <= 0.0 {
+            return 0.0;
+        }
+        let sweep = rate_rad_s * duration_s;
+        if sweep.abs() < 1e-9 {
+            return duration_s * self.at(theta0_rad, dt_s);
+        }
+        // sin mθ and cos mθ, m = 1..=HARMONICS, at both ends, by the angle-addition recurrence
+        // (two sin_cos instead of eight: the estimator asks for this at every step of its fits).
+        let multiples = |theta: f64| {
+            let (s1, c1) = theta.sin_cos();
+            let mut out = [(s1, c1); HARMONICS];
+            for m in 1..HARMONICS {
+                let (s, c) = out[m - 1];
+                out[m] = (s * c1 + c * s1, c * c1 - s * s1);
+            }
+            out
+        };
+        let (at0, at1) = (multiples(theta0_rad), multiples(theta0_rad + sweep));
+        // ∫ cos(mθ) dt and ∫ sin(mθ) dt for θ = θ0 + rate t (m = k + 1).
+        let trig = |k: usize| {
+            let ((s0, c0), (s1, c1)) = (at0[k], at1[k]);
+            let w = (k + 1) as f64 * rate_rad_s;
+            ((s1 - s0) / w, (c0 - c1) / w)
+        };
+        let symmetric: f64 = self
+            .harmonics
+            .iter()
+            .enumerate()
+            .map(|(k, (c, s))| {
+                let (ic, is) = trig(k);
+                c * ic + s * is
+            })
+            .sum();
+        let eccentric = self.eccentric.map_or(0.0, |ecc| {
+            ecc.mean
+                .e_vector_after(dt_s + 0.5 * duration_s)
+                .map_or(0.0, |(ex, ey)| {
+                    let (ic, is) = trig(0);
+                    ecc.scale * (ex * ic + ey * is)
+                })
+        });
+        duration_s + symmetric + eccentric
+    }
 }
 
 /// The cumulative drag of a mean track, ∫ profile(θ(t)) dt on a grid: seconds of flight at the
@@ -354,6 +421,80 @@ pub fn decay_model(
 mod tests {
     use super::*;
     use crate::constants::R_EARTH_M;
+
+    #[test]
+    fn val_the_profiles_integral_is_its_quadrature() {
+        // Analytic identity: the closed form of ∫ profile dt equals the profile integrated by
+        // the composite Simpson rule (2000 cells: error ~1e-12 of the span) over 0.3 and 0.95
+        // orbits (the closed loop integrates one orbit's window at most), from θ0 = 1.1 rad, with
+        // every harmonic and a perigee at e = 0.005. The closed form takes the eccentricity
+        // vector at the span's middle; J2 turns it about the frozen point at ω̇, so it moves by at
+        // most (e + e_frozen) |ω̇| |t − mid| and the difference is bounded by the term's scale
+        // times (e + e_frozen) |ω̇| D² / 4.
+        let mean = MeanElements {
+            a_m: R_EARTH_M + 440e3,
+            e: 0.005,
+            i_rad: 51.5_f64.to_radians(),
+            raan_rad: 0.3,
+            theta_rad: 0.0,
+            argp_rad: Some(0.7),
+        };
+        let profile = DragProfile {
+            harmonics: [(0.0, 0.0), (-0.12, 0.03), (0.02, -0.01), (0.005, 0.004)],
+            eccentric: Some(Eccentric { scale: 116.0, mean }),
+        };
+        let period = TAU * (mean.a_m.powi(3) / MU_EARTH_M3_S2).sqrt();
+        let rate = TAU / period;
+        let turn = crate::mean_dynamics::j2_argp_rate(mean.a_m, mean.e, mean.i_rad).abs();
+        let reach = 116.0 * (mean.e + mean.frozen_e()) * turn;
+        for (orbits, dt0) in [(0.3, 0.0), (0.95, 86_400.0)] {
+            let d = orbits * period;
+            let closed = profile.integral_s(1.1, rate, d, dt0);
+            let cells = 2000;
+            let h = d / f64::from(cells);
+            let f = |x: f64| profile.at(1.1 + rate * x, dt0 + x);
+            let simpson: f64 = (0..cells)
+                .map(|k| {
+                    let x = f64::from(k) * h;
+                    h / 6.0 * (f(x) + 4.0 * f(x + 0.5 * h) + f(x + h))
+                })
+                .sum();
+            let tolerance = reach * d * d / 4.0 + 1e-9 * d;
+            assert!(
+                (closed - simpson).abs() < tolerance,
+                "{orbits}: {closed} vs {simpson} (tolerance {tolerance})"
+            );
+            // Not trivially the span: the profile is far from flat over 0.3 orbits.
+            if orbits < 0.5 {
+                assert!((closed / d - 1.0).abs() > 0.05, "{}", closed / d);
+            }
+        }
+        assert!(profile.integral_s(1.1, rate, 0.0, 0.0).abs() < f64::MIN_POSITIVE);
+        // At the critical inclination (5 cos² i = 1) J2 does not turn the perigee: the closed
+        // form is then exact, and only the quadrature's own error (~1e-12 of the span) is left.
+        let critical = MeanElements {
+            i_rad: (1.0 / 5f64.sqrt()).acos(),
+            ..mean
+        };
+        let still = DragProfile {
+            eccentric: Some(Eccentric {
+                scale: 116.0,
+                mean: critical,
+            }),
+            ..profile
+        };
+        let d = 0.95 * period;
+        let h = d / 2000.0;
+        let f = |x: f64| still.at(1.1 + rate * x, 86_400.0 + x);
+        let simpson: f64 = (0..2000)
+            .map(|k| {
+                let x = f64::from(k) * h;
+                h / 6.0 * (f(x) + 4.0 * f(x + 0.5 * h) + f(x + h))
+            })
+            .sum();
+        let closed = still.integral_s(1.1, rate, d, 86_400.0);
+        assert!((closed - simpson).abs() < 1e-9 * d, "{closed} vs {simpson}");
+    }
 
     #[test]
     fn val_the_weighting_is_the_histories_own_where_the_drag_is_the_same_all_round() {

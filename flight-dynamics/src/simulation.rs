@@ -20,12 +20,12 @@ use thiserror::Error;
 
 use crate::atmosphere::{Atmosphere, AtmosphereError};
 use crate::constants::{MU_EARTH_M3_S2, R_EARTH_M};
-use crate::decay::effective_density_kg_m3;
+use crate::decay::{DragProfile, decay_model, effective_density_kg_m3};
 use crate::elements::{CartesianState, KeplerianElements};
 use crate::estimation::{DragEstimationSettings, DragEstimator, MeanAMeasurement};
 use crate::forces::ZonalGravity;
 use crate::integrator::IntegratorSettings;
-use crate::mean_dynamics::{LinearCoefficients, OrbitError, ReferenceOrbit};
+use crate::mean_dynamics::{LinearCoefficients, OrbitError, ReferenceOrbit, j2_secular_rates};
 use crate::mean_elements::{AveragingSettings, MeanElements, mean_elements};
 use crate::mean_track::{Decay, DragRatio};
 use crate::planner::{
@@ -475,7 +475,12 @@ pub fn simulate_with_progress(
         u_min: sc.u_min(),
         u_max: sc.u_max(),
         epoch: cfg.epoch,
+        wheres: vec![Vec::new(); n],
+        profiles: vec![Vec::new(); n],
     };
+    // With estimation, where each satellite is on its orbit as its tracking says: the last
+    // measurement's time, mean θ and θ's rate, to place the attitude flown on the profile.
+    let mut located: Vec<Option<(f64, f64, f64)>> = vec![None; n];
     let mut drag_estimates: Vec<Option<DragFactor>> = if cfg.estimate_drag.is_some() {
         vec![None; n]
     } else {
@@ -558,6 +563,37 @@ pub fn simulate_with_progress(
             };
             let now = cfg.epoch.plus_seconds(t);
             for (p, m) in means.iter().enumerate() {
+                // The profile the attitude is weighted by: made again every 5 km of descent (its
+                // shape follows the density's scale height, ~55 km here), its perigee's term
+                // carried from the tracking's eccentricity vector every 6 h between.
+                let last = flown.profiles[p].last().copied();
+                match last {
+                    Some(x) if (x.built_a_m - m.a_m).abs() <= PROFILE_REBUILD_M => {
+                        // Without a perigee the profile has no term to carry (and keeps the
+                        // time its term counts from).
+                        if t - x.t_s >= REESTIMATE_EVERY_S && m.argp_rad.is_some() {
+                            flown.profiles[p].push(ProfileAt {
+                                profile: x.profile.with_eccentricity_of(m),
+                                t_s: t,
+                                ..x
+                            });
+                        }
+                    }
+                    _ => {
+                        let model = decay_model(m, cfg.atmosphere.as_ref(), &now).map_err(|source| {
+                            SimulationError::Propagation {
+                                t_days: t / 86_400.0,
+                                source,
+                            }
+                        })?;
+                        flown.profiles[p].push(ProfileAt {
+                            profile: model.profile,
+                            t_s: t,
+                            built_a_m: m.a_m,
+                        });
+                    }
+                }
+                located[p] = Some((t, m.theta_rad, j2_secular_rates(m.a_m, m.e, m.i_rad).1));
                 let track = &mut tracked[p];
                 track.push(MeanAMeasurement {
                     epoch: now,
@@ -757,6 +793,15 @@ pub fn simulate_with_progress(
                     .clamp(sc.u_min(), sc.u_max());
                 u_per_orbit[p].push(u);
                 flown.duty[p].push((u - sc.u_min()) / (sc.u_max() - sc.u_min()));
+                if let (Some((t_m, theta_m, rate)), Some(last)) =
+                    (located[p], flown.profiles[p].len().checked_sub(1))
+                {
+                    flown.wheres[p].push(Where {
+                        theta0_rad: theta_m + rate * (t - t_m),
+                        rate_rad_s: rate,
+                        profile: last,
+                    });
+                }
                 let duty = (u - sc.u_min()) / (sc.u_max() - sc.u_min());
                 let t_switch = t + duty * period;
                 let (initial, switches): (AttitudeMode, Vec<(f64, AttitudeMode)>) = if duty <= 0.0 {
@@ -795,7 +840,12 @@ pub fn simulate_with_progress(
 
 /// The duty cycles flown: orbit k starts at `starts_s[k]` (seconds since `epoch`), lasts
 /// `periods_s[k]`, and satellite p flies HIGH_DRAG for the fraction `duty[p][k]` of it from its
-/// start, LOW_DRAG the rest (and LOW_DRAG outside the orbits recorded).
+/// start, LOW_DRAG the rest (and LOW_DRAG outside the orbits recorded). With estimation, also
+/// where on its orbit each satellite flew each orbit (`wheres[p][k]`, from its tracking), so the
+/// estimator counts the attitude as mean a feels it: a HIGH_DRAG window about a node takes ~15%
+/// more than its share of the orbit's time at 51.5° (`decay::DragProfile`). The orbits start at
+/// the ascending node at first and drift off it (they last a Keplerian period, a little less than
+/// θ takes to go round).
 #[derive(Debug, Clone)]
 struct Flown {
     starts_s: Vec<f64>,
@@ -804,6 +854,31 @@ struct Flown {
     u_min: f64,
     u_max: f64,
     epoch: crate::time::Epoch,
+    wheres: Vec<Vec<Where>>,
+    profiles: Vec<Vec<ProfileAt>>,
+}
+
+/// Descent after which a satellite's drag profile is made again [m]: its harmonics and its
+/// perigee's scale a/H + 3 follow the density's scale height H (~55 km at 440 km), a few per
+/// cent over 5 km, against the ~15% the profile is there to count.
+const PROFILE_REBUILD_M: f64 = 5e3;
+
+/// A satellite's drag profile as of `t_s` (seconds since the epoch), made at mean a
+/// `built_a_m`.
+#[derive(Debug, Clone, Copy)]
+struct ProfileAt {
+    profile: DragProfile,
+    t_s: f64,
+    built_a_m: f64,
+}
+
+/// Where a satellite began an orbit flown: its mean argument of latitude and rate, as its last
+/// measurement carried there, and the index of the profile current then.
+#[derive(Debug, Clone, Copy)]
+struct Where {
+    theta0_rad: f64,
+    rate_rad_s: f64,
+    profile: usize,
 }
 
 /// One satellite's attitude flown, as the estimator reads it.
@@ -813,6 +888,66 @@ struct FlownBy<'a> {
 }
 
 impl FlownBy<'_> {
+    /// (∫ w dt, ∫ w dt over HIGH_DRAG) in [a, b] (seconds since the epoch), w the drag profile
+    /// along the orbit where it was flown (1 on orbits not located, and outside those recorded).
+    fn weighted_seconds(&self, a: f64, b: f64) -> (f64, f64) {
+        let f = self.flown;
+        let (Some(duty), Some(wheres), Some(profiles)) =
+            (f.duty.get(self.p), f.wheres.get(self.p), f.profiles.get(self.p))
+        else {
+            return (b - a, 0.0);
+        };
+        if wheres.len() != f.starts_s.len() {
+            return (b - a, self.high_seconds(a, b));
+        }
+        let first = f.starts_s.partition_point(|&s| s <= a).saturating_sub(1);
+        let (mut total, mut high, mut covered) = (0.0, 0.0, 0.0);
+        for k in first..f.starts_s.len() {
+            let s = f.starts_s[k];
+            if s >= b {
+                break;
+            }
+            let (w, at) = (wheres[k], profiles[wheres[k].profile]);
+            let piece = |x: f64, y: f64| {
+                if y <= x {
+                    return 0.0;
+                }
+                let theta = w.theta0_rad + w.rate_rad_s * (x - s);
+                at.profile.integral_s(theta, w.rate_rad_s, y - x, x - at.t_s)
+            };
+            let (x, y) = (s.max(a), (s + f.periods_s[k]).min(b));
+            if y <= x {
+                continue;
+            }
+            total += piece(x, y);
+            covered += y - x;
+            let e = s + duty.get(k).copied().unwrap_or(0.0) * f.periods_s[k];
+            high += piece(x, e.min(y));
+        }
+        // Outside the orbits recorded: the same drag all round, LOW_DRAG.
+        (total + (b - a - covered).max(0.0), high)
+    }
+
+    /// The drag profile where the satellite was at `x` (seconds since the epoch), 1 where not
+    /// located.
+    fn weight_at(&self, x: f64) -> f64 {
+        let f = self.flown;
+        let (Some(wheres), Some(profiles)) = (f.wheres.get(self.p), f.profiles.get(self.p)) else {
+            return 1.0;
+        };
+        let Some(k) = f.starts_s.partition_point(|&s| s <= x).checked_sub(1) else {
+            return 1.0;
+        };
+        match wheres.get(k) {
+            Some(w) if wheres.len() == f.starts_s.len() && x < f.starts_s[k] + f.periods_s[k] => {
+                let at = profiles[w.profile];
+                at.profile
+                    .at(w.theta0_rad + w.rate_rad_s * (x - f.starts_s[k]), x - at.t_s)
+            }
+            _ => 1.0,
+        }
+    }
+
     /// Seconds of HIGH_DRAG in [a, b] (seconds since the epoch), exactly.
     fn high_seconds(&self, a: f64, b: f64) -> f64 {
         let f = self.flown;
@@ -848,11 +983,13 @@ impl FlownBy<'_> {
 
 impl DragRatio for FlownBy<'_> {
     fn u_at(&self, t: &crate::time::Epoch) -> f64 {
-        if self.high_at(t.seconds_since(&self.flown.epoch)) {
+        let x = t.seconds_since(&self.flown.epoch);
+        let u = if self.high_at(x) {
             self.flown.u_max
         } else {
             self.flown.u_min
-        }
+        };
+        u * self.weight_at(x)
     }
 
     fn mean_u(&self, a: &crate::time::Epoch, b: &crate::time::Epoch) -> f64 {
@@ -863,8 +1000,8 @@ impl DragRatio for FlownBy<'_> {
         if y <= x {
             return self.u_at(a);
         }
-        let h = self.high_seconds(x, y) / (y - x);
-        self.flown.u_min + (self.flown.u_max - self.flown.u_min) * h
+        let (total, high) = self.weighted_seconds(x, y);
+        (self.flown.u_min * total + (self.flown.u_max - self.flown.u_min) * high) / (y - x)
     }
 }
 

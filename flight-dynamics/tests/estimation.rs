@@ -381,7 +381,8 @@ fn fly(density_scale: f64, area_factor: f64, days: usize) -> Flown {
 }
 
 fn recovers(density_scale: f64, area_factor: f64, truth: f64) {
-    // Achieved: 0.6978 ± 0.0063 for 0.7 (−0.35σ), 0.8475 ± 0.0063 for 0.85 (−0.40σ).
+    // Achieved: 0.6978 ± 0.0063 for 0.7 (−0.35σ), 1.2965 ± 0.0062 for 1.3 (−0.56σ), 0.8475 ±
+    // 0.0063 for 0.85 (−0.40σ), 1.1468 ± 0.0062 for 1.15 (−0.51σ).
     // Ten days flown; the first three fitted with σ_a = 20 m of tracking noise added to each
     // mean a (seeded), the next week predicted from the fit (what a command plan's mean-orbit
     // carry does) and compared with the noise-free truth.
@@ -431,7 +432,7 @@ fn recovers(density_scale: f64, area_factor: f64, truth: f64) {
     );
     // The same fit without the noise: what is left is the model's own error, the effective
     // density's 0.3% at 440 km / e = 0.0005 (tests/decay.rs: measured / model 0.9969 over a day
-    // at full drag). Achieved: f̂ / truth = 0.9978 in both cases, residual RMS 0.1 m. Tolerance
+    // at full drag). Achieved: f̂ / truth = 0.9978 in all four cases, residual RMS 0.08–0.15 m. Tolerance
     // 0.5% (the effective density's stated accuracy is 1%).
     let clean = est.estimate(truth_fit, &att).unwrap();
     eprintln!(
@@ -463,8 +464,8 @@ fn recovers(density_scale: f64, area_factor: f64, truth: f64) {
     eprintln!(
         "the week's worst error: {err_f:.1} m with f̂ (predicted 1-σ up to {sigma_end:.1} m), {err_1:.1} m with f = 1"
     );
-    // Achieved: 2.1 m (f = 0.7) and 2.7 m (f = 0.85) with f̂, predicted 1-σ up to 29 m; with
-    // f = 1, 1185 m and 605 m.
+    // Achieved: 2.1 / 3.9 / 2.7 / 3.6 m (f = 0.7 / 1.3 / 0.85 / 1.15) with f̂, predicted 1-σ up
+    // to 29–31 m; with f = 1, 1185 / 1201 / 605 / 588 m.
     // With f̂ the error stays within 3 predicted σ plus 3 m of the model's own error (0.3% of
     // the week's decay, which the fit takes mostly into f̂); with f = 1 it is |1 − f| / f of the
     // week's decay (~0.43 × 2.8 km at f = 0.7).
@@ -480,4 +481,14 @@ fn val_the_propagator_flown_in_air_thirty_percent_thinner_gives_f_0_7() {
 #[test]
 fn val_the_propagator_flown_with_fifteen_percent_less_area_gives_f_0_85() {
     recovers(1.0, 0.85, 0.85);
+}
+
+#[test]
+fn val_the_propagator_flown_in_air_thirty_percent_denser_gives_f_1_3() {
+    recovers(1.3, 1.0, 1.3);
+}
+
+#[test]
+fn val_the_propagator_flown_with_fifteen_percent_more_area_gives_f_1_15() {
+    recovers(1.0, 1.15, 1.15);
 }

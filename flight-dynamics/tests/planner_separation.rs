@@ -523,6 +523,17 @@ fn kept_apart_settings() -> PlannerSettings {
     }
 }
 
+/// Scenario 1 and its plan kept a kilometre apart, which holds some pairs back with bounds.
+fn scenario_1_kept_apart() -> (PlanRequest, Plan) {
+    let req = scenario_1();
+    let plan = FormationProblem::new(req.clone())
+        .unwrap()
+        .solve(&kept_apart_settings())
+        .unwrap();
+    assert!(!plan.separation_bounds.is_empty());
+    (req, plan)
+}
+
 /// The plan's state at node `k` as the start of a re-plan over the rest of its horizon.
 fn from_node(req: &PlanRequest, plan: &Plan, k: usize) -> PlanRequest {
     let draan = plan.predicted_draan_rad(&req.coefficients, &vec![0.0; req.n_satellites - 1]);
@@ -561,12 +572,7 @@ fn val_a_replan_that_carries_the_plans_bounds_flies_the_rest_of_that_plan() {
     // optimal from there under the same constraints: the re-plan's cost is the original's cost
     // from orbit 300 on (1e-6 relative: the solvers' gaps), and every bound holds it again.
     let settings = kept_apart_settings();
-    let req = scenario_1();
-    let plan = FormationProblem::new(req.clone())
-        .unwrap()
-        .solve(&settings)
-        .unwrap();
-    assert!(!plan.separation_bounds.is_empty());
+    let (req, plan) = scenario_1_kept_apart();
     let k = 300;
     let rest = from_node(&req, &plan, k);
     let (problem, broken) = FormationProblem::new(rest.clone())
@@ -644,4 +650,100 @@ fn carried_bounds_that_leave_no_plan_from_the_new_start_are_dropped_for_a_fresh_
         .solve(&kept_apart_settings())
         .unwrap();
     assert!((plan.paper_cost / fresh.paper_cost - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_carried_bound_with_a_tighter_copy_is_held_once() {
+    // A re-plan carries its predecessor's bounds and may add a tighter copy of one: the looser
+    // cannot bind, so the problem holds the tighter alone, whichever order they come in, and an
+    // exact repeat is held once (the feasible set is the same: a logical identity, no numbers).
+    let (req, plan) = scenario_1_kept_apart();
+    let looser: Vec<ThetaBound> = plan
+        .separation_bounds
+        .iter()
+        .map(|b| ThetaBound {
+            lower_rad: b.lower_rad - 1e-3,
+            upper_rad: b.upper_rad + 1e-3,
+            from_node: b.from_node + 1,
+            ..*b
+        })
+        .collect();
+    let rest = from_node(&req, &plan, 300);
+    let base = FormationProblem::new(rest).unwrap();
+    let (tight_only, _) = base.with_separation_bounds(&plan.separation_bounds).unwrap();
+    for order in [
+        [looser.clone(), plan.separation_bounds.clone()].concat(),
+        [plan.separation_bounds.clone(), looser.clone()].concat(),
+        [plan.separation_bounds.clone(), plan.separation_bounds.clone()].concat(),
+    ] {
+        let (held, broken) = base.with_separation_bounds(&order).unwrap();
+        assert!(broken.is_empty(), "{broken:?}");
+        assert_eq!(held, tight_only);
+    }
+    // Looser on one side and tighter on the other, or tighter but holding only later: neither
+    // implies the other.
+    let x = ThetaBound {
+        a: 1,
+        b: 2,
+        lower_rad: 0.0,
+        upper_rad: 1.0,
+        from_node: 1,
+    };
+    let shifted = ThetaBound {
+        lower_rad: -0.5,
+        upper_rad: 0.5,
+        ..x
+    };
+    let later = ThetaBound {
+        lower_rad: 0.1,
+        upper_rad: 0.9,
+        from_node: 2,
+        ..x
+    };
+    for y in [shifted, later] {
+        assert!(!x.implies(&y) && !y.implies(&x), "{y:?}");
+    }
+    assert!(x.implies(&x));
+}
+
+#[test]
+fn val_an_l1_optimum_that_crosses_the_chiefs_place_while_braking_is_held_fast_through_it() {
+    // One member, ℓ = 1, Δθ_f = 0.5°, from the chief's place and orbit. ΔΩ follows Δθ by k4, so
+    // ψ = Δθ (1 + k4 cos i) reaches 360° at Δθ_c = 360° / (1 + k4 cos i), 0.04° of Δθ before the
+    // target: there the single pair's L1 optimum (time-optimal, bang-bang) is braking, its Δa
+    // falling by r = |k3| T (u_max − u_min) a step while Δθ moves |k1| T Δa a step, so it
+    // crosses with the Δa that stops it in the Δθ left (analytic: Δa² = 2 r (Δθ* − Δθ_c) /
+    // (|k1| T), ≈ 0.2 km), well under the 1 km minimum. Kept apart, the crossing its target
+    // needs is held fast instead (a gate, not a wall: the pair must pass), passed at least the
+    // minimum apart, at no less than the L1 cost, the target still reached.
+    let req = request(440.0, 51.5, 10.0, 3000, vec![t(0.5 / 360.0, 1)]);
+    let c = req.coefficients;
+    let (r0, inc) = (req.orbit.semi_major_axis_m(), req.orbit.inclination_rad());
+    let theta_star = req.targets[0].unwrapped_rad();
+    let theta_c = std::f64::consts::TAU / (1.0 + c.k4 * inc.cos());
+    let rate = (c.k3_m_per_s * c.period_s * (req.u_max - req.u_min)).abs();
+    let braking_da = (2.0 * rate * (theta_star - theta_c) / (c.k1_rad_per_m_s.abs() * c.period_s)).sqrt();
+    assert!(braking_da < 400.0, "{braking_da}");
+    let canonical = FormationProblem::new(req.clone())
+        .unwrap()
+        .solve(&PlannerSettings::default())
+        .unwrap();
+    let s = separations(&canonical, &c, r0, inc, &[RelativeState::default()], 1000.0)[0];
+    // Within one step's change of Δa of the analytic braking (the zero-order hold's grid; 212 m
+    // against the LP's 211.6 m when written).
+    assert!(s.crossing && s.below_minimum, "{s:?}");
+    assert!(
+        (s.da_m.abs() - braking_da).abs() < rate,
+        "{s:?} vs {braking_da} m"
+    );
+    let plan = FormationProblem::new(req)
+        .unwrap()
+        .solve(&kept_apart_settings())
+        .unwrap();
+    assert!(!plan.crossing_gates.is_empty(), "{:?}", plan.separation_bounds);
+    for s in &plan.separations {
+        assert!(s.min_separation_m >= 1000.0 - 1e-3 && !s.below_minimum, "{s:?}");
+    }
+    assert!(plan.paper_cost >= canonical.paper_cost * (1.0 - 1e-9));
+    assert!((plan.pairs[0].final_dtheta_rad - plan.pairs[0].target_dtheta_rad).abs() < 1e-6);
 }

@@ -878,3 +878,56 @@ fn a_monte_carlo_setting_out_of_range_names_its_flag_and_its_flags_need_the_camp
     assert!(!out.status.success());
     assert!(stderr(&out).contains("--monte-carlo"), "{}", stderr(&out));
 }
+
+#[test]
+fn simulate_with_assigned_slots_is_established_sooner_than_in_the_manifests_order() {
+    // The staggered release: the manifest's order sends each satellite across another's path.
+    // Allocated by the pairwise minimum times (closed-form bang–coast–bang, a lower bound on any
+    // plan since members share the chief), the closed loop (J2..J6, drag, e = 0.005, re-planning
+    // every five orbits) must be established sooner than in the given order, and no sooner than
+    // the allocation's own bound: its latest pairwise minimum time.
+    let fly = |assign: bool| {
+        let mut cmd = bin();
+        cmd.args(["simulate", "--json", "--no-open-loop"]);
+        if assign {
+            cmd.arg("--assign-slots");
+        }
+        let out = run(cmd.arg(scenario("staggered-release-4sat.toml")));
+        assert!(out.status.success(), "{}", stderr(&out));
+        json(&out)
+    };
+    let (given, assigned) = (fly(false), fly(true));
+    for r in [&given, &assigned] {
+        assert_eq!(r["stop"], "converged", "{r}");
+    }
+    let slots = &assigned["slots"];
+    assert_eq!(slots["taken"], "chosen", "{slots}");
+    let moved = slots["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["given_slot"] != m["slot"])
+        .count();
+    assert!(moved >= 2, "{slots}");
+    let (t_given, t_assigned) = (
+        given["t_f_days"].as_f64().unwrap(),
+        assigned["t_f_days"].as_f64().unwrap(),
+    );
+    assert!(t_assigned < t_given, "{t_assigned} vs {t_given} days");
+    // The reference orbit's period converts the bound to days: 2π √(a³/μ) at 440 km above the
+    // WGS-84 equatorial radius, 5,603 s.
+    let a_m: f64 = 6_378_137.0 + 440e3;
+    let period_s = std::f64::consts::TAU * (a_m.powi(3) / 3.986_004_418e14).sqrt();
+    let bound_days = slots["bottleneck_orbits"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("a member cannot reach its slot: {slots}"))
+        * period_s
+        / 86_400.0;
+    assert!(
+        t_assigned >= bound_days,
+        "{t_assigned} vs the bound {bound_days} days"
+    );
+    eprintln!(
+        "established in {t_assigned:.1} days allocated, {t_given:.1} in the manifest's order (bound {bound_days:.1})"
+    );
+}

@@ -28,6 +28,18 @@ use common::twin::SCENARIO_1;
 const MAX_DAYS: f64 = 110.0;
 
 async fn fly(faults: Faults, density: Option<f64>, keep_apart: Option<bool>) -> (TwinReport, Flown) {
+    fly_sky(faults, density, Vec::new(), keep_apart, MAX_DAYS).await
+}
+
+/// [`fly`] with each satellite's true area `area_scales` times its registered one, for at most
+/// `days`.
+async fn fly_sky(
+    faults: Faults,
+    density: Option<f64>,
+    area_scales: Vec<f64>,
+    keep_apart: Option<bool>,
+    days: f64,
+) -> (TwinReport, Flown) {
     // The service's warnings (a refused re-plan, say) when asked for.
     if std::env::var_os("RUST_LOG").is_some() {
         dragfleet::server::init_logging("warn");
@@ -44,7 +56,8 @@ async fn fly(faults: Faults, density: Option<f64>, keep_apart: Option<bool>) -> 
         seed,
         ..TwinSettings::default()
     };
-    let (db, service, mut twin) = common::twin::scenario_1(faults, density, settings).await;
+    let (db, service, mut twin) =
+        common::twin::scenario_1_with_areas(faults, density, area_scales, settings).await;
     let mut show = |s: &dragfleet::twin::TwinSample, _: &TwinReport| {
         if (s.t_days.round() as i64) % 10 == 0 {
             let e: Vec<String> = s
@@ -67,7 +80,7 @@ async fn fly(faults: Faults, density: Option<f64>, keep_apart: Option<bool>) -> 
             );
         }
     };
-    let report = twin.run(&service, MAX_DAYS, &mut show).await.unwrap();
+    let report = twin.run(&service, days, &mut show).await.unwrap();
     for a in &report.approaches {
         match (a.parted_days, a.least) {
             (Some(p), Some(e)) => eprintln!(
@@ -342,6 +355,66 @@ async fn val_the_twin_forms_scenario_1_with_a_30_percent_denser_atmosphere_and_a
     settled_within_tolerances(&twin);
     estimated(&flown, 1.3);
     apart_in_truth(&twin);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn val_the_nightly_estimates_recover_a_thinner_atmosphere_and_each_satellites_area_error() {
+    // The sky flies 0.7 times the model's density, sat-2 with 15% less area than registered and
+    // sat-3 with 15% more (the issue's ±30% and ±15%). Each satellite's factor is then the
+    // density scale times its area scale (the service's decay model is the propagator's own,
+    // `decay::effective_density_kg_m3`): 0.7, 0.595, 0.805, 0.7. Over the first 20 days (the
+    // fleet spreading out, maneuvering every night's plan), each latest estimate must cover its
+    // truth within 4σ, as `estimated` holds the other twins' (the σ is still somewhat short
+    // while the fleet maneuvers), and the ratio sat-3 / sat-2, which the atmosphere cancels
+    // from, the areas' 1.15 / 0.85 within 4σ of the ratio (σ's in quadrature, relative).
+    let truth = [0.7, 0.7 * 0.85, 0.7 * 1.15, 0.7];
+    let (_, flown) = fly_sky(
+        Faults::default(),
+        Some(0.7),
+        vec![1.0, 0.85, 1.15, 1.0],
+        None,
+        20.0,
+    )
+    .await;
+    let ids: Vec<i64> = flown.plans[0].result.satellite_ids.clone();
+    assert_eq!(flown.estimates.len(), 4, "{:?}", flown.estimates);
+    let of = |k: usize| {
+        flown
+            .estimates
+            .iter()
+            .find(|e| e.satellite_id == ids[k])
+            .unwrap_or_else(|| panic!("no estimate of satellite {}", ids[k]))
+    };
+    for (k, t) in truth.iter().enumerate() {
+        let e = of(k);
+        eprintln!(
+            "satellite {}: f = {:.4} ± {:.4} (truth {t:.4}, {:+.2}σ), χ²/ν {:.2}",
+            k + 1,
+            e.factor,
+            e.sigma,
+            (e.factor - t) / e.sigma,
+            e.chi2_reduced
+        );
+        assert!((e.factor - t).abs() <= 4.0 * e.sigma, "{e:?} against {t}");
+        assert_eq!(e.created_by, "scheduler");
+    }
+    let (a, b) = (of(1), of(2));
+    // Useful estimates: σ under a tenth of the 15% area errors they are there to find.
+    for e in [a, b] {
+        assert!(e.sigma < 0.015, "{e:?}");
+    }
+    let ratio = b.factor / a.factor;
+    let sigma = ratio * ((a.sigma / a.factor).powi(2) + (b.sigma / b.factor).powi(2)).sqrt();
+    // The areas differ, and the estimates say so beyond their noise.
+    assert!((ratio - 1.0).abs() > 4.0 * sigma, "ratio {ratio:.4} ± {sigma:.4}");
+    eprintln!(
+        "sat-3 / sat-2: {ratio:.4} ± {sigma:.4} (areas {:.4})",
+        1.15 / 0.85
+    );
+    assert!(
+        (ratio - 1.15 / 0.85).abs() <= 4.0 * sigma,
+        "ratio {ratio:.4} ± {sigma:.4}"
+    );
 }
 
 /// Kept apart, every pair's closest approach in the truth once parted is at least the formation's

@@ -760,6 +760,27 @@ const scenarios = {
       return all;
     };
     const at = await check('full range');
+    // The crossings marked on the Δθ chart are the planner's: where a pair's closest approach is
+    // at a crossing (`separations[].crossing`, the server's ψ = Δθ + ΔΩ cos i along the LP's
+    // exact zero-order hold), the chart lists that pair passing within an orbit of it (the chart
+    // interpolates ψ linearly between the plan's nodes, one orbit apart).
+    const plans = await (await page.request.get(`${base}/api/v1/formations/1/plans?limit=1`, { headers: { Authorization: SEEDER_AUTH } })).json();
+    const latest = await (await page.request.get(`${base}/api/v1/plans/${plans[0].id}`, { headers: { Authorization: SEEDER_AUTH } })).json();
+    const sats = await (await page.request.get(`${base}/api/v1/satellites`, { headers: { Authorization: SEEDER_AUTH } })).json();
+    const nameOf = new Map((sats.items || sats).map((x) => [x.id, x.name]));
+    const listed = (await page.locator('#formation-crossings').count()) ? await page.locator('#formation-crossings').textContent() : '';
+    const marked = [...listed.matchAll(/(\S+) × (\S+) (\d{4}-\d\d-\d\dT\d\d:\d\dZ)/g)].map((m) => ({ pair: [m[1], m[2]].sort().join(' × '), t: Date.parse(m[3]) / 1000 }));
+    const atCrossing = latest.result.separations.filter((x) => x.crossing);
+    // The ℓ = 2 member must pass the chief's place once (ψ from its start to 720° (1 + k4 cos i)
+    // ≈ 719°), nearer there than anywhere else on the way (elsewhere degrees apart along the track).
+    assert(atCrossing.length >= 1, `the plan reports a closest approach at a crossing (${JSON.stringify(latest.result.separations)})`);
+    for (const x of atCrossing) {
+      const pair = [nameOf.get(x.satellite_id), nameOf.get(x.other_satellite_id)].sort().join(' × ');
+      const t = Date.parse(x.at) / 1000;
+      const near = marked.filter((m) => m.pair === pair && Math.abs(m.t - t) <= latest.result.period_s);
+      assert(near.length === 1, `the planner's crossing ${pair} at ${x.at} is marked once within an orbit (${listed})`);
+    }
+    log(`crossings marked: ${marked.length} (${listed.slice(0, 200)}); the planner's closest approaches at a crossing: ${atCrossing.length}`);
     const labels = at.map((c) => c.g.yLabel);
     assert(labels.includes('Spherical distance [km]'), `the y label is whole (${labels.join(', ')})`);
     // Zoom in six times (to hours) and out again: readable at every step.

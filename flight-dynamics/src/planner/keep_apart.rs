@@ -102,7 +102,7 @@ fn rounds_from(
                 }
                 gates.push(gate);
             } else if let Some(wall) = wall
-                && (current.theta_bounds().contains(&wall) || walls.contains(&wall))
+                && (current.theta_bounds_imply(&wall) || walls.iter().any(|w: &ThetaBound| w.implies(&wall)))
             {
                 return Err(too_close(s, settings, "the bound that should keep them apart did not: lower min_separation_km or change the targets".into()));
             }

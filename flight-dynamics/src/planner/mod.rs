@@ -282,6 +282,19 @@ impl ThetaBound {
     pub fn applies_at(&self, k: usize) -> bool {
         k >= self.from_node
     }
+
+    /// Whether holding this bound holds `other` too: the same pair, from the same node or
+    /// earlier, within a range inside `other`'s. A re-plan carries its predecessor's bounds and
+    /// adds its own, often a tighter copy of one carried; the looser copy is then a row that
+    /// cannot bind.
+    #[must_use]
+    pub fn implies(&self, other: &Self) -> bool {
+        self.a == other.a
+            && self.b == other.b
+            && self.from_node <= other.from_node
+            && self.lower_rad >= other.lower_rad
+            && self.upper_rad <= other.upper_rad
+    }
 }
 
 /// A crossing a pair's targets need, held fast (`keep_apart`): the pair passes the place along
@@ -977,11 +990,23 @@ impl FormationProblem {
         p
     }
 
-    /// This problem with more bounds on relative Δθ.
+    /// This problem with `more` bounds, each left out where one it has already implies it, and
+    /// replacing those it implies: the feasible set is the same, without rows that cannot bind.
     pub(crate) fn with_theta_bounds(&self, more: &[ThetaBound]) -> Self {
         let mut p = self.clone();
-        p.theta_bounds.extend_from_slice(more);
+        for b in more {
+            if p.theta_bounds.iter().any(|kept| kept.implies(b)) {
+                continue;
+            }
+            p.theta_bounds.retain(|kept| !b.implies(kept));
+            p.theta_bounds.push(*b);
+        }
         p
+    }
+
+    /// Whether the bounds already held imply `bound`.
+    pub(crate) fn theta_bounds_imply(&self, bound: &ThetaBound) -> bool {
+        self.theta_bounds.iter().any(|kept| kept.implies(bound))
     }
 
     /// This problem without bounds on relative Δθ or crossings held fast.
@@ -1025,7 +1050,7 @@ impl FormationProblem {
             }
             if !self.req.separation_bound_can_hold(b) {
                 broken.push(*b);
-            } else if !self.theta_bounds.contains(b) && !kept.contains(b) {
+            } else {
                 kept.push(*b);
             }
         }

@@ -90,6 +90,7 @@ pub fn demo_fleet(scenario: &Scenario) -> Result<Fleet, ScenarioError> {
         epoch: cfg.epoch,
         atmosphere: cfg.atmosphere.clone(),
         density_scale: cfg.density_scale,
+        area_scales: cfg.area_scales.clone(),
         da_min_km: p.da_min_km,
         da_max_km: p.da_max_km,
         horizon_orbits: cfg.horizon_orbits as i64,

@@ -1261,7 +1261,9 @@ async fn compute(
             .chain(
                 carried
                     .iter()
-                    .filter(|b| !plan.separation_bounds.contains(b))
+                    // A carried bound the plan holds a tighter copy of is not dropped: the
+                    // tighter one holds it (and is listed as this plan's own).
+                    .filter(|b| !plan.separation_bounds.iter().any(|held| held.implies(b)))
                     .map(|b| (b, "no plan from where the pairs are now keeps it: planned afresh")),
             )
             .map(|(b, why)| {

@@ -71,6 +71,9 @@ pub struct Fleet {
     pub atmosphere: Arc<dyn Atmosphere>,
     /// True density / model density.
     pub density_scale: DensityScale,
+    /// Each satellite's true drag area over the one registered with the service, chief first
+    /// (empty: all as registered): the area errors a drag estimate is there to find.
+    pub area_scales: Vec<f64>,
     /// Formation Δa bounds [km].
     pub da_min_km: f64,
     /// Formation Δa bounds [km].
@@ -314,6 +317,15 @@ impl Twin {
                 "the step must be positive and no longer than the tracking and operator cadences".into(),
             ));
         }
+        if !fleet.area_scales.is_empty()
+            && (fleet.area_scales.len() != fleet.names.len()
+                || fleet.area_scales.iter().any(|s| !(s.is_finite() && *s > 0.0)))
+        {
+            return Err(sky(format!(
+                "area_scales: one positive factor per satellite ({} satellites), or none",
+                fleet.names.len()
+            )));
+        }
         let sc = fleet.spacecraft;
         let high = sc.drag_area_per_mass_m2_kg();
         let low = high * sc.u_min() / sc.u_max();
@@ -329,8 +341,14 @@ impl Twin {
         let states = deployed(&fleet.initial, fleet.names.len(), fleet.dispersion, &[]);
         let mut sats = Vec::with_capacity(fleet.names.len());
         for (k, (name, s)) in fleet.names.iter().zip(states).enumerate() {
-            let prop = Propagator::new(forces.clone(), IntegratorSettings::default(), high, low)
-                .map_err(|e| sky(e.to_string()))?;
+            let area = fleet.area_scales.get(k).copied().unwrap_or(1.0);
+            let prop = Propagator::new(
+                forces.clone(),
+                IntegratorSettings::default(),
+                high * area,
+                low * area,
+            )
+            .map_err(|e| sky(e.to_string()))?;
             // Catalogue numbers from the 90000s, the range analysts use for objects not (yet)
             // in the public catalogue.
             let mut sat = SkySatellite::new(name.clone(), 90_001 + k as i64, prop, s, AttitudeMode::LowDrag);

@@ -15,11 +15,23 @@ pub async fn scenario_1(
     density: Option<f64>,
     settings: TwinSettings,
 ) -> (super::TestStore, DemoService, Twin) {
+    scenario_1_with_areas(faults, density, Vec::new(), settings).await
+}
+
+/// The same, each satellite's true drag area `area_scales` times the one registered (chief
+/// first; empty: all as registered).
+pub async fn scenario_1_with_areas(
+    faults: Faults,
+    density: Option<f64>,
+    area_scales: Vec<f64>,
+    settings: TwinSettings,
+) -> (super::TestStore, DemoService, Twin) {
     let db = super::sqlite().await;
     let mut fleet = demo_fleet(&Scenario::from_toml(SCENARIO_1).unwrap()).unwrap();
     if let Some(f) = density {
         fleet.density_scale = DensityScale::Constant(f);
     }
+    fleet.area_scales = area_scales;
     let service = DemoService::start(db.store.clone(), &fleet.epoch, "127.0.0.1:0".parse().unwrap())
         .await
         .unwrap();

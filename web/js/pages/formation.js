@@ -124,7 +124,7 @@ export async function render(root, params) {
   if (history.error) plots.append(errorBox(history.error, 'The measured history could not be loaded'));
   const measured = new Map((history.members || []).map((m) => [m.satellite_id, m.points]));
   plots.append(
-    h('p', { class: 'hint' }, 'Points: measured (tracking). Dashed: the latest plan’s prediction from its epoch. Dotted: the target. Red lines on the Δθ chart: where the plan has a pair pass the same place along the track (Δθ between them through a whole revolution), when only Δa and the cross-track offset keep them apart; the plan page lists each pair’s closest approach. The four charts zoom together.')
+    h('p', { class: 'hint' }, 'Points: measured (tracking). Dashed: the latest plan’s prediction from its epoch. Dotted: the target. Red lines on the Δθ chart: where the plan has a pair pass the same place along the track (Δθ + ΔΩ cos i between them through a whole revolution, on the plan’s own trajectory), when only Δa and the cross-track offset keep them apart; the plan page lists each pair’s closest approach. The four charts zoom together.')
   );
   const times = plan ? nodeTimes(plan) : [];
   const rowOf = (sid) => (plan ? plan.result.satellite_ids.indexOf(sid) - 1 : -1);
@@ -207,7 +207,7 @@ export async function render(root, params) {
         h(
           'p',
           { class: 'hint', id: 'formation-crossings' },
-          `Predicted crossings (red): ${crossings.map((c) => `${c.label} ${utc(c.x, { seconds: false })}`).join('; ')}.`
+          `Planned crossings (red): ${crossings.map((c) => `${c.label} ${utc(c.x, { seconds: false })}`).join('; ')}.`
         )
       );
     }
@@ -301,14 +301,32 @@ function driftFlag(formation, satName, state, plan) {
   return h('p', { class: 'flag flag-ok', id: 'drift-flag' }, badge('no drift', 'ok'), ` Measured states follow the plan flown${limits}.`);
 }
 
-// Where the plan has two satellites pass the same place along the track: the Δθ between them
-// (a member's own against the chief, or the difference of two members') through a multiple of
-// 360°, linearly between the plan's nodes. Starting exactly on one (deployed together) is not a
-// crossing.
+// Where the plan has two satellites pass the same place along the track, as the planner counts
+// it (`result.separations`): on the LP's own trajectory (`lp_dtheta_deg`, with ΔΩ moving with Δθ
+// by k4 from the plan's start, as in the LP), ψ = Δθ + ΔΩ cos i between them (a member's own
+// against the chief, or the difference of two members') through a multiple of 360°, linearly
+// between the plan's nodes. Δθ alone is not it: the satellite ahead in node is ΔΩ cos i behind in
+// its own argument of latitude when the two are abreast, so a member that ends a whole lap ahead
+// of the chief (Δθ* = 360°, ΔΩ* = 360° k4) stops short of the chief's place and never passes it.
+// Not the dashed prediction's: flown open loop over a long horizon, that drifts from the LP as
+// the satellites descend into denser air (the nightly re-plan corrects it). Starting exactly on
+// one (deployed together) is not a crossing.
 function predictedCrossings(plan, formation, times, rowOf, satName) {
-  const rows = formation.members
-    .map((m) => ({ id: m.satellite_id, y: rowOf(m.satellite_id) >= 0 ? plan.result.dtheta_deg[rowOf(m.satellite_id)] : null }))
-    .filter((r) => r.y && r.y.length === times.length);
+  const cosI = Math.cos(((plan.input.reference_inclination_deg ?? NaN) * Math.PI) / 180);
+  if (!Number.isFinite(cosI)) return [];
+  const psiOf = (m) => {
+    const r = rowOf(m.satellite_id);
+    if (r < 0) return null;
+    const init = (plan.input.initial || []).find((x) => x.satellite_id === m.satellite_id);
+    const lp = plan.result.lp_dtheta_deg ? plan.result.lp_dtheta_deg[r] : null;
+    if (lp && init && formation.k4 !== undefined) return lp.map((v) => v + (init.draan_deg + formation.k4 * (v - lp[0])) * cosI);
+    // Without the LP's own (older plans) or k4: the prediction's.
+    const dtheta = plan.result.dtheta_deg[r];
+    const draan = plan.result.draan_deg ? plan.result.draan_deg[r] : null;
+    if (!dtheta || !draan || draan.length !== dtheta.length) return null;
+    return dtheta.map((v, k) => v + draan[k] * cosI);
+  };
+  const rows = formation.members.map((m) => ({ id: m.satellite_id, y: psiOf(m) })).filter((r) => r.y && r.y.length === times.length);
   const pairs = rows.map((r) => ({ a: formation.chief_id, b: r.id, d: r.y }));
   for (let i = 0; i < rows.length; i += 1) {
     for (let j = i + 1; j < rows.length; j += 1) {
@@ -325,7 +343,7 @@ function predictedCrossings(plan, formation, times, rowOf, satName) {
         const c = 360 * n;
         if ((d0 - c) * (d1 - c) >= 0 && !(d1 === c && d0 !== c)) continue;
         const t = times[k - 1] + ((c - d0) / (d1 - d0)) * (times[k] - times[k - 1]);
-        out.push({ x: t, color: '#b00020', label: `${satName(a)} × ${satName(b)}` });
+        out.push({ x: t, color: '#b00020', label: `${satName(a)} × ${satName(b)}`, a, b });
       }
     }
   }
