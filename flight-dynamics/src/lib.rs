@@ -30,6 +30,7 @@ pub mod planner;
 pub mod propagator;
 pub mod relative;
 pub mod simulation;
+pub mod solar_cycle;
 pub mod spacecraft;
 pub mod sun;
 pub mod time;

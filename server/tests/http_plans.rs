@@ -11,7 +11,7 @@ use axum::http::StatusCode;
 use serde_json::{Value, json};
 
 use common::Client;
-use common::world::{E0, R0, World, at, world};
+use common::world::{E0, R0, World, at, world, world_tracked_at};
 use dragfleet::model::Epoch;
 use dragfleet::storage::Storage;
 
@@ -708,6 +708,88 @@ async fn a_plan_holds_every_satellite_above_the_formations_altitude_floor(store:
     assert!(!v["floor_limited"].as_array().unwrap().is_empty(), "{v}");
 }
 
+/// Solar cycle 25's expected course as the lifetime's documentation states it, written out here
+/// from its sources: maximum 2024-10-15 (SILSO; NASA/NOAA panel), 131 months of 365.2425/12 days
+/// (Hathaway 2015 §4.1), density ×10 from minimum to maximum (Emmert 2015): log offset
+/// (ln 10 / 2) cos(2π (t − t_max) / P).
+fn cycle_log_offset(t: &Epoch) -> f64 {
+    let max = at("2024-10-15T00:00:00Z");
+    let period_s = 131.0 * 365.2425 / 12.0 * 86_400.0;
+    0.5 * 10f64.ln() * (std::f64::consts::TAU * t.seconds_since(&max) / period_s).cos()
+}
+
+/// ∫ from `start` for `seconds` of the density relative to `reference`'s [s], by the trapezoid
+/// on hour steps (the integrand turns over years: 1e-9 relative).
+fn drag_seconds_at_the_cycle(reference: &Epoch, start: &Epoch, seconds: f64) -> f64 {
+    let steps = (seconds / 3600.0).ceil().max(1.0) as usize;
+    let h = seconds / steps as f64;
+    let off = cycle_log_offset(reference);
+    let g = |k: usize| (cycle_log_offset(&start.plus_seconds(k as f64 * h)) - off).exp();
+    h * ((0..=steps).map(g).sum::<f64>() - 0.5 * (g(0) + g(steps)))
+}
+
+async fn a_plans_lifetime_follows_the_solar_cycle_and_says_when_each_satellite_reenters(
+    store: Arc<dyn Storage>,
+) {
+    // The same formation tracked in January 2027 (the cycle declining, 27 months past maximum)
+    // and in March 2030 (near the expected minimum, 65 months past): the same orbits, so the same
+    // drag to spend after the plan in a static atmosphere (its density is the same at the same
+    // altitude; the plan's own decay is the static model's), but spent at the cycle's density
+    // relative to each plan's start. Equal drag from both is what the cycle predicts; equal
+    // lifetimes what a static atmosphere would.
+    let later = "2030-03-01T12:00:00Z";
+    let mut worlds = Vec::new();
+    for (name, tracked, norads) in [
+        ("cycle-2027", E0, (70001, 70002)),
+        ("cycle-2030", later, (70011, 70012)),
+    ] {
+        let w = world_tracked_at(store.clone(), json!({"name": name}), tracked, tracked, norads).await;
+        let c = Client::new(&w.ctx);
+        let (s, p) = c
+            .post_json(&format!("/api/v1/formations/{}/plans", w.formation), &json!({}))
+            .await;
+        assert_eq!(s, StatusCode::CREATED, "{p}");
+        worlds.push((at(tracked), p["result"].clone()));
+    }
+    let f = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    let month_s = 365.2425 / 12.0 * 86_400.0;
+    let mut spent = Vec::new();
+    for (start, r) in &worlds {
+        let nodes = r["node_orbits"].as_array().unwrap();
+        let end = start.plus_seconds(f(nodes.last().unwrap()) * f(&r["period_s"]));
+        let reentry = r["reentry_at"].as_array().unwrap();
+        let lifetimes = r["lifetime_months"].as_array().unwrap();
+        assert_eq!(reentry.len(), 2, "{r}");
+        for (l, t) in lifetimes.iter().zip(reentry) {
+            // The plan's end plus the lifetime it reports (a microsecond's rounding, and the
+            // lifetime's JSON digits: 1 s).
+            let t = t.as_str().unwrap_or_else(|| panic!("an instant: {t}"));
+            assert!(t.ends_with('Z'), "{t}");
+            let t = at(t);
+            let l_s = f(l) * month_s;
+            assert!(
+                (t.seconds_since(&end) - l_s).abs() < 1.0,
+                "{t:?} vs {end:?} + {l_s} s"
+            );
+            spent.push(drag_seconds_at_the_cycle(start, &end, l_s));
+        }
+    }
+    // Per satellite, 2027 against 2030. 0.5%: the mean elements from the two epochs' GPS
+    // states and the plans' end altitudes differ by the Earth's orientation only.
+    let life = |w: usize, i: usize| f(&worlds[w].1["lifetime_months"][i]);
+    for i in 0..2 {
+        let (a, b) = (spent[i], spent[2 + i]);
+        assert!((a / b - 1.0).abs() < 5e-3, "satellite {i}: {a} vs {b} s of drag");
+        // And the cycle matters: the lifetimes differ by far more than that.
+        assert!(
+            (life(0, i) / life(1, i) - 1.0).abs() > 0.1,
+            "{} vs {}",
+            life(0, i),
+            life(1, i)
+        );
+    }
+}
+
 on_both_backends!(
     a_plan_is_created_solved,
     a_plan_has_a_row_of_bounded_one_orbit_controls_per_satellite,
@@ -731,4 +813,5 @@ on_both_backends!(
     a_slot_allocation_uncrosses_members_given_each_others_slots_and_stores_nothing,
     a_slot_allocation_of_a_bad_formation_names_the_field,
     a_plan_holds_every_satellite_above_the_formations_altitude_floor,
+    a_plans_lifetime_follows_the_solar_cycle_and_says_when_each_satellite_reenters,
 );

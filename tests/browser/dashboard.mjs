@@ -370,6 +370,10 @@ const scenarios = {
     await page.getByRole('link', { name: `plan #${made[1]}`, exact: true }).click();
     await ready(page, 'plan');
     await page.locator(`section[aria-labelledby="s-plan-${made[1]}"]`).waitFor();
+    // Its lifetime table: months at the expected solar activity and the date each re-enters.
+    const life = page.locator('table', { has: page.locator('th', { hasText: 'Expected re-entry' }) });
+    const lifeText = await life.textContent();
+    assert(/expected solar activity/.test(lifeText) && /\d+\.\d months\d{4}-\d\d-\d\dT\d\d:\d\dZ/.test(lifeText), `the plan says when each satellite re-enters (${lifeText.slice(0, 300)})`);
     expectClean(problems, [SIGNED_OUT]);
   },
 
@@ -580,6 +584,7 @@ const scenarios = {
     // design.md: ℓ = 2 at 440 km / 51.5° with ±10 km needs at least ≈ 1116 orbits (bang-bang bound).
     assert(before.orbits >= 1116 * 0.98, `with ℓ = 2 the maneuver takes at least the analytic minimum (${before.orbits} orbits)`);
     assert(/Solved in \d/.test(before.text) && /not saved/.test(before.text), `the preview says how it was made (${before.text})`);
+    assert(/months to re-entry after it in LOW drag at the expected solar activity \(\d{4}-\d\d-\d\dT\d\d:\d\dZ\)/.test(before.text), `the preview says when the first satellite re-enters (${before.text})`);
     log('live plan, ℓ = 1, 2:', before.text.slice(0, 160));
     // The second member a quarter revolution past the first (the same slot would be a collision,
     // which the planner refuses): Δθ* = 450° needs less than the 720° minimum.

@@ -545,7 +545,7 @@ fn plan_table(r: &PlanReport) -> String {
             .collect();
         let _ = writeln!(
             s,
-            "\nlowest altitude {:.2} km ({}{}); lifetime after it {:.1} months in LOW drag",
+            "\nlowest altitude {:.2} km ({}{}); lifetime after it {:.1} months in LOW drag (static atmosphere: a scenario has no date for the solar cycle)",
             low.final_altitude_km,
             low.satellite,
             match (r.altitude_floor_km, limited.is_empty()) {

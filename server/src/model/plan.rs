@@ -308,9 +308,16 @@ pub struct PlanResult {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub floor_limited: Vec<i64>,
     /// Months (30.44 days) from the plan's end to re-entry (150 km) holding LOW_DRAG (u_min), per
-    /// satellite, in Vallado's static exponential atmosphere (no solar cycle).
+    /// satellite: the density the plan was made with (Vallado's exponential profile in altitude,
+    /// times the satellite's drag estimate where it has one) carried from the plan's start by the
+    /// solar cycle's expected course (`flight_dynamics::solar_cycle`). Plans made before the
+    /// solar cycle was counted hold the static atmosphere's.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub lifetime_months: Vec<f64>,
+    /// When each satellite is expected to re-enter, in `satellite_ids` order (the plan's end plus
+    /// `lifetime_months`); null where the lifetime is unbounded. Absent in plans made before it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reentry_at: Vec<Option<Epoch>>,
     /// When the atmosphere model's range cut the formation's horizon short.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub horizon_cut: Option<HorizonCut>,

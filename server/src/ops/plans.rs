@@ -18,6 +18,7 @@ use flight_dynamics::planner::{
     FormationProblem, Plan as LpPlan, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome,
     Target, ThetaBound, TimeGrid, choose_slots_with,
 };
+use flight_dynamics::solar_cycle::SolarCycle;
 use flight_dynamics::{ExponentialAtmosphere, ReferenceOrbit, constants::R_EARTH_M};
 
 use super::snapshot::{Snapshot, Snapshotted, snapshot, snapshot_of_spec};
@@ -188,8 +189,11 @@ pub struct PlanPreview {
     pub lowest_altitude_km: Option<f64>,
     /// Satellites (ids) whose floor limits the plan.
     pub floor_limited: Vec<i64>,
-    /// The shortest lifetime after the plan, to re-entry holding LOW_DRAG [months].
+    /// The shortest lifetime after the plan, to re-entry holding LOW_DRAG at the expected solar
+    /// activity [months].
     pub lifetime_months: Option<f64>,
+    /// The earliest expected re-entry (the satellite of `lifetime_months`).
+    pub reentry_at: Option<Epoch>,
     /// When the atmosphere model's range cut the formation's horizon short (`horizon_orbits`
     /// is then the horizon planned).
     pub horizon_cut: Option<HorizonCut>,
@@ -376,6 +380,7 @@ async fn preview_assigning(
         lowest_altitude_km: r.final_altitude_km.iter().copied().reduce(f64::min),
         floor_limited: r.floor_limited,
         lifetime_months: r.lifetime_months.iter().copied().reduce(f64::min),
+        reentry_at: r.reentry_at.iter().flatten().copied().min(),
         horizon_cut: r.horizon_cut,
         floor_until: r.floor_until,
     };
@@ -1087,12 +1092,16 @@ async fn compute(
                 .zip(&profiles)
                 .map(|((&h, &d), k3)| floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err))
                 .collect::<Result<Vec<f64>, OpsError>>()?;
+            // From the plan's end, at the density the plan was made with carried by the solar
+            // cycle's expected course from the plan's start [s].
+            let cycle = SolarCycle::expected();
+            let plan_end = epoch.plus_seconds(plan.node_orbits.last().copied().unwrap_or(0.0) * plan.period_s);
             let lifetimes = ends
                 .iter()
                 .zip(&profiles)
                 .map(|(&h, k3)| {
                     floor::lifetime_s(k3, h, hold_u)
-                        .map(|t| t / (DAYS_PER_MONTH * SECONDS_PER_DAY))
+                        .map(|t| cycle.seconds_to_spend(&epoch, &plan_end, t))
                         .map_err(floor_err)
                 })
                 .collect::<Result<Vec<f64>, OpsError>>()?;
@@ -1212,6 +1221,13 @@ async fn compute(
     } else {
         0
     };
+    let plan_end = snap
+        .epoch
+        .plus_seconds(plan.node_orbits.last().copied().unwrap_or(0.0) * plan.period_s);
+    let reentry_at = lifetimes
+        .iter()
+        .map(|&s| s.is_finite().then(|| plan_end.plus_seconds(s).round_to_us()))
+        .collect();
     let result = PlanResult {
         draan_deg: to_deg(p_raan),
         dtheta_deg: to_deg(p_theta),
@@ -1289,7 +1305,11 @@ async fn compute(
         altitude_floor_km: Some(floor_m / 1e3),
         final_altitude_km: ends.iter().map(|h| h / 1e3).collect(),
         floor_limited,
-        lifetime_months: lifetimes,
+        lifetime_months: lifetimes
+            .iter()
+            .map(|s| s / (DAYS_PER_MONTH * SECONDS_PER_DAY))
+            .collect(),
+        reentry_at,
         horizon_cut,
         floor_until,
     };

@@ -89,22 +89,44 @@ pub async fn world(store: Arc<dyn Storage>, extra: Value) -> World {
 
 /// The same world with the service clock at `clock` (the tracking is still at E0).
 pub async fn world_at(store: Arc<dyn Storage>, extra: Value, clock: &str) -> World {
+    world_tracked_at(store, extra, clock, E0, (70001, 70002)).await
+}
+
+/// The same world with the tracking at `tracking`, the service clock at `clock`, and the chief
+/// and member under the catalog numbers `norads` (named after them unless they are the usual).
+pub async fn world_tracked_at(
+    store: Arc<dyn Storage>,
+    extra: Value,
+    clock: &str,
+    tracking: &str,
+    norads: (i64, i64),
+) -> World {
     let clock = Arc::new(ManualClock::new(&at(clock)));
     let ctx = Context::new(store).with_clock(clock.clone());
     let sat = |v: Value| serde_json::from_value::<SatelliteInput>(v).unwrap();
-    let a = satellites::create(&ctx, sat(cubesat("cube-a", 70001)), &seeder())
+    let name = |n: i64, usual: &str| {
+        if (n, usual) == (70001, "cube-a") || (n, usual) == (70002, "cube-b") {
+            usual.to_owned()
+        } else {
+            format!("cube-{n}")
+        }
+    };
+    let a = satellites::create(&ctx, sat(cubesat(&name(norads.0, "cube-a"), norads.0)), &seeder())
         .await
         .unwrap();
-    let b = satellites::create(&ctx, sat(cubesat("cube-b", 70002)), &seeder())
+    let b = satellites::create(&ctx, sat(cubesat(&name(norads.1, "cube-b"), norads.1)), &seeder())
         .await
         .unwrap();
     // The tracking is received at its epoch (an epoch more than a day after the service clock
     // is refused), then the clock goes back to where the world runs.
     let start = ctx.now();
-    clock.set(&at(E0));
+    clock.set(&at(tracking));
     let r = post_gps(
         &ctx,
-        vec![gps(70001, E0, R0, 0.0), gps(70002, E0, R0 - 100.0, 0.0)],
+        vec![
+            gps(norads.0, tracking, R0, 0.0),
+            gps(norads.1, tracking, R0 - 100.0, 0.0),
+        ],
     )
     .await;
     assert_eq!(r.accepted, 2, "{r:?}");

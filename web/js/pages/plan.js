@@ -279,9 +279,14 @@ export async function render(root, params) {
             { label: 'Satellite', cell: (i) => satName(r.satellite_ids[i]) },
             { label: 'Lowest mean altitude [km]', num: true, cell: (i) => (limited.has(r.satellite_ids[i]) ? badge(num(r.final_altitude_km[i], 2), 'warn') : num(r.final_altitude_km[i], 2)) },
             { label: 'Lifetime after the plan', num: true, cell: (i) => (r.lifetime_months ? `${num(r.lifetime_months[i], 1)} months` : '—') },
+            { label: 'Expected re-entry', cell: (i) => (r.reentry_at && r.reentry_at[i] ? utc(r.reentry_at[i], { seconds: false }) : '—') },
           ],
           r.satellite_ids.map((_, i) => i),
-          { caption: 'At the plan’s end; lifetime to re-entry (150 km) holding LOW drag, in Vallado’s static atmosphere (no solar cycle)' }
+          {
+            caption: r.reentry_at
+              ? 'At the plan’s end; lifetime to re-entry (150 km) holding LOW drag, at the expected solar activity (the plan’s density carried by solar cycle 25’s expected course)'
+              : 'At the plan’s end; lifetime to re-entry (150 km) holding LOW drag, in Vallado’s static atmosphere (a plan made before the solar cycle was counted)',
+          }
         )
       );
     }
