@@ -1462,7 +1462,7 @@ components:
     PlanPreview:
       type: object
       additionalProperties: false
-      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion, altitude_floor_km, lowest_altitude_km, floor_limited, lifetime_months, reentry_at, horizon_cut, floor_until]
+      required: [computed_at, oldest_tracking_epoch, tracking_age_s, status, objective_kind, objective, paper_cost, minimum_time, kept_apart, iterations, solve_time_ms, horizon_orbits, period_s, maneuver_orbits, maneuver_days, predicted_completion, altitude_floor_km, lowest_altitude_km, floor_limited, lifetime_months, reentry_at, lifetime_after_maneuver_months, horizon_cut, floor_until]
       properties:
         computed_at: { $ref: "#/components/schemas/Instant" }
         oldest_tracking_epoch: { $ref: "#/components/schemas/Instant" }
@@ -1485,6 +1485,7 @@ components:
         floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
         lifetime_months: { type: [number, "null"], description: "The shortest time from the plan's end to re-entry (150 km) holding LOW_DRAG, in months of 30.44 days, at the expected solar activity: the density the plan was made with (Vallado's exponential profile times the drag estimate) carried from the plan's start by the solar cycle's expected course (cycle 25's maximum October 2024, 131-month period, a factor 10 in density from minimum to maximum)." }
         reentry_at: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }], description: "The earliest expected re-entry (the satellite of lifetime_months): the plan's end plus its lifetime." }
+        lifetime_after_maneuver_months: { type: [number, "null"], description: "The shortest time from the maneuver's end (predicted_completion) to re-entry, in months of 30.44 days; null when the maneuver does not end within the plan." }
         horizon_cut: { oneOf: [{ $ref: "#/components/schemas/HorizonCut" }, { type: "null" }], description: "When the atmosphere model's range cut the formation's horizon short (horizon_orbits is then the horizon planned)." }
         floor_until: { oneOf: [{ $ref: "#/components/schemas/FloorUntil" }, { type: "null" }], description: "When the altitude floor is held to the maneuver's end rather than the plan's." }
     SlotAllocation:
@@ -1631,11 +1632,13 @@ components:
             draan_deg: { type: array, items: { type: array, items: { type: number } } }
             lp_dtheta_deg: { type: array, items: { type: array, items: { type: number } }, description: "The LP's own Δθ (its constant-coefficient linear dynamics)." }
             lp_da_m: { type: array, items: { type: array, items: { type: number } } }
+            lp_draan_deg: { type: array, items: { type: array, items: { type: number } }, description: "The LP's own ΔΩ (from the measured ΔΩ by k2 and the LP's Δa, with the LP's hold): with lp_dtheta_deg, the trajectory separations and crossings are found on (ψ = Δθ + ΔΩ cos i)." }
             altitude_floor_km: { type: number, description: "The altitude floor the plan was held above (the formation's, at least 151 km: 1 km above where the atmosphere model ends): every satellite's total drag within what takes it from its start down to the floor (mean a only falls, so its lowest altitude is at the plan's end)." }
             final_altitude_km: { type: array, items: { type: number }, description: "Where each satellite's mean altitude ends (its lowest over the plan), in satellite_ids order." }
             floor_limited: { type: array, items: { type: integer }, description: "Satellites (ids) whose altitude floor limits the plan." }
             lifetime_months: { type: array, items: { type: number }, description: "Months (30.44 days) from the plan's end to re-entry (150 km) holding LOW_DRAG, per satellite in satellite_ids order, at the expected solar activity: the density the plan was made with (Vallado's exponential profile times the satellite's drag estimate) carried from the plan's start by the solar cycle's expected course. Plans made before the solar cycle was counted hold the static atmosphere's." }
             reentry_at: { type: array, items: { oneOf: [{ $ref: "#/components/schemas/Instant" }, { type: "null" }] }, description: "When each satellite is expected to re-enter, in satellite_ids order: the plan's end plus lifetime_months; null where the lifetime is unbounded. Absent in plans made before it was counted." }
+            lifetime_after_maneuver_months: { type: array, items: { type: [number, "null"] }, description: "Months (30.44 days) from the maneuver's end (predicted_completion) to reentry_at, per satellite in satellite_ids order: the plan flies LOW_DRAG in formation from there to its end, then the lifetime. Absent where the maneuver does not end within the plan, and in plans made before it was counted." }
             horizon_cut: { $ref: "#/components/schemas/HorizonCut" }
             floor_until: { $ref: "#/components/schemas/FloorUntil" }
     CommandPlan:

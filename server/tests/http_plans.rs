@@ -60,6 +60,14 @@ async fn a_plan_starts_from_the_measured_state_and_ends_at_rest_one_revolution_o
         "{}",
         dth.last().unwrap()
     );
+    // Its ΔΩ, from the measured 0 (one plane), ends on the paper's limit ΔΩ_f = k4 (Δθ_f + 2πℓ):
+    // k4 · 2π = −0.743° at 440 km / 51.5° (design.md; the paper's Table: 0.745). 0.005°: the
+    // plan's reference orbit is a few hundred metres under 440 km.
+    let draan = p["result"]["lp_draan_deg"][0].as_array().unwrap();
+    assert_eq!(draan.len(), dth.len());
+    assert!(draan[0].as_f64().unwrap().abs() < 1e-6, "{}", draan[0]);
+    let end = draan.last().unwrap().as_f64().unwrap();
+    assert!((end + 0.743).abs() < 5e-3, "{end}");
 }
 
 async fn val_the_mean_model_prediction_ends_within_the_density_gradients_bound_of_the_target(
@@ -772,6 +780,23 @@ async fn a_plans_lifetime_follows_the_solar_cycle_and_says_when_each_satellite_r
                 "{t:?} vs {end:?} + {l_s} s"
             );
             spent.push(drag_seconds_at_the_cycle(start, &end, l_s));
+        }
+        // After the maneuver: from its predicted end to the same re-entry (1 s, as above).
+        let done = at(r["predicted_completion"]
+            .as_str()
+            .unwrap_or_else(|| panic!("{r}")));
+        for (after, t) in r["lifetime_after_maneuver_months"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(reentry)
+        {
+            let t = at(t.as_str().unwrap());
+            assert!(
+                (f(after) * month_s - t.seconds_since(&done)).abs() < 1.0,
+                "{after} vs {t:?} − {done:?}"
+            );
+            assert!(f(after) > 0.0 && t.seconds_since(&done) >= t.seconds_since(&end));
         }
     }
     // Per satellite, 2027 against 2030. 0.5%: the mean elements from the two epochs' GPS

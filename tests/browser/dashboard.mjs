@@ -106,6 +106,17 @@ async function checkLabels(page) {
 async function noErrorBoxes(page) {
   const errors = await page.locator('main .error').allTextContents();
   assert(!errors.length, `the page shows errors: ${errors.join(' | ')}`);
+  // A value the page forgot to format ("null", "undefined", "NaN" standing as a word of its own,
+  // as DOM append() writes a missing child) is a bug, not data.
+  const leaks = await page.evaluate(() => {
+    const out = [];
+    const walk = document.createTreeWalker(document.querySelector('main'), NodeFilter.SHOW_TEXT);
+    for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+      if (/(^|[\s(:,])(null|undefined|NaN)($|[\s).,;])/.test(n.textContent)) out.push(`${n.parentElement.tagName}: ${n.textContent.trim().slice(0, 80)}`);
+    }
+    return out;
+  });
+  assert(!leaks.length, `the page shows unformatted values: ${leaks.join(' | ')}`);
 }
 
 async function newPage(browser) {
@@ -373,7 +384,7 @@ const scenarios = {
     // Its lifetime table: months at the expected solar activity and the date each re-enters.
     const life = page.locator('table', { has: page.locator('th', { hasText: 'Expected re-entry' }) });
     const lifeText = await life.textContent();
-    assert(/expected solar activity/.test(lifeText) && /\d+\.\d months\d{4}-\d\d-\d\dT\d\d:\d\dZ/.test(lifeText), `the plan says when each satellite re-enters (${lifeText.slice(0, 300)})`);
+    assert(/expected solar activity/.test(lifeText) && /\d+\.\d months\d+\.\d months\d{4}-\d\d-\d\dT\d\d:\d\dZ/.test(lifeText), `the plan says when each satellite re-enters (${lifeText.slice(0, 300)})`);
     expectClean(problems, [SIGNED_OUT]);
   },
 
@@ -584,7 +595,7 @@ const scenarios = {
     // design.md: ℓ = 2 at 440 km / 51.5° with ±10 km needs at least ≈ 1116 orbits (bang-bang bound).
     assert(before.orbits >= 1116 * 0.98, `with ℓ = 2 the maneuver takes at least the analytic minimum (${before.orbits} orbits)`);
     assert(/Solved in \d/.test(before.text) && /not saved/.test(before.text), `the preview says how it was made (${before.text})`);
-    assert(/months to re-entry after it in LOW drag at the expected solar activity \(\d{4}-\d\d-\d\dT\d\d:\d\dZ\)/.test(before.text), `the preview says when the first satellite re-enters (${before.text})`);
+    assert(/months to re-entry after it in LOW drag at the expected solar activity \(\d{4}-\d\d-\d\dT\d\d:\d\dZ, \d+\.\d months after the maneuver\)/.test(before.text), `the preview says when the first satellite re-enters (${before.text})`);
     log('live plan, ℓ = 1, 2:', before.text.slice(0, 160));
     // The second member a quarter revolution past the first (the same slot would be a collision,
     // which the planner refuses): Δθ* = 450° needs less than the 720° minimum.

@@ -383,7 +383,7 @@ export function formationForm({ formation = null, satellites, fleet = [], onSave
               'span',
               { class: v.floor_limited.length ? 'plan-preview-floor hint-warn' : 'plan-preview-floor' },
               h('br'),
-              `Lowest mean altitude ${num(v.lowest_altitude_km, 1, 'km')} (floor ${num(v.altitude_floor_km, 1, 'km')}${v.floor_limited.length ? ', which limits the plan' : ''}); ${num(v.lifetime_months, 1)} months to re-entry after it in LOW drag at the expected solar activity${v.reentry_at ? ` (${utc(v.reentry_at, { seconds: false })})` : ''}.`,
+              `Lowest mean altitude ${num(v.lowest_altitude_km, 1, 'km')} (floor ${num(v.altitude_floor_km, 1, 'km')}${v.floor_limited.length ? ', which limits the plan' : ''}); ${num(v.lifetime_months, 1)} months to re-entry after it in LOW drag at the expected solar activity${v.reentry_at ? ` (${utc(v.reentry_at, { seconds: false })}${v.lifetime_after_maneuver_months !== null ? `, ${num(v.lifetime_after_maneuver_months, 1)} months after the maneuver` : ''})` : ''}.`,
               v.floor_until ? ` LOW drag alone reaches the floor within the plan: it is held to the maneuver's end, orbit ${v.floor_until.until_orbits}.` : '',
               v.horizon_cut ? ` Planned over ${v.horizon_cut.horizon_orbits} of the formation's ${v.horizon_cut.formation_horizon_orbits} orbits: a satellite leaves the atmosphere model (150 km) before.` : ''
             )

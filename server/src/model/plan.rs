@@ -289,6 +289,11 @@ pub struct PlanResult {
     /// The LP's own Δa [m].
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub lp_da_m: Vec<Vec<f64>>,
+    /// The LP's own ΔΩ [deg] (from the measured ΔΩ by k2 and the LP's Δa, the same hold), per
+    /// member per node: with `lp_dtheta_deg`, the trajectory `separations` and the crossings
+    /// are found on (ψ = Δθ + ΔΩ cos i). Absent in plans made before it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lp_draan_deg: Vec<Vec<f64>>,
     /// Predicted ΔΩ [deg] per member per node (plans stored before ΔΩ was predicted have none).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub draan_deg: Vec<Vec<f64>>,
@@ -318,6 +323,11 @@ pub struct PlanResult {
     /// `lifetime_months`); null where the lifetime is unbounded. Absent in plans made before it.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub reentry_at: Vec<Option<Epoch>>,
+    /// Months (30.44 days) from the maneuver's end (`predicted_completion`) to `reentry_at`, per
+    /// satellite: the plan flies LOW_DRAG in formation from there to its end, then the lifetime.
+    /// Empty where the maneuver does not end within the plan (or in plans made before it).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lifetime_after_maneuver_months: Vec<Option<f64>>,
     /// When the atmosphere model's range cut the formation's horizon short.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub horizon_cut: Option<HorizonCut>,

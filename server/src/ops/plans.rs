@@ -194,6 +194,8 @@ pub struct PlanPreview {
     pub lifetime_months: Option<f64>,
     /// The earliest expected re-entry (the satellite of `lifetime_months`).
     pub reentry_at: Option<Epoch>,
+    /// The shortest lifetime after the maneuver's end [months], when it ends within the plan.
+    pub lifetime_after_maneuver_months: Option<f64>,
     /// When the atmosphere model's range cut the formation's horizon short (`horizon_orbits`
     /// is then the horizon planned).
     pub horizon_cut: Option<HorizonCut>,
@@ -381,6 +383,12 @@ async fn preview_assigning(
         floor_limited: r.floor_limited,
         lifetime_months: r.lifetime_months.iter().copied().reduce(f64::min),
         reentry_at: r.reentry_at.iter().flatten().copied().min(),
+        lifetime_after_maneuver_months: r
+            .lifetime_after_maneuver_months
+            .iter()
+            .flatten()
+            .copied()
+            .reduce(f64::min),
         horizon_cut: r.horizon_cut,
         floor_until: r.floor_until,
     };
@@ -1224,16 +1232,34 @@ async fn compute(
     let plan_end = snap
         .epoch
         .plus_seconds(plan.node_orbits.last().copied().unwrap_or(0.0) * plan.period_s);
-    let reentry_at = lifetimes
+    let reentry_at: Vec<Option<Epoch>> = lifetimes
         .iter()
         .map(|&s| s.is_finite().then(|| plan_end.plus_seconds(s).round_to_us()))
         .collect();
+    let lifetime_after_maneuver_months = predicted_completion
+        .map(|done| {
+            reentry_at
+                .iter()
+                .map(|t| t.map(|t| t.seconds_since(&done) / (DAYS_PER_MONTH * SECONDS_PER_DAY)))
+                .collect()
+        })
+        .unwrap_or_default();
     let result = PlanResult {
         draan_deg: to_deg(p_raan),
         dtheta_deg: to_deg(p_theta),
         da_m: p_da,
         lp_dtheta_deg: to_deg(plan.dtheta_rad.clone()),
         lp_da_m: plan.da_m.clone(),
+        lp_draan_deg: to_deg(
+            plan.predicted_draan_rad(
+                &snap.coefficients,
+                &snap
+                    .members
+                    .iter()
+                    .map(|m| m.relative.draan_rad)
+                    .collect::<Vec<_>>(),
+            ),
+        ),
         status: plan.status,
         objective: plan.objective,
         paper_cost: Some(plan.paper_cost),
@@ -1310,6 +1336,7 @@ async fn compute(
             .map(|s| s / (DAYS_PER_MONTH * SECONDS_PER_DAY))
             .collect(),
         reentry_at,
+        lifetime_after_maneuver_months,
         horizon_cut,
         floor_until,
     };

@@ -302,8 +302,9 @@ function driftFlag(formation, satName, state, plan) {
 }
 
 // Where the plan has two satellites pass the same place along the track, as the planner counts
-// it (`result.separations`): on the LP's own trajectory (`lp_dtheta_deg`, with ΔΩ moving with Δθ
-// by k4 from the plan's start, as in the LP), ψ = Δθ + ΔΩ cos i between them (a member's own
+// it (`result.separations`): on the LP's own trajectory (`lp_dtheta_deg` and `lp_draan_deg`; a
+// plan stored before the latter has ΔΩ moving with Δθ by the formation's k4 from the plan's
+// start), ψ = Δθ + ΔΩ cos i between them (a member's own
 // against the chief, or the difference of two members') through a multiple of 360°, linearly
 // between the plan's nodes. Δθ alone is not it: the satellite ahead in node is ΔΩ cos i behind in
 // its own argument of latitude when the two are abreast, so a member that ends a whole lap ahead
@@ -319,6 +320,8 @@ function predictedCrossings(plan, formation, times, rowOf, satName) {
     if (r < 0) return null;
     const init = (plan.input.initial || []).find((x) => x.satellite_id === m.satellite_id);
     const lp = plan.result.lp_dtheta_deg ? plan.result.lp_dtheta_deg[r] : null;
+    const lpRaan = plan.result.lp_draan_deg ? plan.result.lp_draan_deg[r] : null;
+    if (lp && lpRaan && lpRaan.length === lp.length) return lp.map((v, k) => v + lpRaan[k] * cosI);
     if (lp && init && formation.k4 !== undefined) return lp.map((v) => v + (init.draan_deg + formation.k4 * (v - lp[0])) * cosI);
     // Without the LP's own (older plans) or k4: the prediction's.
     const dtheta = plan.result.dtheta_deg[r];

@@ -257,7 +257,8 @@ export async function render(root, params) {
       const limited = new Set(r.floor_limited || []);
       const until = r.floor_until || null;
       const cut = r.horizon_cut || null;
-      detail.append(
+      // Element.append writes null as the text "null": only the parts there are.
+      const parts = [
         h('h3', {}, 'Altitude floor and lifetime'),
         h(
           'p',
@@ -278,6 +279,7 @@ export async function render(root, params) {
           [
             { label: 'Satellite', cell: (i) => satName(r.satellite_ids[i]) },
             { label: 'Lowest mean altitude [km]', num: true, cell: (i) => (limited.has(r.satellite_ids[i]) ? badge(num(r.final_altitude_km[i], 2), 'warn') : num(r.final_altitude_km[i], 2)) },
+            { label: 'Lifetime after the maneuver', num: true, cell: (i) => (r.lifetime_after_maneuver_months && r.lifetime_after_maneuver_months[i] !== null ? `${num(r.lifetime_after_maneuver_months[i], 1)} months` : '—') },
             { label: 'Lifetime after the plan', num: true, cell: (i) => (r.lifetime_months ? `${num(r.lifetime_months[i], 1)} months` : '—') },
             { label: 'Expected re-entry', cell: (i) => (r.reentry_at && r.reentry_at[i] ? utc(r.reentry_at[i], { seconds: false }) : '—') },
           ],
@@ -287,8 +289,9 @@ export async function render(root, params) {
               ? 'At the plan’s end; lifetime to re-entry (150 km) holding LOW drag, at the expected solar activity (the plan’s density carried by solar cycle 25’s expected course)'
               : 'At the plan’s end; lifetime to re-entry (150 km) holding LOW drag, in Vallado’s static atmosphere (a plan made before the solar cycle was counted)',
           }
-        )
-      );
+        ),
+      ];
+      detail.append(...parts.filter(Boolean));
     }
     // u per satellite per orbit: a step per orbit, held to the next node.
     const t = nodeTimes(p);
@@ -623,7 +626,9 @@ function placementText(p) {
 function detailText(d) {
   if (d === null || d === undefined) return '';
   if (typeof d === 'string') return d;
+  // An absent part (a plan made by hand has no job_id) is left out rather than shown as null.
   return Object.entries(d)
+    .filter(([, v]) => v !== null && v !== undefined)
     .map(([k, v]) => `${k}: ${typeof v === 'object' ? JSON.stringify(v) : v}`)
     .join('; ');
 }
