@@ -1391,8 +1391,8 @@ components:
         √(max(|Δa| − ε, 0)² + max(c − 2ε, 0)²), c the chord of the along-track angle
         Δθ + ΔΩ cos i and ε = a|Δe| the difference of their mean eccentricity vectors (about the
         mean separations the pair moves ±ε radially and ±2ε along the track over an orbit), with
-        the cross-track term (−a ΔΩ sin i cos u) at its zero, which it reaches twice an orbit for
-        equal inclinations: a bound below the true separation whatever the argument of latitude u,
+        the cross-track term (a (Δi sin u − ΔΩ sin i cos u)) at its zero, which it reaches twice
+        an orbit, where the planes cross: a bound below the true separation whatever the argument of latitude u,
         and what the planner keeps. Beside it, expected_km counts the phase.
         Evaluated along the exact zero-order hold of every step, at its ends and at each crossing.
       properties:
@@ -1405,7 +1405,7 @@ components:
         crossing: { type: boolean, description: "At the same place along the track: Δa alone separates them." }
         below_minimum: { type: boolean, description: "Closer than the formation's min_separation_km (never, in a plan made with keep_apart)." }
         eccentricity_m: { type: number, minimum: 0, description: "ε = a|Δe| between them at the plan's start [m], from their tracked mean eccentricity vectors: a crossing kept apart is passed at |Δa| ≥ min_separation_km + ε (0 in plans made before it was counted)." }
-        expected_km: { type: number, minimum: 0, description: "The separation then with the orbit's phase counted [km], a prediction beside the bound: the least over the argument of latitude u of the first-order relative motion (radially Δa − a Δe·(cos u, sin u), along the track a ψ + 2a Δe·(sin u, −cos u), across it −a ΔΩ sin i cos u; at a crossing without the along-track part, which sweeps through zero as they pass), Δe the difference of the two satellites' own mean eccentricity vectors turned by J2 to then, the one ahead in node turned by ΔΩ cos i more (it is that far behind in argument of latitude when abreast). Where a perigee is unknown, or the bound is over three times the minimum, the bound. The planner keeps min_separation_km, not this. Absent in plans made before it was reported." }
+        expected_km: { type: number, minimum: 0, description: "The separation then with the orbit's phase counted [km], a prediction beside the bound: the least over the argument of latitude u of the first-order relative motion (radially Δa − a Δe·(cos u, sin u), along the track a ψ + 2a Δe·(sin u, −cos u), across it a (Δi sin u − ΔΩ sin i cos u), Δi the mean inclinations' difference; at a crossing without the along-track part, which sweeps through zero as they pass), Δe the difference of the two satellites' own mean eccentricity vectors turned by J2 to then, the one ahead in node turned by ΔΩ cos i more (it is that far behind in argument of latitude when abreast). Where a perigee is unknown, or the bound is over three times the minimum, the bound. The planner keeps min_separation_km, not this. Absent in plans made before it was reported." }
     SeparationBound:
       type: object
       additionalProperties: false

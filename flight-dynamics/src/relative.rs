@@ -39,6 +39,9 @@ pub struct RelativeMeanState {
     /// sin ω_m) [m]; `None` where either argument of perigee is unknown (then `de_m` is the
     /// worst case and the phase unknown).
     pub e_m: Option<[f64; 2]>,
+    /// Δi, the member's mean inclination less the chief's [rad]: with ΔΩ sin i, the relative
+    /// inclination vector that sets the cross-track separation, a (Δi sin u − ΔΩ sin i cos u).
+    pub di_rad: f64,
 }
 
 impl RelativeMeanState {
@@ -64,6 +67,7 @@ impl RelativeMeanState {
             distance_m: central_angle_rad(draan, wrapped, chief.i_rad) * chief.a_m,
             de_m: relative_eccentricity_m(chief, member),
             e_m: own_eccentricity_m(chief, member),
+            di_rad: member.i_rad - chief.i_rad,
         }
     }
 }

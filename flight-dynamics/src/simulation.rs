@@ -639,6 +639,7 @@ pub fn simulate_with_progress(
                 draan_rad: draan,
                 de_m: crate::relative::relative_eccentricity_m(&chief, &m),
                 e_m: crate::relative::own_eccentricity_m(&chief, &m),
+                di_rad: m.i_rad - chief.i_rad,
             });
         }
         let on_target = rel.iter().zip(&targets).all(|(r, tg)| {

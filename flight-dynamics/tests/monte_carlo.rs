@@ -318,6 +318,7 @@ fn val_members_above_and_below_the_chief_are_given_the_window_they_need_in_turn(
             draan_rad: 0.0,
             de_m: [0.0, 0.0],
             e_m: None,
+            di_rad: 0.0,
         },
         RelativeState {
             dtheta_rad: -10_f64.to_radians(),
@@ -325,6 +326,7 @@ fn val_members_above_and_below_the_chief_are_given_the_window_they_need_in_turn(
             draan_rad: 0.0,
             de_m: [0.0, 0.0],
             e_m: None,
+            di_rad: 0.0,
         },
     ];
     cfg.horizon_orbits = 10;

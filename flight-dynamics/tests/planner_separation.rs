@@ -112,7 +112,12 @@ fn val_a_pair_held_within_2_km_of_da_crosses_with_at_most_2_km_and_is_flagged_un
 /// latitude λ and over the member's mean along-track offset δ about ψ = 0 (20,000 samples of λ,
 /// each minimized over |δ| ≤ 0.002 rad by golden section, the best sample refined the same way).
 fn two_body_pass_m(r0: f64, inc: f64, da: f64, de_m: [f64; 2], draan: f64) -> f64 {
-    two_body_least_m(r0, inc, da, [0.0, 0.0], de_m, draan, None)
+    two_body_pass_tilted_m(r0, inc, da, de_m, draan, 0.0)
+}
+
+/// As `two_body_pass_m`, the member's plane also `di` more inclined.
+fn two_body_pass_tilted_m(r0: f64, inc: f64, da: f64, de_m: [f64; 2], draan: f64, di: f64) -> f64 {
+    two_body_least_m(r0, (inc, di), da, [0.0, 0.0], de_m, draan, None)
 }
 
 /// As `two_body_pass_m`, the chief on an orbit of eccentricity vector `chief_m` (times r0, ω from
@@ -120,7 +125,7 @@ fn two_body_pass_m(r0: f64, inc: f64, da: f64, de_m: [f64; 2], draan: f64) -> f6
 /// fixed at `along_rad` where given (the least over λ alone).
 fn two_body_least_m(
     r0: f64,
-    inc: f64,
+    (inc, di): (f64, f64),
     da: f64,
     chief_m: [f64; 2],
     de_m: [f64; 2],
@@ -128,7 +133,7 @@ fn two_body_least_m(
     along_rad: Option<f64>,
 ) -> f64 {
     // A Kepler orbit's position at mean argument of latitude λ: M = λ − ω, Kepler's equation for E.
-    let kepler = |a: f64, ev: [f64; 2], raan: f64, lambda: f64| {
+    let kepler = |a: f64, ev: [f64; 2], raan: f64, inc: f64, lambda: f64| {
         let e = ev[0].hypot(ev[1]) / r0;
         let w = ev[1].atan2(ev[0]);
         let m = lambda - w;
@@ -154,10 +159,16 @@ fn two_body_least_m(
         f(0.5 * (lo + hi))
     };
     let at = |lambda: f64| {
-        let p = kepler(r0, chief_m, 0.0, lambda);
+        let p = kepler(r0, chief_m, 0.0, inc, lambda);
         // ψ = Δλ + ΔΩ cos i = δ.
         let d = |delta: f64| {
-            let q = kepler(r0 + da, member_m, draan, lambda - draan * inc.cos() + delta);
+            let q = kepler(
+                r0 + da,
+                member_m,
+                draan,
+                inc + di,
+                lambda - draan * inc.cos() + delta,
+            );
             ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
         };
         along_rad.map_or_else(|| golden(-0.002, 0.002, &d), d)
@@ -187,7 +198,7 @@ fn val_a_crossing_between_planes_apart_is_as_close_as_two_body_orbits_come_where
     for w_deg in [0.0_f64, 45.0, 90.0, 135.0, 200.0] {
         let w = w_deg.to_radians();
         let de = [700.0 * w.cos(), 700.0 * w.sin()];
-        let model = phase_separation_m(da, None, de, r0 * draan * inc.sin());
+        let model = phase_separation_m(da, None, de, [0.0, r0 * draan * inc.sin()]);
         let reference = two_body_pass_m(r0, inc, da, de, draan);
         assert!(
             (model - reference).abs() < 15.0,
@@ -198,7 +209,7 @@ fn val_a_crossing_between_planes_apart_is_as_close_as_two_body_orbits_come_where
     for w_deg in [0.0_f64, 90.0] {
         let w = w_deg.to_radians();
         let de = [700.0 * w.cos(), 700.0 * w.sin()];
-        let model = phase_separation_m(da, None, de, 0.0);
+        let model = phase_separation_m(da, None, de, [0.0, 0.0]);
         assert!((model - 700.0).abs() < 1e-6, "ω = {w_deg}°: {model}");
         let reference = two_body_pass_m(r0, inc, da, de, 0.0);
         assert!(
@@ -206,6 +217,38 @@ fn val_a_crossing_between_planes_apart_is_as_close_as_two_body_orbits_come_where
             "ω = {w_deg}°: model {model:.1} m, two-body {reference:.1} m"
         );
     }
+}
+
+#[test]
+fn val_a_crossing_between_planes_of_different_inclination_is_as_close_as_two_body_orbits_come() {
+    // The pass of the test above with the member's plane also tilted by Δi (a deployment's
+    // dispersion: 0.005° is 595 m at a, 0.02° is 2.4 km): the cross-track part is then
+    // a (Δi sin u − ΔΩ sin i cos u) (D'Amico 2010, §2.2, the relative inclination vector), whose
+    // zeros move off u = ±90° by atan(Δi / (ΔΩ sin i)), and the radial part of Δe that counts
+    // moves with them. With ΔΩ = 0 (one node) the planes cross at the nodes instead. Against
+    // exact two-body geometry: within 15 m (as above), where leaving Δi out errs by hundreds.
+    let (r0, inc, da) = (6_818_137.0, 51.5_f64.to_radians(), 1400.0);
+    let mut worst_plain = 0.0_f64;
+    for (draan_deg, di_deg, w_deg) in [
+        (-0.743_f64, 0.005_f64, 0.0_f64),
+        (-0.743, 0.02, 0.0),
+        (-0.743, -0.02, 135.0),
+        (0.0, 0.02, 0.0),
+        (0.0, 0.01, 90.0),
+    ] {
+        let (draan, di, w) = (draan_deg.to_radians(), di_deg.to_radians(), w_deg.to_radians());
+        let de = [700.0 * w.cos(), 700.0 * w.sin()];
+        let cross = [r0 * di, r0 * draan * inc.sin()];
+        let model = crossing_separation_m(da, de, cross);
+        let plain = crossing_separation_m(da, de, [0.0, cross[1]]);
+        let reference = two_body_pass_tilted_m(r0, inc, da, de, draan, di);
+        assert!(
+            (model - reference).abs() < 15.0,
+            "ΔΩ {draan_deg}°, Δi {di_deg}°, ω {w_deg}°: model {model:.1} m, Δi left out {plain:.1} m, two-body {reference:.1} m"
+        );
+        worst_plain = worst_plain.max((plain - reference).abs());
+    }
+    assert!(worst_plain > 100.0, "Δi matters here: {worst_plain} m");
 }
 
 #[test]
@@ -232,7 +275,7 @@ fn val_on_eccentric_orbits_the_one_ahead_in_node_counts_its_eccentricity_turned_
             a_m: chief,
             b_m: [chief[0] + de[0], chief[1] + de[1]],
         };
-        let cross = r0 * draan * inc.sin();
+        let cross = [0.0, r0 * draan * inc.sin()];
         for psi in [None, Some(2e-4_f64)] {
             let phase = draan * inc.cos() - psi.unwrap_or(0.0);
             let model = phase_separation_m(
@@ -242,7 +285,7 @@ fn val_on_eccentric_orbits_the_one_ahead_in_node_counts_its_eccentricity_turned_
                 cross,
             );
             let plain = phase_separation_m(da, psi.map(|p| 2.0 * r0 * (0.5 * p).sin()), de, cross);
-            let reference = two_body_least_m(r0, inc, da, chief, de, draan, psi);
+            let reference = two_body_least_m(r0, (inc, 0.0), da, chief, de, draan, psi);
             assert!(
                 (model - reference).abs() < 25.0,
                 "ω_c {wc_deg}°, Δe at {wd_deg}°, ψ {psi:?}: model {model:.1} m, plain {plain:.1} m, two-body {reference:.1} m"
@@ -275,16 +318,16 @@ fn val_a_pair_near_a_crossing_is_as_close_as_two_body_orbits_come_at_its_along_t
         let w = w_deg.to_radians();
         let de = [700.0 * w.cos(), 700.0 * w.sin()];
         let chord = 2.0 * r0 * (0.5 * psi).sin();
-        let model = phase_separation_m(da, Some(chord), de, r0 * draan * inc.sin());
-        let reference = two_body_least_m(r0, inc, da, [0.0, 0.0], de, draan, Some(psi));
+        let model = phase_separation_m(da, Some(chord), de, [0.0, r0 * draan * inc.sin()]);
+        let reference = two_body_least_m(r0, (inc, 0.0), da, [0.0, 0.0], de, draan, Some(psi));
         assert!(
             (model - reference).abs() < 15.0,
             "ω = {w_deg}°, ψ = {psi}: model {model:.1} m, two-body {reference:.1} m"
         );
         // Never below the worst-phase bound, never below the pass itself.
         assert!(model >= worst_phase_separation_m(psi, da, r0, 700.0) - 1e-9);
-        assert!(model >= phase_separation_m(da, None, de, r0 * draan * inc.sin()) - 1e-9);
-        assert!(model >= crossing_separation_m(da, de, r0 * draan * inc.sin()) - 1e-9);
+        assert!(model >= phase_separation_m(da, None, de, [0.0, r0 * draan * inc.sin()]) - 1e-9);
+        assert!(model >= crossing_separation_m(da, de, [0.0, r0 * draan * inc.sin()]) - 1e-9);
     }
 }
 
@@ -303,6 +346,7 @@ fn val_a_crossing_is_lowered_by_the_pairs_eccentricity_difference_and_expected_a
     let initial = [RelativeState {
         de_m: [eps, 0.0],
         e_m: Some([eps, 0.0]),
+        di_rad: 0.0,
         ..RelativeState::default()
     }];
     let s = separations(&plan, &c, r0, inc, &initial, 1000.0)[0];
@@ -546,6 +590,7 @@ fn from_node(req: &PlanRequest, plan: &Plan, k: usize) -> PlanRequest {
                 draan_rad: draan[j][k],
                 de_m: [0.0, 0.0],
                 e_m: None,
+                di_rad: 0.0,
             })
             .collect(),
         ..req.clone()

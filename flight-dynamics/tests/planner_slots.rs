@@ -29,6 +29,7 @@ fn at(dtheta_rad: f64, da_m: f64) -> RelativeState {
         draan_rad: 0.0,
         de_m: [0.0, 0.0],
         e_m: None,
+        di_rad: 0.0,
     }
 }
 

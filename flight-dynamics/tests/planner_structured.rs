@@ -132,6 +132,7 @@ fn replanned(grid: TimeGrid) -> (FormationProblem, Plan, FormationProblem) {
             draan_rad: 0.0,
             de_m: [0.0, 0.0],
             e_m: None,
+            di_rad: 0.0,
         })
         .collect();
     (

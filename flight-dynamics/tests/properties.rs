@@ -101,7 +101,7 @@ proptest! {
             horizon_orbits: 2,
             w_theta: 1.0,
             targets: targets[..n - 1].iter().map(|d| Target { dtheta_f_rad: d.to_radians(), l: 0 }).collect(),
-            initial: (0..n - 1).map(|j| RelativeState { dtheta_rad: 0.0, da_m: if j == 0 { start_da } else { 0.0 }, draan_rad: 0.0, de_m: [0.0, 0.0], e_m: None }).collect(),
+            initial: (0..n - 1).map(|j| RelativeState { dtheta_rad: 0.0, da_m: if j == 0 { start_da } else { 0.0 }, draan_rad: 0.0, de_m: [0.0, 0.0], e_m: None, di_rad: 0.0 }).collect(),
         };
         // Horizon: twice the longest analytic minimum (plus room to shed the initial Δa).
         let worst = req.targets.iter().map(|t| minimum_maneuver(&coefficients, 0.2, 1.0, -5e3, 5e3, t.unwrapped_rad()).orbits).fold(0.0, f64::max);

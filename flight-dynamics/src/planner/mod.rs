@@ -88,6 +88,13 @@ pub struct RelativeState {
     /// (`separation::PairEccentricity`): a e ΔΩ cos i, 140 m for the frozen e (0.00086) and the
     /// 2.2° of three laps, as much as a Δe.
     pub e_m: Option<[f64; 2]>,
+    /// Δi, the member's mean inclination less the chief's [rad]. It does not enter the LP (drag
+    /// and J2 leave the mean inclination alone): with ΔΩ it sets the cross-track separation,
+    /// a (Δi sin u − ΔΩ sin i cos u), which lifts a crossing's expected separation where the
+    /// planes are apart (`PairSeparation::expected_separation_m`); the worst-phase bound the
+    /// planner keeps leaves the cross-track part out (it vanishes twice an orbit whatever Δi).
+    /// Zero for a scenario's common deployment.
+    pub di_rad: f64,
 }
 
 impl RelativeState {

@@ -2,12 +2,13 @@
 //!
 //! A member that laps another (ℓ ≠ 0, or two members with different ℓ) passes through
 //! Δθ + ΔΩ cos i ≡ 0 (mod 2π), where the two are at the same place along the track. Their
-//! separation there has three parts (Hill frame, circular orbits of equal inclination i; the
-//! cross-track term from ΔΩ, e.g. Vallado, Fundamentals of Astrodynamics, §6.8):
+//! separation there has three parts (Hill frame, near-circular orbits of inclinations i and
+//! i + Δi; the cross-track term from the relative inclination vector (Δi, ΔΩ sin i), D'Amico,
+//! Autonomous Formation Flying in Low Earth Orbit, 2010, §2.2):
 //! - radial: Δa;
 //! - along-track: a (Δθ + ΔΩ cos i), zero at the crossing;
-//! - cross-track: −a ΔΩ sin i cos u, which vanishes twice an orbit (u = ±90°, where the two
-//!   planes cross).
+//! - cross-track: a (Δi sin u − ΔΩ sin i cos u), which vanishes twice an orbit (where the two
+//!   planes cross: u = ±90° for Δi = 0).
 //!
 //! Their eccentricity vectors differ too (drag and J2 turn them apart over a maneuver; a|Δe| grew
 //! to 0.4–1.5 km in the twin of scenario 1, as large as the Δa of a crossing): about the mean
@@ -22,15 +23,15 @@
 //!
 //! Beside it each approach reports the separation with the orbit's phase counted
 //! (`PairSeparation::expected_separation_m`): the least over u of the first-order relative motion
-//! (`phase_separation_m`), the eccentricity vectors turned by J2 from the start to then and ΔΩ
-//! there; at a crossing without the along-track part, which sweeps through zero as they pass
-//! (`crossing_separation_m`), so where the planes are apart only the part of Δe radial where they
-//! cross counts (between |Δa| − ε and |Δa|). The satellite ahead in node is ΔΩ cos i behind in its
-//! own argument of latitude when the two are abreast, so its eccentricity vector counts turned by
-//! that (`PairEccentricity::effective_m`), which needs both satellites' own vectors
-//! (`RelativeState::e_m`). Both are evaluated along the plan's exact zero-order hold within every
-//! step (Δa linear, Δθ and ΔΩ quadratic in time), at the step's ends and wherever ψ crosses a
-//! multiple of 2π inside it.
+//! (`phase_separation_m`), the eccentricity vectors turned by J2 from the start to then, ΔΩ there
+//! and the mean inclinations' Δi (`RelativeState::di_rad`); at a crossing without the along-track
+//! part, which sweeps through zero as they pass (`crossing_separation_m`), so where the planes are
+//! apart only the part of Δe radial where they cross counts (between |Δa| − ε and |Δa|). The
+//! satellite ahead in node is ΔΩ cos i behind in its own argument of latitude when the two are
+//! abreast, so its eccentricity vector counts turned by that (`PairEccentricity::effective_m`),
+//! which needs both satellites' own vectors (`RelativeState::e_m`). Both are evaluated along the
+//! plan's exact zero-order hold within every step (Δa linear, Δθ and ΔΩ quadratic in time), at the
+//! step's ends and wherever ψ crosses a multiple of 2π inside it.
 
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -88,7 +89,7 @@ pub struct PairSeparation {
     pub eccentricity_m: f64,
     /// The separation at the same instant with the orbit's phase counted (`phase_separation_m`:
     /// first order in the differences, the eccentricity vectors turned by J2 to then and the one
-    /// ahead in node by ΔΩ cos i, the planes ΔΩ apart) [m], where both satellites' eccentricity
+    /// ahead in node by ΔΩ cos i, the planes ΔΩ and Δi apart) [m], where both satellites' eccentricity
     /// vectors are known and the bound is under three times the minimum; else the bound. The
     /// planner keeps `min_separation_m`, not this: the phase's prediction is reported, not relied
     /// on (planned on it, the twin's truth flew passes it put at 1.0 km at 0.89–0.92 km).
@@ -102,9 +103,11 @@ struct Relative {
     da: Vec<f64>,
     draan: Vec<f64>,
     du: Vec<f64>,
+    /// Δi (b − a), constant over the plan.
+    di: f64,
 }
 
-fn relative(plan: &Plan, draan: &[Vec<f64>], a: usize, b: usize) -> Relative {
+fn relative(plan: &Plan, draan: &[Vec<f64>], di: &[f64], a: usize, b: usize) -> Relative {
     let nodes = plan.node_orbits.len();
     // Row of satellite p (1-based) in the member arrays; the chief is all zeros.
     let row = |v: &[Vec<f64>], p: usize, k: usize| if p == 1 { 0.0 } else { v[p - 2][k] };
@@ -117,6 +120,7 @@ fn relative(plan: &Plan, draan: &[Vec<f64>], a: usize, b: usize) -> Relative {
         du: (0..nodes - 1)
             .map(|k| plan.k3_scale(b - 1) * plan.u[b - 1][k] - plan.k3_scale(a - 1) * plan.u[a - 1][k])
             .collect(),
+        di: (if b == 1 { 0.0 } else { di[b - 2] }) - (if a == 1 { 0.0 } else { di[a - 2] }),
     }
 }
 
@@ -165,20 +169,26 @@ impl PairEccentricity {
 /// amplitude, since the radial term varies by at most 2a|Δe| over the orbit).
 const PHASE_SAMPLES: usize = 720;
 
-/// The least separation [m] over the orbit's phase of two near-circular orbits of equal
-/// inclination: Δa apart in the mean, `along_track_m` apart along the track in the mean (a ψ, or
-/// its chord), eccentricity vectors `de_m` = a Δe apart (components along the line of nodes and
-/// 90° on, at that time) and planes `cross_track_m` = a ΔΩ sin i apart. With u the argument of
-/// latitude, to first order in the differences (D'Amico, Autonomous Formation Flying in Low Earth
-/// Orbit, 2010, §2.2): radially Δa − aΔe_x cos u − aΔe_y sin u, along the track
-/// a ψ + 2aΔe_x sin u − 2aΔe_y cos u, across it −a ΔΩ sin i cos u. `along_track_m` `None` leaves
+/// The least separation [m] over the orbit's phase of two near-circular orbits: Δa apart in the
+/// mean, `along_track_m` apart along the track in the mean (a ψ, or its chord), eccentricity
+/// vectors `de_m` = a Δe apart (components along the line of nodes and 90° on, at that time) and
+/// planes apart by the relative inclination vector `cross_track_m` = a (Δi, ΔΩ sin i). With u the
+/// argument of latitude, to first order in the differences (D'Amico, Autonomous Formation Flying
+/// in Low Earth Orbit, 2010, §2.2): radially Δa − aΔe_x cos u − aΔe_y sin u, along the track
+/// a ψ + 2aΔe_x sin u − 2aΔe_y cos u, across it a Δi sin u − a ΔΩ sin i cos u. `along_track_m` `None` leaves
 /// the along-track part out: at a crossing (ψ through a multiple of 2π) the mean sweeps through
 /// zero as they pass, so the least over the pass is the least of the other two. Where the planes
 /// are far apart a crossing is then near |Δa| − a|Δe_y| (they can meet only where the planes
-/// cross, u = ±90°); where they are not, |Δa| − a|Δe|, the worst phase.
+/// cross, u = ±90° for Δi = 0); where they are not, |Δa| − a|Δe|, the worst phase.
 #[must_use]
-pub fn phase_separation_m(da_m: f64, along_track_m: Option<f64>, de_m: [f64; 2], cross_track_m: f64) -> f64 {
+pub fn phase_separation_m(
+    da_m: f64,
+    along_track_m: Option<f64>,
+    de_m: [f64; 2],
+    cross_track_m: [f64; 2],
+) -> f64 {
     let [ex, ey] = de_m;
+    let [zi, zo] = cross_track_m;
     let l = along_track_m.unwrap_or(0.0);
     let w = if along_track_m.is_some() { 1.0 } else { 0.0 };
     // The squared distance is a quadratic form in (cos u, sin u): k0 + k1 c + k2 s + k3 c² +
@@ -186,9 +196,9 @@ pub fn phase_separation_m(da_m: f64, along_track_m: Option<f64>, de_m: [f64; 2],
     let k0 = da_m * da_m + l * l;
     let k1 = -2.0 * da_m * ex - 4.0 * l * ey;
     let k2 = -2.0 * da_m * ey + 4.0 * l * ex;
-    let k3 = ex * ex + 4.0 * w * ey * ey + cross_track_m * cross_track_m;
-    let k4 = ey * ey + 4.0 * w * ex * ex;
-    let k5 = 2.0 * ex * ey - 8.0 * w * ex * ey;
+    let k3 = ex * ex + 4.0 * w * ey * ey + zo * zo;
+    let k4 = ey * ey + 4.0 * w * ex * ex + zi * zi;
+    let k5 = 2.0 * ex * ey - 8.0 * w * ex * ey - 2.0 * zi * zo;
     let f_cs = |c: f64, s: f64| k0 + k1 * c + k2 * s + k3 * c * c + k4 * s * s + k5 * c * s;
     let f = |u: f64| {
         let (s, c) = u.sin_cos();
@@ -250,7 +260,7 @@ fn phase_table() -> &'static [(f64, f64)] {
 /// The least separation [m] over the pass of a pair at the same place along the track
 /// (`phase_separation_m` without the along-track part).
 #[must_use]
-pub fn crossing_separation_m(da_m: f64, de_m: [f64; 2], cross_track_m: f64) -> f64 {
+pub fn crossing_separation_m(da_m: f64, de_m: [f64; 2], cross_track_m: [f64; 2]) -> f64 {
     phase_separation_m(da_m, None, de_m, cross_track_m)
 }
 
@@ -316,7 +326,9 @@ fn points(
     let crossing = |da: f64, draan: f64, t_orbits: f64| {
         let bound = (da.abs() - ecc_m).max(0.0);
         let phase = match de_at(t_orbits, draan * cos_i) {
-            Some(de) if bound < orbit.exact_below_m => crossing_separation_m(da, de, sma * draan * sin_i),
+            Some(de) if bound < orbit.exact_below_m => {
+                crossing_separation_m(da, de, [sma * r.di, sma * draan * sin_i])
+            }
             _ => bound,
         };
         (bound, phase)
@@ -326,7 +338,7 @@ fn points(
         let along = signed_chord_m(psi, sma);
         let phase = match de_at(t_orbits, draan * cos_i - wrap_pi(psi)) {
             Some(de) if bound < orbit.exact_below_m => {
-                phase_separation_m(da, Some(along), de, sma * draan * sin_i)
+                phase_separation_m(da, Some(along), de, [sma * r.di, sma * draan * sin_i])
             }
             _ => bound,
         };
@@ -425,6 +437,7 @@ pub fn separations(
     let n = plan.u.len();
     let initial_draan_rad: Vec<f64> = initial.iter().map(|x| x.draan_rad).collect();
     let draan = plan.predicted_draan_rad(c, &initial_draan_rad);
+    let di: Vec<f64> = initial.iter().map(|x| x.di_rad).collect();
     let orbit = Orbit {
         semi_major_axis_m,
         inclination_rad,
@@ -437,7 +450,7 @@ pub fn separations(
         for b in a + 1..=n {
             let ecc_m = RelativeState::eccentricity_between_m(initial, a, b);
             let ecc = RelativeState::eccentricities_m(initial, a, b);
-            let pts = points(&relative(plan, &draan, a, b), plan, c, &orbit, ecc_m, ecc);
+            let pts = points(&relative(plan, &draan, &di, a, b), plan, c, &orbit, ecc_m, ecc);
             let starts_together = pts[0].d_m <= min_separation_m;
             let apart = pts.iter().position(|p| p.d_m > min_separation_m);
             let closest = match apart {

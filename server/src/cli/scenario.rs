@@ -361,6 +361,8 @@ impl Scenario {
                 // A scenario deploys every satellite on one eccentricity vector.
                 de_m: [0.0, 0.0],
                 e_m: None,
+                // And in one plane: the inclination is the scenario's.
+                di_rad: 0.0,
             });
             let dtheta_f_rad = match (sat.dtheta_f_deg, sat.dtheta_f_rev) {
                 (Some(_), Some(_)) => {

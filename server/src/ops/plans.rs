@@ -819,6 +819,7 @@ async fn compute(
             draan_rad: m.relative.draan_rad,
             de_m: m.relative.de_m,
             e_m: m.relative.e_m,
+            di_rad: m.relative.di_rad,
         })
         .collect();
     let horizon_orbits = spec.horizon_orbits.max(2) as usize;
