@@ -29,8 +29,11 @@ use dragfleet::storage::{Storage, StoreError};
 use dragfleet::twin::sky::SkySatellite;
 use flight_dynamics::elements::CartesianState;
 use flight_dynamics::forces::ZonalGravity;
+use flight_dynamics::frames::j2000_to_teme;
 use flight_dynamics::integrator::IntegratorSettings;
+use flight_dynamics::mean_elements::{AveragingSettings, mean_elements};
 use flight_dynamics::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, Propagator};
+use flight_dynamics::relative;
 use flight_dynamics::{ExponentialAtmosphere, Vector3};
 
 /// The true density over the model's: the chief's and the member's.
@@ -64,6 +67,16 @@ async fn flown(store: Arc<dyn Storage>) -> World {
 /// [`flown`] with GPS fixes of `noise` (one seeded draw sequence over the flight), and each
 /// satellite's true mean a at the last fix (its noiseless state's mean elements).
 async fn flown_with(store: Arc<dyn Storage>, noise: &dragfleet::twin::sky::GpsNoise) -> (World, Vec<f64>) {
+    let (w, sky) = flown_in_sky(store, noise).await;
+    let truth = sky.iter().map(|s| s.mean().unwrap().a_m).collect();
+    (w, truth)
+}
+
+/// [`flown_with`], the sky itself returned (each satellite at the last fix, flying on).
+async fn flown_in_sky(
+    store: Arc<dyn Storage>,
+    noise: &dragfleet::twin::sky::GpsNoise,
+) -> (World, Vec<SkySatellite>) {
     let w = world(store, json!({"name": "drag"})).await;
     let alice = operator("alice");
     plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
@@ -134,8 +147,7 @@ async fn flown_with(store: Arc<dyn Storage>, noise: &dragfleet::twin::sky::GpsNo
         let r = post_gps(&w.ctx, states).await;
         assert_eq!(r.accepted, 2, "{r:?}");
     }
-    let truth = sky.iter().map(|s| s.mean().unwrap().a_m).collect();
-    (w, truth)
+    (w, sky)
 }
 
 const ZERO_NOISE: dragfleet::twin::sky::GpsNoise = dragfleet::twin::sky::GpsNoise {
@@ -590,6 +602,121 @@ async fn a_plan_starts_from_the_fitted_mean_a_where_the_estimate_fitted_the_late
     let member = &snap.members[0].carried;
     assert!(member.fitted_a.is_none());
     assert_eq!(member.tracking.record.epoch, later);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn val_a_command_plan_carried_with_the_estimates_puts_its_passes_where_the_truth_flies_them() {
+    // The week's mean-orbit carry against the truth (issue 15): after the 3 days of tracking
+    // above (the chief in 0.7 times the model's density, the member in 1.3 times), both drag
+    // factors estimated, the next plan's command plan is made, exported and flown by the same
+    // sky for its 7 days. Each pass of the command plan runs between the carried mean orbit's
+    // crossings of argument of latitude 0 (a pass is centred on the descending node, the
+    // formation's default placement, and ends midway to the next centre), so at each pass's
+    // start the truth's mean argument of latitude says how far along the track the carry is off.
+    //
+    // Carried with f = 1 instead, the model's decay is the truth's over f, so the carried a is
+    // (1 − 1/f) |a(t) − a(0)| above the truth and the truth runs ahead by (3/2)(n/a) ∫ δa dt
+    // (Kepler's third law, dn/da = −(3/2) n/a; J2 changes that by 0.3%): that is what the
+    // estimates have to remove, computed here from the truth's own descent, trapezoid on the
+    // sampled passes. The carry with the estimates is held to 5% of it at the week's end, and to
+    // a second of flight (7.6 km along the track) throughout: the commands' timing. Measured:
+    // 1.7 and 0.5 km at the end (3.0 and 3.1 km at most, on day 4, the same curve for both
+    // satellites whatever their drag, so not the estimates; its cause is not pinned down), against
+    // 168 and 964 km with f = 1.
+    let db = common::sqlite().await;
+    let (w, mut sky) = flown_in_sky(db.store.clone(), &ZERO_NOISE).await;
+    let alice = operator("alice");
+    for sid in [w.ids.0, w.ids.1] {
+        drag::estimate(&w.ctx, sid, &alice).await.unwrap();
+    }
+    plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
+        .await
+        .unwrap();
+    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
+        .await
+        .unwrap();
+    command_plans::approve(&w.ctx, cp.id, &operator("bob"))
+        .await
+        .unwrap();
+    command_plans::export(&w.ctx, cp.id, &operator("carol"), ExportFormat::Json)
+        .await
+        .unwrap();
+    let cp = command_plans::get(&w.ctx, cp.id).await.unwrap();
+    let dragfleet::model::command_plan::PlacementRecord::ArgumentOfLatitude { center_deg } =
+        cp.document.placement
+    else {
+        panic!(
+            "the default placement is by argument of latitude: {:?}",
+            cp.document.placement
+        );
+    };
+    let boundary_rad = (center_deg + 180.0).to_radians();
+    let e0 = at(E0);
+    let s = |t: &dragfleet::model::Epoch| t.seconds_since(&e0);
+    for (sat, id) in sky.iter_mut().zip([w.ids.0, w.ids.1]) {
+        let cmds = cp
+            .document
+            .satellites
+            .iter()
+            .find(|c| c.satellite_id == id)
+            .unwrap();
+        sat.on_board.uplink(
+            s(&cp.start),
+            s(&cp.end),
+            s(&cp.exported_at.unwrap()),
+            cmds.commands.iter().map(|c| (s(&c.time), c.command)).collect(),
+        );
+    }
+    for ((sat, id), truth) in sky.iter_mut().zip([w.ids.0, w.ids.1]).zip(TRUTH) {
+        let cmds = cp
+            .document
+            .satellites
+            .iter()
+            .find(|c| c.satellite_id == id)
+            .unwrap();
+        let factor = cmds.drag_factor.expect("carried with its estimate").factor;
+        // The service's mean elements are TEME's (ingest turns GCRF into TEME at the epoch): the
+        // truth's likewise, or the 0.19° of precession since J2000 reads as an along-track error.
+        let mean_teme = |sat: &SkySatellite| {
+            let teme = j2000_to_teme(sat.state(), &e0.plus_seconds(sat.t_s()));
+            mean_elements(&teme, &AveragingSettings::default()).unwrap()
+        };
+        let m0 = mean_teme(sat);
+        let (a0, t0) = (m0.a_m, sat.t_s());
+        // About one pass a day (every 15th), the first after the window's start on.
+        let mut samples = vec![(t0, 0.0_f64, 0.0_f64)];
+        for p in cmds.passes.iter().skip(1).step_by(15) {
+            sat.fly_to(s(&p.start)).unwrap();
+            let m = mean_teme(sat);
+            let off_m = relative::wrap_pi(m.theta_rad - boundary_rad) * m.a_m;
+            samples.push((sat.t_s(), off_m, a0 - m.a_m));
+        }
+        // (3/2)(n/a) ∫ (1 − 1/f) descent dt, f the truth.
+        let n = (MU / (a0 * a0 * a0)).sqrt();
+        let mut integral = 0.0;
+        let mut worst_m = 0.0_f64;
+        let (mut last_off, mut last_f1) = (0.0, 0.0);
+        for pair in samples.windows(2) {
+            let ((ta, _, da), (tb, off, db_)) = (pair[0], pair[1]);
+            integral += 0.5 * (da + db_) * (tb - ta);
+            let f1_m = 1.5 * n / a0 * (1.0 - 1.0 / truth) * integral * a0;
+            worst_m = worst_m.max(off.abs());
+            (last_off, last_f1) = (off, f1_m);
+        }
+        let days = (samples.last().unwrap().0 - t0) / 86_400.0;
+        eprintln!(
+            "satellite {id} (density {truth}, carried with f = {factor:.4}): after {days:.1} days the carry is {last_off:.0} m along the track off the truth; with f = 1 it would be {last_f1:.0} m; at most {worst_m:.0} m over the week"
+        );
+        assert!(days > 6.0, "{days}");
+        assert!(
+            last_f1.abs() > 20e3,
+            "a 30% density error is tens of kilometres in a week: {last_f1}"
+        );
+        assert!(
+            last_off.abs() < 0.05 * last_f1.abs() && worst_m < 7.6e3,
+            "{last_off} m against {last_f1} m (at most {worst_m} m)"
+        );
+    }
 }
 
 on_both_backends!(

@@ -164,6 +164,12 @@ impl SkySatellite {
         Ok(())
     }
 
+    /// Where its clock is: seconds since the sky's epoch.
+    #[must_use]
+    pub fn t_s(&self) -> f64 {
+        self.t_s
+    }
+
     /// The true state now.
     #[must_use]
     pub fn state(&self) -> &CartesianState {
