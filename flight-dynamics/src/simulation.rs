@@ -30,7 +30,7 @@ use crate::mean_elements::{AveragingSettings, MeanElements, mean_elements};
 use crate::mean_track::{Decay, DragRatio};
 use crate::planner::{
     FormationProblem, PlanError, PlanOptions, PlanRequest, PlannerSettings, RelativeState, SlotOutcome,
-    Target, TimeGrid, central_angle_rad, choose_slots,
+    Target, TimeGrid, central_angle_rad, choose_slots, floor,
 };
 use crate::propagator::{AttitudeMode, DensityScale, DragModel, ForceModel, PropagationError, Propagator};
 use crate::spacecraft::Spacecraft;
@@ -150,6 +150,12 @@ pub struct SimulationConfig {
     /// a and the attitude it flew, and plan with one k3 per satellite
     /// ([`crate::estimation`]); `None`: plan with the model's k3 for all.
     pub estimate_drag: Option<DragEstimationSettings>,
+    /// Hold every satellite's mean altitude (a − R_E) above this [m] in each re-plan: its total
+    /// drag within what takes it from its measured altitude down to the floor
+    /// ([`crate::planner::floor`], each satellite's own k3 with estimation), over the re-plan's
+    /// horizon or, where LOW drag alone reaches the floor sooner, as far as it can
+    /// (`FormationProblem::with_drag_budgets_where_reachable`). `None`: no floor (the paper's).
+    pub altitude_floor_m: Option<f64>,
     /// Allocate the targets (slots) to the members from the first measurement
     /// ([`crate::planner::choose_slots`]) instead of flying them in the given order.
     pub assign_slots: bool,
@@ -727,6 +733,24 @@ pub fn simulate_with_progress(
         } else {
             request
         };
+        // The floor under each satellite from where it is measured now, in its own k3.
+        let budgets = match cfg.altitude_floor_m {
+            None => None,
+            Some(floor_m) => {
+                let k3 = floor::scaled_k3(&coefficients, cfg.atmosphere.as_ref(), chief.a_m - R_EARTH_M);
+                let scale = |p: usize| factors.as_ref().map_or(1.0, |f| f[p] / f[0]);
+                Some(
+                    means
+                        .iter()
+                        .enumerate()
+                        .map(|(p, m)| {
+                            floor::drag_budget_orbits(&k3, coefficients.period_s, m.a_m - R_EARTH_M, floor_m)
+                                .map(|b| b / scale(p))
+                        })
+                        .collect::<Result<Vec<f64>, _>>()?,
+                )
+            }
+        };
         let t_plan = Instant::now();
         let start = warm
             .as_ref()
@@ -736,6 +760,15 @@ pub fn simulate_with_progress(
             FormationProblem::with_options(request, options)
                 .and_then(|p| match &factors {
                     Some(f) => p.with_k3_scales(f.iter().map(|x| x / f[0]).collect()),
+                    None => Ok(p),
+                })
+                .and_then(|p| match &budgets {
+                    // A satellite already at the floor: LOW drag alone takes it under within a
+                    // step, so no plan holds it; the loop flies on without the rows.
+                    Some(b) => match p.clone().with_drag_budgets_where_reachable(b.clone()) {
+                        Err(PlanError::BelowFloor { .. }) => Ok(p),
+                        held => held,
+                    },
                     None => Ok(p),
                 })
                 .and_then(|p| p.solve_warm(&replan_settings, start))

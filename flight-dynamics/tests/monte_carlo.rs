@@ -55,6 +55,7 @@ fn short_phasing() -> SimulationConfig {
         missed_uplinks: None,
         estimate_drag: None,
         assign_slots: false,
+        altitude_floor_m: None,
         settle: SettleCriteria::default(),
         overrun_orbits: 200,
         integrator: IntegratorSettings {
@@ -337,4 +338,73 @@ fn val_members_above_and_below_the_chief_are_given_the_window_they_need_in_turn(
     for da in &last.da_m {
         assert!(da.abs() < 100.0, "Δa = {da} m");
     }
+}
+
+/// The lowest measured mean altitude (a − R_E) of any satellite up to `until_s` [m].
+fn lowest_altitude_m(r: &flight_dynamics::simulation::SimulationResult, until_s: f64) -> f64 {
+    r.samples
+        .iter()
+        .filter(|s| s.t_s <= until_s)
+        .flat_map(|s| {
+            s.mean_a_m
+                .iter()
+                .map(|a| a - flight_dynamics::constants::R_EARTH_M)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn val_the_closed_loops_floor_holds_every_satellite_above_it_over_the_window() {
+    // The 20° phasing flown freely, then with a floor 1 km under where its lowest satellite was
+    // when the formation was established: the free loop goes on down in LOW drag and is under
+    // that floor by the window's end (400 orbits; both in formation at the LOW-drag descent
+    // rate of its last samples), so the floor binds the re-plans, whose horizons run to the
+    // window's end. Each re-plan holds every satellite's total drag within
+    // what takes it from its measured altitude down to the floor (the LP's one row per
+    // satellite, as the service's plans), so none is under it through the window; the formation
+    // is still established, later (mean a only falls: less drag is a slower differential
+    // drift). 30 m: the controller's model decay against the truth's (1%, the effective density)
+    // over the descent left at a re-plan, and the measured mean a.
+    let cfg = short_phasing();
+    // The window's end: 400 orbits of the deployment's mean a (Kepler's third law).
+    let a0 = flight_dynamics::constants::R_EARTH_M + 434.06e3;
+    let window_s = cfg.horizon_orbits as f64 * std::f64::consts::TAU * (a0.powi(3) / 3.986_004_418e14).sqrt();
+    let free = simulate(&cfg).unwrap();
+    assert_eq!(free.stop, StopReason::Converged, "{:?}", free.stop);
+    let floor_m = lowest_altitude_m(&free, free.t_f_s) - 1000.0;
+    // A loop stops once established; in formation it flies LOW drag on, at the descent rate of
+    // its last samples: where that takes it by the window's end.
+    let at_window_end = |r: &flight_dynamics::simulation::SimulationResult| {
+        let last = &r.samples[r.samples.len() - 2..];
+        let (h0, h1) = (
+            lowest_altitude_m(r, last[0].t_s),
+            lowest_altitude_m(r, last[1].t_s),
+        );
+        h1 - (h0 - h1) / (last[1].t_s - last[0].t_s) * (window_s - last[1].t_s)
+    };
+    let free_lowest = at_window_end(&free);
+    assert!(
+        free_lowest < floor_m - 300.0,
+        "the floor binds: {free_lowest} m free, floor {floor_m} m"
+    );
+    let held = simulate(&SimulationConfig {
+        altitude_floor_m: Some(floor_m),
+        ..short_phasing()
+    })
+    .unwrap();
+    assert_eq!(held.stop, StopReason::Converged, "{:?}", held.stop);
+    let lowest = lowest_altitude_m(&held, window_s).min(at_window_end(&held));
+    eprintln!(
+        "free: established on day {:.2}, {free_lowest:.0} m by the window's end (day {:.2}); floor {floor_m:.0} m: established on day {:.2}, {lowest:.0} m",
+        free.t_f_s / 86_400.0,
+        window_s / 86_400.0,
+        held.t_f_s / 86_400.0
+    );
+    assert!(lowest >= floor_m - 30.0, "{lowest} m under the floor {floor_m} m");
+    assert!(
+        held.t_f_s > free.t_f_s,
+        "{} s, not after {} s",
+        held.t_f_s,
+        free.t_f_s
+    );
 }

@@ -1149,6 +1149,25 @@ impl FormationProblem {
         Ok(self)
     }
 
+    /// [`Self::with_drag_budgets`] where u_min alone stays within every budget over the whole
+    /// horizon; else [`Self::with_drag_budgets_until`] the last step where it still does (the
+    /// floor held as long as any plan can hold it: past there LOW drag alone takes a satellite
+    /// below it, whatever is commanded), at least one step. A re-planning loop's floor.
+    pub fn with_drag_budgets_where_reachable(self, budgets: Vec<f64>) -> Result<Self, PlanError> {
+        let least = budgets.iter().copied().fold(f64::INFINITY, f64::min);
+        let mut spent = 0.0;
+        let mut steps = 0;
+        for hk in &self.steps_orbits {
+            spent += hk * self.req.u_min;
+            if spent > least {
+                break;
+            }
+            steps += 1;
+        }
+        let all = self.steps_orbits.len();
+        self.with_drag_budgets_until(budgets, steps.clamp(1, all))
+    }
+
     /// The drag budgets that can bind (see [`Self::with_drag_budgets`]), per satellite.
     #[must_use]
     pub fn drag_budgets(&self) -> &[Option<f64>] {

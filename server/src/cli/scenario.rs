@@ -579,6 +579,7 @@ impl Scenario {
             missed_uplinks: None,
             estimate_drag: None,
             assign_slots: false,
+            altitude_floor_m: valid.altitude_floor_m,
             settle,
             overrun_orbits: overrun as usize,
             integrator: IntegratorSettings {

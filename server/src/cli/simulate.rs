@@ -6,7 +6,7 @@ use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use flight_dynamics::constants::{DAYS_PER_MONTH, SECONDS_PER_DAY};
+use flight_dynamics::constants::{DAYS_PER_MONTH, R_EARTH_M, SECONDS_PER_DAY};
 use flight_dynamics::estimation::DragEstimationSettings;
 use flight_dynamics::planner::{FormationProblem, PlannerSettings};
 use flight_dynamics::simulation::{
@@ -76,6 +76,11 @@ struct SimulateReport {
     final_altitude_km: f64,
     final_eccentricity: f64,
     final_inclination_deg: f64,
+    /// The scenario's `[planner] altitude_floor_km`, held in every re-plan.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    altitude_floor_km: Option<f64>,
+    /// The lowest measured mean altitude (a − R_E) of any satellite up to t_f [km].
+    lowest_altitude_km: f64,
     replans: usize,
     planner_time_s: f64,
     wall_time_s: f64,
@@ -207,6 +212,13 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
         final_altitude_km: r.final_chief.altitude_m() / 1e3,
         final_eccentricity: r.final_chief.e,
         final_inclination_deg: r.final_chief.i_rad.to_degrees(),
+        altitude_floor_km: valid.altitude_floor_m.map(|f| f / 1e3),
+        lowest_altitude_km: r
+            .samples
+            .iter()
+            .filter(|s| s.t_s <= r.t_f_s)
+            .flat_map(|s| s.mean_a_m.iter().map(|a| (a - R_EARTH_M) / 1e3))
+            .fold(f64::INFINITY, f64::min),
         replans: r.replans,
         planner_time_s: r.planner_time_s,
         wall_time_s: r.wall_time_s,
@@ -250,6 +262,13 @@ fn table(r: &SimulateReport) -> String {
         s,
         "final orbit   {:.1} km, e = {:.4}, i = {:.3}°",
         r.final_altitude_km, r.final_eccentricity, r.final_inclination_deg
+    );
+    let _ = writeln!(
+        s,
+        "lowest        {:.2} km mean altitude up to t_f{}",
+        r.lowest_altitude_km,
+        r.altitude_floor_km
+            .map_or_else(String::new, |f| format!(" (floor {f} km, held in every re-plan)"))
     );
     let _ = writeln!(
         s,
@@ -349,11 +368,7 @@ fn write_outputs(dir: &Path, v: &ValidScenario, r: &SimulationResult) -> Result<
         .map(|n| member_minus_chief(n, &v.names[0]))
         .collect();
     let n_pairs = members.len();
-    let alt = series_of(
-        &|s, p| (s.mean_a_m[p] - flight_dynamics::constants::R_EARTH_M) / 1e3,
-        v.names.len(),
-        &v.names,
-    );
+    let alt = series_of(&|s, p| (s.mean_a_m[p] - R_EARTH_M) / 1e3, v.names.len(), &v.names);
     let dth = series_of(&|s, j| s.dtheta_rad[j].to_degrees(), n_pairs, &members);
     let dom = series_of(&|s, j| s.draan_rad[j].to_degrees(), n_pairs, &members);
     let da = series_of(&|s, j| s.da_m[j] / 1e3, n_pairs, &members);
