@@ -12,6 +12,7 @@
 //! velocities, `Rotation3<f64>` frame rotations); [`Vector3`] is re-exported so callers can build
 //! a [`elements::CartesianState`] without depending on nalgebra themselves.
 
+pub mod approach;
 pub mod atmosphere;
 pub mod constants;
 pub mod decay;

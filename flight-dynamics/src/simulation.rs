@@ -18,6 +18,7 @@ use std::time::Instant;
 use serde::Serialize;
 use thiserror::Error;
 
+use crate::approach::{self, ApproachWatch, ClosestApproach};
 use crate::atmosphere::{Atmosphere, AtmosphereError};
 use crate::constants::{MU_EARTH_M3_S2, R_EARTH_M};
 use crate::decay::{DragProfile, decay_model, effective_density_kg_m3};
@@ -156,6 +157,13 @@ pub struct SimulationConfig {
     /// horizon or, where LOW drag alone reaches the floor sooner, as far as it can
     /// (`FormationProblem::with_drag_budgets_where_reachable`). `None`: no floor (the paper's).
     pub altitude_floor_m: Option<f64>,
+    /// The least separation wanted between any two satellites [m]: the re-plans report each
+    /// pair's predicted closest approach against it, and the truth's closest approaches
+    /// (`SimulationResult::approaches`) count a pair once it is farther apart than it.
+    pub min_separation_m: f64,
+    /// Keep pairs `min_separation_m` apart in every re-plan (`PlannerSettings::keep_apart`,
+    /// best effort: where no plan keeps every pair apart, the one with the bounds that fit).
+    pub keep_apart: bool,
     /// Allocate the targets (slots) to the members from the first measurement
     /// ([`crate::planner::choose_slots`]) instead of flying them in the given order.
     pub assign_slots: bool,
@@ -221,6 +229,10 @@ pub struct SimulationResult {
     pub drag_estimates: Vec<Option<DragFactor>>,
     /// The slot allocation made from the first measurement (`assign_slots`).
     pub slots: Option<SlotOutcome>,
+    /// Every pair's closest approach in the truth (the propagated states, sampled every 30 s
+    /// while the pair is near along the track: `approach::ApproachWatch`), counted once the pair
+    /// is farther apart than `SimulationConfig::min_separation_m`.
+    pub approaches: Vec<ClosestApproach>,
 }
 
 /// Simulation failures.
@@ -517,8 +529,14 @@ pub fn simulate_with_progress(
         max_dynamics_residual_rad: 1e-6,
         max_dynamics_residual_m: 1e-2,
         max_bound_violation: 1e-6,
+        min_separation_m: cfg.min_separation_m,
+        keep_apart: cfg.keep_apart,
+        // The fleet flies whatever the loop sends next: where no plan keeps every pair apart,
+        // the one with the bounds that fit (the nightly re-plan's rule), not a stop.
+        keep_apart_best_effort: true,
         ..PlannerSettings::default()
     };
+    let mut watch = ApproachWatch::new(n, cfg.min_separation_m);
     let (stop, t_f_s, final_chief) = loop {
         // Measure.
         let mut means = Vec::with_capacity(n);
@@ -818,6 +836,8 @@ pub fn simulate_with_progress(
         let span = plan.node_orbits.last().copied().unwrap_or(0.0);
         let fly = cfg.replan_every_orbits.min(span as usize).max(1);
         for _ in 0..fly {
+            let mut schedules: Vec<(AttitudeMode, Vec<(f64, AttitudeMode)>)> =
+                vec![(AttitudeMode::LowDrag, Vec::new()); n];
             flown.starts_s.push(t);
             flown.periods_s.push(period);
             for p in 0..n {
@@ -838,19 +858,56 @@ pub fn simulate_with_progress(
                 }
                 let duty = (u - sc.u_min()) / (sc.u_max() - sc.u_min());
                 let t_switch = t + duty * period;
-                let (initial, switches): (AttitudeMode, Vec<(f64, AttitudeMode)>) = if duty <= 0.0 {
+                schedules[p] = if duty <= 0.0 {
                     (AttitudeMode::LowDrag, vec![])
                 } else if duty >= 1.0 {
                     (AttitudeMode::HighDrag, vec![])
                 } else {
                     (AttitudeMode::HighDrag, vec![(t_switch, AttitudeMode::LowDrag)])
                 };
+            }
+            let prop_err = |t_at: f64| {
+                move |source| SimulationError::Propagation {
+                    t_days: t_at / 86_400.0,
+                    source,
+                }
+            };
+            // Pairs near along the track are sampled on copies of the states, so the fleet flies
+            // exactly as it does unwatched.
+            let near = watch.screen(t, &states, period);
+            if !near.is_empty() {
+                let pairs = watch.pairs();
+                let involved: Vec<bool> = (1..=n)
+                    .map(|q| near.iter().any(|&i| pairs[i].a == q || pairs[i].b == q))
+                    .collect();
+                let mut probe = states.clone();
+                let mut tk = t;
+                while tk < t + period {
+                    let dt = approach::SAMPLE_S.min(t + period - tk);
+                    watch.observe(tk, dt, &probe, &near);
+                    for p in (0..n).filter(|&p| involved[p]) {
+                        let (first, switches) = &schedules[p];
+                        let mode = switches
+                            .iter()
+                            .rfind(|(at, _)| *at <= tk)
+                            .map_or(*first, |(_, m)| *m);
+                        let inside: Vec<_> = switches
+                            .iter()
+                            .copied()
+                            .filter(|(at, _)| *at > tk && *at < tk + dt)
+                            .collect();
+                        probe[p] = props[p]
+                            .propagate_schedule(&probe[p], tk, tk + dt, mode, &inside)
+                            .map_err(prop_err(tk))?;
+                    }
+                    tk += dt;
+                }
+            }
+            for p in 0..n {
+                let (initial, switches) = &schedules[p];
                 states[p] = props[p]
-                    .propagate_schedule(&states[p], t, t + period, initial, &switches)
-                    .map_err(|source| SimulationError::Propagation {
-                        t_days: t / 86_400.0,
-                        source,
-                    })?;
+                    .propagate_schedule(&states[p], t, t + period, *initial, switches)
+                    .map_err(prop_err(t))?;
             }
             t += period;
             orbit += 1;
@@ -869,6 +926,7 @@ pub fn simulate_with_progress(
         uplinks_missed,
         drag_estimates,
         slots,
+        approaches: watch.pairs().to_vec(),
     })
 }
 

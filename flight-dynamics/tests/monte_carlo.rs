@@ -56,6 +56,8 @@ fn short_phasing() -> SimulationConfig {
         estimate_drag: None,
         assign_slots: false,
         altitude_floor_m: None,
+        min_separation_m: 0.0,
+        keep_apart: false,
         settle: SettleCriteria::default(),
         overrun_orbits: 200,
         integrator: IntegratorSettings {

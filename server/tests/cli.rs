@@ -931,3 +931,45 @@ fn simulate_with_assigned_slots_is_established_sooner_than_in_the_manifests_orde
         "established in {t_assigned:.1} days allocated, {t_given:.1} in the manifest's order (bound {bound_days:.1})"
     );
 }
+
+#[test]
+fn simulate_reports_each_pairs_closest_approach_in_the_truth_and_keeps_pairs_apart_when_asked() {
+    // Scenario 1 flown by the closed loop, then again with every re-plan keeping pairs 1 km
+    // apart (`--keep-apart`): each of the six pairs parts and comes back to a closest approach
+    // the truth's propagated states measure (sampled every 30 s while near), reported once it
+    // has parted, no later than the run; kept apart, the least of them is no closer.
+    let fly = |keep: bool| {
+        let mut cmd = bin();
+        cmd.args(["simulate", "--json", "--no-open-loop"]);
+        if keep {
+            cmd.arg("--keep-apart");
+        }
+        let out = run(cmd.arg(scenario("iss-line-4sat.toml")));
+        assert!(out.status.success(), "{}", stderr(&out));
+        json(&out)
+    };
+    let least = |r: &Value| {
+        let pairs = r["closest_approaches"].as_array().unwrap();
+        assert_eq!(pairs.len(), 6, "{r}");
+        let end = r["t_f_days"].as_f64().unwrap() + 1.0;
+        pairs
+            .iter()
+            .map(|c| {
+                assert!(c["parted_days"].as_f64().is_some(), "{c}");
+                let d = c["distance_km"].as_f64().unwrap_or_else(|| panic!("{c}"));
+                let at = c["at_days"].as_f64().unwrap();
+                assert!(d > 0.0 && (0.0..end).contains(&at), "{c}");
+                d
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (free, kept) = (fly(false), fly(true));
+    for (r, keep) in [(&free, false), (&kept, true)] {
+        assert_eq!(r["stop"], "converged", "{r}");
+        assert_eq!(r["keep_apart"], keep, "{r}");
+        assert_eq!(r["min_separation_km"], 1.0, "{r}");
+    }
+    let (f, k) = (least(&free), least(&kept));
+    eprintln!("closest in the truth: {f:.3} km free, {k:.3} km kept apart");
+    assert!(k >= f, "kept apart {k} km, free {f} km");
+}

@@ -580,6 +580,9 @@ impl Scenario {
             estimate_drag: None,
             assign_slots: false,
             altitude_floor_m: valid.altitude_floor_m,
+            min_separation_m: valid.min_separation_m,
+            // The closed loop keeps nobody apart unless asked (`simulate --keep-apart`).
+            keep_apart: false,
             settle,
             overrun_orbits: overrun as usize,
             integrator: IntegratorSettings {

@@ -38,6 +38,11 @@ pub struct SimulateArgs {
     /// takes the slot that makes the maneuver end soonest (checked by planning both orders).
     #[arg(long)]
     assign_slots: bool,
+    /// Keep pairs the scenario's `[planner] min_separation_km` apart in every re-plan (its
+    /// `keep_apart` is for `plan`; the closed loop keeps nobody apart unless asked, so that the
+    /// paper's controller and the Monte Carlo campaigns stay as published).
+    #[arg(long)]
+    keep_apart: bool,
     /// Estimate each satellite's drag factor (true decay / model decay) from its measured mean
     /// semi-major axis and the attitude it flew, and plan with one k3 per satellite.
     #[arg(long)]
@@ -91,6 +96,23 @@ struct SimulateReport {
     /// The slot allocation (`--assign-slots`), made at the first re-plan.
     #[serde(skip_serializing_if = "Option::is_none")]
     slots: Option<SlotReport>,
+    /// The scenario's `[planner] min_separation_km`.
+    min_separation_km: f64,
+    /// Whether every re-plan kept pairs that far apart (`[planner] keep_apart`).
+    keep_apart: bool,
+    /// Each pair's closest approach in the truth once parted (null: it never came back).
+    closest_approaches: Vec<ApproachOut>,
+}
+
+#[derive(Debug, Serialize)]
+struct ApproachOut {
+    satellites: [String; 2],
+    /// When the pair first parted by the minimum [days]; null: never.
+    parted_days: Option<f64>,
+    distance_km: Option<f64>,
+    at_days: Option<f64>,
+    /// Osculating Δa then [m].
+    da_m: Option<f64>,
 }
 
 /// Wrap to (−180°, 180°].
@@ -105,6 +127,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         .simulation_config()
         .map_err(|e| CliError::new("invalid_input", format!("{}: {e}", args.scenario.display())))?;
     cfg.assign_slots = args.assign_slots;
+    cfg.keep_apart = args.keep_apart;
     if args.estimate_drag {
         cfg.estimate_drag = Some(DragEstimationSettings {
             sigma_a_m: mean_a_sigma_m(&cfg),
@@ -142,6 +165,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
             .map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
     };
     let mut report = report(&valid, &result, open_loop);
+    report.keep_apart = args.keep_apart;
     report.slots = result.slots.as_ref().map(|o| slot_report(&valid, &given, o));
     if let Some(dir) = &args.out {
         write_outputs(dir, &valid, &result)?;
@@ -235,6 +259,19 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
             })
             .collect(),
         slots: None,
+        min_separation_km: valid.min_separation_m / 1e3,
+        keep_apart: false,
+        closest_approaches: r
+            .approaches
+            .iter()
+            .map(|c| ApproachOut {
+                satellites: [valid.names[c.a - 1].clone(), valid.names[c.b - 1].clone()],
+                parted_days: c.parted_days,
+                distance_km: c.least.map(|e| e.distance_m / 1e3),
+                at_days: c.least.map(|e| e.at_days),
+                da_m: c.least.map(|e| e.da_m),
+            })
+            .collect(),
     }
 }
 
@@ -278,6 +315,36 @@ fn table(r: &SimulateReport) -> String {
     if let Some(slots) = &r.slots {
         slot_table(&mut s, slots);
     }
+    let closest = r
+        .closest_approaches
+        .iter()
+        .filter(|c| c.distance_km.is_some())
+        .min_by(|x, y| {
+            x.distance_km
+                .unwrap_or(f64::INFINITY)
+                .total_cmp(&y.distance_km.unwrap_or(f64::INFINITY))
+        });
+    let _ = writeln!(
+        s,
+        "closest       {} (truth, once parted by {} km; {})",
+        closest.map_or_else(
+            || "— (no pair came back)".to_owned(),
+            |c| format!(
+                "{:.3} km: {} – {} on day {:.2}, Δa {:.0} m",
+                c.distance_km.unwrap_or(f64::NAN),
+                c.satellites[0],
+                c.satellites[1],
+                c.at_days.unwrap_or(f64::NAN),
+                c.da_m.unwrap_or(f64::NAN)
+            )
+        ),
+        r.min_separation_km,
+        if r.keep_apart {
+            "kept apart in every re-plan"
+        } else {
+            "nobody kept apart"
+        }
+    );
     if !r.drag_estimates.is_empty() {
         let _ = writeln!(
             s,

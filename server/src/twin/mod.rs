@@ -15,7 +15,8 @@
 //! day against the formation's targets: that is what the twin reports, and what says whether the
 //! service path reached the formation.
 
-pub mod approach;
+/// The truth's closest approaches (the library's, shared with the closed loop).
+pub use flight_dynamics::approach;
 pub mod client;
 pub mod sky;
 

@@ -1,4 +1,5 @@
-//! Closest approaches in the truth: how near the twin's satellites actually came to each other.
+//! Closest approaches in the truth: how near propagated satellites (the closed loop's, the twin's)
+//! actually came to each other.
 //!
 //! The planner predicts each pair's separation from the mean dynamics (a bound below the true
 //! one, `flight_dynamics::planner::separation`); this watch measures it on the propagated states
@@ -16,8 +17,8 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use flight_dynamics::constants::MU_EARTH_M3_S2;
-use flight_dynamics::elements::{CartesianState, KeplerianElements};
+use crate::constants::MU_EARTH_M3_S2;
+use crate::elements::{CartesianState, KeplerianElements};
 
 /// Along-track distance within which a pair is sampled finely [m].
 pub const SCREEN_M: f64 = 150_000.0;
