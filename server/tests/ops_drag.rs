@@ -72,12 +72,8 @@ async fn flown_with(store: Arc<dyn Storage>, noise: &dragfleet::twin::sky::GpsNo
     (w, truth)
 }
 
-/// [`flown_with`], the sky itself returned (each satellite at the last fix, flying on).
-async fn flown_in_sky(
-    store: Arc<dyn Storage>,
-    noise: &dragfleet::twin::sky::GpsNoise,
-) -> (World, Vec<SkySatellite>) {
-    let w = world(store, json!({"name": "drag"})).await;
+/// Plan now, make the command plan, approve and export it (alice, bob, carol): what is on board.
+async fn planned_and_exported(w: &World) -> dragfleet::model::command_plan::CommandPlan {
     let alice = operator("alice");
     plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
         .await
@@ -91,9 +87,45 @@ async fn flown_in_sky(
     command_plans::export(&w.ctx, cp.id, &operator("carol"), ExportFormat::Json)
         .await
         .unwrap();
-    let cp = command_plans::get(&w.ctx, cp.id).await.unwrap();
+    command_plans::get(&w.ctx, cp.id).await.unwrap()
+}
+
+/// `cp`'s commands for satellite `id`.
+fn commands_of(
+    cp: &dragfleet::model::command_plan::CommandPlan,
+    id: i64,
+) -> &dragfleet::model::command_plan::SatelliteCommands {
+    cp.document
+        .satellites
+        .iter()
+        .find(|c| c.satellite_id == id)
+        .unwrap()
+}
+
+/// `cp`'s commands on board the sky's chief and member, from the later of the window's start
+/// and the export (t from E0).
+fn uplink(sky: &mut [SkySatellite], w: &World, cp: &dragfleet::model::command_plan::CommandPlan) {
     let e0 = at(E0);
     let s = |t: &dragfleet::model::Epoch| t.seconds_since(&e0);
+    for (sat, id) in sky.iter_mut().zip([w.ids.0, w.ids.1]) {
+        let cmds = commands_of(cp, id);
+        sat.on_board.uplink(
+            s(&cp.start),
+            s(&cp.end),
+            s(&cp.exported_at.unwrap()),
+            cmds.commands.iter().map(|c| (s(&c.time), c.command)).collect(),
+        );
+    }
+}
+
+/// [`flown_with`], the sky itself returned (each satellite at the last fix, flying on).
+async fn flown_in_sky(
+    store: Arc<dyn Storage>,
+    noise: &dragfleet::twin::sky::GpsNoise,
+) -> (World, Vec<SkySatellite>) {
+    let w = world(store, json!({"name": "drag"})).await;
+    let cp = planned_and_exported(&w).await;
+    let e0 = at(E0);
     // The paper's CubeSat: C_d A/m = 2.2 · 0.075 / 1.5 (HIGH), 2.2 · 0.015 / 1.5 (LOW).
     let (high, low) = (2.2 * 0.075 / 1.5, 2.2 * 0.015 / 1.5);
     let mut sky: Vec<SkySatellite> = [(70001, R0), (70002, R0 - 100.0)]
@@ -119,20 +151,7 @@ async fn flown_in_sky(
         })
         .collect();
     // On board: the exported commands, from the later of the window's start and the export.
-    for (sat, id) in sky.iter_mut().zip([w.ids.0, w.ids.1]) {
-        let cmds = cp
-            .document
-            .satellites
-            .iter()
-            .find(|c| c.satellite_id == id)
-            .unwrap();
-        sat.on_board.uplink(
-            s(&cp.start),
-            s(&cp.end),
-            s(&cp.exported_at.unwrap()),
-            cmds.commands.iter().map(|c| (s(&c.time), c.command)).collect(),
-        );
-    }
+    uplink(&mut sky, &w, &cp);
     let mut draws = rng();
     for k in 1..=FIXES {
         let t = k as f64 * EVERY_S;
@@ -629,19 +648,7 @@ async fn val_a_command_plan_carried_with_the_estimates_puts_its_passes_where_the
     for sid in [w.ids.0, w.ids.1] {
         drag::estimate(&w.ctx, sid, &alice).await.unwrap();
     }
-    plans::plan_formation(&w.ctx, w.formation, plans::MakePlan::default(), &alice)
-        .await
-        .unwrap();
-    let cp = command_plans::create(&w.ctx, w.formation, CommandPlanRequest::default(), &alice)
-        .await
-        .unwrap();
-    command_plans::approve(&w.ctx, cp.id, &operator("bob"))
-        .await
-        .unwrap();
-    command_plans::export(&w.ctx, cp.id, &operator("carol"), ExportFormat::Json)
-        .await
-        .unwrap();
-    let cp = command_plans::get(&w.ctx, cp.id).await.unwrap();
+    let cp = planned_and_exported(&w).await;
     let dragfleet::model::command_plan::PlacementRecord::ArgumentOfLatitude { center_deg } =
         cp.document.placement
     else {
@@ -653,27 +660,9 @@ async fn val_a_command_plan_carried_with_the_estimates_puts_its_passes_where_the
     let boundary_rad = (center_deg + 180.0).to_radians();
     let e0 = at(E0);
     let s = |t: &dragfleet::model::Epoch| t.seconds_since(&e0);
-    for (sat, id) in sky.iter_mut().zip([w.ids.0, w.ids.1]) {
-        let cmds = cp
-            .document
-            .satellites
-            .iter()
-            .find(|c| c.satellite_id == id)
-            .unwrap();
-        sat.on_board.uplink(
-            s(&cp.start),
-            s(&cp.end),
-            s(&cp.exported_at.unwrap()),
-            cmds.commands.iter().map(|c| (s(&c.time), c.command)).collect(),
-        );
-    }
+    uplink(&mut sky, &w, &cp);
     for ((sat, id), truth) in sky.iter_mut().zip([w.ids.0, w.ids.1]).zip(TRUTH) {
-        let cmds = cp
-            .document
-            .satellites
-            .iter()
-            .find(|c| c.satellite_id == id)
-            .unwrap();
+        let cmds = commands_of(&cp, id);
         let factor = cmds.drag_factor.expect("carried with its estimate").factor;
         // The service's mean elements are TEME's (ingest turns GCRF into TEME at the epoch): the
         // truth's likewise, or the 0.19° of precession since J2000 reads as an along-track error.
