@@ -235,6 +235,19 @@ pub struct SimulationResult {
     pub approaches: Vec<ClosestApproach>,
 }
 
+impl SimulationResult {
+    /// The lowest measured mean altitude (a − R_E) of any satellite up to `until_s` [m]
+    /// (∞ with no sample there).
+    #[must_use]
+    pub fn lowest_altitude_m(&self, until_s: f64) -> f64 {
+        self.samples
+            .iter()
+            .filter(|s| s.t_s <= until_s)
+            .flat_map(|s| s.mean_a_m.iter().map(|a| a - R_EARTH_M))
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
 /// Simulation failures.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SimulationError {

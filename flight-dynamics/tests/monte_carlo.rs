@@ -342,19 +342,6 @@ fn val_members_above_and_below_the_chief_are_given_the_window_they_need_in_turn(
     }
 }
 
-/// The lowest measured mean altitude (a − R_E) of any satellite up to `until_s` [m].
-fn lowest_altitude_m(r: &flight_dynamics::simulation::SimulationResult, until_s: f64) -> f64 {
-    r.samples
-        .iter()
-        .filter(|s| s.t_s <= until_s)
-        .flat_map(|s| {
-            s.mean_a_m
-                .iter()
-                .map(|a| a - flight_dynamics::constants::R_EARTH_M)
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
 #[test]
 fn val_the_closed_loops_floor_holds_every_satellite_above_it_over_the_window() {
     // The 20° phasing flown freely, then with a floor 1 km under where its lowest satellite was
@@ -368,20 +355,17 @@ fn val_the_closed_loops_floor_holds_every_satellite_above_it_over_the_window() {
     // drift). 30 m: the controller's model decay against the truth's (1%, the effective density)
     // over the descent left at a re-plan, and the measured mean a.
     let cfg = short_phasing();
-    // The window's end: 400 orbits of the deployment's mean a (Kepler's third law).
-    let a0 = flight_dynamics::constants::R_EARTH_M + 434.06e3;
-    let window_s = cfg.horizon_orbits as f64 * std::f64::consts::TAU * (a0.powi(3) / 3.986_004_418e14).sqrt();
     let free = simulate(&cfg).unwrap();
+    // The window's end: 400 orbits of the deployment's measured mean a (Kepler's third law).
+    let a0 = free.samples[0].mean_a_m[0];
+    let window_s = cfg.horizon_orbits as f64 * std::f64::consts::TAU * (a0.powi(3) / 3.986_004_418e14).sqrt();
     assert_eq!(free.stop, StopReason::Converged, "{:?}", free.stop);
-    let floor_m = lowest_altitude_m(&free, free.t_f_s) - 1000.0;
+    let floor_m = free.lowest_altitude_m(free.t_f_s) - 1000.0;
     // A loop stops once established; in formation it flies LOW drag on, at the descent rate of
     // its last samples: where that takes it by the window's end.
     let at_window_end = |r: &flight_dynamics::simulation::SimulationResult| {
         let last = &r.samples[r.samples.len() - 2..];
-        let (h0, h1) = (
-            lowest_altitude_m(r, last[0].t_s),
-            lowest_altitude_m(r, last[1].t_s),
-        );
+        let (h0, h1) = (r.lowest_altitude_m(last[0].t_s), r.lowest_altitude_m(last[1].t_s));
         h1 - (h0 - h1) / (last[1].t_s - last[0].t_s) * (window_s - last[1].t_s)
     };
     let free_lowest = at_window_end(&free);
@@ -395,7 +379,7 @@ fn val_the_closed_loops_floor_holds_every_satellite_above_it_over_the_window() {
     })
     .unwrap();
     assert_eq!(held.stop, StopReason::Converged, "{:?}", held.stop);
-    let lowest = lowest_altitude_m(&held, window_s).min(at_window_end(&held));
+    let lowest = held.lowest_altitude_m(window_s).min(at_window_end(&held));
     eprintln!(
         "free: established on day {:.2}, {free_lowest:.0} m by the window's end (day {:.2}); floor {floor_m:.0} m: established on day {:.2}, {lowest:.0} m",
         free.t_f_s / 86_400.0,

@@ -164,8 +164,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         plan.maneuver_orbits
             .map(|o| o as f64 * plan.period_s / SECONDS_PER_DAY)
     };
-    let mut report = report(&valid, &result, open_loop);
-    report.keep_apart = args.keep_apart;
+    let mut report = report(&valid, &result, open_loop, args.keep_apart);
     report.slots = result.slots.as_ref().map(|o| slot_report(&valid, &given, o));
     if let Some(dir) = &args.out {
         write_outputs(dir, &valid, &result)?;
@@ -197,7 +196,12 @@ fn show_progress(bar: &Progress, p: &SimProgress) {
     );
 }
 
-fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f64>) -> SimulateReport {
+fn report(
+    valid: &ValidScenario,
+    r: &SimulationResult,
+    open_loop_days: Option<f64>,
+    keep_apart: bool,
+) -> SimulateReport {
     let k4 = valid.request.coefficients.k4;
     let last = r.samples.last();
     // Where the target takes ΔΩ: from the first measurement, by k4 per radian of Δθ flown.
@@ -237,12 +241,7 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
         final_eccentricity: r.final_chief.e,
         final_inclination_deg: r.final_chief.i_rad.to_degrees(),
         altitude_floor_km: valid.altitude_floor_m.map(|f| f / 1e3),
-        lowest_altitude_km: r
-            .samples
-            .iter()
-            .filter(|s| s.t_s <= r.t_f_s)
-            .flat_map(|s| s.mean_a_m.iter().map(|a| (a - R_EARTH_M) / 1e3))
-            .fold(f64::INFINITY, f64::min),
+        lowest_altitude_km: r.lowest_altitude_m(r.t_f_s) / 1e3,
         replans: r.replans,
         planner_time_s: r.planner_time_s,
         wall_time_s: r.wall_time_s,
@@ -260,7 +259,7 @@ fn report(valid: &ValidScenario, r: &SimulationResult, open_loop_days: Option<f6
             .collect(),
         slots: None,
         min_separation_km: valid.min_separation_m / 1e3,
-        keep_apart: false,
+        keep_apart,
         closest_approaches: r
             .approaches
             .iter()

@@ -1101,18 +1101,11 @@ async fn compute(
                 .zip(&profiles)
                 .map(|((&h, &d), k3)| floor::end_altitude_m(k3, period_s, h, d).map_err(floor_err))
                 .collect::<Result<Vec<f64>, OpsError>>()?;
-            // From the plan's end, at the density the plan was made with carried by the solar
-            // cycle's expected course from the plan's start [s].
-            let cycle = SolarCycle::expected();
-            let plan_end = epoch.plus_seconds(plan.node_orbits.last().copied().unwrap_or(0.0) * plan.period_s);
+            // In the static atmosphere [s]; the solar cycle is applied once the plan is final.
             let lifetimes = ends
                 .iter()
                 .zip(&profiles)
-                .map(|(&h, k3)| {
-                    floor::lifetime_s(k3, h, hold_u)
-                        .map(|t| cycle.seconds_to_spend(&epoch, &plan_end, t))
-                        .map_err(floor_err)
-                })
+                .map(|(&h, k3)| floor::lifetime_s(k3, h, hold_u).map_err(floor_err))
                 .collect::<Result<Vec<f64>, OpsError>>()?;
             let (predicted, reentry) = predict(
                 &states,
@@ -1230,9 +1223,16 @@ async fn compute(
     } else {
         0
     };
+    // From the plan's end, at the density the plan was made with carried by the solar cycle's
+    // expected course from the plan's start [s].
     let plan_end = snap
         .epoch
         .plus_seconds(plan.node_orbits.last().copied().unwrap_or(0.0) * plan.period_s);
+    let cycle = SolarCycle::expected();
+    let lifetimes: Vec<f64> = lifetimes
+        .iter()
+        .map(|&s| cycle.seconds_to_spend(&snap.epoch, &plan_end, s))
+        .collect();
     let reentry_at: Vec<Option<Epoch>> = lifetimes
         .iter()
         .map(|&s| s.is_finite().then(|| plan_end.plus_seconds(s).round_to_us()))
